@@ -1,0 +1,2 @@
+//! quatbeam: geometrically exact 3D beams in the velocity-based quaternion formulation.
+pub mod linsolve;
