@@ -1,2 +1,7 @@
 //! quatbeam: geometrically exact 3D beams in the velocity-based quaternion formulation.
+pub mod element;
 pub mod linsolve;
+pub mod math;
+pub mod model;
+pub mod shape;
+pub mod simulation;

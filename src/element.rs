@@ -1,0 +1,302 @@
+//! Integration-point kernels: strain update, stress resultants and the residual of both time
+//! schemes (FORMULATION.md sections 3, 4 and 6), and the element residual and tangent built
+//! from them.
+//!
+//! At an integration point the residual depends on the unknowns only through four local
+//! vectors `u = (v̄, v̄', Ω̄, Ω̄')`, and the nodal residual of local node `a` is
+//! `R_r^a = Σ_g w (I_a f0 + I_a' f1)`, `R_Θ^a = Σ_g w (I_a f2 + I_a' f3)`. The kernel maps
+//! the 12 local inputs to the 12 numbers `f`, and its exact 12x12 Jacobian comes from
+//! forward-mode dual numbers: the element tangent is `Σ_g w G_a^T (df/du) G_b`.
+
+use crate::math::{exp_map_matrix, lift, lift_m, quat_exp, right_tangent, rot, rot_coefficients, skew, Dual, Mat3, Quat, Real, Vec3};
+use nalgebra::{Matrix3, Vector3};
+
+/// Time scheme of one step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum StepKind {
+    /// Scheme A: beta-gamma, equilibrium at t_{n+1}.
+    BetaGamma { beta: f64, gamma: f64 },
+    /// Scheme B: energy-conserving midpoint, exactly compatible.
+    Midpoint,
+    /// Static equilibrium: no inertia, unknowns are increments (h = 1).
+    Static,
+}
+
+/// Everything an integration point needs from the converged state at t_n and the model.
+#[derive(Clone, Copy, Debug)]
+pub struct PointData {
+    /// R(q_g^n).
+    pub rot_n: Mat3,
+    /// r'_g^n (global).
+    pub dr_n: Vec3,
+    /// Gamma_g^n, K_g^n (material).
+    pub gamma_n: Vec3,
+    pub kappa_n: Vec3,
+    /// Reference strains.
+    pub gamma0: Vec3,
+    pub kappa0: Vec3,
+    /// Diagonals of C_N, C_M and J; rhoA.
+    pub cn: Vec3,
+    pub cm: Vec3,
+    pub inertia: Vec3,
+    pub rho_a: f64,
+    /// Nodal history interpolated at the point: v^n, a^n (global), Omega^n, alpha^n (element
+    /// frame).
+    pub v_n: Vec3,
+    pub a_n: Vec3,
+    pub omega_n: Vec3,
+    pub alpha_n: Vec3,
+    /// Distributed force per length (global).
+    pub n_ext: Vec3,
+    /// Kelvin-Voigt damping time constant.
+    pub eta: f64,
+}
+
+/// Kernel output: the four residual vectors `f0..f3` (see the module doc).
+pub type PointForces<T> = [Vector3<T>; 4];
+
+#[inline(always)]
+fn hadamard<T: Real>(c: &Vec3, v: &Vector3<T>) -> Vector3<T> {
+    Vector3::new(v.x * T::c(c.x), v.y * T::c(c.y), v.z * T::c(c.z))
+}
+
+/// Residual vectors of one integration point for local inputs `u = (v̄, v̄', Ω̄, Ω̄')`.
+pub fn point_residual<T: Real>(d: &PointData, kind: StepKind, h: f64, u: &[Vector3<T>; 4]) -> PointForces<T> {
+    let c = T::c;
+    let [vb, dvb, ob, dob] = u;
+    match kind {
+        StepKind::BetaGamma { .. } | StepKind::Static => {
+            let theta = ob * c(h);
+            let dtheta = dob * c(h);
+            let lam = exp_map_matrix(&theta);
+            let r = lift_m::<T>(&d.rot_n) * lam;
+            let dr = lift::<T>(&d.dr_n) + dvb * c(h);
+            let kappa = lam.transpose() * lift::<T>(&d.kappa_n) + right_tangent(&theta) * dtheta;
+            let gamma = r.transpose() * dr;
+            let mut eg = gamma - lift::<T>(&d.gamma0);
+            let mut ek = kappa - lift::<T>(&d.kappa0);
+            if d.eta > 0.0 && kind != StepKind::Static {
+                eg += (gamma - lift::<T>(&d.gamma_n)) * c(d.eta / h);
+                ek += (kappa - lift::<T>(&d.kappa_n)) * c(d.eta / h);
+            }
+            let n = hadamard(&d.cn, &eg);
+            let m = hadamard(&d.cm, &ek);
+            let f1 = r * n;
+            let f3 = m;
+            let mut f2 = n.cross(&gamma) + m.cross(&kappa);
+            let mut f0 = -lift::<T>(&d.n_ext);
+            if let StepKind::BetaGamma { beta, gamma: gm } = kind {
+                let bg = 1.0 / (beta * gm * h);
+                let acc = lift::<T>(&(d.a_n * ((gm - 1.0) / gm) - d.v_n * bg)) + vb * c(bg);
+                let om = lift::<T>(&(d.omega_n * ((beta - 1.0) / beta))) + ob * c(1.0 / beta);
+                let alpha = lift::<T>(&(d.alpha_n * ((gm - 1.0) / gm) - d.omega_n * bg)) + ob * c(bg);
+                f0 += acc * c(d.rho_a);
+                f2 += hadamard(&d.inertia, &alpha) + om.cross(&hadamard(&d.inertia, &om));
+            }
+            [f0, f1, f2, f3]
+        }
+        StepKind::Midpoint => {
+            let psi = ob * c(0.5 * h);
+            let dpsi = dob * c(0.5 * h);
+            let s = psi.dot(&psi);
+            let (ca, cb, cc) = rot_coefficients(s);
+            let w = skew(&psi);
+            let w2 = w * w;
+            let lam = Matrix3::identity() + w * ca + w2 * cb;
+            let jr = Matrix3::identity() - w * cb + w2 * cc;
+            let s_op = Matrix3::identity() + w2 * cb;
+            let b_op = Matrix3::identity() + w2 * cc;
+            let rh = lift_m::<T>(&d.rot_n) * lam;
+            let drh = lift::<T>(&d.dr_n) + dvb * c(0.5 * h);
+            let gh = rh.transpose() * drh;
+            let kh = lam.transpose() * lift::<T>(&d.kappa_n) + jr * dpsi;
+            let gamma_n = lift::<T>(&d.gamma_n);
+            let kappa_n = lift::<T>(&d.kappa_n);
+            let gamma1 = gamma_n + (s_op * (rh.transpose() * dvb) + gh.cross(ob) * ca) * c(h);
+            let kappa1 = kappa_n + (b_op * dob + kh.cross(ob) * ca) * c(h);
+            let mut eg = (gamma1 + gamma_n) * c(0.5) - lift::<T>(&d.gamma0);
+            let mut ek = (kappa1 + kappa_n) * c(0.5) - lift::<T>(&d.kappa0);
+            if d.eta > 0.0 {
+                eg += (gamma1 - gamma_n) * c(d.eta / h);
+                ek += (kappa1 - kappa_n) * c(d.eta / h);
+            }
+            let n = hadamard(&d.cn, &eg);
+            let m = hadamard(&d.cm, &ek);
+            let f0 = (vb - lift::<T>(&d.v_n)) * c(2.0 * d.rho_a) - lift::<T>(&(d.n_ext * h));
+            let f1 = rh * (s_op * n) * c(h);
+            let jo = hadamard(&d.inertia, ob);
+            let f2 = hadamard(&d.inertia, &(ob - lift::<T>(&d.omega_n))) * c(2.0)
+                + ob.cross(&jo) * c(h)
+                + (n.cross(&gh) + m.cross(&kh)) * (ca * c(h));
+            let f3 = b_op * m * c(h);
+            [f0, f1, f2, f3]
+        }
+    }
+}
+
+/// Residual vectors and their Jacobian `jac[i][j] = d f_i / d u_j` (12 x 12, f and u
+/// flattened as four 3-vectors).
+pub fn point_residual_and_tangent(d: &PointData, kind: StepKind, h: f64, u: &[Vec3; 4]) -> ([Vec3; 4], [[f64; 12]; 12]) {
+    let mut ud: [Vector3<Dual<12>>; 4] = [Vector3::zeros(); 4];
+    for (k, uk) in u.iter().enumerate() {
+        for i in 0..3 {
+            ud[k][i] = Dual::variable(uk[i], 3 * k + i);
+        }
+    }
+    let f = point_residual(d, kind, h, &ud);
+    let mut val = [Vec3::zeros(); 4];
+    let mut jac = [[0.0; 12]; 12];
+    for k in 0..4 {
+        for i in 0..3 {
+            val[k][i] = f[k][i].re;
+            jac[3 * k + i] = f[k][i].eps;
+        }
+    }
+    (val, jac)
+}
+
+/// Converged integration-point state at t_{n+1}.
+#[derive(Clone, Copy, Debug)]
+pub struct PointUpdate {
+    pub q: Quat,
+    pub dr: Vec3,
+    pub gamma: Vec3,
+    pub kappa: Vec3,
+}
+
+/// The kinematically compatible update of an integration point (same formulas as the residual).
+pub fn point_update(q_n: &Quat, d: &PointData, kind: StepKind, h: f64, u: &[Vec3; 4]) -> PointUpdate {
+    let [_, dvb, ob, dob] = u;
+    let theta = ob * h;
+    let q = q_n * quat_exp(&theta);
+    let dr = d.dr_n + dvb * h;
+    match kind {
+        StepKind::BetaGamma { .. } | StepKind::Static => {
+            let lam = exp_map_matrix(&theta);
+            let kappa = lam.transpose() * d.kappa_n + right_tangent(&theta) * (dob * h);
+            let gamma = rot(&q).transpose() * dr;
+            PointUpdate { q, dr, gamma, kappa }
+        }
+        StepKind::Midpoint => {
+            let psi = ob * (0.5 * h);
+            let dpsi = dob * (0.5 * h);
+            let (ca, cb, cc) = rot_coefficients(psi.dot(&psi));
+            let w = skew(&psi);
+            let w2 = w * w;
+            let lam = Mat3::identity() + w * ca + w2 * cb;
+            let jr = Mat3::identity() - w * cb + w2 * cc;
+            let rh = d.rot_n * lam;
+            let gh = rh.transpose() * (d.dr_n + dvb * (0.5 * h));
+            let kh = lam.transpose() * d.kappa_n + jr * dpsi;
+            let gamma = d.gamma_n + ((Mat3::identity() + w2 * cb) * (rh.transpose() * dvb) + gh.cross(ob) * ca) * h;
+            let kappa = d.kappa_n + ((Mat3::identity() + w2 * cc) * dob + kh.cross(ob) * ca) * h;
+            PointUpdate { q, dr, gamma, kappa }
+        }
+    }
+}
+
+/// Internal (elastic, gyroscopic, distributed-load) forces at a converged state: `f` of the
+/// static residual plus `Omega x J Omega`; used for the consistent initial acceleration.
+pub fn point_internal(d: &PointData, rot_g: &Mat3, omega: &Vec3) -> [Vec3; 4] {
+    let n = d.cn.component_mul(&(d.gamma_n - d.gamma0));
+    let m = d.cm.component_mul(&(d.kappa_n - d.kappa0));
+    let jo = d.inertia.component_mul(omega);
+    [-d.n_ext, rot_g * n, n.cross(&d.gamma_n) + m.cross(&d.kappa_n) + omega.cross(&jo), m]
+}
+
+/// Strain energy density (per unit length) at a point.
+pub fn strain_energy_density(d: &PointData) -> f64 {
+    let eg = d.gamma_n - d.gamma0;
+    let ek = d.kappa_n - d.kappa0;
+    0.5 * (eg.dot(&d.cn.component_mul(&eg)) + ek.dot(&d.cm.component_mul(&ek)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample_point(seed: u64) -> (PointData, [Vec3; 4]) {
+        let mut s = seed;
+        let mut r = move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s as f64 / u64::MAX as f64) * 2.0 - 1.0
+        };
+        let mut v = |scale: f64| Vec3::new(r(), r(), r()) * scale;
+        let rot_n = exp_map_matrix(&v(1.0));
+        let dr_n = rot_n * (Vec3::x() + v(0.01));
+        let d = PointData {
+            rot_n,
+            dr_n,
+            gamma_n: rot_n.transpose() * dr_n,
+            kappa_n: v(0.3),
+            gamma0: Vec3::x(),
+            kappa0: v(0.1),
+            cn: Vec3::new(1e4, 5e3, 6e3),
+            cm: Vec3::new(300.0, 500.0, 700.0),
+            inertia: Vec3::new(10.0, 7.0, 5.0),
+            rho_a: 1.3,
+            v_n: v(1.0),
+            a_n: v(1.0),
+            omega_n: v(1.0),
+            alpha_n: v(1.0),
+            n_ext: v(2.0),
+            eta: 0.01,
+        };
+        let u = [v(1.0), v(0.5), v(4.0), v(2.0)];
+        (d, u)
+    }
+
+    /// The dual-number Jacobian of the kernel equals central finite differences, for all three
+    /// step kinds, at rotation increments near 1 rad per step (h |Ω̄| ~ 1).
+    #[test]
+    fn kernel_tangent_matches_finite_differences() {
+        for kind in [StepKind::Midpoint, StepKind::BetaGamma { beta: 0.6, gamma: 0.55 }, StepKind::Static] {
+            for seed in [1u64, 77, 12345] {
+                let (d, u) = sample_point(seed);
+                let h = if kind == StepKind::Static { 1.0 } else { 0.25 };
+                let (f, jac) = point_residual_and_tangent(&d, kind, h, &u);
+                let f64val = point_residual::<f64>(&d, kind, h, &u);
+                for k in 0..4 {
+                    assert!((f[k] - f64val[k]).norm() <= 1e-12 * (1.0 + f[k].norm()));
+                }
+                let scale = jac.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+                for j in 0..12 {
+                    let eps = 1e-6;
+                    let mut up = u;
+                    let mut um = u;
+                    up[j / 3][j % 3] += eps;
+                    um[j / 3][j % 3] -= eps;
+                    let fp = point_residual::<f64>(&d, kind, h, &up);
+                    let fm = point_residual::<f64>(&d, kind, h, &um);
+                    for i in 0..12 {
+                        let fd = (fp[i / 3][i % 3] - fm[i / 3][i % 3]) / (2.0 * eps);
+                        assert!((fd - jac[i][j]).abs() <= 1e-6 * scale, "{kind:?} seed {seed} ({i},{j}): fd {fd} ad {}", jac[i][j]);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Scheme B strain update is exactly compatible: Gamma^{n+1} = R(q^{n+1})^T r'^{n+1} and
+    /// K^{n+1} = Lambda(theta)^T K^n + J_r(theta) theta' (the exact curvature of q^{n+1}),
+    /// also at a rotation of about 2 rad per step.
+    #[test]
+    fn midpoint_update_is_compatible() {
+        for seed in [3u64, 4, 5] {
+            let (mut d, mut u) = sample_point(seed);
+            let q_n = crate::math::quat_exp(&Vec3::new(0.3, -0.2, 0.9));
+            d.rot_n = rot(&q_n);
+            d.gamma_n = d.rot_n.transpose() * d.dr_n;
+            u[2] *= 2.0;
+            let h = 0.25;
+            let up = point_update(&q_n, &d, StepKind::Midpoint, h, &u);
+            let gamma_exact = rot(&up.q).transpose() * up.dr;
+            assert!((up.gamma - gamma_exact).norm() < 1e-13, "{}", (up.gamma - gamma_exact).norm());
+            let theta = u[2] * h;
+            let k_exact = exp_map_matrix(&theta).transpose() * d.kappa_n + right_tangent(&theta) * (u[3] * h);
+            assert!((up.kappa - k_exact).norm() < 1e-13, "{}", (up.kappa - k_exact).norm());
+        }
+    }
+}

@@ -1,0 +1,1322 @@
+//! Global linear solve of the Newton iteration.
+//!
+//! The beam tangent is square, non-symmetric and block-banded (6 dofs per
+//! node; an element of order `P` couples `6(P+1)` dofs). Its sparsity pattern
+//! is fixed for a run while its values change at every Newton iteration, so
+//! [`LinearSolver`] does all structural work (pattern analysis, fill-reducing
+//! ordering, buffer sizing) once in [`LinearSolver::new`] and only the numeric
+//! factorisation in [`LinearSolver::factor`].
+//!
+//! Two back-ends sit behind the one type, selected by [`LinearSolverKind`]:
+//!
+//! * [`LinearSolverKind::SparseLu`]: faer's simplicial sparse LU with partial
+//!   pivoting and a COLAMD column ordering;
+//! * [`LinearSolverKind::Banded`]: a LAPACK `dgbtrf`/`dgbtrs`-style banded LU
+//!   with partial pivoting, written here.
+//!
+//! Typical use:
+//!
+//! ```
+//! use quatbeam::linsolve::{LinearSolver, LinearSolverKind, SparsityPattern};
+//! # fn main() -> Result<(), quatbeam::linsolve::LinearSolveError> {
+//! let pattern = SparsityPattern::from_entries(2, [(0, 0), (0, 1), (1, 0), (1, 1)])?;
+//! let mut solver = LinearSolver::new(pattern, LinearSolverKind::Auto)?;
+//! // every Newton iteration:
+//! solver.zero_values();
+//! for (row, col, v) in [(0, 0, 4.0), (0, 1, 1.0), (1, 0, 2.0), (1, 1, 3.0)] {
+//!     let k = solver.pattern().index_of(row, col).expect("entry is in the pattern");
+//!     solver.values_mut()[k] += v;
+//! }
+//! solver.factor()?;
+//! let mut rhs = [1.0, 2.0];
+//! solver.solve_in_place(&mut rhs)?;
+//! assert!((4.0 * rhs[0] + rhs[1] - 1.0).abs() < 1e-14);
+//! # Ok(())
+//! # }
+//! ```
+//!
+//! Everything is single-threaded (`Par::Seq`) and there is no global state.
+
+use std::fmt;
+
+use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
+use faer::perm::PermRef;
+use faer::sparse::linalg::lu::{self as faer_lu, simplicial};
+use faer::sparse::linalg::{LuError, SupernodalThreshold};
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
+use faer::{Conj, MatMut, Par};
+
+/// Relative pivot tolerance, per dof: a pivot `u_jj` is rejected as singular
+/// when `|u_jj| <= n * PIVOT_RTOL_PER_DOF * max_i |a_ij|` (column `j` of the
+/// matrix as assembled). `n * eps` is the rounding level of the LU backward
+/// error bound (`|dA| <= ~n eps |L||U|`), so a pivot below it cannot be
+/// told apart from an exact zero in double precision.
+const PIVOT_RTOL_PER_DOF: f64 = f64::EPSILON;
+
+/// Bytes of band storage above which [`LinearSolverKind::Auto`] never picks
+/// the banded solver (a pattern with a long-range coupling, e.g. a closed
+/// ring, would otherwise need an almost dense `n x 3n` band).
+const AUTO_MAX_BAND_BYTES: usize = 256 << 20;
+
+/// Minimum fraction of the band `n * (kl + ku + 1)` that the pattern must fill
+/// for [`LinearSolverKind::Auto`] to pick the banded solver.
+const AUTO_MIN_BAND_DENSITY: f64 = 0.2;
+
+// ---------------------------------------------------------------------------
+// Errors
+// ---------------------------------------------------------------------------
+
+/// Errors of pattern construction, analysis, factorisation and solve.
+#[derive(Debug, Clone, PartialEq)]
+pub enum LinearSolveError {
+    /// An entry `(row, col)` lies outside the `n x n` matrix.
+    BadPattern {
+        /// row of the offending entry
+        row: usize,
+        /// column of the offending entry
+        col: usize,
+        /// matrix dimension
+        n: usize,
+    },
+    /// The matrix dimension is zero.
+    EmptySystem,
+    /// The symbolic analysis (ordering, storage sizing) failed.
+    Symbolic(String),
+    /// The numeric factorisation failed for a reason other than singularity
+    /// (out of memory, index overflow).
+    Numeric(String),
+    /// A matrix value is NaN or infinite.
+    NonFinite {
+        /// position in the CSC values array
+        index: usize,
+        /// row of the value
+        row: usize,
+        /// column of the value
+        col: usize,
+    },
+    /// The matrix is singular to working precision: the pivot of `column`
+    /// (an original, unpermuted column index) is zero, not finite, or tiny
+    /// relative to the largest entry of that column.
+    Singular {
+        /// column at which elimination broke down
+        column: usize,
+    },
+    /// `solve_in_place` was called without a valid factorisation.
+    NotFactored,
+    /// The right-hand side does not have `n` entries.
+    DimensionMismatch {
+        /// expected length (`n`)
+        expected: usize,
+        /// length that was passed
+        found: usize,
+    },
+}
+
+impl fmt::Display for LinearSolveError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::BadPattern { row, col, n } => write!(
+                f,
+                "sparsity pattern entry ({row}, {col}) is outside the {n} x {n} matrix"
+            ),
+            Self::EmptySystem => write!(f, "the linear system has no unknowns (n = 0)"),
+            Self::Symbolic(msg) => write!(f, "symbolic analysis of the tangent failed: {msg}"),
+            Self::Numeric(msg) => write!(f, "numeric LU factorisation failed: {msg}"),
+            Self::NonFinite { index, row, col } => write!(
+                f,
+                "tangent value at ({row}, {col}) (values[{index}]) is NaN or infinite; \
+                 check the assembly of that dof pair"
+            ),
+            Self::Singular { column } => write!(
+                f,
+                "tangent matrix is singular to working precision at column {column} \
+                 (node {}, local dof {}): check boundary conditions / constraints on that dof",
+                column / 6,
+                column % 6
+            ),
+            Self::NotFactored => write!(
+                f,
+                "solve requested before a successful factor(); call factor() first"
+            ),
+            Self::DimensionMismatch { expected, found } => write!(
+                f,
+                "right-hand side has {found} entries but the system has {expected} unknowns"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for LinearSolveError {}
+
+// ---------------------------------------------------------------------------
+// Sparsity pattern
+// ---------------------------------------------------------------------------
+
+/// Sparsity pattern of a square `n x n` matrix in compressed sparse column
+/// (CSC) form: row indices sorted and unique within each column.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct SparsityPattern {
+    n: usize,
+    col_ptr: Vec<usize>,
+    row_idx: Vec<usize>,
+}
+
+impl SparsityPattern {
+    /// Builds the pattern of an `n x n` matrix from `(row, col)` pairs.
+    /// Duplicates are allowed and merged; order does not matter.
+    ///
+    /// # Errors
+    /// [`LinearSolveError::EmptySystem`] if `n == 0`,
+    /// [`LinearSolveError::BadPattern`] for the first entry outside the matrix.
+    pub fn from_entries(
+        n: usize,
+        entries: impl IntoIterator<Item = (usize, usize)>,
+    ) -> Result<Self, LinearSolveError> {
+        if n == 0 {
+            return Err(LinearSolveError::EmptySystem);
+        }
+        let entries: Vec<(usize, usize)> = entries.into_iter().collect();
+        let mut counts = vec![0usize; n + 1];
+        for &(row, col) in &entries {
+            if row >= n || col >= n {
+                return Err(LinearSolveError::BadPattern { row, col, n });
+            }
+            counts[col + 1] += 1;
+        }
+        for j in 0..n {
+            counts[j + 1] += counts[j];
+        }
+        // Bucket by column (counting sort), then sort + dedup each column.
+        let mut next = counts.clone();
+        let mut rows = vec![0usize; entries.len()];
+        for &(row, col) in &entries {
+            rows[next[col]] = row;
+            next[col] += 1;
+        }
+        let mut col_ptr = Vec::with_capacity(n + 1);
+        let mut row_idx = Vec::with_capacity(entries.len());
+        col_ptr.push(0);
+        for j in 0..n {
+            let column = &mut rows[counts[j]..counts[j + 1]];
+            column.sort_unstable();
+            let start = row_idx.len();
+            for &r in column.iter() {
+                if row_idx.len() == start || row_idx.last() != Some(&r) {
+                    row_idx.push(r);
+                }
+            }
+            col_ptr.push(row_idx.len());
+        }
+        row_idx.shrink_to_fit();
+        Ok(Self {
+            n,
+            col_ptr,
+            row_idx,
+        })
+    }
+
+    /// Matrix dimension `n`.
+    pub fn n(&self) -> usize {
+        self.n
+    }
+
+    /// Number of stored entries (after merging duplicates).
+    pub fn nnz(&self) -> usize {
+        self.row_idx.len()
+    }
+
+    /// Position of `(row, col)` in the values array (CSC order), `None` if the
+    /// entry is not in the pattern or out of range.
+    pub fn index_of(&self, row: usize, col: usize) -> Option<usize> {
+        if col >= self.n {
+            return None;
+        }
+        let start = self.col_ptr[col];
+        let rows = &self.row_idx[start..self.col_ptr[col + 1]];
+        rows.binary_search(&row).ok().map(|k| start + k)
+    }
+
+    /// Lower and upper bandwidth `(kl, ku)`: `kl = max(row - col)`,
+    /// `ku = max(col - row)` over the entries (0 for a diagonal pattern).
+    pub fn bandwidths(&self) -> (usize, usize) {
+        let mut kl = 0;
+        let mut ku = 0;
+        for j in 0..self.n {
+            let rows = self.col_rows(j);
+            if let (Some(&first), Some(&last)) = (rows.first(), rows.last()) {
+                ku = ku.max(j.saturating_sub(first));
+                kl = kl.max(last.saturating_sub(j));
+            }
+        }
+        (kl, ku)
+    }
+
+    /// CSC column pointers (`n + 1` entries).
+    pub fn col_ptr(&self) -> &[usize] {
+        &self.col_ptr
+    }
+
+    /// CSC row indices (`nnz` entries, sorted within each column).
+    pub fn row_idx(&self) -> &[usize] {
+        &self.row_idx
+    }
+
+    fn col_rows(&self, j: usize) -> &[usize] {
+        &self.row_idx[self.col_ptr[j]..self.col_ptr[j + 1]]
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Solver kind
+// ---------------------------------------------------------------------------
+
+/// Which factorisation back-end a [`LinearSolver`] uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LinearSolverKind {
+    /// faer's simplicial sparse LU (COLAMD ordering, partial pivoting).
+    /// Handles arbitrary patterns (loops, long-range constraints).
+    SparseLu,
+    /// Banded LU with partial pivoting (LAPACK `dgbtrf` layout, `kl` extra
+    /// superdiagonals for fill). Storage `n * (2 kl + ku + 1)`.
+    Banded,
+    /// Choose by the pattern. Rule (resolved in [`LinearSolver::new`]):
+    /// `Banded` if the band storage `n * (2 kl + ku + 1) * 8` bytes is at most
+    /// 256 MiB **and** the pattern fills at least 20 % of the band
+    /// (`nnz >= 0.2 * n * (kl + ku + 1)`); otherwise `SparseLu`.
+    ///
+    /// Measured by `cargo bench --bench linsolve` (release build, 2-core
+    /// machine; median of 51 repeats of `factor` + `solve_in_place` after 3
+    /// warm-ups, random non-symmetric values). Beam chains with 6 dofs/node,
+    /// each node coupled to the nodes within `P`; "ring" closes the chain
+    /// (first and last node coupled, so `kl = ku = n - 1`):
+    ///
+    /// ```text
+    ///     n  P  ring  band fill  SparseLu [us]  Banded [us]  SparseLu/Banded
+    ///    96  2  no        0.793           85.2         15.4     5.55
+    ///   384  2  no        0.841          316.6         66.8     4.74
+    ///  1536  2  no        0.853         1206.5        288.4     4.18
+    ///    96  4  no        0.788          188.6         32.2     5.86
+    ///   384  4  no        0.883          920.7        162.2     5.68
+    ///  1536  4  no        0.907         4110.1        782.8     5.25
+    ///   384  2  yes       0.039          620.3       1005.5     0.62
+    /// ```
+    ///
+    /// Banded wins by 4-6x on every banded chain (band fill >= 0.79; element
+    /// chains with interior nodes still fill about half the band), SparseLu
+    /// wins once a long-range coupling leaves the band mostly empty (ring,
+    /// fill 0.04). The 0.2 threshold sits between the two regimes; the memory
+    /// cap keeps a huge, nearly empty band from being allocated. Both kinds
+    /// made 0 heap allocations per `factor` + `solve` after warm-up.
+    Auto,
+}
+
+impl LinearSolverKind {
+    /// Resolves `Auto` for `pattern` (see [`LinearSolverKind::Auto`]);
+    /// other kinds are returned unchanged.
+    pub fn resolve(self, pattern: &SparsityPattern) -> Self {
+        match self {
+            Self::Auto => {
+                let n = pattern.n();
+                let (kl, ku) = pattern.bandwidths();
+                let band_bytes = n
+                    .saturating_mul(2 * kl + ku + 1)
+                    .saturating_mul(std::mem::size_of::<f64>());
+                let band_entries = n as f64 * (kl + ku + 1) as f64;
+                if band_bytes <= AUTO_MAX_BAND_BYTES
+                    && pattern.nnz() as f64 >= AUTO_MIN_BAND_DENSITY * band_entries
+                {
+                    Self::Banded
+                } else {
+                    Self::SparseLu
+                }
+            }
+            other => other,
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Banded LU back-end
+// ---------------------------------------------------------------------------
+
+/// LAPACK-style band storage: `A(i, j)` lives at `ab[j * ldab + kv + i - j]`
+/// with `kv = kl + ku`, `ldab = 2 kl + ku + 1`; rows `0..kl` of each column
+/// hold the fill produced by row interchanges.
+#[derive(Debug, Clone)]
+struct BandedLu {
+    n: usize,
+    kl: usize,
+    ku: usize,
+    ldab: usize,
+    /// band storage, `n * ldab` (empty until first use in a lazy clone)
+    ab: Vec<f64>,
+    /// pivot rows, `ipiv[j]` = row swapped with `j` at step `j`
+    ipiv: Vec<usize>,
+    /// CSC values position -> band storage position
+    map: Vec<usize>,
+}
+
+impl BandedLu {
+    fn new(pattern: &SparsityPattern) -> Result<Self, LinearSolveError> {
+        let n = pattern.n();
+        let (kl, ku) = pattern.bandwidths();
+        let ldab = 2 * kl + ku + 1;
+        let kv = kl + ku;
+        let len = n
+            .checked_mul(ldab)
+            .ok_or_else(|| LinearSolveError::Symbolic("band storage size overflows".into()))?;
+        let mut map = Vec::with_capacity(pattern.nnz());
+        for j in 0..n {
+            for &i in pattern.col_rows(j) {
+                // i - j in [-ku, kl] by definition of the bandwidths.
+                map.push(j * ldab + kv + i - j);
+            }
+        }
+        let mut this = Self {
+            n,
+            kl,
+            ku,
+            ldab,
+            ab: Vec::new(),
+            ipiv: Vec::new(),
+            map,
+        };
+        this.allocate(len)?;
+        Ok(this)
+    }
+
+    fn allocate(&mut self, len: usize) -> Result<(), LinearSolveError> {
+        let oom = |what: &str, count: usize| {
+            LinearSolveError::Symbolic(format!(
+                "cannot allocate {what} ({count} entries) for the banded solver"
+            ))
+        };
+        self.ab
+            .try_reserve_exact(len)
+            .map_err(|_| oom("band storage", len))?;
+        self.ab.resize(len, 0.0);
+        self.ipiv
+            .try_reserve_exact(self.n)
+            .map_err(|_| oom("pivot array", self.n))?;
+        self.ipiv.resize(self.n, 0);
+        Ok(())
+    }
+
+    /// Structure-only copy (no numeric buffers), for lazy clones.
+    fn clone_structure(&self) -> Self {
+        Self {
+            n: self.n,
+            kl: self.kl,
+            ku: self.ku,
+            ldab: self.ldab,
+            ab: Vec::new(),
+            ipiv: Vec::new(),
+            map: self.map.clone(),
+        }
+    }
+
+    /// Unblocked `dgbtf2`. `col_scale[j]` is `max_i |a_ij|`.
+    fn factor(&mut self, values: &[f64], col_scale: &[f64]) -> Result<(), LinearSolveError> {
+        let (n, kl, ku, ldab) = (self.n, self.kl, self.ku, self.ldab);
+        let kv = kl + ku;
+        if self.ab.len() != n * ldab {
+            // only in a clone made without numeric buffers
+            self.allocate(n * ldab)?;
+        }
+        let ab = &mut self.ab[..];
+        ab.fill(0.0);
+        for (&pos, &v) in self.map.iter().zip(values) {
+            ab[pos] = v;
+        }
+        let tol = n as f64 * PIVOT_RTOL_PER_DOF;
+        // ju: last column touched by the row interchanges so far
+        let mut ju = 0usize;
+        for (j, &scale) in col_scale.iter().enumerate().take(n) {
+            let km = kl.min(n - 1 - j);
+            let cj = j * ldab + kv; // position of A(j, j)
+            let mut jp = 0usize;
+            let mut best = ab[cj].abs();
+            for t in 1..=km {
+                let v = ab[cj + t].abs();
+                if v > best {
+                    best = v;
+                    jp = t;
+                }
+            }
+            self.ipiv[j] = j + jp;
+            let piv = ab[cj + jp];
+            if !(piv.is_finite() && piv.abs() > tol * scale) {
+                return Err(LinearSolveError::Singular { column: j });
+            }
+            ju = ju.max((j + ku + jp).min(n - 1));
+            if jp != 0 {
+                for c in j..=ju {
+                    let base = c * ldab + kv - (c - j); // A(j, c)
+                    ab.swap(base, base + jp);
+                }
+            }
+            if km > 0 {
+                let inv = 1.0 / piv;
+                for l in &mut ab[cj + 1..=cj + km] {
+                    *l *= inv;
+                }
+                if ju > j {
+                    let (left, right) = ab.split_at_mut((j + 1) * ldab);
+                    let lcol = &left[cj + 1..=cj + km];
+                    for c in j + 1..=ju {
+                        // A(j, c) inside `right`; c - j <= kv so no underflow
+                        let u_pos = (c - j - 1) * ldab + kv - (c - j);
+                        let u = right[u_pos];
+                        if u != 0.0 {
+                            let dst = &mut right[u_pos + 1..=u_pos + km];
+                            for (d, &l) in dst.iter_mut().zip(lcol) {
+                                *d -= l * u;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// `dgbtrs` (no transpose) with the factors of the last `factor`.
+    fn solve(&self, b: &mut [f64]) {
+        let (n, kl, ldab) = (self.n, self.kl, self.ldab);
+        let kv = kl + self.ku;
+        let ab = &self.ab[..];
+        if kl > 0 {
+            for j in 0..n.saturating_sub(1) {
+                let lm = kl.min(n - 1 - j);
+                let p = self.ipiv[j];
+                if p != j {
+                    b.swap(p, j);
+                }
+                let bj = b[j];
+                if bj != 0.0 {
+                    let cj = j * ldab + kv;
+                    for (bi, &l) in b[j + 1..=j + lm].iter_mut().zip(&ab[cj + 1..=cj + lm]) {
+                        *bi -= l * bj;
+                    }
+                }
+            }
+        }
+        for j in (0..n).rev() {
+            let cj = j * ldab + kv;
+            let bj = b[j] / ab[cj];
+            b[j] = bj;
+            if bj != 0.0 {
+                let cnt = j.min(kv);
+                for (bi, &u) in b[j - cnt..j].iter_mut().zip(&ab[cj - cnt..cj]) {
+                    *bi -= u * bj;
+                }
+            }
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Sparse LU back-end (faer)
+// ---------------------------------------------------------------------------
+
+/// faer simplicial LU. The symbolic analysis (COLAMD column ordering) is done
+/// once; each `factor` runs only `factorize_simplicial_numeric_lu`.
+///
+/// The simplicial variant is forced (rather than faer's automatic
+/// simplicial/supernodal choice) because (a) its `U` factor is accessible, so
+/// the pivots can be checked against the column scale, and (b) its numeric
+/// phase reuses its `L`/`U` vectors: they only grow (amortised), so after the
+/// first factorisation on a pattern it allocates only if partial pivoting
+/// produces more fill than any earlier factorisation did. faer's supernodal
+/// numeric LU allocates per-supernode work vectors on every call, unavoidably.
+/// (Measured on the beam chains of [`LinearSolverKind::Auto`], with diagonally
+/// dominant values: faer's supernodal LU is 1.4x-3.8x faster than the
+/// simplicial one, but still slower than [`LinearSolverKind::Banded`].)
+/// All scratch comes from one `MemBuffer` sized in `new` for both the numeric
+/// factorisation and the solve, so `solve_in_place` never allocates.
+struct SparseLuBackend {
+    symbolic: faer_lu::SymbolicLu<usize>,
+    numeric: simplicial::SimplicialLu<usize, f64>,
+    row_perm_fwd: Vec<usize>,
+    row_perm_inv: Vec<usize>,
+    scratch_req: StackReq,
+    /// `None` only in a clone before its first use (MemBuffer is not Clone).
+    scratch: Option<MemBuffer>,
+}
+
+impl SparseLuBackend {
+    fn new(pattern: &SparsityPattern) -> Result<Self, LinearSolveError> {
+        let n = pattern.n();
+        let sym =
+            SymbolicSparseColMatRef::new_checked(n, n, &pattern.col_ptr, None, &pattern.row_idx);
+        let params = faer_lu::LuSymbolicParams {
+            supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SIMPLICIAL,
+            ..Default::default()
+        };
+        let symbolic = faer_lu::factorize_symbolic_lu(sym, params)
+            .map_err(|e| LinearSolveError::Symbolic(format!("faer symbolic LU: {e}")))?;
+        let scratch_req = StackReq::any_of(&[
+            simplicial::factorize_simplicial_numeric_lu_scratch::<usize, f64>(n, n),
+            simplicial::solve_in_place_scratch::<usize, f64>(n, 1, Par::Seq),
+        ]);
+        let scratch = Some(Self::alloc_scratch(scratch_req)?);
+        Ok(Self {
+            symbolic,
+            numeric: simplicial::SimplicialLu::new(),
+            row_perm_fwd: vec![0; n],
+            row_perm_inv: vec![0; n],
+            scratch_req,
+            scratch,
+        })
+    }
+
+    fn alloc_scratch(req: StackReq) -> Result<MemBuffer, LinearSolveError> {
+        MemBuffer::try_new(req).map_err(|_| {
+            LinearSolveError::Symbolic(format!(
+                "cannot allocate {} bytes of LU scratch memory",
+                req.size_bytes()
+            ))
+        })
+    }
+
+    fn clone_structure(&self) -> Self {
+        Self {
+            symbolic: self.symbolic.clone(),
+            numeric: simplicial::SimplicialLu::new(),
+            row_perm_fwd: self.row_perm_fwd.clone(),
+            row_perm_inv: self.row_perm_inv.clone(),
+            scratch_req: self.scratch_req,
+            scratch: None,
+        }
+    }
+
+    fn clone_full(&self) -> Self {
+        Self {
+            numeric: self.numeric.clone(),
+            ..self.clone_structure()
+        }
+    }
+
+    fn factor(
+        &mut self,
+        pattern: &SparsityPattern,
+        values: &[f64],
+        col_scale: &[f64],
+    ) -> Result<(), LinearSolveError> {
+        let n = pattern.n();
+        if self.scratch.is_none() {
+            self.scratch = Some(Self::alloc_scratch(self.scratch_req)?);
+        }
+        let Self {
+            symbolic,
+            numeric,
+            row_perm_fwd,
+            row_perm_inv,
+            scratch,
+            ..
+        } = self;
+        let Some(buf) = scratch.as_mut() else {
+            // unreachable: allocated just above
+            return Err(LinearSolveError::Numeric(
+                "LU scratch memory missing".into(),
+            ));
+        };
+        let a = SparseColMatRef::new(
+            SymbolicSparseColMatRef::new_checked(n, n, &pattern.col_ptr, None, &pattern.row_idx),
+            values,
+        );
+        let col_perm = symbolic.col_perm();
+        let (col_fwd, _) = col_perm.arrays();
+        simplicial::factorize_simplicial_numeric_lu(
+            row_perm_fwd,
+            row_perm_inv,
+            numeric,
+            a,
+            col_perm,
+            MemStack::new(buf),
+        )
+        .map_err(|e| match e {
+            LuError::SymbolicSingular { index } => LinearSolveError::Singular {
+                column: col_fwd[index],
+            },
+            LuError::Generic(e) => LinearSolveError::Numeric(format!("faer numeric LU: {e}")),
+        })?;
+        // Pivot check: step j eliminated original column col_fwd[j]; the
+        // pivot is the diagonal of column j of U (row index j).
+        let tol = n as f64 * PIVOT_RTOL_PER_DOF;
+        let u = numeric.u_factor_unsorted();
+        for (j, &col) in col_fwd.iter().enumerate() {
+            let piv = u
+                .row_idx_of_col_raw(j)
+                .iter()
+                .zip(u.val_of_col(j))
+                .find_map(|(&i, &v)| (i == j).then_some(v))
+                .unwrap_or(0.0);
+            if !(piv.is_finite() && piv.abs() > tol * col_scale[col]) {
+                return Err(LinearSolveError::Singular { column: col });
+            }
+        }
+        Ok(())
+    }
+
+    fn solve(&mut self, rhs: &mut [f64]) -> Result<(), LinearSolveError> {
+        let n = rhs.len();
+        if self.scratch.is_none() {
+            self.scratch = Some(Self::alloc_scratch(self.scratch_req)?);
+        }
+        let Some(buf) = self.scratch.as_mut() else {
+            // unreachable: allocated just above
+            return Err(LinearSolveError::Numeric(
+                "LU scratch memory missing".into(),
+            ));
+        };
+        let row_perm = PermRef::new_checked(&self.row_perm_fwd, &self.row_perm_inv, n);
+        self.numeric.solve_in_place_with_conj(
+            row_perm,
+            self.symbolic.col_perm(),
+            Conj::No,
+            MatMut::from_column_major_slice_mut(rhs, n, 1),
+            Par::Seq,
+            MemStack::new(buf),
+        );
+        Ok(())
+    }
+}
+
+// ---------------------------------------------------------------------------
+// The solver
+// ---------------------------------------------------------------------------
+
+enum Backend {
+    /// boxed: the faer state is much larger than the banded one
+    Sparse(Box<SparseLuBackend>),
+    Banded(BandedLu),
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum FactorState {
+    /// no usable factorisation
+    Empty,
+    /// factors match the values at the last successful `factor`
+    Factored,
+    /// clone of a factored solver whose values were unchanged since its
+    /// factorisation: the factors were not copied and are recomputed (same
+    /// values, same deterministic algorithm, bit-identical) on first solve
+    Lazy,
+}
+
+/// Sparse/banded LU solver for the Newton tangent. Owns the matrix values
+/// (CSC order of its [`SparsityPattern`]), the symbolic analysis (done once in
+/// [`new`](Self::new)) and the numeric factors.
+///
+/// After the first `factor` + `solve_in_place`, neither allocates (see the
+/// back-end notes on [`LinearSolverKind`]; the faer back-end may grow its
+/// `L`/`U` storage if a new pivot sequence produces more fill).
+///
+/// # Cloning
+/// `Clone` copies the pattern, values and symbolic analysis but, where
+/// possible, not the numeric factors: if the source is factored and its values
+/// were not touched since, the clone is *lazily re-factored* by its first
+/// `solve_in_place` (or factored by an explicit `factor`), with identical
+/// results. If the source's values were modified after its factorisation, the
+/// factors are deep-copied so the clone solves exactly like the source. A
+/// lazy clone whose values are modified (via `values_mut` / `zero_values`)
+/// before it re-factors forgets the pending factorisation, and
+/// `solve_in_place` then returns [`LinearSolveError::NotFactored`] until
+/// `factor` is called. The first `factor` of a clone allocates its numeric
+/// buffers.
+pub struct LinearSolver {
+    pattern: SparsityPattern,
+    kind: LinearSolverKind,
+    values: Vec<f64>,
+    col_scale: Vec<f64>,
+    backend: Backend,
+    state: FactorState,
+    /// values possibly modified since the last successful factorisation
+    values_dirty: bool,
+}
+
+impl fmt::Debug for LinearSolver {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("LinearSolver")
+            .field("n", &self.pattern.n())
+            .field("nnz", &self.pattern.nnz())
+            .field("kind", &self.kind)
+            .field("bandwidths", &self.pattern.bandwidths())
+            .field("state", &self.state)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Clone for LinearSolver {
+    fn clone(&self) -> Self {
+        let (state, backend) = match (self.state, self.values_dirty) {
+            (FactorState::Factored, true) => (
+                FactorState::Factored,
+                match &self.backend {
+                    Backend::Sparse(s) => Backend::Sparse(Box::new(s.clone_full())),
+                    Backend::Banded(b) => Backend::Banded(b.clone()),
+                },
+            ),
+            (state, _) => (
+                if state == FactorState::Empty {
+                    FactorState::Empty
+                } else {
+                    FactorState::Lazy
+                },
+                match &self.backend {
+                    Backend::Sparse(s) => Backend::Sparse(Box::new(s.clone_structure())),
+                    Backend::Banded(b) => Backend::Banded(b.clone_structure()),
+                },
+            ),
+        };
+        Self {
+            pattern: self.pattern.clone(),
+            kind: self.kind,
+            values: self.values.clone(),
+            col_scale: self.col_scale.clone(),
+            backend,
+            state,
+            values_dirty: self.values_dirty,
+        }
+    }
+}
+
+impl LinearSolver {
+    /// Creates the solver for `pattern`: resolves `kind` (see
+    /// [`LinearSolverKind::Auto`]), runs the symbolic analysis and sizes all
+    /// buffers. Values start at zero.
+    ///
+    /// # Errors
+    /// [`LinearSolveError::Symbolic`] if the analysis or an allocation fails.
+    pub fn new(pattern: SparsityPattern, kind: LinearSolverKind) -> Result<Self, LinearSolveError> {
+        let kind = kind.resolve(&pattern);
+        let backend = match kind {
+            LinearSolverKind::Banded => Backend::Banded(BandedLu::new(&pattern)?),
+            _ => Backend::Sparse(Box::new(SparseLuBackend::new(&pattern)?)),
+        };
+        Ok(Self {
+            values: vec![0.0; pattern.nnz()],
+            col_scale: vec![0.0; pattern.n()],
+            pattern,
+            kind,
+            backend,
+            state: FactorState::Empty,
+            values_dirty: true,
+        })
+    }
+
+    /// The sparsity pattern.
+    pub fn pattern(&self) -> &SparsityPattern {
+        &self.pattern
+    }
+
+    /// The resolved kind (`SparseLu` or `Banded`, never `Auto`).
+    pub fn kind(&self) -> LinearSolverKind {
+        self.kind
+    }
+
+    /// Matrix values in the CSC order of the pattern (`nnz` entries); use
+    /// [`SparsityPattern::index_of`] to locate entries. The caller zeroes and
+    /// accumulates; the last factorisation stays usable for `solve_in_place`
+    /// until `factor` is called again.
+    pub fn values_mut(&mut self) -> &mut [f64] {
+        self.touch_values();
+        &mut self.values
+    }
+
+    /// Matrix values (CSC order).
+    pub fn values(&self) -> &[f64] {
+        &self.values
+    }
+
+    /// Sets all values to zero.
+    pub fn zero_values(&mut self) {
+        self.touch_values();
+        self.values.fill(0.0);
+    }
+
+    fn touch_values(&mut self) {
+        self.values_dirty = true;
+        if self.state == FactorState::Lazy {
+            self.state = FactorState::Empty;
+        }
+    }
+
+    /// Numeric LU factorisation of the current values.
+    ///
+    /// # Errors
+    /// [`LinearSolveError::NonFinite`] for the first NaN/infinite value;
+    /// [`LinearSolveError::Singular`] if a pivot is zero, not finite or
+    /// `<= n * eps * max_i |a_ij|` of its column `j`;
+    /// [`LinearSolveError::Numeric`] if faer fails otherwise. After an error
+    /// there is no usable factorisation until the next successful `factor`.
+    pub fn factor(&mut self) -> Result<(), LinearSolveError> {
+        self.state = FactorState::Empty;
+        // column scales + finiteness, one pass
+        let col_ptr = &self.pattern.col_ptr;
+        for j in 0..self.pattern.n() {
+            let mut scale = 0.0f64;
+            for k in col_ptr[j]..col_ptr[j + 1] {
+                let v = self.values[k];
+                if !v.is_finite() {
+                    return Err(LinearSolveError::NonFinite {
+                        index: k,
+                        row: self.pattern.row_idx[k],
+                        col: j,
+                    });
+                }
+                scale = scale.max(v.abs());
+            }
+            self.col_scale[j] = scale;
+        }
+        match &mut self.backend {
+            Backend::Sparse(s) => s.factor(&self.pattern, &self.values, &self.col_scale)?,
+            Backend::Banded(b) => b.factor(&self.values, &self.col_scale)?,
+        }
+        self.state = FactorState::Factored;
+        self.values_dirty = false;
+        Ok(())
+    }
+
+    /// Solves `A x = b` in place (`rhs` holds `b` on entry, `x` on exit)
+    /// with the last factorisation.
+    ///
+    /// # Errors
+    /// [`LinearSolveError::DimensionMismatch`] if `rhs.len() != n`;
+    /// [`LinearSolveError::NotFactored`] without a valid factorisation; a lazy
+    /// clone (see [`LinearSolver`]) may return the errors of `factor`.
+    pub fn solve_in_place(&mut self, rhs: &mut [f64]) -> Result<(), LinearSolveError> {
+        let n = self.pattern.n();
+        if rhs.len() != n {
+            return Err(LinearSolveError::DimensionMismatch {
+                expected: n,
+                found: rhs.len(),
+            });
+        }
+        match self.state {
+            FactorState::Empty => return Err(LinearSolveError::NotFactored),
+            FactorState::Lazy => self.factor()?,
+            FactorState::Factored => {}
+        }
+        match &mut self.backend {
+            Backend::Sparse(s) => s.solve(rhs),
+            Backend::Banded(b) => {
+                b.solve(rhs);
+                Ok(())
+            }
+        }
+    }
+
+    /// Whether a factorisation is available (possibly pending, for a lazy clone).
+    pub fn is_factored(&self) -> bool {
+        self.state != FactorState::Empty
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Tests
+// ---------------------------------------------------------------------------
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{DMatrix, DVector};
+
+    /// splitmix64: tiny deterministic generator for test data.
+    struct SplitMix(u64);
+    impl SplitMix {
+        fn next_u64(&mut self) -> u64 {
+            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = self.0;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            z ^ (z >> 31)
+        }
+        /// uniform in [-1, 1)
+        fn uniform(&mut self) -> f64 {
+            (self.next_u64() >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+        }
+    }
+
+    const KINDS: [LinearSolverKind; 2] = [LinearSolverKind::SparseLu, LinearSolverKind::Banded];
+
+    /// Beam-chain pattern: `nodes` nodes with 6 dofs, node a coupled to node b
+    /// when |a - b| <= p (full 6x6 blocks).
+    fn chain_entries(nodes: usize, p: usize) -> Vec<(usize, usize)> {
+        let mut e = Vec::new();
+        for a in 0..nodes {
+            for b in a.saturating_sub(p)..(a + p + 1).min(nodes) {
+                for i in 0..6 {
+                    for j in 0..6 {
+                        e.push((6 * a + i, 6 * b + j));
+                    }
+                }
+            }
+        }
+        e
+    }
+
+    fn fill_random(solver: &mut LinearSolver, rng: &mut SplitMix) {
+        for v in solver.values_mut() {
+            *v = rng.uniform();
+        }
+    }
+
+    fn to_dense(solver: &LinearSolver) -> DMatrix<f64> {
+        let p = solver.pattern();
+        let mut a = DMatrix::zeros(p.n(), p.n());
+        for j in 0..p.n() {
+            for k in p.col_ptr()[j]..p.col_ptr()[j + 1] {
+                a[(p.row_idx()[k], j)] += solver.values()[k];
+            }
+        }
+        a
+    }
+
+    fn norm1(a: &DMatrix<f64>) -> f64 {
+        a.column_iter()
+            .map(|c| c.iter().map(|x| x.abs()).sum::<f64>())
+            .fold(0.0, f64::max)
+    }
+
+    /// Factors, solves for a random rhs, and compares with a dense LU solve.
+    ///
+    /// Tolerance: LU with partial pivoting is backward stable with backward
+    /// error ~ n eps growth |A|, so each computed solution has relative
+    /// forward error <= ~ kappa_1(A) n eps (growth is O(1) for these random
+    /// matrices). Both solutions carry such an error, hence the comparison
+    /// bound 2 * kappa * n * eps, times 10 as a safety margin for the growth
+    /// factor and norm-equivalence constants. The residual check is
+    /// independent of the conditioning: ||Ax - b|| <= c n eps ||A|| ||x||.
+    fn check_against_dense(solver: &mut LinearSolver, rng: &mut SplitMix) {
+        let n = solver.pattern().n();
+        solver.factor().expect("factor");
+        let a = to_dense(solver);
+        let b: Vec<f64> = (0..n).map(|_| rng.uniform()).collect();
+        let mut x = b.clone();
+        solver.solve_in_place(&mut x).expect("solve");
+        let lu = a.clone().lu();
+        let x_ref = lu
+            .solve(&DVector::from_column_slice(&b))
+            .expect("dense solve");
+        let a_inv = lu.try_inverse().expect("dense inverse");
+        let kappa = norm1(&a) * norm1(&a_inv);
+        let x = DVector::from_column_slice(&x);
+        let eps = f64::EPSILON;
+        let fwd = (&x - &x_ref).amax() / x_ref.amax();
+        let tol = 20.0 * n as f64 * eps * kappa;
+        assert!(
+            fwd <= tol,
+            "n={n} kind={:?}: forward error {fwd:e} > {tol:e} (kappa {kappa:e})",
+            solver.kind()
+        );
+        let res = (&a * &x - DVector::from_column_slice(&b)).amax();
+        let res_tol = 10.0 * n as f64 * eps * norm1(&a) * x.amax();
+        assert!(res <= res_tol, "n={n}: residual {res:e} > {res_tol:e}");
+    }
+
+    #[test]
+    fn random_block_banded_matches_dense() {
+        let mut rng = SplitMix(0x5EED);
+        for &(nodes, p) in &[(2, 1), (3, 1), (8, 1), (8, 2), (20, 3), (12, 6), (40, 2)] {
+            let pattern =
+                SparsityPattern::from_entries(6 * nodes, chain_entries(nodes, p)).unwrap();
+            assert_eq!(
+                pattern.bandwidths(),
+                (
+                    (6 * p + 5).min(6 * nodes - 1),
+                    (6 * p + 5).min(6 * nodes - 1)
+                )
+            );
+            for kind in KINDS {
+                let mut s = LinearSolver::new(pattern.clone(), kind).unwrap();
+                assert_eq!(s.kind(), kind);
+                for _ in 0..3 {
+                    fill_random(&mut s, &mut rng);
+                    check_against_dense(&mut s, &mut rng);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn random_irregular_band_matches_dense() {
+        // element-style pattern (elements of P+1 nodes sharing end nodes) plus
+        // scattered entries, with kl != ku
+        let mut rng = SplitMix(42);
+        let n = 150;
+        let mut e: Vec<(usize, usize)> = (0..n).map(|i| (i, i)).collect();
+        for _ in 0..1500 {
+            let i = (rng.next_u64() % n as u64) as usize;
+            let off = (rng.next_u64() % 25) as isize - 8; // -8 ..= 16
+            let j = i as isize + off;
+            if (0..n as isize).contains(&j) {
+                e.push((i, j as usize));
+            }
+        }
+        let pattern = SparsityPattern::from_entries(n, e).unwrap();
+        let (kl, ku) = pattern.bandwidths();
+        assert!(kl != ku, "{kl} {ku}");
+        for kind in KINDS {
+            let mut s = LinearSolver::new(pattern.clone(), kind).unwrap();
+            for _ in 0..3 {
+                fill_random(&mut s, &mut rng);
+                check_against_dense(&mut s, &mut rng);
+            }
+        }
+    }
+
+    #[test]
+    fn zero_diagonal_needs_pivoting() {
+        // tridiagonal with structurally zero diagonal (even n: det != 0)
+        let n = 40;
+        let e = (0..n - 1).flat_map(|i| [(i, i + 1), (i + 1, i)]);
+        let pattern = SparsityPattern::from_entries(n, e).unwrap();
+        let mut rng = SplitMix(7);
+        for kind in KINDS {
+            let mut s = LinearSolver::new(pattern.clone(), kind).unwrap();
+            for v in s.values_mut() {
+                *v = 0.5 + rng.uniform().abs();
+            }
+            check_against_dense(&mut s, &mut rng);
+        }
+        // block-banded with explicit zeros on the diagonal
+        let pattern = SparsityPattern::from_entries(60, chain_entries(10, 1)).unwrap();
+        for kind in KINDS {
+            let mut s = LinearSolver::new(pattern.clone(), kind).unwrap();
+            fill_random(&mut s, &mut rng);
+            for i in 0..60 {
+                let k = s.pattern().index_of(i, i).unwrap();
+                s.values_mut()[k] = 0.0;
+            }
+            check_against_dense(&mut s, &mut rng);
+        }
+    }
+
+    #[test]
+    fn refactor_with_new_values() {
+        let pattern = SparsityPattern::from_entries(48, chain_entries(8, 2)).unwrap();
+        let mut rng = SplitMix(99);
+        for kind in KINDS {
+            let mut s = LinearSolver::new(pattern.clone(), kind).unwrap();
+            fill_random(&mut s, &mut rng);
+            s.factor().unwrap();
+            let b = vec![1.0; 48];
+            let mut x1 = b.clone();
+            s.solve_in_place(&mut x1).unwrap();
+            s.zero_values();
+            fill_random(&mut s, &mut rng);
+            // the old factorisation is still used until factor()
+            let mut x_old = b.clone();
+            s.solve_in_place(&mut x_old).unwrap();
+            assert_eq!(x1, x_old);
+            check_against_dense(&mut s, &mut rng);
+            let mut x2 = b.clone();
+            s.solve_in_place(&mut x2).unwrap();
+            assert!(x1.iter().zip(&x2).any(|(a, b)| (a - b).abs() > 1e-6));
+        }
+    }
+
+    #[test]
+    fn singular_reports_column() {
+        let pattern = SparsityPattern::from_entries(36, chain_entries(6, 1)).unwrap();
+        let mut rng = SplitMix(3);
+        for kind in KINDS {
+            // a zero column
+            let mut s = LinearSolver::new(pattern.clone(), kind).unwrap();
+            fill_random(&mut s, &mut rng);
+            let col = 17;
+            let (c0, c1) = (s.pattern().col_ptr()[col], s.pattern().col_ptr()[col + 1]);
+            s.values_mut()[c0..c1].fill(0.0);
+            assert_eq!(
+                s.factor(),
+                Err(LinearSolveError::Singular { column: col }),
+                "{kind:?}"
+            );
+            let mut rhs = vec![1.0; 36];
+            assert_eq!(
+                s.solve_in_place(&mut rhs),
+                Err(LinearSolveError::NotFactored)
+            );
+            // two equal columns: singular at one of them (depends on ordering)
+            fill_random(&mut s, &mut rng);
+            for r in 0..36 {
+                if let (Some(a), Some(b)) =
+                    (s.pattern().index_of(r, 20), s.pattern().index_of(r, 21))
+                {
+                    s.values_mut()[b] = s.values()[a];
+                }
+            }
+            match s.factor() {
+                Err(LinearSolveError::Singular { column }) => {
+                    assert!(column == 20 || column == 21, "{column}")
+                }
+                other => panic!("{kind:?}: expected Singular, got {other:?}"),
+            }
+        }
+        // 2x2 of ones; an empty pattern column
+        for kind in KINDS {
+            let p = SparsityPattern::from_entries(2, [(0, 0), (0, 1), (1, 0), (1, 1)]).unwrap();
+            let mut s = LinearSolver::new(p, kind).unwrap();
+            s.values_mut().fill(1.0);
+            assert!(matches!(
+                s.factor(),
+                Err(LinearSolveError::Singular { column: 0 | 1 })
+            ));
+            let p = SparsityPattern::from_entries(3, [(0, 0), (1, 0), (2, 2), (1, 2)]).unwrap();
+            let mut s = LinearSolver::new(p, kind).unwrap();
+            s.values_mut().fill(1.0);
+            assert_eq!(
+                s.factor(),
+                Err(LinearSolveError::Singular { column: 1 }),
+                "{kind:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn non_finite_values() {
+        let pattern = SparsityPattern::from_entries(24, chain_entries(4, 1)).unwrap();
+        let mut rng = SplitMix(11);
+        for kind in KINDS {
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let mut s = LinearSolver::new(pattern.clone(), kind).unwrap();
+                fill_random(&mut s, &mut rng);
+                let k = s.pattern().index_of(13, 7).unwrap();
+                s.values_mut()[k] = bad;
+                assert_eq!(
+                    s.factor(),
+                    Err(LinearSolveError::NonFinite {
+                        index: k,
+                        row: 13,
+                        col: 7
+                    })
+                );
+                assert!(!s.is_factored());
+            }
+        }
+    }
+
+    #[test]
+    fn pattern_basics_and_errors() {
+        assert_eq!(
+            SparsityPattern::from_entries(3, [(0, 0), (3, 1)]),
+            Err(LinearSolveError::BadPattern {
+                row: 3,
+                col: 1,
+                n: 3
+            })
+        );
+        assert_eq!(
+            SparsityPattern::from_entries(3, [(0, 5)]),
+            Err(LinearSolveError::BadPattern {
+                row: 0,
+                col: 5,
+                n: 3
+            })
+        );
+        assert_eq!(
+            SparsityPattern::from_entries(0, []),
+            Err(LinearSolveError::EmptySystem)
+        );
+        let p = SparsityPattern::from_entries(4, [(2, 0), (0, 0), (2, 0), (1, 3), (3, 3), (0, 0)])
+            .unwrap();
+        assert_eq!(p.n(), 4);
+        assert_eq!(p.nnz(), 4);
+        assert_eq!(p.col_ptr(), &[0, 2, 2, 2, 4]);
+        assert_eq!(p.row_idx(), &[0, 2, 1, 3]);
+        assert_eq!(p.index_of(2, 0), Some(1));
+        assert_eq!(p.index_of(3, 3), Some(3));
+        assert_eq!(p.index_of(1, 1), None);
+        assert_eq!(p.index_of(0, 9), None);
+        assert_eq!(p.bandwidths(), (2, 2));
+        // wrong rhs length, solve before factor
+        let mut s = LinearSolver::new(p, LinearSolverKind::Banded).unwrap();
+        assert_eq!(
+            s.solve_in_place(&mut [0.0; 3]),
+            Err(LinearSolveError::DimensionMismatch {
+                expected: 4,
+                found: 3
+            })
+        );
+        assert_eq!(
+            s.solve_in_place(&mut [0.0; 4]),
+            Err(LinearSolveError::NotFactored)
+        );
+        // messages are non-empty and carry the context
+        let msg = LinearSolveError::Singular { column: 13 }.to_string();
+        assert!(msg.contains("13") && msg.contains("node 2"), "{msg}");
+    }
+
+    #[test]
+    fn auto_rule() {
+        let chain = SparsityPattern::from_entries(96, chain_entries(16, 2)).unwrap();
+        assert_eq!(
+            LinearSolver::new(chain, LinearSolverKind::Auto)
+                .unwrap()
+                .kind(),
+            LinearSolverKind::Banded
+        );
+        // closed ring: first and last node coupled -> bandwidth n - 1, sparse
+        let mut e = chain_entries(64, 1);
+        for i in 0..6 {
+            for j in 0..6 {
+                e.push((i, 6 * 63 + j));
+                e.push((6 * 63 + i, j));
+            }
+        }
+        let ring = SparsityPattern::from_entries(384, e).unwrap();
+        assert_eq!(
+            LinearSolver::new(ring, LinearSolverKind::Auto)
+                .unwrap()
+                .kind(),
+            LinearSolverKind::SparseLu
+        );
+    }
+
+    #[test]
+    fn clone_then_factor() {
+        fn assert_send_clone<T: Send + Clone>() {}
+        assert_send_clone::<LinearSolver>();
+        let pattern = SparsityPattern::from_entries(60, chain_entries(10, 2)).unwrap();
+        let mut rng = SplitMix(5);
+        for kind in KINDS {
+            let mut s = LinearSolver::new(pattern.clone(), kind).unwrap();
+            fill_random(&mut s, &mut rng);
+            s.factor().unwrap();
+            let b: Vec<f64> = (0..60).map(|_| rng.uniform()).collect();
+            let mut x = b.clone();
+            s.solve_in_place(&mut x).unwrap();
+            // lazy clone: re-factored on first solve, bit-identical
+            let mut c = s.clone();
+            let mut xc = b.clone();
+            c.solve_in_place(&mut xc).unwrap();
+            assert_eq!(x, xc);
+            // dirty source: factors deep-copied, clone solves like the source
+            fill_random(&mut s, &mut rng);
+            let mut c2 = s.clone();
+            let mut xc2 = b.clone();
+            c2.solve_in_place(&mut xc2).unwrap();
+            assert_eq!(x, xc2);
+            // clone of a lazy clone whose values change: needs factor()
+            let mut c3 = c2.clone();
+            c3.factor().unwrap();
+            let mut c4 = c3.clone();
+            c4.values_mut()[0] += 1.0;
+            assert_eq!(
+                c4.solve_in_place(&mut xc2.clone()),
+                Err(LinearSolveError::NotFactored)
+            );
+            // clone, new values, factor: independent of the source
+            let mut c5 = s.clone();
+            fill_random(&mut c5, &mut rng);
+            check_against_dense(&mut c5, &mut rng);
+            check_against_dense(&mut s, &mut rng);
+            // clone of a never-factored solver
+            let mut e = LinearSolver::new(pattern.clone(), kind).unwrap().clone();
+            fill_random(&mut e, &mut rng);
+            check_against_dense(&mut e, &mut rng);
+        }
+    }
+}

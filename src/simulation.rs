@@ -1,0 +1,1408 @@
+//! The simulation: state, loads, time stepping and Newton (FORMULATION.md sections 3 to 7).
+//!
+//! ```
+//! use quatbeam::model::*;
+//! use quatbeam::simulation::*;
+//! use quatbeam::math::Vec3;
+//! let section = Section { ea: 1e6, ga2: 1e6, ga3: 1e6, gj: 1e2, ei2: 1e2, ei3: 1e2,
+//!                         rho_a: 1.0, rho_j: [1e-2, 5e-3, 5e-3] };
+//! let spec = ModelSpec {
+//!     geometry: Geometry { origin: [0.0; 3], initial_frame: [1.0, 0.0, 0.0, 0.0],
+//!                          segments: vec![Segment::straight(1.0, 4, section)] },
+//!     discretisation: Discretisation::default(),
+//!     supports: vec![(NodeRef::Start, SupportKind::Clamped)],
+//!     gravity: [0.0; 3], damping: 0.0,
+//! };
+//! let model = BeamModel::build(&spec).unwrap();
+//! let tip = model.last_node();
+//! let mut sim = Simulation::new(model, SolverSettings::default()).unwrap();
+//! let load = sim.add_point_load(tip, false);
+//! sim.set_load(load, Vec3::new(0.0, 0.0, -1.0), Vec3::zeros());
+//! sim.advance(0.01, 1e-3).unwrap();
+//! assert!(sim.node_position(tip).z < 0.0);
+//! ```
+
+use crate::element::{point_internal, point_residual_and_tangent, point_update, strain_energy_density, PointData, StepKind};
+use crate::linsolve::{LinearSolveError, LinearSolver, LinearSolverKind, SparsityPattern};
+use crate::math::{exp_map_matrix, quat_exp, rot, Dual, Mat3, Quat, Real, Vec3};
+use crate::model::{BeamModel, SupportKind};
+use nalgebra::Vector3;
+use std::fmt;
+use std::sync::Arc;
+
+/// Time integration scheme.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Scheme {
+    /// Scheme B: energy-conserving midpoint, exactly compatible (the default).
+    Midpoint,
+    /// Scheme A: the beta-gamma scheme of Zupan & Zupan, equilibrium at t_{n+1};
+    /// beta = gamma = 1/2 is second order, larger values dissipate.
+    BetaGamma { beta: f64, gamma: f64 },
+}
+
+/// Newton and stepping controls.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SolverSettings {
+    /// Time scheme.
+    pub scheme: Scheme,
+    /// Relative residual tolerance: the largest translational (rotational) residual entry
+    /// divided by the largest magnitude of the terms summed into translational (rotational)
+    /// residual entries. Default 1e-8.
+    pub tolerance: f64,
+    /// Newton iterations per step before the step counts as failed. Default 25.
+    pub max_iterations: usize,
+    /// How many times a failing step may be halved. Default 12.
+    pub max_halvings: usize,
+    /// Largest rotation per step |h Ω̄| (rad) at any node; larger steps are subdivided (the
+    /// midpoint operators lose rank at pi). Default 1.0.
+    pub max_rotation_per_step: f64,
+    /// Global linear solver.
+    pub linear_solver: LinearSolverKind,
+}
+
+impl Default for SolverSettings {
+    fn default() -> Self {
+        SolverSettings {
+            scheme: Scheme::Midpoint,
+            tolerance: 1e-8,
+            max_iterations: 25,
+            max_halvings: 12,
+            max_rotation_per_step: 1.0,
+            linear_solver: LinearSolverKind::Auto,
+        }
+    }
+}
+
+/// Why a step failed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepError {
+    /// Newton did not reach the tolerance within the iteration limit.
+    NoConvergence { time: f64, step: f64, iterations: usize, residual: f64 },
+    /// The residual or the unknowns became NaN or infinite.
+    NonFinite { time: f64, step: f64, iterations: usize },
+    /// The converged rotation increment per step exceeds the limit.
+    RotationTooLarge { time: f64, step: f64, rotation: f64 },
+    /// The tangent could not be factorised.
+    LinearSolve { time: f64, step: f64, source: LinearSolveError },
+    /// Halving did not help down to the smallest allowed step.
+    StepTooSmall { time: f64, step: f64, last: Box<StepError> },
+    /// A caller-supplied number is not usable.
+    BadInput { what: String, value: f64 },
+}
+
+impl fmt::Display for StepError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StepError::NoConvergence { time, step, iterations, residual } => write!(
+                f,
+                "Newton did not converge in the step from t = {time} with h = {step}: relative residual {residual:.3e} after {iterations} iterations"
+            ),
+            StepError::NonFinite { time, step, iterations } => write!(
+                f,
+                "the residual became NaN or infinite in the step from t = {time} with h = {step} (iteration {iterations})"
+            ),
+            StepError::RotationTooLarge { time, step, rotation } => write!(
+                f,
+                "the rotation per step reached {rotation:.3} rad in the step from t = {time} with h = {step}"
+            ),
+            StepError::LinearSolve { time, step, source } => {
+                write!(f, "linear solve failed in the step from t = {time} with h = {step}: {source}")
+            }
+            StepError::StepTooSmall { time, step, last } => write!(
+                f,
+                "step from t = {time} failed even after halving down to h = {step:.3e}; last failure: {last}"
+            ),
+            StepError::BadInput { what, value } => write!(f, "{what} = {value} is not usable"),
+        }
+    }
+}
+
+impl std::error::Error for StepError {}
+
+/// A failed [`Simulation::advance`]: the state is that of the last completed internal step.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AdvanceError {
+    /// Time of the state the simulation was left in.
+    pub last_successful_time: f64,
+    /// What failed.
+    pub error: StepError,
+}
+
+impl fmt::Display for AdvanceError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} (state kept at t = {})", self.error, self.last_successful_time)
+    }
+}
+
+impl std::error::Error for AdvanceError {}
+
+/// A snapshot that does not fit or is damaged.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StateError {
+    /// Bytes too short, wrong magic, wrong version or wrong checksum.
+    Corrupt(String),
+    /// The snapshot is of a different model (node, point or load counts differ).
+    Mismatch(String),
+}
+
+impl fmt::Display for StateError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StateError::Corrupt(s) => write!(f, "corrupted state: {s}"),
+            StateError::Mismatch(s) => write!(f, "state does not fit this model: {s}"),
+        }
+    }
+}
+
+impl std::error::Error for StateError {}
+
+/// Statistics of an advance or static solve.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct StepStats {
+    /// Internal steps taken (after subdivision and halving).
+    pub steps: usize,
+    /// Newton iterations (linear solves), summed.
+    pub iterations: usize,
+    /// How many step halvings were needed.
+    pub halvings: usize,
+}
+
+/// Kinematic state of a node.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NodeState {
+    /// Position (global).
+    pub r: Vec3,
+    /// Node frame, material to global.
+    pub q: Quat,
+    /// Velocity and acceleration (global).
+    pub v: Vec3,
+    pub a: Vec3,
+    /// Angular velocity and acceleration (material, node frame).
+    pub omega: Vec3,
+    pub alpha: Vec3,
+}
+
+/// State of an integration point: strains are integrated in time here, never recomputed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PointState {
+    /// Material frame.
+    pub q: Quat,
+    /// Tangent r' (global).
+    pub dr: Vec3,
+    /// Strain Gamma and curvature K (material).
+    pub gamma: Vec3,
+    pub kappa: Vec3,
+}
+
+/// A point load, linear in time: `F(t) = force + force_rate (t - t_set)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PointLoad {
+    /// Node it acts on.
+    pub node: usize,
+    /// Follower: force and moment given in the node's material frame; else global (dead).
+    pub follower: bool,
+    pub force: Vec3,
+    pub moment: Vec3,
+    pub force_rate: Vec3,
+    pub moment_rate: Vec3,
+    /// Time at which `force` and `moment` hold.
+    pub t_set: f64,
+}
+
+impl PointLoad {
+    fn at(&self, t: f64) -> (Vec3, Vec3) {
+        let dt = t - self.t_set;
+        (self.force + self.force_rate * dt, self.moment + self.moment_rate * dt)
+    }
+}
+
+/// Prescribed motion of a driven node, linear in time (global components).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Drive {
+    pub velocity: Vec3,
+    pub angular_velocity: Vec3,
+    pub velocity_rate: Vec3,
+    pub angular_rate: Vec3,
+    pub t_set: f64,
+}
+
+impl Drive {
+    fn at(&self, t: f64) -> (Vec3, Vec3) {
+        let dt = t - self.t_set;
+        (self.velocity + self.velocity_rate * dt, self.angular_velocity + self.angular_rate * dt)
+    }
+}
+
+/// Everything that changes in time: enough to continue a run bit for bit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Snapshot {
+    pub time: f64,
+    pub initialized: bool,
+    /// Whether a step was taken (the initial acceleration is then final).
+    pub stepped: bool,
+    pub last_iterations: usize,
+    pub nodes: Vec<NodeState>,
+    pub points: Vec<PointState>,
+    pub loads: Vec<PointLoad>,
+    pub drives: Vec<Option<Drive>>,
+    /// Loads of the last static equilibrium (start of the next static load path).
+    pub static_loads: Vec<(Vec3, Vec3)>,
+    /// Last support reactions (beam on support), per node.
+    pub reactions: Vec<Option<(Vec3, Vec3)>>,
+}
+
+/// Reusable solver storage (no allocation per Newton iteration).
+#[derive(Clone)]
+struct Workspace {
+    /// First global dof of each free node.
+    dof: Vec<Option<usize>>,
+    ndof: usize,
+    solver: LinearSolver,
+    /// Per element: value index in the solver of each local (row, col), row-major; usize::MAX
+    /// where a row or column is not free.
+    map: Vec<Vec<usize>>,
+    /// Unknowns (v̄, Ω̄ node frame) of every node; residual and term magnitudes per node dof.
+    u: Vec<f64>,
+    res: Vec<f64>,
+    mag: Vec<f64>,
+    rhs: Vec<f64>,
+    u_prev: Vec<f64>,
+    u_full: Vec<f64>,
+    /// Per point data of the current step.
+    pdata: Vec<PointData>,
+    /// Element-local residual and tangent.
+    re: Vec<f64>,
+    ke: Vec<f64>,
+}
+
+/// A beam in time: model, state, loads and solver.
+#[derive(Clone)]
+pub struct Simulation {
+    model: Arc<BeamModel>,
+    settings: SolverSettings,
+    time: f64,
+    nodes: Vec<NodeState>,
+    points: Vec<PointState>,
+    loads: Vec<PointLoad>,
+    drives: Vec<Option<Drive>>,
+    static_loads: Vec<(Vec3, Vec3)>,
+    reactions: Vec<Option<(Vec3, Vec3)>>,
+    initialized: bool,
+    stepped: bool,
+    last_iterations: usize,
+    work: Workspace,
+}
+
+/// Steps shorter than this fraction of the requested internal step only advance the clock
+/// (a host's closing 1e-13 s step must not meet the 1/h terms of the scheme).
+const NEGLIGIBLE_STEP: f64 = 1e-9;
+
+impl Simulation {
+    /// Sets up the reference state (at rest, unstrained) and the solver.
+    pub fn new(model: BeamModel, settings: SolverSettings) -> Result<Self, StepError> {
+        check_settings(&settings)?;
+        let nn = model.node_count();
+        let nodes: Vec<NodeState> = (0..nn)
+            .map(|i| NodeState {
+                r: model.node_x0[i],
+                q: model.node_q0[i],
+                v: Vec3::zeros(),
+                a: Vec3::zeros(),
+                omega: Vec3::zeros(),
+                alpha: Vec3::zeros(),
+            })
+            .collect();
+        let points: Vec<PointState> = model
+            .points
+            .iter()
+            .map(|p| PointState { q: p.q0, dr: p.dr0, gamma: p.gamma0, kappa: p.kappa0 })
+            .collect();
+        let mut dof = vec![None; nn];
+        let mut ndof = 0;
+        for (i, d) in dof.iter_mut().enumerate() {
+            if model.support[i].is_none() {
+                *d = Some(ndof);
+                ndof += 6;
+            }
+        }
+        let mut entries = Vec::new();
+        for e in &model.elements {
+            for &a in &e.nodes {
+                for &b in &e.nodes {
+                    if let (Some(da), Some(db)) = (dof[a], dof[b]) {
+                        for i in 0..6 {
+                            for j in 0..6 {
+                                entries.push((da + i, db + j));
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        let linerr = |source| StepError::LinearSolve { time: 0.0, step: 0.0, source };
+        let pattern = SparsityPattern::from_entries(ndof, entries).map_err(linerr)?;
+        let mut map = Vec::with_capacity(model.elements.len());
+        for e in &model.elements {
+            let ne = 6 * e.nodes.len();
+            let mut m = vec![usize::MAX; ne * ne];
+            for (la, &a) in e.nodes.iter().enumerate() {
+                for (lb, &b) in e.nodes.iter().enumerate() {
+                    if let (Some(da), Some(db)) = (dof[a], dof[b]) {
+                        for i in 0..6 {
+                            for j in 0..6 {
+                                if let Some(k) = pattern.index_of(da + i, db + j) {
+                                    m[(6 * la + i) * ne + 6 * lb + j] = k;
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+            map.push(m);
+        }
+        let solver = LinearSolver::new(pattern, settings.linear_solver).map_err(linerr)?;
+        let ne_max = 6 * (model.spec().discretisation.order + 1);
+        let npts = model.points.len();
+        let work = Workspace {
+            dof,
+            ndof,
+            solver,
+            map,
+            u: vec![0.0; 6 * nn],
+            res: vec![0.0; 6 * nn],
+            mag: vec![0.0; 6 * nn],
+            rhs: vec![0.0; ndof],
+            u_prev: vec![0.0; 6 * nn],
+            u_full: vec![0.0; 6 * nn],
+            pdata: Vec::with_capacity(npts),
+            re: vec![0.0; ne_max],
+            ke: vec![0.0; ne_max * ne_max],
+        };
+        let drives = model.support.iter().map(|s| (*s == Some(SupportKind::Driven)).then(Drive::default)).collect();
+        Ok(Simulation {
+            reactions: model.support.iter().map(|s| s.map(|_| (Vec3::zeros(), Vec3::zeros()))).collect(),
+            model: Arc::new(model),
+            settings,
+            time: 0.0,
+            nodes,
+            points,
+            loads: Vec::new(),
+            drives,
+            static_loads: Vec::new(),
+            initialized: false,
+            stepped: false,
+            last_iterations: 0,
+            work,
+        })
+    }
+
+    /// The model.
+    pub fn model(&self) -> &BeamModel {
+        &self.model
+    }
+    /// The solver settings.
+    pub fn settings(&self) -> &SolverSettings {
+        &self.settings
+    }
+    /// Current time.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    /// Sets the start time (loads and drives keep their values).
+    pub fn set_time(&mut self, t0: f64) {
+        for l in &mut self.loads {
+            l.t_set = t0;
+        }
+        for d in self.drives.iter_mut().flatten() {
+            d.t_set = t0;
+        }
+        self.time = t0;
+    }
+
+    /// Adds a point load (zero) on `node`; returns its id for [`Simulation::set_load`].
+    pub fn add_point_load(&mut self, node: usize, follower: bool) -> usize {
+        self.loads.push(PointLoad {
+            node: node.min(self.model.last_node()),
+            follower,
+            force: Vec3::zeros(),
+            moment: Vec3::zeros(),
+            force_rate: Vec3::zeros(),
+            moment_rate: Vec3::zeros(),
+            t_set: self.time,
+        });
+        self.static_loads.push((Vec3::zeros(), Vec3::zeros()));
+        self.loads.len() - 1
+    }
+
+    /// Sets the value of a load at the current time; its rates are kept.
+    pub fn set_load(&mut self, id: usize, force: Vec3, moment: Vec3) {
+        if let Some(l) = self.loads.get_mut(id) {
+            l.force = force;
+            l.moment = moment;
+            l.t_set = self.time;
+        }
+    }
+
+    /// Sets the time derivative of a load, used from now until changed.
+    pub fn set_load_rate(&mut self, id: usize, force_rate: Vec3, moment_rate: Vec3) {
+        let t = self.time;
+        if let Some(l) = self.loads.get_mut(id) {
+            let (f, m) = l.at(t);
+            *l = PointLoad { force: f, moment: m, force_rate, moment_rate, t_set: t, ..*l };
+        }
+    }
+
+    /// The loads.
+    pub fn loads(&self) -> &[PointLoad] {
+        &self.loads
+    }
+
+    /// Prescribes the motion of a driven node from now on: velocity and angular velocity
+    /// (global) at the current time and their rates. Ignored for a node that is not driven.
+    pub fn set_drive(&mut self, node: usize, velocity: Vec3, angular_velocity: Vec3, velocity_rate: Vec3, angular_rate: Vec3) {
+        let t = self.time;
+        if let Some(Some(d)) = self.drives.get_mut(node) {
+            *d = Drive { velocity, angular_velocity, velocity_rate, angular_rate, t_set: t };
+        }
+    }
+
+    /// Consistent initial accelerations `M a0 = F_ext(t0) - F_int(t0)` (FORMULATION.md section
+    /// 8: scheme A is first order without it). Called by the first step if not before; may be
+    /// called again until then (after changing loads).
+    pub fn initialize(&mut self) -> Result<(), StepError> {
+        if self.stepped {
+            return Ok(());
+        }
+        self.compute_initial_acceleration()?;
+        self.initialized = true;
+        Ok(())
+    }
+
+    /// Advances by `duration` in internal steps of at most `max_step`, landing exactly on
+    /// `t + duration`. Steps are further subdivided to respect the rotation limit and halved on
+    /// Newton failure. On error the state is that of the last completed internal step.
+    pub fn advance(&mut self, duration: f64, max_step: f64) -> Result<StepStats, AdvanceError> {
+        let t0 = self.time;
+        let fail = |error| AdvanceError { last_successful_time: t0, error };
+        if !(duration.is_finite() && duration >= 0.0) {
+            return Err(fail(StepError::BadInput { what: "step duration".into(), value: duration }));
+        }
+        if !(max_step.is_finite() && max_step > 0.0) {
+            return Err(fail(StepError::BadInput { what: "maximum step".into(), value: max_step }));
+        }
+        // a0 consistent with the loads of the first step, however they were set before it
+        self.initialize().map_err(fail)?;
+        let mut stats = StepStats::default();
+        self.last_iterations = 0;
+        if duration <= NEGLIGIBLE_STEP * max_step {
+            self.time = t0 + duration;
+            return Ok(stats);
+        }
+        let n = ((duration / max_step) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+        let h = duration / n as f64;
+        for k in 0..n {
+            let t_start = self.time;
+            // land exactly on t0 + duration
+            let h_k = if k + 1 == n { t0 + duration - t_start } else { h };
+            match self.step_robust(h_k, 0, &mut stats) {
+                Ok(()) => {}
+                Err(error) => {
+                    self.last_iterations = stats.iterations;
+                    return Err(AdvanceError { last_successful_time: self.time, error });
+                }
+            }
+        }
+        self.time = t0 + duration;
+        self.last_iterations = stats.iterations;
+        Ok(stats)
+    }
+
+    /// Static equilibrium under the loads at `t + duration`, reached from the last static
+    /// equilibrium in `load_steps` equal load increments (halved on failure). Velocities and
+    /// accelerations are set to zero; the time becomes `t + duration`.
+    pub fn solve_static(&mut self, duration: f64, load_steps: usize) -> Result<StepStats, AdvanceError> {
+        let t0 = self.time;
+        let fail = |error| AdvanceError { last_successful_time: t0, error };
+        if !(duration.is_finite() && duration >= 0.0) {
+            return Err(fail(StepError::BadInput { what: "static time step".into(), value: duration }));
+        }
+        let t1 = t0 + duration;
+        let target: Vec<(Vec3, Vec3)> = self.loads.iter().map(|l| l.at(t1)).collect();
+        let start = self.static_loads.clone();
+        let saved = (self.nodes.clone(), self.points.clone());
+        let mut stats = StepStats::default();
+        let n = load_steps.max(1);
+        let mut lambda = 0.0;
+        for k in 1..=n {
+            let l1 = k as f64 / n as f64;
+            if let Err(e) = self.static_path(&start, &target, lambda, l1, 0, &mut stats) {
+                self.nodes = saved.0;
+                self.points = saved.1;
+                self.last_iterations = stats.iterations;
+                return Err(fail(e));
+            }
+            lambda = l1;
+        }
+        for n in &mut self.nodes {
+            n.v = Vec3::zeros();
+            n.a = Vec3::zeros();
+            n.omega = Vec3::zeros();
+            n.alpha = Vec3::zeros();
+        }
+        self.static_loads = target;
+        self.time = t1;
+        self.initialized = true;
+        self.stepped = true;
+        self.last_iterations = stats.iterations;
+        Ok(stats)
+    }
+
+    fn static_path(
+        &mut self,
+        start: &[(Vec3, Vec3)],
+        target: &[(Vec3, Vec3)],
+        l0: f64,
+        l1: f64,
+        depth: usize,
+        stats: &mut StepStats,
+    ) -> Result<(), StepError> {
+        let loads: Vec<(Vec3, Vec3)> =
+            start.iter().zip(target).map(|(s, t)| (s.0 + (t.0 - s.0) * l1, s.1 + (t.1 - s.1) * l1)).collect();
+        let saved = (self.nodes.clone(), self.points.clone());
+        match self.step_once(StepKind::Static, 1.0, &LoadValues::Fixed(&loads), stats) {
+            Ok(()) => {
+                stats.steps += 1;
+                Ok(())
+            }
+            Err(e) => {
+                self.nodes = saved.0;
+                self.points = saved.1;
+                if depth >= self.settings.max_halvings {
+                    return Err(StepError::StepTooSmall { time: self.time, step: l1 - l0, last: Box::new(e) });
+                }
+                stats.halvings += 1;
+                let lm = 0.5 * (l0 + l1);
+                self.static_path(start, target, l0, lm, depth + 1, stats)?;
+                self.static_path(start, target, lm, l1, depth + 1, stats)
+            }
+        }
+    }
+
+    fn step_robust(&mut self, h: f64, depth: usize, stats: &mut StepStats) -> Result<(), StepError> {
+        // Subdivide ahead when the predicted rotation per step is beyond the limit.
+        let wmax = self.nodes.iter().map(|n| n.omega.norm()).fold(0.0, f64::max);
+        let limit = self.settings.max_rotation_per_step;
+        if depth < self.settings.max_halvings && wmax * h > limit {
+            let parts = ((wmax * h / limit).ceil() as usize).min(1 << 10);
+            for k in 0..parts {
+                let hk = h / parts as f64;
+                let _ = k;
+                self.step_robust(hk, self.settings.max_halvings.min(depth + 1), stats)?;
+            }
+            return Ok(());
+        }
+        let saved = (self.nodes.clone(), self.points.clone(), self.time, self.reactions.clone());
+        let kind = match self.settings.scheme {
+            Scheme::Midpoint => StepKind::Midpoint,
+            Scheme::BetaGamma { beta, gamma } => StepKind::BetaGamma { beta, gamma },
+        };
+        match self.step_once(kind, h, &LoadValues::Timed, stats) {
+            Ok(()) => {
+                stats.steps += 1;
+                self.stepped = true;
+                self.time = saved.2 + h;
+                Ok(())
+            }
+            Err(e) => {
+                self.nodes = saved.0;
+                self.points = saved.1;
+                self.time = saved.2;
+                self.reactions = saved.3;
+                if depth >= self.settings.max_halvings {
+                    return Err(StepError::StepTooSmall { time: self.time, step: h, last: Box::new(e) });
+                }
+                stats.halvings += 1;
+                let t_start = self.time;
+                let snapshot = (self.nodes.clone(), self.points.clone(), self.reactions.clone());
+                let r = self.step_robust(0.5 * h, depth + 1, stats).and_then(|_| self.step_robust(0.5 * h, depth + 1, stats));
+                if r.is_err() {
+                    self.nodes = snapshot.0;
+                    self.points = snapshot.1;
+                    self.reactions = snapshot.2;
+                    self.time = t_start;
+                }
+                r
+            }
+        }
+    }
+
+    /// Loads (force, moment) of every load at time t.
+    fn loads_at(&self, t: f64) -> Vec<(Vec3, Vec3)> {
+        self.loads.iter().map(|l| l.at(t)).collect()
+    }
+
+    /// One step of the given kind from the current state; commits the new state on success.
+    fn step_once(&mut self, kind: StepKind, h: f64, loads: &LoadValues, stats: &mut StepStats) -> Result<(), StepError> {
+        let t = self.time;
+        let (l_start, l_end) = match loads {
+            LoadValues::Timed => (self.loads_at(t), self.loads_at(t + h)),
+            LoadValues::Fixed(v) => (v.to_vec(), v.to_vec()),
+        };
+        self.prepare_points(kind);
+        // Predictor and prescribed unknowns.
+        let nn = self.nodes.len();
+        let (beta, _) = kind_beta_gamma(kind);
+        for i in 0..nn {
+            let (vb, ob) = match (self.model.support[i], kind) {
+                (Some(SupportKind::Clamped), _) => (Vec3::zeros(), Vec3::zeros()),
+                (Some(SupportKind::Driven), StepKind::Static) => (Vec3::zeros(), Vec3::zeros()),
+                (Some(SupportKind::Driven), _) => {
+                    let d = self.drives[i].unwrap_or_default();
+                    let (v0, w0) = d.at(t);
+                    let (v1, w1) = d.at(t + h);
+                    let rt = rot(&self.nodes[i].q).transpose();
+                    let vb = v1 * beta + v0 * (1.0 - beta);
+                    let wb = w1 * beta + w0 * (1.0 - beta);
+                    (vb, rt * wb)
+                }
+                (None, StepKind::Static) => (Vec3::zeros(), Vec3::zeros()),
+                (None, _) => (self.nodes[i].v, self.nodes[i].omega),
+            };
+            self.work.u[6 * i..6 * i + 3].copy_from_slice(vb.as_slice());
+            self.work.u[6 * i + 3..6 * i + 6].copy_from_slice(ob.as_slice());
+        }
+        let tol = self.settings.tolerance;
+        let mut iterations = 0;
+        let mut err_prev = f64::INFINITY;
+        let fail_nonfinite = |iterations| StepError::NonFinite { time: t, step: h, iterations };
+        loop {
+            let err = self.assemble(kind, h, &l_start, &l_end, true);
+            if !err.is_finite() {
+                if iterations > 0 && err_prev.is_finite() {
+                    // back-track half way towards the previous iterate
+                    if self.backtrack(kind, h, &l_start, &l_end, err_prev) {
+                        continue;
+                    }
+                }
+                stats.iterations += iterations;
+                return Err(fail_nonfinite(iterations));
+            }
+            if err <= tol {
+                break;
+            }
+            if iterations >= self.settings.max_iterations {
+                stats.iterations += iterations;
+                return Err(StepError::NoConvergence { time: t, step: h, iterations, residual: err });
+            }
+            if iterations > 0 && err > 2.0 * err_prev && self.backtrack(kind, h, &l_start, &l_end, err_prev) {
+                // the backtracked iterate is assembled; continue from it
+            }
+            err_prev = err;
+            let w = &mut self.work;
+            w.solver.factor().map_err(|source| StepError::LinearSolve { time: t, step: h, source })?;
+            for (i, d) in w.dof.iter().enumerate() {
+                if let Some(d) = d {
+                    w.rhs[*d..*d + 6].copy_from_slice(&w.res[6 * i..6 * i + 6]);
+                }
+            }
+            w.solver
+                .solve_in_place(&mut w.rhs)
+                .map_err(|source| StepError::LinearSolve { time: t, step: h, source })?;
+            w.u_prev.copy_from_slice(&w.u);
+            for (i, d) in w.dof.iter().enumerate() {
+                if let Some(d) = d {
+                    for k in 0..6 {
+                        w.u[6 * i + k] -= w.rhs[d + k];
+                    }
+                }
+            }
+            iterations += 1;
+        }
+        stats.iterations += iterations;
+        // rotation limit
+        if kind != StepKind::Static {
+            let rmax = (0..nn).map(|i| Vec3::from_row_slice(&self.work.u[6 * i + 3..6 * i + 6]).norm() * h).fold(0.0, f64::max);
+            if rmax > self.settings.max_rotation_per_step * 1.5 {
+                return Err(StepError::RotationTooLarge { time: t, step: h, rotation: rmax });
+            }
+        }
+        self.commit(kind, h);
+        Ok(())
+    }
+
+    /// Halves the last Newton increment up to four times until the residual drops below
+    /// `err_ref`; leaves the last tried iterate assembled. Returns whether it improved.
+    fn backtrack(&mut self, kind: StepKind, h: f64, l0: &[(Vec3, Vec3)], l1: &[(Vec3, Vec3)], err_ref: f64) -> bool {
+        self.work.u_full.copy_from_slice(&self.work.u);
+        let mut alpha = 1.0;
+        for _ in 0..4 {
+            alpha *= 0.5;
+            let w = &mut self.work;
+            for k in 0..w.u.len() {
+                w.u[k] = w.u_prev[k] + alpha * (w.u_full[k] - w.u_prev[k]);
+            }
+            let err = self.assemble(kind, h, l0, l1, true);
+            if err.is_finite() && err < err_ref {
+                return true;
+            }
+        }
+        false
+    }
+
+    fn prepare_points(&mut self, _kind: StepKind) {
+        let model = &*self.model;
+        let w = &mut self.work;
+        w.pdata.clear();
+        let g = model.gravity();
+        let eta = model.damping();
+        for (ei, e) in model.elements.iter().enumerate() {
+            let sec = model.section(ei);
+            for gp in 0..e.weight.len() {
+                let p = &self.points[e.first_point + gp];
+                let mut v_n = Vec3::zeros();
+                let mut a_n = Vec3::zeros();
+                let mut om = Vec3::zeros();
+                let mut al = Vec3::zeros();
+                for (a, &node) in e.nodes.iter().enumerate() {
+                    let s = e.shape[gp][a];
+                    let n = &self.nodes[node];
+                    v_n += n.v * s;
+                    a_n += n.a * s;
+                    match &e.offsets[a] {
+                        Some(c) => {
+                            om += c.transpose() * n.omega * s;
+                            al += c.transpose() * n.alpha * s;
+                        }
+                        None => {
+                            om += n.omega * s;
+                            al += n.alpha * s;
+                        }
+                    }
+                }
+                w.pdata.push(PointData {
+                    rot_n: rot(&p.q),
+                    dr_n: p.dr,
+                    gamma_n: p.gamma,
+                    kappa_n: p.kappa,
+                    gamma0: model.points[e.first_point + gp].gamma0,
+                    kappa0: model.points[e.first_point + gp].kappa0,
+                    cn: sec.stiffness_n(),
+                    cm: sec.stiffness_m(),
+                    inertia: sec.inertia(),
+                    rho_a: sec.rho_a,
+                    v_n,
+                    a_n,
+                    omega_n: om,
+                    alpha_n: al,
+                    n_ext: g * sec.rho_a,
+                    eta,
+                });
+            }
+        }
+    }
+
+    /// Assembles the residual of every node (into `work.res`) and, if `tangent`, the tangent
+    /// of the free dofs (into the solver). Returns the relative residual error of the free dofs.
+    fn assemble(&mut self, kind: StepKind, h: f64, l0: &[(Vec3, Vec3)], l1: &[(Vec3, Vec3)], tangent: bool) -> f64 {
+        let model = &*self.model;
+        let w = &mut self.work;
+        w.res.iter_mut().for_each(|x| *x = 0.0);
+        w.mag.iter_mut().for_each(|x| *x = 0.0);
+        if tangent {
+            w.solver.zero_values();
+        }
+        let hh = if kind == StepKind::Static { 1.0 } else { h };
+        for (ei, e) in model.elements.iter().enumerate() {
+            let np = e.nodes.len();
+            let ne = 6 * np;
+            let re = &mut w.re[..ne];
+            let ke = &mut w.ke[..ne * ne];
+            re.iter_mut().for_each(|x| *x = 0.0);
+            ke.iter_mut().for_each(|x| *x = 0.0);
+            // element-frame nodal unknowns
+            let mut ul = [[Vec3::zeros(); 2]; 7];
+            for (a, &node) in e.nodes.iter().enumerate() {
+                let vb = Vec3::from_row_slice(&w.u[6 * node..6 * node + 3]);
+                let ob = Vec3::from_row_slice(&w.u[6 * node + 3..6 * node + 6]);
+                ul[a] = [vb, e.offsets[a].as_ref().map_or(ob, |c| c.transpose() * ob)];
+            }
+            for gp in 0..e.weight.len() {
+                let sh = &e.shape[gp];
+                let dsh = &e.shape_dx[gp];
+                let mut u = [Vec3::zeros(); 4];
+                for a in 0..np {
+                    u[0] += ul[a][0] * sh[a];
+                    u[1] += ul[a][0] * dsh[a];
+                    u[2] += ul[a][1] * sh[a];
+                    u[3] += ul[a][1] * dsh[a];
+                }
+                let d = &w.pdata[e.first_point + gp];
+                let wt = e.weight[gp];
+                let (f, jac) = point_residual_and_tangent(d, kind, hh, &u);
+                for a in 0..np {
+                    let (na, da) = (sh[a] * wt, dsh[a] * wt);
+                    for i in 0..3 {
+                        let fr = na * f[0][i] + da * f[1][i];
+                        let ft = na * f[2][i] + da * f[3][i];
+                        re[6 * a + i] += fr;
+                        re[6 * a + 3 + i] += ft;
+                        w.mag[6 * e.nodes[a] + i] += (na * f[0][i]).abs() + (da * f[1][i]).abs();
+                        w.mag[6 * e.nodes[a] + 3 + i] += (na * f[2][i]).abs() + (da * f[3][i]).abs();
+                    }
+                }
+                if tangent {
+                    // K_ab = G_a^T D G_b with G = [[N,0],[N',0],[0,N],[0,N']] (3x3 blocks).
+                    for a in 0..np {
+                        let ga = [sh[a] * wt, dsh[a] * wt];
+                        for b in 0..np {
+                            let gb = [sh[b], dsh[b]];
+                            for (rb, rblk) in [(0usize, 0usize), (3, 2)] {
+                                // rb: row offset in the 6-block; rblk: first f block (0 or 2)
+                                for (cb, cblk) in [(0usize, 0usize), (3, 2)] {
+                                    for i in 0..3 {
+                                        for j in 0..3 {
+                                            let v = ga[0] * (gb[0] * jac[3 * rblk + i][3 * cblk + j] + gb[1] * jac[3 * rblk + i][3 * (cblk + 1) + j])
+                                                + ga[1]
+                                                    * (gb[0] * jac[3 * (rblk + 1) + i][3 * cblk + j]
+                                                        + gb[1] * jac[3 * (rblk + 1) + i][3 * (cblk + 1) + j]);
+                                            ke[(6 * a + rb + i) * ne + 6 * b + cb + j] += v;
+                                        }
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+            // kinks: rotational rows and columns back to node frames
+            for a in 0..np {
+                if let Some(c) = &e.offsets[a] {
+                    let t = Vec3::from_row_slice(&re[6 * a + 3..6 * a + 6]);
+                    re[6 * a + 3..6 * a + 6].copy_from_slice((c * t).as_slice());
+                    if tangent {
+                        for col in 0..ne {
+                            let v = Vec3::new(ke[(6 * a + 3) * ne + col], ke[(6 * a + 4) * ne + col], ke[(6 * a + 5) * ne + col]);
+                            let cv = c * v;
+                            for i in 0..3 {
+                                ke[(6 * a + 3 + i) * ne + col] = cv[i];
+                            }
+                        }
+                        for row in 0..ne {
+                            let v = Vec3::new(ke[row * ne + 6 * a + 3], ke[row * ne + 6 * a + 4], ke[row * ne + 6 * a + 5]);
+                            let vc = c * v; // (row of K) * C^T, i.e. C applied to the row vector
+                            for i in 0..3 {
+                                ke[row * ne + 6 * a + 3 + i] = vc[i];
+                            }
+                        }
+                    }
+                }
+            }
+            for (a, &node) in e.nodes.iter().enumerate() {
+                for i in 0..6 {
+                    w.res[6 * node + i] += re[6 * a + i];
+                }
+            }
+            if tangent {
+                let vals = w.solver.values_mut();
+                for (k, &idx) in w.map[ei].iter().enumerate() {
+                    if idx != usize::MAX {
+                        vals[idx] += ke[k];
+                    }
+                }
+            }
+        }
+        // Point loads (only on free nodes; loads on supports go straight into the support).
+        let loads = &self.loads;
+        for (li, load) in loads.iter().enumerate() {
+            let node = load.node;
+            let Some(dof) = w.dof[node] else { continue };
+            let (f0, m0) = l0[li];
+            let (f1, m1) = l1[li];
+            let qn = self.nodes[node].q;
+            let ob = Vec3::from_row_slice(&w.u[6 * node + 3..6 * node + 6]);
+            // (force factor, moment factor, fraction of the step at which the frame is taken)
+            let (fs, ms, frac) = match kind {
+                StepKind::Midpoint => ((f0 + f1) * (0.5 * h), (m0 + m1) * (0.5 * h), 0.5),
+                StepKind::BetaGamma { .. } => (f1, m1, 1.0),
+                StepKind::Static => (f1, m1, 1.0),
+            };
+            let theta_scale = frac * hh;
+            // R(q_n Λ(θ))^T m  (dead moment) or R(q_n Λ(θ)) f (follower force), θ = s Ω̄
+            let rn = rot(&qn);
+            let mut th: Vector3<Dual<3>> = Vector3::zeros();
+            for i in 0..3 {
+                th[i] = Dual::variable(ob[i] * theta_scale, i);
+            }
+            let lam = exp_map_matrix(&th);
+            let (fr, mr) = if load.follower {
+                let r = crate::math::lift_m::<Dual<3>>(&rn) * lam;
+                (r * crate::math::lift::<Dual<3>>(&fs), crate::math::lift::<Dual<3>>(&ms))
+            } else {
+                let rt = lam.transpose() * crate::math::lift_m::<Dual<3>>(&rn.transpose());
+                (crate::math::lift::<Dual<3>>(&fs), rt * crate::math::lift::<Dual<3>>(&ms))
+            };
+            for i in 0..3 {
+                w.res[6 * node + i] -= fr[i].re();
+                w.res[6 * node + 3 + i] -= mr[i].re();
+                w.mag[6 * node + i] += fr[i].re().abs();
+                w.mag[6 * node + 3 + i] += mr[i].re().abs();
+            }
+            if tangent {
+                for i in 0..3 {
+                    for j in 0..3 {
+                        // d/dΩ̄_j of -(force row i) and -(moment row i)
+                        for (row, val) in [(i, fr[i].eps[j]), (3 + i, mr[i].eps[j])] {
+                            if val != 0.0 {
+                                if let Some(k) = w.solver.pattern().index_of(dof + row, dof + 3 + j) {
+                                    w.solver.values_mut()[k] -= val * theta_scale;
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        // Relative error over free dofs, scaled separately for forces and moments.
+        let (mut rt, mut rr, mut st, mut sr) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+        for (i, d) in w.dof.iter().enumerate() {
+            for k in 0..3 {
+                st = st.max(w.mag[6 * i + k]);
+                sr = sr.max(w.mag[6 * i + 3 + k]);
+            }
+            if d.is_some() {
+                for k in 0..3 {
+                    let x = w.res[6 * i + k];
+                    let y = w.res[6 * i + 3 + k];
+                    if !x.is_finite() || !y.is_finite() {
+                        return f64::NAN;
+                    }
+                    rt = rt.max(x.abs());
+                    rr = rr.max(y.abs());
+                }
+            }
+        }
+        let et = if rt == 0.0 { 0.0 } else { rt / st };
+        let er = if rr == 0.0 { 0.0 } else { rr / sr };
+        et.max(er)
+    }
+
+    /// Commits the converged unknowns in `work.u`: new point and node states, reactions.
+    fn commit(&mut self, kind: StepKind, h: f64) {
+        let model = &*self.model;
+        let w = &self.work;
+        let hh = if kind == StepKind::Static { 1.0 } else { h };
+        for e in &model.elements {
+            let np = e.nodes.len();
+            let mut ul = [[Vec3::zeros(); 2]; 7];
+            for (a, &node) in e.nodes.iter().enumerate() {
+                let vb = Vec3::from_row_slice(&w.u[6 * node..6 * node + 3]);
+                let ob = Vec3::from_row_slice(&w.u[6 * node + 3..6 * node + 6]);
+                ul[a] = [vb, e.offsets[a].as_ref().map_or(ob, |c| c.transpose() * ob)];
+            }
+            for gp in 0..e.weight.len() {
+                let mut u = [Vec3::zeros(); 4];
+                for a in 0..np {
+                    u[0] += ul[a][0] * e.shape[gp][a];
+                    u[1] += ul[a][0] * e.shape_dx[gp][a];
+                    u[2] += ul[a][1] * e.shape[gp][a];
+                    u[3] += ul[a][1] * e.shape_dx[gp][a];
+                }
+                let pi = e.first_point + gp;
+                let up = point_update(&self.points[pi].q, &w.pdata[pi], kind, hh, &u);
+                self.points[pi] = PointState { q: up.q, dr: up.dr, gamma: up.gamma, kappa: up.kappa };
+            }
+        }
+        // reactions from the element residual at supported nodes (beam on support)
+        for (i, r) in self.reactions.iter_mut().enumerate() {
+            if r.is_some() {
+                let f = Vec3::from_row_slice(&w.res[6 * i..6 * i + 3]);
+                let m = Vec3::from_row_slice(&w.res[6 * i + 3..6 * i + 6]);
+                let ob = Vec3::from_row_slice(&w.u[6 * i + 3..6 * i + 6]);
+                let (scale, frac) = match kind {
+                    StepKind::Midpoint => (1.0 / h, 0.5),
+                    _ => (1.0, 1.0),
+                };
+                let rq = rot(&(self.nodes[i].q * quat_exp(&(ob * (frac * hh)))));
+                *r = Some((-f * scale, -(rq * m) * scale));
+            }
+        }
+        for (i, n) in self.nodes.iter_mut().enumerate() {
+            let vb = Vec3::from_row_slice(&w.u[6 * i..6 * i + 3]);
+            let ob = Vec3::from_row_slice(&w.u[6 * i + 3..6 * i + 6]);
+            n.r += vb * hh;
+            n.q *= quat_exp(&(ob * hh));
+            match kind {
+                StepKind::Static => {}
+                StepKind::BetaGamma { beta, gamma } => {
+                    let bg = 1.0 / (beta * gamma * h);
+                    let (v0, w0) = (n.v, n.omega);
+                    n.v = v0 * ((beta - 1.0) / beta) + vb / beta;
+                    n.omega = w0 * ((beta - 1.0) / beta) + ob / beta;
+                    n.a = n.a * ((gamma - 1.0) / gamma) - v0 * bg + vb * bg;
+                    n.alpha = n.alpha * ((gamma - 1.0) / gamma) - w0 * bg + ob * bg;
+                }
+                StepKind::Midpoint => {
+                    let (v0, w0) = (n.v, n.omega);
+                    n.v = vb * 2.0 - v0;
+                    n.omega = ob * 2.0 - w0;
+                    n.a = (n.v - v0) * (2.0 / h) - n.a;
+                    n.alpha = (n.omega - w0) * (2.0 / h) - n.alpha;
+                }
+            }
+        }
+    }
+
+    fn compute_initial_acceleration(&mut self) -> Result<(), StepError> {
+        let t = self.time;
+        let loads = self.loads_at(t);
+        self.prepare_points(StepKind::Static);
+        let model = &*self.model;
+        let w = &mut self.work;
+        w.res.iter_mut().for_each(|x| *x = 0.0);
+        w.solver.zero_values();
+        let mut any_mass = false;
+        for (ei, e) in model.elements.iter().enumerate() {
+            let np = e.nodes.len();
+            let ne = 6 * np;
+            let sec = model.section(ei);
+            let j = Mat3::from_diagonal(&sec.inertia());
+            let re = &mut w.re[..ne];
+            let ke = &mut w.ke[..ne * ne];
+            re.iter_mut().for_each(|x| *x = 0.0);
+            ke.iter_mut().for_each(|x| *x = 0.0);
+            for gp in 0..e.weight.len() {
+                let pi = e.first_point + gp;
+                let d = &w.pdata[pi];
+                let f = point_internal(d, &d.rot_n, &d.omega_n);
+                let wt = e.weight[gp];
+                for a in 0..np {
+                    let (na, da) = (e.shape[gp][a] * wt, e.shape_dx[gp][a] * wt);
+                    for i in 0..3 {
+                        re[6 * a + i] += na * f[0][i] + da * f[1][i];
+                        re[6 * a + 3 + i] += na * f[2][i] + da * f[3][i];
+                    }
+                    for b in 0..np {
+                        let nab = na * e.shape[gp][b];
+                        for i in 0..3 {
+                            ke[(6 * a + i) * ne + 6 * b + i] += nab * sec.rho_a;
+                            for k in 0..3 {
+                                ke[(6 * a + 3 + i) * ne + 6 * b + 3 + k] += nab * j[(i, k)];
+                            }
+                        }
+                    }
+                }
+            }
+            if sec.rho_a > 0.0 {
+                any_mass = true;
+            }
+            for a in 0..np {
+                if let Some(c) = &e.offsets[a] {
+                    let t = Vec3::from_row_slice(&re[6 * a + 3..6 * a + 6]);
+                    re[6 * a + 3..6 * a + 6].copy_from_slice((c * t).as_slice());
+                    for col in 0..ne {
+                        let v = Vec3::new(ke[(6 * a + 3) * ne + col], ke[(6 * a + 4) * ne + col], ke[(6 * a + 5) * ne + col]);
+                        let cv = c * v;
+                        for i in 0..3 {
+                            ke[(6 * a + 3 + i) * ne + col] = cv[i];
+                        }
+                    }
+                    for row in 0..ne {
+                        let v = Vec3::new(ke[row * ne + 6 * a + 3], ke[row * ne + 6 * a + 4], ke[row * ne + 6 * a + 5]);
+                        let vc = c * v;
+                        for i in 0..3 {
+                            ke[row * ne + 6 * a + 3 + i] = vc[i];
+                        }
+                    }
+                }
+            }
+            for (a, &node) in e.nodes.iter().enumerate() {
+                for i in 0..6 {
+                    w.res[6 * node + i] += re[6 * a + i];
+                }
+            }
+            let vals = w.solver.values_mut();
+            for (k, &idx) in w.map[ei].iter().enumerate() {
+                if idx != usize::MAX {
+                    vals[idx] += ke[k];
+                }
+            }
+        }
+        for (li, l) in self.loads.iter().enumerate() {
+            let (f, m) = loads[li];
+            let r = rot(&self.nodes[l.node].q);
+            let (fg, mm) = if l.follower { (r * f, m) } else { (f, r.transpose() * m) };
+            for i in 0..3 {
+                w.res[6 * l.node + i] -= fg[i];
+                w.res[6 * l.node + 3 + i] -= mm[i];
+            }
+        }
+        // supported nodes: prescribed accelerations
+        for (i, s) in model.support.iter().enumerate() {
+            let n = &mut self.nodes[i];
+            match s {
+                Some(SupportKind::Clamped) => {
+                    n.a = Vec3::zeros();
+                    n.alpha = Vec3::zeros();
+                }
+                Some(SupportKind::Driven) => {
+                    let d = self.drives[i].unwrap_or_default();
+                    n.a = d.velocity_rate;
+                    n.alpha = rot(&n.q).transpose() * d.angular_rate;
+                }
+                None => {}
+            }
+        }
+        if !any_mass || w.ndof == 0 {
+            return Ok(());
+        }
+        for (i, d) in w.dof.iter().enumerate() {
+            if let Some(d) = d {
+                for k in 0..6 {
+                    w.rhs[d + k] = -w.res[6 * i + k];
+                }
+            }
+        }
+        let err = |source| StepError::LinearSolve { time: t, step: 0.0, source };
+        w.solver.factor().map_err(err)?;
+        w.solver.solve_in_place(&mut w.rhs).map_err(err)?;
+        for (i, d) in w.dof.iter().enumerate() {
+            if let Some(d) = d {
+                self.nodes[i].a = Vec3::from_row_slice(&w.rhs[*d..*d + 3]);
+                self.nodes[i].alpha = Vec3::from_row_slice(&w.rhs[d + 3..d + 6]);
+            }
+        }
+        Ok(())
+    }
+
+    // ---------------------------------------------------------------- outputs
+
+    /// Position of node i.
+    pub fn node_position(&self, i: usize) -> Vec3 {
+        self.nodes[i].r
+    }
+    /// Frame of node i (material to global, unit quaternion).
+    pub fn node_orientation(&self, i: usize) -> Quat {
+        self.nodes[i].q
+    }
+    /// Velocity of node i.
+    pub fn node_velocity(&self, i: usize) -> Vec3 {
+        self.nodes[i].v
+    }
+    /// Acceleration of node i.
+    pub fn node_acceleration(&self, i: usize) -> Vec3 {
+        self.nodes[i].a
+    }
+    /// Angular velocity of node i (global).
+    pub fn node_angular_velocity(&self, i: usize) -> Vec3 {
+        rot(&self.nodes[i].q) * self.nodes[i].omega
+    }
+    /// Angular acceleration of node i (global).
+    pub fn node_angular_acceleration(&self, i: usize) -> Vec3 {
+        rot(&self.nodes[i].q) * self.nodes[i].alpha
+    }
+    /// Force and moment (about the node) that the beam exerts on the support at node i
+    /// (global; for the midpoint scheme the average over the last step). None if not supported.
+    pub fn support_reaction(&self, i: usize) -> Option<(Vec3, Vec3)> {
+        self.reactions.get(i).copied().flatten()
+    }
+    /// Newton iterations of the last advance or static solve.
+    pub fn last_iterations(&self) -> usize {
+        self.last_iterations
+    }
+    /// Node states.
+    pub fn nodes(&self) -> &[NodeState] {
+        &self.nodes
+    }
+    /// Integration-point states.
+    pub fn points(&self) -> &[PointState] {
+        &self.points
+    }
+
+    fn point_fields(&self, mut f: impl FnMut(&crate::model::Element, usize, f64, Vec3, Vec3, Vec3)) {
+        // (element, point, weight, v, Omega (element frame), r) at every integration point
+        for e in &self.model.elements {
+            for gp in 0..e.weight.len() {
+                let mut v = Vec3::zeros();
+                let mut om = Vec3::zeros();
+                let mut r = Vec3::zeros();
+                for (a, &node) in e.nodes.iter().enumerate() {
+                    let s = e.shape[gp][a];
+                    let n = &self.nodes[node];
+                    v += n.v * s;
+                    r += n.r * s;
+                    om += e.offsets[a].as_ref().map_or(n.omega, |c| c.transpose() * n.omega) * s;
+                }
+                f(e, e.first_point + gp, e.weight[gp], v, om, r);
+            }
+        }
+    }
+
+    /// Kinetic energy (same quadrature as the residual).
+    pub fn kinetic_energy(&self) -> f64 {
+        let mut ke = 0.0;
+        self.point_fields(|e, _, w, v, om, _| {
+            let s = &self.model.spec().geometry.segments[e.segment].section;
+            ke += 0.5 * w * (s.rho_a * v.dot(&v) + om.dot(&s.inertia().component_mul(&om)));
+        });
+        ke
+    }
+
+    /// Strain energy.
+    pub fn strain_energy(&self) -> f64 {
+        let mut se = 0.0;
+        for (ei, e) in self.model.elements.iter().enumerate() {
+            let s = self.model.section(ei);
+            for gp in 0..e.weight.len() {
+                let pi = e.first_point + gp;
+                let p = &self.points[pi];
+                let r = &self.model.points[pi];
+                let d = PointData {
+                    rot_n: Mat3::identity(),
+                    dr_n: p.dr,
+                    gamma_n: p.gamma,
+                    kappa_n: p.kappa,
+                    gamma0: r.gamma0,
+                    kappa0: r.kappa0,
+                    cn: s.stiffness_n(),
+                    cm: s.stiffness_m(),
+                    inertia: s.inertia(),
+                    rho_a: s.rho_a,
+                    v_n: Vec3::zeros(),
+                    a_n: Vec3::zeros(),
+                    omega_n: Vec3::zeros(),
+                    alpha_n: Vec3::zeros(),
+                    n_ext: Vec3::zeros(),
+                    eta: 0.0,
+                };
+                se += e.weight[gp] * strain_energy_density(&d);
+            }
+        }
+        se
+    }
+
+    /// Linear momentum.
+    pub fn linear_momentum(&self) -> Vec3 {
+        let mut p = Vec3::zeros();
+        self.point_fields(|e, _, w, v, _, _| {
+            p += v * (w * self.model.spec().geometry.segments[e.segment].section.rho_a);
+        });
+        p
+    }
+
+    /// Angular momentum about the origin: ∫ (r x rhoA v + R J Omega).
+    pub fn angular_momentum(&self) -> Vec3 {
+        let mut l = Vec3::zeros();
+        self.point_fields(|e, pi, w, v, om, r| {
+            let s = &self.model.spec().geometry.segments[e.segment].section;
+            let rg = rot(&self.points[pi].q);
+            l += (r.cross(&(v * s.rho_a)) + rg * s.inertia().component_mul(&om)) * w;
+        });
+        l
+    }
+
+    /// Largest |Gamma - R^T r'| over the integration points: drift of the strain integration
+    /// from compatibility (a diagnostic; zero to round-off for the midpoint scheme).
+    pub fn compatibility_drift(&self) -> f64 {
+        self.points.iter().map(|p| (p.gamma - rot(&p.q).transpose() * p.dr).norm()).fold(0.0, f64::max)
+    }
+
+    /// Largest | |q| - 1 | over all stored quaternions.
+    pub fn max_quaternion_norm_error(&self) -> f64 {
+        self.nodes.iter().map(|n| n.q.norm()).chain(self.points.iter().map(|p| p.q.norm())).map(|n| (n - 1.0).abs()).fold(0.0, f64::max)
+    }
+
+    // ---------------------------------------------------------------- state
+
+    /// Everything that changes in time.
+    pub fn snapshot(&self) -> Snapshot {
+        Snapshot {
+            time: self.time,
+            initialized: self.initialized,
+            stepped: self.stepped,
+            last_iterations: self.last_iterations,
+            nodes: self.nodes.clone(),
+            points: self.points.clone(),
+            loads: self.loads.clone(),
+            drives: self.drives.clone(),
+            static_loads: self.static_loads.clone(),
+            reactions: self.reactions.clone(),
+        }
+    }
+
+    /// Restores a snapshot taken from a simulation of the same model.
+    pub fn restore(&mut self, s: &Snapshot) -> Result<(), StateError> {
+        let check = |what: &str, a: usize, b: usize| {
+            if a != b {
+                Err(StateError::Mismatch(format!("{what}: snapshot has {a}, model has {b}")))
+            } else {
+                Ok(())
+            }
+        };
+        check("nodes", s.nodes.len(), self.nodes.len())?;
+        check("integration points", s.points.len(), self.points.len())?;
+        check("drives", s.drives.len(), self.drives.len())?;
+        check("reactions", s.reactions.len(), self.reactions.len())?;
+        check("static loads", s.static_loads.len(), s.loads.len())?;
+        for (i, (a, b)) in s.drives.iter().zip(&self.drives).enumerate() {
+            if a.is_some() != b.is_some() {
+                return Err(StateError::Mismatch(format!("node {i}: driven support differs")));
+            }
+        }
+        for (i, (a, b)) in s.reactions.iter().zip(&self.reactions).enumerate() {
+            if a.is_some() != b.is_some() {
+                return Err(StateError::Mismatch(format!("node {i}: support differs")));
+            }
+        }
+        if let Some(l) = s.loads.iter().find(|l| l.node >= self.nodes.len()) {
+            return Err(StateError::Mismatch(format!("a load acts on node {}, the model has {}", l.node, self.nodes.len())));
+        }
+        self.time = s.time;
+        self.initialized = s.initialized;
+        self.stepped = s.stepped;
+        self.last_iterations = s.last_iterations;
+        self.nodes = s.nodes.clone();
+        self.points = s.points.clone();
+        self.loads = s.loads.clone();
+        self.drives = s.drives.clone();
+        self.static_loads = s.static_loads.clone();
+        self.reactions = s.reactions.clone();
+        Ok(())
+    }
+}
+
+enum LoadValues<'a> {
+    /// Loads from their time functions at the step's ends.
+    Timed,
+    /// The same loads at both ends (static load steps).
+    Fixed(&'a [(Vec3, Vec3)]),
+}
+
+fn kind_beta_gamma(kind: StepKind) -> (f64, f64) {
+    match kind {
+        StepKind::BetaGamma { beta, gamma } => (beta, gamma),
+        _ => (0.5, 0.5),
+    }
+}
+
+fn check_settings(s: &SolverSettings) -> Result<(), StepError> {
+    let bad = |what: &str, value: f64| Err(StepError::BadInput { what: what.into(), value });
+    if let Scheme::BetaGamma { beta, gamma } = s.scheme {
+        if !(beta.is_finite() && beta > 0.0 && beta <= 1.0) {
+            return bad("beta (must be in (0, 1])", beta);
+        }
+        if !(gamma.is_finite() && gamma > 0.0 && gamma <= 1.0) {
+            return bad("gamma (must be in (0, 1])", gamma);
+        }
+    }
+    if !(s.tolerance.is_finite() && s.tolerance > 0.0 && s.tolerance < 1.0) {
+        return bad("tolerance (must be in (0, 1))", s.tolerance);
+    }
+    if s.max_iterations == 0 {
+        return bad("maxIterations (must be >= 1)", 0.0);
+    }
+    if !(s.max_rotation_per_step.is_finite() && s.max_rotation_per_step > 0.0 && s.max_rotation_per_step < 3.0) {
+        return bad("maximum rotation per step (must be in (0, 3) rad)", s.max_rotation_per_step);
+    }
+    Ok(())
+}
+
