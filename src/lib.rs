@@ -3,5 +3,6 @@ pub mod element;
 pub mod linsolve;
 pub mod math;
 pub mod model;
+pub mod scenes;
 pub mod shape;
 pub mod simulation;

@@ -1244,6 +1244,16 @@ mod tests {
             s.solve_in_place(&mut [0.0; 4]),
             Err(LinearSolveError::NotFactored)
         );
+        // 1 x 1 system, both kinds
+        for kind in KINDS {
+            let p1 = SparsityPattern::from_entries(1, [(0, 0)]).unwrap();
+            let mut s1 = LinearSolver::new(p1, kind).unwrap();
+            s1.values_mut()[0] = 4.0;
+            s1.factor().unwrap();
+            let mut x = [2.0];
+            s1.solve_in_place(&mut x).unwrap();
+            assert_eq!(x, [0.5]);
+        }
         // messages are non-empty and carry the context
         let msg = LinearSolveError::Singular { column: 13 }.to_string();
         assert!(msg.contains("13") && msg.contains("node 2"), "{msg}");

@@ -49,6 +49,10 @@ pub struct SolverSettings {
     /// divided by the largest magnitude of the terms summed into translational (rotational)
     /// residual entries. Default 1e-8.
     pub tolerance: f64,
+    /// Optional second criterion on the last Newton increment: largest |ΔU| divided by the
+    /// largest |U| of the same kind (velocities, angular velocities). `f64::INFINITY` (the
+    /// default) leaves it off; 1e-12 solves each step to round-off (cross-checks).
+    pub increment_tolerance: f64,
     /// Newton iterations per step before the step counts as failed. Default 25.
     pub max_iterations: usize,
     /// How many times a failing step may be halved. Default 12.
@@ -58,6 +62,10 @@ pub struct SolverSettings {
     pub max_rotation_per_step: f64,
     /// Global linear solver.
     pub linear_solver: LinearSolverKind,
+    /// Start from the consistent initial acceleration `M a0 = F(0) - F_int(0)` (default). With
+    /// `false` the run starts from a0 = 0, which makes scheme A first order under loads acting
+    /// at t = 0 (kept for cross-checks with codes that do so).
+    pub consistent_initial_acceleration: bool,
 }
 
 impl Default for SolverSettings {
@@ -65,10 +73,12 @@ impl Default for SolverSettings {
         SolverSettings {
             scheme: Scheme::Midpoint,
             tolerance: 1e-8,
+            increment_tolerance: f64::INFINITY,
             max_iterations: 25,
             max_halvings: 12,
             max_rotation_per_step: 1.0,
             linear_solver: LinearSolverKind::Auto,
+            consistent_initial_acceleration: true,
         }
     }
 }
@@ -473,7 +483,9 @@ impl Simulation {
         if self.stepped {
             return Ok(());
         }
-        self.compute_initial_acceleration()?;
+        if self.settings.consistent_initial_acceleration {
+            self.compute_initial_acceleration()?;
+        }
         self.initialized = true;
         Ok(())
     }
@@ -674,6 +686,8 @@ impl Simulation {
         let tol = self.settings.tolerance;
         let mut iterations = 0;
         let mut err_prev = f64::INFINITY;
+        let inc_tol = self.settings.increment_tolerance;
+        let mut inc_err = if inc_tol.is_finite() { f64::INFINITY } else { 0.0 };
         let fail_nonfinite = |iterations| StepError::NonFinite { time: t, step: h, iterations };
         loop {
             let err = self.assemble(kind, h, &l_start, &l_end, true);
@@ -687,7 +701,7 @@ impl Simulation {
                 stats.iterations += iterations;
                 return Err(fail_nonfinite(iterations));
             }
-            if err <= tol {
+            if err == 0.0 || (err <= tol && inc_err <= inc_tol) {
                 break;
             }
             if iterations >= self.settings.max_iterations {
@@ -709,6 +723,18 @@ impl Simulation {
                 .solve_in_place(&mut w.rhs)
                 .map_err(|source| StepError::LinearSolve { time: t, step: h, source })?;
             w.u_prev.copy_from_slice(&w.u);
+            if inc_tol.is_finite() {
+                let (mut du, mut uu) = ([0.0f64; 2], [0.0f64; 2]);
+                for (i, d) in w.dof.iter().enumerate() {
+                    if let Some(d) = d {
+                        for k in 0..6 {
+                            du[k / 3] = du[k / 3].max(w.rhs[d + k].abs());
+                            uu[k / 3] = uu[k / 3].max(w.u[6 * i + k].abs());
+                        }
+                    }
+                }
+                inc_err = (0..2).map(|k| if du[k] == 0.0 { 0.0 } else { du[k] / uu[k] }).fold(0.0, f64::max);
+            }
             for (i, d) in w.dof.iter().enumerate() {
                 if let Some(d) = d {
                     for k in 0..6 {
@@ -1172,6 +1198,43 @@ impl Simulation {
             }
         }
         Ok(())
+    }
+
+    /// Residual of the next step of length `h` at the unknowns `u` (6 per node: v̄ global,
+    /// Ω̄ in the node frame; prescribed nodes' entries are used as given) and the tangent of the
+    /// free dofs, both over all nodes (`6 n` entries; rows and columns of supported nodes of the
+    /// tangent are zero). For tests and diagnostics: the time and state do not change.
+    pub fn step_jacobian(&mut self, h: f64, u: &[f64], static_step: bool) -> (Vec<f64>, nalgebra::DMatrix<f64>) {
+        let kind = if static_step {
+            StepKind::Static
+        } else {
+            match self.settings.scheme {
+                Scheme::Midpoint => StepKind::Midpoint,
+                Scheme::BetaGamma { beta, gamma } => StepKind::BetaGamma { beta, gamma },
+            }
+        };
+        let (l0, l1) = (self.loads_at(self.time), self.loads_at(self.time + h));
+        self.prepare_points(kind);
+        self.work.u.copy_from_slice(u);
+        self.assemble(kind, h, &l0, &l1, true);
+        let nall = self.work.u.len();
+        let mut jac = nalgebra::DMatrix::zeros(nall, nall);
+        let mut free = vec![usize::MAX; self.work.ndof];
+        for (i, d) in self.work.dof.iter().enumerate() {
+            if let Some(d) = d {
+                for k in 0..6 {
+                    free[d + k] = 6 * i + k;
+                }
+            }
+        }
+        let pat = self.work.solver.pattern();
+        let vals = self.work.solver.values();
+        for c in 0..pat.n() {
+            for k in pat.col_ptr()[c]..pat.col_ptr()[c + 1] {
+                jac[(free[pat.row_idx()[k]], free[c])] = vals[k];
+            }
+        }
+        (self.work.res.clone(), jac)
     }
 
     // ---------------------------------------------------------------- outputs
