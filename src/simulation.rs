@@ -280,6 +280,8 @@ struct Workspace {
     u_full: Vec<f64>,
     /// Per point data of the current step.
     pdata: Vec<PointData>,
+    /// Round-off level of force and moment residual entries in the current step.
+    roundoff: (f64, f64),
     /// Element-local residual and tangent.
     re: Vec<f64>,
     ke: Vec<f64>,
@@ -385,6 +387,7 @@ impl Simulation {
             u_prev: vec![0.0; 6 * nn],
             u_full: vec![0.0; 6 * nn],
             pdata: Vec::with_capacity(npts),
+            roundoff: (0.0, 0.0),
             re: vec![0.0; ne_max],
             ke: vec![0.0; ne_max * ne_max],
         };
@@ -781,6 +784,7 @@ impl Simulation {
         w.pdata.clear();
         let g = model.gravity();
         let eta = model.damping();
+        let (mut ft, mut fr) = (0.0f64, 0.0f64);
         for (ei, e) in model.elements.iter().enumerate() {
             let sec = model.section(ei);
             for gp in 0..e.weight.len() {
@@ -805,6 +809,9 @@ impl Simulation {
                         }
                     }
                 }
+                let (cn, cm) = (sec.stiffness_n().max(), sec.stiffness_m().max());
+                ft = ft.max(cn * p.gamma.norm());
+                fr = fr.max(cm * p.kappa.norm() + cn * p.gamma.norm() * e.length);
                 w.pdata.push(PointData {
                     rot_n: rot(&p.q),
                     dr_n: p.dr,
@@ -825,6 +832,7 @@ impl Simulation {
                 });
             }
         }
+        w.roundoff = (64.0 * f64::EPSILON * ft, 64.0 * f64::EPSILON * fr);
     }
 
     /// Assembles the residual of every node (into `work.res`) and, if `tangent`, the tangent
@@ -1007,6 +1015,14 @@ impl Simulation {
                 }
             }
         }
+        // A kind of residual with no real load (no axial or shear force in pure bending) has
+        // only round-off terms: scale forces and moments together through the beam length.
+        let len = model.total_length();
+        let (st, sr) = (st.max(sr / len), sr.max(st * len));
+        // Round-off floor: entries of N and M carry errors of eps |C| |strain|, so a residual
+        // below that is converged whatever the tolerance (matters for stiff sections, EA = 1e7).
+        let tol = self.settings.tolerance;
+        let (st, sr) = (st.max(w.roundoff.0 / tol), sr.max(w.roundoff.1 / tol));
         let et = if rt == 0.0 { 0.0 } else { rt / st };
         let er = if rr == 0.0 { 0.0 } else { rr / sr };
         et.max(er)
