@@ -94,6 +94,10 @@ pub enum StepError {
     RotationTooLarge { time: f64, step: f64, rotation: f64 },
     /// The tangent could not be factorised.
     LinearSolve { time: f64, step: f64, source: LinearSolveError },
+    /// The consistent initial acceleration could not be computed (singular mass matrix, e.g. a
+    /// free beam with reduced integration): use `quadrature_points = order + 1`, or start from
+    /// a0 = 0 (`consistent_initial_acceleration = false`).
+    InitialAcceleration { time: f64, step: f64, source: LinearSolveError },
     /// Halving did not help down to the smallest allowed step.
     StepTooSmall { time: f64, step: f64, last: Box<StepError> },
     /// A caller-supplied number is not usable.
@@ -118,6 +122,10 @@ impl fmt::Display for StepError {
             StepError::LinearSolve { time, step, source } => {
                 write!(f, "linear solve failed in the step from t = {time} with h = {step}: {source}")
             }
+            StepError::InitialAcceleration { time, source, .. } => write!(
+                f,
+                "the consistent initial acceleration at t = {time} cannot be computed ({source}); the mass matrix of a free beam with reduced integration is singular: use order + 1 quadrature points or start from zero acceleration"
+            ),
             StepError::StepTooSmall { time, step, last } => write!(
                 f,
                 "step from t = {time} failed even after halving down to h = {step:.3e}; last failure: {last}"
@@ -487,7 +495,16 @@ impl Simulation {
             return Ok(());
         }
         if self.settings.consistent_initial_acceleration {
-            self.compute_initial_acceleration()?;
+            match (self.compute_initial_acceleration(), self.settings.scheme) {
+                (Ok(()), _) => {}
+                // The midpoint scheme does not use a0 (it is an output at t0 only): a free beam
+                // with reduced integration has a singular mass matrix, and then a0 stays zero.
+                (Err(StepError::LinearSolve { .. }), Scheme::Midpoint) => {}
+                (Err(StepError::LinearSolve { time, step, source }), Scheme::BetaGamma { .. }) => {
+                    return Err(StepError::InitialAcceleration { time, step, source });
+                }
+                (Err(e), _) => return Err(e),
+            }
         }
         self.initialized = true;
         Ok(())
@@ -1084,11 +1101,14 @@ impl Simulation {
                     n.alpha = n.alpha * ((gamma - 1.0) / gamma) - w0 * bg + ob * bg;
                 }
                 StepKind::Midpoint => {
+                    // The scheme needs no acceleration; the output is the mean over the last
+                    // step (a(t_{n+1/2}) to second order), which, unlike the trapezoidal
+                    // recursion, does not ring forever after a load step.
                     let (v0, w0) = (n.v, n.omega);
                     n.v = vb * 2.0 - v0;
                     n.omega = ob * 2.0 - w0;
-                    n.a = (n.v - v0) * (2.0 / h) - n.a;
-                    n.alpha = (n.omega - w0) * (2.0 / h) - n.alpha;
+                    n.a = (n.v - v0) / h;
+                    n.alpha = (n.omega - w0) / h;
                 }
             }
         }

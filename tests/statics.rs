@@ -42,3 +42,53 @@ fn rollup_convergence_order() {
         assert!(rate >= p as f64 + 1.0 - 0.05, "P = {p}: rate {rate}");
     }
 }
+
+fn bend45_tips(elements: usize, order: usize, loads: &[f64], steps_per_load: usize) -> Vec<Vec3> {
+    let model = BeamModel::build(&scenes::s5(elements, order, NodePlacement::GaussLobatto)).unwrap();
+    let tip = model.last_node();
+    let mut sim = Simulation::new(model, SolverSettings { tolerance: 1e-12, ..Default::default() }).unwrap();
+    let id = sim.add_point_load(tip, false);
+    loads
+        .iter()
+        .map(|&p| {
+            sim.set_load(id, Vec3::new(0.0, 0.0, p), Vec3::zeros());
+            sim.solve_static(0.0, steps_per_load).expect("S5 static solve");
+            sim.node_position(tip)
+        })
+        .collect()
+}
+
+/// S5 (Bathe & Bolourchi 1979): the reference tip must be the one of SCENES.md.
+#[test]
+fn bend45_reference_geometry() {
+    let model = BeamModel::build(&scenes::s5(8, 4, NodePlacement::GaussLobatto)).unwrap();
+    let tip = model.node_x0[model.last_node()];
+    assert!((tip - Vec3::new(29.289, 70.711, 0.0)).norm() < 1e-3, "{tip}");
+}
+
+/// S5 at tip loads 300, 450, 600: within 0.05 of the mesh-converged values of SCENES.md, within
+/// 0.3 of Simo & Vu-Quoc (1986) at 300 and 450.
+#[test]
+fn bend45_matches_converged_and_published_values() {
+    let tips = bend45_tips(8, 4, &[300.0, 450.0, 600.0], 10);
+    let converged = [Vec3::new(22.244, 58.778, 40.193), Vec3::new(18.508, 52.237, 48.504), Vec3::new(15.684, 47.150, 53.476)];
+    let simo = [Vec3::new(22.33, 58.84, 40.08), Vec3::new(18.62, 52.32, 48.39)];
+    for (k, tip) in tips.iter().enumerate() {
+        let d = tip - converged[k];
+        println!("load {}: tip {:.3} {:.3} {:.3}, deviation from converged {:.3e}", [300, 450, 600][k], tip.x, tip.y, tip.z, d.amax());
+        assert!(d.amax() <= 0.05, "load step {k}: {tip} vs {}", converged[k]);
+        if k < 2 {
+            assert!((tip - simo[k]).amax() <= 0.3);
+        }
+    }
+}
+
+/// Path independence of the strain update (Crisfield & Jelenić 1999 worry; SCENES.md notes):
+/// the tip at 600 reached in 3 or in 30 load steps agrees to 1e-6.
+#[test]
+fn bend45_is_path_independent() {
+    let a = bend45_tips(8, 4, &[600.0], 3)[0];
+    let b = bend45_tips(8, 4, &[600.0], 30)[0];
+    println!("3 vs 30 load steps: {:.3e}", (a - b).norm());
+    assert!((a - b).norm() <= 1e-6, "{a} vs {b}");
+}
