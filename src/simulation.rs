@@ -849,7 +849,7 @@ impl Simulation {
                 });
             }
         }
-        w.roundoff = (64.0 * f64::EPSILON * ft, 64.0 * f64::EPSILON * fr);
+        w.roundoff = (8.0 * f64::EPSILON * ft, 8.0 * f64::EPSILON * fr);
     }
 
     /// Assembles the residual of every node (into `work.res`) and, if `tangent`, the tangent

@@ -56,7 +56,7 @@ fn gravity_deflection_matches_beam_theory() {
 /// without damping it is conserved (midpoint scheme).
 #[test]
 fn damping_dissipates_and_undamped_conserves() {
-    for eta in [0.0, 1e-4] {
+    for eta in [0.0, 1e-3] {
         let mut spec = scenes::s3(8, 2, NodePlacement::Equispaced);
         spec.damping = eta;
         let model = BeamModel::build(&spec).unwrap();
@@ -75,9 +75,8 @@ fn damping_dissipates_and_undamped_conserves() {
             if eta > 0.0 {
                 assert!(e < e_prev, "energy rose with damping: {e_prev} -> {e}");
             } else {
-                // stiff rod (EA = 1.6e7) with little energy (6e-3 J): residuals stop at the
-                // round-off floor 64 eps EA |Gamma| ~ 2e-7 N, worth ~1e-11 of the energy per step
-                assert!((e - e0).abs() < 2e-8 * e0, "undamped energy drift {}", (e - e0) / e0);
+                // to the Newton tolerance (1e-11 per step, near the round-off floor 8 eps EA)
+                assert!((e - e0).abs() < 1e-8 * e0, "undamped energy drift {}", (e - e0) / e0);
             }
             e_prev = e;
         }
