@@ -288,7 +288,7 @@ struct Workspace {
     u_full: Vec<f64>,
     /// Per point data of the current step.
     pdata: Vec<PointData>,
-    /// Round-off level of force and moment residual entries in the current step.
+    /// Round-off level of force and moment residual entries (before the factor h).
     roundoff: (f64, f64),
     /// Element-local residual and tangent.
     re: Vec<f64>,
@@ -316,6 +316,10 @@ pub struct Simulation {
 /// Steps shorter than this fraction of the requested internal step only advance the clock
 /// (a host's closing 1e-13 s step must not meet the 1/h terms of the scheme).
 const NEGLIGIBLE_STEP: f64 = 1e-9;
+
+/// A Newton increment this small relative to the unknowns, with a residual that stopped
+/// decreasing, is round-off: the step is converged.
+const ROUNDOFF_INCREMENT: f64 = 1e-12;
 
 impl Simulation {
     /// Sets up the reference state (at rest, unstrained) and the solver.
@@ -680,7 +684,7 @@ impl Simulation {
             LoadValues::Timed => (self.loads_at(t), self.loads_at(t + h)),
             LoadValues::Fixed(v) => (v.to_vec(), v.to_vec()),
         };
-        self.prepare_points(kind);
+        self.prepare_points();
         // Predictor and prescribed unknowns.
         let nn = self.nodes.len();
         let (beta, _) = kind_beta_gamma(kind);
@@ -707,30 +711,39 @@ impl Simulation {
         let mut iterations = 0;
         let mut err_prev = f64::INFINITY;
         let inc_tol = self.settings.increment_tolerance;
-        let mut inc_err = if inc_tol.is_finite() { f64::INFINITY } else { 0.0 };
+        let mut inc_err = f64::INFINITY;
         let fail_nonfinite = |iterations| StepError::NonFinite { time: t, step: h, iterations };
         loop {
             let err = self.assemble(kind, h, &l_start, &l_end, true);
             if !err.is_finite() {
                 if iterations > 0 && err_prev.is_finite() {
-                    // back-track half way towards the previous iterate
-                    if self.backtrack(kind, h, &l_start, &l_end, err_prev) {
+                    // back-track towards the previous iterate
+                    if self.backtrack(kind, h, &l_start, &l_end, err_prev).is_some() {
                         continue;
                     }
                 }
                 stats.iterations += iterations;
                 return Err(fail_nonfinite(iterations));
             }
-            if err == 0.0 || (err <= tol && inc_err <= inc_tol) {
+            // Converged: residual within tolerance (and the increment, if asked), or Newton has
+            // stalled at round-off: the residual no longer halves while the increment is below
+            // 1e-12 of the unknowns (stiff sections, EA ~ 1e7, leave residuals of eps EA |Gamma|
+            // that a tighter tolerance cannot see through).
+            let stalled = inc_err <= ROUNDOFF_INCREMENT && err > 0.5 * err_prev;
+            if err == 0.0 || (err <= tol && (inc_tol.is_infinite() || inc_err <= inc_tol)) || stalled {
                 break;
             }
             if iterations >= self.settings.max_iterations {
                 stats.iterations += iterations;
                 return Err(StepError::NoConvergence { time: t, step: h, iterations, residual: err });
             }
-            if iterations > 0 && err > 2.0 * err_prev && self.backtrack(kind, h, &l_start, &l_end, err_prev) {
-                // the backtracked iterate is assembled; continue from it
-            }
+            let err = if iterations > 0 && err > 2.0 * err_prev {
+                // the residual grew: back-track along the increment (the iterate it returns is
+                // assembled)
+                self.backtrack(kind, h, &l_start, &l_end, err_prev).unwrap_or(err)
+            } else {
+                err
+            };
             err_prev = err;
             let w = &mut self.work;
             w.solver.factor().map_err(|source| StepError::LinearSolve { time: t, step: h, source })?;
@@ -743,7 +756,7 @@ impl Simulation {
                 .solve_in_place(&mut w.rhs)
                 .map_err(|source| StepError::LinearSolve { time: t, step: h, source })?;
             w.u_prev.copy_from_slice(&w.u);
-            if inc_tol.is_finite() {
+            {
                 let (mut du, mut uu) = ([0.0f64; 2], [0.0f64; 2]);
                 for (i, d) in w.dof.iter().enumerate() {
                     if let Some(d) = d {
@@ -777,8 +790,8 @@ impl Simulation {
     }
 
     /// Halves the last Newton increment up to four times until the residual drops below
-    /// `err_ref`; leaves the last tried iterate assembled. Returns whether it improved.
-    fn backtrack(&mut self, kind: StepKind, h: f64, l0: &[(Vec3, Vec3)], l1: &[(Vec3, Vec3)], err_ref: f64) -> bool {
+    /// `err_ref`; leaves the last tried iterate assembled. Returns its residual if it improved.
+    fn backtrack(&mut self, kind: StepKind, h: f64, l0: &[(Vec3, Vec3)], l1: &[(Vec3, Vec3)], err_ref: f64) -> Option<f64> {
         self.work.u_full.copy_from_slice(&self.work.u);
         let mut alpha = 1.0;
         for _ in 0..4 {
@@ -789,13 +802,13 @@ impl Simulation {
             }
             let err = self.assemble(kind, h, l0, l1, true);
             if err.is_finite() && err < err_ref {
-                return true;
+                return Some(err);
             }
         }
-        false
+        None
     }
 
-    fn prepare_points(&mut self, _kind: StepKind) {
+    fn prepare_points(&mut self) {
         let model = &*self.model;
         let w = &mut self.work;
         w.pdata.clear();
@@ -1036,10 +1049,13 @@ impl Simulation {
         // only round-off terms: scale forces and moments together through the beam length.
         let len = model.total_length();
         let (st, sr) = (st.max(sr / len), sr.max(st * len));
-        // Round-off floor: entries of N and M carry errors of eps |C| |strain|, so a residual
-        // below that is converged whatever the tolerance (matters for stiff sections, EA = 1e7).
+        // Round-off floor: Gamma - Gamma0 with |Gamma| ~ 1 carries an absolute error of eps, so
+        // N (and the residual, times h for the midpoint scheme) carries eps |C_N| |Gamma|:
+        // residuals below it are converged whatever the tolerance (stiff rods, tiny motions).
         let tol = self.settings.tolerance;
-        let (st, sr) = (st.max(w.roundoff.0 / tol), sr.max(w.roundoff.1 / tol));
+        let fh = if kind == StepKind::Midpoint { h } else { 1.0 };
+        let (st, sr) = (st.max(w.roundoff.0 * fh / tol), sr.max(w.roundoff.1 * fh / tol));
+
         let et = if rt == 0.0 { 0.0 } else { rt / st };
         let er = if rr == 0.0 { 0.0 } else { rr / sr };
         et.max(er)
@@ -1117,7 +1133,7 @@ impl Simulation {
     fn compute_initial_acceleration(&mut self) -> Result<(), StepError> {
         let t = self.time;
         let loads = self.loads_at(t);
-        self.prepare_points(StepKind::Static);
+        self.prepare_points();
         let model = &*self.model;
         let w = &mut self.work;
         w.res.iter_mut().for_each(|x| *x = 0.0);
@@ -1250,7 +1266,7 @@ impl Simulation {
             }
         };
         let (l0, l1) = (self.loads_at(self.time), self.loads_at(self.time + h));
-        self.prepare_points(kind);
+        self.prepare_points();
         self.work.u.copy_from_slice(u);
         self.assemble(kind, h, &l0, &l1, true);
         let nall = self.work.u.len();
