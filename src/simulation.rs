@@ -491,6 +491,19 @@ impl Simulation {
         }
     }
 
+    /// Gives every free or driven node the velocity of a rigid motion, `v = velocity +
+    /// angular_velocity x (r - about)` and angular velocity `angular_velocity` (global): an
+    /// initial condition for free flight and spinning tests. Strains are not touched.
+    pub fn set_rigid_velocity(&mut self, velocity: Vec3, angular_velocity: Vec3, about: Vec3) {
+        for (i, n) in self.nodes.iter_mut().enumerate() {
+            if self.model.support[i] == Some(SupportKind::Clamped) {
+                continue;
+            }
+            n.v = velocity + angular_velocity.cross(&(n.r - about));
+            n.omega = rot(&n.q).transpose() * angular_velocity;
+        }
+    }
+
     /// Consistent initial accelerations `M a0 = F_ext(t0) - F_int(t0)` (FORMULATION.md section
     /// 8: scheme A is first order without it). Called by the first step if not before; may be
     /// called again until then (after changing loads).

@@ -153,3 +153,44 @@ fn s2_angular_momentum_drift_is_first_order_in_h() {
     println!("S2 angular momentum drift to t = 15: h = 0.1 {a:.3e}, h = 0.05 {b:.3e}");
     assert!(a / b > 1.7, "drift must shrink at least linearly with h: {a} -> {b}");
 }
+
+/// FORMULATION.md section 8: additive interpolation of material angular velocities is exact for
+/// a rigid rotation only on straight elements. The static residual of an unstressed beam at a
+/// rigid rotation increment (Δr_a = (Λ - I)(r_a - c), ΔΘ_a = R_a^T θ, 1.2 rad) measures the
+/// strain it creates: zero to round-off on a straight beam, interpolation-size on a 45-degree
+/// arc (S5 geometry), shrinking with the element order.
+#[test]
+fn rigid_rotation_strains_straight_exactly_zero_curved_converging() {
+    let residual = |order: usize, curved: bool| {
+        let mut spec = if curved { scenes::s5(2, order, NodePlacement::GaussLobatto) } else { scenes::s3(2, order, NodePlacement::GaussLobatto) };
+        spec.supports.clear();
+        let model = BeamModel::build(&spec).unwrap();
+        let ea = spec.geometry.segments[0].section.ea;
+        let mut sim = Simulation::new(model, SolverSettings::default()).unwrap();
+        let theta = Vec3::new(0.3, -0.5, 0.8).normalize() * 1.2;
+        let lam = quatbeam::math::exp_map_matrix(&theta);
+        let c = sim.node_position(0);
+        let n = sim.model().node_count();
+        let mut u = vec![0.0; 6 * n];
+        for i in 0..n {
+            let r = sim.node_position(i);
+            let dr = (lam - nalgebra::Matrix3::identity()) * (r - c);
+            let dth = quatbeam::math::rot(&sim.node_orientation(i)).transpose() * theta;
+            u[6 * i..6 * i + 3].copy_from_slice(dr.as_slice());
+            u[6 * i + 3..6 * i + 6].copy_from_slice(dth.as_slice());
+        }
+        let (res, _) = sim.step_jacobian(1.0, &u, true);
+        // forces relative to EA: the spurious axial/shear strain the rotation creates
+        res.iter().enumerate().map(|(k, r)| if k % 6 < 3 { r.abs() } else { r.abs() / spec.geometry.segments[0].length }).fold(0.0, f64::max) / ea
+    };
+    let straight = residual(3, false);
+    println!("straight beam, rigid rotation of 1.2 rad: residual / EA {straight:.2e}");
+    assert!(straight < 1e-14, "a rigid rotation of a straight beam must not strain it");
+    let mut prev = f64::INFINITY;
+    for order in [2, 3, 4, 5] {
+        let s = residual(order, true);
+        println!("45-degree arc, order {order}: residual / EA {s:.2e}");
+        assert!(s < 0.3 * prev, "spurious strain must shrink with the order: {prev} -> {s}");
+        prev = s;
+    }
+}
