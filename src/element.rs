@@ -8,8 +8,8 @@
 //! the 12 local inputs to the 12 numbers `f`, and its exact 12x12 Jacobian comes from
 //! forward-mode dual numbers: the element tangent is `Σ_g w G_a^T (df/du) G_b`.
 
-use crate::math::{exp_map_matrix, lift, lift_m, quat_exp, right_tangent, rot, rot_coefficients, skew, Dual, Mat3, Quat, Real, Vec3};
-use nalgebra::{Matrix3, Vector3};
+use crate::math::{exp_map_matrix, lift, mat_vec, quat_exp, right_tangent, rot, rot_coefficients, skew, vscale, Dual, Mat3, Quat, Real, RotOps, Vec3};
+use nalgebra::Vector3;
 
 /// Time scheme of one step.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -57,78 +57,72 @@ pub type PointForces<T> = [Vector3<T>; 4];
 
 #[inline(always)]
 fn hadamard<T: Real>(c: &Vec3, v: &Vector3<T>) -> Vector3<T> {
-    Vector3::new(v.x * T::c(c.x), v.y * T::c(c.y), v.z * T::c(c.z))
+    Vector3::new(v.x.scale(c.x), v.y.scale(c.y), v.z.scale(c.z))
 }
 
 /// Residual vectors of one integration point for local inputs `u = (v̄, v̄', Ω̄, Ω̄')`.
+///
+/// Written with vector operators only ([`RotOps`]: no 3x3 products of kernel scalars), so that
+/// its dual-number evaluation stays cheap.
 pub fn point_residual<T: Real>(d: &PointData, kind: StepKind, h: f64, u: &[Vector3<T>; 4]) -> PointForces<T> {
-    let c = T::c;
     let [vb, dvb, ob, dob] = u;
+    let rt_n = d.rot_n.transpose();
     match kind {
         StepKind::BetaGamma { .. } | StepKind::Static => {
-            let theta = ob * c(h);
-            let dtheta = dob * c(h);
-            let lam = exp_map_matrix(&theta);
-            let r = lift_m::<T>(&d.rot_n) * lam;
-            let dr = lift::<T>(&d.dr_n) + dvb * c(h);
-            let kappa = lam.transpose() * lift::<T>(&d.kappa_n) + right_tangent(&theta) * dtheta;
-            let gamma = r.transpose() * dr;
+            // FORMULATION.md section 3: compatible update to t_{n+1}, equilibrium there.
+            let op = RotOps::new(vscale(ob, h));
+            let dr = lift::<T>(&d.dr_n) + vscale(dvb, h);
+            let kappa = op.lam_t(&lift::<T>(&d.kappa_n)) + op.jr(&vscale(dob, h));
+            let gamma = op.lam_t(&mat_vec(&rt_n, &dr));
             let mut eg = gamma - lift::<T>(&d.gamma0);
             let mut ek = kappa - lift::<T>(&d.kappa0);
             if d.eta > 0.0 && kind != StepKind::Static {
-                eg += (gamma - lift::<T>(&d.gamma_n)) * c(d.eta / h);
-                ek += (kappa - lift::<T>(&d.kappa_n)) * c(d.eta / h);
+                eg += vscale(&(gamma - lift::<T>(&d.gamma_n)), d.eta / h);
+                ek += vscale(&(kappa - lift::<T>(&d.kappa_n)), d.eta / h);
             }
             let n = hadamard(&d.cn, &eg);
             let m = hadamard(&d.cm, &ek);
-            let f1 = r * n;
+            let f1 = mat_vec(&d.rot_n, &op.lam(&n));
             let f3 = m;
             let mut f2 = n.cross(&gamma) + m.cross(&kappa);
             let mut f0 = -lift::<T>(&d.n_ext);
             if let StepKind::BetaGamma { beta, gamma: gm } = kind {
                 let bg = 1.0 / (beta * gm * h);
-                let acc = lift::<T>(&(d.a_n * ((gm - 1.0) / gm) - d.v_n * bg)) + vb * c(bg);
-                let om = lift::<T>(&(d.omega_n * ((beta - 1.0) / beta))) + ob * c(1.0 / beta);
-                let alpha = lift::<T>(&(d.alpha_n * ((gm - 1.0) / gm) - d.omega_n * bg)) + ob * c(bg);
-                f0 += acc * c(d.rho_a);
+                let acc = lift::<T>(&(d.a_n * ((gm - 1.0) / gm) - d.v_n * bg)) + vscale(vb, bg);
+                let om = lift::<T>(&(d.omega_n * ((beta - 1.0) / beta))) + vscale(ob, 1.0 / beta);
+                let alpha = lift::<T>(&(d.alpha_n * ((gm - 1.0) / gm) - d.omega_n * bg)) + vscale(ob, bg);
+                f0 += vscale(&acc, d.rho_a);
                 f2 += hadamard(&d.inertia, &alpha) + om.cross(&hadamard(&d.inertia, &om));
             }
             [f0, f1, f2, f3]
         }
         StepKind::Midpoint => {
-            let psi = ob * c(0.5 * h);
-            let dpsi = dob * c(0.5 * h);
-            let s = psi.dot(&psi);
-            let (ca, cb, cc) = rot_coefficients(s);
-            let w = skew(&psi);
-            let w2 = w * w;
-            let lam = Matrix3::identity() + w * ca + w2 * cb;
-            let jr = Matrix3::identity() - w * cb + w2 * cc;
-            let s_op = Matrix3::identity() + w2 * cb;
-            let b_op = Matrix3::identity() + w2 * cc;
-            let rh = lift_m::<T>(&d.rot_n) * lam;
-            let drh = lift::<T>(&d.dr_n) + dvb * c(0.5 * h);
-            let gh = rh.transpose() * drh;
-            let kh = lam.transpose() * lift::<T>(&d.kappa_n) + jr * dpsi;
+            // FORMULATION.md section 4: exactly compatible rate form about the mid-step.
+            let op = RotOps::new(vscale(ob, 0.5 * h));
+            let dpsi = vscale(dob, 0.5 * h);
             let gamma_n = lift::<T>(&d.gamma_n);
             let kappa_n = lift::<T>(&d.kappa_n);
-            let gamma1 = gamma_n + (s_op * (rh.transpose() * dvb) + gh.cross(ob) * ca) * c(h);
-            let kappa1 = kappa_n + (b_op * dob + kh.cross(ob) * ca) * c(h);
-            let mut eg = (gamma1 + gamma_n) * c(0.5) - lift::<T>(&d.gamma0);
-            let mut ek = (kappa1 + kappa_n) * c(0.5) - lift::<T>(&d.kappa0);
+            // Gamma^{n+1/2} = Lambda_h^T R_n^T (r'^n + h/2 v̄')
+            let rt_dvb = op.lam_t(&mat_vec(&rt_n, dvb));
+            let gh = op.lam_t(&lift::<T>(&(rt_n * d.dr_n))) + vscale(&rt_dvb, 0.5 * h);
+            let kh = op.lam_t(&kappa_n) + op.jr(&dpsi);
+            let gamma1 = gamma_n + vscale(&(op.sym_lam(&rt_dvb) + gh.cross(ob) * op.a), h);
+            let kappa1 = kappa_n + vscale(&(op.sym_jr(dob) + kh.cross(ob) * op.a), h);
+            let mut eg = vscale(&(gamma1 + gamma_n), 0.5) - lift::<T>(&d.gamma0);
+            let mut ek = vscale(&(kappa1 + kappa_n), 0.5) - lift::<T>(&d.kappa0);
             if d.eta > 0.0 {
-                eg += (gamma1 - gamma_n) * c(d.eta / h);
-                ek += (kappa1 - kappa_n) * c(d.eta / h);
+                eg += vscale(&(gamma1 - gamma_n), d.eta / h);
+                ek += vscale(&(kappa1 - kappa_n), d.eta / h);
             }
             let n = hadamard(&d.cn, &eg);
             let m = hadamard(&d.cm, &ek);
-            let f0 = (vb - lift::<T>(&d.v_n)) * c(2.0 * d.rho_a) - lift::<T>(&(d.n_ext * h));
-            let f1 = rh * (s_op * n) * c(h);
+            let f0 = vscale(&(vb - lift::<T>(&d.v_n)), 2.0 * d.rho_a) - lift::<T>(&(d.n_ext * h));
+            let f1 = vscale(&mat_vec(&d.rot_n, &op.lam(&op.sym_lam(&n))), h);
             let jo = hadamard(&d.inertia, ob);
-            let f2 = hadamard(&d.inertia, &(ob - lift::<T>(&d.omega_n))) * c(2.0)
-                + ob.cross(&jo) * c(h)
-                + (n.cross(&gh) + m.cross(&kh)) * (ca * c(h));
-            let f3 = b_op * m * c(h);
+            let f2 = vscale(&hadamard(&d.inertia, &(ob - lift::<T>(&d.omega_n))), 2.0)
+                + vscale(&ob.cross(&jo), h)
+                + (n.cross(&gh) + m.cross(&kh)) * op.a.scale(h);
+            let f3 = vscale(&op.sym_jr(&m), h);
             [f0, f1, f2, f3]
         }
     }

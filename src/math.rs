@@ -37,9 +37,15 @@ pub trait Real:
     fn sin(self) -> Self;
     fn cos(self) -> Self;
     fn sqrt(self) -> Self;
+    /// Product with a real constant (cheaper than lifting the constant).
+    fn scale(self, x: f64) -> Self;
 }
 
 impl Real for f64 {
+    #[inline(always)]
+    fn scale(self, x: f64) -> Self {
+        self * x
+    }
     #[inline(always)]
     fn c(x: f64) -> Self {
         x
@@ -182,6 +188,14 @@ impl<const N: usize> One for Dual<N> {
 
 impl<const N: usize> Real for Dual<N> {
     #[inline(always)]
+    fn scale(self, x: f64) -> Self {
+        let mut eps = self.eps;
+        for e in eps.iter_mut() {
+            *e *= x;
+        }
+        Dual { re: self.re * x, eps }
+    }
+    #[inline(always)]
     fn c(x: f64) -> Self {
         Dual::constant(x)
     }
@@ -309,6 +323,79 @@ pub fn quat_log(q: &Quat) -> Vec3 {
     }
     let angle = 2.0 * sn.atan2(w);
     v * (angle / sn)
+}
+
+/// `m v` for a real matrix and a kernel vector.
+#[inline(always)]
+pub fn mat_vec<T: Real>(m: &Mat3, v: &Vector3<T>) -> Vector3<T> {
+    Vector3::new(
+        v.x.scale(m[(0, 0)]) + v.y.scale(m[(0, 1)]) + v.z.scale(m[(0, 2)]),
+        v.x.scale(m[(1, 0)]) + v.y.scale(m[(1, 1)]) + v.z.scale(m[(1, 2)]),
+        v.x.scale(m[(2, 0)]) + v.y.scale(m[(2, 1)]) + v.z.scale(m[(2, 2)]),
+    )
+}
+
+/// `v * x` for a kernel vector and a real number.
+#[inline(always)]
+pub fn vscale<T: Real>(v: &Vector3<T>, x: f64) -> Vector3<T> {
+    Vector3::new(v.x.scale(x), v.y.scale(x), v.z.scale(x))
+}
+
+/// The rotation-vector operators applied to vectors without forming matrices:
+/// with `w = theta x` and the coefficients `(a, b, c)` of `rot_coefficients(|theta|^2)`,
+/// `Lambda v = v + a w v + b w^2 v`, `Lambda^T v = v - a w v + b w^2 v`,
+/// `J_r v = v - b w v + c w^2 v`, and the midpoint operators `S v = v + b w^2 v`,
+/// `B v = v + c w^2 v`.
+#[derive(Clone, Copy, Debug)]
+pub struct RotOps<T: Real> {
+    pub theta: Vector3<T>,
+    pub a: T,
+    pub b: T,
+    pub c: T,
+}
+
+impl<T: Real> RotOps<T> {
+    #[inline(always)]
+    pub fn new(theta: Vector3<T>) -> Self {
+        let (a, b, c) = rot_coefficients(theta.dot(&theta));
+        RotOps { theta, a, b, c }
+    }
+    #[inline(always)]
+    fn parts(&self, v: &Vector3<T>) -> (Vector3<T>, Vector3<T>) {
+        let w1 = self.theta.cross(v);
+        let w2 = self.theta.cross(&w1);
+        (w1, w2)
+    }
+    /// `Lambda(theta) v`.
+    #[inline(always)]
+    pub fn lam(&self, v: &Vector3<T>) -> Vector3<T> {
+        let (w1, w2) = self.parts(v);
+        v + w1 * self.a + w2 * self.b
+    }
+    /// `Lambda(theta)^T v`.
+    #[inline(always)]
+    pub fn lam_t(&self, v: &Vector3<T>) -> Vector3<T> {
+        let (w1, w2) = self.parts(v);
+        v - w1 * self.a + w2 * self.b
+    }
+    /// `J_r(theta) v`.
+    #[inline(always)]
+    pub fn jr(&self, v: &Vector3<T>) -> Vector3<T> {
+        let (w1, w2) = self.parts(v);
+        v - w1 * self.b + w2 * self.c
+    }
+    /// `S v = (Lambda + Lambda^T)/2 v`.
+    #[inline(always)]
+    pub fn sym_lam(&self, v: &Vector3<T>) -> Vector3<T> {
+        let (_, w2) = self.parts(v);
+        v + w2 * self.b
+    }
+    /// `B v = sym(J_r) v`.
+    #[inline(always)]
+    pub fn sym_jr(&self, v: &Vector3<T>) -> Vector3<T> {
+        let (_, w2) = self.parts(v);
+        v + w2 * self.c
+    }
 }
 
 /// Converts a real 3-vector into one of the kernel scalar type.

@@ -22,7 +22,7 @@
 //! assert!(sim.node_position(tip).z < 0.0);
 //! ```
 
-use crate::element::{point_internal, point_residual_and_tangent, point_update, strain_energy_density, PointData, StepKind};
+use crate::element::{point_internal, point_residual, point_residual_and_tangent, point_update, strain_energy_density, PointData, StepKind};
 use crate::linsolve::{LinearSolveError, LinearSolver, LinearSolverKind, SparsityPattern};
 use crate::math::{exp_map_matrix, quat_exp, rot, Dual, Mat3, Quat, Real, Vec3};
 use crate::model::{BeamModel, SupportKind};
@@ -62,6 +62,11 @@ pub struct SolverSettings {
     pub max_rotation_per_step: f64,
     /// Global linear solver.
     pub linear_solver: LinearSolverKind,
+    /// Keep the factorised tangent across Newton iterations and steps of the same length while
+    /// the residual contracts by at least 4 per iteration; refresh it otherwise. The converged
+    /// result obeys the same tolerance; only the path to it changes. Default false (exact
+    /// Newton at every iteration).
+    pub reuse_tangent: bool,
     /// Start from the consistent initial acceleration `M a0 = F(0) - F_int(0)` (default). With
     /// `false` the run starts from a0 = 0, which makes scheme A first order under loads acting
     /// at t = 0 (kept for cross-checks with codes that do so).
@@ -78,6 +83,7 @@ impl Default for SolverSettings {
             max_halvings: 12,
             max_rotation_per_step: 1.0,
             linear_solver: LinearSolverKind::Auto,
+            reuse_tangent: false,
             consistent_initial_acceleration: true,
         }
     }
@@ -286,6 +292,8 @@ struct Workspace {
     rhs: Vec<f64>,
     u_prev: Vec<f64>,
     u_full: Vec<f64>,
+    /// Kind and length of the step whose tangent is factorised in `solver`.
+    factored_for: Option<(StepKind, f64)>,
     /// Per point data of the current step.
     pdata: Vec<PointData>,
     /// Round-off level of force and moment residual entries (before the factor h).
@@ -398,6 +406,7 @@ impl Simulation {
             rhs: vec![0.0; ndof],
             u_prev: vec![0.0; 6 * nn],
             u_full: vec![0.0; 6 * nn],
+            factored_for: None,
             pdata: Vec::with_capacity(npts),
             roundoff: (0.0, 0.0),
             re: vec![0.0; ne_max],
@@ -725,13 +734,23 @@ impl Simulation {
         let mut err_prev = f64::INFINITY;
         let inc_tol = self.settings.increment_tolerance;
         let mut inc_err = f64::INFINITY;
+        let reuse = self.settings.reuse_tangent;
+        let step_key = (kind, h);
+        // The factorisation in the solver belongs to this kind of step and this h?
+        let mut need_tangent = !(reuse && self.work.factored_for == Some(step_key));
         let fail_nonfinite = |iterations| StepError::NonFinite { time: t, step: h, iterations };
+        let lin = |source| StepError::LinearSolve { time: t, step: h, source };
         loop {
-            let err = self.assemble(kind, h, &l_start, &l_end, true);
+            let mut err = self.assemble(kind, h, &l_start, &l_end, need_tangent);
+            if need_tangent {
+                // the assembled tangent replaces the factors once factorised below
+                self.work.factored_for = None;
+            }
             if !err.is_finite() {
                 if iterations > 0 && err_prev.is_finite() {
                     // back-track towards the previous iterate
                     if self.backtrack(kind, h, &l_start, &l_end, err_prev).is_some() {
+                        need_tangent = true;
                         continue;
                     }
                 }
@@ -750,24 +769,30 @@ impl Simulation {
                 stats.iterations += iterations;
                 return Err(StepError::NoConvergence { time: t, step: h, iterations, residual: err });
             }
-            let err = if iterations > 0 && err > 2.0 * err_prev {
-                // the residual grew: back-track along the increment (the iterate it returns is
-                // assembled)
-                self.backtrack(kind, h, &l_start, &l_end, err_prev).unwrap_or(err)
-            } else {
-                err
-            };
+            if iterations > 0 && !need_tangent && err > 0.25 * err_prev {
+                // a reused tangent that contracts slowly: refresh it at this iterate
+                need_tangent = true;
+                continue;
+            }
+            if iterations > 0 && need_tangent && err > 2.0 * err_prev {
+                // the residual grew under an exact tangent: back-track along the increment
+                if let Some(e) = self.backtrack(kind, h, &l_start, &l_end, err_prev) {
+                    err = e;
+                }
+            }
             err_prev = err;
             let w = &mut self.work;
-            w.solver.factor().map_err(|source| StepError::LinearSolve { time: t, step: h, source })?;
+            if need_tangent {
+                w.solver.factor().map_err(lin)?;
+                w.factored_for = Some(step_key);
+            }
+            need_tangent = !reuse;
             for (i, d) in w.dof.iter().enumerate() {
                 if let Some(d) = d {
                     w.rhs[*d..*d + 6].copy_from_slice(&w.res[6 * i..6 * i + 6]);
                 }
             }
-            w.solver
-                .solve_in_place(&mut w.rhs)
-                .map_err(|source| StepError::LinearSolve { time: t, step: h, source })?;
+            w.solver.solve_in_place(&mut w.rhs).map_err(lin)?;
             w.u_prev.copy_from_slice(&w.u);
             {
                 let (mut du, mut uu) = ([0.0f64; 2], [0.0f64; 2]);
@@ -813,7 +838,7 @@ impl Simulation {
             for k in 0..w.u.len() {
                 w.u[k] = w.u_prev[k] + alpha * (w.u_full[k] - w.u_prev[k]);
             }
-            let err = self.assemble(kind, h, l0, l1, true);
+            let err = self.assemble(kind, h, l0, l1, false);
             if err.is_finite() && err < err_ref {
                 return Some(err);
             }
@@ -915,7 +940,12 @@ impl Simulation {
                 }
                 let d = &w.pdata[e.first_point + gp];
                 let wt = e.weight[gp];
-                let (f, jac) = point_residual_and_tangent(d, kind, hh, &u);
+                let (f, jac) = if tangent {
+                    point_residual_and_tangent(d, kind, hh, &u)
+                } else {
+                    let r = point_residual::<f64>(d, kind, hh, &u);
+                    (r, [[0.0; 12]; 12])
+                };
                 for a in 0..np {
                     let (na, da) = (sh[a] * wt, dsh[a] * wt);
                     for i in 0..3 {
@@ -1151,6 +1181,7 @@ impl Simulation {
         let w = &mut self.work;
         w.res.iter_mut().for_each(|x| *x = 0.0);
         w.solver.zero_values();
+        w.factored_for = None;
         let mut any_mass = false;
         for (ei, e) in model.elements.iter().enumerate() {
             let np = e.nodes.len();
@@ -1281,6 +1312,7 @@ impl Simulation {
         let (l0, l1) = (self.loads_at(self.time), self.loads_at(self.time + h));
         self.prepare_points();
         self.work.u.copy_from_slice(u);
+        self.work.factored_for = None;
         self.assemble(kind, h, &l0, &l1, true);
         let nall = self.work.u.len();
         let mut jac = nalgebra::DMatrix::zeros(nall, nall);

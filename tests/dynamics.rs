@@ -194,3 +194,32 @@ fn rigid_rotation_strains_straight_exactly_zero_curved_converging() {
         prev = s;
     }
 }
+
+/// Reusing the factorised tangent changes the Newton path, not the converged answer: S1 with
+/// `reuse_tangent` agrees with exact Newton to the tolerance.
+#[test]
+fn tangent_reuse_converges_to_the_same_solution() {
+    let model = BeamModel::build(&scenes::s1(5, 2, NodePlacement::Equispaced)).unwrap();
+    let elbow = model.node(NodeRef::SegmentEnd(0)).unwrap();
+    let end = model.last_node();
+    let run = |reuse: bool| {
+        let mut sim = Simulation::new(model.clone(), SolverSettings { reuse_tangent: reuse, tolerance: 1e-10, ..Default::default() }).unwrap();
+        let id = sim.add_point_load(elbow, false);
+        let h = 0.1;
+        let mut its = 0;
+        for k in 0..100 {
+            let t = k as f64 * h;
+            let (f0, _) = scenes::s1_force(t);
+            let (f1, _) = scenes::s1_force(t + h);
+            sim.set_load(id, Vec3::new(0.0, 0.0, f0), Vec3::zeros());
+            sim.set_load_rate(id, Vec3::new(0.0, 0.0, (f1 - f0) / h), Vec3::zeros());
+            sim.advance(h, h).unwrap();
+            its += sim.last_iterations();
+        }
+        (sim.node_position(end), its)
+    };
+    let (a, ia) = run(false);
+    let (b, ib) = run(true);
+    println!("S1 to t = 10: exact Newton {ia} iterations, reused tangent {ib}; tip difference {:.2e}", (a - b).norm());
+    assert!((a - b).norm() < 1e-6, "{a} vs {b}");
+}
