@@ -264,6 +264,8 @@ pub struct Snapshot {
     pub initialized: bool,
     /// Whether a step was taken (the initial acceleration is then final).
     pub stepped: bool,
+    /// Length of the last internal dynamic step.
+    pub last_step: f64,
     pub last_iterations: usize,
     pub nodes: Vec<NodeState>,
     pub points: Vec<PointState>,
@@ -317,6 +319,8 @@ pub struct Simulation {
     reactions: Vec<Option<(Vec3, Vec3)>>,
     initialized: bool,
     stepped: bool,
+    /// Length of the last internal dynamic step (0 before the first).
+    last_step: f64,
     last_iterations: usize,
     work: Workspace,
 }
@@ -425,6 +429,7 @@ impl Simulation {
             static_loads: Vec::new(),
             initialized: false,
             stepped: false,
+            last_step: 0.0,
             last_iterations: 0,
             work,
         })
@@ -551,11 +556,15 @@ impl Simulation {
         // a0 consistent with the loads of the first step, however they were set before it
         self.initialize().map_err(fail)?;
         let mut stats = StepStats::default();
-        self.last_iterations = 0;
-        if duration <= NEGLIGIBLE_STEP * max_step {
+        let previous_iterations = self.last_iterations;
+        // negligible against the requested step, or against the last step taken (a host's
+        // closing 1e-13 s step with max_step equal to it)
+        if duration <= NEGLIGIBLE_STEP * max_step.max(self.last_step) {
+            self.last_iterations = 0;
             self.time = t0 + duration;
             return Ok(stats);
         }
+        self.last_iterations = 0;
         let n = ((duration / max_step) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
         let h = duration / n as f64;
         for k in 0..n {
@@ -565,7 +574,8 @@ impl Simulation {
             match self.step_robust(h_k, 0, &mut stats) {
                 Ok(()) => {}
                 Err(error) => {
-                    self.last_iterations = stats.iterations;
+                    // a rejected first step leaves the whole state (this count included) as it was
+                    self.last_iterations = if k == 0 { previous_iterations } else { stats.iterations };
                     return Err(AdvanceError { last_successful_time: self.time, error });
                 }
             }
@@ -668,6 +678,7 @@ impl Simulation {
             Ok(()) => {
                 stats.steps += 1;
                 self.stepped = true;
+                self.last_step = h;
                 self.time = saved.2 + h;
                 Ok(())
             }
@@ -798,9 +809,9 @@ impl Simulation {
                 let (mut du, mut uu) = ([0.0f64; 2], [0.0f64; 2]);
                 for (i, d) in w.dof.iter().enumerate() {
                     if let Some(d) = d {
-                        for k in 0..6 {
-                            du[k / 3] = du[k / 3].max(w.rhs[d + k].abs());
-                            uu[k / 3] = uu[k / 3].max(w.u[6 * i + k].abs());
+                        for k in 0..2 {
+                            du[k] = du[k].max(Vec3::from_row_slice(&w.rhs[d + 3 * k..d + 3 * k + 3]).norm());
+                            uu[k] = uu[k].max(Vec3::from_row_slice(&w.u[6 * i + 3 * k..6 * i + 3 * k + 3]).norm());
                         }
                     }
                 }
@@ -953,9 +964,10 @@ impl Simulation {
                         let ft = na * f[2][i] + da * f[3][i];
                         re[6 * a + i] += fr;
                         re[6 * a + 3 + i] += ft;
-                        w.mag[6 * e.nodes[a] + i] += (na * f[0][i]).abs() + (da * f[1][i]).abs();
-                        w.mag[6 * e.nodes[a] + 3 + i] += (na * f[2][i]).abs() + (da * f[3][i]).abs();
                     }
+                    let nd = 6 * e.nodes[a];
+                    w.mag[nd] += (f[0] * na).norm() + (f[1] * da).norm();
+                    w.mag[nd + 3] += (f[2] * na).norm() + (f[3] * da).norm();
                 }
                 if tangent {
                     // K_ab = G_a^T D G_b with G = [[N,0],[N',0],[0,N],[0,N']] (3x3 blocks).
@@ -1051,9 +1063,9 @@ impl Simulation {
             for i in 0..3 {
                 w.res[6 * node + i] -= fr[i].re();
                 w.res[6 * node + 3 + i] -= mr[i].re();
-                w.mag[6 * node + i] += fr[i].re().abs();
-                w.mag[6 * node + 3 + i] += mr[i].re().abs();
             }
+            w.mag[6 * node] += Vec3::new(fr[0].re(), fr[1].re(), fr[2].re()).norm();
+            w.mag[6 * node + 3] += Vec3::new(mr[0].re(), mr[1].re(), mr[2].re()).norm();
             if tangent {
                 for i in 0..3 {
                     for j in 0..3 {
@@ -1077,15 +1089,13 @@ impl Simulation {
                 sr = sr.max(w.mag[6 * i + 3 + k]);
             }
             if d.is_some() {
-                for k in 0..3 {
-                    let x = w.res[6 * i + k];
-                    let y = w.res[6 * i + 3 + k];
-                    if !x.is_finite() || !y.is_finite() {
-                        return f64::NAN;
-                    }
-                    rt = rt.max(x.abs());
-                    rr = rr.max(y.abs());
+                let x = Vec3::from_row_slice(&w.res[6 * i..6 * i + 3]).norm();
+                let y = Vec3::from_row_slice(&w.res[6 * i + 3..6 * i + 6]).norm();
+                if !x.is_finite() || !y.is_finite() {
+                    return f64::NAN;
                 }
+                rt = rt.max(x);
+                rr = rr.max(y);
             }
         }
         // A kind of residual with no real load (no axial or shear force in pure bending) has
@@ -1479,6 +1489,7 @@ impl Simulation {
             time: self.time,
             initialized: self.initialized,
             stepped: self.stepped,
+            last_step: self.last_step,
             last_iterations: self.last_iterations,
             nodes: self.nodes.clone(),
             points: self.points.clone(),
@@ -1519,6 +1530,7 @@ impl Simulation {
         self.time = s.time;
         self.initialized = s.initialized;
         self.stepped = s.stepped;
+        self.last_step = s.last_step;
         self.last_iterations = s.last_iterations;
         self.nodes = s.nodes.clone();
         self.points = s.points.clone();
