@@ -131,10 +131,15 @@ pub fn point_residual<T: Real>(d: &PointData, kind: StepKind, h: f64, u: &[Vecto
 /// Residual vectors and their Jacobian `jac[i][j] = d f_i / d u_j` (12 x 12, f and u
 /// flattened as four 3-vectors).
 pub fn point_residual_and_tangent(d: &PointData, kind: StepKind, h: f64, u: &[Vec3; 4]) -> ([Vec3; 4], [[f64; 12]; 12]) {
-    let mut ud: [Vector3<Dual<12>>; 4] = [Vector3::zeros(); 4];
-    for (k, uk) in u.iter().enumerate() {
+    // v̄ enters only the translational inertia f0, linearly: its column is written by hand and
+    // the dual numbers carry the 9 directions of (v̄', Ω̄, Ω̄').
+    let mut ud: [Vector3<Dual<9>>; 4] = [Vector3::zeros(); 4];
+    for i in 0..3 {
+        ud[0][i] = Dual::constant(u[0][i]);
+    }
+    for (k, uk) in u.iter().enumerate().skip(1) {
         for i in 0..3 {
-            ud[k][i] = Dual::variable(uk[i], 3 * k + i);
+            ud[k][i] = Dual::variable(uk[i], 3 * (k - 1) + i);
         }
     }
     let f = point_residual(d, kind, h, &ud);
@@ -143,8 +148,16 @@ pub fn point_residual_and_tangent(d: &PointData, kind: StepKind, h: f64, u: &[Ve
     for k in 0..4 {
         for i in 0..3 {
             val[k][i] = f[k][i].re;
-            jac[3 * k + i] = f[k][i].eps;
+            jac[3 * k + i][3..].copy_from_slice(&f[k][i].eps);
         }
+    }
+    let dv = match kind {
+        StepKind::Midpoint => 2.0 * d.rho_a,
+        StepKind::BetaGamma { beta, gamma } => d.rho_a / (beta * gamma * h),
+        StepKind::Static => 0.0,
+    };
+    for (i, row) in jac.iter_mut().enumerate().take(3) {
+        row[i] = dv;
     }
     (val, jac)
 }

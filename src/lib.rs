@@ -1,5 +1,6 @@
 //! quatbeam: geometrically exact 3D beams in the velocity-based quaternion formulation.
 pub mod element;
+pub mod fmi;
 pub mod linsolve;
 pub mod math;
 pub mod model;

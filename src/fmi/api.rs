@@ -1,0 +1,849 @@
+//! The exported FMI 2.0 co-simulation C API: all 34 functions of `fmi2Functions.h`.
+//!
+//! Each export is a few lines around [`call`], the one boundary that checks the component
+//! pointer, the call state (the mask table of `state.rs`), runs the body inside
+//! `catch_unwind`, and turns a [`Failure`] into its status and a log message prefixed with
+//! the function name. Pointers become slices and references only through `ffi.rs`.
+//!
+//! # Safety (all exports)
+//! The FMI 2.0 calling contract: `c` is NULL or a component returned by [`fmi2Instantiate`]
+//! and not yet freed, used by one thread at a time; every non-NULL array argument has the
+//! announced number of elements; every non-NULL string is NUL-terminated; FMU states are
+//! NULL or were made by this FMU and not yet freed.
+
+#![allow(non_snake_case)] // the names and parameters are those of fmi2Functions.h
+
+use super::ffi::*;
+use super::instance::{Core, Failure, Outcome, Value};
+use super::logger::{c_string, Logger};
+use super::scene::Binding;
+use super::serialize;
+use super::state::{Func, State};
+use super::variables::{lookup, Kind, GUID, MODEL_IDENTIFIER, VARIABLES};
+use std::ffi::CString;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::PathBuf;
+use std::ptr::null_mut;
+
+/// One FMU instance (the `fmi2Component` behind the opaque pointer).
+pub struct Instance {
+    logger: Logger,
+    binding: Binding,
+    core: Core,
+    /// Strings handed out by fmi2GetString, kept alive until the next fmi2GetString.
+    strings: Vec<CString>,
+    /// `resources/` of the unzipped FMU, if the host said where it is (unused so far).
+    #[allow(dead_code)]
+    resources: Option<PathBuf>,
+}
+
+// The instance may move between threads between calls (containers step members from worker
+// threads); nothing in it is tied to a thread.
+const _: fn() = || {
+    fn assert_send<T: Send>() {}
+    assert_send::<Instance>();
+};
+
+/// An FMU state (fmi2FMUstate points to one).
+#[repr(C)]
+struct FmuState {
+    /// Guards against a pointer that is not a quatbeam FMU state (best effort).
+    tag: u64,
+    core: Core,
+}
+
+const STATE_TAG: u64 = 0x5142_464d_5553_5431; // "QBFMUST1"
+
+fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| (*s).to_owned())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".to_owned())
+}
+
+/// The boundary every instance-bound export goes through.
+fn call(c: fmi2Component, func: Func, body: impl FnOnce(&mut Instance) -> Outcome<fmi2Status>) -> fmi2Status {
+    if c.is_null() {
+        return fmi2Status::fmi2Error;
+    }
+    // SAFETY: a non-NULL component comes from fmi2Instantiate (Box::into_raw) and is valid
+    // until fmi2FreeInstance; the host calls one instance from one thread at a time.
+    let inst = unsafe { &mut *c.cast::<Instance>() };
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        if !func.allowed_in(inst.core.state) {
+            return Err(Failure::error("Illegal call sequence."));
+        }
+        body(inst)
+    }));
+    match result {
+        Ok(Ok(status)) => status,
+        Ok(Err(failure)) => {
+            inst.logger.status(failure.status, &format!("{}: {}", func.name(), failure.message));
+            failure.status
+        }
+        Err(payload) => {
+            inst.core.state = State::Error;
+            inst.logger.status(
+                fmi2Status::fmi2Error,
+                &format!(
+                    "{}: internal error (panic: {}); the instance accepts only fmi2Reset, fmi2SetFMUstate, fmi2Get* and fmi2FreeInstance now",
+                    func.name(),
+                    panic_message(payload.as_ref())
+                ),
+            );
+            fmi2Status::fmi2Error
+        }
+    }
+}
+
+fn ptr_err(e: PointerError) -> Failure {
+    Failure::error(e.to_string())
+}
+
+/// Logs a call under `logCalls` (the message is built only if that category is on).
+fn trace(inst: &Instance, f: impl FnOnce() -> String) {
+    if inst.logger.enabled("logCalls") {
+        inst.logger.log(fmi2Status::fmi2OK, "logCalls", &f());
+    }
+}
+
+fn index(kind: Kind, vr: fmi2ValueReference) -> Outcome<usize> {
+    lookup(kind, vr)
+        .ok_or_else(|| Failure::error(format!("unknown value reference {vr}: no {} variable has it", kind.name())))
+}
+
+/// The file-system path of a `resourceLocation` URI (`file:///p`, `file:/p`,
+/// `file://localhost/p`, or a plain path; percent-escapes decoded).
+pub fn resource_path(uri: &str) -> Option<PathBuf> {
+    let rest = if let Some(r) = uri.strip_prefix("file://") {
+        let r = r.strip_prefix("localhost").unwrap_or(r);
+        if r.starts_with('/') { r } else { return None }
+    } else if let Some(r) = uri.strip_prefix("file:") {
+        r
+    } else if uri.contains("://") {
+        return None;
+    } else {
+        uri
+    };
+    let bytes = rest.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i] == b'%' {
+            // A '%' must start a complete two-digit escape.
+            let hex = std::str::from_utf8(bytes.get(i + 1..i + 3)?).ok()?;
+            out.push(u8::from_str_radix(hex, 16).ok()?);
+            i += 3;
+        } else {
+            out.push(bytes[i]);
+            i += 1;
+        }
+    }
+    let path = String::from_utf8(out).ok()?;
+    (!path.is_empty()).then(|| PathBuf::from(path))
+}
+
+// ------------------------------------------------------------------ no instance
+
+/// `fmi2GetTypesPlatform`: "default".
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const fmi2Char {
+    c"default".as_ptr()
+}
+
+/// `fmi2GetVersion`: "2.0".
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> *const fmi2Char {
+    c"2.0".as_ptr()
+}
+
+/// `fmi2Instantiate`: checks the type and GUID, copies the name; NULL on refusal (logged).
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instanceName: fmi2String,
+    fmuType: fmi2Type,
+    fmuGUID: fmi2String,
+    fmuResourceLocation: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
+    let result = catch_unwind(|| {
+        if functions.is_null() || !functions.is_aligned() {
+            return null_mut();
+        }
+        // SAFETY: checked non-NULL and aligned; the host owns the struct for the call.
+        let f = unsafe { *functions };
+        // SAFETY (the three strings): NULL or NUL-terminated, per the contract.
+        let name = unsafe { string(instanceName, "instanceName") };
+        let logger = Logger::new(f.logger, f.componentEnvironment, name.as_deref().unwrap_or("?"), loggingOn != 0);
+        let refuse = |msg: String| {
+            logger.status(fmi2Status::fmi2Error, &format!("fmi2Instantiate: {msg}"));
+            null_mut()
+        };
+        if let Err(e) = name {
+            return refuse(e.to_string());
+        }
+        if fmuType != fmi2CoSimulation {
+            return refuse(format!(
+                "fmuType = {fmuType} is not supported: {MODEL_IDENTIFIER} implements co-simulation only (fmi2CoSimulation = 1)"
+            ));
+        }
+        let guid = match unsafe { string(fmuGUID, "fmuGUID") } {
+            Ok(g) => g,
+            Err(e) => return refuse(e.to_string()),
+        };
+        if guid != GUID {
+            return refuse(format!(
+                "fmuGUID {guid} does not match this binary's {GUID}: the modelDescription.xml and the binary come from different builds"
+            ));
+        }
+        let resources = unsafe { string(fmuResourceLocation, "fmuResourceLocation") }.ok().and_then(|s| resource_path(&s));
+        let binding = match Binding::resolve() {
+            Ok(b) => b,
+            Err(e) => return refuse(format!("the interface cannot be bound to the model: {e}")),
+        };
+        let inst = Box::new(Instance { logger, binding, core: Core::new(), strings: Vec::new(), resources });
+        trace(&inst, || format!("fmi2Instantiate: resources at {:?}", inst.resources));
+        Box::into_raw(inst).cast()
+    });
+    result.unwrap_or(null_mut())
+}
+
+/// `fmi2FreeInstance`.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    let _ = catch_unwind(|| {
+        // SAFETY: made by Box::into_raw in fmi2Instantiate; the host frees it once.
+        drop(unsafe { Box::from_raw(c.cast::<Instance>()) });
+    });
+}
+
+// ------------------------------------------------------------------ set-up and phases
+
+/// `fmi2SetDebugLogging`.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    loggingOn: fmi2Boolean,
+    nCategories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    call(c, Func::SetDebugLogging, |inst| {
+        let cats = unsafe { slice(categories, nCategories, "categories") }.map_err(ptr_err)?;
+        let names = cats
+            .iter()
+            .map(|&p| unsafe { string(p, "categories[i]") })
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(ptr_err)?;
+        inst.logger.set_categories(loggingOn != 0, &names).map_err(Failure::error)?;
+        Ok(fmi2Status::fmi2OK)
+    })
+}
+
+/// `fmi2SetupExperiment`.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    toleranceDefined: fmi2Boolean,
+    tolerance: fmi2Real,
+    startTime: fmi2Real,
+    stopTimeDefined: fmi2Boolean,
+    stopTime: fmi2Real,
+) -> fmi2Status {
+    call(c, Func::SetupExperiment, |inst| {
+        let note = inst.core.setup_experiment(
+            (toleranceDefined != 0).then_some(tolerance),
+            startTime,
+            (stopTimeDefined != 0).then_some(stopTime),
+        )?;
+        trace(inst, || format!("fmi2SetupExperiment: {note}"));
+        Ok(fmi2Status::fmi2OK)
+    })
+}
+
+/// `fmi2EnterInitializationMode`.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    call(c, Func::EnterInitializationMode, |inst| {
+        inst.core.enter_initialization();
+        Ok(fmi2Status::fmi2OK)
+    })
+}
+
+/// `fmi2ExitInitializationMode`: validates the parameters, builds the model, computes the
+/// initial state. On a refused parameter the instance stays in initialisation mode.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    call(c, Func::ExitInitializationMode, |inst| {
+        inst.core.exit_initialization(&inst.binding)?;
+        trace(inst, || format!("fmi2ExitInitializationMode: model built, t = {}", inst.core.time));
+        Ok(fmi2Status::fmi2OK)
+    })
+}
+
+/// `fmi2Terminate`.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    call(c, Func::Terminate, |inst| {
+        inst.core.state = State::Terminated;
+        Ok(fmi2Status::fmi2OK)
+    })
+}
+
+/// `fmi2Reset`: back to the instantiated state with every start value.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    call(c, Func::Reset, |inst| {
+        inst.core = Core::new();
+        inst.strings.clear();
+        Ok(fmi2Status::fmi2OK)
+    })
+}
+
+// ------------------------------------------------------------------ getters and setters
+
+fn get_values<T>(
+    inst: &mut Instance,
+    kind: Kind,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+    mut convert: impl FnMut(&mut Instance, Value) -> T,
+) -> Outcome<fmi2Status> {
+    // SAFETY: arrays of nvr elements per the contract, checked for NULL.
+    let vrs = unsafe { slice(vr, nvr, "vr") }.map_err(ptr_err)?;
+    let out = unsafe { slice_mut(value, nvr, "value") }.map_err(ptr_err)?;
+    for (k, &r) in vrs.iter().enumerate() {
+        let i = index(kind, r)?;
+        let v = inst.core.get(&inst.binding, i)?;
+        out[k] = convert(inst, v);
+    }
+    Ok(fmi2Status::fmi2OK)
+}
+
+fn set_values<T: Copy>(
+    inst: &mut Instance,
+    kind: Kind,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+    convert: impl Fn(T) -> Outcome<Value>,
+) -> Outcome<fmi2Status> {
+    // SAFETY: arrays of nvr elements per the contract, checked for NULL.
+    let vrs = unsafe { slice(vr, nvr, "vr") }.map_err(ptr_err)?;
+    let vals = unsafe { slice(value, nvr, "value") }.map_err(ptr_err)?;
+    let assignments = vrs
+        .iter()
+        .zip(vals)
+        .map(|(&r, &x)| Ok((index(kind, r)?, convert(x)?)))
+        .collect::<Outcome<Vec<_>>>()?;
+    trace(inst, || {
+        let list: Vec<String> = assignments.iter().map(|(i, v)| format!("{} = {v:?}", VARIABLES[*i].name)).collect();
+        format!("fmi2Set{}: {}", kind.name(), list.join(", "))
+    });
+    inst.core.set(assignments)?;
+    Ok(fmi2Status::fmi2OK)
+}
+
+/// `fmi2GetReal`.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    call(c, Func::GetReal, |inst| {
+        get_values(inst, Kind::Real, vr, nvr, value, |_, v| if let Value::Real(x) = v { x } else { f64::NAN })
+    })
+}
+
+/// `fmi2GetInteger`.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    call(c, Func::GetInteger, |inst| {
+        get_values(inst, Kind::Integer, vr, nvr, value, |_, v| if let Value::Integer(x) = v { x } else { 0 })
+    })
+}
+
+/// `fmi2GetBoolean`.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    call(c, Func::GetBoolean, |inst| {
+        get_values(inst, Kind::Boolean, vr, nvr, value, |_, v| match v {
+            Value::Boolean(true) => fmi2True,
+            _ => fmi2False,
+        })
+    })
+}
+
+/// `fmi2GetString`: the pointers stay valid until the next fmi2GetString on this instance.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    call(c, Func::GetString, |inst| {
+        inst.strings.clear();
+        get_values(inst, Kind::String, vr, nvr, value, |inst, v| {
+            let s = if let Value::String(s) = v { c_string(&s) } else { CString::default() };
+            // The CString's heap buffer does not move when the Vec grows.
+            let p = s.as_ptr();
+            inst.strings.push(s);
+            p
+        })
+    })
+}
+
+/// `fmi2SetReal`: NaN and infinity are refused; all values are checked before any is set.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    call(c, Func::SetReal, |inst| set_values(inst, Kind::Real, vr, nvr, value, |x| Ok(Value::Real(x))))
+}
+
+/// `fmi2SetInteger`.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    call(c, Func::SetInteger, |inst| set_values(inst, Kind::Integer, vr, nvr, value, |x| Ok(Value::Integer(x))))
+}
+
+/// `fmi2SetBoolean`.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    call(c, Func::SetBoolean, |inst| set_values(inst, Kind::Boolean, vr, nvr, value, |x| Ok(Value::Boolean(x != 0))))
+}
+
+/// `fmi2SetString`.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    call(c, Func::SetString, |inst| {
+        set_values(inst, Kind::String, vr, nvr, value, |p| {
+            // SAFETY: NULL or NUL-terminated per the contract.
+            Ok(Value::String(unsafe { string(p, "value[i]") }.map_err(ptr_err)?))
+        })
+    })
+}
+
+// ------------------------------------------------------------------ FMU state
+
+/// The FMU state behind a pointer, checked for NULL and the tag.
+///
+/// # Safety
+/// `s` is NULL or a pointer made by this FMU's fmi2GetFMUstate / fmi2DeSerializeFMUstate.
+unsafe fn fmu_state<'a>(s: fmi2FMUstate) -> Outcome<&'a mut FmuState> {
+    if s.is_null() {
+        return Err(Failure::error("argument FMUstate is NULL"));
+    }
+    // SAFETY: per the contract a state made by Box::into_raw below, valid until freed.
+    let state = unsafe { &mut *s.cast::<FmuState>() };
+    if state.tag != STATE_TAG {
+        return Err(Failure::error("argument FMUstate is not an FMU state of this FMU"));
+    }
+    Ok(state)
+}
+
+/// Stores `core` into `*slot`: a new state if `*slot` is NULL, else into the given one.
+///
+/// # Safety
+/// `*slot` is NULL or an FMU state of this FMU.
+unsafe fn store_state(slot: &mut fmi2FMUstate, core: Core) -> Outcome<()> {
+    if slot.is_null() {
+        *slot = Box::into_raw(Box::new(FmuState { tag: STATE_TAG, core })).cast();
+    } else {
+        unsafe { fmu_state(*slot) }?.core = core;
+    }
+    Ok(())
+}
+
+/// `fmi2GetFMUstate`: a deep copy of the instance (simulation and FMI-side data).
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    call(c, Func::GetFMUstate, |inst| {
+        let slot = unsafe { out(FMUstate, "FMUstate") }.map_err(ptr_err)?;
+        unsafe { store_state(slot, inst.core.clone()) }?;
+        Ok(fmi2Status::fmi2OK)
+    })
+}
+
+/// `fmi2SetFMUstate`: the instance becomes the stored state (including its call state).
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    call(c, Func::SetFMUstate, |inst| {
+        inst.core = unsafe { fmu_state(FMUstate) }?.core.clone();
+        Ok(fmi2Status::fmi2OK)
+    })
+}
+
+/// `fmi2FreeFMUstate`: frees `*FMUstate` and sets it to NULL (NULL is a no-op).
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    call(c, Func::FreeFMUstate, |_| {
+        let slot = unsafe { out(FMUstate, "FMUstate") }.map_err(ptr_err)?;
+        if slot.is_null() {
+            return Ok(fmi2Status::fmi2OK);
+        }
+        unsafe { fmu_state(*slot) }?;
+        // SAFETY: checked to be one of our boxed states; the host frees it once.
+        drop(unsafe { Box::from_raw(slot.cast::<FmuState>()) });
+        *slot = null_mut();
+        Ok(fmi2Status::fmi2OK)
+    })
+}
+
+/// `fmi2SerializedFMUstateSize`.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+    call(c, Func::SerializedFMUstateSize, |_| {
+        let state = unsafe { fmu_state(FMUstate) }?;
+        let size = unsafe { out(size, "size") }.map_err(ptr_err)?;
+        *size = serialize::encode(&state.core).len();
+        Ok(fmi2Status::fmi2OK)
+    })
+}
+
+/// `fmi2SerializeFMUstate`.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    call(c, Func::SerializeFMUstate, |_| {
+        let state = unsafe { fmu_state(FMUstate) }?;
+        let bytes = serialize::encode(&state.core);
+        if size < bytes.len() {
+            return Err(Failure::error(format!(
+                "size = {size} is too small: the state needs {} bytes (fmi2SerializedFMUstateSize)",
+                bytes.len()
+            )));
+        }
+        let buf = unsafe { slice_mut(serializedState.cast::<u8>(), size, "serializedState") }.map_err(ptr_err)?;
+        buf[..bytes.len()].copy_from_slice(&bytes);
+        Ok(fmi2Status::fmi2OK)
+    })
+}
+
+/// `fmi2DeSerializeFMUstate`: corrupted or truncated input is refused, nothing changes.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    call(c, Func::DeSerializeFMUstate, |inst| {
+        let bytes = unsafe { slice(serializedState.cast::<u8>(), size, "serializedState") }.map_err(ptr_err)?;
+        let slot = unsafe { out(FMUstate, "FMUstate") }.map_err(ptr_err)?;
+        let core = serialize::decode(bytes, &inst.binding)
+            .map_err(|e| Failure::error(format!("the serialized state ({size} bytes) is refused: {e}")))?;
+        unsafe { store_state(slot, core) }?;
+        Ok(fmi2Status::fmi2OK)
+    })
+}
+
+// ------------------------------------------------------------------ derivatives
+
+/// `fmi2GetDirectionalDerivative`: not provided (providesDirectionalDerivative = false).
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _vUnknown_ref: *const fmi2ValueReference,
+    _nUnknown: usize,
+    _vKnown_ref: *const fmi2ValueReference,
+    _nKnown: usize,
+    _dvKnown: *const fmi2Real,
+    _dvUnknown: *mut fmi2Real,
+) -> fmi2Status {
+    call(c, Func::GetDirectionalDerivative, |_| {
+        Err(Failure::error("not provided by this FMU (providesDirectionalDerivative = \"false\")"))
+    })
+}
+
+/// `fmi2SetRealInputDerivatives`: first derivatives of Real inputs for the next step.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    call(c, Func::SetRealInputDerivatives, |inst| {
+        let vrs = unsafe { slice(vr, nvr, "vr") }.map_err(ptr_err)?;
+        let orders = unsafe { slice(order, nvr, "order") }.map_err(ptr_err)?;
+        let values = unsafe { slice(value, nvr, "value") }.map_err(ptr_err)?;
+        let slopes = vrs
+            .iter()
+            .zip(orders)
+            .zip(values)
+            .map(|((&r, &o), &d)| Ok((index(Kind::Real, r)?, o, d)))
+            .collect::<Outcome<Vec<_>>>()?;
+        inst.core.set_slopes(slopes)?;
+        Ok(fmi2Status::fmi2OK)
+    })
+}
+
+/// `fmi2GetRealOutputDerivatives`: not provided (maxOutputDerivativeOrder = 0).
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    call(c, Func::GetRealOutputDerivatives, |_| {
+        Err(Failure::error("output derivatives are not provided (maxOutputDerivativeOrder = \"0\")"))
+    })
+}
+
+// ------------------------------------------------------------------ stepping
+
+/// `fmi2DoStep`: internal steps of at most `maxStep` landing exactly on t + h; fmi2Discard
+/// (state at the last completed internal step, fmi2Terminated = true) if the solver fails.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    currentCommunicationPoint: fmi2Real,
+    communicationStepSize: fmi2Real,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+) -> fmi2Status {
+    call(c, Func::DoStep, |inst| {
+        let summary = inst.core.do_step(&inst.binding, currentCommunicationPoint, communicationStepSize)?;
+        if inst.logger.enabled("logSolver") {
+            inst.logger.log(fmi2Status::fmi2OK, "logSolver", &format!("fmi2DoStep: {summary}"));
+        }
+        Ok(fmi2Status::fmi2OK)
+    })
+}
+
+/// `fmi2CancelStep`: fmi2DoStep never returns fmi2Pending, so there is nothing to cancel.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    call(c, Func::CancelStep, |_| Err(Failure::error("no asynchronous step is running")))
+}
+
+/// `fmi2GetStatus`: nothing to report (no asynchronous steps).
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+    call(c, Func::GetStatus, |_| {
+        let _ = unsafe { out(value, "value") }.map_err(ptr_err)?;
+        Err(Failure::error(format!(
+            "status kind {s} is not available: fmi2DoStep never returns fmi2Pending (use fmi2GetRealStatus / fmi2GetBooleanStatus)"
+        )))
+    })
+}
+
+/// `fmi2GetRealStatus`: fmi2LastSuccessfulTime.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+    call(c, Func::GetRealStatus, |inst| {
+        let value = unsafe { out(value, "value") }.map_err(ptr_err)?;
+        if s != fmi2LastSuccessfulTime {
+            return Err(Failure::error(format!("status kind {s} has no Real value (only fmi2LastSuccessfulTime = 2)")));
+        }
+        *value = inst.core.last_successful_time;
+        Ok(fmi2Status::fmi2OK)
+    })
+}
+
+/// `fmi2GetIntegerStatus`: no Integer status kinds exist.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
+    call(c, Func::GetIntegerStatus, |_| {
+        let _ = unsafe { out(value, "value") }.map_err(ptr_err)?;
+        Err(Failure::error(format!("status kind {s} has no Integer value")))
+    })
+}
+
+/// `fmi2GetBooleanStatus`: fmi2Terminated (true after a discarded step).
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+    call(c, Func::GetBooleanStatus, |inst| {
+        let value = unsafe { out(value, "value") }.map_err(ptr_err)?;
+        if s != fmi2Terminated {
+            return Err(Failure::error(format!("status kind {s} has no Boolean value (only fmi2Terminated = 3)")));
+        }
+        *value = if inst.core.terminated { fmi2True } else { fmi2False };
+        Ok(fmi2Status::fmi2OK)
+    })
+}
+
+/// `fmi2GetStringStatus`: no asynchronous step, so no pending status.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
+    call(c, Func::GetStringStatus, |_| {
+        let _ = unsafe { out(value, "value") }.map_err(ptr_err)?;
+        Err(Failure::error(format!(
+            "status kind {s} is not available: fmi2DoStep never returns fmi2Pending"
+        )))
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn resource_locations() {
+        assert_eq!(resource_path("file:///tmp/x%20y/resources"), Some(PathBuf::from("/tmp/x y/resources")));
+        assert_eq!(resource_path("file:/tmp/r"), Some(PathBuf::from("/tmp/r")));
+        assert_eq!(resource_path("file://localhost/tmp/r"), Some(PathBuf::from("/tmp/r")));
+        assert_eq!(resource_path("/tmp/r"), Some(PathBuf::from("/tmp/r")));
+        assert_eq!(resource_path("http://example/r"), None);
+        assert_eq!(resource_path("file:///bad%zz"), None);
+        assert_eq!(resource_path("file:///trunc%2"), None);
+    }
+
+    #[test]
+    fn the_boundary_catches_panics() {
+        let mut inst = Instance {
+            logger: Logger::new(None, null_mut(), "t", false),
+            binding: Binding::resolve().expect("binding"),
+            core: Core::new(),
+            strings: Vec::new(),
+            resources: None,
+        };
+        let c: fmi2Component = (&mut inst as *mut Instance).cast();
+        let status = call(c, Func::Reset, |_| panic!("boom"));
+        assert_eq!(status, fmi2Status::fmi2Error);
+        assert_eq!(inst.core.state, State::Error);
+        // Reset is allowed from the error state and recovers.
+        assert_eq!(unsafe { fmi2Reset(c) }, fmi2Status::fmi2OK);
+        assert_eq!(inst.core.state, State::Instantiated);
+    }
+}

@@ -1,0 +1,391 @@
+//! Byte format of fmi2SerializeFMUstate.
+//!
+//! ```text
+//! magic "QBFMUST\0" | format u32 | payload length u64 | payload | FNV-1a-64 of all before
+//! payload: guid | state | times and flags | variable values (tagged) | input slopes |
+//!          has model u8 [ | simulation snapshot ]
+//! ```
+//! Little endian throughout. Decoding checks magic, version, length, checksum and the guid
+//! before it reads the payload with bounds checks; the simulation is rebuilt from the
+//! serialised parameters and the snapshot restored into it, so a state that does not fit is
+//! refused. Nothing of the decoding instance is touched until everything succeeded.
+
+use super::instance::{Core, Value};
+use super::scene::{Binding, Params, Running, SceneParameters};
+use super::state::State;
+use super::variables::{Kind, GUID, VARIABLES};
+use crate::math::{Quat, Vec3};
+use crate::simulation::{Drive, NodeState, PointLoad, PointState, Snapshot};
+
+const MAGIC: &[u8; 8] = b"QBFMUST\0";
+const FORMAT: u32 = 1;
+const HEADER: usize = 8 + 4 + 8;
+
+fn fnv1a_64(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf29ce484222325_u64, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x100000001b3))
+}
+
+#[derive(Default)]
+struct Writer(Vec<u8>);
+
+impl Writer {
+    fn u8(&mut self, x: u8) {
+        self.0.push(x);
+    }
+    fn bool(&mut self, x: bool) {
+        self.u8(u8::from(x));
+    }
+    fn u32(&mut self, x: u32) {
+        self.0.extend_from_slice(&x.to_le_bytes());
+    }
+    fn u64(&mut self, x: u64) {
+        self.0.extend_from_slice(&x.to_le_bytes());
+    }
+    fn len(&mut self, n: usize) {
+        self.u64(n as u64);
+    }
+    fn f64(&mut self, x: f64) {
+        self.0.extend_from_slice(&x.to_le_bytes());
+    }
+    fn i32(&mut self, x: i32) {
+        self.0.extend_from_slice(&x.to_le_bytes());
+    }
+    fn str(&mut self, s: &str) {
+        self.len(s.len());
+        self.0.extend_from_slice(s.as_bytes());
+    }
+    fn vec3(&mut self, v: &Vec3) {
+        v.iter().for_each(|x| self.f64(*x));
+    }
+    fn quat(&mut self, q: &Quat) {
+        [q.w, q.i, q.j, q.k].iter().for_each(|x| self.f64(*x));
+    }
+}
+
+struct Reader<'a> {
+    bytes: &'a [u8],
+    at: usize,
+}
+
+type R<T> = Result<T, String>;
+
+impl<'a> Reader<'a> {
+    fn take(&mut self, n: usize) -> R<&'a [u8]> {
+        let end = self.at.checked_add(n).filter(|&e| e <= self.bytes.len()).ok_or_else(|| {
+            format!("truncated: {n} bytes needed at offset {}, {} available", self.at, self.bytes.len() - self.at)
+        })?;
+        let s = &self.bytes[self.at..end];
+        self.at = end;
+        Ok(s)
+    }
+    fn array<const N: usize>(&mut self) -> R<[u8; N]> {
+        let mut a = [0u8; N];
+        a.copy_from_slice(self.take(N)?);
+        Ok(a)
+    }
+    fn u8(&mut self) -> R<u8> {
+        Ok(self.take(1)?[0])
+    }
+    fn bool(&mut self) -> R<bool> {
+        match self.u8()? {
+            0 => Ok(false),
+            1 => Ok(true),
+            b => Err(format!("invalid boolean byte {b} at offset {}", self.at - 1)),
+        }
+    }
+    fn u32(&mut self) -> R<u32> {
+        Ok(u32::from_le_bytes(self.array()?))
+    }
+    fn u64(&mut self) -> R<u64> {
+        Ok(u64::from_le_bytes(self.array()?))
+    }
+    /// A count, bounded by the bytes left (each element takes at least `min_size` bytes).
+    fn len(&mut self, min_size: usize) -> R<usize> {
+        let n = self.u64()?;
+        let left = (self.bytes.len() - self.at) as u64;
+        if n.saturating_mul(min_size.max(1) as u64) > left {
+            return Err(format!("count {n} at offset {} exceeds the data", self.at - 8));
+        }
+        Ok(n as usize)
+    }
+    fn f64(&mut self) -> R<f64> {
+        Ok(f64::from_le_bytes(self.array()?))
+    }
+    fn i32(&mut self) -> R<i32> {
+        Ok(i32::from_le_bytes(self.array()?))
+    }
+    fn str(&mut self) -> R<String> {
+        let n = self.len(1)?;
+        String::from_utf8(self.take(n)?.to_vec()).map_err(|_| "invalid UTF-8 in a string".to_owned())
+    }
+    fn vec3(&mut self) -> R<Vec3> {
+        Ok(Vec3::new(self.f64()?, self.f64()?, self.f64()?))
+    }
+    fn quat(&mut self) -> R<Quat> {
+        Ok(Quat::new(self.f64()?, self.f64()?, self.f64()?, self.f64()?))
+    }
+}
+
+fn state_code(s: State) -> u8 {
+    match s {
+        State::Instantiated => 0,
+        State::InitializationMode => 1,
+        State::StepComplete => 2,
+        State::StepInProgress => 3,
+        State::StepFailed => 4,
+        State::StepCanceled => 5,
+        State::Terminated => 6,
+        State::Error => 7,
+    }
+}
+
+fn state_from(c: u8) -> R<State> {
+    Ok(match c {
+        0 => State::Instantiated,
+        1 => State::InitializationMode,
+        2 => State::StepComplete,
+        3 => State::StepInProgress,
+        4 => State::StepFailed,
+        5 => State::StepCanceled,
+        6 => State::Terminated,
+        7 => State::Error,
+        _ => return Err(format!("invalid state code {c}")),
+    })
+}
+
+fn write_snapshot(w: &mut Writer, s: &Snapshot) {
+    // Exhaustive destructuring: a new Snapshot field fails to compile here, not silently.
+    let Snapshot { time, initialized, stepped, last_step, last_iterations, nodes, points, loads, drives, static_loads, reactions } = s;
+    w.f64(*time);
+    w.bool(*initialized);
+    w.bool(*stepped);
+    w.f64(*last_step);
+    w.len(*last_iterations);
+    w.len(nodes.len());
+    for NodeState { r, q, v, a, omega, alpha } in nodes {
+        w.vec3(r);
+        w.quat(q);
+        w.vec3(v);
+        w.vec3(a);
+        w.vec3(omega);
+        w.vec3(alpha);
+    }
+    w.len(points.len());
+    for PointState { q, dr, gamma, kappa } in points {
+        w.quat(q);
+        w.vec3(dr);
+        w.vec3(gamma);
+        w.vec3(kappa);
+    }
+    w.len(loads.len());
+    for PointLoad { node, follower, force, moment, force_rate, moment_rate, t_set } in loads {
+        w.len(*node);
+        w.bool(*follower);
+        [force, moment, force_rate, moment_rate].iter().for_each(|v| w.vec3(v));
+        w.f64(*t_set);
+    }
+    w.len(drives.len());
+    for d in drives {
+        w.bool(d.is_some());
+        if let Some(Drive { velocity, angular_velocity, velocity_rate, angular_rate, t_set }) = d {
+            [velocity, angular_velocity, velocity_rate, angular_rate].iter().for_each(|v| w.vec3(v));
+            w.f64(*t_set);
+        }
+    }
+    w.len(static_loads.len());
+    for (f, m) in static_loads {
+        w.vec3(f);
+        w.vec3(m);
+    }
+    w.len(reactions.len());
+    for r in reactions {
+        w.bool(r.is_some());
+        if let Some((f, m)) = r {
+            w.vec3(f);
+            w.vec3(m);
+        }
+    }
+}
+
+fn read_snapshot(r: &mut Reader) -> R<Snapshot> {
+    let time = r.f64()?;
+    let initialized = r.bool()?;
+    let stepped = r.bool()?;
+    let last_step = r.f64()?;
+    let last_iterations = r.u64()? as usize;
+    let n = r.len(16 * 8)?;
+    let mut nodes = Vec::with_capacity(n);
+    for _ in 0..n {
+        nodes.push(NodeState { r: r.vec3()?, q: r.quat()?, v: r.vec3()?, a: r.vec3()?, omega: r.vec3()?, alpha: r.vec3()? });
+    }
+    let n = r.len(13 * 8)?;
+    let mut points = Vec::with_capacity(n);
+    for _ in 0..n {
+        points.push(PointState { q: r.quat()?, dr: r.vec3()?, gamma: r.vec3()?, kappa: r.vec3()? });
+    }
+    let n = r.len(8 + 1 + 13 * 8)?;
+    let mut loads = Vec::with_capacity(n);
+    for _ in 0..n {
+        loads.push(PointLoad {
+            node: r.u64()? as usize,
+            follower: r.bool()?,
+            force: r.vec3()?,
+            moment: r.vec3()?,
+            force_rate: r.vec3()?,
+            moment_rate: r.vec3()?,
+            t_set: r.f64()?,
+        });
+    }
+    let n = r.len(1)?;
+    let mut drives = Vec::with_capacity(n);
+    for _ in 0..n {
+        drives.push(if r.bool()? {
+            Some(Drive {
+                velocity: r.vec3()?,
+                angular_velocity: r.vec3()?,
+                velocity_rate: r.vec3()?,
+                angular_rate: r.vec3()?,
+                t_set: r.f64()?,
+            })
+        } else {
+            None
+        });
+    }
+    let n = r.len(6 * 8)?;
+    let mut static_loads = Vec::with_capacity(n);
+    for _ in 0..n {
+        static_loads.push((r.vec3()?, r.vec3()?));
+    }
+    let n = r.len(1)?;
+    let mut reactions = Vec::with_capacity(n);
+    for _ in 0..n {
+        reactions.push(if r.bool()? { Some((r.vec3()?, r.vec3()?)) } else { None });
+    }
+    Ok(Snapshot { time, initialized, stepped, last_step, last_iterations, nodes, points, loads, drives, static_loads, reactions })
+}
+
+/// Encodes an FMU state.
+pub fn encode(core: &Core) -> Vec<u8> {
+    let mut p = Writer::default();
+    p.str(GUID);
+    p.u8(state_code(core.state));
+    p.f64(core.start_time);
+    p.bool(core.stop_time.is_some());
+    p.f64(core.stop_time.unwrap_or(0.0));
+    p.f64(core.time);
+    p.bool(core.model_stale);
+    p.bool(core.inputs_stale);
+    p.bool(core.terminated);
+    p.f64(core.last_successful_time);
+    p.i32(core.iterations);
+    p.len(core.values.len());
+    for v in &core.values {
+        match v {
+            Value::Real(x) => {
+                p.u8(0);
+                p.f64(*x);
+            }
+            Value::Integer(x) => {
+                p.u8(1);
+                p.i32(*x);
+            }
+            Value::Boolean(x) => {
+                p.u8(2);
+                p.bool(*x);
+            }
+            Value::String(s) => {
+                p.u8(3);
+                p.str(s);
+            }
+        }
+    }
+    p.len(core.slopes.len());
+    core.slopes.iter().for_each(|x| p.f64(*x));
+    p.bool(core.running.is_some());
+    if let Some(running) = &core.running {
+        write_snapshot(&mut p, &running.sim.snapshot());
+    }
+    let mut w = Writer::default();
+    w.0.extend_from_slice(MAGIC);
+    w.u32(FORMAT);
+    w.len(p.0.len());
+    w.0.extend_from_slice(&p.0);
+    let sum = fnv1a_64(&w.0);
+    w.u64(sum);
+    w.0
+}
+
+/// Decodes an FMU state made by [`encode`] (of this interface), rebuilding the simulation.
+pub fn decode(bytes: &[u8], binding: &Binding) -> R<Core> {
+    if bytes.len() < HEADER + 8 {
+        return Err(format!("truncated: {} bytes, a serialized state has at least {}", bytes.len(), HEADER + 8));
+    }
+    if &bytes[..8] != MAGIC {
+        return Err("not a quatbeam FMU state (wrong magic bytes)".into());
+    }
+    let mut r = Reader { bytes, at: 8 };
+    let format = r.u32()?;
+    if format != FORMAT {
+        return Err(format!("format version {format}, this FMU reads version {FORMAT}"));
+    }
+    let len = r.u64()?;
+    let expected = (HEADER as u64).saturating_add(len).saturating_add(8);
+    if expected != bytes.len() as u64 {
+        return Err(format!("length mismatch: the header announces {expected} bytes, {} were given (truncated?)", bytes.len()));
+    }
+    let body_end = bytes.len() - 8;
+    let mut tail = Reader { bytes, at: body_end };
+    let sum = tail.u64()?;
+    if sum != fnv1a_64(&bytes[..body_end]) {
+        return Err("checksum mismatch: the serialized state is corrupted".into());
+    }
+    let mut r = Reader { bytes: &bytes[..body_end], at: HEADER };
+    let guid = r.str()?;
+    if guid != GUID {
+        return Err(format!("the state belongs to another interface (guid {guid}, this FMU is {GUID})"));
+    }
+    let mut core = Core::new();
+    core.state = state_from(r.u8()?)?;
+    core.start_time = r.f64()?;
+    let has_stop = r.bool()?;
+    let stop = r.f64()?;
+    core.stop_time = has_stop.then_some(stop);
+    core.time = r.f64()?;
+    core.model_stale = r.bool()?;
+    core.inputs_stale = r.bool()?;
+    core.terminated = r.bool()?;
+    core.last_successful_time = r.f64()?;
+    core.iterations = r.i32()?;
+    let n = r.len(2)?;
+    if n != VARIABLES.len() {
+        return Err(format!("{n} variable values, the interface has {}", VARIABLES.len()));
+    }
+    for (i, v) in VARIABLES.iter().enumerate() {
+        let value = match (r.u8()?, v.kind()) {
+            (0, Kind::Real) => Value::Real(r.f64()?),
+            (1, Kind::Integer) => Value::Integer(r.i32()?),
+            (2, Kind::Boolean) => Value::Boolean(r.bool()?),
+            (3, Kind::String) => Value::String(r.str()?),
+            (tag, kind) => return Err(format!("value {i} ({}): tag {tag} does not fit type {}", v.name, kind.name())),
+        };
+        core.values[i] = value;
+    }
+    let n = r.len(8)?;
+    if n != VARIABLES.len() {
+        return Err(format!("{n} input slopes, the interface has {} variables", VARIABLES.len()));
+    }
+    for s in core.slopes.iter_mut() {
+        *s = r.f64()?;
+    }
+    if r.bool()? {
+        let snapshot = read_snapshot(&mut r)?;
+        let scene = SceneParameters::read(&Params { values: &core.values })?;
+        let mut running = Running::build(&scene, binding, core.start_time)?;
+        running.sim.restore(&snapshot).map_err(|e| e.to_string())?;
+        core.running = Some(running);
+    }
+    if r.at != r.bytes.len() {
+        return Err(format!("{} unexpected bytes after the state", r.bytes.len() - r.at));
+    }
+    Ok(core)
+}

@@ -1,0 +1,578 @@
+//! The FMU interface read from `modelDescription/modelDescription.xml`: parsing (quick-xml +
+//! serde), consistency checks, the GUID fingerprint, and the generated Rust table.
+//!
+//! Shared verbatim by the crate's `build.rs` (through `#[path]`, which turns the XML into the
+//! table that `src/fmi/` compiles in) and by `cargo xtask` (guid, packaging, documentation),
+//! so the two can never disagree about what the interface is.
+
+use serde::Deserialize;
+use std::collections::{BTreeMap, BTreeSet};
+use std::fmt::Write as _;
+
+/// Where the interface lives, relative to the workspace root.
+pub const MODEL_DESCRIPTION: &str = "modelDescription/modelDescription.xml";
+
+/// Value-reference blocks by causality: adding a variable never renumbers another.
+pub const BLOCKS: &[(&str, u32, u32)] = &[
+    ("independent", 0, 99),
+    ("parameter", 100, 199),
+    ("input", 200, 299),
+    ("output", 300, 399),
+];
+
+#[derive(Debug, Deserialize)]
+pub struct ModelDescription {
+    #[serde(rename = "@fmiVersion")]
+    pub fmi_version: String,
+    #[serde(rename = "@modelName")]
+    pub model_name: String,
+    #[serde(rename = "@guid")]
+    pub guid: String,
+    #[serde(rename = "@description", default)]
+    pub description: String,
+    #[serde(rename = "@version", default)]
+    pub version: String,
+    #[serde(rename = "CoSimulation")]
+    pub co_simulation: CoSimulation,
+    #[serde(rename = "UnitDefinitions", default)]
+    pub unit_definitions: UnitDefinitions,
+    #[serde(rename = "LogCategories", default)]
+    pub log_categories: LogCategories,
+    #[serde(rename = "DefaultExperiment")]
+    pub default_experiment: Option<DefaultExperiment>,
+    #[serde(rename = "ModelVariables")]
+    pub model_variables: ModelVariables,
+    #[serde(rename = "ModelStructure")]
+    pub model_structure: ModelStructure,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct CoSimulation {
+    #[serde(rename = "@modelIdentifier")]
+    pub model_identifier: String,
+    #[serde(rename = "@canHandleVariableCommunicationStepSize", default)]
+    pub variable_step: bool,
+    #[serde(rename = "@canInterpolateInputs", default)]
+    pub can_interpolate_inputs: bool,
+    #[serde(rename = "@maxOutputDerivativeOrder", default)]
+    pub max_output_derivative_order: u32,
+    #[serde(rename = "@canGetAndSetFMUstate", default)]
+    pub can_get_and_set_fmu_state: bool,
+    #[serde(rename = "@canSerializeFMUstate", default)]
+    pub can_serialize_fmu_state: bool,
+    #[serde(rename = "@providesDirectionalDerivative", default)]
+    pub provides_directional_derivative: bool,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess", default)]
+    pub only_once_per_process: bool,
+}
+
+#[derive(Debug, Default, Deserialize)]
+pub struct UnitDefinitions {
+    #[serde(rename = "Unit", default)]
+    pub units: Vec<Unit>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct Unit {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "BaseUnit")]
+    pub base_unit: Option<BaseUnit>,
+    #[serde(rename = "DisplayUnit", default)]
+    pub display_units: Vec<DisplayUnit>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct BaseUnit {
+    #[serde(rename = "@kg", default)]
+    pub kg: i32,
+    #[serde(rename = "@m", default)]
+    pub m: i32,
+    #[serde(rename = "@s", default)]
+    pub s: i32,
+    #[serde(rename = "@A", default)]
+    pub a: i32,
+    #[serde(rename = "@K", default)]
+    pub k: i32,
+    #[serde(rename = "@mol", default)]
+    pub mol: i32,
+    #[serde(rename = "@cd", default)]
+    pub cd: i32,
+    #[serde(rename = "@rad", default)]
+    pub rad: i32,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct DisplayUnit {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@factor", default)]
+    pub factor: Option<f64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+pub struct LogCategories {
+    #[serde(rename = "Category", default)]
+    pub categories: Vec<Category>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct Category {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@description", default)]
+    pub description: String,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct DefaultExperiment {
+    #[serde(rename = "@startTime")]
+    pub start_time: Option<f64>,
+    #[serde(rename = "@stopTime")]
+    pub stop_time: Option<f64>,
+    #[serde(rename = "@stepSize")]
+    pub step_size: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct ModelVariables {
+    #[serde(rename = "ScalarVariable", default)]
+    pub variables: Vec<ScalarVariable>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct ScalarVariable {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@valueReference")]
+    pub value_reference: u32,
+    #[serde(rename = "@description", default)]
+    pub description: String,
+    #[serde(rename = "@causality", default = "local")]
+    pub causality: String,
+    #[serde(rename = "@variability", default = "continuous")]
+    pub variability: String,
+    #[serde(rename = "@initial")]
+    pub initial: Option<String>,
+    #[serde(rename = "Real")]
+    pub real: Option<RealAttributes>,
+    #[serde(rename = "Integer")]
+    pub integer: Option<IntegerAttributes>,
+    #[serde(rename = "Boolean")]
+    pub boolean: Option<BooleanAttributes>,
+    #[serde(rename = "String")]
+    pub string: Option<StringAttributes>,
+}
+
+fn local() -> String {
+    "local".into()
+}
+fn continuous() -> String {
+    "continuous".into()
+}
+
+#[derive(Debug, Deserialize)]
+pub struct RealAttributes {
+    #[serde(rename = "@unit")]
+    pub unit: Option<String>,
+    #[serde(rename = "@displayUnit")]
+    pub display_unit: Option<String>,
+    #[serde(rename = "@start")]
+    pub start: Option<f64>,
+    #[serde(rename = "@min")]
+    pub min: Option<f64>,
+    #[serde(rename = "@max")]
+    pub max: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct IntegerAttributes {
+    #[serde(rename = "@start")]
+    pub start: Option<i32>,
+    #[serde(rename = "@min")]
+    pub min: Option<i32>,
+    #[serde(rename = "@max")]
+    pub max: Option<i32>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct BooleanAttributes {
+    #[serde(rename = "@start")]
+    pub start: Option<bool>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct StringAttributes {
+    #[serde(rename = "@start")]
+    pub start: Option<String>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+pub struct ModelStructure {
+    #[serde(rename = "Outputs", default)]
+    pub outputs: Unknowns,
+    #[serde(rename = "InitialUnknowns", default)]
+    pub initial_unknowns: Unknowns,
+}
+
+#[derive(Debug, Default, Deserialize)]
+pub struct Unknowns {
+    #[serde(rename = "Unknown", default)]
+    pub unknowns: Vec<Unknown>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct Unknown {
+    #[serde(rename = "@index")]
+    pub index: usize,
+    #[serde(rename = "@dependencies")]
+    pub dependencies: Option<String>,
+}
+
+/// The value type of a variable, as the generated table names it.
+impl ScalarVariable {
+    pub fn type_name(&self) -> &'static str {
+        match (&self.real, &self.integer, &self.boolean, &self.string) {
+            (Some(_), None, None, None) => "Real",
+            (None, Some(_), None, None) => "Integer",
+            (None, None, Some(_), None) => "Boolean",
+            (None, None, None, Some(_)) => "String",
+            _ => "?",
+        }
+    }
+
+    /// Start value as text (for documentation), empty if none.
+    pub fn start_text(&self) -> String {
+        if let Some(r) = &self.real {
+            return r.start.map(|v| format!("{v}")).unwrap_or_default();
+        }
+        if let Some(i) = &self.integer {
+            return i.start.map(|v| v.to_string()).unwrap_or_default();
+        }
+        if let Some(b) = &self.boolean {
+            return b.start.map(|v| v.to_string()).unwrap_or_default();
+        }
+        if let Some(s) = &self.string {
+            return s.start.clone().unwrap_or_default();
+        }
+        String::new()
+    }
+
+    pub fn unit(&self) -> Option<&str> {
+        self.real.as_ref().and_then(|r| r.unit.as_deref())
+    }
+
+    fn has_start(&self) -> bool {
+        self.real.as_ref().is_some_and(|r| r.start.is_some())
+            || self.integer.as_ref().is_some_and(|r| r.start.is_some())
+            || self.boolean.as_ref().is_some_and(|r| r.start.is_some())
+            || self.string.as_ref().is_some_and(|r| r.start.is_some())
+    }
+}
+
+/// Parses the XML text into the interface.
+pub fn parse(text: &str) -> Result<ModelDescription, String> {
+    quick_xml::de::from_str(text).map_err(|e| format!("{MODEL_DESCRIPTION}: not a valid model description: {e}"))
+}
+
+/// Byte range of the value of the root element's `guid` attribute.
+fn guid_value_range(text: &str) -> Result<(usize, usize), String> {
+    let root = text
+        .find("<fmiModelDescription")
+        .ok_or_else(|| format!("{MODEL_DESCRIPTION}: no <fmiModelDescription> element"))?;
+    let root_end = text[root..].find('>').map(|e| root + e).ok_or("unterminated root element")?;
+    let head = &text[root..root_end];
+    let at = head
+        .match_indices("guid")
+        .find(|(i, _)| {
+            let before = head.as_bytes()[i - 1];
+            before.is_ascii_whitespace() && head[i + 4..].trim_start().starts_with('=')
+        })
+        .map(|(i, _)| root + i)
+        .ok_or_else(|| format!("{MODEL_DESCRIPTION}: the root element has no guid attribute"))?;
+    let rest = &text[at + 4..root_end];
+    let eq = rest.find('=').ok_or("guid without '='")?;
+    let after_eq = &rest[eq + 1..];
+    let quote_off = after_eq.len() - after_eq.trim_start().len();
+    let quote = after_eq.trim_start().chars().next().ok_or("guid without a value")?;
+    if quote != '"' && quote != '\'' {
+        return Err("guid value is not quoted".into());
+    }
+    let start = at + 4 + eq + 1 + quote_off + 1;
+    let len = text[start..root_end].find(quote).ok_or("unterminated guid value")?;
+    Ok((start, start + len))
+}
+
+/// FNV-1a, 128 bit: a fingerprint of the interface text (not a security hash).
+fn fnv1a_128(bytes: &[u8]) -> u128 {
+    const OFFSET: u128 = 0x6c62272e07bb014262b821756295c58d;
+    const PRIME: u128 = 0x0000000001000000000000000000013B;
+    bytes.iter().fold(OFFSET, |h, &b| (h ^ b as u128).wrapping_mul(PRIME))
+}
+
+/// The GUID the interface must carry: FNV-1a-128 of the XML text with the guid value blanked
+/// and line endings normalised, written as `{8-4-4-4-12}` hex.
+pub fn expected_guid(text: &str) -> Result<String, String> {
+    let (a, b) = guid_value_range(text)?;
+    let blanked = format!("{}{}", &text[..a], &text[b..]).replace("\r\n", "\n");
+    let h = fnv1a_128(blanked.as_bytes());
+    let x = format!("{h:032x}");
+    Ok(format!("{{{}-{}-{}-{}-{}}}", &x[0..8], &x[8..12], &x[12..16], &x[16..20], &x[20..32]))
+}
+
+/// The XML text with its guid replaced (what `cargo xtask guid` writes back).
+pub fn with_guid(text: &str, guid: &str) -> Result<String, String> {
+    let (a, b) = guid_value_range(text)?;
+    Ok(format!("{}{}{}", &text[..a], guid, &text[b..]))
+}
+
+/// Every rule the interface must obey that fmpy's validator does not already enforce on the
+/// packed FMU, plus the house rules (blocks, descriptions, units). Returns all violations.
+pub fn check(md: &ModelDescription, text: &str) -> Vec<String> {
+    let mut errors = Vec::new();
+    match expected_guid(text) {
+        Ok(g) if g != md.guid => errors.push(format!(
+            "guid {} is stale: the interface now hashes to {g}; run `cargo xtask guid` to rewrite it",
+            md.guid
+        )),
+        Ok(_) => {}
+        Err(e) => errors.push(e),
+    }
+    if md.fmi_version != "2.0" {
+        errors.push(format!("fmiVersion = {:?}, expected \"2.0\"", md.fmi_version));
+    }
+    let units: BTreeSet<&str> = md.unit_definitions.units.iter().map(|u| u.name.as_str()).collect();
+    for u in &md.unit_definitions.units {
+        if u.base_unit.is_none() {
+            errors.push(format!("unit {:?} has no BaseUnit", u.name));
+        }
+    }
+    let mut names = BTreeSet::new();
+    let mut vrs = BTreeMap::new();
+    for (i, v) in md.model_variables.variables.iter().enumerate() {
+        let at = format!("variable {} ({:?}, vr {})", i + 1, v.name, v.value_reference);
+        if !names.insert(v.name.as_str()) {
+            errors.push(format!("{at}: duplicate name"));
+        }
+        if let Some(other) = vrs.insert(v.value_reference, v.name.as_str()) {
+            errors.push(format!("{at}: value reference already used by {other:?}"));
+        }
+        if v.type_name() == "?" {
+            errors.push(format!("{at}: needs exactly one of Real, Integer, Boolean, String"));
+        }
+        if v.description.trim().is_empty() {
+            errors.push(format!("{at}: has no description"));
+        }
+        match BLOCKS.iter().find(|(c, _, _)| *c == v.causality) {
+            Some((_, lo, hi)) if !(lo..=hi).contains(&&v.value_reference) => {
+                errors.push(format!("{at}: a {} must have a value reference in {lo}..={hi}", v.causality))
+            }
+            Some(_) => {}
+            None => errors.push(format!("{at}: causality {:?} is not supported by this FMU", v.causality)),
+        }
+        let needs_start = matches!(v.causality.as_str(), "parameter" | "input");
+        if needs_start && !v.has_start() {
+            errors.push(format!("{at}: a {} needs a start value", v.causality));
+        }
+        if v.causality == "output" && v.has_start() {
+            errors.push(format!("{at}: a calculated output must not have a start value"));
+        }
+        if let Some(r) = &v.real {
+            for (what, x) in [("start", r.start), ("min", r.min), ("max", r.max)] {
+                if x.is_some_and(|x| !x.is_finite()) {
+                    errors.push(format!("{at}: {what} is not finite"));
+                }
+            }
+            if let Some(u) = &r.unit {
+                if !units.contains(u.as_str()) {
+                    errors.push(format!("{at}: unit {u:?} is not in UnitDefinitions"));
+                }
+                if let Some(d) = &r.display_unit {
+                    let ok = md
+                        .unit_definitions
+                        .units
+                        .iter()
+                        .any(|un| &un.name == u && un.display_units.iter().any(|du| &du.name == d));
+                    if !ok {
+                        errors.push(format!("{at}: display unit {d:?} is not declared for {u:?}"));
+                    }
+                }
+            }
+        }
+    }
+    let outputs: Vec<usize> = md
+        .model_variables
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == "output")
+        .map(|(i, _)| i + 1)
+        .collect();
+    for (list, what) in [
+        (&md.model_structure.outputs, "ModelStructure/Outputs"),
+        (&md.model_structure.initial_unknowns, "ModelStructure/InitialUnknowns"),
+    ] {
+        let listed: Vec<usize> = list.unknowns.iter().map(|u| u.index).collect();
+        if listed != outputs {
+            errors.push(format!(
+                "{what} must list exactly the outputs (1-based indices {outputs:?}) in order, found {listed:?}"
+            ));
+        }
+        for u in &list.unknowns {
+            for dep in u.dependencies.as_deref().unwrap_or("").split_whitespace() {
+                let ok = dep
+                    .parse::<usize>()
+                    .ok()
+                    .and_then(|d| md.model_variables.variables.get(d.wrapping_sub(1)))
+                    .is_some_and(|v| v.causality == "input");
+                if !ok {
+                    errors.push(format!("{what}: unknown {} depends on {dep:?}, which is not an input", u.index));
+                }
+            }
+        }
+    }
+    errors
+}
+
+/// Reads, parses and checks the interface; on success also returns the text.
+pub fn load(text: &str) -> Result<ModelDescription, Vec<String>> {
+    let md = parse(text).map_err(|e| vec![e])?;
+    let errors = check(&md, text);
+    if errors.is_empty() {
+        Ok(md)
+    } else {
+        Err(errors)
+    }
+}
+
+fn rust_f64(x: f64) -> String {
+    // `{:?}` round-trips and always yields a valid literal for finite values.
+    format!("{x:?}_f64")
+}
+
+fn rust_opt<T>(x: Option<T>, f: impl Fn(T) -> String) -> String {
+    x.map(|v| format!("Some({})", f(v))).unwrap_or_else(|| "None".into())
+}
+
+/// The Rust table `src/fmi/variables.rs` includes: constants, log categories, and one
+/// `VariableSpec` per variable in XML order. The types it names are defined there.
+pub fn rust_table(md: &ModelDescription) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "// Generated by build.rs from {MODEL_DESCRIPTION}. Do not edit.");
+    let _ = writeln!(s, "/// `modelIdentifier` of the co-simulation interface.");
+    let _ = writeln!(s, "pub const MODEL_IDENTIFIER: &str = {:?};", md.co_simulation.model_identifier);
+    let _ = writeln!(s, "/// `modelName` of the interface.");
+    let _ = writeln!(s, "pub const MODEL_NAME: &str = {:?};", md.model_name);
+    let _ = writeln!(s, "/// The interface fingerprint fmi2Instantiate requires.");
+    let _ = writeln!(s, "pub const GUID: &str = {:?};", md.guid);
+    let _ = writeln!(s, "/// `<LogCategories>` in declaration order.");
+    let cats: Vec<String> = md.log_categories.categories.iter().map(|c| format!("{:?}", c.name)).collect();
+    let _ = writeln!(s, "pub const LOG_CATEGORIES: &[&str] = &[{}];", cats.join(", "));
+    let _ = writeln!(s, "/// Every variable of `<ModelVariables>`, in XML order (index + 1 = XML index).");
+    let _ = writeln!(s, "pub const VARIABLES: &[VariableSpec] = &[");
+    for v in &md.model_variables.variables {
+        let causality = match v.causality.as_str() {
+            "parameter" => "Parameter",
+            "input" => "Input",
+            "output" => "Output",
+            "independent" => "Independent",
+            _ => "Local",
+        };
+        let variability = match v.variability.as_str() {
+            "constant" => "Constant",
+            "fixed" => "Fixed",
+            "tunable" => "Tunable",
+            "discrete" => "Discrete",
+            _ => "Continuous",
+        };
+        let (start, min, max) = if let Some(r) = &v.real {
+            (
+                format!("Start::Real({})", rust_f64(r.start.unwrap_or(0.0))),
+                rust_opt(r.min, |x| format!("Bound::Real({})", rust_f64(x))),
+                rust_opt(r.max, |x| format!("Bound::Real({})", rust_f64(x))),
+            )
+        } else if let Some(i) = &v.integer {
+            (
+                format!("Start::Integer({})", i.start.unwrap_or(0)),
+                rust_opt(i.min, |x| format!("Bound::Integer({x})")),
+                rust_opt(i.max, |x| format!("Bound::Integer({x})")),
+            )
+        } else if let Some(b) = &v.boolean {
+            (format!("Start::Boolean({})", b.start.unwrap_or(false)), "None".into(), "None".into())
+        } else {
+            let st = v.string.as_ref().and_then(|x| x.start.clone()).unwrap_or_default();
+            (format!("Start::String({st:?})"), "None".into(), "None".into())
+        };
+        let _ = writeln!(
+            s,
+            "    VariableSpec {{ name: {:?}, vr: {}, causality: Causality::{causality}, \
+             variability: Variability::{variability}, start: {start}, min: {min}, max: {max}, \
+             unit: {}, description: {:?} }},",
+            v.name,
+            v.value_reference,
+            rust_opt(v.unit(), |u| format!("{u:?}")),
+            v.description
+        );
+    }
+    let _ = writeln!(s, "];");
+    s
+}
+
+fn html_escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+/// `documentation/index.html` of the FMU: what it is and the variable table.
+pub fn html_documentation(md: &ModelDescription) -> String {
+    let mut s = String::new();
+    let _ = write!(
+        s,
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{name}</title>\n\
+         <style>body{{font-family:sans-serif;max-width:72em;margin:2em auto}}table{{border-collapse:collapse}}\
+         td,th{{border:1px solid #bbb;padding:.25em .5em;text-align:left;vertical-align:top}}th{{background:#eee}}</style>\
+         </head><body>\n<h1>{name} {version}</h1>\n<p>{desc}</p>\n\
+         <p>FMI 2.0 co-simulation, model identifier <code>{id}</code>, GUID <code>{guid}</code>.</p>\n",
+        name = html_escape(&md.model_name),
+        version = html_escape(&md.version),
+        desc = html_escape(&md.description),
+        id = html_escape(&md.co_simulation.model_identifier),
+        guid = html_escape(&md.guid),
+    );
+    if let Some(de) = &md.default_experiment {
+        let _ = writeln!(
+            s,
+            "<p>Default experiment: start {} s, stop {} s, step {} s.</p>",
+            de.start_time.unwrap_or(0.0),
+            de.stop_time.map(|x| x.to_string()).unwrap_or_else(|| "-".into()),
+            de.step_size.map(|x| x.to_string()).unwrap_or_else(|| "-".into())
+        );
+    }
+    for causality in ["parameter", "input", "output", "independent"] {
+        let vars: Vec<&ScalarVariable> =
+            md.model_variables.variables.iter().filter(|v| v.causality == causality).collect();
+        if vars.is_empty() {
+            continue;
+        }
+        let _ = writeln!(s, "<h2>{}s</h2>\n<table><tr><th>name</th><th>vr</th><th>type</th><th>variability</th><th>start</th><th>unit</th><th>description</th></tr>", causality);
+        for v in vars {
+            let _ = writeln!(
+                s,
+                "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                html_escape(&v.name),
+                v.value_reference,
+                v.type_name(),
+                html_escape(&v.variability),
+                html_escape(&v.start_text()),
+                html_escape(v.unit().unwrap_or("")),
+                html_escape(&v.description)
+            );
+        }
+        let _ = writeln!(s, "</table>");
+    }
+    let _ = writeln!(s, "<h2>Log categories</h2>\n<ul>");
+    for c in &md.log_categories.categories {
+        let _ = writeln!(s, "<li><code>{}</code>: {}</li>", html_escape(&c.name), html_escape(&c.description));
+    }
+    let _ = writeln!(s, "</ul>\n</body></html>");
+    s
+}
