@@ -3,7 +3,7 @@
 //! - `guid [--check]`  rewrite (or only check) the guid of modelDescription/modelDescription.xml
 //! - `fmu`             build the release cdylib and pack `target/fmu/quatbeam.fmu`
 //! - `demo`            venv + fmu + examples/default_scene.py (summary + out/default_scene.png)
-//! - `test`            venv + fmu + `cargo test --release --workspace` + `pytest tests/fmu -q`
+//! - `test`            venv + fmu + `cargo test --release --workspace` + `pytest tests -q`
 //!
 //! Each command does its own set-up on a fresh clone: the only prerequisites are the Rust
 //! toolchain and Python 3.11 with pip (network: crates.io and PyPI).
@@ -162,7 +162,7 @@ fn test() -> Result<()> {
     run(cargo().args(["test", "--release", "--workspace", "--no-fail-fast"]))?;
     run(cargo().args(["build", "--release", "--example", "library_run"]))?;
     run(Command::new(python)
-        .args(["-m", "pytest", "tests/fmu", "-q"])
+        .args(["-m", "pytest", "tests", "-q"])
         .env("QUATBEAM_FMU", &fmu)
         .env("QUATBEAM_LIBRARY_RUN", target_dir().join("release").join("examples").join("library_run")))
 }
