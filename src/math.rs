@@ -127,8 +127,8 @@ impl<const N: usize> Mul for Dual<N> {
     #[inline(always)]
     fn mul(self, o: Self) -> Self {
         let mut eps = [0.0; N];
-        for i in 0..N {
-            eps[i] = self.eps[i] * o.re + self.re * o.eps[i];
+        for (e, (a, b)) in eps.iter_mut().zip(self.eps.iter().zip(&o.eps)) {
+            *e = a * o.re + self.re * b;
         }
         Dual { re: self.re * o.re, eps }
     }
@@ -140,8 +140,8 @@ impl<const N: usize> Div for Dual<N> {
         let inv = 1.0 / o.re;
         let re = self.re * inv;
         let mut eps = [0.0; N];
-        for i in 0..N {
-            eps[i] = (self.eps[i] - re * o.eps[i]) * inv;
+        for (e, (a, b)) in eps.iter_mut().zip(self.eps.iter().zip(&o.eps)) {
+            *e = (a - re * b) * inv;
         }
         Dual { re, eps }
     }

@@ -25,7 +25,7 @@
 use crate::element::{point_internal, point_residual, point_residual_and_tangent, point_update, strain_energy_density, PointData, StepKind};
 use crate::linsolve::{LinearSolveError, LinearSolver, LinearSolverKind, SparsityPattern};
 use crate::math::{exp_map_matrix, quat_exp, rot, Dual, Mat3, Quat, Real, Vec3};
-use crate::model::{BeamModel, SupportKind};
+use crate::model::{BeamModel, Element, SupportKind};
 use nalgebra::Vector3;
 use std::fmt;
 use std::sync::Arc;
@@ -933,22 +933,11 @@ impl Simulation {
             re.iter_mut().for_each(|x| *x = 0.0);
             ke.iter_mut().for_each(|x| *x = 0.0);
             // element-frame nodal unknowns
-            let mut ul = [[Vec3::zeros(); 2]; 7];
-            for (a, &node) in e.nodes.iter().enumerate() {
-                let vb = Vec3::from_row_slice(&w.u[6 * node..6 * node + 3]);
-                let ob = Vec3::from_row_slice(&w.u[6 * node + 3..6 * node + 6]);
-                ul[a] = [vb, e.offsets[a].as_ref().map_or(ob, |c| c.transpose() * ob)];
-            }
+            let ul = element_unknowns(e, &w.u);
             for gp in 0..e.weight.len() {
                 let sh = &e.shape[gp];
                 let dsh = &e.shape_dx[gp];
-                let mut u = [Vec3::zeros(); 4];
-                for a in 0..np {
-                    u[0] += ul[a][0] * sh[a];
-                    u[1] += ul[a][0] * dsh[a];
-                    u[2] += ul[a][1] * sh[a];
-                    u[3] += ul[a][1] * dsh[a];
-                }
+                let u = local_inputs(e, gp, &ul);
                 let d = &w.pdata[e.first_point + gp];
                 let wt = e.weight[gp];
                 let (f, jac) = if tangent {
@@ -994,28 +983,7 @@ impl Simulation {
                 }
             }
             // kinks: rotational rows and columns back to node frames
-            for a in 0..np {
-                if let Some(c) = &e.offsets[a] {
-                    let t = Vec3::from_row_slice(&re[6 * a + 3..6 * a + 6]);
-                    re[6 * a + 3..6 * a + 6].copy_from_slice((c * t).as_slice());
-                    if tangent {
-                        for col in 0..ne {
-                            let v = Vec3::new(ke[(6 * a + 3) * ne + col], ke[(6 * a + 4) * ne + col], ke[(6 * a + 5) * ne + col]);
-                            let cv = c * v;
-                            for i in 0..3 {
-                                ke[(6 * a + 3 + i) * ne + col] = cv[i];
-                            }
-                        }
-                        for row in 0..ne {
-                            let v = Vec3::new(ke[row * ne + 6 * a + 3], ke[row * ne + 6 * a + 4], ke[row * ne + 6 * a + 5]);
-                            let vc = c * v; // (row of K) * C^T, i.e. C applied to the row vector
-                            for i in 0..3 {
-                                ke[row * ne + 6 * a + 3 + i] = vc[i];
-                            }
-                        }
-                    }
-                }
-            }
+            to_node_frames(e, re, tangent.then_some(&mut *ke));
             for (a, &node) in e.nodes.iter().enumerate() {
                 for i in 0..6 {
                     w.res[6 * node + i] += re[6 * a + i];
@@ -1120,21 +1088,9 @@ impl Simulation {
         let w = &self.work;
         let hh = if kind == StepKind::Static { 1.0 } else { h };
         for e in &model.elements {
-            let np = e.nodes.len();
-            let mut ul = [[Vec3::zeros(); 2]; 7];
-            for (a, &node) in e.nodes.iter().enumerate() {
-                let vb = Vec3::from_row_slice(&w.u[6 * node..6 * node + 3]);
-                let ob = Vec3::from_row_slice(&w.u[6 * node + 3..6 * node + 6]);
-                ul[a] = [vb, e.offsets[a].as_ref().map_or(ob, |c| c.transpose() * ob)];
-            }
+            let ul = element_unknowns(e, &w.u);
             for gp in 0..e.weight.len() {
-                let mut u = [Vec3::zeros(); 4];
-                for a in 0..np {
-                    u[0] += ul[a][0] * e.shape[gp][a];
-                    u[1] += ul[a][0] * e.shape_dx[gp][a];
-                    u[2] += ul[a][1] * e.shape[gp][a];
-                    u[3] += ul[a][1] * e.shape_dx[gp][a];
-                }
+                let u = local_inputs(e, gp, &ul);
                 let pi = e.first_point + gp;
                 let up = point_update(&self.points[pi].q, &w.pdata[pi], kind, hh, &u);
                 self.points[pi] = PointState { q: up.q, dr: up.dr, gamma: up.gamma, kappa: up.kappa };
@@ -1227,26 +1183,7 @@ impl Simulation {
             if sec.rho_a > 0.0 {
                 any_mass = true;
             }
-            for a in 0..np {
-                if let Some(c) = &e.offsets[a] {
-                    let t = Vec3::from_row_slice(&re[6 * a + 3..6 * a + 6]);
-                    re[6 * a + 3..6 * a + 6].copy_from_slice((c * t).as_slice());
-                    for col in 0..ne {
-                        let v = Vec3::new(ke[(6 * a + 3) * ne + col], ke[(6 * a + 4) * ne + col], ke[(6 * a + 5) * ne + col]);
-                        let cv = c * v;
-                        for i in 0..3 {
-                            ke[(6 * a + 3 + i) * ne + col] = cv[i];
-                        }
-                    }
-                    for row in 0..ne {
-                        let v = Vec3::new(ke[row * ne + 6 * a + 3], ke[row * ne + 6 * a + 4], ke[row * ne + 6 * a + 5]);
-                        let vc = c * v;
-                        for i in 0..3 {
-                            ke[row * ne + 6 * a + 3 + i] = vc[i];
-                        }
-                    }
-                }
-            }
+            to_node_frames(e, re, Some(&mut *ke));
             for (a, &node) in e.nodes.iter().enumerate() {
                 for i in 0..6 {
                     w.res[6 * node + i] += re[6 * a + i];
@@ -1539,6 +1476,61 @@ impl Simulation {
         self.static_loads = s.static_loads.clone();
         self.reactions = s.reactions.clone();
         Ok(())
+    }
+}
+
+/// Element-frame nodal unknowns `(v̄, Ω̄)` of an element (Ω̄ through the kink offsets).
+#[inline]
+fn element_unknowns(e: &Element, u: &[f64]) -> [[Vec3; 2]; 7] {
+    let mut ul = [[Vec3::zeros(); 2]; 7];
+    for (a, &node) in e.nodes.iter().enumerate() {
+        let vb = Vec3::from_row_slice(&u[6 * node..6 * node + 3]);
+        let ob = Vec3::from_row_slice(&u[6 * node + 3..6 * node + 6]);
+        ul[a] = [vb, e.offsets[a].as_ref().map_or(ob, |c| c.transpose() * ob)];
+    }
+    ul
+}
+
+/// The four local inputs `(v̄, v̄', Ω̄, Ω̄')` of integration point `gp`.
+#[inline]
+fn local_inputs(e: &Element, gp: usize, ul: &[[Vec3; 2]; 7]) -> [Vec3; 4] {
+    let mut u = [Vec3::zeros(); 4];
+    for (a, [vb, ob]) in ul.iter().enumerate().take(e.nodes.len()) {
+        let (s, ds) = (e.shape[gp][a], e.shape_dx[gp][a]);
+        u[0] += vb * s;
+        u[1] += vb * ds;
+        u[2] += ob * s;
+        u[3] += ob * ds;
+    }
+    u
+}
+
+/// Rotational residual rows (and tangent rows and columns) of kinked element nodes from the
+/// element frame to the node frame: `R_node = C R_e`, `K_node = C K_e C^T` (FORMULATION.md §2).
+fn to_node_frames(e: &Element, re: &mut [f64], ke: Option<&mut [f64]>) {
+    let ne = re.len();
+    let mut ke = ke;
+    for (a, c) in e.offsets.iter().enumerate() {
+        let Some(c) = c else { continue };
+        let t = Vec3::from_row_slice(&re[6 * a + 3..6 * a + 6]);
+        re[6 * a + 3..6 * a + 6].copy_from_slice((c * t).as_slice());
+        if let Some(ke) = ke.as_deref_mut() {
+            for col in 0..ne {
+                let v = Vec3::new(ke[(6 * a + 3) * ne + col], ke[(6 * a + 4) * ne + col], ke[(6 * a + 5) * ne + col]);
+                let cv = c * v;
+                for i in 0..3 {
+                    ke[(6 * a + 3 + i) * ne + col] = cv[i];
+                }
+            }
+            for row in 0..ne {
+                // (row of K) C^T = (C row^T)^T
+                let v = Vec3::new(ke[row * ne + 6 * a + 3], ke[row * ne + 6 * a + 4], ke[row * ne + 6 * a + 5]);
+                let vc = c * v;
+                for i in 0..3 {
+                    ke[row * ne + 6 * a + 3 + i] = vc[i];
+                }
+            }
+        }
     }
 }
 
