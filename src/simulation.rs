@@ -931,7 +931,9 @@ impl Simulation {
             let re = &mut w.re[..ne];
             let ke = &mut w.ke[..ne * ne];
             re.iter_mut().for_each(|x| *x = 0.0);
-            ke.iter_mut().for_each(|x| *x = 0.0);
+            if tangent {
+                ke.iter_mut().for_each(|x| *x = 0.0);
+            }
             // element-frame nodal unknowns
             let ul = element_unknowns(e, &w.u);
             for gp in 0..e.weight.len() {
@@ -941,10 +943,10 @@ impl Simulation {
                 let d = &w.pdata[e.first_point + gp];
                 let wt = e.weight[gp];
                 let (f, jac) = if tangent {
-                    point_residual_and_tangent(d, kind, hh, &u)
+                    let (f, jac) = point_residual_and_tangent(d, kind, hh, &u);
+                    (f, Some(jac))
                 } else {
-                    let r = point_residual::<f64>(d, kind, hh, &u);
-                    (r, [[0.0; 12]; 12])
+                    (point_residual::<f64>(d, kind, hh, &u), None)
                 };
                 for a in 0..np {
                     let (na, da) = (sh[a] * wt, dsh[a] * wt);
@@ -958,7 +960,7 @@ impl Simulation {
                     w.mag[nd] += (f[0] * na).norm() + (f[1] * da).norm();
                     w.mag[nd + 3] += (f[2] * na).norm() + (f[3] * da).norm();
                 }
-                if tangent {
+                if let Some(jac) = &jac {
                     // K_ab = G_a^T D G_b with G = [[N,0],[N',0],[0,N],[0,N']] (3x3 blocks).
                     for a in 0..np {
                         let ga = [sh[a] * wt, dsh[a] * wt];
