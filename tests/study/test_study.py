@@ -1,0 +1,135 @@
+"""The parameter-study package (quatbeam_study): 64 runs on a local Dask cluster with a progress
+bar, equal to the same runs done serially; failures reported (status, call, log) without
+stopping the others; small-load results against linear beam theory (tip deflection within
+0.5 % of Timoshenko, first frequency within 1 % of Euler-Bernoulli); CSV/Parquet/plot output;
+the command line."""
+
+import math
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from quatbeam_study import examples, grid, read_table, run_study
+from quatbeam_study.__main__ import parse_values
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def static64(fmu):
+    return run_study(fmu, examples.static_cases(), **examples.STATIC)  # default: LocalCluster, 2 workers
+
+
+def test_64_runs_on_a_local_dask_cluster_with_a_progress_bar(fmu, capfd):
+    res = run_study(fmu, examples.static_cases(), **examples.STATIC)
+    err = capfd.readouterr().err
+    assert "64/64" in err and "run/s" in err  # tqdm's bar on stderr
+    assert len(res.table) == 64 and (res.table["status"] == "OK").all()
+    assert res.where.startswith("a local Dask cluster (2 worker")
+    assert res.table["worker"].nunique() == 2
+    assert res.table["reused_instance"].sum() == 62  # one extraction and instance per worker
+    assert list(res.table["run"]) == list(range(64))
+
+
+def test_dask_results_equal_the_serial_runs(fmu, static64):
+    serial = run_study(fmu, examples.static_cases(), **examples.STATIC, scheduler="serial", progress=False)
+    cols = ["tip.force.z", "EI2", "tip.position.z", "solver.iterations"]
+    pd.testing.assert_frame_equal(static64.table[cols], serial.table[cols], check_exact=True)
+
+
+def test_small_loads_agree_with_timoshenko_within_half_a_percent(static64):
+    t = static64.table
+    theory = np.array([examples.static_theory(c) for c in t[["tip.force.z", "EI2"]].to_dict(orient="records")])
+    err = np.abs(t["tip.position.z"] / theory - 1)
+    assert err.max() < 5e-3, err.max()
+    assert err.max() < 1e-3  # measured 0.07 % at the largest deflection (2.6 % of L)
+
+
+def test_an_invalid_parameter_is_a_reported_failure_and_the_others_run(fmu, client):
+    cases = [{"tip.force.z": -1.0, "length": L} for L in (0.5, 1.0, -1.0, 2.0)] + [{"elements": 0}]
+    res = run_study(fmu, cases, ["tip.position.z"], stop=1.0, step=1.0, fixed={"static": True},
+                    address=client, progress=False)
+    t = res.table
+    assert list(t["status"]) == ["OK", "OK", "Error", "OK", "Error"]
+    bad = t.iloc[2]
+    assert bad["failed_call"] == "fmi2ExitInitializationMode"
+    assert "length = -1 is not allowed" in bad["log"] and "[Error] logStatusError" in bad["log"]
+    assert math.isnan(bad["tip.position.z"])
+    assert "elements" in t.iloc[4]["log"]
+    ok = t[t["status"] == "OK"]
+    assert np.allclose(ok["tip.position.z"], [-(L ** 3) / (3 * 103.0835) - L / 5.6204e6 for L in (0.5, 1.0, 2.0)],
+                       rtol=1e-3)
+    report = res.report()
+    assert "3 OK, 2 failed" in report and "run 2 (" in report and "length = -1 is not allowed" in report
+
+
+def test_first_frequency_vs_length_within_one_percent_of_euler_bernoulli(fmu, client):
+    res = run_study(fmu, examples.frequency_cases((0.8, 1.0, 1.6)), **examples.FREQUENCY, address=client,
+                    progress=False)
+    assert (res.table["status"] == "OK").all()
+    for _, r in res.table.iterrows():
+        eb, timo = examples.frequency_theory(r["length"])
+        assert r["tip.position.z@freq"] == pytest.approx(eb, rel=0.01)
+        assert r["tip.position.z@fft"] == pytest.approx(eb, rel=0.01)
+        assert r["tip.position.z@freq"] == pytest.approx(timo, rel=0.01)
+        # small load: the swing is twice the static deflection of linear theory
+        assert r["tip.position.z@amplitude"] == pytest.approx(0.05 * r["length"] ** 3 / (3 * 103.0835), rel=0.02)
+
+
+def test_convergence_in_elements_and_order(fmu, client):
+    ref = run_study(fmu, [examples.REFERENCE], **examples.CONVERGENCE, scheduler="serial", progress=False).table.iloc[0]
+    res = run_study(fmu, examples.convergence_cases(elements=(2, 4, 8), orders=(1, 2)), **examples.CONVERGENCE,
+                    address=client, progress=False)
+    t = res.table.assign(error=lambda d: np.hypot(d["tip.position.x"] - ref["tip.position.x"],
+                                                  d["tip.position.z"] - ref["tip.position.z"]))
+    for p, g in t.groupby("order"):
+        e = g.sort_values("elements")["error"].to_numpy()
+        rates = np.log2(e[:-1] / e[1:])
+        assert np.all(rates > 2 * p - 0.3), (p, rates)  # order p: error ~ n^-2p at the tip
+    assert abs(ref["tip.position.z"]) > 0.25  # a large deflection: the nonlinear regime
+
+
+def test_table_input_and_files(fmu, tmp_path, client):
+    table = tmp_path / "cases.csv"
+    table.write_text("run,tip.force.z,EI2,elements\n0,-1.0,100.0,4\n1,-2.0,,4\n2,-1.0,50.0,2\n")
+    cases = read_table(table)
+    assert cases[1] == {"tip.force.z": -2.0, "elements": 4}  # empty cell: the start value
+    res = run_study(fmu, cases, ["tip.position.z"], stop=1.0, step=1.0, fixed={"static": True}, address=client,
+                    progress=False)
+    files = res.write(tmp_path / "out" / "s", plot=dict(x="tip.force.z", y="tip.position.z"))
+    assert [f.suffix for f in files] == [".csv", ".parquet", ".png"] and all(f.stat().st_size > 0 for f in files)
+    back = pd.read_parquet(files[1])
+    assert list(back["tip.position.z"]) == list(res.table["tip.position.z"])
+    assert back["tip.position.z"][1] == pytest.approx(-2 / (3 * 103.0835), rel=1e-3)
+
+
+def test_unknown_names_are_refused_before_running(fmu):
+    with pytest.raises(KeyError, match="'EI'"):
+        run_study(fmu, [{"EI": 1.0}], ["tip.position.z"], stop=1.0, step=1.0, scheduler="serial")
+    with pytest.raises(ValueError, match="cannot be set"):
+        run_study(fmu, [{"tip.position.z": 1.0}], ["tip.position.z"], stop=1.0, step=1.0, scheduler="serial")
+
+
+def test_grid_and_values():
+    assert grid({"a": [1, 2], "b": [3]}) == [{"a": 1, "b": 3}, {"a": 2, "b": 3}]
+    assert parse_values("1,2,true") == [1, 2, True]
+    assert parse_values("0:1:3") == [0.0, 0.5, 1.0]
+    assert parse_values("1:100:3:log") == pytest.approx([1, 10, 100])
+
+
+def test_command_line(fmu, tmp_path):
+    stem = tmp_path / "cli"
+    cmd = [sys.executable, "-m", "quatbeam_study", "run", str(fmu), "--serial", "--grid", "tip.force.z=-1,-2",
+           "--grid", "length=1,-1", "--set", "static=true", "--output", "tip.position.z", "--stop", "1", "--step", "1",
+           "--out", str(stem), "--plot-x", "tip.force.z", "--plot-y", "tip.position.z", "--plot-hue", "length"]
+    p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    assert p.returncode == 1, p.stderr  # some runs failed: exit 1, files written all the same
+    assert "4 runs on this process (serial)" in p.stdout and "2 OK, 2 failed" in p.stdout
+    assert "length = -1 is not allowed" in p.stdout
+    t = pd.read_csv(stem.with_suffix(".csv"))
+    assert list(t["status"]) == ["OK", "Error", "OK", "Error"]
+    assert stem.with_suffix(".png").exists() and stem.with_suffix(".parquet").exists()
