@@ -62,10 +62,13 @@ pub struct SolverSettings {
     pub max_rotation_per_step: f64,
     /// Global linear solver.
     pub linear_solver: LinearSolverKind,
-    /// Keep the factorised tangent across Newton iterations and steps of the same length while
-    /// the residual contracts by at least 4 per iteration; refresh it otherwise. The converged
-    /// result obeys the same tolerance; only the path to it changes. Default false (exact
-    /// Newton at every iteration).
+    /// Keep the factorised (exact) tangent across Newton iterations and steps of the same
+    /// length while the residual contracts by at least 4 per iteration and the last step took
+    /// at most 4 iterations; refresh it otherwise. The converged result obeys the same
+    /// tolerance; only the path to it changes: 1.3 to 3 times less CPU per step on S1 and S3,
+    /// but the iterates stop just below the tolerance where full Newton overshoots it
+    /// quadratically (S2 energy drift 9e-8 instead of 5e-13 at tolerance 1e-8), so tighten the
+    /// tolerance with it. Default false: full Newton with a fresh tangent every iteration.
     pub reuse_tangent: bool,
     /// Start from the consistent initial acceleration `M a0 = F(0) - F_int(0)` (default). With
     /// `false` the run starts from a0 = 0, which makes scheme A first order under loads acting
@@ -296,6 +299,8 @@ struct Workspace {
     u_full: Vec<f64>,
     /// Kind and length of the step whose tangent is factorised in `solver`.
     factored_for: Option<(StepKind, f64)>,
+    /// Newton iterations of the last converged step (tangent reuse policy).
+    last_step_iterations: usize,
     /// Per point data of the current step.
     pdata: Vec<PointData>,
     /// Round-off level of force and moment residual entries (before the factor h).
@@ -411,6 +416,7 @@ impl Simulation {
             u_prev: vec![0.0; 6 * nn],
             u_full: vec![0.0; 6 * nn],
             factored_for: None,
+            last_step_iterations: 0,
             pdata: Vec::with_capacity(npts),
             roundoff: (0.0, 0.0),
             re: vec![0.0; ne_max],
@@ -748,7 +754,8 @@ impl Simulation {
         let reuse = self.settings.reuse_tangent;
         let step_key = (kind, h);
         // The factorisation in the solver belongs to this kind of step and this h?
-        let mut need_tangent = !(reuse && self.work.factored_for == Some(step_key));
+        // a factorisation that made the last step slow (more than 4 iterations) is not reused
+        let mut need_tangent = !(reuse && self.work.factored_for == Some(step_key) && self.work.last_step_iterations <= 4);
         let fail_nonfinite = |iterations| StepError::NonFinite { time: t, step: h, iterations };
         let lin = |source| StepError::LinearSolve { time: t, step: h, source };
         loop {
@@ -834,6 +841,7 @@ impl Simulation {
                 return Err(StepError::RotationTooLarge { time: t, step: h, rotation: rmax });
             }
         }
+        self.work.last_step_iterations = iterations;
         self.commit(kind, h);
         Ok(())
     }
@@ -961,23 +969,26 @@ impl Simulation {
                     w.mag[nd + 3] += (f[2] * na).norm() + (f[3] * da).norm();
                 }
                 if let Some(jac) = &jac {
-                    // K_ab = G_a^T D G_b with G = [[N,0],[N',0],[0,N],[0,N']] (3x3 blocks).
+                    // K_ab = G_a^T D G_b with G = [[N,0],[N',0],[0,N],[0,N']] (3x3 blocks):
+                    // first E_a = G_a^T D (6 x 12), then K_ab = E_a G_b.
                     for a in 0..np {
-                        let ga = [sh[a] * wt, dsh[a] * wt];
+                        let (na, da) = (sh[a] * wt, dsh[a] * wt);
+                        let mut ea = [[0.0f64; 12]; 6];
+                        for (r, row) in ea.iter_mut().enumerate() {
+                            // translational rows from f0 (N_a) and f1 (N_a'), rotational from f2, f3
+                            let (f0, f1) = if r < 3 { (r, 3 + r) } else { (3 + r, 6 + r) };
+                            for (col, x) in row.iter_mut().enumerate() {
+                                *x = na * jac[f0][col] + da * jac[f1][col];
+                            }
+                        }
                         for b in 0..np {
-                            let gb = [sh[b], dsh[b]];
-                            for (rb, rblk) in [(0usize, 0usize), (3, 2)] {
-                                // rb: row offset in the 6-block; rblk: first f block (0 or 2)
-                                for (cb, cblk) in [(0usize, 0usize), (3, 2)] {
-                                    for i in 0..3 {
-                                        for j in 0..3 {
-                                            let v = ga[0] * (gb[0] * jac[3 * rblk + i][3 * cblk + j] + gb[1] * jac[3 * rblk + i][3 * (cblk + 1) + j])
-                                                + ga[1]
-                                                    * (gb[0] * jac[3 * (rblk + 1) + i][3 * cblk + j]
-                                                        + gb[1] * jac[3 * (rblk + 1) + i][3 * (cblk + 1) + j]);
-                                            ke[(6 * a + rb + i) * ne + 6 * b + cb + j] += v;
-                                        }
-                                    }
+                            let (nb, db) = (sh[b], dsh[b]);
+                            for (r, row) in ea.iter().enumerate() {
+                                let k = &mut ke[(6 * a + r) * ne + 6 * b..(6 * a + r) * ne + 6 * b + 6];
+                                for c in 0..3 {
+                                    // columns: v̄ (u blocks 0, 1) then Ω̄ (u blocks 2, 3)
+                                    k[c] += nb * row[c] + db * row[3 + c];
+                                    k[3 + c] += nb * row[6 + c] + db * row[9 + c];
                                 }
                             }
                         }
