@@ -55,6 +55,8 @@ struct Case {
     elements: usize,
     order: usize,
     scheme: Scheme,
+    /// `SolverSettings::reuse_tangent` (default false: exact Newton).
+    reuse_tangent: bool,
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -78,7 +80,7 @@ fn spread(v: &[f64]) -> f64 {
 fn setup(case: &Case) -> Simulation {
     let model = BeamModel::build(&scenes::s3(case.elements, case.order, NodePlacement::Equispaced)).expect("S3 model");
     let tip = model.last_node();
-    let settings = SolverSettings { scheme: case.scheme, ..SolverSettings::default() };
+    let settings = SolverSettings { scheme: case.scheme, reuse_tangent: case.reuse_tangent, ..SolverSettings::default() };
     let mut sim = Simulation::new(model, settings).expect("simulation");
     let id = sim.add_point_load(tip, false);
     sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
@@ -320,6 +322,8 @@ fn round(p: &mut Prepared, out: &mut Rounds, keep: bool) {
     let npts = pts.len() as f64;
     out.step.push(dt / steps as f64);
     out.iteration.push(dt / its as f64);
+    // the runs are deterministic: every round takes the same steps and iterations
+    assert!(out.steps == 0 || (out.iterations, out.steps) == (its, steps), "rounds differ in iterations or steps");
     out.iterations = its;
     out.steps = steps;
     out.step_jacobian.push(median(sj));
@@ -384,13 +388,24 @@ fn point_inputs(sim: &Simulation) -> Vec<(PointData, [Vec3; 4])> {
     out
 }
 
+fn na_if(na: bool, x: f64) -> String {
+    if na {
+        "n/a".into()
+    } else {
+        format!("{x:.1}")
+    }
+}
+
 fn main() {
     let bg = Scheme::BetaGamma { beta: 0.5, gamma: 0.5 };
+    let case = |name, elements, order, scheme| Case { name, elements, order, scheme, reuse_tangent: false };
     let cases = [
-        Case { name: "8 el. P2, midpoint", elements: 8, order: 2, scheme: Scheme::Midpoint },
-        Case { name: "8 el. P4, midpoint", elements: 8, order: 4, scheme: Scheme::Midpoint },
-        Case { name: "32 el. P2, midpoint", elements: 32, order: 2, scheme: Scheme::Midpoint },
-        Case { name: "8 el. P2, beta-gamma 1/2", elements: 8, order: 2, scheme: bg },
+        case("8 el. P2, midpoint", 8, 2, Scheme::Midpoint),
+        case("8 el. P4, midpoint", 8, 4, Scheme::Midpoint),
+        case("32 el. P2, midpoint", 32, 2, Scheme::Midpoint),
+        case("8 el. P2, beta-gamma 1/2", 8, 2, bg),
+        // not a default: the factorised tangent kept while Newton contracts by 4 per iteration
+        Case { reuse_tangent: true, ..case("8 el. P2, midpoint, reuse_tangent", 8, 2, Scheme::Midpoint) },
     ];
     let mut prepared: Vec<Prepared> = cases.iter().map(prepare).collect();
     let mut rounds: Vec<Rounds> = cases.iter().map(|_| Rounds::default()).collect();
@@ -416,7 +431,7 @@ fn main() {
         let copy = median(r.dense_copy.clone());
         let [la, lb, ls] = [0, 1, 2].map(|k| median(r.lu[k].clone()));
         println!(
-            "| {} | {} | {:.2} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} ({:?}) | {:.1} | {:.1} | {:.1} | {:.1} | {:.2} |",
+            "| {} | {} | {:.2} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} ({:?}) | {:.1} | {:.1} | {} | {} | {:.2} |",
             case.name,
             p.pattern.n(),
             its_per_step,
@@ -429,8 +444,9 @@ fn main() {
             p.solvers[0].kind(),
             lb * us,
             ls * us,
-            (it - la) * us,
-            (step - its_per_step * la) / (its_per_step + 1.0) * us,
+            // both assume one factorisation per iteration: not so when the tangent is reused
+            na_if(case.reuse_tangent, (it - la) * us),
+            na_if(case.reuse_tangent, (step - its_per_step * la) / (its_per_step + 1.0) * us),
             median(r.ratio.clone()),
         );
     }
@@ -446,7 +462,7 @@ fn main() {
         let asm = (step - its_per_step * la) / (its_per_step + 1.0);
         let sj = median(r.step_jacobian.clone()) - median(r.dense_copy.clone());
         println!(
-            "| {} | {} | {:.0} | {:.0} | {:.1} | {:.1} | {:.0} % | {:.0} % |",
+            "| {} | {} | {:.0} | {:.0} | {:.1} | {:.1} | {:.0} % | {} |",
             case.name,
             p.points.len(),
             kp * 1e9,
@@ -454,7 +470,7 @@ fn main() {
             kd / kp,
             npts * kd * us,
             100.0 * npts * kd / sj,
-            100.0 * npts * kd / asm,
+            if case.reuse_tangent { "n/a".to_string() } else { format!("{:.0} %", 100.0 * npts * kd / asm) },
         );
     }
     let min = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);

@@ -13,7 +13,7 @@
 //! Options: `--repeats N` (largest number of timed repeats of a cheap cell, default 5),
 //! `--budget S` (stop repeating once the timed runs add up to S CPU seconds, default 1.0),
 //! `--t-end T` (shorter horizon for every cell: smoke tests), `--tag NAME` (copied into
-//! every record).
+//! every record unless the cell has its own `tag`).
 //!
 //! Every cell writes one JSON line: the cell, `ok`, the failure message if any, `cpu_s` (the
 //! median CPU time of the timed repeats: this thread's CPU clock, `CLOCK_THREAD_CPUTIME_ID`,
@@ -209,6 +209,7 @@ struct Cell {
     tolerance: f64,
     t_end: f64,
     repeats: usize,
+    tag: String,
 }
 
 fn cell_from_map(m: &BTreeMap<String, Val>, defaults: &Defaults) -> Result<Cell, String> {
@@ -249,7 +250,8 @@ fn cell_from_map(m: &BTreeMap<String, Val>, defaults: &Defaults) -> Result<Cell,
     if elements == 0 || !(1..=6).contains(&order) || !(h > 0.0) || !(t_end > 0.0) {
         return Err(format!("unusable cell {m:?}"));
     }
-    Ok(Cell { scene, elements, order, h, scheme, scheme_name, placement, tolerance, t_end, repeats })
+    let tag = text("tag").unwrap_or_else(|| defaults.tag.clone());
+    Ok(Cell { scene, elements, order, h, scheme, scheme_name, placement, tolerance, t_end, repeats, tag })
 }
 
 fn parse_scheme(s: &str) -> Result<Scheme, String> {
@@ -463,6 +465,14 @@ fn json_num(x: f64) -> String {
     }
 }
 
+/// 1-minute load average of the machine (recorded with every run: the machine is shared).
+fn load1() -> f64 {
+    std::fs::read_to_string("/proc/loadavg")
+        .ok()
+        .and_then(|s| s.split_whitespace().next().and_then(|x| x.parse().ok()))
+        .unwrap_or(f64::NAN)
+}
+
 fn run_cell(c: &Cell, d: &Defaults) -> String {
     let mut o = String::new();
     let placement = match c.placement {
@@ -472,7 +482,7 @@ fn run_cell(c: &Cell, d: &Defaults) -> String {
     let _ = write!(
         o,
         "{{\"code\":\"quatbeam\",\"tag\":{},\"scene\":\"{}\",\"elements\":{},\"order\":{},\"h\":{},\"scheme\":{},\"placement\":\"{placement}\",\"tol\":{},\"t_end\":{},\"output_dt\":{}",
-        json_str(&d.tag),
+        json_str(&c.tag),
         c.scene.name(),
         c.elements,
         c.order,
@@ -504,7 +514,8 @@ fn run_cell(c: &Cell, d: &Defaults) -> String {
     let r = first;
     let _ = write!(
         o,
-        ",\"ok\":{},\"failure\":{},\"fail_time\":{},\"cpu_s\":{},\"cpu_all\":[{}],\"steps\":{},\"newton\":{},\"halvings\":{},\"max_newton_per_step\":{},\"dofs\":{},\"total_length\":{}",
+        ",\"load1\":{},\"ok\":{},\"failure\":{},\"fail_time\":{},\"cpu_s\":{},\"cpu_all\":[{}],\"steps\":{},\"newton\":{},\"halvings\":{},\"max_newton_per_step\":{},\"dofs\":{},\"total_length\":{}",
+        json_num(load1()),
         r.ok,
         r.failure.as_deref().map(json_str).unwrap_or("null".into()),
         r.fail_time.map(json_num).unwrap_or("null".into()),

@@ -1,0 +1,625 @@
+"""Reads the JSON-lines run records (quatbeam, Exudyn, PyElastica), measures every run against ONE
+common reference trajectory per scene (quatbeam's finest run, tagged `reference`), and writes
+docs/performance.md with tables and docs/img/perf_*.png work-precision plots.
+
+    python report/make_report.py --runs target/perf --doc docs/performance.md --img docs/img [--quick]
+"""
+
+import argparse
+import glob
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+
+LEVELS = (1e-2, 1e-3, 1e-4)
+CODES = ("quatbeam", "exudyn", "pyelastica")
+CODE_NAMES = {"quatbeam": "quatbeam", "exudyn": "Exudyn 1.13.6", "pyelastica": "PyElastica 1.0.0"}
+SCENE_NAMES = {"s3": "S3 steel rod, step load", "s3r": "S3r steel rod, smooth ramp", "s1": "S1 right-angle cantilever"}
+PUBLISHED_S1 = dict(free_min=(-9.727, 15.87), elbow_max=(6.113, 25.25))
+
+
+# ---------------------------------------------------------------------------------------------
+# Loading and errors
+
+
+def load(run_dir):
+    recs = []
+    for path in sorted(glob.glob(os.path.join(run_dir, "*.jsonl"))):
+        if os.path.basename(path).startswith("cells_"):
+            continue
+        with open(path) as f:
+            for line in f:
+                line = line.strip()
+                if line:
+                    recs.append(json.loads(line))
+    return recs
+
+
+def reference(recs, scene):
+    refs = [r for r in recs if r["code"] == "quatbeam" and r["scene"] == scene and r.get("tag") == "reference" and r["ok"]]
+    return refs[-1] if refs else None
+
+
+def err(rec, ref, key="tip"):
+    """max over output times |r - r_ref| / total length; None for failed or incomplete runs."""
+    if not rec["ok"] or ref is None or key not in rec or key not in ref:
+        return None
+    a = np.asarray(rec[key], float)
+    b = np.asarray(ref[key], float)
+    if a.shape != b.shape or abs(rec["t_end"] - ref["t_end"]) > 1e-12:
+        return None
+    return float(np.max(np.linalg.norm(a - b, axis=1)) / ref["total_length"])
+
+
+def diff(a, b, key="tip"):
+    x = np.asarray(a[key], float)
+    y = np.asarray(b[key], float)
+    return float(np.max(np.linalg.norm(x - y, axis=1)) / a["total_length"])
+
+
+def same_family(a, b):
+    return all(a.get(k) == b.get(k) for k in ("scene", "code", "elements", "order", "scheme", "placement", "t_end"))
+
+
+def extremum(ts, u, lo, hi, sign):
+    """Extremum of sign*u in [lo, hi] with parabolic refinement of the sampled maximum."""
+    m = (ts >= lo) & (ts <= hi)
+    idx = np.where(m)[0]
+    i = idx[np.argmax(sign * u[m])]
+    if 0 < i < len(u) - 1:
+        y0, y1, y2 = u[i - 1], u[i], u[i + 1]
+        den = y0 - 2 * y1 + y2
+        if den != 0:
+            dx = 0.5 * (y0 - y2) / den
+            dt = ts[1] - ts[0]
+            return float(ts[i] + dx * dt), float(y1 - 0.25 * (y0 - y2) * dx)
+    return float(ts[i]), float(u[i])
+
+
+# ---------------------------------------------------------------------------------------------
+# Formatting
+
+
+def fe(x, digits=2):
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+        return "–"
+    return f"{x:.{digits}e}"
+
+
+def ft(s):
+    """CPU seconds, readable."""
+    if s is None:
+        return "–"
+    if s < 1e-3:
+        return f"{s * 1e6:.0f} µs"
+    if s < 1:
+        return f"{s * 1e3:.1f} ms"
+    return f"{s:.2f} s"
+
+
+def lvl(x):
+    return f"1e{int(round(math.log10(x)))}"
+
+
+def fh(h):
+    return f"{h:g}"
+
+
+def cell_name(r):
+    if r["code"] == "quatbeam":
+        s = f"{r['elements']}{' el/leg' if r['scene'] == 's1' else ' el'} × order {r['order']}, h = {fh(r['h'])}"
+        if r.get("scheme", "mid") != "mid":
+            s += f", {r['scheme']}"
+        if r.get("placement", "equi") != "equi":
+            s += f", {r['placement']}"
+        if r.get("tol") and abs(r["tol"] - 1e-8) > 1e-20:
+            s += f", tol {r['tol']:g}"
+        return s
+    s = f"{r['elements']}{' el/leg' if r['scene'] == 's1' else ' el'}, h = {fh(r['h'])}"
+    if r.get("adaptive"):
+        s += " (adaptive step)"
+    return s
+
+
+def table(header, rows):
+    out = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    for row in rows:
+        out.append("| " + " | ".join(str(c) for c in row) + " |")
+    return "\n".join(out)
+
+
+# ---------------------------------------------------------------------------------------------
+# Analysis
+
+
+def pareto(runs):
+    """Runs with e, sorted by CPU; those better than every cheaper run."""
+    front = []
+    best = math.inf
+    for r in sorted(runs, key=lambda r: r["cpu_s"]):
+        if r["e"] is not None and r["e"] < best:
+            front.append(r)
+            best = r["e"]
+    return front
+
+
+def cheapest(runs, level):
+    ok = [r for r in runs if r["e"] is not None and r["e"] <= level]
+    return min(ok, key=lambda r: r["cpu_s"]) if ok else None
+
+
+def best(runs):
+    ok = [r for r in runs if r["e"] is not None]
+    return min(ok, key=lambda r: r["e"]) if ok else None
+
+
+def step_study(recs, ref):
+    """The reference's family (same mesh and scheme), sorted by h: successive differences and
+    observed orders; the estimated step error of the reference."""
+    fam = sorted([r for r in recs if r["ok"] and same_family(r, ref) and len(r["tip"]) == len(ref["tip"])], key=lambda r: r["h"])
+    rows = []
+    for i, r in enumerate(fam):
+        d = diff(fam[i], fam[i - 1]) if i > 0 else None
+        rows.append(dict(run=r, d_prev=d))
+    orders = []
+    for i in range(2, len(rows)):
+        d1, d0 = rows[i]["d_prev"], rows[i - 1]["d_prev"]
+        ratio = rows[i]["run"]["h"] / rows[i - 1]["run"]["h"]
+        if d1 and d0 and ratio > 1:
+            p = math.log(d1 / d0) / math.log(ratio)
+            rows[i]["order"] = p
+            orders.append(p)
+    est = None
+    if len(rows) >= 2:
+        d = rows[1]["d_prev"]
+        ratio = rows[1]["run"]["h"] / rows[0]["run"]["h"]
+        p = rows[2].get("order") if len(rows) >= 3 else 2.0
+        p = max(0.5, p if p is not None else 2.0)
+        est = d / (ratio ** p - 1) if d is not None else None
+    return rows, est
+
+
+def mesh_check(recs, ref):
+    cands = [r for r in recs if r["ok"] and r["code"] == "quatbeam" and r["scene"] == ref["scene"] and r.get("tag") == "refcheck-mesh"
+             and abs(r["h"] - ref["h"]) < 1e-15 and len(r["tip"]) == len(ref["tip"])]
+    if not cands:
+        return None, None
+    r = cands[-1]
+    d = diff(r, ref)
+    # conservative: at least second order in the element size
+    return r, d / 3.0
+
+
+# ---------------------------------------------------------------------------------------------
+# Plots
+
+
+def plot(scene, runs_by_code, u_ref, path, title):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(9.8, 5.4), dpi=120)
+    colors = {1: "#9467bd", 2: "#1f77b4", 3: "#2ca02c", 4: "#d62728", 5: "#8c564b", 6: "#e377c2"}
+    q = [r for r in runs_by_code.get("quatbeam", []) if r["e"] is not None and r.get("tag") != "reference"]
+    for order in sorted({r["order"] for r in q}):
+        mid = [r for r in q if r["order"] == order and r.get("scheme", "mid") == "mid"]
+        if mid:
+            ax.scatter([r["cpu_s"] for r in mid], [r["e"] for r in mid], s=9, color=colors.get(order, "k"), alpha=0.35)
+            front = pareto(mid)
+            ax.plot([r["cpu_s"] for r in front], [r["e"] for r in front], "-o", ms=4, color=colors.get(order, "k"),
+                    label=f"quatbeam order {order} (midpoint)")
+        bg = [r for r in q if r["order"] == order and r.get("scheme", "mid") != "mid"]
+        if bg:
+            ax.scatter([r["cpu_s"] for r in bg], [r["e"] for r in bg], s=22, facecolors="none", edgecolors=colors.get(order, "k"),
+                       marker="^", label=f"quatbeam order {order} (beta-gamma)")
+    styles = {"exudyn": ("k", "s", "--"), "pyelastica": ("#ff7f0e", "D", ":")}
+    for code in ("exudyn", "pyelastica"):
+        runs = [r for r in runs_by_code.get(code, []) if r["e"] is not None]
+        if not runs:
+            continue
+        c, m, ls = styles[code]
+        ax.scatter([r["cpu_s"] for r in runs], [r["e"] for r in runs], s=14, color=c, marker=m, alpha=0.4)
+        front = pareto(runs)
+        ax.plot([r["cpu_s"] for r in front], [r["e"] for r in front], ls, marker=m, ms=5, color=c, label=CODE_NAMES[code])
+    for lv in LEVELS:
+        ax.axhline(lv, color="0.6", lw=0.7, ls=":")
+    if u_ref:
+        ax.axhspan(1e-12, 3 * u_ref, color="0.85", alpha=0.6, lw=0, label="below 3 x estimated reference error")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    es = [r["e"] for rs in runs_by_code.values() for r in rs if r["e"]]
+    if es:
+        ax.set_ylim(max(min(es) / 3, 1e-9), min(max(es) * 3, 10))
+    ax.set_xlabel("CPU time of the solve, one thread [s]")
+    ax.set_ylabel("error: max over outputs |r_tip - r_ref| / L")
+    ax.set_title(title, fontsize=10)
+    ax.grid(True, which="major", alpha=0.3)
+    ax.legend(fontsize=7.5, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+# ---------------------------------------------------------------------------------------------
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--runs", required=True, help="folder with the *.jsonl records and meta.json")
+    ap.add_argument("--doc", required=True)
+    ap.add_argument("--img", required=True)
+    ap.add_argument("--quick", action="store_true")
+    args = ap.parse_args()
+
+    recs = load(args.runs)
+    meta = {}
+    mp = os.path.join(args.runs, "meta.json")
+    if os.path.exists(mp):
+        with open(mp) as f:
+            meta = json.load(f)
+    os.makedirs(args.img, exist_ok=True)
+    doc_dir = os.path.dirname(os.path.abspath(args.doc))
+    scenes = [s for s in ("s3", "s3r", "s1") if any(r["scene"] == s for r in recs)]
+
+    L = []  # the document
+    summary = {}
+    analysis = {}
+    for scene in scenes:
+        ref = reference(recs, scene)
+        runs = [r for r in recs if r["scene"] == scene]
+        for r in runs:
+            r["e"] = err(r, ref) if ref is not None and r is not ref else (0.0 if r is ref else None)
+            r["e_elbow"] = err(r, ref, "elbow") if scene == "s1" and ref is not None and r is not ref else None
+        by_code = {c: [r for r in runs if r["code"] == c and r is not ref] for c in CODES}
+        study, est_step = step_study(recs, ref) if ref else ([], None)
+        mesh_run, est_mesh = mesh_check(recs, ref) if ref else (None, None)
+        u_ref = (est_step or 0.0) + (est_mesh or 0.0) if ref else None
+        analysis[scene] = dict(ref=ref, by_code=by_code, study=study, est_step=est_step, mesh_run=mesh_run, est_mesh=est_mesh, u_ref=u_ref)
+        img = os.path.join(args.img, f"perf_{scene}.png")
+        plot(scene, by_code, u_ref, img, f"{SCENE_NAMES[scene]}: work-precision (one common reference: quatbeam's finest run)")
+        analysis[scene]["img"] = os.path.relpath(img, doc_dir)
+
+    # ----------------------------------------------------------------------------- headline
+    quick_note = ("\n> **Quick smoke-test run** (`--quick`): short horizon (S3/S3r to 0.05 s, S1 to t = 3), few cells, cheaper "
+                  "references. These numbers only show that the machinery works; they are not the benchmark.\n") if args.quick else ""
+    L.append("# Performance: speed against error, side by side with peer codes\n")
+    L.append("Generated by `report/make_report.py` from the run records of `report/run.py`; every number below comes from "
+             "the run described in [Reproduce](#reproduce).\n" + quick_note)
+    L.append("## Headline: cheapest run that reaches each error level\n")
+    L.append("Error e = max over the output times of |r_tip(t) − r_ref(t)| / total length (SCENES.md), with **one common "
+             "reference trajectory per scene for every code**: quatbeam's finest run (see [References](#references-and-their-accuracy)). "
+             "CPU = single-thread CPU seconds of the solve only (model set-up excluded). Ratio = peer CPU / quatbeam CPU at the same level.\n")
+    for scene in scenes:
+        a = analysis[scene]
+        for lv in LEVELS:
+            q = cheapest(a["by_code"]["quatbeam"], lv)
+            summary[(scene, lv, "quatbeam")] = q
+            for code in ("exudyn", "pyelastica"):
+                if a["by_code"][code]:
+                    summary[(scene, lv, code)] = (cheapest(a["by_code"][code], lv), q)
+    hrows = []
+    for scene in scenes:
+        a = analysis[scene]
+        for lv in LEVELS:
+            q = summary.get((scene, lv, "quatbeam"))
+            hr = [SCENE_NAMES[scene].split(" ")[0], lvl(lv)]
+            flag = " †" if a["u_ref"] and lv < 3 * a["u_ref"] else ""
+            hr.append(f"{ft(q['cpu_s'])}{flag} — {cell_name(q)}, e = {fe(q['e'])}" if q else "not reached")
+            for code in ("exudyn", "pyelastica"):
+                runs = a["by_code"][code]
+                if not runs:
+                    hr.append("not run" if scene == "s3r" or code == "pyelastica" else "–")
+                    continue
+                p, _ = summary[(scene, lv, code)]
+                if p:
+                    ratio = p["cpu_s"] / q["cpu_s"] if q else None
+                    hr.append(f"{ft(p['cpu_s'])} — {cell_name(p)}, e = {fe(p['e'])}" + (f"; **ratio {ratio:,.0f}**" if ratio else ""))
+                else:
+                    b = best(runs)
+                    hr.append(f"not reached (best e = {fe(b['e'])}, {ft(b['cpu_s'])}, {cell_name(b)})" if b else "no successful run")
+            hrows.append(hr)
+    L.append(table(["scene", "level", "quatbeam", CODE_NAMES["exudyn"], CODE_NAMES["pyelastica"]], hrows))
+    L.append("\n† below three times the estimated error of the reference itself: the run agrees with the reference to this "
+             "level, but the reference cannot certify it (see the convergence study below).\n")
+
+    # PyElastica's best reachable error on S3
+    if "s3" in analysis and analysis["s3"]["by_code"]["pyelastica"]:
+        a = analysis["s3"]
+        b = best(a["by_code"]["pyelastica"])
+        if b:
+            q = cheapest(a["by_code"]["quatbeam"], b["e"])
+            ratio = b["cpu_s"] / q["cpu_s"] if q else None
+            pe_cheapest = cheapest(a["by_code"]["pyelastica"], b["e"])
+            L.append(f"**S3 at PyElastica's best reachable error** (e = {fe(b['e'])}, {ft(pe_cheapest['cpu_s'])}, {cell_name(pe_cheapest)}): "
+                     + (f"quatbeam reaches it in {ft(q['cpu_s'])} ({cell_name(q)}, e = {fe(q['e'])}): **ratio {ratio:,.0f}**.\n" if q else "quatbeam does not reach it.\n"))
+            summary["pyelastica_best"] = (pe_cheapest, q, ratio)
+
+    # ----------------------------------------------------------------------------- goals
+    L.append("### The goals of issue 6, measured here\n")
+    grows = []
+
+    def goal_ratio(scene, lv, need):
+        if (scene, lv, "exudyn") not in summary:
+            return ["–", "not measured"]
+        p, q = summary[(scene, lv, "exudyn")]
+        if q is None:
+            return ["quatbeam does not reach the level", "**not met**"]
+        if p is None:
+            return [f"Exudyn does not reach it; quatbeam {ft(q['cpu_s'])}", "met (Exudyn cannot)"]
+        ratio = p["cpu_s"] / q["cpu_s"]
+        return [f"{ratio:,.0f}× ({ft(p['cpu_s'])} vs {ft(q['cpu_s'])})", "met" if ratio >= need else "**not met**"]
+
+    grows.append(["S1 at 1e-2: ≥ 100× less CPU than Exudyn's cheapest"] + goal_ratio("s1", 1e-2, 100))
+    grows.append(["S1 at 1e-3: ≥ 100× less CPU than Exudyn's cheapest"] + goal_ratio("s1", 1e-3, 100))
+    grows.append(["S3 at 1e-2: ≥ 100× less CPU than Exudyn's cheapest"] + goal_ratio("s3", 1e-2, 100))
+    for lv in (1e-3, 1e-4):
+        q = summary.get(("s3", lv, "quatbeam"))
+        a = analysis.get("s3")
+        cert = "" if not (a and a["u_ref"] and lv < 3 * a["u_ref"]) else " (†: below 3× the reference's own estimated error)"
+        grows.append([f"S3 at {lvl(lv)}: reached, CPU stated", f"{ft(q['cpu_s'])}, {cell_name(q)}, e = {fe(q['e'])}{cert}" if q else "not reached",
+                      ("met" if not cert else "reached, not certified") if q else "**not met**"])
+    if "pyelastica_best" in summary:
+        pe, q, ratio = summary["pyelastica_best"]
+        grows.append(["S3 at PyElastica's best error: ≥ 2,000× (aim 10,000×)",
+                      f"{ratio:,.0f}× ({ft(pe['cpu_s'])} vs {ft(q['cpu_s'])})" if ratio else "not reached",
+                      ("met" + (", aim reached" if ratio >= 1e4 else "") if ratio >= 2000 else "**not met**") if ratio else "**not met**"])
+    grows.append(["FMU cost per 1 ms step ≤ 20 µs; per Newton iteration ≤ 3× one banded LU", "not measured by this report", "pending (other parts of issue 6)"])
+    L.append(table(["goal", "measured", "status"], grows))
+    L.append("")
+
+    # ----------------------------------------------------------------------------- method
+    L.append("## How it was measured\n")
+    L.append("- **Same work, same run, same machine.** `report/run.py` runs every code one after the other in one session on "
+             "this machine (no two timed runs at once). Scenes, loads and output times are those of SCENES.md.")
+    L.append("- **One common reference per scene.** quatbeam's finest run (tagged `reference`) is the reference for all codes; "
+             "peers are *not* measured against themselves. Its own accuracy is estimated below from a step sequence on the "
+             "same mesh and a coarser-mesh run at the same step.")
+    L.append("- **Outputs.** S3/S3r: tip (last node) every 1e-3 s from 0 to 1 s; S1: free end (last node) and elbow every 0.1 from 0 "
+             "to 30. A run whose step does not divide the output interval is sampled by cubic Hermite interpolation of the "
+             "step states (position, velocity) — quatbeam at h > 1e-3 on S3, Exudyn at h > 0.1 on S1.")
+    L.append("- **CPU time.** quatbeam: `CLOCK_THREAD_CPUTIME_ID` of the solving thread around `initialize` and the stepping "
+             "loop (model build and solver set-up excluded); the median of up to 5 repeats while the repeats add up to less "
+             "than 1 s. Exudyn: process CPU time around `mbs.SolveDynamic` (model building and `Assemble` excluded), one "
+             "thread, median of up to 3 repeats under 1 s. PyElastica: process CPU time of the stepping loop after `finalize`, "
+             "numba JIT warmed up on a small rod first, one run per cell (these runs are long).")
+    L.append("- **Peer set-ups** as in PEERS.md: Exudyn `ObjectBeamGeometricallyExact` with `NodeRigidBodyEP`, "
+             "`ObjectConnectorCoordinate` clamp, S1 elbow by two nodes and `ObjectJointGeneric` on all six axes, "
+             "generalized-alpha with spectral radius 0.9, modified Newton, relative tolerance 1e-6, EigenSparse, one thread, "
+             "fixed step (a failed cell is run again with its adaptive step reduction and flagged). PyElastica "
+             "`CosseratRod.straight_rod` with its shear and bend matrices replaced by diag(GA2, GA3, EA) and diag(EI2, EI3, GJ), "
+             "`OneEndFixedBC`, a forcing class adding the tip force, `PositionVerlet`. PyElastica has no S1 set-up (PEERS.md) "
+             "and neither peer was run on S3r.")
+    L.append("- **quatbeam** (library API, `examples/sweep.rs`): Newton tolerance 1e-8 (its default), midpoint scheme unless "
+             "a beta-gamma scheme is named, equispaced nodes, reduced integration; failing steps are halved by the library "
+             "(counted as `halvings`).")
+    L.append("- **Failures are results**: every failed run (no convergence, instability) is listed in [Failures](#failures).\n")
+
+    # ----------------------------------------------------------------------------- references
+    L.append("## References and their accuracy\n")
+    for scene in scenes:
+        a = analysis[scene]
+        ref = a["ref"]
+        if ref is None:
+            L.append(f"- {SCENE_NAMES[scene]}: **no reference run** — errors not computed.\n")
+            continue
+        L.append(f"### {SCENE_NAMES[scene]}\n")
+        L.append(f"Reference: quatbeam {cell_name(ref)}, {ref['dofs']} unknowns, {ref['steps']} steps, {ref['newton']} Newton "
+                 f"iterations, {ft(ref['cpu_s'])}.\n")
+        if a["study"]:
+            srows = []
+            for row in a["study"]:
+                r = row["run"]
+                srows.append([fh(r["h"]), fe(r["e"]) if r is not ref else "0 (reference)", fe(row["d_prev"]),
+                              f"{row['order']:.2f}" if row.get("order") is not None else "–", ft(r["cpu_s"])])
+            L.append("Step sequence on the reference's mesh (e against the reference; difference to the next smaller step; "
+                     "observed order from successive differences):\n")
+            L.append(table(["h", "e vs reference", "difference to next smaller h", "observed order", "CPU"], srows))
+            L.append("")
+        if a["mesh_run"]:
+            L.append(f"Mesh check at the reference's step: {cell_name(a['mesh_run'])} differs from the reference by "
+                     f"{fe(diff(a['mesh_run'], ref))}.\n")
+        L.append(f"Estimated error of the reference: step part {fe(a['est_step'])} (Richardson with the observed order), mesh part "
+                 f"≤ {fe(a['est_mesh'])} (coarse-mesh difference / 3); total **{fe(a['u_ref'])}**. Errors below "
+                 f"3 × {fe(a['u_ref'])} = {fe(3 * a['u_ref'] if a['u_ref'] else None)} are marked † (not certified).\n")
+        if scene == "s1":
+            ts = np.arange(len(ref["tip"])) * ref["output_dt"]
+            tip = np.asarray(ref["tip"])[:, 2]
+            elb = np.asarray(ref["elbow"])[:, 2]
+            if ts[-1] >= 26:
+                t1, u1 = extremum(ts, tip, 10, 20, -1)
+                t2, u2 = extremum(ts, elb, 20, 30, 1)
+                L.append(f"Checked against the published behaviour (SCENES.md, FORMULATION.md §8): free-end out-of-plane "
+                         f"minimum **{u1:.3f} at t = {t1:.2f}** (published {PUBLISHED_S1['free_min'][0]} at {PUBLISHED_S1['free_min'][1]}); "
+                         f"elbow maximum **{u2:.3f} at t = {t2:.2f}** (published {PUBLISHED_S1['elbow_max'][0]} at {PUBLISHED_S1['elbow_max'][1]}).\n")
+            else:
+                L.append("(Horizon too short for the published extrema check.)\n")
+        peers_here = [(c, best(a["by_code"][c])) for c in ("exudyn", "pyelastica") if a["by_code"][c]]
+        if peers_here:
+            L.append("Agreement of the peers' most accurate runs with this reference: " + "; ".join(
+                f"{CODE_NAMES[c]} {cell_name(b)}: {fe(b['e'])}" for c, b in peers_here if b) + ".\n")
+
+    # ----------------------------------------------------------------------------- plots, fronts
+    L.append("## Work-precision plots\n")
+    L.append("Log-log error against CPU time; quatbeam one curve per element order (the Pareto front of that order, all its "
+             "runs as faint dots; beta-gamma runs as triangles), the peers as separate curves (front) and markers (all runs). "
+             "Dotted lines: 1e-2, 1e-3, 1e-4; grey band: below 3× the reference's estimated error.\n")
+    for scene in scenes:
+        L.append(f"![{SCENE_NAMES[scene]}]({analysis[scene]['img']})\n")
+
+    L.append("## Pareto fronts\n")
+    for scene in scenes:
+        a = analysis[scene]
+        L.append(f"### {SCENE_NAMES[scene]}\n")
+        for code in CODES:
+            runs = a["by_code"][code]
+            if not runs:
+                continue
+            front = pareto(runs)
+            prow = []
+            for r in front:
+                per_step = r["cpu_s"] / r["steps"] if r.get("steps") else None
+                per_it = r["cpu_s"] / r["newton"] if r.get("newton") else None
+                prow.append([cell_name(r), fe(r["e"]), ft(r["cpu_s"]), r.get("steps", "–"), r.get("newton") if r.get("newton") is not None else "–",
+                             ft(per_step), ft(per_it), r.get("dofs", "–")])
+            L.append(f"**{CODE_NAMES[code]}**\n")
+            L.append(table(["run", "e", "CPU", "steps", "Newton iterations", "CPU / step", "CPU / iteration", "unknowns"], prow))
+            L.append("")
+
+    # ----------------------------------------------------------------------------- failures
+    L.append("## Failures\n")
+    frows = []
+    for scene in scenes:
+        for r in [r for r in recs if r["scene"] == scene and not r["ok"]]:
+            frows.append([SCENE_NAMES[scene].split(" ")[0], CODE_NAMES[r["code"]], cell_name(r), f"{r['fail_time']:g}" if r.get("fail_time") is not None else "–",
+                          ft(r.get("cpu_s")), (r.get("failure") or "")[:160].replace("|", "/")])
+    L.append(table(["scene", "code", "run", "failed at t", "CPU until then", "reason"], frows) if frows else "No run failed.")
+    L.append("")
+    halv = [r for r in recs if r["code"] == "quatbeam" and r.get("halvings")]
+    if halv:
+        L.append("quatbeam runs that needed step halvings (completed, counted in their CPU time): " + "; ".join(
+            f"{r['scene']} {cell_name(r)}: {r['halvings']}" for r in halv) + ".\n")
+
+    # ----------------------------------------------------------------------------- cost per step
+    L.append("## Cost per step and per Newton iteration (quatbeam, from the sweep)\n")
+    crow = []
+    for scene in scenes:
+        q = [r for r in analysis[scene]["by_code"]["quatbeam"] if r["ok"] and r.get("newton")]
+        seen = set()
+        for r in sorted(q, key=lambda r: (r["order"], r["elements"], r["h"])):
+            key = (r["order"], r["elements"])
+            if key in seen or r.get("scheme", "mid") != "mid":
+                continue
+            seen.add(key)
+            crow.append([scene, r["elements"], r["order"], r["dofs"], fh(r["h"]), f"{r['newton'] / r['steps']:.2f}",
+                         ft(r["cpu_s"] / r["steps"]), ft(r["cpu_s"] / r["newton"]), f"{1e9 * r['cpu_s'] / r['newton'] / r['dofs']:.0f} ns"])
+    L.append("One row per (elements, order): the run with the smallest step of that mesh (steady state of Newton).\n")
+    L.append(table(["scene", "elements", "order", "unknowns", "h", "iterations / step", "CPU / step", "CPU / iteration", "per iteration and unknown"], crow))
+    L.append("\nThe split into assembly, factorisation and solve is measured by the Rust benchmarks (`cargo bench`), not by this report.\n")
+
+    # ----------------------------------------------------------------------------- reading
+    L.append("## Reading\n")
+    reading = []
+    if "s3" in analysis and analysis["s3"]["u_ref"]:
+        a = analysis["s3"]
+        st = a["study"]
+        ords = [row.get("order") for row in st if row.get("order") is not None]
+        reading.append(f"- **S3 is hard for every time integrator.** The step load excites bending modes far above the first; "
+                       f"their phase errors accumulate over the 1 s horizon, so the maximum tip error converges slowly in the "
+                       f"step (observed orders {', '.join(f'{o:.2f}' for o in ords)} on the reference's mesh) even though the "
+                       f"scheme is second order. The reference therefore needs a very small step, and its estimated error "
+                       f"({fe(a['u_ref'])}) bounds what can be certified on S3.")
+    if "s3r" in analysis and analysis["s3r"]["study"]:
+        ords = [row.get("order") for row in analysis["s3r"]["study"] if row.get("order") is not None]
+        if ords:
+            reading.append(f"- **S3r shows the scheme's true order**: observed {', '.join(f'{o:.2f}' for o in ords)} under the "
+                           f"smooth ramp (second order expected for the midpoint scheme).")
+    for scene in ("s3", "s1"):
+        if scene not in analysis:
+            continue
+        for lv in (1e-2, 1e-3):
+            if (scene, lv, "exudyn") in summary:
+                p, q = summary[(scene, lv, "exudyn")]
+                if p and q:
+                    reading.append(f"- {SCENE_NAMES[scene].split(' ')[0]} at {lvl(lv)}: quatbeam {ft(q['cpu_s'])} "
+                                   f"({cell_name(q)}) against Exudyn {ft(p['cpu_s'])} ({cell_name(p)}): {p['cpu_s'] / q['cpu_s']:,.0f}×.")
+                elif q and not p:
+                    reading.append(f"- {SCENE_NAMES[scene].split(' ')[0]} at {lvl(lv)}: Exudyn does not reach it in its sweep; "
+                                   f"quatbeam needs {ft(q['cpu_s'])} ({cell_name(q)}).")
+    if "pyelastica_best" in summary:
+        pe, q, ratio = summary["pyelastica_best"]
+        if q:
+            reading.append(f"- PyElastica's best S3 error {fe(pe['e'])} costs {ft(pe['cpu_s'])} ({pe['steps']} explicit steps, "
+                           f"{ft(pe['cpu_s'] / pe['steps'])} per step); quatbeam reaches it {ratio:,.0f}× cheaper.")
+    if "s3" in analysis and analysis["s3"]["by_code"]["pyelastica"]:
+        a = analysis["s3"]
+        b = best(a["by_code"]["pyelastica"])
+        if b:
+            T = np.asarray(b["tip"])
+            R = np.asarray(a["ref"]["tip"])
+            n10 = max(2, len(T) // 10)
+            early = float(np.max(np.linalg.norm(T[:n10] - R[:n10], axis=1)) / a["ref"]["total_length"])
+            unstable = [r for r in a["by_code"]["pyelastica"] if not r["ok"]]
+            reading.append(f"- PyElastica's error grows with time: {fe(early)} over the first tenth of the horizon, {fe(b['e'])} over "
+                           f"1 s ({cell_name(b)}). Its response is slightly too stiff (first order in 1/n: the clamped first element "
+                           f"cannot bend), so its phase drifts against the common reference; PEERS.md's 0.045 at 128 elements was "
+                           f"measured against a finer run of PyElastica itself, which shares that bias."
+                           + (f" Unstable cells: {', '.join(cell_name(r) for r in unstable)}." if unstable else ""))
+    many = [r for r in recs if r["code"] == "quatbeam" and r["ok"] and r.get("steps") and r["steps"] > 3 * r["t_end"] / r["h"]]
+    if many:
+        reading.append("- quatbeam's internal step control can multiply the work: " + "; ".join(
+            f"{r['scene']} {cell_name(r)} took {r['steps']} internal steps instead of {r['t_end'] / r['h']:.0f} ({r['halvings']} halvings, {ft(r['cpu_s'])})"
+            for r in many) + ". The library subdivides a step whose rotation per step exceeds its limit and halves a step whose "
+            "Newton iteration fails, recursively; these runs completed and are counted at their full cost.")
+    reading.append("- Where a quatbeam row is marked †, the run agrees with the reference better than the reference is known to "
+                   "be accurate: such claims need a finer reference (smaller step) first.")
+    L.extend(reading)
+    L.append("")
+
+    # ----------------------------------------------------------------------------- all runs
+    L.append("## All runs\n")
+    for scene in scenes:
+        arows = []
+        for r in sorted([r for r in recs if r["scene"] == scene], key=lambda r: (CODES.index(r["code"]), r.get("order", 1), r["elements"], -r["h"], r.get("scheme", ""))):
+            arows.append([CODE_NAMES[r["code"]], cell_name(r), r.get("tag", "") or "", "ok" if r["ok"] else "FAILED", fe(r.get("e")),
+                          fe(r.get("e_elbow")) if scene == "s1" else "", ft(r.get("cpu_s")), len(r.get("cpu_all") or []),
+                          r.get("steps", "–"), r.get("newton") if r.get("newton") is not None else "–"])
+        L.append(f"<details><summary>{SCENE_NAMES[scene]}: {len(arows)} runs</summary>\n")
+        L.append(table(["code", "run", "tag", "status", "e (tip)", "e (elbow)" if scene == "s1" else "", "CPU (median)", "repeats", "steps", "Newton"], arows))
+        L.append("\n</details>\n")
+
+    # ----------------------------------------------------------------------------- reproduce
+    L.append("## Reproduce\n")
+    L.append("From a fresh clone (Rust toolchain, python3.11; about "
+             + ("a few minutes" if args.quick else "half an hour of CPU") + "):\n")
+    L.append("```sh\nbash report/run.sh" + (" --quick" if args.quick else "") + "\n```\n")
+    L.append("`report/run.sh` creates `.venv-report` (python3.11 -m venv), installs `report/requirements.txt` "
+             "(exudyn 1.13.6, pyelastica 1.0.0, numpy, matplotlib), builds `examples/sweep.rs` in release and runs "
+             "`report/run.py`, which writes the cell lists and runs, one after the other:\n")
+    steps = meta.get("steps", {})
+    if steps:
+        L.append("```sh\ncargo build --release --example sweep")
+        for k in ("quatbeam_s3", "quatbeam_s3r", "quatbeam_s1", "exudyn", "elastica"):
+            if k in steps:
+                L.append(f"{steps[k]['command']}    # {steps[k]['wall_s']:.0f} s wall")
+        L.append(f"python report/make_report.py --runs {os.path.relpath(args.runs, ROOT)} --doc {os.path.relpath(args.doc, ROOT)} --img {os.path.relpath(args.img, ROOT)}"
+                 + (" --quick" if args.quick else ""))
+        L.append("```\n")
+    L.append("A single cell: `cargo run --release --example sweep -- scene=s3,el=4,order=4,h=5e-4` (JSON line on stdout); "
+             "`python report/peers_exudyn.py --out x.jsonl scene=s1,el=16,h=0.1`; "
+             "`python report/peers_elastica.py --out x.jsonl el=32,h=1.6e-6`.\n")
+    L.append("### Machine\n")
+    m = meta.get("machine", {})
+    L.append(table(["", ""], [
+        ["CPU", m.get("cpu", "?")], ["cores", m.get("cores", "?")],
+        ["load average at start / end (1, 5, 15 min)", f"{', '.join(f'{x:.2f}' for x in meta.get('load_start', []))} / {', '.join(f'{x:.2f}' for x in meta.get('load_end', []))}"],
+        ["platform", meta.get("platform", "?")], ["rustc", meta.get("rustc", "?")], ["python", meta.get("python", "?")],
+        ["packages", ", ".join(f"{k} {v}" for k, v in meta.get("packages", {}).items())],
+        ["quatbeam commit", meta.get("git", "?")],
+        ["quatbeam sweep binary", (lambda b: f"built {b.get('built', '?')} from {b.get('git', '?')}, sources sha256 {b.get('src_sha256', '?')} (src/, examples/, Cargo.*)")(meta.get("quatbeam_build", {}))], ["run", f"{meta.get('started', '?')} to {meta.get('finished', '?')}"],
+    ]))
+    loads = [r["load1"] for r in recs if isinstance(r.get("load1"), (int, float)) and math.isfinite(r["load1"])]
+    if loads:
+        L.append(f"\n1-minute load average recorded with each run: median {float(np.median(loads)):.2f}, range "
+                 f"{min(loads):.2f} to {max(loads):.2f} (1.0 = one core busy: the timed run itself).")
+    L.append("\nThe machine has 2 cores shared with other work; CPU times (not wall times) are reported, which load affects "
+             "less, but cache and memory-bandwidth sharing still adds noise of the order of 10–30 %.\n")
+    L.append("## Not covered here\n")
+    L.append("S2 (flying spaghetti), the FMI overhead (FMU through fmpy and a tight-loop harness) and the split of the cost per "
+             "iteration into assembly, factorisation and solve are parts of issue 6 that this report does not measure yet.\n")
+
+    with open(args.doc, "w") as f:
+        f.write("\n".join(L))
+    print(f"wrote {args.doc} and {len(scenes)} plots in {args.img}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,282 @@
+"""The work-precision report from a fresh clone: quatbeam sweeps, peer runs, tables and plots.
+
+    bash report/run.sh [--quick] [options]          (creates .venv-report, then runs this)
+    .venv-report/bin/python report/run.py [--quick] [--only quatbeam,exudyn,elastica] [--report-only]
+
+Full run: raw records in target/perf/*.jsonl, docs/performance.md and docs/img/perf_*.png.
+--quick: a reduced sweep on a short horizon (S3/S3r to 0.05 s, S1 to t = 3) with cheaper
+references, written to target/perf-quick/ (its performance.md and img/ included); minutes.
+"""
+
+import argparse
+import datetime
+import json
+import os
+import platform
+import hashlib
+import shlex
+import shutil
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+
+import common  # noqa: E402
+
+
+def grid(scene, orders_elements_steps, scheme="mid", tag="sweep", **extra):
+    cells = []
+    for order, elements, steps in orders_elements_steps:
+        for el in elements:
+            for h in steps:
+                cells.append(dict(scene=scene, el=el, order=order, h=h, scheme=scheme, tag=tag, **extra))
+    return cells
+
+
+def quatbeam_cells(quick):
+    c = []
+    if quick:
+        c += [dict(scene="s3", el=8, order=4, h=2.5e-5, tag="reference"),
+              dict(scene="s3", el=8, order=4, h=5e-5, tag="refcheck-step"),
+              dict(scene="s3", el=4, order=4, h=2.5e-5, tag="refcheck-mesh")]
+        c += grid("s3", [(2, [2, 4], [4e-3, 1e-3]), (4, [2], [1e-3, 5e-4])])
+        c += [dict(scene="s3r", el=8, order=4, h=2.5e-5, tag="reference"),
+              dict(scene="s3r", el=8, order=4, h=5e-5, tag="refcheck-step"),
+              dict(scene="s3r", el=4, order=4, h=2.5e-5, tag="refcheck-mesh")]
+        c += grid("s3r", [(2, [4], [1e-3]), (4, [2], [2e-3, 1e-3])])
+        c += [dict(scene="s1", el=10, order=3, h=0.01, tag="reference"),
+              dict(scene="s1", el=10, order=3, h=0.02, tag="refcheck-step"),
+              dict(scene="s1", el=5, order=3, h=0.01, tag="refcheck-mesh")]
+        c += grid("s1", [(2, [4], [0.1, 0.05]), (3, [2], [0.1])])
+        return c
+    # --- S3, step load. The step excites bending modes far above the first, so the time
+    # error of every scheme converges slowly (pre-asymptotic, about first order in h for the
+    # maximum over 1 s): the reference needs a very small step; the study of its accuracy is
+    # the refcheck family (same mesh, h doubled four times) and a mesh check at its step.
+    c.append(dict(scene="s3", el=16, order=4, h=7.8125e-6, tag="reference"))
+    c += [dict(scene="s3", el=16, order=4, h=h, tag="refcheck-step") for h in (1.5625e-5, 3.125e-5, 6.25e-5, 1.25e-4)]
+    c.append(dict(scene="s3", el=8, order=4, h=7.8125e-6, tag="refcheck-mesh"))
+    c += grid("s3", [
+        (1, [4, 8, 16, 32, 64], [4e-3, 2e-3, 1e-3, 5e-4]),
+        (2, [2, 4, 8, 16, 32], [4e-3, 2e-3, 1e-3, 5e-4, 2.5e-4]),
+        (3, [2, 4, 8], [4e-3, 2e-3, 1e-3, 5e-4, 2.5e-4, 1.25e-4]),
+        (3, [16], [1e-3, 5e-4, 2.5e-4]),
+        (4, [1, 2, 4, 8], [1e-2, 5e-3, 2e-3, 1e-3, 5e-4, 2.5e-4, 1.25e-4]),
+        (4, [1, 2, 4], [6.25e-5, 3.125e-5, 1.5625e-5]),
+        (4, [16], [1e-3, 5e-4, 2.5e-4]),
+    ])
+    for scheme in ("bg:0.5:0.5", "bg:0.6:0.6"):
+        c += grid("s3", [(2, [4, 8], [2e-3, 1e-3, 5e-4]), (4, [2], [2e-3, 1e-3, 5e-4])], scheme=scheme)
+    # a looser Newton tolerance (Exudyn's 1e-6) on cheap cells
+    c += grid("s3", [(2, [2, 4], [4e-3, 2e-3, 1e-3]), (4, [2], [2e-3, 1e-3])], tol=1e-6)
+    # --- S3r, smooth ramp: the scheme's true order shows
+    c.append(dict(scene="s3r", el=8, order=4, h=3.125e-5, tag="reference"))
+    c += [dict(scene="s3r", el=8, order=4, h=h, tag="refcheck-step") for h in (6.25e-5, 1.25e-4, 2.5e-4)]
+    c.append(dict(scene="s3r", el=4, order=4, h=3.125e-5, tag="refcheck-mesh"))
+    c += grid("s3r", [
+        (1, [8, 16, 32], [2e-3, 1e-3, 5e-4]),
+        (2, [2, 4, 8], [8e-3, 4e-3, 2e-3, 1e-3, 5e-4]),
+        (3, [1, 2, 4], [8e-3, 4e-3, 2e-3, 1e-3, 5e-4]),
+        (4, [1, 2, 4], [1e-2, 8e-3, 4e-3, 2e-3, 1e-3, 5e-4, 2.5e-4]),
+    ])
+    # --- S1, right-angle cantilever (elements per leg)
+    c.append(dict(scene="s1", el=20, order=3, h=0.005, tag="reference"))
+    c.append(dict(scene="s1", el=20, order=3, h=0.01, tag="refcheck-step"))
+    c.append(dict(scene="s1", el=10, order=3, h=0.005, tag="refcheck-mesh"))
+    c += grid("s1", [
+        (1, [4, 8, 16, 32], [0.1, 0.05]),
+        (2, [2, 4, 8, 16], [0.25, 0.2, 0.1, 0.05, 0.025]),
+        (3, [1, 2, 4, 8], [0.25, 0.2, 0.1, 0.05, 0.025]),
+        (4, [1, 2, 4], [0.25, 0.2, 0.1, 0.05, 0.025, 0.0125]),
+    ])
+    c += grid("s1", [(2, [2, 4], [0.2, 0.1]), (3, [2], [0.2, 0.1])], tol=1e-6)
+    return c
+
+
+def exudyn_cells(quick):
+    if quick:
+        return ([dict(scene="s3", el=el, h=h) for el, h in ((4, 1e-3), (8, 1e-3), (8, 2e-3))]
+                + [dict(scene="s1", el=el, h=h) for el, h in ((4, 0.1), (4, 0.25))])
+    s3 = [(el, h) for el in (4, 8, 16, 32) for h in (1e-3, 5e-4, 2.5e-4)] + [(64, 5e-4), (64, 2.5e-4)]
+    s3 += [(4, 2e-3), (8, 2e-3), (16, 2e-3), (16, 5e-3)]  # PEERS.md: these fail; recorded as failures
+    s1 = [(el, h) for el in (4, 8, 16, 32) for h in (0.1, 0.05, 0.025)]
+    s1 += [(8, 0.25), (16, 0.25), (8, 0.5)]
+    return [dict(scene="s3", el=el, h=h) for el, h in s3] + [dict(scene="s1", el=el, h=h) for el, h in s1]
+
+
+def elastica_cells(quick):
+    if quick:
+        return [dict(scene="s3", el=16, h=1.6e-6), dict(scene="s3", el=16, h=5e-6)]
+    # PEERS.md: largest stable step about 1.6e-6 (1.0e-6 at 128 elements); 128 elements take
+    # about 42 s and are run once; one cell above the stability limit is recorded as a failure.
+    # 1.6e-6 is unstable from 32 elements on with this set-up: those cells are kept (failures) and
+    # the meshes are run again at 1.25e-6.
+    return [dict(scene="s3", el=el, h=h) for el, h in ((16, 1.6e-6), (32, 1.6e-6), (32, 1.25e-6), (64, 1.6e-6), (64, 1.25e-6),
+                                                        (128, 1e-6), (16, 2.5e-6))]
+
+
+def wait_quiet(threshold, max_wait):
+    """Waits until the 1-minute load average is below threshold (the machine is shared)."""
+    if threshold <= 0:
+        return os.getloadavg()[0]
+    t0 = time.time()
+    while os.getloadavg()[0] >= threshold and time.time() - t0 < max_wait:
+        time.sleep(10)
+    load = os.getloadavg()[0]
+    print(f"  load {load:.2f} after waiting {time.time() - t0:.0f} s (threshold {threshold})", flush=True)
+    return load
+
+
+def sh(cmd, log, **kw):
+    line = " ".join(shlex.quote(str(x)) for x in cmd)
+    print(f"+ {line}", flush=True)
+    log.append(line)
+    t0 = time.time()
+    r = subprocess.run(cmd, cwd=ROOT, **kw)
+    if r.returncode != 0:
+        raise SystemExit(f"command failed ({r.returncode}): {line}")
+    print(f"  ({time.time() - t0:.0f} s)", flush=True)
+    return r
+
+
+def src_hash():
+    """sha256 over the library sources and the sweep example (the work tree may hold uncommitted changes)."""
+    h = hashlib.sha256()
+    files = []
+    for base in ("src", "examples"):
+        for dirpath, _, names in os.walk(os.path.join(ROOT, base)):
+            files += [os.path.join(dirpath, n) for n in names if n.endswith(".rs")]
+    for path in sorted(files) + [os.path.join(ROOT, "Cargo.toml"), os.path.join(ROOT, "Cargo.lock")]:
+        if os.path.exists(path):
+            h.update(os.path.relpath(path, ROOT).encode())
+            with open(path, "rb") as f:
+                h.update(f.read())
+    return h.hexdigest()[:16]
+
+
+def capture(cmd):
+    try:
+        return subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True).stdout.strip()
+    except OSError:
+        return ""
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--quick", action="store_true", help="reduced sweep on a short horizon (smoke test)")
+    ap.add_argument("--only", default="quatbeam,exudyn,elastica", help="which codes to run (comma list)")
+    ap.add_argument("--report-only", action="store_true", help="remake the report from the existing records")
+    ap.add_argument("--out-dir", default=None)
+    ap.add_argument("--doc", default=None, help="where performance.md goes")
+    ap.add_argument("--img", default=None, help="where the PNG plots go")
+    ap.add_argument("--wait-quiet", type=float, default=0.0, metavar="LOAD",
+                    help="before each timed stage wait (up to --max-wait s) until the 1-minute load average is below LOAD")
+    ap.add_argument("--max-wait", type=float, default=900.0)
+    args = ap.parse_args()
+
+    out = args.out_dir or os.path.join(ROOT, "target", "perf-quick" if args.quick else "perf")
+    doc = args.doc or (os.path.join(out, "performance.md") if args.quick else os.path.join(ROOT, "docs", "performance.md"))
+    img = args.img or (os.path.join(out, "img") if args.quick else os.path.join(ROOT, "docs", "img"))
+    os.makedirs(out, exist_ok=True)
+    py = sys.executable
+    quick = ["--quick"] if args.quick else []
+    t_end = {"s3": 0.05, "s3r": 0.05, "s1": 3.0} if args.quick else {}
+    log = []
+    meta_path = os.path.join(out, "meta.json")
+    only = set(args.only.split(","))
+    if not args.report_only:
+        meta = dict(
+            started=datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
+            quick=args.quick,
+            load_start=os.getloadavg(),
+            machine=common.machine_info(),
+            platform=platform.platform(),
+            python=sys.version.split()[0],
+            rustc=capture(["rustc", "-V"]),
+            git=capture(["git", "rev-parse", "--short", "HEAD"]) + (" (modified work tree)" if capture(["git", "status", "--porcelain", "--untracked-files=no"]) else ""),
+            packages={},
+            steps={},
+        )
+        for pkg in ("exudyn", "pyelastica", "numpy", "matplotlib", "numba"):
+            try:
+                from importlib.metadata import version
+                meta["packages"][pkg] = version(pkg)
+            except Exception:
+                pass
+        if "quatbeam" in only:
+            sh(["cargo", "build", "--release", "--example", "sweep"], log)
+            built = os.path.join(os.environ.get("CARGO_TARGET_DIR", os.path.join(ROOT, "target")), "release", "examples", "sweep")
+            # a private copy: other cargo runs (tests build every example) must not swap the
+            # binary, and with it the library version, in the middle of the sweep
+            os.makedirs(os.path.join(out, "bin"), exist_ok=True)
+            sweep = os.path.join(out, "bin", "sweep")
+            shutil.copy2(built, sweep)
+            meta["quatbeam_build"] = dict(git=meta["git"], src_sha256=src_hash(), built=datetime.datetime.now().astimezone().isoformat(timespec="seconds"))
+            cells = quatbeam_cells(args.quick)
+            for scene in ("s3", "s3r", "s1"):
+                path = os.path.join(out, f"cells_quatbeam_{scene}.jsonl")
+                with open(path, "w") as f:
+                    for cell in cells:
+                        if cell["scene"] == scene:
+                            if scene in t_end:
+                                cell = dict(cell, t_end=t_end[scene])
+                            f.write(json.dumps(cell) + "\n")
+                res = os.path.join(out, f"quatbeam_{scene}.jsonl")
+                wait_quiet(args.wait_quiet, args.max_wait)
+                t0 = time.time()
+                with open(path) as fin, open(res, "w") as fout:
+                    sh([sweep, "--tag", "sweep"], log, stdin=fin, stdout=fout)
+                meta["steps"][f"quatbeam_{scene}"] = dict(command=f"{os.path.relpath(sweep, ROOT)} < {os.path.relpath(path, ROOT)} > {os.path.relpath(res, ROOT)}",
+                                                          wall_s=time.time() - t0)
+        if "exudyn" in only:
+            path = os.path.join(out, "cells_exudyn.jsonl")
+            with open(path, "w") as f:
+                for cell in exudyn_cells(args.quick):
+                    if cell["scene"] in t_end:
+                        cell = dict(cell, t_end=t_end[cell["scene"]])
+                    f.write(json.dumps(cell) + "\n")
+            res = os.path.join(out, "exudyn.jsonl")
+            if os.path.exists(res):
+                os.remove(res)
+            wait_quiet(args.wait_quiet, args.max_wait)
+            t0 = time.time()
+            with open(path) as fin:
+                sh([py, os.path.join(HERE, "peers_exudyn.py"), "--out", res], log, stdin=fin)
+            meta["steps"]["exudyn"] = dict(command=f"python report/peers_exudyn.py --out {os.path.relpath(res, ROOT)} < {os.path.relpath(path, ROOT)}",
+                                           wall_s=time.time() - t0)
+        if "elastica" in only:
+            path = os.path.join(out, "cells_elastica.jsonl")
+            with open(path, "w") as f:
+                for cell in elastica_cells(args.quick):
+                    if cell["scene"] in t_end:
+                        cell = dict(cell, t_end=t_end[cell["scene"]])
+                    f.write(json.dumps(cell) + "\n")
+            res = os.path.join(out, "elastica.jsonl")
+            if os.path.exists(res):
+                os.remove(res)
+            wait_quiet(args.wait_quiet, args.max_wait)
+            t0 = time.time()
+            env = dict(os.environ, NUMBA_NUM_THREADS="1", OMP_NUM_THREADS="1")
+            with open(path) as fin:
+                sh([py, os.path.join(HERE, "peers_elastica.py"), "--out", res], log, stdin=fin, env=env)
+            meta["steps"]["elastica"] = dict(command=f"python report/peers_elastica.py --out {os.path.relpath(res, ROOT)} < {os.path.relpath(path, ROOT)}",
+                                             wall_s=time.time() - t0)
+        meta["finished"] = datetime.datetime.now().astimezone().isoformat(timespec="seconds")
+        meta["load_end"] = os.getloadavg()
+        old = {}
+        if os.path.exists(meta_path) and only != {"quatbeam", "exudyn", "elastica"}:
+            with open(meta_path) as f:
+                old = json.load(f)
+            old_steps = old.get("steps", {})
+            old_steps.update(meta["steps"])
+            meta["steps"] = old_steps
+        with open(meta_path, "w") as f:
+            json.dump(meta, f, indent=1)
+    sh([py, os.path.join(HERE, "make_report.py"), "--runs", out, "--doc", doc, "--img", img] + quick, log)
+
+
+if __name__ == "__main__":
+    main()
