@@ -481,8 +481,14 @@ def main():
         for r in [r for r in recs if r["scene"] == scene and not r["ok"]]:
             frows.append([SCENE_NAMES[scene].split(" ")[0], CODE_NAMES[r["code"]], cell_name(r), f"{r['fail_time']:g}" if r.get("fail_time") is not None else "–",
                           ft(r.get("cpu_s")), (r.get("failure") or "")[:160].replace("|", "/")])
-    L.append(table(["scene", "code", "run", "failed at t", "CPU until then", "reason"], frows) if frows else "No run failed.")
+    L.append(table(["scene", "code", "run", "last good output t", "CPU until then", "reason"], frows) if frows else "No run failed.")
     L.append("")
+    div = [r for r in recs if r["ok"] and r.get("e") is not None and r["e"] > 0.5]
+    if div:
+        L.append("Runs that completed without an error but diverged (tip error above half the length: not a solution):\n")
+        L.append(table(["scene", "code", "run", "e", "internal steps", "CPU"],
+                       [[r["scene"], CODE_NAMES[r["code"]], cell_name(r), fe(r["e"]), r.get("steps", "–"), ft(r["cpu_s"])] for r in div]))
+        L.append("")
     halv = [r for r in recs if r["code"] == "quatbeam" and r.get("halvings")]
     if halv:
         L.append("quatbeam runs that needed step halvings (completed, counted in their CPU time): " + "; ".join(
@@ -590,12 +596,12 @@ def main():
         for k in ("quatbeam_s3", "quatbeam_s3r", "quatbeam_s1", "exudyn", "elastica"):
             if k in steps:
                 L.append(f"{steps[k]['command']}    # {steps[k]['wall_s']:.0f} s wall")
-        L.append(f"python report/make_report.py --runs {os.path.relpath(args.runs, ROOT)} --doc {os.path.relpath(args.doc, ROOT)} --img {os.path.relpath(args.img, ROOT)}"
+        L.append(f".venv-report/bin/python report/make_report.py --runs {os.path.relpath(args.runs, ROOT)} --doc {os.path.relpath(args.doc, ROOT)} --img {os.path.relpath(args.img, ROOT)}"
                  + (" --quick" if args.quick else ""))
         L.append("```\n")
     L.append("A single cell: `cargo run --release --example sweep -- scene=s3,el=4,order=4,h=5e-4` (JSON line on stdout); "
-             "`python report/peers_exudyn.py --out x.jsonl scene=s1,el=16,h=0.1`; "
-             "`python report/peers_elastica.py --out x.jsonl el=32,h=1.6e-6`.\n")
+             "`.venv-report/bin/python report/peers_exudyn.py --out x.jsonl scene=s1,el=16,h=0.1`; "
+             "`.venv-report/bin/python report/peers_elastica.py --out x.jsonl el=32,h=1.6e-6`.\n")
     L.append("### Machine\n")
     m = meta.get("machine", {})
     L.append(table(["", ""], [

@@ -245,7 +245,7 @@ def main():
             t0 = time.time()
             with open(path) as fin:
                 sh([py, os.path.join(HERE, "peers_exudyn.py"), "--out", res], log, stdin=fin)
-            meta["steps"]["exudyn"] = dict(command=f"python report/peers_exudyn.py --out {os.path.relpath(res, ROOT)} < {os.path.relpath(path, ROOT)}",
+            meta["steps"]["exudyn"] = dict(command=f".venv-report/bin/python report/peers_exudyn.py --out {os.path.relpath(res, ROOT)} < {os.path.relpath(path, ROOT)}",
                                            wall_s=time.time() - t0)
         if "elastica" in only:
             path = os.path.join(out, "cells_elastica.jsonl")
@@ -262,7 +262,7 @@ def main():
             env = dict(os.environ, NUMBA_NUM_THREADS="1", OMP_NUM_THREADS="1")
             with open(path) as fin:
                 sh([py, os.path.join(HERE, "peers_elastica.py"), "--out", res], log, stdin=fin, env=env)
-            meta["steps"]["elastica"] = dict(command=f"python report/peers_elastica.py --out {os.path.relpath(res, ROOT)} < {os.path.relpath(path, ROOT)}",
+            meta["steps"]["elastica"] = dict(command=f".venv-report/bin/python report/peers_elastica.py --out {os.path.relpath(res, ROOT)} < {os.path.relpath(path, ROOT)}",
                                              wall_s=time.time() - t0)
         meta["finished"] = datetime.datetime.now().astimezone().isoformat(timespec="seconds")
         meta["load_end"] = os.getloadavg()
