@@ -23,7 +23,7 @@
 //! * asm/call (advance) = (step - it/step * LU(Auto)) / (it/step + 1): the cost of one
 //!   residual + tangent assembly derived from `advance` alone (Newton assembles once more than
 //!   it solves: the last assembly only checks convergence; backtracking would add more).
-//! * kernel: `point_residual::<f64>` vs `point_residual_and_tangent` (Dual<12>) over all
+//! * kernel: `point_residual::<f64>` vs `point_residual_and_tangent` (dual-number tangent) over all
 //!   integration points of the model at a mid-run state (t = 0.1 s), predictor inputs.
 //! * it / banded: per Newton iteration / banded LU (factor + solve), taken within each round.
 
