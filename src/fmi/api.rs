@@ -16,10 +16,11 @@
 use super::ffi::*;
 use super::instance::{Core, Failure, Outcome, Value};
 use super::logger::{c_string, Logger};
-use super::scene::Binding;
+use super::scene::SceneInterface;
 use super::serialize;
 use super::state::{Func, State};
-use super::variables::{lookup, Kind, GUID, MODEL_IDENTIFIER, VARIABLES};
+use super::variables::MODEL_IDENTIFIER;
+use crate::scene::interface::Kind;
 use std::ffi::CString;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
@@ -28,12 +29,12 @@ use std::ptr::null_mut;
 /// One FMU instance (the `fmi2Component` behind the opaque pointer).
 pub struct Instance {
     logger: Logger,
-    binding: Binding,
+    /// The scene (interface and binding), read from `resources/scene.xml` at instantiation.
+    si: std::sync::Arc<SceneInterface>,
     core: Core,
     /// Strings handed out by fmi2GetString, kept alive until the next fmi2GetString.
     strings: Vec<CString>,
-    /// `resources/` of the unzipped FMU, if the host said where it is (unused so far).
-    #[allow(dead_code)]
+    /// `resources/` of the unzipped FMU, if the host said where it is.
     resources: Option<PathBuf>,
 }
 
@@ -108,8 +109,8 @@ fn trace(inst: &Instance, f: impl FnOnce() -> String) {
     }
 }
 
-fn index(kind: Kind, vr: fmi2ValueReference) -> Outcome<usize> {
-    lookup(kind, vr)
+fn index(si: &SceneInterface, kind: Kind, vr: fmi2ValueReference) -> Outcome<usize> {
+    si.lookup(kind, vr)
         .ok_or_else(|| Failure::error(format!("unknown value reference {vr}: no {} variable has it", kind.name())))
 }
 
@@ -158,7 +159,9 @@ pub extern "C" fn fmi2GetVersion() -> *const fmi2Char {
     c"2.0".as_ptr()
 }
 
-/// `fmi2Instantiate`: checks the type and GUID, copies the name; NULL on refusal (logged).
+/// `fmi2Instantiate`: checks the type, reads the scene (`resources/scene.xml`, or the
+/// built-in default scene), checks the GUID against the scene's interface, copies the name;
+/// NULL on refusal (logged).
 ///
 /// # Safety
 /// See the module documentation.
@@ -197,18 +200,13 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Ok(g) => g,
             Err(e) => return refuse(e.to_string()),
         };
-        if guid != GUID {
-            return refuse(format!(
-                "fmuGUID {guid} does not match this binary's {GUID}: the modelDescription.xml and the binary come from different builds"
-            ));
-        }
         let resources = unsafe { string(fmuResourceLocation, "fmuResourceLocation") }.ok().and_then(|s| resource_path(&s));
-        let binding = match Binding::resolve() {
-            Ok(b) => b,
-            Err(e) => return refuse(format!("the interface cannot be bound to the model: {e}")),
+        let si = match SceneInterface::load(resources.as_deref(), &guid) {
+            Ok(si) => si,
+            Err(e) => return refuse(e),
         };
-        let inst = Box::new(Instance { logger, binding, core: Core::new(), strings: Vec::new(), resources });
-        trace(&inst, || format!("fmi2Instantiate: resources at {:?}", inst.resources));
+        let inst = Box::new(Instance { logger, core: Core::new(si.clone()), si, strings: Vec::new(), resources });
+        trace(&inst, || format!("fmi2Instantiate: scene {:?}, resources at {:?}", inst.si.iface.scene.name, inst.resources));
         Box::into_raw(inst).cast()
     });
     result.unwrap_or(null_mut())
@@ -298,7 +296,7 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     call(c, Func::ExitInitializationMode, |inst| {
-        inst.core.exit_initialization(&inst.binding)?;
+        inst.core.exit_initialization()?;
         trace(inst, || format!("fmi2ExitInitializationMode: model built, t = {}", inst.core.time));
         Ok(fmi2Status::fmi2OK)
     })
@@ -323,7 +321,7 @@ pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
     call(c, Func::Reset, |inst| {
-        inst.core = Core::new();
+        inst.core = Core::new(inst.si.clone());
         inst.strings.clear();
         Ok(fmi2Status::fmi2OK)
     })
@@ -343,8 +341,8 @@ fn get_values<T>(
     let vrs = unsafe { slice(vr, nvr, "vr") }.map_err(ptr_err)?;
     let out = unsafe { slice_mut(value, nvr, "value") }.map_err(ptr_err)?;
     for (k, &r) in vrs.iter().enumerate() {
-        let i = index(kind, r)?;
-        let v = inst.core.get(&inst.binding, i)?;
+        let i = index(&inst.si, kind, r)?;
+        let v = inst.core.get(i)?;
         out[k] = convert(inst, v);
     }
     Ok(fmi2Status::fmi2OK)
@@ -364,10 +362,10 @@ fn set_values<T: Copy>(
     let assignments = vrs
         .iter()
         .zip(vals)
-        .map(|(&r, &x)| Ok((index(kind, r)?, convert(x)?)))
+        .map(|(&r, &x)| Ok((index(&inst.si, kind, r)?, convert(x)?)))
         .collect::<Outcome<Vec<_>>>()?;
     trace(inst, || {
-        let list: Vec<String> = assignments.iter().map(|(i, v)| format!("{} = {v:?}", VARIABLES[*i].name)).collect();
+        let list: Vec<String> = assignments.iter().map(|(i, v)| format!("{} = {v:?}", inst.si.variables()[*i].name)).collect();
         format!("fmi2Set{}: {}", kind.name(), list.join(", "))
     });
     inst.core.set(assignments)?;
@@ -638,7 +636,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     call(c, Func::DeSerializeFMUstate, |inst| {
         let bytes = unsafe { slice(serializedState.cast::<u8>(), size, "serializedState") }.map_err(ptr_err)?;
         let slot = unsafe { out(FMUstate, "FMUstate") }.map_err(ptr_err)?;
-        let core = serialize::decode(bytes, &inst.binding)
+        let core = serialize::decode(bytes, &inst.si)
             .map_err(|e| Failure::error(format!("the serialized state ({size} bytes) is refused: {e}")))?;
         unsafe { store_state(slot, core) }?;
         Ok(fmi2Status::fmi2OK)
@@ -686,7 +684,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
             .iter()
             .zip(orders)
             .zip(values)
-            .map(|((&r, &o), &d)| Ok((index(Kind::Real, r)?, o, d)))
+            .map(|((&r, &o), &d)| Ok((index(&inst.si, Kind::Real, r)?, o, d)))
             .collect::<Outcome<Vec<_>>>()?;
         inst.core.set_slopes(slopes)?;
         Ok(fmi2Status::fmi2OK)
@@ -725,7 +723,7 @@ pub unsafe extern "C" fn fmi2DoStep(
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     call(c, Func::DoStep, |inst| {
-        let summary = inst.core.do_step(&inst.binding, currentCommunicationPoint, communicationStepSize)?;
+        let summary = inst.core.do_step(currentCommunicationPoint, communicationStepSize)?;
         if inst.logger.enabled("logSolver") {
             inst.logger.log(fmi2Status::fmi2OK, "logSolver", &format!("fmi2DoStep: {summary}"));
         }
@@ -831,10 +829,11 @@ mod tests {
 
     #[test]
     fn the_boundary_catches_panics() {
+        let si = SceneInterface::default_scene().expect("default scene");
         let mut inst = Instance {
             logger: Logger::new(None, null_mut(), "t", false),
-            binding: Binding::resolve().expect("binding"),
-            core: Core::new(),
+            core: Core::new(si.clone()),
+            si,
             strings: Vec::new(),
             resources: None,
         };

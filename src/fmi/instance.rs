@@ -3,9 +3,12 @@
 //! message; the C boundary (`api.rs`) turns those into statuses and log calls.
 
 use super::ffi::fmi2Status;
-use super::scene::{Binding, Params, Role, Running, SceneParameters};
+use super::scene::{Counts, Running, SceneInterface};
 use super::state::State;
-use super::variables::{Causality, Kind, Start, Variability, VARIABLES};
+use crate::scene::format::ParamValue;
+use crate::scene::interface::{Causality, Kind, Role, Variability, Variable};
+use crate::scene::Setup;
+use std::sync::Arc;
 
 /// The value of one variable.
 #[derive(Clone, Debug, PartialEq)]
@@ -17,12 +20,16 @@ pub enum Value {
 }
 
 impl Value {
-    fn start(s: Start) -> Value {
-        match s {
-            Start::Real(x) => Value::Real(x),
-            Start::Integer(x) => Value::Integer(x),
-            Start::Boolean(x) => Value::Boolean(x),
-            Start::String(x) => Value::String(x.to_owned()),
+    /// The start value of a variable (outputs and time: zero of their type, unused).
+    pub fn start_of(v: &Variable) -> Value {
+        match (v.start, v.kind) {
+            (Some(ParamValue::Real(x)), _) => Value::Real(x),
+            (Some(ParamValue::Integer(x)), _) => Value::Integer(x),
+            (Some(ParamValue::Boolean(x)), _) => Value::Boolean(x),
+            (None, Kind::Integer) => Value::Integer(0),
+            (None, Kind::Boolean) => Value::Boolean(false),
+            (None, Kind::String) => Value::String(String::new()),
+            (None, Kind::Real) => Value::Real(0.0),
         }
     }
 }
@@ -45,15 +52,13 @@ pub type Outcome<T = ()> = Result<T, Failure>;
 /// Relative tolerance on `currentCommunicationPoint` against the FMU's own time.
 pub const TIME_EPS: f64 = 1e-10;
 
-/// Load increments of one static solve (each fmi2DoStep continues from the last equilibrium;
-/// the solver halves the increments on failure).
-pub const STATIC_LOAD_STEPS: usize = 1;
-
 /// Everything an FMU state holds: cloned by fmi2GetFMUstate, encoded by fmi2SerializeFMUstate.
 #[derive(Clone)]
 pub struct Core {
+    /// The scene: its interface and the binding of its variables (shared, immutable).
+    pub si: Arc<SceneInterface>,
     pub state: State,
-    /// One value per entry of `VARIABLES` (outputs and time keep their start, unused).
+    /// One value per variable of the interface (outputs and time keep their start, unused).
     pub values: Vec<Value>,
     /// d/dt of Real inputs for the next fmi2DoStep only (fmi2SetRealInputDerivatives).
     pub slopes: Vec<f64>,
@@ -68,23 +73,19 @@ pub struct Core {
     pub inputs_stale: bool,
     pub terminated: bool,
     pub last_successful_time: f64,
-    /// Newton iterations of the last fmi2DoStep.
-    pub iterations: i32,
-}
-
-/// Where a value came from, for messages.
-fn describe(i: usize) -> String {
-    let v = &VARIABLES[i];
-    format!("{} (vr {})", v.name, v.vr)
+    /// Newton iterations, internal steps and halvings of the last fmi2DoStep.
+    pub counts: Counts,
 }
 
 impl Core {
     /// The instantiated state with every start value (what fmi2Reset returns to).
-    pub fn new() -> Core {
+    pub fn new(si: Arc<SceneInterface>) -> Core {
+        let n = si.variables().len();
         Core {
+            values: si.variables().iter().map(Value::start_of).collect(),
+            si,
             state: State::Instantiated,
-            values: VARIABLES.iter().map(|v| Value::start(v.start)).collect(),
-            slopes: vec![0.0; VARIABLES.len()],
+            slopes: vec![0.0; n],
             start_time: 0.0,
             stop_time: None,
             time: 0.0,
@@ -93,12 +94,17 @@ impl Core {
             inputs_stale: true,
             terminated: false,
             last_successful_time: 0.0,
-            iterations: 0,
+            counts: Counts::default(),
         }
     }
 
-    pub fn scene(&self) -> Outcome<SceneParameters> {
-        SceneParameters::read(&Params { values: &self.values }).map_err(Failure::error)
+    fn describe(&self, i: usize) -> String {
+        self.si.describe(i)
+    }
+
+    /// The checked parameter values and what they define.
+    pub fn scene(&self) -> Outcome<Setup> {
+        self.si.setup(&self.values).map_err(Failure::error)
     }
 
     pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Outcome<String> {
@@ -129,19 +135,20 @@ impl Core {
 
     /// Builds the model if a parameter changed, sets the loads and computes the consistent
     /// initial state if an input changed: outputs are valid afterwards (initialisation mode).
-    fn prepare(&mut self, binding: &Binding) -> Outcome<()> {
+    fn prepare(&mut self) -> Outcome<()> {
         if self.model_stale || self.running.is_none() {
             let scene = self.scene()?;
-            self.running = Some(Running::build(&scene, binding, self.start_time).map_err(Failure::error)?);
+            self.running = Some(Running::build(&scene, self.start_time).map_err(Failure::error)?);
             self.model_stale = false;
             self.inputs_stale = true;
         }
         if self.inputs_stale {
             let running = self.running.as_mut().ok_or_else(|| Failure::error("no model"))?;
-            running.apply_inputs(binding, &self.values, &self.slopes);
+            running.apply_inputs(&self.si, &self.values, &self.slopes);
             if running.static_mode {
                 // Static mode: the state at t0 is already the equilibrium under the inputs at t0.
-                running.sim.solve_static(0.0, STATIC_LOAD_STEPS).map_err(|e| {
+                let steps = running.load_steps;
+                running.sim.solve_static(0.0, steps).map_err(|e| {
                     Failure::error(format!("static equilibrium under the initial inputs not found: {e}"))
                 })?;
             } else {
@@ -154,47 +161,47 @@ impl Core {
         Ok(())
     }
 
-    pub fn exit_initialization(&mut self, binding: &Binding) -> Outcome<()> {
-        self.prepare(binding)?;
+    pub fn exit_initialization(&mut self) -> Outcome<()> {
+        self.prepare()?;
         self.state = State::StepComplete;
         self.terminated = false;
         self.last_successful_time = self.time;
-        self.iterations = 0;
+        self.counts = Counts::default();
         Ok(())
     }
 
-    fn output(&mut self, binding: &Binding, i: usize) -> Outcome<f64> {
-        let Role::Output(probe) = binding.roles[i] else {
-            return Err(Failure::error(format!("{} is not an output", describe(i))));
+    fn output(&mut self, i: usize) -> Outcome<f64> {
+        let Role::Output(probe) = self.si.variables()[i].role else {
+            return Err(Failure::error(format!("{} is not an output", self.describe(i))));
         };
         if self.state == State::InitializationMode {
-            self.prepare(binding)?;
+            self.prepare()?;
         }
         let running = self
             .running
             .as_ref()
-            .ok_or_else(|| Failure::error(format!("{}: no model has been built (a previous error?)", describe(i))))?;
-        running.read(probe, self.iterations).map_err(Failure::error)
+            .ok_or_else(|| Failure::error(format!("{}: no model has been built (a previous error?)", self.describe(i))))?;
+        running.read(&self.si, probe, self.counts).map_err(Failure::error)
     }
 
     /// fmi2GetReal / Integer / Boolean / String of variable index `i` (type already checked).
-    pub fn get(&mut self, binding: &Binding, i: usize) -> Outcome<Value> {
-        match binding.roles[i] {
+    pub fn get(&mut self, i: usize) -> Outcome<Value> {
+        match self.si.variables()[i].role {
             Role::Time => Ok(Value::Real(self.time)),
             Role::Output(_) => {
-                let x = self.output(binding, i)?;
-                Ok(match VARIABLES[i].kind() {
+                let x = self.output(i)?;
+                Ok(match self.si.variables()[i].kind {
                     Kind::Integer => Value::Integer(x as i32),
                     _ => Value::Real(x),
                 })
             }
-            Role::Parameter | Role::Load { .. } => Ok(self.values[i].clone()),
+            Role::Param(_) | Role::Load { .. } | Role::Drive { .. } => Ok(self.values[i].clone()),
         }
     }
 
     /// Whether variable `i` may be set now; the reason if not.
     fn settable(&self, i: usize) -> Outcome<()> {
-        let v = &VARIABLES[i];
+        let v = &self.si.variables()[i];
         let before_step_mode = matches!(self.state, State::Instantiated | State::InitializationMode);
         let ok = match v.causality {
             Causality::Input => true,
@@ -220,7 +227,7 @@ impl Core {
             Causality::Independent => "it is the independent variable".to_owned(),
             _ => "it cannot be set".to_owned(),
         };
-        Err(Failure::error(format!("cannot set {}: {why}", describe(i))))
+        Err(Failure::error(format!("cannot set {}: {why}", self.describe(i))))
     }
 
     /// Sets several variables atomically: every value is checked first, nothing is changed
@@ -232,23 +239,23 @@ impl Core {
                 if !x.is_finite() {
                     return Err(Failure::error(format!(
                         "{} = {x} refused: values must be finite; nothing was set",
-                        describe(*i)
+                        self.describe(*i)
                     )));
                 }
             }
         }
         let step_mode = self.state == State::StepComplete;
-        if step_mode && assignments.iter().any(|(i, _)| VARIABLES[*i].causality == Causality::Parameter) {
+        if step_mode && assignments.iter().any(|(i, _)| self.si.variables()[*i].causality == Causality::Parameter) {
             // A tunable parameter takes effect at the next step: check it now, as there is
             // no later validation point.
             let mut candidate = self.values.clone();
             for (i, v) in &assignments {
                 candidate[*i] = v.clone();
             }
-            SceneParameters::read(&Params { values: &candidate }).map_err(Failure::error)?;
+            self.si.setup(&candidate).map_err(Failure::error)?;
         }
         for (i, value) in assignments {
-            match VARIABLES[i].causality {
+            match self.si.variables()[i].causality {
                 Causality::Input => self.inputs_stale = true,
                 _ if !step_mode => self.model_stale = true,
                 _ => {}
@@ -261,17 +268,17 @@ impl Core {
     /// fmi2SetRealInputDerivatives: order-1 slopes of Real inputs for the next step.
     pub fn set_slopes(&mut self, slopes: Vec<(usize, i32, f64)>) -> Outcome<()> {
         for (i, order, d) in &slopes {
-            if VARIABLES[*i].causality != Causality::Input {
-                return Err(Failure::error(format!("{} is not an input", describe(*i))));
+            if self.si.variables()[*i].causality != Causality::Input {
+                return Err(Failure::error(format!("{} is not an input", self.describe(*i))));
             }
             if *order != 1 {
                 return Err(Failure::error(format!(
                     "{}: derivative order {order} is not supported (only 1: inputs are interpolated linearly)",
-                    describe(*i)
+                    self.describe(*i)
                 )));
             }
             if !d.is_finite() {
-                return Err(Failure::error(format!("{}: derivative {d} refused: must be finite", describe(*i))));
+                return Err(Failure::error(format!("{}: derivative {d} refused: must be finite", self.describe(*i))));
             }
         }
         for (i, _, d) in slopes {
@@ -282,7 +289,7 @@ impl Core {
     }
 
     /// One communication step from `t` to `t + h`. Ok carries a summary for `logSolver`.
-    pub fn do_step(&mut self, binding: &Binding, t: f64, h: f64) -> Outcome<String> {
+    pub fn do_step(&mut self, t: f64, h: f64) -> Outcome<String> {
         if !(h.is_finite() && h > 0.0) {
             return Err(Failure::error(format!("communicationStepSize = {h} must be finite and > 0")));
         }
@@ -303,20 +310,27 @@ impl Core {
         }
         let max_step = self.scene()?.max_step;
         let running = self.running.as_mut().ok_or_else(|| Failure::error("no model (a previous error?)"))?;
-        running.apply_inputs(binding, &self.values, &self.slopes);
+        running.apply_inputs(&self.si, &self.values, &self.slopes);
         // Land on the host's t + h (our clock may differ from t by the accepted round-off).
         let duration = (target - running.sim.time()).max(0.0);
         let result = if running.static_mode {
-            running.sim.solve_static(duration, STATIC_LOAD_STEPS)
+            let steps = running.load_steps;
+            running.sim.solve_static(duration, steps)
         } else {
-            running.sim.advance(duration, max_step)
+            // no maxStep in the scene: one internal step per communication step
+            running.sim.advance(duration, max_step.unwrap_or(duration.max(f64::MIN_POSITIVE)))
         };
         // Slopes hold for one step: a host that stops sending them gets held inputs.
         self.slopes.iter_mut().for_each(|s| *s = 0.0);
         self.inputs_stale = false;
-        self.iterations = i32::try_from(running.sim.last_iterations()).unwrap_or(i32::MAX);
+        let count = |n: usize| i32::try_from(n).unwrap_or(i32::MAX);
+        self.counts.iterations = count(running.sim.last_iterations());
+        self.counts.steps = 0;
+        self.counts.halvings = 0;
         match result {
             Ok(stats) => {
+                self.counts.steps = count(stats.steps);
+                self.counts.halvings = count(stats.halvings);
                 self.time = target;
                 self.last_successful_time = target;
                 Ok(format!(
@@ -341,8 +355,3 @@ impl Core {
     }
 }
 
-impl Default for Core {
-    fn default() -> Self {
-        Core::new()
-    }
-}

@@ -2,8 +2,8 @@
 //!
 //! ```text
 //! magic "QBFMUST\0" | format u32 | payload length u64 | payload | FNV-1a-64 of all before
-//! payload: guid | state | times and flags | variable values (tagged) | input slopes |
-//!          has model u8 [ | simulation snapshot ]
+//! payload: guid | state | times and flags | step counts | variable values (tagged) |
+//!          input slopes | has model u8 [ | simulation snapshot ]
 //! ```
 //! Little endian throughout. Decoding checks magic, version, length, checksum and the guid
 //! before it reads the payload with bounds checks; the simulation is rebuilt from the
@@ -11,14 +11,15 @@
 //! refused. Nothing of the decoding instance is touched until everything succeeded.
 
 use super::instance::{Core, Value};
-use super::scene::{Binding, Params, Running, SceneParameters};
+use super::scene::{Running, SceneInterface};
 use super::state::State;
-use super::variables::{Kind, GUID, VARIABLES};
 use crate::math::{Quat, Vec3};
+use crate::scene::interface::Kind;
+use std::sync::Arc;
 use crate::simulation::{Drive, NodeState, PointLoad, PointState, Snapshot};
 
 const MAGIC: &[u8; 8] = b"QBFMUST\0";
-const FORMAT: u32 = 1;
+const FORMAT: u32 = 2;
 const HEADER: usize = 8 + 4 + 8;
 
 fn fnv1a_64(bytes: &[u8]) -> u64 {
@@ -267,7 +268,7 @@ fn read_snapshot(r: &mut Reader) -> R<Snapshot> {
 /// Encodes an FMU state.
 pub fn encode(core: &Core) -> Vec<u8> {
     let mut p = Writer::default();
-    p.str(GUID);
+    p.str(core.si.guid());
     p.u8(state_code(core.state));
     p.f64(core.start_time);
     p.bool(core.stop_time.is_some());
@@ -277,7 +278,9 @@ pub fn encode(core: &Core) -> Vec<u8> {
     p.bool(core.inputs_stale);
     p.bool(core.terminated);
     p.f64(core.last_successful_time);
-    p.i32(core.iterations);
+    p.i32(core.counts.iterations);
+    p.i32(core.counts.steps);
+    p.i32(core.counts.halvings);
     p.len(core.values.len());
     for v in &core.values {
         match v {
@@ -316,7 +319,7 @@ pub fn encode(core: &Core) -> Vec<u8> {
 }
 
 /// Decodes an FMU state made by [`encode`] (of this interface), rebuilding the simulation.
-pub fn decode(bytes: &[u8], binding: &Binding) -> R<Core> {
+pub fn decode(bytes: &[u8], si: &Arc<SceneInterface>) -> R<Core> {
     if bytes.len() < HEADER + 8 {
         return Err(format!("truncated: {} bytes, a serialized state has at least {}", bytes.len(), HEADER + 8));
     }
@@ -341,10 +344,11 @@ pub fn decode(bytes: &[u8], binding: &Binding) -> R<Core> {
     }
     let mut r = Reader { bytes: &bytes[..body_end], at: HEADER };
     let guid = r.str()?;
-    if guid != GUID {
-        return Err(format!("the state belongs to another interface (guid {guid}, this FMU is {GUID})"));
+    if guid != si.guid() {
+        return Err(format!("the state belongs to another interface (guid {guid}, this FMU is {})", si.guid()));
     }
-    let mut core = Core::new();
+    let mut core = Core::new(si.clone());
+    let variables = si.variables();
     core.state = state_from(r.u8()?)?;
     core.start_time = r.f64()?;
     let has_stop = r.bool()?;
@@ -355,13 +359,15 @@ pub fn decode(bytes: &[u8], binding: &Binding) -> R<Core> {
     core.inputs_stale = r.bool()?;
     core.terminated = r.bool()?;
     core.last_successful_time = r.f64()?;
-    core.iterations = r.i32()?;
+    core.counts.iterations = r.i32()?;
+    core.counts.steps = r.i32()?;
+    core.counts.halvings = r.i32()?;
     let n = r.len(2)?;
-    if n != VARIABLES.len() {
-        return Err(format!("{n} variable values, the interface has {}", VARIABLES.len()));
+    if n != variables.len() {
+        return Err(format!("{n} variable values, the interface has {}", variables.len()));
     }
-    for (i, v) in VARIABLES.iter().enumerate() {
-        let value = match (r.u8()?, v.kind()) {
+    for (i, v) in variables.iter().enumerate() {
+        let value = match (r.u8()?, v.kind) {
             (0, Kind::Real) => Value::Real(r.f64()?),
             (1, Kind::Integer) => Value::Integer(r.i32()?),
             (2, Kind::Boolean) => Value::Boolean(r.bool()?),
@@ -371,16 +377,16 @@ pub fn decode(bytes: &[u8], binding: &Binding) -> R<Core> {
         core.values[i] = value;
     }
     let n = r.len(8)?;
-    if n != VARIABLES.len() {
-        return Err(format!("{n} input slopes, the interface has {} variables", VARIABLES.len()));
+    if n != variables.len() {
+        return Err(format!("{n} input slopes, the interface has {} variables", variables.len()));
     }
     for s in core.slopes.iter_mut() {
         *s = r.f64()?;
     }
     if r.bool()? {
         let snapshot = read_snapshot(&mut r)?;
-        let scene = SceneParameters::read(&Params { values: &core.values })?;
-        let mut running = Running::build(&scene, binding, core.start_time)?;
+        let scene = si.setup(&core.values)?;
+        let mut running = Running::build(&scene, core.start_time)?;
         running.sim.restore(&snapshot).map_err(|e| e.to_string())?;
         core.running = Some(running);
     }

@@ -57,6 +57,13 @@ def vr(md):
     return {v.name: v.valueReference for v in md.modelVariables}
 
 
+#: fmpy's logger proxy (fmpy/logging) keeps the *last* Python logger given to addLoggerProxy in a
+#: process-wide pointer and sends every proxied message there, also those of instances made later
+#: with fmpy's default callbacks (simulate_fmu). A logger freed with its Instance would leave that
+#: pointer dangling (a segfault at the next FMU log message): keep every one alive.
+_LOGGERS = []
+
+
 class Instance:
     """An FMU2Slave whose log messages are kept in `.log` as (status, category, message)."""
 
@@ -66,7 +73,8 @@ class Instance:
         self.log = []
         self.fmu = FMU2Slave(guid=guid or md.guid, unzipDirectory=unzipdir,
                              modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
-        self._logger = fmi2CallbackLoggerTYPE(self._record)  # keep alive
+        self._logger = fmi2CallbackLoggerTYPE(self._record)
+        _LOGGERS.append(self._logger)  # never freed: see _LOGGERS
         self.callbacks = fmi2CallbackFunctions()
         self.callbacks.logger = self._logger
         from fmpy.logging import addLoggerProxy  # formats the variadic message in C

@@ -1,15 +1,28 @@
 //! Developer commands (`cargo xtask <command>`, alias in `.cargo/config.toml`).
 //!
-//! - `guid [--check]`  rewrite (or only check) the guid of modelDescription/modelDescription.xml
-//! - `fmu`             build the release cdylib and pack `target/fmu/quatbeam.fmu`
+//! - `fmu [SCENE | PATH.xml | --all]`  build the release cdylib and pack scene FMUs:
+//!   no argument → `target/fmu/quatbeam.fmu` (the default scene, `cantilever`);
+//!   `SCENE` (a name in `scenes/`) or a scene file → `target/fmu/<scene>.fmu`;
+//!   `--all` → every scene of `scenes/` plus `quatbeam.fmu` (and removes scene FMUs whose scene is gone)
+//! - `interfaces [--check]`  regenerate (or only check) `modelDescription/<scene>.xml`
+//! - `guid`            print every scene's GUID
 //! - `demo`            venv + fmu + examples/default_scene.py (summary + out/default_scene.png)
-//! - `test`            venv + fmu + `cargo test --release --workspace` + `pytest tests -q`
+//! - `test`            venv + all FMUs + `cargo test --release --workspace` + `pytest tests -q`
+//! - `stability`       venv + all FMUs + the full-horizon stability suite → docs/stability.md
 //!
 //! Each command does its own set-up on a fresh clone: the only prerequisites are the Rust
 //! toolchain and Python 3.11 with pip (network: crates.io and PyPI).
 
-#[allow(dead_code)] // rust_table is used by build.rs only
+// The scene code of the library, compiled here verbatim: packaging and the FMU's own
+// instantiation generate the interface with the same functions.
+#[path = "../../src/scene/format.rs"]
+#[allow(dead_code)]
+mod format;
+#[path = "../../src/scene/interface.rs"]
+#[allow(dead_code)]
 mod interface;
+#[allow(dead_code)] // rust_table is used by build.rs only
+mod md;
 
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
@@ -17,15 +30,21 @@ use std::process::{Command, ExitCode};
 
 type Result<T> = std::result::Result<T, String>;
 
+/// The default scene, packed as `quatbeam.fmu`.
+const DEFAULT_SCENE: &str = "cantilever";
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
+    let rest: Vec<&str> = args.iter().skip(1).map(String::as_str).collect();
     let result = match args.first().map(String::as_str) {
-        Some("guid") => guid(args.iter().any(|a| a == "--check")),
-        Some("fmu") => fmu().map(|p| println!("wrote {}", p.display())),
+        Some("fmu") => fmu_command(&rest),
+        Some("interfaces") => interfaces(rest.contains(&"--check")),
+        Some("guid") => guids(),
         Some("demo") => demo(),
         Some("test") => test(),
+        Some("stability") => stability(&rest),
         Some("venv") => venv().map(|p| println!("python: {}", p.display())),
-        _ => Err("usage: cargo xtask <guid [--check] | fmu | demo | test | venv>".into()),
+        _ => Err("usage: cargo xtask <fmu [SCENE | PATH.xml | --all] | interfaces [--check] | guid | demo | test | stability [--quick] | venv>".into()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -61,54 +80,173 @@ fn cargo() -> Command {
     Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()))
 }
 
-fn read_interface() -> Result<(String, PathBuf)> {
-    let path = root().join(interface::MODEL_DESCRIPTION);
-    let text = std::fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-    Ok((text, path))
+fn read(path: &Path) -> Result<String> {
+    std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))
 }
 
-fn guid(check_only: bool) -> Result<()> {
-    let (text, path) = read_interface()?;
-    let md = interface::parse(&text)?;
-    let expected = interface::expected_guid(&text)?;
-    if md.guid == expected {
-        println!("guid {expected} is up to date");
-        return Ok(());
+/// Every scene file of `scenes/`, sorted.
+fn scene_files() -> Result<Vec<PathBuf>> {
+    let dir = root().join("scenes");
+    let mut v: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .map_err(|e| format!("cannot list {}: {e}", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "xml"))
+        .collect();
+    v.sort();
+    Ok(v)
+}
+
+/// A scene file by name (`scenes/<name>.xml`) or path.
+fn scene_path(arg: &str) -> Result<PathBuf> {
+    let p = PathBuf::from(arg);
+    if arg.ends_with(".xml") && p.exists() {
+        return Ok(p);
     }
-    if check_only {
-        return Err(format!("guid {} is stale (expected {expected}); run `cargo xtask guid`", md.guid));
+    let named = root().join("scenes").join(format!("{arg}.xml"));
+    if named.exists() {
+        return Ok(named);
     }
-    let new_text = interface::with_guid(&text, &expected)?;
-    std::fs::write(&path, new_text).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    println!("guid {} -> {expected}", md.guid);
+    let known: Vec<String> = scene_files()?
+        .iter()
+        .filter_map(|p| p.file_stem().map(|s| s.to_string_lossy().into_owned()))
+        .collect();
+    Err(format!("no scene {arg:?}: not a file, and scenes/ has {}", known.join(", ")))
+}
+
+/// Generates a scene's interface and checks it with the independent reader.
+fn interface_of(path: &Path) -> Result<(String, interface::Interface, md::ModelDescription)> {
+    let text = read(path)?;
+    let iface = interface::Interface::from_scene_text(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    let parsed = md::load(&iface.xml).map_err(|errors| {
+        format!("the interface generated from {} is inconsistent:\n  - {}", path.display(), errors.join("\n  - "))
+    })?;
+    Ok((text, iface, parsed))
+}
+
+fn committed(name: &str) -> PathBuf {
+    root().join("modelDescription").join(format!("{name}.xml"))
+}
+
+fn interfaces(check_only: bool) -> Result<()> {
+    let mut stale = Vec::new();
+    for path in scene_files()? {
+        let (_, iface, _) = interface_of(&path)?;
+        let out = committed(&iface.scene.name);
+        if std::fs::read_to_string(&out).ok().as_deref() == Some(iface.xml.as_str()) {
+            println!("{} is up to date ({})", out.display(), iface.guid);
+            continue;
+        }
+        if check_only {
+            stale.push(out.display().to_string());
+        } else {
+            std::fs::write(&out, &iface.xml).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+            println!("wrote {} ({})", out.display(), iface.guid);
+        }
+    }
+    if stale.is_empty() {
+        Ok(())
+    } else {
+        Err(format!("stale: {}; run `cargo xtask interfaces`", stale.join(", ")))
+    }
+}
+
+fn guids() -> Result<()> {
+    for path in scene_files()? {
+        let (_, iface, _) = interface_of(&path)?;
+        println!("{:<20} {}", iface.scene.name, iface.guid);
+    }
     Ok(())
 }
 
-/// Builds the release library and packs the FMU; returns its path.
-fn fmu() -> Result<PathBuf> {
-    let (text, _) = read_interface()?;
-    let md = interface::load(&text).map_err(|errors| {
-        format!("{} is inconsistent:\n  - {}", interface::MODEL_DESCRIPTION, errors.join("\n  - "))
-    })?;
+fn build_library() -> Result<Vec<u8>> {
     if !cfg!(all(target_os = "linux", target_arch = "x86_64")) {
         return Err("packaging supports linux64 (x86_64 Linux) only for now".into());
     }
     run(cargo().args(["build", "--release", "--package", "quatbeam", "--lib"]))?;
     let lib = target_dir().join("release").join("libquatbeam.so");
-    let binary = std::fs::read(&lib).map_err(|e| format!("cannot read {}: {e}", lib.display()))?;
-    let id = &md.co_simulation.model_identifier;
+    std::fs::read(&lib).map_err(|e| format!("cannot read {}: {e}", lib.display()))
+}
+
+/// Packs one scene FMU into `target/fmu/<file_name>.fmu`.
+fn pack(path: &Path, file_name: &str, binary: &[u8]) -> Result<PathBuf> {
+    let (text, iface, parsed) = interface_of(path)?;
+    let name = &iface.scene.name;
+    let in_repo = path.parent().is_some_and(|d| d.ends_with("scenes"));
+    if in_repo && std::fs::read_to_string(committed(name)).ok().as_deref() != Some(iface.xml.as_str()) {
+        eprintln!("xtask: warning: {} is stale; run `cargo xtask interfaces`", committed(name).display());
+    }
+    let id = interface::MODEL_IDENTIFIER;
     let out_dir = target_dir().join("fmu");
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
-    let out = out_dir.join(format!("{id}.fmu"));
-    let tmp = out_dir.join(format!("{id}.fmu.partial"));
+    let out = out_dir.join(format!("{file_name}.fmu"));
+    let tmp = out_dir.join(format!("{file_name}.fmu.partial"));
     let entries: Vec<(String, Vec<u8>)> = vec![
-        ("modelDescription.xml".into(), text.into_bytes()),
-        (format!("binaries/linux64/{id}.so"), binary),
-        ("documentation/index.html".into(), interface::html_documentation(&md).into_bytes()),
+        ("modelDescription.xml".into(), iface.xml.clone().into_bytes()),
+        (format!("binaries/linux64/{id}.so"), binary.to_vec()),
+        ("resources/scene.xml".into(), text.into_bytes()),
+        ("documentation/index.html".into(), md::html_documentation(&parsed).into_bytes()),
     ];
     write_zip(&tmp, &entries)?;
     std::fs::rename(&tmp, &out).map_err(|e| format!("cannot move {} to {}: {e}", tmp.display(), out.display()))?;
     Ok(out)
+}
+
+/// `fmu` with its arguments; prints what it wrote.
+fn fmu_command(args: &[&str]) -> Result<()> {
+    for p in fmus(args)? {
+        println!("wrote {}", p.display());
+    }
+    Ok(())
+}
+
+fn fmus(args: &[&str]) -> Result<Vec<PathBuf>> {
+    // check every scene first: a broken scene fails before the long build
+    let mut jobs: Vec<(PathBuf, String)> = Vec::new();
+    match args.first().copied() {
+        None => jobs.push((scene_path(DEFAULT_SCENE)?, "quatbeam".into())),
+        Some("--all") => {
+            jobs.push((scene_path(DEFAULT_SCENE)?, "quatbeam".into()));
+            for p in scene_files()? {
+                let (_, iface, _) = interface_of(&p)?;
+                jobs.push((p, iface.scene.name.clone()));
+            }
+        }
+        Some(arg) => {
+            let p = scene_path(arg)?;
+            let (_, iface, _) = interface_of(&p)?;
+            jobs.push((p, iface.scene.name.clone()));
+        }
+    }
+    for (p, _) in &jobs {
+        interface_of(p)?;
+    }
+    let binary = build_library()?;
+    let written = jobs.iter().map(|(p, n)| pack(p, n, &binary)).collect::<Result<Vec<_>>>()?;
+    if args.first() == Some(&"--all") {
+        remove_stale_scene_fmus(&written)?;
+    }
+    Ok(written)
+}
+
+/// Removes scene FMUs of `target/fmu/` that no scene file makes any more (a renamed or
+/// deleted scene): hosts that look through the directory must not find them.
+fn remove_stale_scene_fmus(current: &[PathBuf]) -> Result<()> {
+    let dir = target_dir().join("fmu");
+    let Ok(entries) = std::fs::read_dir(&dir) else { return Ok(()) };
+    for p in entries.filter_map(|e| e.ok().map(|e| e.path())) {
+        if p.extension().is_none_or(|x| x != "fmu") || current.contains(&p) {
+            continue;
+        }
+        let ours = std::fs::File::open(&p)
+            .ok()
+            .and_then(|f| zip::ZipArchive::new(f).ok())
+            .is_some_and(|mut z| z.by_name("resources/scene.xml").is_ok() && z.by_name("binaries/linux64/quatbeam.so").is_ok());
+        if ours {
+            std::fs::remove_file(&p).map_err(|e| format!("cannot remove {}: {e}", p.display()))?;
+            eprintln!("xtask: removed {} (its scene is gone)", p.display());
+        }
+    }
+    Ok(())
 }
 
 fn write_zip(path: &Path, entries: &[(String, Vec<u8>)]) -> Result<()> {
@@ -140,8 +278,7 @@ fn venv() -> Result<PathBuf> {
             .ok_or("no python3.11 (or python3) on PATH")?;
         run(Command::new(base).args(["-m", "venv", ".venv"]))?;
     }
-    let req = std::fs::read_to_string(root().join("requirements.txt"))
-        .map_err(|e| format!("cannot read requirements.txt: {e}"))?;
+    let req = read(&root().join("requirements.txt"))?;
     let stamp = root().join(".venv").join("quatbeam-requirements.txt");
     if std::fs::read_to_string(&stamp).ok().as_deref() != Some(req.as_str()) {
         run(Command::new(&python).args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check", "-r", "requirements.txt"]))?;
@@ -152,17 +289,31 @@ fn venv() -> Result<PathBuf> {
 
 fn demo() -> Result<()> {
     let python = venv()?;
-    let fmu = fmu()?;
+    let fmu = fmus(&[])?.remove(0);
     run(Command::new(python).arg("examples/default_scene.py").arg(&fmu))
+}
+
+/// Environment of the Python tests: where the FMUs and the library reference runs are.
+fn python_env<'a>(cmd: &'a mut Command, fmu: &Path) -> &'a mut Command {
+    let examples = target_dir().join("release").join("examples");
+    cmd.env("QUATBEAM_FMU", fmu)
+        .env("QUATBEAM_FMU_DIR", target_dir().join("fmu"))
+        .env("QUATBEAM_LIBRARY_RUN", examples.join("library_run"))
+        .env("QUATBEAM_SCENE_RUN", examples.join("scene_run"))
 }
 
 fn test() -> Result<()> {
     let python = venv()?;
-    let fmu = fmu()?;
+    let fmu = fmus(&["--all"])?.remove(0);
     run(cargo().args(["test", "--release", "--workspace", "--no-fail-fast"]))?;
-    run(cargo().args(["build", "--release", "--example", "library_run"]))?;
-    run(Command::new(python)
-        .args(["-m", "pytest", "tests", "-q"])
-        .env("QUATBEAM_FMU", &fmu)
-        .env("QUATBEAM_LIBRARY_RUN", target_dir().join("release").join("examples").join("library_run")))
+    run(cargo().args(["build", "--release", "--example", "library_run", "--example", "scene_run"]))?;
+    run(python_env(Command::new(python).args(["-m", "pytest", "tests", "-q"]), &fmu))
+}
+
+fn stability(args: &[&str]) -> Result<()> {
+    let python = venv()?;
+    let fmu = fmus(&["--all"])?.remove(0);
+    let mut cmd = Command::new(python);
+    cmd.arg("tests/stability/report.py").args(args);
+    run(python_env(&mut cmd, &fmu))
 }

@@ -1,24 +1,19 @@
-//! The FMU interface read from `modelDescription/modelDescription.xml`: parsing (quick-xml +
-//! serde), consistency checks, the GUID fingerprint, and the generated Rust table.
+//! A `modelDescription.xml` read back: parsing (quick-xml + serde), consistency checks, the
+//! compiled-in Rust table and the HTML documentation.
 //!
-//! Shared verbatim by the crate's `build.rs` (through `#[path]`, which turns the XML into the
-//! table that `src/fmi/` compiles in) and by `cargo xtask` (guid, packaging, documentation),
-//! so the two can never disagree about what the interface is.
+//! The interfaces themselves are generated from the scene files by `src/scene/interface.rs`;
+//! this reader is the independent check of what that generator wrote (the house rules below
+//! plus the GUID), run by `build.rs` on the default scene and by `cargo xtask` on every scene
+//! before it is packed. Shared verbatim by both through `#[path]`; it needs a sibling module
+//! `interface` (the generator) for the GUID function.
 
 use serde::Deserialize;
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
 
-/// Where the interface lives, relative to the workspace root.
-pub const MODEL_DESCRIPTION: &str = "modelDescription/modelDescription.xml";
-
-/// Value-reference blocks by causality: adding a variable never renumbers another.
-pub const BLOCKS: &[(&str, u32, u32)] = &[
-    ("independent", 0, 99),
-    ("parameter", 100, 199),
-    ("input", 200, 299),
-    ("output", 300, 399),
-];
+/// Value-reference blocks by causality, in units of the block size B (100, or 1000 for large
+/// scenes): independent [0, B), parameter [B, 2B), input [2B, 3B), output [3B, 4B).
+pub const BLOCKS: &[(&str, u32)] = &[("independent", 0), ("parameter", 1), ("input", 2), ("output", 3)];
 
 #[derive(Debug, Deserialize)]
 pub struct ModelDescription {
@@ -272,14 +267,14 @@ impl ScalarVariable {
 
 /// Parses the XML text into the interface.
 pub fn parse(text: &str) -> Result<ModelDescription, String> {
-    quick_xml::de::from_str(text).map_err(|e| format!("{MODEL_DESCRIPTION}: not a valid model description: {e}"))
+    quick_xml::de::from_str(text).map_err(|e| format!("not a valid model description: {e}"))
 }
 
 /// Byte range of the value of the root element's `guid` attribute.
 fn guid_value_range(text: &str) -> Result<(usize, usize), String> {
     let root = text
         .find("<fmiModelDescription")
-        .ok_or_else(|| format!("{MODEL_DESCRIPTION}: no <fmiModelDescription> element"))?;
+        .ok_or("no <fmiModelDescription> element")?;
     let root_end = text[root..].find('>').map(|e| root + e).ok_or("unterminated root element")?;
     let head = &text[root..root_end];
     let at = head
@@ -289,7 +284,7 @@ fn guid_value_range(text: &str) -> Result<(usize, usize), String> {
             before.is_ascii_whitespace() && head[i + 4..].trim_start().starts_with('=')
         })
         .map(|(i, _)| root + i)
-        .ok_or_else(|| format!("{MODEL_DESCRIPTION}: the root element has no guid attribute"))?;
+        .ok_or("the root element has no guid attribute")?;
     let rest = &text[at + 4..root_end];
     let eq = rest.find('=').ok_or("guid without '='")?;
     let after_eq = &rest[eq + 1..];
@@ -303,27 +298,11 @@ fn guid_value_range(text: &str) -> Result<(usize, usize), String> {
     Ok((start, start + len))
 }
 
-/// FNV-1a, 128 bit: a fingerprint of the interface text (not a security hash).
-fn fnv1a_128(bytes: &[u8]) -> u128 {
-    const OFFSET: u128 = 0x6c62272e07bb014262b821756295c58d;
-    const PRIME: u128 = 0x0000000001000000000000000000013B;
-    bytes.iter().fold(OFFSET, |h, &b| (h ^ b as u128).wrapping_mul(PRIME))
-}
-
-/// The GUID the interface must carry: FNV-1a-128 of the XML text with the guid value blanked
-/// and line endings normalised, written as `{8-4-4-4-12}` hex.
+/// The GUID the interface must carry: the generator's hash of the text with the guid value
+/// blanked (`crate::interface::guid_of`).
 pub fn expected_guid(text: &str) -> Result<String, String> {
     let (a, b) = guid_value_range(text)?;
-    let blanked = format!("{}{}", &text[..a], &text[b..]).replace("\r\n", "\n");
-    let h = fnv1a_128(blanked.as_bytes());
-    let x = format!("{h:032x}");
-    Ok(format!("{{{}-{}-{}-{}-{}}}", &x[0..8], &x[8..12], &x[12..16], &x[16..20], &x[20..32]))
-}
-
-/// The XML text with its guid replaced (what `cargo xtask guid` writes back).
-pub fn with_guid(text: &str, guid: &str) -> Result<String, String> {
-    let (a, b) = guid_value_range(text)?;
-    Ok(format!("{}{}{}", &text[..a], guid, &text[b..]))
+    Ok(crate::interface::guid_of(&format!("{}{}", &text[..a], &text[b..])))
 }
 
 /// Every rule the interface must obey that fmpy's validator does not already enforce on the
@@ -332,7 +311,7 @@ pub fn check(md: &ModelDescription, text: &str) -> Vec<String> {
     let mut errors = Vec::new();
     match expected_guid(text) {
         Ok(g) if g != md.guid => errors.push(format!(
-            "guid {} is stale: the interface now hashes to {g}; run `cargo xtask guid` to rewrite it",
+            "guid {} is stale: the interface hashes to {g}",
             md.guid
         )),
         Ok(_) => {}
@@ -347,6 +326,7 @@ pub fn check(md: &ModelDescription, text: &str) -> Vec<String> {
             errors.push(format!("unit {:?} has no BaseUnit", u.name));
         }
     }
+    let scale = if md.model_variables.variables.iter().any(|v| v.value_reference >= 400) { 1000 } else { 100 };
     let mut names = BTreeSet::new();
     let mut vrs = BTreeMap::new();
     for (i, v) in md.model_variables.variables.iter().enumerate() {
@@ -363,10 +343,13 @@ pub fn check(md: &ModelDescription, text: &str) -> Vec<String> {
         if v.description.trim().is_empty() {
             errors.push(format!("{at}: has no description"));
         }
-        match BLOCKS.iter().find(|(c, _, _)| *c == v.causality) {
-            Some((_, lo, hi)) if !(lo..=hi).contains(&&v.value_reference) => {
-                errors.push(format!("{at}: a {} must have a value reference in {lo}..={hi}", v.causality))
-            }
+        match BLOCKS.iter().find(|(c, _)| *c == v.causality) {
+            Some((_, k)) if !(k * scale..(k + 1) * scale).contains(&v.value_reference) => errors.push(format!(
+                "{at}: a {} must have a value reference in {}..{}",
+                v.causality,
+                k * scale,
+                (k + 1) * scale
+            )),
             Some(_) => {}
             None => errors.push(format!("{at}: causality {:?} is not supported by this FMU", v.causality)),
         }
@@ -458,7 +441,7 @@ fn rust_opt<T>(x: Option<T>, f: impl Fn(T) -> String) -> String {
 /// `VariableSpec` per variable in XML order. The types it names are defined there.
 pub fn rust_table(md: &ModelDescription) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "// Generated by build.rs from {MODEL_DESCRIPTION}. Do not edit.");
+    let _ = writeln!(s, "// Generated by build.rs from the default scene's interface. Do not edit.");
     let _ = writeln!(s, "/// `modelIdentifier` of the co-simulation interface.");
     let _ = writeln!(s, "pub const MODEL_IDENTIFIER: &str = {:?};", md.co_simulation.model_identifier);
     let _ = writeln!(s, "/// `modelName` of the interface.");

@@ -1,0 +1,403 @@
+//! Scene files: one declarative file per scene (`scenes/<name>.xml`) describes the geometry,
+//! sections, supports, named ports with their inputs and outputs, environment, discretisation,
+//! solver defaults and wanted global outputs. Every numeric datum is a named parameter.
+//!
+//! - [`format`]: the file format, parsed and checked into a [`format::Scene`] (pure);
+//! - [`interface`]: the FMI interface of a scene: variables, value references, the
+//!   `modelDescription.xml` text and its GUID (pure);
+//! - [`setup`] (here): parameter values → [`ModelSpec`] + [`SolverSettings`], every value
+//!   checked with a message naming the parameter and the value.
+//!
+//! `format` and `interface` use nothing of the crate, so `build.rs` and `cargo xtask` compile
+//! the same files (`#[path]`): the library, the build and the packaging cannot disagree about
+//! what a scene's interface is.
+//!
+//! ```
+//! use quatbeam::scene::{interface::Interface, setup};
+//! let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/right-angle.xml")).unwrap();
+//! let iface = Interface::from_scene_text(&text).unwrap();
+//! let s = setup(&iface.scene, &|p| iface.scene.params[p].start).unwrap();
+//! assert_eq!(s.spec.geometry.segments.len(), 2);
+//! ```
+
+pub mod format;
+pub mod interface;
+
+use crate::math::{quat_exp, Quat, Vec3};
+use crate::model::{frame_along, Discretisation, Geometry, ModelSpec, NodeRef, Section, Segment, SupportKind};
+use crate::shape::NodePlacement;
+use crate::simulation::{Scheme, SolverSettings};
+use format::{At, Frame, ParamValue, Placement, Rule, Scene, Shape, Support, P, V3};
+
+/// What a scene's parameter values define.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Setup {
+    pub spec: ModelSpec,
+    pub settings: SolverSettings,
+    /// Largest internal step (None: one internal step per communication step).
+    pub max_step: Option<f64>,
+    pub static_mode: bool,
+    /// Static load increments per solve.
+    pub load_steps: usize,
+    /// The node of every port.
+    pub ports: Vec<NodeRef>,
+    /// Per port: Some(follower) if it carries a load.
+    pub loads: Vec<Option<bool>>,
+    /// Initial rigid-body motion (v0, w0, about).
+    pub initial: Option<(Vec3, Vec3, Vec3)>,
+}
+
+/// Reads parameter values with their rules; messages name the parameter and the value.
+struct Reader<'a> {
+    scene: &'a Scene,
+    value: &'a dyn Fn(P) -> ParamValue,
+    static_mode: bool,
+}
+
+impl Reader<'_> {
+    fn name(&self, p: P) -> &str {
+        &self.scene.params[p].name
+    }
+
+    fn real(&self, p: P) -> Result<f64, String> {
+        let name = self.name(p);
+        let x = match (self.value)(p) {
+            ParamValue::Real(x) => x,
+            other => return Err(format!("parameter {name} has the wrong type ({other:?})")),
+        };
+        let no = |why: &str| Err(format!("parameter {name} = {x} is not allowed: it must be {why}"));
+        match self.scene.params[p].rule {
+            Rule::Positive if !(x.is_finite() && x > 0.0) => no("finite and > 0"),
+            Rule::NonNegative if !(x.is_finite() && x >= 0.0) => no("finite and >= 0"),
+            Rule::Finite if !x.is_finite() => no("finite"),
+            Rule::UnitInterval if !(x.is_finite() && x > 0.0 && x <= 1.0) => no("in (0, 1]"),
+            Rule::Open(lo, hi) if !(x.is_finite() && x > lo && x < hi) => no(&format!("in ({lo}, {hi})")),
+            Rule::Mass if self.static_mode && (!x.is_finite() || x < 0.0) => no("finite and >= 0"),
+            Rule::Mass if !self.static_mode && (!x.is_finite() || x <= 0.0) => no("finite and > 0"),
+            _ => Ok(x),
+        }
+    }
+
+    fn int(&self, p: P) -> Result<usize, String> {
+        let name = self.name(p);
+        let n = match (self.value)(p) {
+            ParamValue::Integer(n) => n,
+            other => return Err(format!("parameter {name} has the wrong type ({other:?})")),
+        };
+        match self.scene.params[p].rule {
+            Rule::Int { lo, hi, .. } if !(lo..=hi).contains(&n) => {
+                Err(format!("parameter {name} = {n} is not allowed: it must be in {lo}..={hi}"))
+            }
+            _ => Ok(n.max(0) as usize),
+        }
+    }
+
+    fn boolean(&self, p: P) -> Result<bool, String> {
+        match (self.value)(p) {
+            ParamValue::Boolean(b) => Ok(b),
+            other => Err(format!("parameter {} has the wrong type ({other:?})", self.name(p))),
+        }
+    }
+
+    fn vec3(&self, v: &V3) -> Result<Vec3, String> {
+        Ok(Vec3::new(self.real(v[0])?, self.real(v[1])?, self.real(v[2])?))
+    }
+
+    /// A direction: finite and non-zero.
+    fn direction(&self, v: &V3) -> Result<Vec3, String> {
+        let d = self.vec3(v)?;
+        let n = d.norm();
+        if n.is_finite() && n > 1e-300 {
+            Ok(d)
+        } else {
+            let base = self.name(v[0]).rsplit_once('.').map_or(self.name(v[0]), |(b, _)| b).to_owned();
+            Err(format!(
+                "parameters {base} = ({}, {}, {}) are not allowed: the direction must be finite and non-zero",
+                d.x, d.y, d.z
+            ))
+        }
+    }
+
+    fn frame(&self, f: &Frame) -> Result<Quat, String> {
+        Ok(match f {
+            Frame::Axis(v) => frame_along(self.direction(v)?),
+            Frame::Rotation(v) => quat_exp(&self.vec3(v)?),
+            Frame::Quaternion(q) => {
+                let c = [self.real(q[0])?, self.real(q[1])?, self.real(q[2])?, self.real(q[3])?];
+                let n = c.iter().map(|x| x * x).sum::<f64>().sqrt();
+                if !(n.is_finite() && n > 1e-300) {
+                    let base = self.name(q[0]).rsplit_once('.').map_or("frame", |(b, _)| b).to_owned();
+                    return Err(format!("parameters {base} = ({}, {}, {}, {}) are not allowed: the quaternion must be non-zero", c[0], c[1], c[2], c[3]));
+                }
+                Quat::new(c[0] / n, c[1] / n, c[2] / n, c[3] / n)
+            }
+        })
+    }
+}
+
+fn as_array(q: Quat) -> [f64; 4] {
+    [q.w, q.i, q.j, q.k]
+}
+
+/// Checks every parameter value and builds what the scene defines. The first violation is
+/// returned, naming the parameter and its value.
+pub fn setup(scene: &Scene, value: &dyn Fn(P) -> ParamValue) -> Result<Setup, String> {
+    let mut r = Reader { scene, value, static_mode: false };
+    let static_mode = match scene.solver.static_mode {
+        Some(p) => r.boolean(p)?,
+        None => false,
+    };
+    r.static_mode = static_mode;
+    let scheme = match scene.solver.scheme {
+        Some(p) if r.int(p)? == 1 => {
+            let beta = scene.solver.beta.map(|p| r.real(p)).transpose()?.unwrap_or(0.5);
+            let gamma = scene.solver.gamma.map(|p| r.real(p)).transpose()?.unwrap_or(0.5);
+            Scheme::BetaGamma { beta, gamma }
+        }
+        _ => Scheme::Midpoint,
+    };
+    // every other parameter by its rule, in interface order (beta and gamma only matter for
+    // scheme 1 and were checked above then)
+    for p in 0..scene.params.len() {
+        if Some(p) == scene.solver.beta || Some(p) == scene.solver.gamma {
+            continue;
+        }
+        match scene.params[p].start {
+            ParamValue::Real(_) => {
+                r.real(p)?;
+            }
+            ParamValue::Integer(_) => {
+                r.int(p)?;
+            }
+            ParamValue::Boolean(_) => {
+                r.boolean(p)?;
+            }
+        }
+    }
+    if !static_mode {
+        if let Some(s) = scene.sections.iter().find(|s| s.mass.is_none()) {
+            let which = s.name.as_deref().map(|n| format!("section {n}")).unwrap_or_else(|| "the section".into());
+            return Err(format!(
+                "parameter static = false is not allowed: {which} has no mass data (rhoA, rhoJ1..3), so this scene solves statics only"
+            ));
+        }
+    }
+    let sections: Vec<Section> = scene
+        .sections
+        .iter()
+        .map(|s| {
+            let k = s.stiffness;
+            let (rho_a, rho_j) = match &s.mass {
+                Some(m) => (r.real(m[0])?, [r.real(m[1])?, r.real(m[2])?, r.real(m[3])?]),
+                None => (0.0, [0.0; 3]),
+            };
+            Ok(Section {
+                ea: r.real(k[0])?,
+                ga2: r.real(k[1])?,
+                ga3: r.real(k[2])?,
+                gj: r.real(k[3])?,
+                ei2: r.real(k[4])?,
+                ei3: r.real(k[5])?,
+                rho_a,
+                rho_j,
+            })
+        })
+        .collect::<Result<_, String>>()?;
+    let mut segments = Vec::with_capacity(scene.segments.len());
+    for s in &scene.segments {
+        let elements = r.int(s.elements)?;
+        let section = sections[s.section];
+        let mut seg = match &s.shape {
+            Shape::Straight { length, curvature } => {
+                let mut seg = Segment::straight(r.real(*length)?, elements, section);
+                if let Some(c) = curvature {
+                    let k = r.vec3(c)?;
+                    seg.curvature = [k.x, k.y, k.z];
+                }
+                seg
+            }
+            Shape::Arc { radius, angle, bend } => {
+                let b = r.direction(bend)?;
+                Segment::arc(r.real(*radius)?, r.real(*angle)?, [b.x, b.y, b.z], elements, section)
+            }
+        };
+        if let Some(p) = s.pretwist {
+            seg = seg.with_pretwist(r.real(p)?);
+        }
+        if let Some(f) = &s.frame {
+            seg = seg.with_start_frame(r.frame(f)?);
+        }
+        segments.push(seg);
+    }
+    let initial_frame = match &scene.frame {
+        Some(f) => as_array(r.frame(f)?),
+        None => [1.0, 0.0, 0.0, 0.0],
+    };
+    let origin = match &scene.origin {
+        Some(v) => {
+            let o = r.vec3(v)?;
+            [o.x, o.y, o.z]
+        }
+        None => [0.0; 3],
+    };
+    let node = |at: At| match at {
+        At::Start => NodeRef::Start,
+        At::End => NodeRef::End,
+        At::SegmentEnd(i) => NodeRef::SegmentEnd(i),
+    };
+    let supports = scene
+        .ports
+        .iter()
+        .filter_map(|p| {
+            p.support.map(|s| {
+                (node(p.at), if s == Support::Driven { SupportKind::Driven } else { SupportKind::Clamped })
+            })
+        })
+        .collect();
+    let gravity = match &scene.gravity {
+        Some(g) => {
+            let g = r.vec3(g)?;
+            [g.x, g.y, g.z]
+        }
+        None => [0.0; 3],
+    };
+    let damping = scene.damping.map(|p| r.real(p)).transpose()?.unwrap_or(0.0);
+    let spec = ModelSpec {
+        geometry: Geometry { origin, initial_frame, segments },
+        discretisation: Discretisation {
+            order: r.int(scene.order)?,
+            placement: match scene.placement {
+                Placement::Equispaced => NodePlacement::Equispaced,
+                Placement::GaussLobatto => NodePlacement::GaussLobatto,
+            },
+            quadrature_points: scene.quadrature.map(|p| r.int(p)).transpose()?,
+        },
+        supports,
+        gravity,
+        damping,
+    };
+    let defaults = SolverSettings::default();
+    let sv = &scene.solver;
+    let settings = SolverSettings {
+        scheme,
+        tolerance: sv.tolerance.map(|p| r.real(p)).transpose()?.unwrap_or(defaults.tolerance),
+        max_iterations: sv.max_iterations.map(|p| r.int(p)).transpose()?.unwrap_or(defaults.max_iterations),
+        max_rotation_per_step: sv.max_rotation.map(|p| r.real(p)).transpose()?.unwrap_or(defaults.max_rotation_per_step),
+        ..defaults
+    };
+    let loads = scene
+        .ports
+        .iter()
+        .map(|p| p.load.as_ref().map(|l| l.follower.map(|f| r.boolean(f)).transpose().map(|b| b.unwrap_or(false))).transpose())
+        .collect::<Result<Vec<_>, String>>()?;
+    let initial = if scene.initial_velocity.is_some() || scene.initial_angular_velocity.is_some() {
+        let zero = || Ok::<Vec3, String>(Vec3::zeros());
+        Some((
+            scene.initial_velocity.as_ref().map_or_else(zero, |v| r.vec3(v))?,
+            scene.initial_angular_velocity.as_ref().map_or_else(zero, |v| r.vec3(v))?,
+            scene.initial_about.as_ref().map_or_else(zero, |v| r.vec3(v))?,
+        ))
+    } else {
+        None
+    };
+    Ok(Setup {
+        spec,
+        settings,
+        max_step: sv.max_step.map(|p| r.real(p)).transpose()?,
+        static_mode,
+        load_steps: sv.load_steps.map(|p| r.int(p)).transpose()?.unwrap_or(1),
+        ports: scene.ports.iter().map(|p| node(p.at)).collect(),
+        loads,
+        initial,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::interface::{Interface, VERSION};
+    use super::*;
+    use std::path::PathBuf;
+
+    fn root() -> PathBuf {
+        PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+    }
+
+    fn scene_files() -> Vec<PathBuf> {
+        let mut v: Vec<PathBuf> = std::fs::read_dir(root().join("scenes"))
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.extension().is_some_and(|e| e == "xml"))
+            .collect();
+        v.sort();
+        v
+    }
+
+    #[test]
+    fn version_is_the_crate_version() {
+        assert_eq!(VERSION, env!("CARGO_PKG_VERSION"));
+    }
+
+    /// Each committed modelDescription/<scene>.xml is the text its scene file generates.
+    #[test]
+    fn committed_interfaces_are_up_to_date() {
+        let files = scene_files();
+        assert!(files.len() >= 5, "{files:?}");
+        for f in files {
+            let iface = Interface::from_scene_text(&std::fs::read_to_string(&f).unwrap())
+                .unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+            let name = &iface.scene.name;
+            assert_eq!(Some(name.as_str()), f.file_stem().and_then(|s| s.to_str()), "scene name = file name");
+            let md = root().join("modelDescription").join(format!("{name}.xml"));
+            let committed = std::fs::read_to_string(&md).unwrap_or_default();
+            assert!(
+                committed == iface.xml,
+                "{} is stale (or missing): run `cargo xtask interfaces`",
+                md.display()
+            );
+        }
+    }
+
+    /// The start values of every scene build a model.
+    #[test]
+    fn every_scene_builds_with_its_start_values() {
+        for f in scene_files() {
+            let iface = Interface::from_scene_text(&std::fs::read_to_string(&f).unwrap()).unwrap();
+            let s = setup(&iface.scene, &|p| iface.scene.params[p].start).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+            crate::model::BeamModel::build(&s.spec).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+        }
+    }
+
+    #[test]
+    fn scene_errors_name_the_culprit() {
+        let base = std::fs::read_to_string(root().join("scenes/cantilever.xml")).unwrap();
+        for (from, to, expect) in [
+            ("length=\"1\"", "length=\"x\"", "length = \"x\": \"x\" is not a number"),
+            ("length=\"1\"", "lenght=\"1\"", "unknown field `@lenght`"),
+            ("at=\"end\"", "at=\"middle\"", "port tip: at = \"middle\""),
+            ("<outputs>force moment</outputs>", "<outputs>force torque</outputs>", "unknown output \"torque\""),
+            ("support=\"clamped\"", "", "the reaction force exists only at a supported port"),
+            ("energy.kinetic", "energy.kinetik", "unknown output \"energy.kinetik\""),
+            ("name=\"root\"", "name=\"tip\"", "port name \"tip\" is taken"),
+        ] {
+            let text = base.replacen(from, to, 1);
+            let err = format::parse(&text).expect_err(expect);
+            assert!(err.contains(expect), "{err}");
+        }
+    }
+
+    #[test]
+    fn parameter_errors_name_the_parameter_and_value() {
+        let text = std::fs::read_to_string(root().join("scenes/cantilever.xml")).unwrap();
+        let iface = Interface::from_scene_text(&text).unwrap();
+        let sc = &iface.scene;
+        let with = |name: &str, v: ParamValue| {
+            let k = sc.param(name).unwrap();
+            setup(sc, &move |p| if p == k { v } else { sc.params[p].start }).unwrap_err()
+        };
+        assert!(with("EA", ParamValue::Real(-5.0)).contains("parameter EA = -5 is not allowed: it must be finite and > 0"));
+        assert!(with("order", ParamValue::Integer(7)).contains("parameter order = 7 is not allowed: it must be in 1..=6"));
+        let ax = [sc.param("axis.x").unwrap(), sc.param("axis.y").unwrap(), sc.param("axis.z").unwrap()];
+        let e = setup(sc, &|p| if ax.contains(&p) { ParamValue::Real(0.0) } else { sc.params[p].start }).unwrap_err();
+        assert!(e.contains("parameters axis = (0, 0, 0) are not allowed"), "{e}");
+    }
+}
