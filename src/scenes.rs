@@ -18,6 +18,21 @@ fn disc(order: usize, placement: NodePlacement) -> Discretisation {
     Discretisation { order, placement, quadrature_points: None }
 }
 
+/// A straight beam along +x from the origin, supported at its start.
+fn straight_along_x(length: f64, elements: usize, section: Section, support: SupportKind, order: usize, placement: NodePlacement) -> ModelSpec {
+    ModelSpec {
+        geometry: Geometry {
+            origin: [0.0; 3],
+            initial_frame: [1.0, 0.0, 0.0, 0.0],
+            segments: vec![Segment::straight(length, elements, section)],
+        },
+        discretisation: disc(order, placement),
+        supports: vec![(NodeRef::Start, support)],
+        gravity: [0.0; 3],
+        damping: 0.0,
+    }
+}
+
 /// S3 steel rod section (d = 0.01 m, E = 210 GPa, G = 80.77 GPa, rho = 7850, k = 0.886).
 pub const S3_SECTION: Section = Section {
     ea: 1.649336e7,
@@ -35,17 +50,7 @@ pub const S3_FORCE: [f64; 3] = [0.0, 30.0, -80.0];
 
 /// S3 / S3r: steel rod cantilever along +x, L = 1 m, clamped at x = 0.
 pub fn s3(elements: usize, order: usize, placement: NodePlacement) -> ModelSpec {
-    ModelSpec {
-        geometry: Geometry {
-            origin: [0.0; 3],
-            initial_frame: [1.0, 0.0, 0.0, 0.0],
-            segments: vec![Segment::straight(1.0, elements, S3_SECTION)],
-        },
-        discretisation: disc(order, placement),
-        supports: vec![(NodeRef::Start, SupportKind::Clamped)],
-        gravity: [0.0; 3],
-        damping: 0.0,
-    }
+    straight_along_x(1.0, elements, S3_SECTION, SupportKind::Clamped, order, placement)
 }
 
 /// S3r smooth ramp factor: (1 - cos(pi t / 0.1)) / 2 for t < 0.1, then 1; and its derivative.
@@ -135,17 +140,7 @@ pub fn s2_p(t: f64) -> (f64, f64) {
 /// S4 roll-up: L = 10 along +x, clamped at x = 0; the tip moment is k 2 pi EI / L about +z.
 pub fn s4(elements: usize, order: usize, placement: NodePlacement) -> ModelSpec {
     let section = Section { ea: 1e6, ga2: 1e6, ga3: 1e6, gj: 100.0, ei2: 100.0, ei3: 100.0, rho_a: 0.0, rho_j: [0.0; 3] };
-    ModelSpec {
-        geometry: Geometry {
-            origin: [0.0; 3],
-            initial_frame: [1.0, 0.0, 0.0, 0.0],
-            segments: vec![Segment::straight(10.0, elements, section)],
-        },
-        discretisation: disc(order, placement),
-        supports: vec![(NodeRef::Start, SupportKind::Clamped)],
-        gravity: [0.0; 3],
-        damping: 0.0,
-    }
+    straight_along_x(10.0, elements, section, SupportKind::Clamped, order, placement)
 }
 
 /// S4 exact tip position for k.
@@ -179,17 +174,7 @@ pub fn s5(elements: usize, order: usize, placement: NodePlacement) -> ModelSpec 
 pub fn s6(elements: usize, order: usize, placement: NodePlacement) -> ModelSpec {
     let section =
         Section { ea: 2.8e7, ga2: 1e7, ga3: 1e7, gj: 1.4e4, ei2: 1.4e4, ei3: 1.4e4, rho_a: 1.2, rho_j: [1.2e-3, 6e-4, 6e-4] };
-    ModelSpec {
-        geometry: Geometry {
-            origin: [0.0; 3],
-            initial_frame: [1.0, 0.0, 0.0, 0.0],
-            segments: vec![Segment::straight(10.0, elements, section)],
-        },
-        discretisation: disc(order, placement),
-        supports: vec![(NodeRef::Start, SupportKind::Driven)],
-        gravity: [0.0; 3],
-        damping: 0.0,
-    }
+    straight_along_x(10.0, elements, section, SupportKind::Driven, order, placement)
 }
 
 /// S6 hub angle, rate and acceleration for the final rate `ws` reached at `ts`.
