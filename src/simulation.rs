@@ -333,6 +333,8 @@ pub struct Simulation {
 /// Steps shorter than this fraction of the requested internal step only advance the clock
 /// (a host's closing 1e-13 s step must not meet the 1/h terms of the scheme).
 const NEGLIGIBLE_STEP: f64 = 1e-9;
+/// Relative slack of the sub-step count of `advance`: ceil(duration / max_step (1 - slack)).
+const STEP_COUNT_SLACK: f64 = 1e-9;
 
 /// A Newton increment this small relative to the unknowns, with a residual that stopped
 /// decreasing, is round-off: the step is converged.
@@ -571,7 +573,10 @@ impl Simulation {
             return Ok(stats);
         }
         self.last_iterations = 0;
-        let n = ((duration / max_step) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+        // A duration that exceeds a multiple of max_step only by round-off (a host's t_k + H
+        // carries the round-off of t_k: 2e-12 of H = 1 ms at t = 8 s) takes that many steps,
+        // not one more: a surplus sub-step would change the discretisation mid-run.
+        let n = ((duration / max_step) * (1.0 - STEP_COUNT_SLACK)).ceil().max(1.0) as usize;
         let h = duration / n as f64;
         for k in 0..n {
             let t_start = self.time;

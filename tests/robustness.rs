@@ -318,3 +318,21 @@ fn spin_at_three_radians_per_step() {
     assert!(sim.max_quaternion_norm_error() <= 1e-12);
 }
 
+
+/// A host steps on t_k = k H with t_k + H rounded: at t = 8 s and H = 1 ms the requested
+/// duration exceeds H by up to 2e-12 relative. Found by the two-beam chain (issue 5), where a
+/// surplus half-step in one FMU made the coupled pair unstable after 8000 steps. Such a
+/// duration with max_step = H must be one internal step, and a duration that exceeds H by
+/// more than round-off (1e-6) two.
+#[test]
+fn round_off_in_the_duration_adds_no_sub_step() {
+    let (mut sim, _, id) = s3_sim(SolverSettings::default());
+    sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
+    let h = 1e-3;
+    for excess in [0.0, 2e-12, 1e-10, -2e-12] {
+        let stats = sim.advance(h * (1.0 + excess), h).unwrap();
+        assert_eq!(stats.steps, 1, "duration H (1 + {excess:e}) took {} steps", stats.steps);
+    }
+    let stats = sim.advance(h * (1.0 + 1e-6), h).unwrap();
+    assert_eq!(stats.steps, 2);
+}

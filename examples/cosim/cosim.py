@@ -313,112 +313,192 @@ DRIVEN_INPUTS = [f"root.velocity.{a}" for a in AXES] + [f"root.angularVelocity.{
 REACTIONS = [f"root.force.{a}" for a in AXES] + [f"root.moment.{a}" for a in AXES]
 TIP_KINEMATICS = [f"tip.velocity.{a}" for a in AXES] + [f"tip.angularVelocity.{a}" for a in AXES]
 TIP_LOADS = [f"tip.force.{a}" for a in AXES] + [f"tip.moment.{a}" for a in AXES]
+TIP_POSE = [f"tip.position.{a}" for a in AXES] + [f"tip.orientation.{a}" for a in "wxyz"]
+
+
+def mean_velocity(pose0, pose1, H):
+    """The constant velocity and global angular velocity that carry the pose (x, q) pose0 to pose1
+    in time H: (x1 - x0) / H and log(q1 q0^-1) / H (global rotation vector)."""
+    x0, q0 = np.asarray(pose0[:3]), np.asarray(pose0[3:])
+    x1, q1 = np.asarray(pose1[:3]), np.asarray(pose1[3:])
+    # q1 * conj(q0), Hamilton product, (w, x, y, z)
+    w0, v0 = q0[0], -q0[1:]
+    w1, v1 = q1[0], q1[1:]
+    w = w1 * w0 - v1 @ v0
+    v = w1 * v0 + w0 * v1 + np.cross(v1, v0)
+    if w < 0:
+        w, v = -w, -v
+    s = np.linalg.norm(v)
+    theta = 2.0 * math.atan2(s, w)
+    axis_angle = v * (theta / s) if s > 1e-300 else 2.0 * v
+    return np.concatenate([(x1 - x0) / H, axis_angle / H])
 
 
 def find_driven_fmu(directory=None):
-    """The first FMU in target/fmu/ (or $QUATBEAM_DRIVEN_FMU) whose interface has the driven
-    root inputs (issue 4's driven-root scene); None if there is none yet."""
+    """$QUATBEAM_DRIVEN_FMU, else target/fmu/driven-cantilever.fmu (`cargo xtask fmu
+    driven-cantilever`, the scene scenes/driven-cantilever.xml) if it exists, else None."""
     import os
     if os.environ.get("QUATBEAM_DRIVEN_FMU"):
         p = pathlib.Path(os.environ["QUATBEAM_DRIVEN_FMU"])
         return p if p.exists() else None
-    directory = pathlib.Path(directory or ROOT / "target" / "fmu")
-    for p in sorted(directory.glob("*.fmu")):
-        try:
-            names = set(unpack(p).variables)
-        except Exception:
-            continue
-        if set(DRIVEN_INPUTS + REACTIONS) <= names:
-            return p
-    return None
+    p = pathlib.Path(directory or ROOT / "target" / "fmu") / "driven-cantilever.fmu"
+    return p if p.exists() else None
 
 
-def chain(beam_fmu, driven_fmu, H: float, stop: float, beam: dict, load, iterations: int = 1,
-          tol: float = 1e-10, maxStep: float = 1e-3) -> np.ndarray:
-    """(b) beam A (clamped, length L/2) + beam B (driven root, length L/2).
+class CouplingError(RuntimeError):
+    """The interface iteration of one macro step did not converge."""
 
-    Coupling: A's tip velocity and angular velocity -> B's root.velocity/angularVelocity
-    inputs; B's root reaction (the force and moment B exerts on its support, about the root
-    point, global) -> A's tip.force/tip.moment (dead loads). `load(t)` -> 6 values: the external
-    tip load of the chain, applied at B's tip if B has tip.force inputs.
 
-    iterations = 1: explicit Jacobi, inputs held over the step (first order in H).
-    iterations > 1: fixed-point iteration of each macro step with rollback
-    (fmi2GetFMUstate/SetFMUstate): the inputs vary linearly over the step (value at t_k plus the
-    slope to the latest iterate at t_k + H, through fmi2SetRealInputDerivatives), repeated until
-    the interface values change by less than tol (relative) or `iterations` is reached.
-    Returns (time, B tip position x, y, z, number of iterations of the step)."""
+def chain(beam_fmu, driven_fmu, H: float, stop: float, beam: dict, load, coupling: str = "newton",
+          tol: float = 1e-8, max_iterations: int = 10, maxStep: float | None = None) -> np.ndarray:
+    """(b) beam A (clamped, length L/2, `beam_fmu`) + beam B (driven root at x = L/2,
+    `driven_fmu`), each with beam["elements"] elements; `load(t)` -> 6 values, the external tip
+    load of the chain at B's tip (linear over each macro step: value and slope).
+
+    Interface: A's tip motion drives B's root (root.velocity.*, root.angularVelocity.*, global);
+    B's root reaction (the force and moment B exerts on its support, about the root point,
+    global) is the dead load on A's tip (tip.force.*, tip.moment.*).
+
+    coupling = "newton" (default): implicit coupling with rollback. The unknown of macro step
+    t_k -> t_k + H is the interface load G, held over the step. One evaluation of the interface
+    residual r(G) = R_B(G) - G restores both FMUs (fmi2SetFMUstate), steps A with tip load G,
+    drives B over the step with the constant velocity and angular velocity that carry A's tip
+    pose at t_k to its pose at t_k + H (`mean_velocity`: for the midpoint scheme these are the
+    step's average velocities, so B's root follows A's tip exactly, gap ~1e-17), and reads B's
+    reaction R_B. Newton on r with the 6 x 6 interface Jacobian by finite differences (6 extra
+    evaluations, at the first step and again when a step needs more than 3 iterations), from the
+    predictor G = 2 F_k - F_(k-1), until max |r_i| / s_i < tol (s = EI/L^2 for forces, EI/L
+    for moments), or until r stops falling (less than halving) below 100 tol: the floor that
+    the FMUs' own Newton tolerance leaves. A step that does neither within `max_iterations`
+    raises CouplingError naming the time and the residual history (nothing is accepted
+    silently).
+    With maxStep = H (one internal step per communication step) the converged pair is the
+    single beam's midpoint scheme with the interface node split in two: it equals the single
+    beam to the iteration tolerance. With internal sub-steps (maxStep < H) B's reaction output
+    is that of its last sub-step, not the mean over the macro step, and the iteration runs into
+    an instability of the stiff axial mode: keep maxStep = H (the default below).
+
+    coupling = "explicit": Jacobi, A's tip velocities and B's reaction held over the step, no
+    iteration. Unstable for this pair at every step tried (added-mass effect: B's reaction
+    carries the inertia of its prescribed root motion back into A); kept to show it.
+
+    Returns (time, B tip position x, y, z, evaluations of the step, gap = |x_A,tip - x_B,root|)."""
     half = {**beam, "length": beam["length"] / 2}
     A = Slave(beam_fmu, "A")
     B = Slave(driven_fmu, "B")
     try:
-        A.start({**half, "maxStep": min(maxStep, H)})
-        b_params = {**half, "maxStep": min(maxStep, H)}
-        b_params = {k: v for k, v in b_params.items() if k in B.vars}
-        for name in ("root.position.x", "origin.x"):
-            if name in B.vars:
-                b_params[name] = half["length"]
-        B.start(b_params)
-        offset = 0.0 if any(n in b_params for n in ("root.position.x", "origin.x")) else half["length"]
+        maxStep = H if maxStep is None else min(maxStep, H)
+        A.start({**half, "maxStep": maxStep})
+        B.start({**{k: v for k, v in half.items() if k in B.vars}, "maxStep": maxStep,
+                 "origin.x": half["length"]})
         a_kin, a_load = A.refs(TIP_KINEMATICS), A.refs(TIP_LOADS)
+        a_pos = A.refs([f"tip.position.{a}" for a in AXES])
+        a_pose = A.refs(TIP_POSE)
         b_drive, b_react = B.refs(DRIVEN_INPUTS), B.refs(REACTIONS)
         b_tip = B.refs([f"tip.position.{a}" for a in AXES])
-        b_ext = B.refs(TIP_LOADS) if set(TIP_LOADS) <= set(B.vars) else None
+        b_root = B.refs([f"root.position.{a}" for a in AXES])
+        b_ext = B.refs(TIP_LOADS)
+        L, EI = half["length"], min(half["EI2"], half["EI3"])
+        scale = np.array([EI / L**2] * 3 + [EI / L] * 3)
         n = grid(stop, H)
-        rows = np.empty((n + 1, 5))
+        rows = np.empty((n + 1, 6))
+        ones = [1] * 6
         kin = np.array(A.fmu.getReal(a_kin))
-        react = np.array(B.fmu.getReal(b_react))
+        pose = np.array(A.fmu.getReal(a_pose))
+        F = np.array(B.fmu.getReal(b_react))
+        F_prev = F.copy()
+        J = None
         for k in range(n + 1):
             t = k * H
             p = B.fmu.getReal(b_tip)
-            rows[k, :4] = (t, p[0] + offset, p[1], p[2])
+            gap = np.linalg.norm(np.subtract(A.fmu.getReal(a_pos), B.fmu.getReal(b_root)))
+            rows[k, :4] = (t, *p)
+            rows[k, 5] = gap
             if k == n:
                 break
-            if b_ext is not None:
-                B.fmu.setReal(b_ext, list(load(t)))
-            if iterations <= 1:
+            load_t = np.asarray(load(t), dtype=float)
+            load_slope = list((np.asarray(load(t + H)) - load_t) / H)
+
+            def set_external_load():
+                # every doStep: the FMU holds input slopes for one step only
+                B.fmu.setReal(b_ext, list(load_t))
+                B.fmu.setRealInputDerivatives(b_ext, ones, load_slope)
+
+            if coupling == "explicit":
+                set_external_load()
                 B.fmu.setReal(b_drive, list(kin))
-                A.fmu.setReal(a_load, list(react))
+                A.fmu.setReal(a_load, list(F))
                 A.step(t, H)
                 B.step(t, H)
                 kin = np.array(A.fmu.getReal(a_kin))
-                react = np.array(B.fmu.getReal(b_react))
+                F = np.array(B.fmu.getReal(b_react))
                 rows[k + 1, 4] = 1
                 continue
+            if coupling != "newton":
+                raise ValueError(f"unknown coupling {coupling!r}: 'newton' or 'explicit'")
             sa, sb = A.fmu.getFMUstate(), B.fmu.getFMUstate()
-            kin_end, react_end = kin.copy(), react.copy()
-            for it in range(1, iterations + 1):
-                if it > 1:
-                    A.fmu.setFMUstate(sa)
-                    B.fmu.setFMUstate(sb)
-                B.fmu.setReal(b_drive, list(kin))
-                B.fmu.setRealInputDerivatives(b_drive, [1] * 6, list((kin_end - kin) / H))
-                A.fmu.setReal(a_load, list(react))
-                A.fmu.setRealInputDerivatives(a_load, [1] * 6, list((react_end - react) / H))
+            evals = 0
+
+            def evaluate(G):
+                nonlocal evals
+                evals += 1
+                A.fmu.setFMUstate(sa)
+                B.fmu.setFMUstate(sb)
+                A.fmu.setReal(a_load, list(G))
                 A.step(t, H)
+                pose_end = np.array(A.fmu.getReal(a_pose))
+                B.fmu.setReal(b_drive, list(mean_velocity(pose, pose_end, H)))
+                set_external_load()
                 B.step(t, H)
-                new_kin = np.array(A.fmu.getReal(a_kin))
-                new_react = np.array(B.fmu.getReal(b_react))
-                change = max(_rel(new_kin, kin_end), _rel(new_react, react_end))
-                kin_end, react_end = new_kin, new_react
-                if change < tol:
+                return np.array(B.fmu.getReal(b_react)) - G, pose_end
+
+            def jacobian(G, r0):
+                Jn = np.empty((6, 6))
+                for i in range(6):
+                    d = np.zeros(6)
+                    d[i] = 1e-6 * scale[i]
+                    Jn[:, i] = (evaluate(G + d)[0] - r0) / d[i]
+                return Jn
+
+            G = 2 * F - F_prev if k > 0 else F.copy()
+            r, pose_end = evaluate(G)
+            err = np.max(np.abs(r) / scale)
+            history = [err]
+            iters = 0
+            while err > tol:
+                if iters >= max_iterations:
+                    raise CouplingError(
+                        f"chain: the interface iteration at t = {t:g} (H = {H:g}) did not converge in "
+                        f"{max_iterations} Newton iterations: max |r|/s = {err:.3e} > {tol:g} "
+                        f"(history {', '.join(f'{e:.1e}' for e in history)})")
+                if J is None or iters == 3:
+                    J = jacobian(G, r)
+                G = G - np.linalg.solve(J, r)
+                r, pose_end = evaluate(G)
+                err, err_prev = np.max(np.abs(r) / scale), err
+                history.append(err)
+                iters += 1
+                # the FMUs' own Newton tolerance bounds how far r can fall: a residual that
+                # stops falling within 100 tol is that floor, not a failure
+                if err < 100 * tol and err > 0.5 * err_prev:
                     break
             A.fmu.freeFMUstate(sa)
             B.fmu.freeFMUstate(sb)
-            kin, react = kin_end, react_end
-            rows[k + 1, 4] = it
+            F_prev, F, pose = F, G, pose_end
+            rows[k + 1, 4] = evals
         rows[0, 4] = 0
-        return _structured(rows, ["time", "x", "y", "z", "iterations"])
+        return _structured(rows, ["time", "x", "y", "z", "evaluations", "gap"])
     finally:
         A.free()
         B.free()
 
 
 def single_beam(beam_fmu, H: float, stop: float, beam: dict, load, maxStep: float = 1e-3) -> np.ndarray:
-    """The reference for (b): one clamped beam of the full length with the same tip load."""
+    """The reference for (b): one clamped beam of the full length with the same tip load and
+    the chain's mesh (2 x beam["elements"] elements: the node at L/2 is the interface)."""
     s = Slave(beam_fmu, "full")
     try:
-        s.start({**beam, "maxStep": min(maxStep, H)})
+        s.start({**beam, "elements": 2 * beam["elements"], "maxStep": min(maxStep, H)})
         tip = s.refs([f"tip.position.{a}" for a in AXES])
         loads = s.refs(TIP_LOADS)
         n = grid(stop, H)
@@ -428,16 +508,13 @@ def single_beam(beam_fmu, H: float, stop: float, beam: dict, load, maxStep: floa
             rows[k] = (t, *s.fmu.getReal(tip))
             if k == n:
                 break
-            s.fmu.setReal(loads, list(load(t)))
+            load_t = np.asarray(load(t), dtype=float)
+            s.fmu.setReal(loads, list(load_t))
+            s.fmu.setRealInputDerivatives(loads, [1] * 6, list((np.asarray(load(t + H)) - load_t) / H))
             s.step(t, H)
         return _structured(rows, ["time", "x", "y", "z"])
     finally:
         s.free()
-
-
-def _rel(a, b):
-    scale = max(np.max(np.abs(a)), np.max(np.abs(b)), 1e-300)
-    return float(np.max(np.abs(a - b)) / scale)
 
 
 def _structured(rows, names):

@@ -1,6 +1,8 @@
 """The figures of docs/cosimulation.md (docs/img/cosim_*.png) and the numbers quoted there:
 
     .venv/bin/python examples/cosim/plots.py [--img docs/img] [--beam target/fmu/quatbeam.fmu]
+                                             [--driven target/fmu/driven-cantilever.fmu]
+                                             [--only closed-loop,tip-body,chain]
 
 Builds the partner FMUs with pythonfmu into target/cosim/, runs the masters of cosim.py and
 prints settling times, convergence orders and frequencies.
@@ -113,20 +115,88 @@ def tip_body_figures(beam, body, img):
     plt.close(fig)
 
 
+def _release_load(t, T=0.1, F=-0.05):
+    """tests/cosim/test_chain.py's load: ramp 0.1 s, hold, ramp down 0.4-0.5 s, then free."""
+    def ramp(t):
+        return 0.5 * (1 - math.cos(math.pi * min(t, T) / T))
+    s = ramp(t) if t < 0.4 else ramp(max(0.0, 0.5 - t))
+    return [0.0, 0.0, F * s, 0.0, 0.0, 0.0]
+
+
+def chain_figures(beam, driven, img):
+    rod = dict(cosim.SOFT_ROD)
+    L = rod["length"]
+    stop, h_ref = 2.0, 2.5e-4
+    ref = cosim.single_beam(beam, h_ref, stop, rod, _release_load, maxStep=h_ref)
+    rows = []
+    for H in (4e-3, 2e-3, 1e-3, 5e-4):
+        t0 = time.process_time()
+        r = cosim.chain(beam, driven, H, stop, rod, _release_load)
+        cpu = time.process_time() - t0
+        s = cosim.single_beam(beam, H, stop, rod, _release_load, maxStep=H)
+        rr = ref[:: int(round(H / h_ref))]
+        rows.append((H, np.max(np.abs(r["z"] - rr["z"])) / L, np.max(np.abs(s["z"] - rr["z"])) / L,
+                     np.max(np.abs(r["z"] - s["z"])) / L, np.max(r["gap"]) / L, np.mean(r["evaluations"][1:]), cpu))
+    print("chain (b): H, chain vs reference, single vs reference, chain vs single, gap (all / L), "
+          "evaluations per step, CPU s")
+    for i, row in enumerate(rows):
+        order = math.log2(rows[i - 1][1] / row[1]) if i else float("nan")
+        print(f"  {row[0]:.1e}  {row[1]:.3e}  {row[2]:.3e}  {row[3]:.2e}  {row[4]:.1e}  {row[5]:.2f}  "
+              f"{row[6]:.2f}  order {order:.2f}")
+    H = 2e-3
+    long = cosim.chain(beam, driven, H, 20.5, rod, _release_load)
+    single = cosim.single_beam(beam, H, 20.5, rod, _release_load, maxStep=H)
+    expl = cosim.chain(beam, driven, 1e-3, 0.02, rod, _release_load, coupling="explicit")
+    expl_ref = cosim.single_beam(beam, 1e-3, 0.02, rod, _release_load, maxStep=1e-3)
+    free = long[long["time"] > 0.5]
+    early = np.max(np.abs(free["z"][free["time"] < 3.0]))
+    late = np.max(np.abs(free["z"][free["time"] > 17.5]))
+    print(f"  20.5 s at H = {H:g}: amplitude early {early:.6f} late {late:.6f} (ratio {late / early:.5f}), "
+          f"chain vs single {np.max(np.abs(long['z'] - single['z'])) / L:.2e} L, gap {np.max(long['gap']) / L:.1e} L, "
+          f"evaluations per step {np.mean(long['evaluations'][1:]):.2f}")
+    fig, (a, b, c) = plt.subplots(1, 3, figsize=(15, 4))
+    a.plot(long["time"], long["z"] * 1e3, lw=0.5, label="chain A + B (H = 2 ms)")
+    a.plot(single["time"], single["z"] * 1e3, "--", lw=0.5, label="single beam (h = 2 ms)")
+    a.set(xlabel="time (s)", ylabel="tip z (mm)", title="20 s of free vibration after the release")
+    a.legend(fontsize=7)
+    b.semilogy(long["time"][1:], np.abs(long["z"] - single["z"])[1:] / L + 1e-18, lw=0.5, label="implicit, H = 2 ms")
+    b.semilogy(expl["time"][1:], np.abs(expl["z"] - expl_ref["z"])[1:] / L + 1e-18, "r", lw=1,
+               label="explicit (Jacobi), H = 1 ms: diverges")
+    b.set(xlabel="time (s)", ylabel="|z_chain - z_single| / L", title="chain vs single beam, same step")
+    b.legend(fontsize=7)
+    Hs = np.array([row[0] for row in rows])
+    c.loglog(Hs, [row[1] for row in rows], "o-", label="chain vs reference")
+    c.loglog(Hs, [row[2] for row in rows], "x--", label="single beam vs reference")
+    c.loglog(Hs, rows[-1][1] * (Hs / Hs[-1]) ** 2, "k:", lw=0.8, label="slope 2")
+    c.set(xlabel="communication step H (s)", ylabel="max |z - z_ref| / L, 0-2 s",
+          title=f"convergence (reference: single beam, h = {h_ref:g})")
+    c.legend(fontsize=7)
+    fig.suptitle("(b) two half beams (cantilever FMU + driven-cantilever FMU), interface Newton with rollback")
+    fig.tight_layout()
+    fig.savefig(img / "cosim_chain.png", dpi=110)
+    plt.close(fig)
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--img", default=str(cosim.ROOT / "docs" / "img"))
     p.add_argument("--beam", default=str(cosim.beam_fmu_default()))
+    p.add_argument("--driven", default=None, help="the driven-cantilever FMU (default: cosim.find_driven_fmu())")
+    p.add_argument("--only", default="closed-loop,tip-body,chain")
     args = p.parse_args()
+    only = set(args.only.split(","))
     img = pathlib.Path(args.img)
     img.mkdir(parents=True, exist_ok=True)
     out = cosim.ROOT / "target" / "cosim"
-    ctrl = cosim.build_partner("PDController", out)
-    body = cosim.build_partner("TipBody", out)
-    closed_loop_figures(args.beam, ctrl, img, out)
-    tip_body_figures(args.beam, body, img)
-    driven = cosim.find_driven_fmu()
-    print("chain (b):", f"driven-root FMU {driven}" if driven else "no driven-root FMU yet (issue 4): skipped")
+    if "closed-loop" in only:
+        closed_loop_figures(args.beam, cosim.build_partner("PDController", out), img, out)
+    if "tip-body" in only:
+        tip_body_figures(args.beam, cosim.build_partner("TipBody", out), img)
+    if "chain" in only:
+        driven = args.driven or cosim.find_driven_fmu()
+        if driven is None:
+            raise SystemExit("no driven-cantilever FMU: cargo xtask fmu driven-cantilever")
+        chain_figures(args.beam, driven, img)
 
 
 if __name__ == "__main__":

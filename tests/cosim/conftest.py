@@ -1,6 +1,7 @@
 """Fixtures of the co-simulation tests: the beam FMU (as in tests/fmu: $QUATBEAM_FMU, or a fresh
-`cargo xtask fmu`), the partner FMUs built with pythonfmu from examples/cosim/ into a temporary
-directory (never committed as binaries), and the masters module examples/cosim/cosim.py."""
+`cargo xtask fmu`), the driven-cantilever FMU of the chain, the partner FMUs built with
+pythonfmu from examples/cosim/ into a temporary directory (never committed as binaries), and the
+masters module examples/cosim/cosim.py."""
 
 import os
 import pathlib
@@ -22,6 +23,18 @@ def beam_fmu():
     if "QUATBEAM_FMU" not in os.environ:
         subprocess.run(["cargo", "xtask", "fmu"], cwd=ROOT, check=True)
     assert path.exists(), f"{path} is missing (cargo xtask fmu)"
+    return path
+
+
+@pytest.fixture(scope="session")
+def driven_fmu(beam_fmu):
+    """The driven-cantilever scene FMU (beam B of the chain): $QUATBEAM_DRIVEN_FMU, or
+    target/fmu/driven-cantilever.fmu (built by `cargo xtask fmu driven-cantilever` if missing)."""
+    path = cosim.find_driven_fmu()
+    if path is None:
+        subprocess.run(["cargo", "xtask", "fmu", "driven-cantilever"], cwd=ROOT, check=True)
+        path = cosim.find_driven_fmu()
+    assert path is not None and path.exists(), "no driven-cantilever FMU (cargo xtask fmu driven-cantilever)"
     return path
 
 

@@ -15,7 +15,7 @@ from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
-SCENES = ["bend-45", "cantilever", "flying-spaghetti", "right-angle", "spin-up", "tumbling"]
+SCENES = ["bend-45", "cantilever", "driven-cantilever", "flying-spaghetti", "right-angle", "spin-up", "tumbling"]
 _built = set()
 
 
@@ -222,10 +222,12 @@ def s6_inputs(ws, slopes=True):
     return inputs
 
 
-STEP = {"cantilever": 1e-3, "right-angle": 0.1, "flying-spaghetti": 0.1, "bend-45": 0.25, "spin-up": 0.02,
+STEP = {"cantilever": 1e-3, "driven-cantilever": 1e-3, "right-angle": 0.1, "flying-spaghetti": 0.1, "bend-45": 0.25, "spin-up": 0.02,
         "tumbling": 0.01}
 INPUTS = {
     "cantilever": lambda t: {"tip.force.y": (30.0, 0.0), "tip.force.z": (-80.0, 0.0)},
+    # the root swung about z at 2 rad/s^2 (velocity of the root point zero) under a tip load
+    "driven-cantilever": lambda t: {"root.angularVelocity.z": (2.0 * t, 2.0), "tip.force.z": (-80.0, 0.0)},
     "right-angle": s1_inputs(STEP["right-angle"]),
     "flying-spaghetti": s2_inputs(STEP["flying-spaghetti"]),
     "bend-45": lambda t: {"tip.force.z": (600.0 * t, 600.0)},

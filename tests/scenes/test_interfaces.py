@@ -39,6 +39,13 @@ EXPECTED = {
         outputs=v("tip.position") + v("tip.velocity") + v("tip.acceleration") + q("tip.orientation")
         + v("tip.angularVelocity") + v("root.force") + v("root.moment")
         + ["energy.kinetic", "energy.strain", "solver.iterations"]),
+    "driven-cantilever": dict(
+        parameters=["length"] + v("origin") + v("axis") + SECTION + MASS + ENV + ["elements", "order"] + SOLVER
+        + ["followerLoad"],
+        inputs=v("tip.force") + v("tip.moment") + v("root.velocity") + v("root.angularVelocity"),
+        outputs=v("tip.position") + v("tip.velocity") + v("tip.acceleration") + q("tip.orientation")
+        + v("tip.angularVelocity") + v("root.position") + q("root.orientation") + v("root.force")
+        + v("root.moment") + ["energy.kinetic", "energy.strain", "solver.iterations"]),
     "right-angle": dict(
         parameters=["leg1.length", "leg2.length"] + v("leg2.rotation") + v("rotation") + SECTION + MASS + ENV
         + ["leg1.elements", "leg2.elements", "order"] + SOLVER + ["followerLoad"],
