@@ -12,8 +12,10 @@ from __future__ import annotations
 
 import ctypes
 import hashlib
+import itertools
 import pathlib
 import tempfile
+import weakref
 from dataclasses import dataclass
 
 from fmpy import extract, read_model_description
@@ -60,6 +62,26 @@ def unpack(fmu, data: bytes | None = None) -> Unpacked:
     return _UNPACKED[key]
 
 
+# fmpy's logger proxy (fmpy.logging.addLoggerProxy, which formats the variadic message in C)
+# keeps one process-wide pointer to a Python logger: the last one registered, used for the
+# messages of every instance. A logger per Slave would send A's messages to the Slave made last,
+# and leave that pointer dangling (a crash at the next message) once that Slave is collected.
+# So every Slave registers the same logger, alive for the whole process, which routes each
+# message through componentEnvironment (a per-Slave number) to its Slave.
+_SLAVES: dict[int, "weakref.ref[Slave]"] = {}
+_SLAVE_IDS = itertools.count(1)
+
+
+def _route(env, name, status, category, message):
+    ref = _SLAVES.get(env or 0)
+    slave = ref() if ref is not None else None
+    if slave is not None:
+        slave._record(status, category, message)
+
+
+_LOGGER = fmi2CallbackLoggerTYPE(_route)
+
+
 class Slave:
     """One co-simulation instance. Values are set and read by variable name; a failing FMI call
     raises fmpy's FMICallException (`.function`, `.status`); `.log` holds (status, category,
@@ -74,15 +96,17 @@ class Slave:
         self.log: list[tuple[str, str, str]] = []
         self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=self.unpacked.unzipdir,
                              modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
-        self._logger = fmi2CallbackLoggerTYPE(self._record)  # keep a reference: C holds the pointer
+        self._id = next(_SLAVE_IDS)
+        _SLAVES[self._id] = weakref.ref(self)
         self._callbacks = fmi2CallbackFunctions()
-        self._callbacks.logger = self._logger
-        addLoggerProxy(ctypes.byref(self._callbacks))  # formats the variadic message in C
+        self._callbacks.logger = _LOGGER
+        self._callbacks.componentEnvironment = self._id
+        addLoggerProxy(ctypes.byref(self._callbacks))
         self.fmu.instantiate(callbacks=self._callbacks, loggingOn=logging_on)
         self.time = 0.0
 
     # -- logging -------------------------------------------------------------------------------
-    def _record(self, env, name, status, category, message):
+    def _record(self, status, category, message):
         self.log.append((STATUS[status] if 0 <= status < len(STATUS) else str(status),
                          category.decode(errors="replace"), message.decode(errors="replace")))
 
@@ -165,6 +189,7 @@ class Slave:
             self.fmu.freeInstance()
         except Exception:
             pass
+        _SLAVES.pop(self._id, None)
 
 
 def _as_bool(x) -> bool:
