@@ -350,7 +350,8 @@ class CouplingError(RuntimeError):
 
 
 def chain(beam_fmu, driven_fmu, H: float, stop: float, beam: dict, load, coupling: str = "newton",
-          tol: float = 1e-8, max_iterations: int = 10, maxStep: float | None = None) -> np.ndarray:
+          tol: float = 1e-8, max_iterations: int = 10, maxStep: float | None = None,
+          broyden: bool = True) -> np.ndarray:
     """(b) beam A (clamped, length L/2, `beam_fmu`) + beam B (driven root at x = L/2,
     `driven_fmu`), each with beam["elements"] elements; `load(t)` -> 6 values, the external tip
     load of the chain at B's tip (linear over each macro step: value and slope).
@@ -366,8 +367,9 @@ def chain(beam_fmu, driven_fmu, H: float, stop: float, beam: dict, load, couplin
     pose at t_k to its pose at t_k + H (`mean_velocity`: for the midpoint scheme these are the
     step's average velocities, so B's root follows A's tip exactly, gap ~1e-17), and reads B's
     reaction R_B. Newton on r with the 6 x 6 interface Jacobian by finite differences (6 extra
-    evaluations, at the first step and again when a step needs more than 3 iterations), from the
-    predictor G = 2 F_k - F_(k-1), until max |r_i| / s_i < tol (s = EI/L^2 for forces, EI/L
+    evaluations, at the first step and again when a step needs more than 3 iterations), updated
+    after every iteration by Broyden's rank-one formula (`broyden`), from the predictor
+    G = 2 F_k - F_(k-1), until max |r_i| / s_i < tol (s = EI/L^2 for forces, EI/L
     for moments), or until r stops falling (less than halving) below 100 tol: the floor that
     the FMUs' own Newton tolerance leaves. A step that does neither within `max_iterations`
     raises CouplingError naming the time and the residual history (nothing is accepted
@@ -473,8 +475,13 @@ def chain(beam_fmu, driven_fmu, H: float, stop: float, beam: dict, load, couplin
                         f"(history {', '.join(f'{e:.1e}' for e in history)})")
                 if J is None or iters == 3:
                     J = jacobian(G, r)
-                G = G - np.linalg.solve(J, r)
+                dG = -np.linalg.solve(J, r)
+                G = G + dG
+                r_old = r
                 r, pose_end = evaluate(G)
+                if broyden:
+                    # Broyden's rank-one update: J dG = r - r_old from now on
+                    J = J + np.outer(r - r_old - J @ dG, dG) / (dG @ dG)
                 err, err_prev = np.max(np.abs(r) / scale), err
                 history.append(err)
                 iters += 1

@@ -36,8 +36,8 @@ def test_chain_is_the_single_beam_to_the_iteration_tolerance(beam_fmu, driven_fm
         assert np.max(np.abs(r[axis] - s[axis])) < 1e-8 * L, axis
     assert np.max(r["gap"]) < 1e-14 * L
     # cost: evaluations (one doStep of each FMU) per macro step, first step with the 6 of the
-    # finite-difference interface Jacobian included; measured 3.67 on average, at most 8
-    assert np.mean(r["evaluations"][1:]) < 4.0
+    # finite-difference interface Jacobian included; measured 2.76 on average (Broyden), at most 8
+    assert np.mean(r["evaluations"][1:]) < 3.5
     assert np.max(r["evaluations"][1:]) <= 11
 
 
