@@ -275,6 +275,8 @@ struct Rounds {
     m_serialize: Vec<f64>,
     m_deserialize: Vec<f64>,
     m_sim_clone: Vec<f64>,
+    m_dostep_eps: Vec<f64>,
+    m_lib_eps: Vec<f64>,
     state_bytes: usize,
     iterations: usize,
 }
@@ -407,9 +409,25 @@ fn micro(r: &Refs, f: &Fmu, l: &Lib, out: &mut Rounds) {
         ok(fmi2FreeFMUstate(c, &mut s), "FreeFMUstate");
         ok(fmi2FreeFMUstate(c, &mut d), "FreeFMUstate");
     }
-    // the FMU is still at the state the run left it in
+    // fmi2DoStep with a negligible step: everything the FMU does per doStep except the
+    // internal steps (the library returns at once: no step below 1e-9 maxStep)
+    let mut t = f64::NAN;
+    unsafe { ok(fmi2GetReal(c, &VARIABLES[0].vr, 1, &mut t), "time") };
+    assert_eq!(VARIABLES[0].name, "time");
+    out.m_dostep_eps.push(med(batches(SAMPLES, SECONDS, || unsafe {
+        ok(fmi2DoStep(c, t, EPS, fmi2True), "DoStep (negligible step)");
+        t += EPS;
+    })));
+    let mut l = l.clone();
+    out.m_lib_eps.push(med(batches(SAMPLES, SECONDS, || {
+        lib_inputs(&mut l);
+        black_box(l.sim.advance(EPS, l.max_step).expect("negligible step"));
+    })));
     let _ = c as *mut c_void;
 }
+
+/// A step the library skips (below 1e-9 maxStep).
+const EPS: f64 = 1e-13;
 
 fn round(r: &Refs, base: &Lib, steps: usize, order: bool, out: &mut Rounds, keep: bool) {
     let ((fmu, itf), (lib, itl)) = if order {
@@ -504,6 +522,17 @@ fn main() {
     mrow(&format!("fmi2SerializeFMUstate ({} bytes)", out.state_bytes), &out.m_serialize);
     mrow("fmi2DeSerializeFMUstate (into an existing state)", &out.m_deserialize);
     mrow("library Simulation::clone", &out.m_sim_clone);
+    mrow(&format!("fmi2DoStep, negligible step (h = {EPS:e} s: no internal step)"), &out.m_dostep_eps);
+    mrow("library set_load + set_load_rate + advance, the same negligible step", &out.m_lib_eps);
+    let m_layer: Vec<f64> = (0..out.m_set.len())
+        .map(|i| out.m_set[i] + out.m_get[i] + out.m_dostep_eps[i] - out.m_reads[i] - out.m_lib_eps[i])
+        .collect();
+    println!(
+        "\n**FMI layer per communication step, micro (warm caches)**: SetReal + (GetReal + GetInteger - library reads) + \
+         (DoStep - inputs - advance, negligible step) = {:.2} us (spread {:.0} %)",
+        m(&m_layer),
+        100.0 * spread(&m_layer)
+    );
 
     if let Some(path) = json {
         let stat = |v: &[f64]| format!("{{\"median_us\": {:.4}, \"spread\": {:.4}, \"rounds_us\": [{}]}}", m(v), spread(v), v.iter().map(|x| format!("{:.4}", x * us)).collect::<Vec<_>>().join(", "));
@@ -533,6 +562,9 @@ fn main() {
             ("micro_serialize", stat(&out.m_serialize)),
             ("micro_deserialize", stat(&out.m_deserialize)),
             ("micro_sim_clone", stat(&out.m_sim_clone)),
+            ("micro_dostep_negligible", stat(&out.m_dostep_eps)),
+            ("micro_lib_negligible", stat(&out.m_lib_eps)),
+            ("micro_fmi_layer", stat(&m_layer)),
         ];
         let mut s = format!(
             "{{\"rounds\": {rounds}, \"steps\": {steps}, \"h\": {H}, \"iterations_per_step\": {its_per_step}, \"state_bytes\": {}, \"outputs_real\": {}, \"inputs\": {}",
