@@ -23,8 +23,11 @@
 //! * **micro**: at the state after the run, batches of repeated calls of fmi2SetReal,
 //!   fmi2GetReal (+ GetInteger), the library reads, and the FMU state functions
 //!   (fmi2GetFMUstate into a new and into an existing state, fmi2SetFMUstate,
-//!   fmi2SerializedFMUstateSize, fmi2SerializeFMUstate, fmi2DeSerializeFMUstate), next to the
-//!   library's `Simulation::clone`.
+//!   fmi2SerializedFMUstateSize, fmi2SerializeFMUstate, fmi2DeSerializeFMUstate, and the three
+//!   calls a checkpointing master makes per step: GetFMUstate + SerializedFMUstateSize +
+//!   SerializeFMUstate), next to the library's `Simulation::clone`; and fmi2DoStep with a
+//!   negligible step (h = 1e-13 s, which the library skips), against the library's same call:
+//!   the FMI layer's per-doStep work without the physics.
 //!
 //! Checked, not timed: the FMU and the library take the same Newton iterations in every step
 //! (the FMU's `solver.iterations` against `StepStats::iterations`) and give bitwise equal
@@ -274,6 +277,7 @@ struct Rounds {
     m_size: Vec<f64>,
     m_serialize: Vec<f64>,
     m_deserialize: Vec<f64>,
+    m_checkpoint: Vec<f64>,
     m_sim_clone: Vec<f64>,
     m_dostep_eps: Vec<f64>,
     m_lib_eps: Vec<f64>,
@@ -394,6 +398,12 @@ fn micro(r: &Refs, f: &Fmu, l: &Lib, out: &mut Rounds) {
     })));
     let mut bytes = vec![0 as c_char; size];
     out.m_serialize.push(med(batches(SAMPLES, SECONDS, || unsafe {
+        ok(fmi2SerializeFMUstate(c, s, bytes.as_mut_ptr(), bytes.len()), "SerializeFMUstate");
+    })));
+    // a checkpointing master, every step: take the state, ask its size, serialize it
+    out.m_checkpoint.push(med(batches(SAMPLES, SECONDS, || unsafe {
+        ok(fmi2GetFMUstate(c, &mut s), "GetFMUstate (reuse)");
+        ok(fmi2SerializedFMUstateSize(c, s, &mut size), "SerializedFMUstateSize");
         ok(fmi2SerializeFMUstate(c, s, bytes.as_mut_ptr(), bytes.len()), "SerializeFMUstate");
     })));
     let mut d: fmi2FMUstate = null_mut();
@@ -521,6 +531,7 @@ fn main() {
     mrow("fmi2SerializedFMUstateSize", &out.m_size);
     mrow(&format!("fmi2SerializeFMUstate ({} bytes)", out.state_bytes), &out.m_serialize);
     mrow("fmi2DeSerializeFMUstate (into an existing state)", &out.m_deserialize);
+    mrow("checkpoint: fmi2GetFMUstate (existing) + SerializedFMUstateSize + SerializeFMUstate", &out.m_checkpoint);
     mrow("library Simulation::clone", &out.m_sim_clone);
     mrow(&format!("fmi2DoStep, negligible step (h = {EPS:e} s: no internal step)"), &out.m_dostep_eps);
     mrow("library set_load + set_load_rate + advance, the same negligible step", &out.m_lib_eps);
@@ -561,6 +572,7 @@ fn main() {
             ("micro_serialized_size", stat(&out.m_size)),
             ("micro_serialize", stat(&out.m_serialize)),
             ("micro_deserialize", stat(&out.m_deserialize)),
+            ("micro_checkpoint", stat(&out.m_checkpoint)),
             ("micro_sim_clone", stat(&out.m_sim_clone)),
             ("micro_dostep_negligible", stat(&out.m_dostep_eps)),
             ("micro_lib_negligible", stat(&out.m_lib_eps)),
