@@ -16,7 +16,7 @@
 use super::ffi::*;
 use super::instance::{Core, Failure, Outcome, Value};
 use super::logger::{c_string, Logger};
-use super::scene::SceneInterface;
+use super::scene::{BuildCache, SceneInterface};
 use super::serialize;
 use super::state::{Func, State};
 use super::variables::MODEL_IDENTIFIER;
@@ -36,6 +36,9 @@ pub struct Instance {
     strings: Vec<CString>,
     /// `resources/` of the unzipped FMU, if the host said where it is.
     resources: Option<PathBuf>,
+    /// The simulation last built by fmi2DeSerializeFMUstate, reused for states of the same
+    /// parameters.
+    builds: BuildCache,
 }
 
 // The instance may move between threads between calls (containers step members from worker
@@ -51,6 +54,17 @@ struct FmuState {
     /// Guards against a pointer that is not a quatbeam FMU state (best effort).
     tag: u64,
     core: Core,
+    /// `serialize::encode(&core)`, made by the first fmi2SerializedFMUstateSize or
+    /// fmi2SerializeFMUstate, so that the usual pair encodes once; dropped whenever `core`
+    /// is replaced (only [`store_state`] does that).
+    encoded: Option<Vec<u8>>,
+}
+
+impl FmuState {
+    fn encoded(&mut self) -> &[u8] {
+        let core = &self.core;
+        self.encoded.get_or_insert_with(|| serialize::encode(core))
+    }
 }
 
 const STATE_TAG: u64 = 0x5142_464d_5553_5431; // "QBFMUST1"
@@ -205,7 +219,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Ok(si) => si,
             Err(e) => return refuse(e),
         };
-        let inst = Box::new(Instance { logger, core: Core::new(si.clone()), si, strings: Vec::new(), resources });
+        let inst = Box::new(Instance { logger, core: Core::new(si.clone()), si, strings: Vec::new(), resources, builds: BuildCache::default() });
         trace(&inst, || format!("fmi2Instantiate: scene {:?}, resources at {:?}", inst.si.iface.scene.name, inst.resources));
         Box::into_raw(inst).cast()
     });
@@ -531,9 +545,11 @@ unsafe fn fmu_state<'a>(s: fmi2FMUstate) -> Outcome<&'a mut FmuState> {
 /// `*slot` is NULL or an FMU state of this FMU.
 unsafe fn store_state(slot: &mut fmi2FMUstate, core: Core) -> Outcome<()> {
     if slot.is_null() {
-        *slot = Box::into_raw(Box::new(FmuState { tag: STATE_TAG, core })).cast();
+        *slot = Box::into_raw(Box::new(FmuState { tag: STATE_TAG, core, encoded: None })).cast();
     } else {
-        unsafe { fmu_state(*slot) }?.core = core;
+        let state = unsafe { fmu_state(*slot) }?;
+        state.core = core;
+        state.encoded = None;
     }
     Ok(())
 }
@@ -591,7 +607,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: 
     call(c, Func::SerializedFMUstateSize, |_| {
         let state = unsafe { fmu_state(FMUstate) }?;
         let size = unsafe { out(size, "size") }.map_err(ptr_err)?;
-        *size = serialize::encode(&state.core).len();
+        *size = state.encoded().len();
         Ok(fmi2Status::fmi2OK)
     })
 }
@@ -609,7 +625,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 ) -> fmi2Status {
     call(c, Func::SerializeFMUstate, |_| {
         let state = unsafe { fmu_state(FMUstate) }?;
-        let bytes = serialize::encode(&state.core);
+        let bytes = state.encoded();
         if size < bytes.len() {
             return Err(Failure::error(format!(
                 "size = {size} is too small: the state needs {} bytes (fmi2SerializedFMUstateSize)",
@@ -617,7 +633,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
             )));
         }
         let buf = unsafe { slice_mut(serializedState.cast::<u8>(), size, "serializedState") }.map_err(ptr_err)?;
-        buf[..bytes.len()].copy_from_slice(&bytes);
+        buf[..bytes.len()].copy_from_slice(bytes);
         Ok(fmi2Status::fmi2OK)
     })
 }
@@ -636,7 +652,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     call(c, Func::DeSerializeFMUstate, |inst| {
         let bytes = unsafe { slice(serializedState.cast::<u8>(), size, "serializedState") }.map_err(ptr_err)?;
         let slot = unsafe { out(FMUstate, "FMUstate") }.map_err(ptr_err)?;
-        let core = serialize::decode(bytes, &inst.si)
+        let core = serialize::decode(bytes, &inst.si, &mut inst.builds)
             .map_err(|e| Failure::error(format!("the serialized state ({size} bytes) is refused: {e}")))?;
         unsafe { store_state(slot, core) }?;
         Ok(fmi2Status::fmi2OK)
@@ -836,6 +852,7 @@ mod tests {
             si,
             strings: Vec::new(),
             resources: None,
+            builds: BuildCache::default(),
         };
         let c: fmi2Component = (&mut inst as *mut Instance).cast();
         let status = call(c, Func::Reset, |_| panic!("boom"));

@@ -8,6 +8,7 @@ use super::state::State;
 use crate::scene::format::ParamValue;
 use crate::scene::interface::{Causality, Kind, Role, Variability, Variable};
 use crate::scene::Setup;
+use crate::simulation::StepStats;
 use std::sync::Arc;
 
 /// The value of one variable.
@@ -48,6 +49,25 @@ impl Failure {
 }
 
 pub type Outcome<T = ()> = Result<T, Failure>;
+
+/// What a completed fmi2DoStep did, for `logSolver`: a value, formatted only when logged.
+#[derive(Clone, Copy, Debug)]
+pub struct StepSummary {
+    pub t: f64,
+    pub target: f64,
+    pub stats: StepStats,
+}
+
+impl std::fmt::Display for StepSummary {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let StepSummary { t, target, stats } = self;
+        write!(
+            f,
+            "t = {t} -> {target}: {} internal steps, {} Newton iterations, {} halvings",
+            stats.steps, stats.iterations, stats.halvings
+        )
+    }
+}
 
 /// Relative tolerance on `currentCommunicationPoint` against the FMU's own time.
 pub const TIME_EPS: f64 = 1e-10;
@@ -288,8 +308,9 @@ impl Core {
         Ok(())
     }
 
-    /// One communication step from `t` to `t + h`. Ok carries a summary for `logSolver`.
-    pub fn do_step(&mut self, t: f64, h: f64) -> Outcome<String> {
+    /// One communication step from `t` to `t + h`. Ok carries a summary for `logSolver`
+    /// (formatted only if that category is on).
+    pub fn do_step(&mut self, t: f64, h: f64) -> Outcome<StepSummary> {
         if !(h.is_finite() && h > 0.0) {
             return Err(Failure::error(format!("communicationStepSize = {h} must be finite and > 0")));
         }
@@ -308,7 +329,8 @@ impl Core {
                 )));
             }
         }
-        let max_step = self.scene()?.max_step;
+        // maxStep alone, not the whole set-up of every parameter (the values are checked)
+        let max_step = self.si.max_step(&self.values).map_err(Failure::error)?;
         let running = self.running.as_mut().ok_or_else(|| Failure::error("no model (a previous error?)"))?;
         running.apply_inputs(&self.si, &self.values, &self.slopes);
         // Land on the host's t + h (our clock may differ from t by the accepted round-off).
@@ -333,10 +355,7 @@ impl Core {
                 self.counts.halvings = count(stats.halvings);
                 self.time = target;
                 self.last_successful_time = target;
-                Ok(format!(
-                    "t = {t} -> {target}: {} internal steps, {} Newton iterations, {} halvings",
-                    stats.steps, stats.iterations, stats.halvings
-                ))
+                Ok(StepSummary { t, target, stats })
             }
             Err(e) => {
                 self.time = e.last_successful_time;

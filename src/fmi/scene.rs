@@ -26,12 +26,71 @@ pub const SCENE_FILE: &str = "scene.xml";
 pub struct SceneInterface {
     pub iface: Interface,
     by_ref: HashMap<(Kind, u32), usize>,
+    /// `fmi2Get*`/`fmi2Set*` look-up without hashing: per type, variable index + 1 at
+    /// `dense[kind][vr]` (0: none); None (then `by_ref` answers) if a value reference is
+    /// above [`DENSE_VR_LIMIT`].
+    dense: Option<[Vec<u32>; 4]>,
+    /// Per port, the variable index of each load input component (force, moment) and drive
+    /// input component (velocity, angular velocity), so that `Running::apply_inputs` visits
+    /// the inputs only and allocates nothing.
+    port_inputs: Vec<PortInputs>,
+}
+
+/// Value references up to this use the dense look-up table (the generator lays them out in
+/// blocks of a few hundred).
+const DENSE_VR_LIMIT: u32 = 1 << 16;
+
+fn kind_slot(kind: Kind) -> usize {
+    match kind {
+        Kind::Real => 0,
+        Kind::Integer => 1,
+        Kind::Boolean => 2,
+        Kind::String => 3,
+    }
+}
+
+/// The input variables of one port: `[force or velocity, moment or angular velocity][component]`.
+#[derive(Clone, Debug, Default)]
+struct PortInputs {
+    load: [[Option<usize>; 3]; 2],
+    /// Some if the port has drive inputs.
+    drive: Option<[[Option<usize>; 3]; 2]>,
 }
 
 impl SceneInterface {
     pub fn new(iface: Interface) -> Arc<SceneInterface> {
         let by_ref = iface.variables.iter().enumerate().map(|(i, v)| ((v.kind, v.vr), i)).collect();
-        Arc::new(SceneInterface { iface, by_ref })
+        let dense = iface.variables.iter().all(|v| v.vr <= DENSE_VR_LIMIT).then(|| {
+            let mut dense: [Vec<u32>; 4] = Default::default();
+            for (i, v) in iface.variables.iter().enumerate() {
+                let table = &mut dense[kind_slot(v.kind)];
+                let at = v.vr as usize;
+                if table.len() <= at {
+                    table.resize(at + 1, 0);
+                }
+                // as `by_ref` (collected in order, the last one wins); value references are
+                // unique per type anyway (the generator checks)
+                table[at] = u32::try_from(i + 1).unwrap_or(0);
+            }
+            dense
+        });
+        let mut port_inputs = vec![PortInputs::default(); iface.scene.ports.len()];
+        for (i, v) in iface.variables.iter().enumerate() {
+            match v.role {
+                Role::Load { port, moment, component } => {
+                    if let Some(p) = port_inputs.get_mut(port) {
+                        p.load[usize::from(moment)][component] = Some(i);
+                    }
+                }
+                Role::Drive { port, angular, component } => {
+                    if let Some(p) = port_inputs.get_mut(port) {
+                        p.drive.get_or_insert([[None; 3]; 2])[usize::from(angular)][component] = Some(i);
+                    }
+                }
+                _ => {}
+            }
+        }
+        Arc::new(SceneInterface { iface, by_ref, dense, port_inputs })
     }
 
     /// The compiled-in default scene (`cantilever`).
@@ -77,13 +136,30 @@ impl SceneInterface {
 
     /// Index of the variable of type `kind` with value reference `vr`.
     pub fn lookup(&self, kind: Kind, vr: u32) -> Option<usize> {
-        self.by_ref.get(&(kind, vr)).copied()
+        let Some(dense) = &self.dense else { return self.by_ref.get(&(kind, vr)).copied() };
+        match dense[kind_slot(kind)].get(vr as usize) {
+            Some(&k) if k > 0 => Some(k as usize - 1),
+            _ => None,
+        }
     }
 
     /// "name (vr n)" of variable `i`, for messages.
     pub fn describe(&self, i: usize) -> String {
         let v = &self.iface.variables[i];
         format!("{} (vr {})", v.name, v.vr)
+    }
+
+    /// `maxStep` from the parameter values without the whole [`SceneInterface::setup`] (which
+    /// fmi2DoStep would otherwise run every step): the same value and the same rule (finite
+    /// and > 0; None if the scene has no maxStep). The values are checked ones (set-up at
+    /// initialisation, `Core::set` for the tunable maxStep); a value that is not is refused
+    /// by the full set-up, for its message.
+    pub fn max_step(&self, values: &[Value]) -> Result<Option<f64>, String> {
+        let Some(p) = self.iface.scene.solver.max_step else { return Ok(None) };
+        match values.get(self.iface.param_var[p]) {
+            Some(Value::Real(x)) if x.is_finite() && *x > 0.0 => Ok(Some(*x)),
+            _ => self.setup(values).map(|s| s.max_step),
+        }
     }
 
     /// Checks every parameter value and builds what they define.
@@ -107,6 +183,31 @@ pub struct Running {
     pub load_ids: Vec<Option<usize>>,
     pub static_mode: bool,
     pub load_steps: usize,
+}
+
+/// A freshly built [`Running`] and the parameter values and start time it was built from:
+/// fmi2DeSerializeFMUstate restores a snapshot into a clone of it instead of building the
+/// model, the simulation and its solver set-up again for every state of the same model.
+/// The clone is what [`Running::build`] would return (it depends on nothing else), so the
+/// decoded state is the same either way.
+#[derive(Default)]
+pub struct BuildCache {
+    last: Option<(Vec<Value>, u64, Running)>,
+}
+
+impl BuildCache {
+    /// `Running::build` of the set-up of `values` at `t0`, or a clone of the cached one.
+    pub fn build(&mut self, si: &SceneInterface, values: &[Value], t0: f64) -> Result<Running, String> {
+        let key: Vec<Value> = si.iface.param_var.iter().filter_map(|&i| values.get(i).cloned()).collect();
+        if let Some((p, t, running)) = &self.last {
+            if *p == key && *t == t0.to_bits() {
+                return Ok(running.clone());
+            }
+        }
+        let running = Running::build(&si.setup(values)?, t0)?;
+        self.last = Some((key, t0.to_bits(), running.clone()));
+        Ok(running)
+    }
 }
 
 /// Counts of the last fmi2DoStep, for the `solver.*` outputs.
@@ -143,37 +244,30 @@ impl Running {
 
     /// Sets every load and drive from the input values (at the current time) and their slopes.
     pub fn apply_inputs(&mut self, si: &SceneInterface, values: &[Value], slopes: &[f64]) {
-        let n = self.nodes.len();
-        // per port: force or velocity, moment or angular velocity, and their rates
-        let mut loads = vec![[Vec3::zeros(); 4]; n];
-        let mut drives = vec![None::<[Vec3; 4]>; n];
-        for (i, v) in si.variables().iter().enumerate() {
-            let Value::Real(x) = values[i] else { continue };
-            match v.role {
-                Role::Load { port, moment, component } => {
-                    let k = usize::from(moment);
-                    loads[port][k][component] = x;
-                    loads[port][k + 2][component] = slopes[i];
+        // value and slope of a 3-vector input; a missing or non-Real component is 0
+        let read = |vars: &[Option<usize>; 3]| {
+            let (mut x, mut dx) = (Vec3::zeros(), Vec3::zeros());
+            for (c, var) in vars.iter().enumerate() {
+                if let Some(i) = *var {
+                    if let Value::Real(v) = values[i] {
+                        x[c] = v;
+                        dx[c] = slopes[i];
+                    }
                 }
-                Role::Drive { port, angular, component } => {
-                    let d = drives[port].get_or_insert([Vec3::zeros(); 4]);
-                    let k = usize::from(angular);
-                    d[k][component] = x;
-                    d[k + 2][component] = slopes[i];
-                }
-                _ => {}
             }
-        }
+            (x, dx)
+        };
         for (port, id) in self.load_ids.iter().enumerate() {
-            if let Some(id) = id {
-                let [f, m, df, dm] = loads[port];
+            if let (Some(id), Some(p)) = (id, si.port_inputs.get(port)) {
+                let ((f, df), (m, dm)) = (read(&p.load[0]), read(&p.load[1]));
                 self.sim.set_load(*id, f, m);
                 self.sim.set_load_rate(*id, df, dm);
             }
         }
-        for (port, d) in drives.iter().enumerate() {
-            if let Some([v, w, dv, dw]) = d {
-                self.sim.set_drive(self.nodes[port], *v, *w, *dv, *dw);
+        for (port, p) in si.port_inputs.iter().enumerate() {
+            if let Some(d) = &p.drive {
+                let ((v, dv), (w, dw)) = (read(&d[0]), read(&d[1]));
+                self.sim.set_drive(self.nodes[port], v, w, dv, dw);
             }
         }
     }
@@ -249,6 +343,38 @@ mod tests {
             assert_eq!((a.name.as_str(), a.vr, a.kind), (b.name, b.vr, b.kind()));
             assert_eq!(a.description, b.description);
         }
+    }
+
+    /// The hash-free look-up answers as the map does, for every variable and for value
+    /// references that are not there.
+    #[test]
+    fn dense_lookup_equals_the_map() {
+        let si = SceneInterface::default_scene().unwrap();
+        assert!(si.dense.is_some());
+        for (i, v) in si.variables().iter().enumerate() {
+            assert_eq!(si.lookup(v.kind, v.vr), Some(i));
+            assert_eq!(si.lookup(v.kind, v.vr), si.by_ref.get(&(v.kind, v.vr)).copied());
+        }
+        for kind in [Kind::Real, Kind::Integer, Kind::Boolean, Kind::String] {
+            for vr in (0..400).chain([DENSE_VR_LIMIT, u32::MAX]) {
+                assert_eq!(si.lookup(kind, vr), si.by_ref.get(&(kind, vr)).copied(), "{kind:?} {vr}");
+            }
+        }
+    }
+
+    /// The per-step read of maxStep gives what the full set-up gives, also after a change.
+    #[test]
+    fn max_step_equals_the_setup() {
+        let si = SceneInterface::default_scene().unwrap();
+        let mut values: Vec<Value> = si.variables().iter().map(Value::start_of).collect();
+        assert_eq!(si.max_step(&values).unwrap(), si.setup(&values).unwrap().max_step);
+        assert_eq!(si.max_step(&values).unwrap(), Some(1e-3));
+        let i = si.iface.index_of("maxStep").unwrap();
+        values[i] = Value::Real(2.5e-4);
+        assert_eq!(si.max_step(&values).unwrap(), Some(2.5e-4));
+        assert_eq!(si.max_step(&values).unwrap(), si.setup(&values).unwrap().max_step);
+        values[i] = Value::Real(-1.0);
+        assert_eq!(si.max_step(&values).unwrap_err(), si.setup(&values).unwrap_err());
     }
 
     #[test]

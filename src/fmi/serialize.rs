@@ -11,7 +11,7 @@
 //! refused. Nothing of the decoding instance is touched until everything succeeded.
 
 use super::instance::{Core, Value};
-use super::scene::{Running, SceneInterface};
+use super::scene::{BuildCache, SceneInterface};
 use super::state::State;
 use crate::math::{Quat, Vec3};
 use crate::scene::interface::Kind;
@@ -318,8 +318,9 @@ pub fn encode(core: &Core) -> Vec<u8> {
     w.0
 }
 
-/// Decodes an FMU state made by [`encode`] (of this interface), rebuilding the simulation.
-pub fn decode(bytes: &[u8], si: &Arc<SceneInterface>) -> R<Core> {
+/// Decodes an FMU state made by [`encode`] (of this interface), rebuilding the simulation
+/// (through `builds`: a clone of the last one built for the same parameters).
+pub fn decode(bytes: &[u8], si: &Arc<SceneInterface>, builds: &mut BuildCache) -> R<Core> {
     if bytes.len() < HEADER + 8 {
         return Err(format!("truncated: {} bytes, a serialized state has at least {}", bytes.len(), HEADER + 8));
     }
@@ -385,8 +386,7 @@ pub fn decode(bytes: &[u8], si: &Arc<SceneInterface>) -> R<Core> {
     }
     if r.bool()? {
         let snapshot = read_snapshot(&mut r)?;
-        let scene = si.setup(&core.values)?;
-        let mut running = Running::build(&scene, core.start_time)?;
+        let mut running = builds.build(si, &core.values, core.start_time)?;
         running.sim.restore(&snapshot).map_err(|e| e.to_string())?;
         core.running = Some(running);
     }
