@@ -281,6 +281,8 @@ struct Rounds {
     m_sim_clone: Vec<f64>,
     m_dostep_eps: Vec<f64>,
     m_lib_eps: Vec<f64>,
+    m_loop_eps: Vec<f64>,
+    m_lib_loop_eps: Vec<f64>,
     state_bytes: usize,
     iterations: usize,
 }
@@ -433,6 +435,22 @@ fn micro(r: &Refs, f: &Fmu, l: &Lib, out: &mut Rounds) {
         lib_inputs(&mut l);
         black_box(l.sim.advance(EPS, l.max_step).expect("negligible step"));
     })));
+    // the whole host step with a negligible step: the interface cost of one communication
+    // step without the physics (report/fmi_overhead.py runs the same loop through Python)
+    out.m_loop_eps.push(med(batches(SAMPLES, SECONDS, || unsafe {
+        ok(fmi2SetReal(c, r.inputs.as_ptr(), r.inputs.len(), r.input_values.as_ptr()), "SetReal");
+        ok(fmi2DoStep(c, t, EPS, fmi2True), "DoStep (negligible step)");
+        t += EPS;
+        ok(fmi2GetReal(c, r.outputs.as_ptr(), r.outputs.len(), of.as_mut_ptr()), "GetReal");
+        ok(fmi2GetInteger(c, &r.iterations, 1, &mut it), "GetInteger");
+    })));
+    black_box(&of);
+    out.m_lib_loop_eps.push(med(batches(SAMPLES, SECONDS, || {
+        lib_inputs(&mut l);
+        black_box(l.sim.advance(EPS, l.max_step).expect("negligible step"));
+        lib_reads(&l, &mut ol);
+        black_box(&ol);
+    })));
     let _ = c as *mut c_void;
 }
 
@@ -535,6 +553,8 @@ fn main() {
     mrow("library Simulation::clone", &out.m_sim_clone);
     mrow(&format!("fmi2DoStep, negligible step (h = {EPS:e} s: no internal step)"), &out.m_dostep_eps);
     mrow("library set_load + set_load_rate + advance, the same negligible step", &out.m_lib_eps);
+    mrow("host step with a negligible step: SetReal + DoStep + GetReal + GetInteger", &out.m_loop_eps);
+    mrow("library: inputs + advance (negligible step) + reads", &out.m_lib_loop_eps);
     let m_layer: Vec<f64> = (0..out.m_set.len())
         .map(|i| out.m_set[i] + out.m_get[i] + out.m_dostep_eps[i] - out.m_reads[i] - out.m_lib_eps[i])
         .collect();
@@ -577,6 +597,8 @@ fn main() {
             ("micro_dostep_negligible", stat(&out.m_dostep_eps)),
             ("micro_lib_negligible", stat(&out.m_lib_eps)),
             ("micro_fmi_layer", stat(&m_layer)),
+            ("micro_loop_negligible", stat(&out.m_loop_eps)),
+            ("micro_lib_loop_negligible", stat(&out.m_lib_loop_eps)),
         ];
         let mut s = format!(
             "{{\"rounds\": {rounds}, \"steps\": {steps}, \"h\": {H}, \"iterations_per_step\": {its_per_step}, \"state_bytes\": {}, \"outputs_real\": {}, \"inputs\": {}",

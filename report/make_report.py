@@ -252,6 +252,162 @@ def plot(scene, runs_by_code, u_ref, path, title):
 # ---------------------------------------------------------------------------------------------
 
 
+# ---------------------------------------------------------------------------------------------
+# FMI overhead (record of report/fmi_overhead.py, which embeds benches/fmu_step.rs records)
+
+
+def load_fmi(run_dir):
+    path = os.path.join(run_dir, "fmi_overhead.json")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return json.load(f)
+
+
+def us(x, digits=1):
+    return f"{x:.{digits}f} µs"
+
+
+def sp(st):
+    return f"{100 * st['spread']:.0f} %"
+
+
+def fmi_rust(rec):
+    """The harness run after the Python rounds: its split and micro tables (the tight-loop rows pool both runs)."""
+    return rec["rust"][-1]
+
+
+def fmi_goal(rec):
+    if rec is None:
+        return ["FMU cost per 1 ms step ≤ 20 µs", "not measured by this report", "pending"]
+    tot = rec["rust_fmu_tight"]["median_us"]
+    layer = fmi_rust(rec)["diff_lockstep"]["median_us"]
+    return ["FMU cost per 1 ms step ≤ 20 µs (50× faster than real time)",
+            f"{us(tot)} per doStep ({1000 / tot:.1f}× faster than real time); of it the FMI layer {us(layer, 2)}, "
+            f"the library's physics the rest; fmpy adds {us(rec['fmpy_overhead_negligible_us'])}",
+            f"**not met** (the library's physics alone costs {rec['rust_lib_tight']['median_us'] / 20:.0f}× the target; "
+            f"the FMI layer's own part is far below it)"]
+
+
+def fmi_section(rec):
+    L = ["## FMI overhead\n"]
+    if rec is None:
+        L.append("Not measured in this run (`report/run.py --only fmi` runs `report/fmi_overhead.py`).\n")
+        return L
+    r = fmi_rust(rec)
+    tot, lib = rec["rust_fmu_tight"], rec["rust_lib_tight"]
+    its = rec["iterations_per_step"]
+    L.append(f"The default scene (`scenes/cantilever.xml` = S3 with 8 elements of order 2, midpoint, maxStep = 1 ms, "
+             f"Newton tolerance 1e-8) under the S3 tip force step F = (0, 30, −80) N, communication step 1 ms, "
+             f"{rec['steps']} steps from t = 0 per round, {rec['rounds']} interleaved rounds (+1 warm-up) per "
+             f"measurement; medians over rounds, spread = (max − min) / median. Measured {rec['started']} to "
+             f"{rec['finished']}, commit {rec['git']}, {rec['rustc']}, Python {rec['python']}, fmpy {rec['fmpy']}; "
+             f"load average {', '.join(f'{x:.2f}' for x in rec['load_start'])} at the start (2 shared cores).\n")
+    L.append(f"**The 20 µs target is not met, and cannot be by the FMI layer**: one doStep costs {us(tot['median_us'])} "
+             f"through the exported functions ({1000 / tot['median_us']:.1f}× faster than real time, not 50×), and the "
+             f"library alone needs {us(lib['median_us'])} for the identical work: {its:.2f} Newton iterations per step, "
+             f"each an assembly of residual and tangent plus a banded LU (docs/benchmarks.md). The FMI layer's own part is "
+             f"**{us(r['diff_lockstep']['median_us'], 2)} per step** measured in place (lockstep) and "
+             f"**{us(r['micro_fmi_layer']['median_us'], 2)}** with warm caches (micro), well under 20 µs; meeting the target "
+             f"needs a library step about {tot['median_us'] / 20:.0f}× cheaper.\n")
+    L.append("### Rust harness: the exported functions against the library (`benches/fmu_step.rs`)\n")
+    L.append("Each step a host's four calls: fmi2SetReal of the 6 inputs, fmi2DoStep, fmi2GetReal of the 24 Real outputs, "
+             "fmi2GetInteger of `solver.iterations`; the library does the same work through `Simulation` built from the "
+             "same scene file with the same settings: `set_load` + `set_load_rate`, `advance(t + h − time, maxStep)`, and "
+             "the same 25 outputs read through its accessors (energies included). Checked in every step, not timed: equal "
+             "Newton iterations (the FMU's `solver.iterations` against `StepStats`) and bitwise equal outputs; the host "
+             "logger is never called.\n")
+    rows = [
+        ["FMU, tight loop (all rounds of both harness runs)", us(tot["median_us"]), sp(tot), "SetReal + DoStep + GetReal + GetInteger"],
+        ["library, tight loop", us(lib["median_us"]), sp(lib), "the same work through `Simulation`"],
+        ["FMU, lockstep", us(r["fmu_lockstep"]["median_us"]), sp(r["fmu_lockstep"]), "every call timed, alternating with the library step by step"],
+        ["library, lockstep", us(r["lib_lockstep"]["median_us"]), sp(r["lib_lockstep"]), ""],
+        ["**FMI layer in place: FMU − library, lockstep**", f"**{us(r['diff_lockstep']['median_us'], 2)}**", sp(r["diff_lockstep"]),
+         "median of the per-step differences at equal physical states"],
+        ["  inputs: SetReal − (set_load + set_load_rate)", us(r["set_diff"]["median_us"], 2), sp(r["set_diff"]), ""],
+        ["  step: DoStep − advance", us(r["dostep_diff"]["median_us"], 2), sp(r["dostep_diff"]), "the difference of two ~180 µs numbers: noisy"],
+        ["  outputs: GetReal + GetInteger − accessors", us(r["get_diff"]["median_us"], 2), sp(r["get_diff"]), ""],
+        ["**FMI layer, micro (warm caches)**", f"**{us(r['micro_fmi_layer']['median_us'], 2)}**", sp(r["micro_fmi_layer"]),
+         "SetReal + (GetReal + GetInteger − accessors) + (DoStep − inputs − advance) with a negligible step"],
+    ]
+    L.append(table(["per communication step", "median", "spread", "what"], rows))
+    L.append("")
+    L.append("The FMU-minus-library difference of the tight loops is not shown as a result: it is the difference of two "
+             f"numbers of ~{tot['median_us']:.0f} µs whose round-to-round spread is larger than it. The lockstep pairs "
+             "cancel the state-dependent Newton cost; the micro numbers remove the physics: fmi2DoStep with h = 1e-13 s, "
+             "which the library skips (no internal step), so the FMI layer's per-step work (argument and time checks, "
+             "maxStep, inputs to loads, counts) is all that is timed.\n")
+    L.append("### Python hosts on the packaged FMU (`report/fmi_overhead.py`)\n")
+    L.append("`target/fmu/quatbeam.fmu` in fmpy's `FMU2Slave` (setReal + doStep + getReal + getInteger per step, no recording), "
+             "the same four C functions through ctypes with argument arrays built once, and `fmpy.simulate_fmu` over the "
+             "same steps (inputs as a constant signal, the 25 outputs recorded, its instantiation and set-up included). "
+             "Overheads are against the Rust harness's FMU loop; the negligible-step loops (the same four calls with "
+             "h = 1e-13 s, no physics) give the host's own cost without the physics noise.\n")
+    m = rec["micro"]
+    rl = rec["rust_loop_negligible"]
+    rows = [
+        ["Rust harness (exported functions called from Rust)", us(tot["median_us"]), sp(tot), us(rl["median_us"], 2), "–"],
+        ["ctypes", us(rec["ctypes_loop"]["median_us"]), sp(rec["ctypes_loop"]), us(m["ctypes_loop_negligible"]["median_us"], 2),
+         us(rec["ctypes_overhead_negligible_us"], 2)],
+        ["fmpy FMU2Slave", us(rec["fmpy_loop"]["median_us"]), sp(rec["fmpy_loop"]), us(m["fmpy_loop_negligible"]["median_us"], 2),
+         f"**{us(rec['fmpy_overhead_negligible_us'], 2)}**"],
+        ["fmpy.simulate_fmu (set-up included)", us(rec["simulate_fmu"]["median_us"]), sp(rec["simulate_fmu"]), "–",
+         f"{us(rec['simulate_minus_rust_us'])} (from the loop)"],
+    ]
+    L.append(table(["host, per communication step", "with the physics", "spread", "negligible step (no physics)", "host's own cost (negligible-step loop − Rust's)"], rows))
+    L.append("")
+    L.append(f"From the loops with the physics, fmpy − Rust = {us(rec['fmpy_minus_rust_us'])} and ctypes − Rust = "
+             f"{us(rec['ctypes_minus_rust_us'])} per step (separate processes, minutes apart, so machine noise of the order of "
+             f"10 % of the physics enters; the negligible-step column is the precise number). fmpy − ctypes, interleaved in "
+             f"one process: {us(rec['fmpy_minus_ctypes']['median_us'])} (spread {sp(rec['fmpy_minus_ctypes'])}). The calls "
+             f"alone, at a fixed state: fmpy setReal {us(m['fmpy_set']['median_us'], 2)}, getReal + getInteger "
+             f"{us(m['fmpy_get']['median_us'], 2)}; ctypes {us(m['ctypes_set']['median_us'], 2)} and "
+             f"{us(m['ctypes_get']['median_us'], 2)}; from Rust {us(r['micro_set_real']['median_us'], 2)} and "
+             f"{us(r['micro_get_real_int']['median_us'], 2)}.\n")
+    L.append("### FMU state functions (per call, at a state along the run)\n")
+    rows = [[name, us(r[k]["median_us"], 2), sp(r[k])] for name, k in [
+        ("fmi2GetFMUstate (new) + fmi2FreeFMUstate", "micro_get_fmu_state_new_free"),
+        ("fmi2GetFMUstate (into an existing state)", "micro_get_fmu_state_reuse"),
+        ("fmi2SetFMUstate", "micro_set_fmu_state"),
+        ("fmi2SerializedFMUstateSize", "micro_serialized_size"),
+        (f"fmi2SerializeFMUstate ({r['state_bytes']} bytes; encoded by the size call before)", "micro_serialize"),
+        ("checkpoint per step: GetFMUstate + SerializedFMUstateSize + SerializeFMUstate", "micro_checkpoint"),
+        ("fmi2DeSerializeFMUstate (into an existing state)", "micro_deserialize"),
+        ("for comparison: the library's `Simulation::clone`", "micro_sim_clone"),
+    ] if k in r]
+    L.append(table(["call", "median", "spread"], rows))
+    L.append("")
+    L.append("A master that rolls back (GetFMUstate before each step, SetFMUstate on rejection) pays about two "
+             "`Simulation` clones per step, 2 to 5 % of the step; serialising adds the byte encoding and its FNV-1a "
+             "checksum (about 8 µs for the 5.7 kB).\n")
+    b = rec.get("baseline")
+    if b:
+        br = b["rust"]
+        keys = [("FMI layer, micro (warm caches)", "micro_fmi_layer"),
+                ("FMI layer in place (lockstep)", "diff_lockstep"),
+                ("fmi2DoStep with a negligible step", "micro_dostep_negligible"),
+                ("fmi2SetReal (6)", "micro_set_real"),
+                ("fmi2GetReal (24) + fmi2GetInteger (1)", "micro_get_real_int"),
+                ("fmi2SerializedFMUstateSize", "micro_serialized_size"),
+                ("checkpoint: GetFMUstate + Size + Serialize", "micro_checkpoint"),
+                ("fmi2DeSerializeFMUstate", "micro_deserialize"),
+                ("FMU, tight loop (with the physics)", "fmu_tight")]
+        rows = [[name, us(br[k]["median_us"], 2), us(r[k]["median_us"], 2)] for name, k in keys if k in br and k in r]
+        L.append(f"### The FMI layer before and after its per-step clean-up\n")
+        L.append(f"Baseline: {b['label']}, measured with the same harness on the same machine. Changed in `src/fmi/`: "
+                 "fmi2DoStep no longer runs the whole parameter set-up to read maxStep nor formats its `logSolver` summary "
+                 "when that category is off; inputs are applied from a per-port table made at instantiation (no "
+                 "allocation, no scan of all variables); value references are looked up in a dense per-type table "
+                 "instead of a hashed map; an FMU state keeps its encoding between fmi2SerializedFMUstateSize and "
+                 "fmi2SerializeFMUstate; fmi2DeSerializeFMUstate restores into a clone of the last simulation built for "
+                 "the same parameters instead of building the model again.\n")
+        L.append(table(["", "before", "after"], rows))
+        L.append("")
+    L.append("Reproduce:\n")
+    L.append("```sh\n" + "\n".join(rec.get("commands", [])) + "\ncargo bench --bench fmu_step    # the harness alone, tables on stdout\n```\n")
+    return L
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--runs", required=True, help="folder with the *.jsonl records and meta.json")
@@ -372,7 +528,9 @@ def main():
         grows.append(["S3 at PyElastica's best error: ≥ 2,000× (aim 10,000×)",
                       f"{ratio:,.0f}× ({ft(pe['cpu_s'])} vs {ft(q['cpu_s'])})" if ratio else "not reached",
                       ("met" + (", aim reached" if ratio >= 1e4 else "") if ratio >= 2000 else "**not met**") if ratio else "**not met**"])
-    grows.append(["FMU cost per 1 ms step ≤ 20 µs; per Newton iteration ≤ 3× one banded LU", "not measured by this report", "pending (other parts of issue 6)"])
+    fmi = load_fmi(args.runs)
+    grows.append(fmi_goal(fmi))
+    grows.append(["Per Newton iteration ≤ 3× one banded LU", "not measured by this report", "pending (another part of issue 6)"])
     L.append(table(["goal", "measured", "status"], grows))
     L.append("")
 
@@ -512,6 +670,8 @@ def main():
     L.append("\nThe split into assembly, factorisation and solve is measured by the Rust benchmarks (`cargo bench`), not by this report.\n")
 
     # ----------------------------------------------------------------------------- reading
+    L.extend(fmi_section(fmi))
+
     L.append("## Reading\n")
     reading = []
     if "s3" in analysis and analysis["s3"]["u_ref"]:
@@ -588,12 +748,12 @@ def main():
              + ("a few minutes" if args.quick else "half an hour of CPU") + "):\n")
     L.append("```sh\nbash report/run.sh" + (" --quick" if args.quick else "") + "\n```\n")
     L.append("`report/run.sh` creates `.venv-report` (python3.11 -m venv), installs `report/requirements.txt` "
-             "(exudyn 1.13.6, pyelastica 1.0.0, numpy, matplotlib), builds `examples/sweep.rs` in release and runs "
+             "(exudyn 1.13.6, pyelastica 1.0.0, numpy, matplotlib, fmpy 0.3.32), builds `examples/sweep.rs` in release and runs "
              "`report/run.py`, which writes the cell lists and runs, one after the other:\n")
     steps = meta.get("steps", {})
     if steps:
         L.append("```sh\ncargo build --release --example sweep")
-        for k in ("quatbeam_s3", "quatbeam_s3r", "quatbeam_s1", "exudyn", "elastica"):
+        for k in ("quatbeam_s3", "quatbeam_s3r", "quatbeam_s1", "exudyn", "elastica", "fmi"):
             if k in steps:
                 L.append(f"{steps[k]['command']}    # {steps[k]['wall_s']:.0f} s wall")
         L.append(f".venv-report/bin/python report/make_report.py --runs {os.path.relpath(args.runs, ROOT)} --doc {os.path.relpath(args.doc, ROOT)} --img {os.path.relpath(args.img, ROOT)}"
@@ -619,8 +779,9 @@ def main():
     L.append("\nThe machine has 2 cores shared with other work; CPU times (not wall times) are reported, which load affects "
              "less, but cache and memory-bandwidth sharing still adds noise of the order of 10–30 %.\n")
     L.append("## Not covered here\n")
-    L.append("S2 (flying spaghetti), the FMI overhead (FMU through fmpy and a tight-loop harness) and the split of the cost per "
-             "iteration into assembly, factorisation and solve are parts of issue 6 that this report does not measure yet.\n")
+    L.append("S2 (flying spaghetti)" + ("" if fmi else ", the FMI overhead (FMU through fmpy and a tight-loop harness)")
+             + " and the split of the cost per iteration into assembly, factorisation and solve are parts of issue 6 that "
+             "this report does not measure yet.\n")
 
     with open(args.doc, "w") as f:
         f.write("\n".join(L))

@@ -1,9 +1,9 @@
 """The work-precision report from a fresh clone: quatbeam sweeps, peer runs, tables and plots.
 
     bash report/run.sh [--quick] [options]          (creates .venv-report, then runs this)
-    .venv-report/bin/python report/run.py [--quick] [--only quatbeam,exudyn,elastica] [--report-only]
+    .venv-report/bin/python report/run.py [--quick] [--only quatbeam,exudyn,elastica,fmi] [--report-only]
 
-Full run: raw records in target/perf/*.jsonl, docs/performance.md and docs/img/perf_*.png.
+Full run: raw records in target/perf/*.jsonl (+ fmi_overhead.json), docs/performance.md and docs/img/perf_*.png.
 --quick: a reduced sweep on a short horizon (S3/S3r to 0.05 s, S1 to t = 3) with cheaper
 references, written to target/perf-quick/ (its performance.md and img/ included); minutes.
 """
@@ -167,7 +167,8 @@ def capture(cmd):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="reduced sweep on a short horizon (smoke test)")
-    ap.add_argument("--only", default="quatbeam,exudyn,elastica", help="which codes to run (comma list)")
+    ap.add_argument("--only", default="quatbeam,exudyn,elastica,fmi",
+                    help="which codes to run (comma list; fmi = the FMI overhead, report/fmi_overhead.py)")
     ap.add_argument("--report-only", action="store_true", help="remake the report from the existing records")
     ap.add_argument("--out-dir", default=None)
     ap.add_argument("--doc", default=None, help="where performance.md goes")
@@ -264,10 +265,18 @@ def main():
                 sh([py, os.path.join(HERE, "peers_elastica.py"), "--out", res], log, stdin=fin, env=env)
             meta["steps"]["elastica"] = dict(command=f".venv-report/bin/python report/peers_elastica.py --out {os.path.relpath(res, ROOT)} < {os.path.relpath(path, ROOT)}",
                                              wall_s=time.time() - t0)
+        if "fmi" in only:
+            # the FMU through the exported functions (benches/fmu_step.rs), ctypes and fmpy
+            res = os.path.join(out, "fmi_overhead.json")
+            wait_quiet(args.wait_quiet, args.max_wait)
+            t0 = time.time()
+            sh([py, os.path.join(HERE, "fmi_overhead.py"), "--out", res] + quick, log)
+            meta["steps"]["fmi"] = dict(command=f".venv-report/bin/python report/fmi_overhead.py --out {os.path.relpath(res, ROOT)}"
+                                        + (" --quick" if args.quick else ""), wall_s=time.time() - t0)
         meta["finished"] = datetime.datetime.now().astimezone().isoformat(timespec="seconds")
         meta["load_end"] = os.getloadavg()
         old = {}
-        if os.path.exists(meta_path) and only != {"quatbeam", "exudyn", "elastica"}:
+        if os.path.exists(meta_path) and only != {"quatbeam", "exudyn", "elastica", "fmi"}:
             with open(meta_path) as f:
                 old = json.load(f)
             old_steps = old.get("steps", {})

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The work-precision report from a fresh clone (issue 6):
-#   bash report/run.sh [--quick] [--only quatbeam,exudyn,elastica] [--report-only]
+#   bash report/run.sh [--quick] [--only quatbeam,exudyn,elastica,fmi] [--report-only]
 # Creates .venv-report (python3.11 -m venv) with report/requirements.txt, then runs report/run.py:
 # builds examples/sweep.rs in release, runs the quatbeam sweeps and the peers (Exudyn, PyElastica)
-# one after the other, and writes docs/performance.md + docs/img/perf_*.png
+# one after the other, then the FMI overhead (report/fmi_overhead.py: benches/fmu_step.rs, ctypes, fmpy),
+# and writes docs/performance.md + docs/img/perf_*.png
 # (--quick: a reduced sweep on a short horizon, written to target/perf-quick/).
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,0 +1,332 @@
+"""The FMI overhead, host side: the packaged default-scene FMU (target/fmu/quatbeam.fmu) stepped by
+Python hosts, next to the Rust tight-loop harness (benches/fmu_step.rs) on the same machine.
+
+    .venv-report/bin/python report/fmi_overhead.py --out target/perf/fmi_overhead.json [--quick]
+        [--rust-json PATH]   (use a saved harness record instead of running `cargo bench --bench fmu_step`)
+
+Per round (interleaved, +1 warm-up round), from the state after fmi2ExitInitializationMode
+(fmi2Reset + set-up between runs, untimed), STEPS communication steps of 1 ms under the S3 tip
+force step F = (0, 30, -80) N, each step: set the 6 inputs, doStep, get the 24 Real outputs and
+the Integer output solver.iterations:
+  * fmpy: FMU2Slave.setReal + doStep + getReal + getInteger (fmpy 0.3.32's wrappers, no
+    simulate_fmu recording);
+  * ctypes: the same four C functions of the same loaded library called through ctypes with
+    argument arrays built once (the cheapest a Python host can do);
+  * simulate_fmu (reported separately): fmpy.simulate_fmu over the same STEPS steps with the
+    inputs as a constant signal and the same outputs recorded, including its instantiation.
+Micro timings at a fixed state: the set and get calls alone through fmpy and through ctypes, and
+the whole host step with a negligible step (h = 1e-13 s, which the library skips: the interface
+cost without the physics), against the harness's same loop.
+
+fmpy's own overhead per step = fmpy loop - the Rust harness's FMU loop (same machine, run
+before and after the Python rounds; noisy, as the physics dominates both), and precisely the
+same difference of the negligible-step loops; fmpy's wrappers alone = fmpy - ctypes (same
+process, interleaved). All numbers are medians over rounds with the spread (max - min) / median.
+"""
+
+import argparse
+import ctypes
+import datetime
+import json
+import os
+import platform
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+
+import numpy as np  # noqa: E402
+
+H = 1e-3
+# a step the library skips (below 1e-9 maxStep): the host loop without the physics
+EPS = 1e-13
+FORCE = (0.0, 30.0, -80.0)
+INPUTS = ["tip.force.x", "tip.force.y", "tip.force.z", "tip.moment.x", "tip.moment.y", "tip.moment.z"]
+INPUT_VALUES = [FORCE[0], FORCE[1], FORCE[2], 0.0, 0.0, 0.0]
+
+
+def target_dir():
+    return os.environ.get("CARGO_TARGET_DIR", os.path.join(ROOT, "target"))
+
+
+def median(v):
+    return float(np.median(v))
+
+
+def spread(v):
+    m = median(v)
+    return float((max(v) - min(v)) / abs(m)) if m else float("nan")
+
+
+def stat(v, scale=1e6):
+    v = [x * scale for x in v]
+    return dict(median_us=median(v), spread=spread(v), rounds_us=[round(x, 4) for x in v])
+
+
+def capture(cmd):
+    try:
+        return subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True).stdout.strip()
+    except OSError:
+        return ""
+
+
+def run_rust(json_path, rounds, steps):
+    cmd = ["cargo", "bench", "--bench", "fmu_step", "--", "--json", json_path, "--rounds", str(rounds), "--steps", str(steps)]
+    print("+ " + " ".join(cmd), flush=True)
+    r = subprocess.run(cmd, cwd=ROOT)
+    if r.returncode != 0:
+        raise SystemExit(f"command failed ({r.returncode}): {' '.join(cmd)}")
+    with open(json_path) as f:
+        return json.load(f), " ".join(cmd)
+
+
+class Host:
+    """One fmpy FMU2Slave instance, plus raw ctypes handles on the same loaded library."""
+
+    def __init__(self, fmu_path):
+        from fmpy import extract, read_model_description
+        from fmpy.fmi2 import FMU2Slave
+
+        self.md = read_model_description(fmu_path)
+        self.unzipdir = extract(fmu_path)
+        var = {v.name: v for v in self.md.modelVariables}
+        self.vr_in = [var[n].valueReference for n in INPUTS]
+        outs = [v for v in self.md.modelVariables if v.causality == "output"]
+        self.out_names = [v.name for v in outs]
+        self.vr_out = [v.valueReference for v in outs if v.type == "Real"]
+        self.vr_int = [v.valueReference for v in outs if v.type == "Integer"]
+        assert len(self.vr_out) == 24 and len(self.vr_int) == 1, (len(self.vr_out), len(self.vr_int))
+        self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipdir,
+                               modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName="overhead")
+        self.slave.instantiate(loggingOn=False)
+        dll = self.slave.dll
+        self.c = self.slave.component
+        # raw C functions (fmpy has set their argtypes/restype)
+        self.SetReal, self.DoStep, self.GetReal, self.GetInteger = dll.fmi2SetReal, dll.fmi2DoStep, dll.fmi2GetReal, dll.fmi2GetInteger
+        self.a_vr_in = (ctypes.c_uint * 6)(*self.vr_in)
+        self.a_in = (ctypes.c_double * 6)(*INPUT_VALUES)
+        self.a_vr_out = (ctypes.c_uint * 24)(*self.vr_out)
+        self.a_out = (ctypes.c_double * 24)()
+        self.a_vr_int = (ctypes.c_uint * 1)(*self.vr_int)
+        self.a_int = (ctypes.c_int * 1)()
+
+    def start(self):
+        s = self.slave
+        s.reset()
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        s.setReal(self.vr_in, INPUT_VALUES)
+        s.exitInitializationMode()
+
+    def run_fmpy(self, steps):
+        self.start()
+        s, vr_in, vr_out, vr_int = self.slave, self.vr_in, self.vr_out, self.vr_int
+        its = 0
+        t0 = time.perf_counter()
+        for k in range(steps):
+            s.setReal(vr_in, INPUT_VALUES)
+            s.doStep(currentCommunicationPoint=k * H, communicationStepSize=H)
+            y = s.getReal(vr_out)
+            its += s.getInteger(vr_int)[0]
+        dt = time.perf_counter() - t0
+        return dt / steps, its, y
+
+    def run_ctypes(self, steps):
+        self.start()
+        c, SetReal, DoStep, GetReal, GetInteger = self.c, self.SetReal, self.DoStep, self.GetReal, self.GetInteger
+        vi, xi, vo, xo, vn, xn = self.a_vr_in, self.a_in, self.a_vr_out, self.a_out, self.a_vr_int, self.a_int
+        its = 0
+        t0 = time.perf_counter()
+        for k in range(steps):
+            if SetReal(c, vi, 6, xi) or DoStep(c, k * H, H, 1) or GetReal(c, vo, 24, xo) or GetInteger(c, vn, 1, xn):
+                raise RuntimeError(f"a call failed at step {k}")
+            its += xn[0]
+        dt = time.perf_counter() - t0
+        return dt / steps, its, list(xo)
+
+    def run_simulate(self, steps):
+        from fmpy import simulate_fmu
+
+        names = ["time"] + INPUTS
+        sig = np.array([(0.0, *INPUT_VALUES), (steps * H, *INPUT_VALUES)], dtype=[(n, np.float64) for n in names])
+        t0 = time.perf_counter()
+        res = simulate_fmu(self.unzipdir, model_description=self.md, fmi_type="CoSimulation", start_time=0.0,
+                           stop_time=steps * H, step_size=H, output_interval=H, input=sig, output=self.out_names)
+        dt = time.perf_counter() - t0
+        assert len(res) >= steps, len(res)
+        return dt / steps
+
+    def micro(self, seconds=2e-3, samples=5):
+        """Seconds per call of the set and get calls alone (fmpy and ctypes), at the current state."""
+        s, vr_in, vr_out, vr_int = self.slave, self.vr_in, self.vr_out, self.vr_int
+        c, SetReal, GetReal, GetInteger = self.c, self.SetReal, self.GetReal, self.GetInteger
+        vi, xi, vo, xo, vn, xn = self.a_vr_in, self.a_in, self.a_vr_out, self.a_out, self.a_vr_int, self.a_int
+        DoStep = self.DoStep
+        clock = [s.getReal([0])[0]]  # the FMU's time (vr 0), advanced by EPS per negligible step
+
+        def fmpy_loop():
+            s.setReal(vr_in, INPUT_VALUES)
+            s.doStep(currentCommunicationPoint=clock[0], communicationStepSize=EPS)
+            clock[0] += EPS
+            s.getReal(vr_out)
+            s.getInteger(vr_int)
+
+        def ctypes_loop():
+            if SetReal(c, vi, 6, xi) or DoStep(c, clock[0], EPS, 1) or GetReal(c, vo, 24, xo) or GetInteger(c, vn, 1, xn):
+                raise RuntimeError("a call failed")
+            clock[0] += EPS
+
+        cases = {
+            "fmpy_set": lambda: s.setReal(vr_in, INPUT_VALUES),
+            "fmpy_get": lambda: (s.getReal(vr_out), s.getInteger(vr_int)),
+            "ctypes_set": lambda: SetReal(c, vi, 6, xi),
+            "ctypes_get": lambda: (GetReal(c, vo, 24, xo), GetInteger(c, vn, 1, xn)),
+            "fmpy_loop_negligible": fmpy_loop,
+            "ctypes_loop_negligible": ctypes_loop,
+        }
+        out = {}
+        for name, f in cases.items():
+            f()
+            t = time.perf_counter()
+            f()
+            n = max(1, int(seconds / max(time.perf_counter() - t, 1e-9)))
+            per = []
+            for _ in range(samples):
+                t = time.perf_counter()
+                for _ in range(n):
+                    f()
+                per.append((time.perf_counter() - t) / n)
+            out[name] = median(per)
+        return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", default=os.path.join(target_dir(), "perf", "fmi_overhead.json"))
+    ap.add_argument("--fmu", default=os.path.join(target_dir(), "fmu", "quatbeam.fmu"))
+    ap.add_argument("--rounds", type=int, default=25)
+    ap.add_argument("--steps", type=int, default=200)
+    ap.add_argument("--quick", action="store_true", help="5 rounds")
+    ap.add_argument("--rust-json", default=None, help="a saved benches/fmu_step.rs record (skips the Rust runs)")
+    ap.add_argument("--no-build", action="store_true", help="do not run `cargo xtask fmu` first")
+    ap.add_argument("--baseline", default=None, metavar="PATH",
+                    help="a benches/fmu_step.rs record of an earlier version, kept in the record for a before/after table")
+    ap.add_argument("--baseline-label", default="baseline", help="what the baseline is (commit, description)")
+    args = ap.parse_args()
+    rounds = 5 if args.quick else args.rounds
+    steps = args.steps
+    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
+    commands = []
+    if not args.no_build:
+        print("+ cargo xtask fmu", flush=True)
+        subprocess.run(["cargo", "xtask", "fmu"], cwd=ROOT, check=True)
+        commands.append("cargo xtask fmu")
+    started = datetime.datetime.now().astimezone().isoformat(timespec="seconds")
+    load_start = os.getloadavg()
+
+    rust = []
+    rust_json = args.rust_json or os.path.splitext(args.out)[0] + "_rust_{}.json"
+    if args.rust_json:
+        with open(args.rust_json) as f:
+            rust.append(json.load(f))
+        commands.append(f"(saved harness record {os.path.relpath(args.rust_json, ROOT)})")
+    else:
+        rec, cmd = run_rust(rust_json.format("before"), rounds, steps)
+        rust.append(rec)
+        commands.append(cmd)
+
+    import fmpy
+    host = Host(args.fmu)
+    r = dict(fmpy=[], ctypes=[], simulate=[], fmpy_set=[], fmpy_get=[], ctypes_set=[], ctypes_get=[],
+             fmpy_loop_negligible=[], ctypes_loop_negligible=[])
+    its = {}
+    for k in range(rounds + 1):
+        order = ("fmpy", "ctypes") if k % 2 == 0 else ("ctypes", "fmpy")
+        res = {}
+        for name in order:
+            res[name] = host.run_fmpy(steps) if name == "fmpy" else host.run_ctypes(steps)
+        assert res["fmpy"][1] == res["ctypes"][1], "Newton iterations differ between the fmpy and ctypes runs"
+        assert res["fmpy"][2] == res["ctypes"][2], "outputs differ between the fmpy and ctypes runs"
+        its = res["fmpy"][1]
+        m = host.micro()
+        sim = host.run_simulate(steps)
+        if k == 0:
+            continue
+        r["fmpy"].append(res["fmpy"][0])
+        r["ctypes"].append(res["ctypes"][0])
+        r["simulate"].append(sim)
+        for key, v in m.items():
+            r[key].append(v)
+        print(f"  round {k}/{rounds}: fmpy {res['fmpy'][0] * 1e6:.1f} us, ctypes {res['ctypes'][0] * 1e6:.1f} us, "
+              f"simulate_fmu {sim * 1e6:.1f} us per step", flush=True)
+    host.slave.terminate()
+    host.slave.freeInstance()
+
+    if not args.rust_json:
+        rec, cmd = run_rust(rust_json.format("after"), rounds, steps)
+        rust.append(rec)
+    # the harness's FMU loop: the median over the rounds of both harness runs
+    rust_fmu = [x * 1e-6 for rec in rust for x in rec["fmu_tight"]["rounds_us"]]
+    rust_lib = [x * 1e-6 for rec in rust for x in rec["lib_tight"]["rounds_us"]]
+    rust_loop_eps = [x * 1e-6 for rec in rust for x in rec["micro_loop_negligible"]["rounds_us"]]
+    if its != rust[0]["iterations_per_step"] * steps:
+        raise SystemExit(f"the FMU in fmpy took {its} Newton iterations, the harness {rust[0]['iterations_per_step'] * steps}")
+    fm, ct, rf = median(r["fmpy"]), median(r["ctypes"]), median(rust_fmu)
+    record = dict(
+        started=started,
+        finished=datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
+        load_start=load_start,
+        load_end=os.getloadavg(),
+        git=capture(["git", "rev-parse", "--short", "HEAD"]) + (" (modified work tree)" if capture(["git", "status", "--porcelain", "--untracked-files=no"]) else ""),
+        rustc=capture(["rustc", "-V"]),
+        python=sys.version.split()[0],
+        fmpy=fmpy.__version__,
+        platform=platform.platform(),
+        rounds=rounds,
+        steps=steps,
+        h=H,
+        iterations_per_step=its / steps,
+        commands=commands + [f".venv-report/bin/python report/fmi_overhead.py --out {os.path.relpath(args.out, ROOT)}"
+                             + (" --quick" if args.quick else "")],
+        rust=rust,
+        rust_fmu_tight=stat(rust_fmu),
+        rust_lib_tight=stat(rust_lib),
+        fmpy_loop=stat(r["fmpy"]),
+        ctypes_loop=stat(r["ctypes"]),
+        simulate_fmu=stat(r["simulate"]),
+        fmpy_minus_rust_us=(fm - rf) * 1e6,
+        ctypes_minus_rust_us=(ct - rf) * 1e6,
+        fmpy_minus_ctypes=stat([a - b for a, b in zip(r["fmpy"], r["ctypes"])]),
+        simulate_minus_rust_us=(median(r["simulate"]) - rf) * 1e6,
+        micro={k: stat(r[k]) for k in ("fmpy_set", "fmpy_get", "ctypes_set", "ctypes_get", "fmpy_loop_negligible", "ctypes_loop_negligible")},
+        # the host loop without the physics (negligible step), against the harness's same loop
+        rust_loop_negligible=stat(rust_loop_eps),
+        fmpy_overhead_negligible_us=(median(r["fmpy_loop_negligible"]) - median(rust_loop_eps)) * 1e6,
+        ctypes_overhead_negligible_us=(median(r["ctypes_loop_negligible"]) - median(rust_loop_eps)) * 1e6,
+    )
+    if args.baseline:
+        with open(args.baseline) as f:
+            record["baseline"] = dict(label=args.baseline_label, rust=json.load(f))
+    else:
+        # keep a baseline an earlier run of this record carried
+        try:
+            with open(args.out) as f:
+                old = json.load(f)
+            if "baseline" in old:
+                record["baseline"] = old["baseline"]
+        except (OSError, ValueError):
+            pass
+    with open(args.out, "w") as f:
+        json.dump(record, f, indent=1)
+    print(f"per step: Rust harness FMU {rf * 1e6:.1f} us (library {median(rust_lib) * 1e6:.1f} us), "
+          f"ctypes {ct * 1e6:.1f} us, fmpy {fm * 1e6:.1f} us, simulate_fmu {median(r['simulate']) * 1e6:.1f} us; "
+          f"fmpy's own overhead {(fm - rf) * 1e6:.1f} us per step; without the physics (negligible step): "
+          f"harness {median(rust_loop_eps) * 1e6:.2f} us, ctypes {median(r['ctypes_loop_negligible']) * 1e6:.2f} us, "
+          f"fmpy {median(r['fmpy_loop_negligible']) * 1e6:.2f} us")
+    print(f"wrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()
