@@ -525,7 +525,7 @@ fn main() {
     row("FMU - library, tight loops", &tight_diff, "per round; noisy: the difference of two ~equal numbers");
     row("FMU, lockstep", &out.ls_fmu, "same, every call timed, alternating with the library step by step");
     row("library, lockstep", &out.ls_lib, "");
-    row("**FMU - library, lockstep (FMI layer)**", &out.ls_diff, "median of the per-step differences at equal states");
+    row("FMU - library, lockstep", &out.ls_diff, "median of the per-step differences at equal states; the step's jitter hides < 1 us");
     println!("\nbreakdown (lockstep, medians over steps, then over rounds)\n");
     println!("| part | FMU [us] | library [us] | FMU - library [us] | spread of the difference |");
     println!("|---|---|---|---|---|");
@@ -536,6 +536,18 @@ fn main() {
     brow("inputs: fmi2SetReal (6) / set_load + set_load_rate", &out.ls_set, &out.ls_lib_set, &set_diff);
     brow("step: fmi2DoStep / advance", &out.ls_dostep, &out.ls_advance, &out.ls_dostep_diff);
     brow("outputs: fmi2GetReal (24) + fmi2GetInteger / accessors", &out.ls_get, &out.ls_reads, &out.ls_get_diff);
+    // the FMI layer per step, in place: the set and get calls as timed in the lockstep run
+    // (caches as the physics leaves them), plus the layer's work inside fmi2DoStep, which only
+    // the negligible step isolates (DoStep - advance in the lockstep run is within the jitter)
+    let in_place: Vec<f64> = (0..out.ls_set.len())
+        .map(|i| set_diff[i] + out.ls_get_diff[i] + out.m_dostep_eps[i] - out.m_lib_eps[i])
+        .collect();
+    println!(
+        "\n**FMI layer per communication step, in place**: (SetReal - inputs) + (GetReal + GetInteger - reads) from the \
+         lockstep run + (DoStep - advance) with a negligible step = {:.2} us (spread {:.0} %)",
+        m(&in_place),
+        100.0 * spread(&in_place)
+    );
     println!("\nmicro, at the state after the run (batches of ~200 us, median of 5 per round, then over rounds)\n");
     println!("| call | median [us] | spread |");
     println!("|---|---|---|");
@@ -577,6 +589,7 @@ fn main() {
             ("set_fmu", stat(&out.ls_set)),
             ("set_lib", stat(&out.ls_lib_set)),
             ("set_diff", stat(&set_diff)),
+            ("fmi_layer_in_place", stat(&in_place)),
             ("dostep_fmu", stat(&out.ls_dostep)),
             ("advance_lib", stat(&out.ls_advance)),
             ("dostep_diff", stat(&out.ls_dostep_diff)),

@@ -18,8 +18,8 @@ Micro timings at a fixed state: the set and get calls alone through fmpy and thr
 the whole host step with a negligible step (h = 1e-13 s, which the library skips: the interface
 cost without the physics), against the harness's same loop.
 
-fmpy's own overhead per step = fmpy loop - the Rust harness's FMU loop (same machine, run
-before and after the Python rounds; noisy, as the physics dominates both), and precisely the
+fmpy's own overhead per step = fmpy loop - the Rust harness's FMU loop (same machine, the
+harness runs alternating with chunks of the Python rounds; noisy, as the physics dominates both), and precisely the
 same difference of the negligible-step loops; fmpy's wrappers alone = fmpy - ctypes (same
 process, interleaved). All numbers are medians over rounds with the spread (max - min) / median.
 """
@@ -42,6 +42,8 @@ import numpy as np  # noqa: E402
 H = 1e-3
 # a step the library skips (below 1e-9 maxStep): the host loop without the physics
 EPS = 1e-13
+# harness runs alternating with the Python rounds
+CHUNKS = 5
 FORCE = (0.0, 30.0, -80.0)
 INPUTS = ["tip.force.x", "tip.force.y", "tip.force.z", "tip.moment.x", "tip.moment.y", "tip.moment.z"]
 INPUT_VALUES = [FORCE[0], FORCE[1], FORCE[2], 0.0, 0.0, 0.0]
@@ -227,46 +229,61 @@ def main():
     load_start = os.getloadavg()
 
     rust = []
-    rust_json = args.rust_json or os.path.splitext(args.out)[0] + "_rust_{}.json"
+    rust_json = os.path.splitext(args.out)[0] + "_rust_{}.json"
+    # the harness and the Python rounds alternate in chunks, so that a busy spell of the shared
+    # machine hits both alike
+    chunks = max(1, min(CHUNKS, rounds))
+    per_chunk = [rounds // chunks + (1 if i < rounds % chunks else 0) for i in range(chunks)]
     if args.rust_json:
         with open(args.rust_json) as f:
             rust.append(json.load(f))
         commands.append(f"(saved harness record {os.path.relpath(args.rust_json, ROOT)})")
-    else:
-        rec, cmd = run_rust(rust_json.format("before"), rounds, steps)
-        rust.append(rec)
-        commands.append(cmd)
 
     import fmpy
     host = Host(args.fmu)
     r = dict(fmpy=[], ctypes=[], simulate=[], fmpy_set=[], fmpy_get=[], ctypes_set=[], ctypes_get=[],
              fmpy_loop_negligible=[], ctypes_loop_negligible=[])
     its = {}
-    for k in range(rounds + 1):
-        order = ("fmpy", "ctypes") if k % 2 == 0 else ("ctypes", "fmpy")
-        res = {}
-        for name in order:
-            res[name] = host.run_fmpy(steps) if name == "fmpy" else host.run_ctypes(steps)
-        assert res["fmpy"][1] == res["ctypes"][1], "Newton iterations differ between the fmpy and ctypes runs"
-        assert res["fmpy"][2] == res["ctypes"][2], "outputs differ between the fmpy and ctypes runs"
-        its = res["fmpy"][1]
-        m = host.micro()
-        sim = host.run_simulate(steps)
-        if k == 0:
-            continue
-        r["fmpy"].append(res["fmpy"][0])
-        r["ctypes"].append(res["ctypes"][0])
-        r["simulate"].append(sim)
-        for key, v in m.items():
-            r[key].append(v)
-        print(f"  round {k}/{rounds}: fmpy {res['fmpy'][0] * 1e6:.1f} us, ctypes {res['ctypes'][0] * 1e6:.1f} us, "
-              f"simulate_fmu {sim * 1e6:.1f} us per step", flush=True)
+    done = 0
+    for chunk, n in enumerate(per_chunk):
+        if not args.rust_json:
+            rec, cmd = run_rust(rust_json.format(chunk), n, steps)
+            rust.append(rec)
+            if chunk == 0:
+                commands.append(f"# run by report/fmi_overhead.py {chunks} times, alternating with its Python rounds:\n"
+                                + cmd.replace(rust_json.format(chunk), os.path.relpath(rust_json.format("K"), ROOT)))
+        for k in range(n + (1 if chunk == 0 else 0)):
+            warm_up = chunk == 0 and k == 0
+            order = ("fmpy", "ctypes") if (done + k) % 2 == 0 else ("ctypes", "fmpy")
+            res = {}
+            for name in order:
+                res[name] = host.run_fmpy(steps) if name == "fmpy" else host.run_ctypes(steps)
+            assert res["fmpy"][1] == res["ctypes"][1], "Newton iterations differ between the fmpy and ctypes runs"
+            assert res["fmpy"][2] == res["ctypes"][2], "outputs differ between the fmpy and ctypes runs"
+            its = res["fmpy"][1]
+            m = host.micro()
+            sim = host.run_simulate(steps)
+            if warm_up:
+                continue
+            r["fmpy"].append(res["fmpy"][0])
+            r["ctypes"].append(res["ctypes"][0])
+            r["simulate"].append(sim)
+            for key, v in m.items():
+                r[key].append(v)
+            print(f"  round {len(r['fmpy'])}/{rounds}: fmpy {res['fmpy'][0] * 1e6:.1f} us, ctypes {res['ctypes'][0] * 1e6:.1f} us, "
+                  f"simulate_fmu {sim * 1e6:.1f} us per step", flush=True)
+        done += n
     host.slave.terminate()
     host.slave.freeInstance()
 
-    if not args.rust_json:
-        rec, cmd = run_rust(rust_json.format("after"), rounds, steps)
-        rust.append(rec)
+    # every harness number pooled over the rounds of all harness runs
+    pooled = {}
+    for key, v in rust[0].items():
+        if isinstance(v, dict) and "rounds_us" in v:
+            pooled[key] = stat([x * 1e-6 for rec in rust for x in rec[key]["rounds_us"]])
+        else:
+            pooled[key] = v
+    pooled["rounds"] = sum(rec["rounds"] for rec in rust)
     # the harness's FMU loop: the median over the rounds of both harness runs
     rust_fmu = [x * 1e-6 for rec in rust for x in rec["fmu_tight"]["rounds_us"]]
     rust_lib = [x * 1e-6 for rec in rust for x in rec["lib_tight"]["rounds_us"]]
@@ -291,6 +308,7 @@ def main():
         commands=commands + [f".venv-report/bin/python report/fmi_overhead.py --out {os.path.relpath(args.out, ROOT)}"
                              + (" --quick" if args.quick else "")],
         rust=rust,
+        rust_pooled=pooled,
         rust_fmu_tight=stat(rust_fmu),
         rust_lib_tight=stat(rust_lib),
         fmpy_loop=stat(r["fmpy"]),

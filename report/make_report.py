@@ -273,15 +273,21 @@ def sp(st):
 
 
 def fmi_rust(rec):
-    """The harness run after the Python rounds: its split and micro tables (the tight-loop rows pool both runs)."""
-    return rec["rust"][-1]
+    """The harness numbers, pooled over the rounds of all its runs (they alternate with the Python rounds)."""
+    return rec.get("rust_pooled") or rec["rust"][-1]
+
+
+def fmi_layer(rec):
+    """The FMI layer's own cost per step, in place (benches/fmu_step.rs; older records: micro)."""
+    r = fmi_rust(rec)
+    return r.get("fmi_layer_in_place") or r["micro_fmi_layer"]
 
 
 def fmi_goal(rec):
     if rec is None:
         return ["FMU cost per 1 ms step ≤ 20 µs", "not measured by this report", "pending"]
     tot = rec["rust_fmu_tight"]["median_us"]
-    layer = fmi_rust(rec)["diff_lockstep"]["median_us"]
+    layer = fmi_layer(rec)["median_us"]
     return ["FMU cost per 1 ms step ≤ 20 µs (50× faster than real time)",
             f"{us(tot)} per doStep ({1000 / tot:.1f}× faster than real time); of it the FMI layer {us(layer, 2)}, "
             f"the library's physics the rest; fmpy adds {us(rec['fmpy_overhead_negligible_us'])}",
@@ -307,9 +313,10 @@ def fmi_section(rec):
              f"through the exported functions ({1000 / tot['median_us']:.1f}× faster than real time, not 50×), and the "
              f"library alone needs {us(lib['median_us'])} for the identical work: {its:.2f} Newton iterations per step, "
              f"each an assembly of residual and tangent plus a banded LU (docs/benchmarks.md). The FMI layer's own part is "
-             f"**{us(r['diff_lockstep']['median_us'], 2)} per step** measured in place (lockstep) and "
+             f"**{us(fmi_layer(rec)['median_us'], 2)} per step** in place and "
              f"**{us(r['micro_fmi_layer']['median_us'], 2)}** with warm caches (micro), well under 20 µs; meeting the target "
-             f"needs a library step about {tot['median_us'] / 20:.0f}× cheaper.\n")
+             f"needs a library step about {lib['median_us'] / 20:.0f}× cheaper. fmpy adds "
+             f"{us(rec['fmpy_overhead_negligible_us'])} per step on top (below).\n")
     L.append("### Rust harness: the exported functions against the library (`benches/fmu_step.rs`)\n")
     L.append("Each step a host's four calls: fmi2SetReal of the 6 inputs, fmi2DoStep, fmi2GetReal of the 24 Real outputs, "
              "fmi2GetInteger of `solver.iterations`; the library does the same work through `Simulation` built from the "
@@ -318,25 +325,31 @@ def fmi_section(rec):
              "Newton iterations (the FMU's `solver.iterations` against `StepStats`) and bitwise equal outputs; the host "
              "logger is never called.\n")
     rows = [
-        ["FMU, tight loop (all rounds of both harness runs)", us(tot["median_us"]), sp(tot), "SetReal + DoStep + GetReal + GetInteger"],
+        ["FMU, tight loop", us(tot["median_us"]), sp(tot), "SetReal + DoStep + GetReal + GetInteger"],
         ["library, tight loop", us(lib["median_us"]), sp(lib), "the same work through `Simulation`"],
         ["FMU, lockstep", us(r["fmu_lockstep"]["median_us"]), sp(r["fmu_lockstep"]), "every call timed, alternating with the library step by step"],
         ["library, lockstep", us(r["lib_lockstep"]["median_us"]), sp(r["lib_lockstep"]), ""],
-        ["**FMI layer in place: FMU − library, lockstep**", f"**{us(r['diff_lockstep']['median_us'], 2)}**", sp(r["diff_lockstep"]),
-         "median of the per-step differences at equal physical states"],
-        ["  inputs: SetReal − (set_load + set_load_rate)", us(r["set_diff"]["median_us"], 2), sp(r["set_diff"]), ""],
-        ["  step: DoStep − advance", us(r["dostep_diff"]["median_us"], 2), sp(r["dostep_diff"]), "the difference of two ~180 µs numbers: noisy"],
-        ["  outputs: GetReal + GetInteger − accessors", us(r["get_diff"]["median_us"], 2), sp(r["get_diff"]), ""],
-        ["**FMI layer, micro (warm caches)**", f"**{us(r['micro_fmi_layer']['median_us'], 2)}**", sp(r["micro_fmi_layer"]),
-         "SetReal + (GetReal + GetInteger − accessors) + (DoStep − inputs − advance) with a negligible step"],
+        ["FMU − library, lockstep", us(r["diff_lockstep"]["median_us"], 2), sp(r["diff_lockstep"]),
+         "median of the per-step differences at equal physical states: within the step's jitter"],
+        ["  inputs: SetReal − (set_load + set_load_rate), lockstep", us(r["set_diff"]["median_us"], 2), sp(r["set_diff"]), "calls timed in place"],
+        ["  outputs: GetReal + GetInteger − accessors, lockstep", us(r["get_diff"]["median_us"], 2), sp(r["get_diff"]), "calls timed in place"],
+        ["  step: DoStep − advance, lockstep", us(r["dostep_diff"]["median_us"], 2), sp(r["dostep_diff"]), "the difference of two ~180 µs numbers: noise"],
+        ["  step: DoStep − (inputs + advance), negligible step", us(r["micro_dostep_negligible"]["median_us"] - r["micro_lib_negligible"]["median_us"], 3), "",
+         "the layer's work in fmi2DoStep without the physics"],
     ]
+    if "fmi_layer_in_place" in r:
+        rows.append(["**FMI layer per step, in place**", f"**{us(r['fmi_layer_in_place']['median_us'], 2)}**", sp(r["fmi_layer_in_place"]),
+                     "the two lockstep call differences + the negligible-step doStep difference"])
+    rows.append(["**FMI layer per step, micro (warm caches)**", f"**{us(r['micro_fmi_layer']['median_us'], 2)}**", sp(r["micro_fmi_layer"]),
+                 "the same three parts, each repeated at a fixed state"])
     L.append(table(["per communication step", "median", "spread", "what"], rows))
     L.append("")
-    L.append("The FMU-minus-library difference of the tight loops is not shown as a result: it is the difference of two "
+    L.append("The FMU-minus-library difference of the tight loops is not a result: it is the difference of two "
              f"numbers of ~{tot['median_us']:.0f} µs whose round-to-round spread is larger than it. The lockstep pairs "
-             "cancel the state-dependent Newton cost; the micro numbers remove the physics: fmi2DoStep with h = 1e-13 s, "
-             "which the library skips (no internal step), so the FMI layer's per-step work (argument and time checks, "
-             "maxStep, inputs to loads, counts) is all that is timed.\n")
+             "cancel the state-dependent Newton cost, but a step's timing jitter of a few µs still hides what the layer adds "
+             "inside fmi2DoStep; that part is measured without the physics: fmi2DoStep with h = 1e-13 s, which the library "
+             "skips (no internal step), so the FMI layer's per-step work (argument and time checks, maxStep, inputs to "
+             "loads, counts) is all that is timed, against the library's same call.\n")
     L.append("### Python hosts on the packaged FMU (`report/fmi_overhead.py`)\n")
     L.append("`target/fmu/quatbeam.fmu` in fmpy's `FMU2Slave` (setReal + doStep + getReal + getInteger per step, no recording), "
              "the same four C functions through ctypes with argument arrays built once, and `fmpy.simulate_fmu` over the "
@@ -369,32 +382,35 @@ def fmi_section(rec):
         ("fmi2GetFMUstate (new) + fmi2FreeFMUstate", "micro_get_fmu_state_new_free"),
         ("fmi2GetFMUstate (into an existing state)", "micro_get_fmu_state_reuse"),
         ("fmi2SetFMUstate", "micro_set_fmu_state"),
-        ("fmi2SerializedFMUstateSize", "micro_serialized_size"),
-        (f"fmi2SerializeFMUstate ({r['state_bytes']} bytes; encoded by the size call before)", "micro_serialize"),
+        ("fmi2SerializedFMUstateSize (state already encoded)", "micro_serialized_size"),
+        (f"fmi2SerializeFMUstate ({r['state_bytes']} bytes, state already encoded)", "micro_serialize"),
         ("checkpoint per step: GetFMUstate + SerializedFMUstateSize + SerializeFMUstate", "micro_checkpoint"),
         ("fmi2DeSerializeFMUstate (into an existing state)", "micro_deserialize"),
         ("for comparison: the library's `Simulation::clone`", "micro_sim_clone"),
     ] if k in r]
     L.append(table(["call", "median", "spread"], rows))
     L.append("")
-    L.append("A master that rolls back (GetFMUstate before each step, SetFMUstate on rejection) pays about two "
-             "`Simulation` clones per step, 2 to 5 % of the step; serialising adds the byte encoding and its FNV-1a "
-             "checksum (about 8 µs for the 5.7 kB).\n")
+    g, st = r["micro_get_fmu_state_reuse"]["median_us"], r["micro_set_fmu_state"]["median_us"]
+    L.append(f"A master that rolls back (GetFMUstate before each step, SetFMUstate on rejection) pays {us(g)} per step, "
+             f"{us(st)} more per rejected step: a `Simulation` clone each, {100 * g / tot['median_us']:.0f} % of a step. "
+             f"Checkpointing to bytes adds the encoding and its FNV-1a checksum, once per state (the size call encodes, "
+             f"the serialize call copies). fmi2DeSerializeFMUstate checks the checksum and restores into a clone of the "
+             f"last simulation it built for the same parameters.\n")
     b = rec.get("baseline")
     if b:
         br = b["rust"]
-        keys = [("FMI layer, micro (warm caches)", "micro_fmi_layer"),
-                ("FMI layer in place (lockstep)", "diff_lockstep"),
+        keys = [("FMI layer per step, micro (warm caches)", "micro_fmi_layer"),
                 ("fmi2DoStep with a negligible step", "micro_dostep_negligible"),
                 ("fmi2SetReal (6)", "micro_set_real"),
                 ("fmi2GetReal (24) + fmi2GetInteger (1)", "micro_get_real_int"),
-                ("fmi2SerializedFMUstateSize", "micro_serialized_size"),
-                ("checkpoint: GetFMUstate + Size + Serialize", "micro_checkpoint"),
+                ("(SetReal − inputs) in place, lockstep", "set_diff"),
+                ("(GetReal + GetInteger − reads) in place, lockstep", "get_diff"),
+                ("checkpoint: GetFMUstate + SerializedFMUstateSize + SerializeFMUstate", "micro_checkpoint"),
                 ("fmi2DeSerializeFMUstate", "micro_deserialize"),
-                ("FMU, tight loop (with the physics)", "fmu_tight")]
+                ("FMU, tight loop (with the physics; noisy)", "fmu_tight")]
         rows = [[name, us(br[k]["median_us"], 2), us(r[k]["median_us"], 2)] for name, k in keys if k in br and k in r]
         L.append(f"### The FMI layer before and after its per-step clean-up\n")
-        L.append(f"Baseline: {b['label']}, measured with the same harness on the same machine. Changed in `src/fmi/`: "
+        L.append(f"Baseline: {b['label']}. Changed in `src/fmi/`: "
                  "fmi2DoStep no longer runs the whole parameter set-up to read maxStep nor formats its `logSolver` summary "
                  "when that category is off; inputs are applied from a per-port table made at instantiation (no "
                  "allocation, no scan of all variables); value references are looked up in a dense per-type table "
@@ -403,6 +419,9 @@ def fmi_section(rec):
                  "the same parameters instead of building the model again.\n")
         L.append(table(["", "before", "after"], rows))
         L.append("")
+        L.append("The baseline is reproduced with `git checkout 21f087b -- src/fmi && cargo bench --bench fmu_step -- --json "
+                 "target/perf/fmu_step_baseline.json; git checkout HEAD -- src/fmi` and kept in the record with "
+                 "`report/fmi_overhead.py --baseline target/perf/fmu_step_baseline.json --baseline-label TEXT`.\n")
     L.append("Reproduce:\n")
     L.append("```sh\n" + "\n".join(rec.get("commands", [])) + "\ncargo bench --bench fmu_step    # the harness alone, tables on stdout\n```\n")
     return L
