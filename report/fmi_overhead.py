@@ -30,6 +30,7 @@ import datetime
 import json
 import os
 import platform
+import shlex
 import subprocess
 import sys
 import time
@@ -224,7 +225,7 @@ def main():
     if not args.no_build:
         print("+ cargo xtask fmu", flush=True)
         subprocess.run(["cargo", "xtask", "fmu"], cwd=ROOT, check=True)
-        commands.append("cargo xtask fmu")
+        commands.append("# which first runs: cargo xtask fmu")
     started = datetime.datetime.now().astimezone().isoformat(timespec="seconds")
     load_start = os.getloadavg()
 
@@ -250,7 +251,7 @@ def main():
             rec, cmd = run_rust(rust_json.format(chunk), n, steps)
             rust.append(rec)
             if chunk == 0:
-                commands.append(f"# run by report/fmi_overhead.py {chunks} times, alternating with its Python rounds:\n"
+                commands.append(f"# and then {chunks} times, alternating with its Python rounds: "
                                 + cmd.replace(rust_json.format(chunk), os.path.relpath(rust_json.format("K"), ROOT)))
         for k in range(n + (1 if chunk == 0 else 0)):
             warm_up = chunk == 0 and k == 0
@@ -305,8 +306,7 @@ def main():
         steps=steps,
         h=H,
         iterations_per_step=its / steps,
-        commands=commands + [f".venv-report/bin/python report/fmi_overhead.py --out {os.path.relpath(args.out, ROOT)}"
-                             + (" --quick" if args.quick else "")],
+        commands=[".venv-report/bin/python report/fmi_overhead.py " + shlex.join(sys.argv[1:])] + commands,
         rust=rust,
         rust_pooled=pooled,
         rust_fmu_tight=stat(rust_fmu),

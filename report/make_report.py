@@ -272,6 +272,12 @@ def sp(st):
     return f"{100 * st['spread']:.0f} %"
 
 
+def iqr(st, digits=2):
+    """The interquartile range over the rounds, for differences (a relative spread of a small median means little)."""
+    q1, q3 = np.percentile(st["rounds_us"], [25, 75])
+    return f"IQR {q1:.{digits}f} to {q3:.{digits}f} µs"
+
+
 def fmi_rust(rec):
     """The harness numbers, pooled over the rounds of all its runs (they alternate with the Python rounds)."""
     return rec.get("rust_pooled") or rec["rust"][-1]
@@ -329,20 +335,20 @@ def fmi_section(rec):
         ["library, tight loop", us(lib["median_us"]), sp(lib), "the same work through `Simulation`"],
         ["FMU, lockstep", us(r["fmu_lockstep"]["median_us"]), sp(r["fmu_lockstep"]), "every call timed, alternating with the library step by step"],
         ["library, lockstep", us(r["lib_lockstep"]["median_us"]), sp(r["lib_lockstep"]), ""],
-        ["FMU − library, lockstep", us(r["diff_lockstep"]["median_us"], 2), sp(r["diff_lockstep"]),
+        ["FMU − library, lockstep", us(r["diff_lockstep"]["median_us"], 2), iqr(r["diff_lockstep"]),
          "median of the per-step differences at equal physical states: within the step's jitter"],
-        ["  inputs: SetReal − (set_load + set_load_rate), lockstep", us(r["set_diff"]["median_us"], 2), sp(r["set_diff"]), "calls timed in place"],
-        ["  outputs: GetReal + GetInteger − accessors, lockstep", us(r["get_diff"]["median_us"], 2), sp(r["get_diff"]), "calls timed in place"],
-        ["  step: DoStep − advance, lockstep", us(r["dostep_diff"]["median_us"], 2), sp(r["dostep_diff"]), "the difference of two ~180 µs numbers: noise"],
+        ["  inputs: SetReal − (set_load + set_load_rate), lockstep", us(r["set_diff"]["median_us"], 2), iqr(r["set_diff"]), "calls timed in place"],
+        ["  outputs: GetReal + GetInteger − accessors, lockstep", us(r["get_diff"]["median_us"], 2), iqr(r["get_diff"]), "calls timed in place"],
+        ["  step: DoStep − advance, lockstep", us(r["dostep_diff"]["median_us"], 2), iqr(r["dostep_diff"]), "the difference of two ~180 µs numbers: noise"],
         ["  step: DoStep − (inputs + advance), negligible step", us(r["micro_dostep_negligible"]["median_us"] - r["micro_lib_negligible"]["median_us"], 3), "",
          "the layer's work in fmi2DoStep without the physics"],
     ]
     if "fmi_layer_in_place" in r:
-        rows.append(["**FMI layer per step, in place**", f"**{us(r['fmi_layer_in_place']['median_us'], 2)}**", sp(r["fmi_layer_in_place"]),
+        rows.append(["**FMI layer per step, in place**", f"**{us(r['fmi_layer_in_place']['median_us'], 2)}**", iqr(r["fmi_layer_in_place"]),
                      "the two lockstep call differences + the negligible-step doStep difference"])
-    rows.append(["**FMI layer per step, micro (warm caches)**", f"**{us(r['micro_fmi_layer']['median_us'], 2)}**", sp(r["micro_fmi_layer"]),
+    rows.append(["**FMI layer per step, micro (warm caches)**", f"**{us(r['micro_fmi_layer']['median_us'], 2)}**", iqr(r["micro_fmi_layer"]),
                  "the same three parts, each repeated at a fixed state"])
-    L.append(table(["per communication step", "median", "spread", "what"], rows))
+    L.append(table(["per communication step", "median", "spread (differences: interquartile range)", "what"], rows))
     L.append("")
     L.append("The FMU-minus-library difference of the tight loops is not a result: it is the difference of two "
              f"numbers of ~{tot['median_us']:.0f} µs whose round-to-round spread is larger than it. The lockstep pairs "
@@ -370,9 +376,10 @@ def fmi_section(rec):
     L.append(table(["host, per communication step", "with the physics", "spread", "negligible step (no physics)", "host's own cost (negligible-step loop − Rust's)"], rows))
     L.append("")
     L.append(f"From the loops with the physics, fmpy − Rust = {us(rec['fmpy_minus_rust_us'])} and ctypes − Rust = "
-             f"{us(rec['ctypes_minus_rust_us'])} per step (separate processes, minutes apart, so machine noise of the order of "
-             f"10 % of the physics enters; the negligible-step column is the precise number). fmpy − ctypes, interleaved in "
-             f"one process: {us(rec['fmpy_minus_ctypes']['median_us'])} (spread {sp(rec['fmpy_minus_ctypes'])}). The calls "
+             f"{us(rec['ctypes_minus_rust_us'])} per step (separate processes, the harness runs alternating with chunks of the Python "
+             f"rounds, so machine noise of the order of 10 % of the physics enters; the negligible-step column is the precise "
+             f"number). fmpy − ctypes, interleaved in "
+             f"one process: {us(rec['fmpy_minus_ctypes']['median_us'])} ({iqr(rec['fmpy_minus_ctypes'], 1)}). The calls "
              f"alone, at a fixed state: fmpy setReal {us(m['fmpy_set']['median_us'], 2)}, getReal + getInteger "
              f"{us(m['fmpy_get']['median_us'], 2)}; ctypes {us(m['ctypes_set']['median_us'], 2)} and "
              f"{us(m['ctypes_get']['median_us'], 2)}; from Rust {us(r['micro_set_real']['median_us'], 2)} and "
