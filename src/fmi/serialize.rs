@@ -7,8 +7,10 @@
 //! ```
 //! Little endian throughout. Decoding checks magic, version, length, checksum and the guid
 //! before it reads the payload with bounds checks; the simulation is rebuilt from the
-//! serialised parameters and the snapshot restored into it, so a state that does not fit is
-//! refused. Nothing of the decoding instance is touched until everything succeeded.
+//! serialised parameters (or cloned from the instance's [`BuildCache`], a fresh build of the
+//! same parameters) and the snapshot restored into it, so a state that does not fit is
+//! refused. Nothing of the decoding instance's state is touched until everything succeeded
+//! (the cache may keep a new fresh build: it holds no state).
 
 use super::instance::{Core, Value};
 use super::scene::{BuildCache, SceneInterface};
@@ -394,4 +396,47 @@ pub fn decode(bytes: &[u8], si: &Arc<SceneInterface>, builds: &mut BuildCache) -
         return Err(format!("{} unexpected bytes after the state", r.bytes.len() - r.at));
     }
     Ok(core)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A state decoded through the build cache (hit) is the state decoded from a fresh build:
+    /// the same bytes again, and the same next steps.
+    #[test]
+    fn decoding_through_the_build_cache_equals_a_fresh_build() {
+        let si = SceneInterface::default_scene().unwrap();
+        let mut core = Core::new(si.clone());
+        core.setup_experiment(None, 0.0, None).unwrap();
+        core.enter_initialization();
+        let fz = si.iface.index_of("tip.force.z").unwrap();
+        core.set(vec![(fz, Value::Real(-80.0))]).unwrap();
+        core.exit_initialization().unwrap();
+        for k in 0..3 {
+            core.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+        }
+        let bytes = encode(&core);
+        let mut cache = BuildCache::default();
+        let fresh = decode(&bytes, &si, &mut BuildCache::default()).unwrap();
+        let first = decode(&bytes, &si, &mut cache).unwrap(); // builds
+        let mut again = decode(&bytes, &si, &mut cache).unwrap(); // clones the cached build
+        assert_eq!(encode(&first), bytes);
+        assert_eq!(encode(&again), bytes);
+        let mut fresh = fresh;
+        for k in 3..6 {
+            fresh.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+            again.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+        }
+        assert_eq!(encode(&again), encode(&fresh));
+        // another parameter set is built anew, not taken from the cache
+        let mut other = core.clone();
+        other.state = State::Instantiated;
+        let ea = si.iface.index_of("EA").unwrap();
+        other.set(vec![(ea, Value::Real(2e7))]).unwrap();
+        let decoded = decode(&encode(&other), &si, &mut cache).unwrap();
+        assert_eq!(decoded.values[ea], Value::Real(2e7));
+        let sim = &decoded.running.as_ref().unwrap().sim;
+        assert_eq!(sim.model().spec().geometry.segments[0].section.ea, 2e7);
+    }
 }
