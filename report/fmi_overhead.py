@@ -214,6 +214,9 @@ def main():
     ap.add_argument("--quick", action="store_true", help="5 rounds")
     ap.add_argument("--rust-json", default=None, help="a saved benches/fmu_step.rs record (skips the Rust runs)")
     ap.add_argument("--no-build", action="store_true", help="do not run `cargo xtask fmu` first")
+    ap.add_argument("--wait-quiet", type=float, default=0.0, metavar="LOAD",
+                    help="first wait (up to --max-wait s) until the 1-minute load average is below LOAD")
+    ap.add_argument("--max-wait", type=float, default=900.0)
     ap.add_argument("--baseline", default=None, metavar="PATH",
                     help="a benches/fmu_step.rs record of an earlier version, kept in the record for a before/after table")
     ap.add_argument("--baseline-label", default="baseline", help="what the baseline is (commit, description)")
@@ -226,6 +229,11 @@ def main():
         print("+ cargo xtask fmu", flush=True)
         subprocess.run(["cargo", "xtask", "fmu"], cwd=ROOT, check=True)
         commands.append("# which first runs: cargo xtask fmu")
+    if args.wait_quiet > 0:
+        t0 = time.time()
+        while os.getloadavg()[0] >= args.wait_quiet and time.time() - t0 < args.max_wait:
+            time.sleep(10)
+        print(f"  load {os.getloadavg()[0]:.2f} after waiting {time.time() - t0:.0f} s (threshold {args.wait_quiet})", flush=True)
     started = datetime.datetime.now().astimezone().isoformat(timespec="seconds")
     load_start = os.getloadavg()
 

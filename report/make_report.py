@@ -314,7 +314,9 @@ def fmi_section(rec):
              f"{rec['steps']} steps from t = 0 per round, {rec['rounds']} interleaved rounds (+1 warm-up) per "
              f"measurement; medians over rounds, spread = (max − min) / median. Measured {rec['started']} to "
              f"{rec['finished']}, commit {rec['git']}, {rec['rustc']}, Python {rec['python']}, fmpy {rec['fmpy']}; "
-             f"load average {', '.join(f'{x:.2f}' for x in rec['load_start'])} at the start (2 shared cores).\n")
+             f"load average {', '.join(f'{x:.2f}' for x in rec['load_start'])} at the start, "
+             f"{', '.join(f'{x:.2f}' for x in rec['load_end'])} at the end (1, 5, 15 min; 2 cores shared with other work, "
+             f"so absolute times move with the load; the differences and the negligible-step numbers much less).\n")
     L.append(f"**The 20 µs target is not met, and cannot be by the FMI layer**: one doStep costs {us(tot['median_us'])} "
              f"through the exported functions ({1000 / tot['median_us']:.1f}× faster than real time, not 50×), and the "
              f"library alone needs {us(lib['median_us'])} for the identical work: {its:.2f} Newton iterations per step, "

@@ -270,7 +270,7 @@ def main():
             res = os.path.join(out, "fmi_overhead.json")
             wait_quiet(args.wait_quiet, args.max_wait)
             t0 = time.time()
-            sh([py, os.path.join(HERE, "fmi_overhead.py"), "--out", res] + quick, log)
+            sh([py, os.path.join(HERE, "fmi_overhead.py"), "--out", res] + quick, log)  # after wait_quiet above
             meta["steps"]["fmi"] = dict(command=f".venv-report/bin/python report/fmi_overhead.py --out {os.path.relpath(res, ROOT)}"
                                         + (" --quick" if args.quick else ""), wall_s=time.time() - t0)
         meta["finished"] = datetime.datetime.now().astimezone().isoformat(timespec="seconds")
