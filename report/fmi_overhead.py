@@ -68,6 +68,18 @@ def stat(v, scale=1e6):
     return dict(median_us=median(v), spread=spread(v), rounds_us=[round(x, 4) for x in v])
 
 
+def pool(runs):
+    """Every harness number pooled over the rounds of all harness runs."""
+    pooled = {}
+    for key, v in runs[0].items():
+        if isinstance(v, dict) and "rounds_us" in v:
+            pooled[key] = stat([x * 1e-6 for rec in runs if key in rec for x in rec[key]["rounds_us"]])
+        else:
+            pooled[key] = v
+    pooled["rounds"] = sum(rec["rounds"] for rec in runs)
+    return pooled
+
+
 def capture(cmd):
     try:
         return subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True).stdout.strip()
@@ -218,7 +230,10 @@ def main():
                     help="first wait (up to --max-wait s) until the 1-minute load average is below LOAD")
     ap.add_argument("--max-wait", type=float, default=900.0)
     ap.add_argument("--baseline", default=None, metavar="PATH",
-                    help="a benches/fmu_step.rs record of an earlier version, kept in the record for a before/after table")
+                    help="a benches/fmu_step.rs record of an earlier version, kept in the record for a before/after table (measured separately)")
+    ap.add_argument("--baseline-bin", default=None, metavar="PATH",
+                    help="a benches/fmu_step.rs binary built from an earlier version, run alternating with the current "
+                         "harness, for a before/after table")
     ap.add_argument("--baseline-label", default="baseline", help="what the baseline is (commit, description)")
     args = ap.parse_args()
     rounds = 5 if args.quick else args.rounds
@@ -254,7 +269,15 @@ def main():
              fmpy_loop_negligible=[], ctypes_loop_negligible=[])
     its = {}
     done = 0
+    baseline_runs = []
     for chunk, n in enumerate(per_chunk):
+        if args.baseline_bin:
+            path = os.path.splitext(args.out)[0] + f"_baseline_{chunk}.json"
+            cmd = [args.baseline_bin, "--json", path, "--rounds", str(n), "--steps", str(steps)]
+            print("+ " + " ".join(cmd), flush=True)
+            subprocess.run(cmd, cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
+            with open(path) as f:
+                baseline_runs.append(json.load(f))
         if not args.rust_json:
             rec, cmd = run_rust(rust_json.format(chunk), n, steps)
             rust.append(rec)
@@ -285,14 +308,7 @@ def main():
     host.slave.terminate()
     host.slave.freeInstance()
 
-    # every harness number pooled over the rounds of all harness runs
-    pooled = {}
-    for key, v in rust[0].items():
-        if isinstance(v, dict) and "rounds_us" in v:
-            pooled[key] = stat([x * 1e-6 for rec in rust for x in rec[key]["rounds_us"]])
-        else:
-            pooled[key] = v
-    pooled["rounds"] = sum(rec["rounds"] for rec in rust)
+    pooled = pool(rust)
     # the harness's FMU loop: the median over the rounds of both harness runs
     rust_fmu = [x * 1e-6 for rec in rust for x in rec["fmu_tight"]["rounds_us"]]
     rust_lib = [x * 1e-6 for rec in rust for x in rec["lib_tight"]["rounds_us"]]
@@ -332,9 +348,12 @@ def main():
         fmpy_overhead_negligible_us=(median(r["fmpy_loop_negligible"]) - median(rust_loop_eps)) * 1e6,
         ctypes_overhead_negligible_us=(median(r["ctypes_loop_negligible"]) - median(rust_loop_eps)) * 1e6,
     )
-    if args.baseline:
+    if baseline_runs:
+        record["baseline"] = dict(label=args.baseline_label, rust=pool(baseline_runs), interleaved=True,
+                                  binary=os.path.relpath(args.baseline_bin, ROOT))
+    elif args.baseline:
         with open(args.baseline) as f:
-            record["baseline"] = dict(label=args.baseline_label, rust=json.load(f))
+            record["baseline"] = dict(label=args.baseline_label, rust=json.load(f), interleaved=False)
     else:
         # keep a baseline an earlier run of this record carried
         try:

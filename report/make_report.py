@@ -419,7 +419,9 @@ def fmi_section(rec):
                 ("FMU, tight loop (with the physics; noisy)", "fmu_tight")]
         rows = [[name, us(br[k]["median_us"], 2), us(r[k]["median_us"], 2)] for name, k in keys if k in br and k in r]
         L.append(f"### The FMI layer before and after its per-step clean-up\n")
-        L.append(f"Baseline: {b['label']}. Changed in `src/fmi/`: "
+        how = (f"run alternating with the current harness, the same rounds, pooled the same way (binary "
+               f"`{b.get('binary', '?')}`)" if b.get("interleaved") else "measured separately with the same harness")
+        L.append(f"Baseline: {b['label']}; {how}. Changed in `src/fmi/`: "
                  "fmi2DoStep no longer runs the whole parameter set-up to read maxStep nor formats its `logSolver` summary "
                  "when that category is off; inputs are applied from a per-port table made at instantiation (no "
                  "allocation, no scan of all variables); value references are looked up in a dense per-type table "
@@ -428,9 +430,11 @@ def fmi_section(rec):
                  "the same parameters instead of building the model again.\n")
         L.append(table(["", "before", "after"], rows))
         L.append("")
-        L.append("The baseline is reproduced with `git checkout 21f087b -- src/fmi && cargo bench --bench fmu_step -- --json "
-                 "target/perf/fmu_step_baseline.json; git checkout HEAD -- src/fmi` and kept in the record with "
-                 "`report/fmi_overhead.py --baseline target/perf/fmu_step_baseline.json --baseline-label TEXT`.\n")
+        L.append("The baseline binary is the harness of this commit built against the old layer: `git checkout 21f087b -- "
+                 "src/fmi && cargo bench --bench fmu_step --no-run`, the executable it names copied to "
+                 "`target/perf/bin/fmu_step_baseline`, then `git checkout HEAD -- src/fmi`; `report/fmi_overhead.py "
+                 "--baseline-bin target/perf/bin/fmu_step_baseline --baseline-label TEXT` runs it in every chunk next to "
+                 "the current harness.\n")
     L.append("Reproduce:\n")
     L.append("```sh\n" + "\n".join(rec.get("commands", [])) + "\ncargo bench --bench fmu_step    # the harness alone, tables on stdout\n```\n")
     return L
