@@ -292,12 +292,12 @@ def fmi_layer(rec):
 def fmi_goal(rec):
     if rec is None:
         return ["FMU cost per 1 ms step ≤ 20 µs", "not measured by this report", "pending"]
-    tot = rec["rust_fmu_tight"]["median_us"]
+    tot = fmi_rust(rec)["fmu_lockstep"]["median_us"]
     layer = fmi_layer(rec)["median_us"]
     return ["FMU cost per 1 ms step ≤ 20 µs (50× faster than real time)",
             f"{us(tot)} per doStep ({1000 / tot:.1f}× faster than real time); of it the FMI layer {us(layer, 2)}, "
             f"the library's physics the rest; fmpy adds {us(rec['fmpy_overhead_negligible_us'])}",
-            f"**not met** (the library's physics alone costs {rec['rust_lib_tight']['median_us'] / 20:.0f}× the target; "
+            f"**not met** (the library's physics alone costs {fmi_rust(rec)['lib_lockstep']['median_us'] / 20:.0f}× the target; "
             f"the FMI layer's own part is far below it)"]
 
 
@@ -307,7 +307,10 @@ def fmi_section(rec):
         L.append("Not measured in this run (`report/run.py --only fmi` runs `report/fmi_overhead.py`).\n")
         return L
     r = fmi_rust(rec)
-    tot, lib = rec["rust_fmu_tight"], rec["rust_lib_tight"]
+    # the median step (every step timed, lockstep): robust against the preemptions of a shared
+    # machine, which a tight-loop round's mean includes
+    tot, lib = r["fmu_lockstep"], r["lib_lockstep"]
+    tight = rec["rust_fmu_tight"]
     its = rec["iterations_per_step"]
     L.append(f"The default scene (`scenes/cantilever.xml` = S3 with 8 elements of order 2, midpoint, maxStep = 1 ms, "
              f"Newton tolerance 1e-8) under the S3 tip force step F = (0, 30, −80) N, communication step 1 ms, "
@@ -317,8 +320,9 @@ def fmi_section(rec):
              f"load average {', '.join(f'{x:.2f}' for x in rec['load_start'])} at the start, "
              f"{', '.join(f'{x:.2f}' for x in rec['load_end'])} at the end (1, 5, 15 min; 2 cores shared with other work, "
              f"so absolute times move with the load; the differences and the negligible-step numbers much less).\n")
-    L.append(f"**The 20 µs target is not met, and cannot be by the FMI layer**: one doStep costs {us(tot['median_us'])} "
-             f"through the exported functions ({1000 / tot['median_us']:.1f}× faster than real time, not 50×), and the "
+    L.append(f"**The 20 µs target is not met, and cannot be by the FMI layer**: the median doStep costs {us(tot['median_us'])} "
+             f"through the exported functions ({1000 / tot['median_us']:.1f}× faster than real time, not 50×; the tight loop's "
+             f"mean per round, preemptions of the shared machine included, is {us(tight['median_us'])}), and the "
              f"library alone needs {us(lib['median_us'])} for the identical work: {its:.2f} Newton iterations per step, "
              f"each an assembly of residual and tangent plus a banded LU (docs/benchmarks.md). The FMI layer's own part is "
              f"**{us(fmi_layer(rec)['median_us'], 2)} per step** in place and "
@@ -333,10 +337,10 @@ def fmi_section(rec):
              "Newton iterations (the FMU's `solver.iterations` against `StepStats`) and bitwise equal outputs; the host "
              "logger is never called.\n")
     rows = [
-        ["FMU, tight loop", us(tot["median_us"]), sp(tot), "SetReal + DoStep + GetReal + GetInteger"],
-        ["library, tight loop", us(lib["median_us"]), sp(lib), "the same work through `Simulation`"],
-        ["FMU, lockstep", us(r["fmu_lockstep"]["median_us"]), sp(r["fmu_lockstep"]), "every call timed, alternating with the library step by step"],
-        ["library, lockstep", us(r["lib_lockstep"]["median_us"]), sp(r["lib_lockstep"]), ""],
+        ["FMU, tight loop (mean per round)", us(tight["median_us"]), sp(tight), "SetReal + DoStep + GetReal + GetInteger, the run timed once"],
+        ["library, tight loop (mean per round)", us(rec["rust_lib_tight"]["median_us"]), sp(rec["rust_lib_tight"]), "the same work through `Simulation`"],
+        ["**FMU, lockstep (median step)**", f"**{us(tot['median_us'])}**", sp(tot), "every call timed, alternating with the library step by step"],
+        ["**library, lockstep (median step)**", f"**{us(lib['median_us'])}**", sp(lib), "the same work"],
         ["FMU − library, lockstep", us(r["diff_lockstep"]["median_us"], 2), iqr(r["diff_lockstep"]),
          "median of the per-step differences at equal physical states: within the step's jitter"],
         ["  inputs: SetReal − (set_load + set_load_rate), lockstep", us(r["set_diff"]["median_us"], 2), iqr(r["set_diff"]), "calls timed in place"],
@@ -353,7 +357,8 @@ def fmi_section(rec):
     L.append(table(["per communication step", "median", "spread (differences: interquartile range)", "what"], rows))
     L.append("")
     L.append("The FMU-minus-library difference of the tight loops is not a result: it is the difference of two "
-             f"numbers of ~{tot['median_us']:.0f} µs whose round-to-round spread is larger than it. The lockstep pairs "
+             f"numbers of ~{tight['median_us']:.0f} µs whose round-to-round spread is larger than it (a round's mean takes in "
+             "every preemption by the other work on the machine; the lockstep medians do not). The lockstep pairs "
              "cancel the state-dependent Newton cost, but a step's timing jitter of a few µs still hides what the layer adds "
              "inside fmi2DoStep; that part is measured without the physics: fmi2DoStep with h = 1e-13 s, which the library "
              "skips (no internal step), so the FMI layer's per-step work (argument and time checks, maxStep, inputs to "
@@ -367,7 +372,7 @@ def fmi_section(rec):
     m = rec["micro"]
     rl = rec["rust_loop_negligible"]
     rows = [
-        ["Rust harness (exported functions called from Rust)", us(tot["median_us"]), sp(tot), us(rl["median_us"], 2), "–"],
+        ["Rust harness (exported functions called from Rust)", us(tight["median_us"]), sp(tight), us(rl["median_us"], 2), "–"],
         ["ctypes", us(rec["ctypes_loop"]["median_us"]), sp(rec["ctypes_loop"]), us(m["ctypes_loop_negligible"]["median_us"], 2),
          us(rec["ctypes_overhead_negligible_us"], 2)],
         ["fmpy FMU2Slave", us(rec["fmpy_loop"]["median_us"]), sp(rec["fmpy_loop"]), us(m["fmpy_loop_negligible"]["median_us"], 2),
@@ -375,7 +380,7 @@ def fmi_section(rec):
         ["fmpy.simulate_fmu (set-up included)", us(rec["simulate_fmu"]["median_us"]), sp(rec["simulate_fmu"]), "–",
          f"{us(rec['simulate_minus_rust_us'])} (from the loop)"],
     ]
-    L.append(table(["host, per communication step", "with the physics", "spread", "negligible step (no physics)", "host's own cost (negligible-step loop − Rust's)"], rows))
+    L.append(table(["host, per communication step", "with the physics (mean per round)", "spread", "negligible step (no physics)", "host's own cost (negligible-step loop − Rust's)"], rows))
     L.append("")
     L.append(f"From the loops with the physics, fmpy − Rust = {us(rec['fmpy_minus_rust_us'])} and ctypes − Rust = "
              f"{us(rec['ctypes_minus_rust_us'])} per step (separate processes, the harness runs alternating with chunks of the Python "
@@ -416,7 +421,7 @@ def fmi_section(rec):
                 ("(GetReal + GetInteger − reads) in place, lockstep", "get_diff"),
                 ("checkpoint: GetFMUstate + SerializedFMUstateSize + SerializeFMUstate", "micro_checkpoint"),
                 ("fmi2DeSerializeFMUstate", "micro_deserialize"),
-                ("FMU, tight loop (with the physics; noisy)", "fmu_tight")]
+                ("FMU, median step (lockstep, with the physics)", "fmu_lockstep")]
         rows = [[name, us(br[k]["median_us"], 2), us(r[k]["median_us"], 2)] for name, k in keys if k in br and k in r]
         L.append(f"### The FMI layer before and after its per-step clean-up\n")
         how = (f"run alternating with the current harness, the same rounds, pooled the same way (binary "
