@@ -360,7 +360,9 @@ def main():
             with open(args.out) as f:
                 old = json.load(f)
             if "baseline" in old:
-                record["baseline"] = old["baseline"]
+                b = old["baseline"]
+                record["baseline"] = dict(b, interleaved=False,
+                                          label=f"{b['label']} (kept from the run of {old.get('started', '?')}, not re-measured)")
         except (OSError, ValueError):
             pass
     with open(args.out, "w") as f:

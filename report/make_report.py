@@ -425,7 +425,7 @@ def fmi_section(rec):
         rows = [[name, us(br[k]["median_us"], 2), us(r[k]["median_us"], 2)] for name, k in keys if k in br and k in r]
         L.append(f"### The FMI layer before and after its per-step clean-up\n")
         how = (f"run alternating with the current harness, the same rounds, pooled the same way (binary "
-               f"`{b.get('binary', '?')}`)" if b.get("interleaved") else "measured separately with the same harness")
+               f"`{b.get('binary', '?')}`)" if b.get("interleaved") else "measured separately, not interleaved with this run")
         L.append(f"Baseline: {b['label']}; {how}. Changed in `src/fmi/`: "
                  "fmi2DoStep no longer runs the whole parameter set-up to read maxStep nor formats its `logSolver` summary "
                  "when that category is off; inputs are applied from a per-port table made at instantiation (no "
