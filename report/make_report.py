@@ -252,6 +252,199 @@ def plot(scene, runs_by_code, u_ref, path, title):
 # ---------------------------------------------------------------------------------------------
 
 
+# ---------------------------------------------------------------------------------------------
+# FMI overhead (record of report/fmi_overhead.py, which embeds benches/fmu_step.rs records)
+
+
+def load_fmi(run_dir):
+    path = os.path.join(run_dir, "fmi_overhead.json")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return json.load(f)
+
+
+def us(x, digits=1):
+    return f"{x:.{digits}f} µs"
+
+
+def sp(st):
+    return f"{100 * st['spread']:.0f} %"
+
+
+def iqr(st, digits=2):
+    """The interquartile range over the rounds, for differences (a relative spread of a small median means little)."""
+    q1, q3 = np.percentile(st["rounds_us"], [25, 75])
+    return f"IQR {q1:.{digits}f} to {q3:.{digits}f} µs"
+
+
+def fmi_rust(rec):
+    """The harness numbers, pooled over the rounds of all its runs (they alternate with the Python rounds)."""
+    return rec.get("rust_pooled") or rec["rust"][-1]
+
+
+def fmi_layer(rec):
+    """The FMI layer's own cost per step, in place (benches/fmu_step.rs; older records: micro)."""
+    r = fmi_rust(rec)
+    return r.get("fmi_layer_in_place") or r["micro_fmi_layer"]
+
+
+def fmi_goal(rec):
+    if rec is None:
+        return ["FMU cost per 1 ms step ≤ 20 µs", "not measured by this report", "pending"]
+    tot = fmi_rust(rec)["fmu_lockstep"]["median_us"]
+    layer = fmi_layer(rec)["median_us"]
+    return ["FMU cost per 1 ms step ≤ 20 µs (50× faster than real time)",
+            f"{us(tot)} per doStep ({1000 / tot:.1f}× faster than real time); of it the FMI layer {us(layer, 2)}, "
+            f"the library's physics the rest; fmpy adds {us(rec['fmpy_overhead_negligible_us'])}",
+            f"**not met** (the library's physics alone costs {fmi_rust(rec)['lib_lockstep']['median_us'] / 20:.0f}× the target; "
+            f"the FMI layer's own part is far below it)"]
+
+
+def fmi_section(rec):
+    L = ["## FMI overhead\n"]
+    if rec is None:
+        L.append("Not measured in this run (`report/run.py --only fmi` runs `report/fmi_overhead.py`).\n")
+        return L
+    r = fmi_rust(rec)
+    # the median step (every step timed, lockstep): robust against the preemptions of a shared
+    # machine, which a tight-loop round's mean includes
+    tot, lib = r["fmu_lockstep"], r["lib_lockstep"]
+    tight = rec["rust_fmu_tight"]
+    its = rec["iterations_per_step"]
+    L.append(f"The default scene (`scenes/cantilever.xml` = S3 with 8 elements of order 2, midpoint, maxStep = 1 ms, "
+             f"Newton tolerance 1e-8) under the S3 tip force step F = (0, 30, −80) N, communication step 1 ms, "
+             f"{rec['steps']} steps from t = 0 per round, {rec['rounds']} interleaved rounds (+1 warm-up) per "
+             f"measurement; medians over rounds, spread = (max − min) / median. Measured {rec['started']} to "
+             f"{rec['finished']}, commit {rec['git']}, {rec['rustc']}, Python {rec['python']}, fmpy {rec['fmpy']}; "
+             f"load average {', '.join(f'{x:.2f}' for x in rec['load_start'])} at the start, "
+             f"{', '.join(f'{x:.2f}' for x in rec['load_end'])} at the end (1, 5, 15 min; 2 cores shared with other work, "
+             f"so absolute times move with the load; the differences and the negligible-step numbers much less).\n")
+    L.append(f"**The 20 µs target is not met, and cannot be by the FMI layer**: the median doStep costs {us(tot['median_us'])} "
+             f"through the exported functions ({1000 / tot['median_us']:.1f}× faster than real time, not 50×; the tight loop's "
+             f"mean per round, preemptions of the shared machine included, is {us(tight['median_us'])}), and the "
+             f"library alone needs {us(lib['median_us'])} for the identical work: {its:.2f} Newton iterations per step, "
+             f"each an assembly of residual and tangent plus a banded LU (docs/benchmarks.md). The FMI layer's own part is "
+             f"**{us(fmi_layer(rec)['median_us'], 2)} per step** in place and "
+             f"**{us(r['micro_fmi_layer']['median_us'], 2)}** with warm caches (micro), well under 20 µs; meeting the target "
+             f"needs a library step about {lib['median_us'] / 20:.0f}× cheaper. fmpy adds "
+             f"{us(rec['fmpy_overhead_negligible_us'])} per step on top (below).\n")
+    L.append("### Rust harness: the exported functions against the library (`benches/fmu_step.rs`)\n")
+    L.append("Each step a host's four calls: fmi2SetReal of the 6 inputs, fmi2DoStep, fmi2GetReal of the 24 Real outputs, "
+             "fmi2GetInteger of `solver.iterations`; the library does the same work through `Simulation` built from the "
+             "same scene file with the same settings: `set_load` + `set_load_rate`, `advance(t + h − time, maxStep)`, and "
+             "the same 25 outputs read through its accessors (energies included). Checked in every step, not timed: equal "
+             "Newton iterations (the FMU's `solver.iterations` against `StepStats`) and bitwise equal outputs; the host "
+             "logger is never called.\n")
+    rows = [
+        ["FMU, tight loop (mean per round)", us(tight["median_us"]), sp(tight), "SetReal + DoStep + GetReal + GetInteger, the run timed once"],
+        ["library, tight loop (mean per round)", us(rec["rust_lib_tight"]["median_us"]), sp(rec["rust_lib_tight"]), "the same work through `Simulation`"],
+        ["**FMU, lockstep (median step)**", f"**{us(tot['median_us'])}**", sp(tot), "every call timed, alternating with the library step by step"],
+        ["**library, lockstep (median step)**", f"**{us(lib['median_us'])}**", sp(lib), "the same work"],
+        ["FMU − library, lockstep", us(r["diff_lockstep"]["median_us"], 2), iqr(r["diff_lockstep"]),
+         "median of the per-step differences at equal physical states: within the step's jitter"],
+        ["  inputs: SetReal − (set_load + set_load_rate), lockstep", us(r["set_diff"]["median_us"], 2), iqr(r["set_diff"]), "calls timed in place"],
+        ["  outputs: GetReal + GetInteger − accessors, lockstep", us(r["get_diff"]["median_us"], 2), iqr(r["get_diff"]), "calls timed in place"],
+        ["  step: DoStep − advance, lockstep", us(r["dostep_diff"]["median_us"], 2), iqr(r["dostep_diff"]), "the difference of two ~180 µs numbers: noise"],
+        ["  step: DoStep − (inputs + advance), negligible step", us(r["micro_dostep_negligible"]["median_us"] - r["micro_lib_negligible"]["median_us"], 3), "",
+         "the layer's work in fmi2DoStep without the physics"],
+    ]
+    if "fmi_layer_in_place" in r:
+        rows.append(["**FMI layer per step, in place**", f"**{us(r['fmi_layer_in_place']['median_us'], 2)}**", iqr(r["fmi_layer_in_place"]),
+                     "the two lockstep call differences + the negligible-step doStep difference"])
+    rows.append(["**FMI layer per step, micro (warm caches)**", f"**{us(r['micro_fmi_layer']['median_us'], 2)}**", iqr(r["micro_fmi_layer"]),
+                 "the same three parts, each repeated at a fixed state"])
+    L.append(table(["per communication step", "median", "spread (differences: interquartile range)", "what"], rows))
+    L.append("")
+    L.append("The FMU-minus-library difference of the tight loops is not a result: it is the difference of two "
+             f"numbers of ~{tight['median_us']:.0f} µs whose round-to-round spread is larger than it (a round's mean takes in "
+             "every preemption by the other work on the machine; the lockstep medians do not). The lockstep pairs "
+             "cancel the state-dependent Newton cost, but a step's timing jitter of a few µs still hides what the layer adds "
+             "inside fmi2DoStep; that part is measured without the physics: fmi2DoStep with h = 1e-13 s, which the library "
+             "skips (no internal step), so the FMI layer's per-step work (argument and time checks, maxStep, inputs to "
+             "loads, counts) is all that is timed, against the library's same call.\n")
+    L.append("### Python hosts on the packaged FMU (`report/fmi_overhead.py`)\n")
+    L.append("`target/fmu/quatbeam.fmu` in fmpy's `FMU2Slave` (setReal + doStep + getReal + getInteger per step, no recording), "
+             "the same four C functions through ctypes with argument arrays built once, and `fmpy.simulate_fmu` over the "
+             "same steps (inputs as a constant signal, the 25 outputs recorded, its instantiation and set-up included). "
+             "Overheads are against the Rust harness's FMU loop; the negligible-step loops (the same four calls with "
+             "h = 1e-13 s, no physics) give the host's own cost without the physics noise.\n")
+    m = rec["micro"]
+    rl = rec["rust_loop_negligible"]
+    rows = [
+        ["Rust harness (exported functions called from Rust)", us(tight["median_us"]), sp(tight), us(rl["median_us"], 2), "–"],
+        ["ctypes", us(rec["ctypes_loop"]["median_us"]), sp(rec["ctypes_loop"]), us(m["ctypes_loop_negligible"]["median_us"], 2),
+         us(rec["ctypes_overhead_negligible_us"], 2)],
+        ["fmpy FMU2Slave", us(rec["fmpy_loop"]["median_us"]), sp(rec["fmpy_loop"]), us(m["fmpy_loop_negligible"]["median_us"], 2),
+         f"**{us(rec['fmpy_overhead_negligible_us'], 2)}**"],
+        ["fmpy.simulate_fmu (set-up included)", us(rec["simulate_fmu"]["median_us"]), sp(rec["simulate_fmu"]), "–",
+         f"{us(rec['simulate_minus_rust_us'])} (from the loop)"],
+    ]
+    L.append(table(["host, per communication step", "with the physics (mean per round)", "spread", "negligible step (no physics)", "host's own cost (negligible-step loop − Rust's)"], rows))
+    L.append("")
+    L.append(f"From the loops with the physics, fmpy − Rust = {us(rec['fmpy_minus_rust_us'])} and ctypes − Rust = "
+             f"{us(rec['ctypes_minus_rust_us'])} per step (separate processes, the harness runs alternating with chunks of the Python "
+             f"rounds, so machine noise of the order of 10 % of the physics enters; the negligible-step column is the precise "
+             f"number). fmpy − ctypes, interleaved in "
+             f"one process: {us(rec['fmpy_minus_ctypes']['median_us'])} ({iqr(rec['fmpy_minus_ctypes'], 1)}). The calls "
+             f"alone, at a fixed state: fmpy setReal {us(m['fmpy_set']['median_us'], 2)}, getReal + getInteger "
+             f"{us(m['fmpy_get']['median_us'], 2)}; ctypes {us(m['ctypes_set']['median_us'], 2)} and "
+             f"{us(m['ctypes_get']['median_us'], 2)}; from Rust {us(r['micro_set_real']['median_us'], 2)} and "
+             f"{us(r['micro_get_real_int']['median_us'], 2)}.\n")
+    L.append("### FMU state functions (per call, at a state along the run)\n")
+    rows = [[name, us(r[k]["median_us"], 2), sp(r[k])] for name, k in [
+        ("fmi2GetFMUstate (new) + fmi2FreeFMUstate", "micro_get_fmu_state_new_free"),
+        ("fmi2GetFMUstate (into an existing state)", "micro_get_fmu_state_reuse"),
+        ("fmi2SetFMUstate", "micro_set_fmu_state"),
+        ("fmi2SerializedFMUstateSize (state already encoded)", "micro_serialized_size"),
+        (f"fmi2SerializeFMUstate ({r['state_bytes']} bytes, state already encoded)", "micro_serialize"),
+        ("checkpoint per step: GetFMUstate + SerializedFMUstateSize + SerializeFMUstate", "micro_checkpoint"),
+        ("fmi2DeSerializeFMUstate (into an existing state)", "micro_deserialize"),
+        ("for comparison: the library's `Simulation::clone`", "micro_sim_clone"),
+    ] if k in r]
+    L.append(table(["call", "median", "spread"], rows))
+    L.append("")
+    g, st = r["micro_get_fmu_state_reuse"]["median_us"], r["micro_set_fmu_state"]["median_us"]
+    L.append(f"A master that rolls back (GetFMUstate before each step, SetFMUstate on rejection) pays {us(g)} per step, "
+             f"{us(st)} more per rejected step: a `Simulation` clone each, {100 * g / tot['median_us']:.0f} % of a step. "
+             f"Checkpointing to bytes adds the encoding and its FNV-1a checksum, once per state (the size call encodes, "
+             f"the serialize call copies). fmi2DeSerializeFMUstate checks the checksum and restores into a clone of the "
+             f"last simulation it built for the same parameters.\n")
+    b = rec.get("baseline")
+    if b:
+        br = b["rust"]
+        keys = [("FMI layer per step, micro (warm caches)", "micro_fmi_layer"),
+                ("fmi2DoStep with a negligible step", "micro_dostep_negligible"),
+                ("fmi2SetReal (6)", "micro_set_real"),
+                ("fmi2GetReal (24) + fmi2GetInteger (1)", "micro_get_real_int"),
+                ("(SetReal − inputs) in place, lockstep", "set_diff"),
+                ("(GetReal + GetInteger − reads) in place, lockstep", "get_diff"),
+                ("checkpoint: GetFMUstate + SerializedFMUstateSize + SerializeFMUstate", "micro_checkpoint"),
+                ("fmi2DeSerializeFMUstate", "micro_deserialize"),
+                ("FMU, median step (lockstep, with the physics)", "fmu_lockstep")]
+        rows = [[name, us(br[k]["median_us"], 2), us(r[k]["median_us"], 2)] for name, k in keys if k in br and k in r]
+        L.append(f"### The FMI layer before and after its per-step clean-up\n")
+        how = (f"run alternating with the current harness, the same rounds, pooled the same way (binary "
+               f"`{b.get('binary', '?')}`)" if b.get("interleaved") else "measured separately, not interleaved with this run")
+        L.append(f"Baseline: {b['label']}; {how}. Changed in `src/fmi/`: "
+                 "fmi2DoStep no longer runs the whole parameter set-up to read maxStep nor formats its `logSolver` summary "
+                 "when that category is off; inputs are applied from a per-port table made at instantiation (no "
+                 "allocation, no scan of all variables); value references are looked up in a dense per-type table "
+                 "instead of a hashed map; an FMU state keeps its encoding between fmi2SerializedFMUstateSize and "
+                 "fmi2SerializeFMUstate; fmi2DeSerializeFMUstate restores into a clone of the last simulation built for "
+                 "the same parameters instead of building the model again.\n")
+        L.append(table(["", "before", "after"], rows))
+        L.append("")
+        L.append("The baseline binary is the harness of this commit built against the old layer: `git checkout 21f087b -- "
+                 "src/fmi && cargo bench --bench fmu_step --no-run`, the executable it names copied to "
+                 "`target/perf/bin/fmu_step_baseline`, then `git checkout HEAD -- src/fmi`; `report/fmi_overhead.py "
+                 "--baseline-bin target/perf/bin/fmu_step_baseline --baseline-label TEXT` runs it in every chunk next to "
+                 "the current harness.\n")
+    L.append("Reproduce:\n")
+    L.append("```sh\n" + "\n".join(rec.get("commands", [])) + "\ncargo bench --bench fmu_step    # the harness alone, tables on stdout\n```\n")
+    return L
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--runs", required=True, help="folder with the *.jsonl records and meta.json")
@@ -372,7 +565,9 @@ def main():
         grows.append(["S3 at PyElastica's best error: ≥ 2,000× (aim 10,000×)",
                       f"{ratio:,.0f}× ({ft(pe['cpu_s'])} vs {ft(q['cpu_s'])})" if ratio else "not reached",
                       ("met" + (", aim reached" if ratio >= 1e4 else "") if ratio >= 2000 else "**not met**") if ratio else "**not met**"])
-    grows.append(["FMU cost per 1 ms step ≤ 20 µs; per Newton iteration ≤ 3× one banded LU", "not measured by this report", "pending (other parts of issue 6)"])
+    fmi = load_fmi(args.runs)
+    grows.append(fmi_goal(fmi))
+    grows.append(["Per Newton iteration ≤ 3× one banded LU", "not measured by this report", "pending (another part of issue 6)"])
     L.append(table(["goal", "measured", "status"], grows))
     L.append("")
 
@@ -512,6 +707,8 @@ def main():
     L.append("\nThe split into assembly, factorisation and solve is measured by the Rust benchmarks (`cargo bench`), not by this report.\n")
 
     # ----------------------------------------------------------------------------- reading
+    L.extend(fmi_section(fmi))
+
     L.append("## Reading\n")
     reading = []
     if "s3" in analysis and analysis["s3"]["u_ref"]:
@@ -588,12 +785,12 @@ def main():
              + ("a few minutes" if args.quick else "half an hour of CPU") + "):\n")
     L.append("```sh\nbash report/run.sh" + (" --quick" if args.quick else "") + "\n```\n")
     L.append("`report/run.sh` creates `.venv-report` (python3.11 -m venv), installs `report/requirements.txt` "
-             "(exudyn 1.13.6, pyelastica 1.0.0, numpy, matplotlib), builds `examples/sweep.rs` in release and runs "
+             "(exudyn 1.13.6, pyelastica 1.0.0, numpy, matplotlib, fmpy 0.3.32), builds `examples/sweep.rs` in release and runs "
              "`report/run.py`, which writes the cell lists and runs, one after the other:\n")
     steps = meta.get("steps", {})
     if steps:
         L.append("```sh\ncargo build --release --example sweep")
-        for k in ("quatbeam_s3", "quatbeam_s3r", "quatbeam_s1", "exudyn", "elastica"):
+        for k in ("quatbeam_s3", "quatbeam_s3r", "quatbeam_s1", "exudyn", "elastica", "fmi"):
             if k in steps:
                 L.append(f"{steps[k]['command']}    # {steps[k]['wall_s']:.0f} s wall")
         L.append(f".venv-report/bin/python report/make_report.py --runs {os.path.relpath(args.runs, ROOT)} --doc {os.path.relpath(args.doc, ROOT)} --img {os.path.relpath(args.img, ROOT)}"
@@ -619,8 +816,9 @@ def main():
     L.append("\nThe machine has 2 cores shared with other work; CPU times (not wall times) are reported, which load affects "
              "less, but cache and memory-bandwidth sharing still adds noise of the order of 10–30 %.\n")
     L.append("## Not covered here\n")
-    L.append("S2 (flying spaghetti), the FMI overhead (FMU through fmpy and a tight-loop harness) and the split of the cost per "
-             "iteration into assembly, factorisation and solve are parts of issue 6 that this report does not measure yet.\n")
+    L.append("S2 (flying spaghetti)" + ("" if fmi else ", the FMI overhead (FMU through fmpy and a tight-loop harness)")
+             + " and the split of the cost per iteration into assembly, factorisation and solve are parts of issue 6 that "
+             "this report does not measure yet.\n")
 
     with open(args.doc, "w") as f:
         f.write("\n".join(L))
