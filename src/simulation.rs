@@ -308,6 +308,11 @@ struct Workspace {
     /// Element-local residual and tangent.
     re: Vec<f64>,
     ke: Vec<f64>,
+    /// Impulses of the support reactions (sum of reaction x h) and the time they cover, over the
+    /// steps committed so far in the current `advance` call.
+    impulse: Vec<(Vec3, Vec3)>,
+    impulse_time: f64,
+    impulse_steps: usize,
 }
 
 /// A beam in time: model, state, loads and solver.
@@ -423,6 +428,9 @@ impl Simulation {
             roundoff: (0.0, 0.0),
             re: vec![0.0; ne_max],
             ke: vec![0.0; ne_max * ne_max],
+            impulse: vec![(Vec3::zeros(), Vec3::zeros()); model.support.len()],
+            impulse_time: 0.0,
+            impulse_steps: 0,
         };
         let drives = model.support.iter().map(|s| (*s == Some(SupportKind::Driven)).then(Drive::default)).collect();
         Ok(Simulation {
@@ -573,6 +581,7 @@ impl Simulation {
             return Ok(stats);
         }
         self.last_iterations = 0;
+        self.reset_impulses();
         // A duration that exceeds a multiple of max_step only by round-off (a host's t_k + H
         // carries the round-off of t_k: 2e-12 of H = 1 ms at t = 8 s) takes that many steps,
         // not one more: a surplus sub-step would change the discretisation mid-run.
@@ -593,7 +602,42 @@ impl Simulation {
         }
         self.time = t0 + duration;
         self.last_iterations = stats.iterations;
+        self.mean_reactions();
         Ok(stats)
+    }
+
+    fn reset_impulses(&mut self) {
+        let w = &mut self.work;
+        w.impulse.iter_mut().for_each(|x| *x = (Vec3::zeros(), Vec3::zeros()));
+        w.impulse_time = 0.0;
+        w.impulse_steps = 0;
+    }
+
+    /// Adds the reactions of the step of length h just committed to the impulses.
+    fn add_impulses(&mut self, h: f64) {
+        let w = &mut self.work;
+        for (acc, r) in w.impulse.iter_mut().zip(&self.reactions) {
+            if let Some((f, m)) = r {
+                acc.0 += f * h;
+                acc.1 += m * h;
+            }
+        }
+        w.impulse_time += h;
+        w.impulse_steps += 1;
+    }
+
+    /// After an advance of several internal steps: the reactions become their means over the
+    /// call (impulse / duration), what a host coupling through them needs (the momentum
+    /// exchanged over its communication step). One step: its reaction as it is, bit for bit.
+    fn mean_reactions(&mut self) {
+        let w = &self.work;
+        if w.impulse_steps > 1 && w.impulse_time > 0.0 {
+            for (r, acc) in self.reactions.iter_mut().zip(&w.impulse) {
+                if let Some(r) = r {
+                    *r = (acc.0 / w.impulse_time, acc.1 / w.impulse_time);
+                }
+            }
+        }
     }
 
     /// Static equilibrium under the loads at `t + duration`, reached from the last static
@@ -691,6 +735,7 @@ impl Simulation {
                 self.stepped = true;
                 self.last_step = h;
                 self.time = saved.2 + h;
+                self.add_impulses(h);
                 Ok(())
             }
             Err(e) => {
@@ -704,12 +749,14 @@ impl Simulation {
                 stats.halvings += 1;
                 let t_start = self.time;
                 let snapshot = (self.nodes.clone(), self.points.clone(), self.reactions.clone());
+                let impulses = (self.work.impulse.clone(), self.work.impulse_time, self.work.impulse_steps);
                 let r = self.step_robust(0.5 * h, depth + 1, stats).and_then(|_| self.step_robust(0.5 * h, depth + 1, stats));
                 if r.is_err() {
                     self.nodes = snapshot.0;
                     self.points = snapshot.1;
                     self.reactions = snapshot.2;
                     self.time = t_start;
+                    (self.work.impulse, self.work.impulse_time, self.work.impulse_steps) = impulses;
                 }
                 r
             }
@@ -1326,7 +1373,9 @@ impl Simulation {
         rot(&self.nodes[i].q) * self.nodes[i].alpha
     }
     /// Force and moment (about the node) that the beam exerts on the support at node i
-    /// (global; for the midpoint scheme the average over the last step). None if not supported.
+    /// (global): after `advance`, the mean over the call (impulse / duration; for one internal
+    /// step of the midpoint scheme that step's average force), after a static solve the static
+    /// reaction. None if not supported.
     pub fn support_reaction(&self, i: usize) -> Option<(Vec3, Vec3)> {
         self.reactions.get(i).copied().flatten()
     }

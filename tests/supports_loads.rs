@@ -127,3 +127,38 @@ fn spin_up_stays_bounded() {
     assert!(worst > 1e-3, "the spin-up must bend the beam");
     assert!(sim.max_quaternion_norm_error() <= 1e-12);
 }
+
+/// With several internal steps per `advance` call the reaction is the mean over the call
+/// (impulse / duration), the quantity a host coupling through reactions exchanges (issue 5's
+/// chain). Oracle: the same steps taken one call each, their reactions averaged; and the
+/// discrete balance of linear momentum over the call, mean reaction = mean load - dP/dt.
+#[test]
+fn reaction_after_several_internal_steps_is_the_mean_over_the_call() {
+    let model = BeamModel::build(&scenes::s3(4, 2, NodePlacement::Equispaced)).unwrap();
+    let tip = model.last_node();
+    let mut sim = Simulation::new(model, SolverSettings::default()).unwrap();
+    let id = sim.add_point_load(tip, false);
+    let f = Vec3::from(scenes::S3_FORCE);
+    sim.set_load(id, f, Vec3::zeros());
+    sim.advance(0.01, 1e-3).unwrap();
+    let mut one_by_one = sim.clone();
+    let p0 = sim.linear_momentum();
+    let stats = sim.advance(4e-3, 1e-3).unwrap();
+    assert_eq!(stats.steps, 4);
+    let (mean_f, mean_m) = sim.support_reaction(0).unwrap();
+    let (mut sum_f, mut sum_m) = (Vec3::zeros(), Vec3::zeros());
+    for _ in 0..4 {
+        one_by_one.advance(1e-3, 1e-3).unwrap();
+        let (rf, rm) = one_by_one.support_reaction(0).unwrap();
+        sum_f += rf;
+        sum_m += rm;
+    }
+    let (last_f, _) = one_by_one.support_reaction(0).unwrap();
+    assert!((mean_f - sum_f / 4.0).norm() <= 1e-12 * f.norm(), "{mean_f} vs {}", sum_f / 4.0);
+    assert!((mean_m - sum_m / 4.0).norm() <= 1e-12 * f.norm());
+    // the mean is not the last step's reaction (the rod rings under the step load)
+    assert!((mean_f - last_f).norm() > 1e-3 * f.norm());
+    let dp = (sim.linear_momentum() - p0) / 4e-3;
+    println!("mean reaction {mean_f}, load - dP/dt {}", f - dp);
+    assert!((mean_f - (f - dp)).norm() <= 1e-6 * f.norm(), "{mean_f} vs {}", f - dp);
+}
