@@ -25,7 +25,7 @@ from fmpy.logging import addLoggerProxy
 
 STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
 
-__all__ = ["FMICallException", "STATUS", "Slave", "Unpacked", "unpack", "digest"]
+__all__ = ["FMICallException", "STATUS", "Slave", "Unpacked", "unpack", "digest", "logging_callbacks", "forget"]
 
 
 @dataclass(frozen=True)
@@ -64,22 +64,39 @@ def unpack(fmu, data: bytes | None = None) -> Unpacked:
 
 # fmpy's logger proxy (fmpy.logging.addLoggerProxy, which formats the variadic message in C)
 # keeps one process-wide pointer to a Python logger: the last one registered, used for the
-# messages of every instance. A logger per Slave would send A's messages to the Slave made last,
-# and leave that pointer dangling (a crash at the next message) once that Slave is collected.
-# So every Slave registers the same logger, alive for the whole process, which routes each
-# message through componentEnvironment (a per-Slave number) to its Slave.
-_SLAVES: dict[int, "weakref.ref[Slave]"] = {}
-_SLAVE_IDS = itertools.count(1)
+# messages of every instance. A logger per instance would send A's messages to the instance made
+# last, and leave that pointer dangling (a crash at the next message) once it is collected. So
+# every instance registers the same logger, alive for the whole process, which routes each
+# message through componentEnvironment (a per-instance number) to its owner.
+_OWNERS: dict[int, weakref.ref] = {}
+_OWNER_IDS = itertools.count(1)
 
 
 def _route(env, name, status, category, message):
-    ref = _SLAVES.get(env or 0)
-    slave = ref() if ref is not None else None
-    if slave is not None:
-        slave._record(status, category, message)
+    ref = _OWNERS.get(env or 0)
+    owner = ref() if ref is not None else None
+    if owner is not None:
+        owner._record(status, category, message)
 
 
 _LOGGER = fmi2CallbackLoggerTYPE(_route)
+
+
+def logging_callbacks(owner) -> tuple[fmi2CallbackFunctions, int]:
+    """fmi2CallbackFunctions whose log messages reach `owner._record(status, category,
+    message)` (status an int, category and message bytes), and the routing id to pass to
+    `forget` once the instance is freed. `owner` is held weakly."""
+    ident = next(_OWNER_IDS)
+    _OWNERS[ident] = weakref.ref(owner)
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = _LOGGER
+    callbacks.componentEnvironment = ident
+    addLoggerProxy(ctypes.byref(callbacks))
+    return callbacks, ident
+
+
+def forget(ident: int) -> None:
+    _OWNERS.pop(ident, None)
 
 
 class Slave:
@@ -96,12 +113,7 @@ class Slave:
         self.log: list[tuple[str, str, str]] = []
         self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=self.unpacked.unzipdir,
                              modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
-        self._id = next(_SLAVE_IDS)
-        _SLAVES[self._id] = weakref.ref(self)
-        self._callbacks = fmi2CallbackFunctions()
-        self._callbacks.logger = _LOGGER
-        self._callbacks.componentEnvironment = self._id
-        addLoggerProxy(ctypes.byref(self._callbacks))
+        self._callbacks, self._id = logging_callbacks(self)
         self.fmu.instantiate(callbacks=self._callbacks, loggingOn=logging_on)
         self.time = 0.0
 
@@ -189,7 +201,7 @@ class Slave:
             self.fmu.freeInstance()
         except Exception:
             pass
-        _SLAVES.pop(self._id, None)
+        forget(self._id)
 
 
 def _as_bool(x) -> bool:

@@ -7,14 +7,20 @@ import ctypes
 import os
 import pathlib
 import subprocess
+import sys
 import tempfile
 
 import numpy as np
 import pytest
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+from fmpy.fmi2 import FMU2Slave
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+from quatbeam_study.fmi import logging_callbacks  # noqa: E402
+
 STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
 INPUTS = ["tip.force.x", "tip.force.y", "tip.force.z", "tip.moment.x", "tip.moment.y", "tip.moment.z"]
 S3_FORCE = (0.0, 30.0, -80.0)
@@ -57,13 +63,6 @@ def vr(md):
     return {v.name: v.valueReference for v in md.modelVariables}
 
 
-#: fmpy's logger proxy (fmpy/logging) keeps the *last* Python logger given to addLoggerProxy in a
-#: process-wide pointer and sends every proxied message there, also those of instances made later
-#: with fmpy's default callbacks (simulate_fmu). A logger freed with its Instance would leave that
-#: pointer dangling (a segfault at the next FMU log message): keep every one alive.
-_LOGGERS = []
-
-
 class Instance:
     """An FMU2Slave whose log messages are kept in `.log` as (status, category, message)."""
 
@@ -73,14 +72,10 @@ class Instance:
         self.log = []
         self.fmu = FMU2Slave(guid=guid or md.guid, unzipDirectory=unzipdir,
                              modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
-        self._logger = fmi2CallbackLoggerTYPE(self._record)
-        _LOGGERS.append(self._logger)  # never freed: see _LOGGERS
-        self.callbacks = fmi2CallbackFunctions()
-        self.callbacks.logger = self._logger
-        from fmpy.logging import addLoggerProxy  # formats the variadic message in C
-        addLoggerProxy(ctypes.byref(self.callbacks))
+        # one process-wide logger routed by componentEnvironment (quatbeam_study.fmi)
+        self.callbacks, self._log_id = logging_callbacks(self)
 
-    def _record(self, env, name, status, category, message):
+    def _record(self, status, category, message):
         self.log.append((STATUS[status], category.decode(), message.decode()))
 
     def instantiate(self):

@@ -7,13 +7,19 @@ import ctypes
 import os
 import pathlib
 import subprocess
+import sys
 import tempfile
 
 import numpy as np
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+from fmpy.fmi2 import FMU2Slave
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+from quatbeam_study.fmi import logging_callbacks  # noqa: E402
+
 STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
 SCENES = ["bend-45", "cantilever", "driven-cantilever", "flying-spaghetti", "right-angle", "spin-up", "tumbling"]
 _built = set()
@@ -64,13 +70,6 @@ class Unzipped:
         return [v.name for v in self.md.modelVariables if v.causality == causality]
 
 
-#: fmpy's logger proxy (fmpy/logging) keeps the *last* Python logger given to addLoggerProxy in a
-#: process-wide pointer and sends every proxied message there, also those of instances made later
-#: with fmpy's default callbacks (simulate_fmu). A logger freed with its Instance would leave that
-#: pointer dangling (a segfault at the next FMU log message): keep every one alive.
-_LOGGERS = []
-
-
 class Instance:
     """An FMU2Slave whose log messages are kept in `.log` as (status, category, message)."""
 
@@ -79,14 +78,10 @@ class Instance:
         self.log = []
         self.fmu = FMU2Slave(guid=guid or u.md.guid, unzipDirectory=u.dir,
                              modelIdentifier=u.md.coSimulation.modelIdentifier, instanceName=name)
-        self._logger = fmi2CallbackLoggerTYPE(self._record)
-        _LOGGERS.append(self._logger)  # never freed: see _LOGGERS
-        self.callbacks = fmi2CallbackFunctions()
-        self.callbacks.logger = self._logger
-        from fmpy.logging import addLoggerProxy  # formats the variadic message in C
-        addLoggerProxy(ctypes.byref(self.callbacks))
+        # one process-wide logger routed by componentEnvironment (quatbeam_study.fmi)
+        self.callbacks, self._log_id = logging_callbacks(self)
 
-    def _record(self, env, name, status, category, message):
+    def _record(self, status, category, message):
         self.log.append((STATUS[status], category.decode(), message.decode()))
 
     def instantiate(self):
