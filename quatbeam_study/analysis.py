@@ -104,14 +104,18 @@ def first_frequency_timoshenko(L: float, EI: float, rhoA: float, GA: float, rhoI
         return (2 + (b ** 2 * (r2 - s2) ** 2 + 2) * math.cosh(b * a) * math.cos(b * c)
                 - b * (r2 + s2) / math.sqrt(1 - b ** 2 * r2 * s2) * math.sinh(b * a) * math.sin(b * c))
 
-    lo, hi = 0.5, EB_LAMBDA1 ** 2 * (1 + 1e-9)
+    b = bisect(f, 0.5, EB_LAMBDA1 ** 2 * (1 + 1e-9))
+    return b / (2 * math.pi) * math.sqrt(EI / (rhoA * L ** 4))
+
+
+def bisect(f, lo: float, hi: float, steps: int = 200) -> float:
+    """The root of f in [lo, hi] (f changes sign there) by bisection to round-off."""
     flo = f(lo)
-    for _ in range(200):
+    for _ in range(steps):
         mid = 0.5 * (lo + hi)
         fm = f(mid)
         if (fm > 0) == (flo > 0):
             lo, flo = mid, fm
         else:
             hi = mid
-    b = 0.5 * (lo + hi)
-    return b / (2 * math.pi) * math.sqrt(EI / (rhoA * L ** 4))
+    return 0.5 * (lo + hi)

@@ -28,6 +28,7 @@ ROOT = HERE.parents[1]
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
+from quatbeam_study.analysis import bisect  # noqa: E402
 from quatbeam_study.fmi import Slave, unpack  # noqa: E402
 
 AXES = "xyz"
@@ -276,15 +277,7 @@ def eb_tip_mass_lambda(mu: float, k_ratio: float = math.inf) -> float:
     # the root is below the bare cantilever's 1.875 and below the spring-mass pole
     if math.isfinite(k_ratio) and mu > 0:
         hi = min(hi, (k_ratio / mu) ** 0.25 * (1 - 1e-12))
-    flo = f(lo)
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        fm = f(mid)
-        if (fm > 0) == (flo > 0):
-            lo, flo = mid, fm
-        else:
-            hi = mid
-    return 0.5 * (lo + hi)
+    return bisect(f, lo, hi)
 
 
 def eb_frequency(EI: float, rhoA: float, L: float, lam: float) -> float:
