@@ -1,11 +1,14 @@
-//! Work-precision sweep of quatbeam on the benchmark scenes S3 (step load), S3r (smooth ramp)
-//! and S1 (right-angle cantilever), SCENES.md. Used by `report/run.sh`.
+//! Work-precision sweep of quatbeam on the benchmark scenes S3 (step load), S3r (smooth ramp),
+//! S1 (right-angle cantilever) and S2 (flying spaghetti), SCENES.md. Used by `report/run.sh`.
 //!
 //! ```text
 //! cargo run --release --example sweep -- [OPTIONS] [CELL ...]  > runs.jsonl
 //! CELL   scene=s3,el=8,order=2,h=1e-3[,scheme=mid|bg:BETA:GAMMA][,placement=equi|gl]
-//!        [,tol=1e-8][,t_end=1][,repeats=5]
+//!        [,tol=1e-8][,t_end=1][,repeats=5][,qp=N][,inertia=zz|simo]
 //! ```
+//! `qp`: Gauss points per element (default: the library's rule, reduced integration with
+//! `order` points); `inertia` (S2 only): rhoJ = diag(10,10,10) of Zupan & Zupan (`zz`, default)
+//! or diag(20,10,10) of Simo & Vu-Quoc (`simo`).
 //! Without CELL arguments the cells are read from standard input, one flat JSON object per
 //! line (or a JSON array of such objects), with the same keys, e.g.
 //! `{"scene":"s1","el":8,"order":3,"h":0.05}`.
@@ -21,14 +24,19 @@
 //! repeat times, internal steps, Newton iterations, step halvings, the number of unknowns, and
 //! the trajectories at the fixed output times: S3/S3r the tip (last node) every 1e-3 s from 0
 //! to `t_end` (default 1 s); S1 the free end (last node) and the elbow every 0.1 from 0 to
-//! `t_end` (default 30). With an internal step h no larger than the output interval and
+//! `t_end` (default 30); S2 end A (node 0, where the loads act) and end B (last node) every 0.1
+//! from 0 to `t_end` (default 30), and the total energy (kinetic + strain) at the output times
+//! that are step states (`energy_t`, `energy`; at every step end instead if h does not divide
+//! the output interval; its evaluation is excluded from `cpu_s`). With an internal step h no larger than the output interval and
 //! dividing it, outputs are states of the solver; otherwise they are cubic Hermite
 //! interpolants of the step states (position and velocity).
 //!
 //! Loads: S3 the constant force (0, 30, -80) N from t = 0 (a step, with the consistent initial
 //! acceleration); S3r F (1 - cos(pi t / 0.1)) / 2 for t < 0.1 s, then F, linear over every
 //! internal step between its end values; S1 the elbow force F_z of `scenes::s1_force`,
-//! piecewise linear with breaks at t = 1 and 2 (exact for steps dividing 1).
+//! piecewise linear with breaks at t = 1 and 2 (exact for steps dividing 1); S2 the dead force
+//! (p/10, 0, 0) and moment (0, p, p/2) at end A with p of `scenes::s2_p`, piecewise linear with
+//! breaks at t = 2.5 and 5 (exact for steps dividing 2.5), linear over every internal step.
 
 use quatbeam::math::Vec3;
 use quatbeam::model::{BeamModel, NodeRef};
@@ -173,6 +181,7 @@ enum Scene {
     S3,
     S3r,
     S1,
+    S2,
 }
 
 impl Scene {
@@ -181,17 +190,18 @@ impl Scene {
             Scene::S3 => "s3",
             Scene::S3r => "s3r",
             Scene::S1 => "s1",
+            Scene::S2 => "s2",
         }
     }
     fn output_dt(self) -> f64 {
         match self {
-            Scene::S1 => 0.1,
+            Scene::S1 | Scene::S2 => 0.1,
             _ => 1e-3,
         }
     }
     fn default_t_end(self) -> f64 {
         match self {
-            Scene::S1 => 30.0,
+            Scene::S1 | Scene::S2 => 30.0,
             _ => 1.0,
         }
     }
@@ -210,6 +220,10 @@ struct Cell {
     t_end: f64,
     repeats: usize,
     tag: String,
+    /// Gauss points per element; None: the library's default (reduced, `order` points).
+    quadrature_points: Option<usize>,
+    /// S2: Simo & Vu-Quoc's rhoJ = diag(20, 10, 10) instead of Zupan & Zupan's diag(10, 10, 10).
+    simo_inertia: bool,
 }
 
 fn cell_from_map(m: &BTreeMap<String, Val>, defaults: &Defaults) -> Result<Cell, String> {
@@ -232,7 +246,8 @@ fn cell_from_map(m: &BTreeMap<String, Val>, defaults: &Defaults) -> Result<Cell,
         Some("s3") | Some("S3") => Scene::S3,
         Some("s3r") | Some("S3r") | Some("S3R") => Scene::S3r,
         Some("s1") | Some("S1") => Scene::S1,
-        other => return Err(format!("scene must be s3, s3r or s1, got {other:?}")),
+        Some("s2") | Some("S2") => Scene::S2,
+        other => return Err(format!("scene must be s3, s3r, s1 or s2, got {other:?}")),
     };
     let elements = num("el")?.or(num("elements")?).ok_or("el (elements; per leg for S1) is required")? as usize;
     let order = num("order")?.unwrap_or(2.0) as usize;
@@ -251,7 +266,16 @@ fn cell_from_map(m: &BTreeMap<String, Val>, defaults: &Defaults) -> Result<Cell,
         return Err(format!("unusable cell {m:?}"));
     }
     let tag = text("tag").unwrap_or_else(|| defaults.tag.clone());
-    Ok(Cell { scene, elements, order, h, scheme, scheme_name, placement, tolerance, t_end, repeats, tag })
+    let quadrature_points = num("qp")?.map(|x| x as usize);
+    if quadrature_points.is_some_and(|q| !(1..=10).contains(&q)) {
+        return Err(format!("qp must be in 1..=10: {m:?}"));
+    }
+    let simo_inertia = match text("inertia").as_deref() {
+        None | Some("zz") | Some("zupan") => false,
+        Some("simo") if scene == Scene::S2 => true,
+        Some(i) => return Err(format!("inertia must be zz or simo (S2 only), got {i}")),
+    };
+    Ok(Cell { scene, elements, order, h, scheme, scheme_name, placement, tolerance, t_end, repeats, tag, quadrature_points, simo_inertia })
 }
 
 fn parse_scheme(s: &str) -> Result<Scheme, String> {
@@ -273,7 +297,7 @@ fn cell_arg(a: &str) -> Result<BTreeMap<String, Val>, String> {
     for kv in a.split(',').filter(|s| !s.is_empty()) {
         let (k, v) = kv.split_once('=').ok_or_else(|| format!("cell entry '{kv}' is not key=value"))?;
         let val = match v.parse::<f64>() {
-            Ok(x) if k != "scheme" && k != "scene" => Val::Num(x),
+            Ok(x) if k != "scheme" && k != "scene" && k != "inertia" => Val::Num(x),
             _ => Val::Str(v.to_string()),
         };
         m.insert(k.to_string(), val);
@@ -295,17 +319,21 @@ fn thread_cpu_seconds() -> f64 {
 struct Prepared {
     sim: Simulation,
     load: usize,
-    /// Nodes recorded: the tip (last node), and for S1 the elbow.
+    /// Nodes recorded: the tip (last node), and for S1 the elbow; S2 end A (node 0) and end B.
     nodes: Vec<usize>,
     ndof: usize,
     total_length: f64,
 }
 
 fn prepare(c: &Cell) -> Result<Prepared, String> {
-    let spec = match c.scene {
+    let mut spec = match c.scene {
         Scene::S3 | Scene::S3r => scenes::s3(c.elements, c.order, c.placement),
         Scene::S1 => scenes::s1(c.elements, c.order, c.placement),
+        Scene::S2 => scenes::s2(c.elements, c.order, c.placement, c.simo_inertia),
     };
+    if c.quadrature_points.is_some() {
+        spec.discretisation.quadrature_points = c.quadrature_points;
+    }
     let model = BeamModel::build(&spec).map_err(|e| e.to_string())?;
     let tip = model.last_node();
     let total_length = model.total_length();
@@ -314,23 +342,29 @@ fn prepare(c: &Cell) -> Result<Prepared, String> {
             let elbow = model.node(NodeRef::SegmentEnd(0)).map_err(|e| e.to_string())?;
             (vec![tip, elbow], elbow)
         }
+        // end A (node 0) carries the loads; end B is the last node
+        Scene::S2 => (vec![0, tip], 0),
         _ => (vec![tip], tip),
     };
-    // free nodes times 6 (the root is clamped)
-    let ndof = 6 * (model.node_count() - 1);
+    // free nodes times 6 (the root is clamped; S2 is completely free)
+    let ndof = 6 * (model.node_count() - if c.scene == Scene::S2 { 0 } else { 1 });
     let settings = SolverSettings { scheme: c.scheme, tolerance: c.tolerance, ..Default::default() };
     let mut sim = Simulation::new(model, settings).map_err(|e| e.to_string())?;
     let load = sim.add_point_load(load_node, false);
     Ok(Prepared { sim, load, nodes, ndof, total_length })
 }
 
-/// Load value at t (the force vector).
-fn load_at(scene: Scene, t: f64) -> Vec3 {
+/// Load value at t: force and moment (global, dead).
+fn load_at(scene: Scene, t: f64) -> (Vec3, Vec3) {
     let f = Vec3::new(scenes::S3_FORCE[0], scenes::S3_FORCE[1], scenes::S3_FORCE[2]);
     match scene {
-        Scene::S3 => f,
-        Scene::S3r => f * scenes::s3r_ramp(t).0,
-        Scene::S1 => Vec3::new(0.0, 0.0, scenes::s1_force(t).0),
+        Scene::S3 => (f, Vec3::zeros()),
+        Scene::S3r => (f * scenes::s3r_ramp(t).0, Vec3::zeros()),
+        Scene::S1 => (Vec3::new(0.0, 0.0, scenes::s1_force(t).0), Vec3::zeros()),
+        Scene::S2 => {
+            let p = scenes::s2_p(t).0;
+            (Vec3::new(p / 10.0, 0.0, 0.0), Vec3::new(0.0, p, p / 2.0))
+        }
     }
 }
 
@@ -345,6 +379,9 @@ struct RunResult {
     max_iterations_per_step: usize,
     /// per recorded node: positions at the output times (up to the failure)
     traj: Vec<Vec<[f64; 3]>>,
+    /// S2: (t, kinetic + strain energy) at the output times that are step states, or at every
+    /// step end if h does not divide the output interval
+    energy: Vec<(f64, f64)>,
 }
 
 fn hermite(t0: f64, r0: Vec3, v0: Vec3, t1: f64, r1: Vec3, v1: Vec3, t: f64) -> Vec3 {
@@ -371,15 +408,24 @@ fn run_once(c: &Cell, p: &Prepared) -> RunResult {
     let (mut steps, mut iterations, mut halvings, mut max_it) = (0, 0, 0, 0);
     let mut failure = None;
     let mut fail_time = None;
+    let with_energy = c.scene == Scene::S2;
+    let mut energy = Vec::new();
 
     let t_start = thread_cpu_seconds();
-    let f0 = load_at(c.scene, 0.0);
-    sim.set_load(p.load, f0, Vec3::zeros());
+    let (f0, m0) = load_at(c.scene, 0.0);
+    sim.set_load(p.load, f0, m0);
     let init = sim.initialize();
     for (k, &n) in p.nodes.iter().enumerate() {
         let r = sim.node_position(n);
         traj[k].push([r.x, r.y, r.z]);
         prev.push((r, sim.node_velocity(n)));
+    }
+    // the energy diagnostic is not part of the solve: its evaluation is taken out of the CPU time
+    let mut excluded = 0.0;
+    if with_energy {
+        let c0 = thread_cpu_seconds();
+        energy.push((0.0, sim.kinetic_energy() + sim.strain_energy()));
+        excluded += thread_cpu_seconds() - c0;
     }
     if let Err(e) = init {
         failure = Some(format!("initialisation: {e}"));
@@ -390,9 +436,9 @@ fn run_once(c: &Cell, p: &Prepared) -> RunResult {
             let t1 = if s + 1 == n_steps { c.t_end } else { (s + 1) as f64 * c.h };
             let h = t1 - t;
             if c.scene != Scene::S3 {
-                let (fa, fb) = (load_at(c.scene, t), load_at(c.scene, t1));
-                sim.set_load(p.load, fa, Vec3::zeros());
-                sim.set_load_rate(p.load, (fb - fa) / h, Vec3::zeros());
+                let ((fa, ma), (fb, mb)) = (load_at(c.scene, t), load_at(c.scene, t1));
+                sim.set_load(p.load, fa, ma);
+                sim.set_load_rate(p.load, (fb - fa) / h, (mb - ma) / h);
             }
             match sim.advance(h, h) {
                 Ok(st) => {
@@ -416,10 +462,20 @@ fn run_once(c: &Cell, p: &Prepared) -> RunResult {
                             let r = sim.node_position(n);
                             traj[k].push([r.x, r.y, r.z]);
                         }
+                        if with_energy {
+                            let c0 = thread_cpu_seconds();
+                            energy.push((t1, sim.kinetic_energy() + sim.strain_energy()));
+                            excluded += thread_cpu_seconds() - c0;
+                        }
                         next_out += 1;
                     }
                 }
                 None => {
+                    if with_energy {
+                        let c0 = thread_cpu_seconds();
+                        energy.push((t1, sim.kinetic_energy() + sim.strain_energy()));
+                        excluded += thread_cpu_seconds() - c0;
+                    }
                     let cur: Vec<(Vec3, Vec3)> = p.nodes.iter().map(|&n| (sim.node_position(n), sim.node_velocity(n))).collect();
                     while next_out <= n_out && (next_out as f64 * dt_out) <= t1 + 1e-9 * dt_out {
                         let to = next_out as f64 * dt_out;
@@ -435,9 +491,9 @@ fn run_once(c: &Cell, p: &Prepared) -> RunResult {
             t = t1;
         }
     }
-    let cpu = thread_cpu_seconds() - t_start;
+    let cpu = thread_cpu_seconds() - t_start - excluded;
     let ok = failure.is_none();
-    RunResult { cpu, ok, failure, fail_time, steps, iterations, halvings, max_iterations_per_step: max_it, traj }
+    RunResult { cpu, ok, failure, fail_time, steps, iterations, halvings, max_iterations_per_step: max_it, traj, energy }
 }
 
 fn json_str(s: &str) -> String {
@@ -481,7 +537,7 @@ fn run_cell(c: &Cell, d: &Defaults) -> String {
     };
     let _ = write!(
         o,
-        "{{\"code\":\"quatbeam\",\"tag\":{},\"scene\":\"{}\",\"elements\":{},\"order\":{},\"h\":{},\"scheme\":{},\"placement\":\"{placement}\",\"tol\":{},\"t_end\":{},\"output_dt\":{}",
+        "{{\"code\":\"quatbeam\",\"tag\":{},\"scene\":\"{}\",\"elements\":{},\"order\":{},\"h\":{},\"scheme\":{},\"placement\":\"{placement}\",\"tol\":{},\"t_end\":{},\"output_dt\":{},\"qp\":{}",
         json_str(&c.tag),
         c.scene.name(),
         c.elements,
@@ -490,8 +546,12 @@ fn run_cell(c: &Cell, d: &Defaults) -> String {
         json_str(&c.scheme_name),
         json_num(c.tolerance),
         json_num(c.t_end),
-        json_num(c.scene.output_dt())
+        json_num(c.scene.output_dt()),
+        c.quadrature_points.map(|q| q.to_string()).unwrap_or("null".into())
     );
+    if c.scene == Scene::S2 {
+        let _ = write!(o, ",\"inertia\":\"{}\"", if c.simo_inertia { "simo" } else { "zz" });
+    }
     let p = match prepare(c) {
         Ok(p) => p,
         Err(e) => {
@@ -528,7 +588,11 @@ fn run_cell(c: &Cell, d: &Defaults) -> String {
         p.ndof,
         json_num(p.total_length)
     );
-    let names: &[&str] = if c.scene == Scene::S1 { &["tip", "elbow"] } else { &["tip"] };
+    let names: &[&str] = match c.scene {
+        Scene::S1 => &["tip", "elbow"],
+        Scene::S2 => &["end_a", "end_b"],
+        _ => &["tip"],
+    };
     for (k, name) in names.iter().enumerate() {
         let _ = write!(o, ",\"{name}\":[");
         for (i, r) in r.traj[k].iter().enumerate() {
@@ -538,6 +602,11 @@ fn run_cell(c: &Cell, d: &Defaults) -> String {
             let _ = write!(o, "[{:.12e},{:.12e},{:.12e}]", r[0], r[1], r[2]);
         }
         o.push(']');
+    }
+    if c.scene == Scene::S2 {
+        let ts: Vec<String> = r.energy.iter().map(|(t, _)| format!("{t:.12e}")).collect();
+        let es: Vec<String> = r.energy.iter().map(|(_, e)| format!("{e:.15e}")).collect();
+        let _ = write!(o, ",\"energy_t\":[{}],\"energy\":[{}]", ts.join(","), es.join(","));
     }
     o.push('}');
     o
