@@ -4,7 +4,9 @@
     .venv-report/bin/python report/run.py [--quick] [--only quatbeam,exudyn,elastica,fmi] [--report-only]
 
 Full run: raw records in target/perf/*.jsonl (+ fmi_overhead.json), docs/performance.md and docs/img/perf_*.png.
---quick: a reduced sweep on a short horizon (S3/S3r to 0.05 s, S1 to t = 3) with cheaper
+--scenes s2 (with --only quatbeam): run only these quatbeam sweeps; the other records in the
+output folder are kept, and the report is remade from all of them.
+--quick: a reduced sweep on a short horizon (S3/S3r to 0.05 s, S1 to t = 3, S2 to t = 6) with cheaper
 references, written to target/perf-quick/ (its performance.md and img/ included); minutes.
 """
 
@@ -36,6 +38,9 @@ def grid(scene, orders_elements_steps, scheme="mid", tag="sweep", **extra):
     return cells
 
 
+SCENES = ("s3", "s3r", "s1", "s2")
+
+
 def quatbeam_cells(quick):
     c = []
     if quick:
@@ -51,6 +56,11 @@ def quatbeam_cells(quick):
               dict(scene="s1", el=10, order=3, h=0.02, tag="refcheck-step"),
               dict(scene="s1", el=5, order=3, h=0.01, tag="refcheck-mesh")]
         c += grid("s1", [(2, [4], [0.1, 0.05]), (3, [2], [0.1])])
+        c += [dict(scene="s2", el=4, order=4, h=0.0125, tol=1e-10, tag="reference"),
+              dict(scene="s2", el=4, order=4, h=0.025, tol=1e-10, tag="refcheck-step"),
+              dict(scene="s2", el=2, order=4, h=0.0125, tol=1e-10, tag="refcheck-mesh")]
+        c += grid("s2", [(2, [2], [0.1]), (3, [2], [0.1, 0.05])])
+        c.append(dict(scene="s2", el=2, order=3, h=0.1, qp=4, tag="published"))
         return c
     # --- S3, step load. The step excites bending modes far above the first, so the time
     # error of every scheme converges slowly (pre-asymptotic, about first order in h for the
@@ -93,6 +103,30 @@ def quatbeam_cells(quick):
         (4, [1, 2, 4], [0.25, 0.2, 0.1, 0.05, 0.025, 0.0125]),
     ])
     c += grid("s1", [(2, [2, 4], [0.2, 0.1]), (3, [2], [0.2, 0.1])], tol=1e-6)
+    # --- S2, flying spaghetti (free flight to t = 30). A convergence check (4 el x order 4 at
+    # h = 7.8e-4 against 8 el x order 4) showed: the step error dominates (second order: the
+    # trajectory error over 30 s is 1.5e-4 at h = 3.1e-3, 3.1e-5 at 1.6e-3 on 4 x 4); the mesh
+    # error of 4 x 4 is 6e-5 and falls about 28x per halving of the element size; the Newton
+    # tolerance 1e-8 alone moves the trajectory by 5e-6 at h = 7.8e-4 (so 1e-10 for the
+    # reference family). Reference: 8 el x order 4 at h = 2.5 / 6400, tolerance 1e-10 (~20 s).
+    c.append(dict(scene="s2", el=8, order=4, h=3.90625e-4, tol=1e-10, tag="reference"))
+    c += [dict(scene="s2", el=8, order=4, h=h, tol=1e-10, tag="refcheck-step") for h in (7.8125e-4, 1.5625e-3, 3.125e-3)]
+    c.append(dict(scene="s2", el=4, order=4, h=3.90625e-4, tol=1e-10, tag="refcheck-mesh"))
+    # the grid: library default quadrature (reduced, `order` points per element); every step
+    # divides 2.5 (the load breaks) except 0.2, which divides neither 2.5 nor the output interval
+    c += grid("s2", [
+        (2, [1, 2, 4, 8], [0.2, 0.1, 0.05, 0.025, 0.0125]),
+        (3, [1, 2, 4, 8], [0.2, 0.1, 0.05, 0.025, 0.0125, 6.25e-3]),
+        (4, [1, 2, 4, 8], [0.2, 0.1, 0.05, 0.025, 0.0125, 6.25e-3]),
+        (4, [2, 4], [3.125e-3]),
+    ])
+    # as published (Zupan & Zupan): 2 elements of order 3 with 4 Gauss points each
+    c += grid("s2", [(3, [2], [0.2, 0.1, 0.05, 0.025, 0.0125])], tag="published", qp=4)
+    # non-dissipative and dissipative beta-gamma (Newmark) on the published set-up (a free beam
+    # needs full integration for its initial acceleration)
+    c += grid("s2", [(3, [2], [0.1, 0.05])], scheme="bg:0.5:0.5", qp=4)
+    c += grid("s2", [(3, [2], [0.1])], scheme="bg:0.6:0.6", qp=4)
+    c += grid("s2", [(3, [2], [0.1, 0.05]), (4, [4], [0.05, 0.025])], tol=1e-6)
     return c
 
 
@@ -170,6 +204,8 @@ def main():
     ap.add_argument("--only", default="quatbeam,exudyn,elastica,fmi",
                     help="which codes to run (comma list; fmi = the FMI overhead, report/fmi_overhead.py)")
     ap.add_argument("--report-only", action="store_true", help="remake the report from the existing records")
+    ap.add_argument("--scenes", default=",".join(SCENES),
+                    help="which quatbeam sweeps to run (comma list of s3,s3r,s1,s2); the records of the others are kept")
     ap.add_argument("--out-dir", default=None)
     ap.add_argument("--doc", default=None, help="where performance.md goes")
     ap.add_argument("--img", default=None, help="where the PNG plots go")
@@ -184,7 +220,7 @@ def main():
     os.makedirs(out, exist_ok=True)
     py = sys.executable
     quick = ["--quick"] if args.quick else []
-    t_end = {"s3": 0.05, "s3r": 0.05, "s1": 3.0} if args.quick else {}
+    t_end = {"s3": 0.05, "s3r": 0.05, "s1": 3.0, "s2": 6.0} if args.quick else {}
     log = []
     meta_path = os.path.join(out, "meta.json")
     only = set(args.only.split(","))
@@ -217,7 +253,11 @@ def main():
             shutil.copy2(built, sweep)
             meta["quatbeam_build"] = dict(git=meta["git"], src_sha256=src_hash(), built=datetime.datetime.now().astimezone().isoformat(timespec="seconds"))
             cells = quatbeam_cells(args.quick)
-            for scene in ("s3", "s3r", "s1"):
+            run_scenes = [s for s in args.scenes.split(",") if s]
+            unknown = set(run_scenes) - set(SCENES)
+            if unknown:
+                raise SystemExit(f"--scenes: unknown {sorted(unknown)} (known: {', '.join(SCENES)})")
+            for scene in [s for s in SCENES if s in run_scenes]:
                 path = os.path.join(out, f"cells_quatbeam_{scene}.jsonl")
                 with open(path, "w") as f:
                     for cell in cells:
@@ -231,7 +271,8 @@ def main():
                 with open(path) as fin, open(res, "w") as fout:
                     sh([sweep, "--tag", "sweep"], log, stdin=fin, stdout=fout)
                 meta["steps"][f"quatbeam_{scene}"] = dict(command=f"{os.path.relpath(sweep, ROOT)} < {os.path.relpath(path, ROOT)} > {os.path.relpath(res, ROOT)}",
-                                                          wall_s=time.time() - t0)
+                                                          wall_s=time.time() - t0, build=meta["quatbeam_build"],
+                                                          started=datetime.datetime.fromtimestamp(t0).astimezone().isoformat(timespec="seconds"))
         if "exudyn" in only:
             path = os.path.join(out, "cells_exudyn.jsonl")
             with open(path, "w") as f:
@@ -276,12 +317,22 @@ def main():
         meta["finished"] = datetime.datetime.now().astimezone().isoformat(timespec="seconds")
         meta["load_end"] = os.getloadavg()
         old = {}
-        if os.path.exists(meta_path) and only != {"quatbeam", "exudyn", "elastica", "fmi"}:
+        partial = only != {"quatbeam", "exudyn", "elastica", "fmi"} or set(args.scenes.split(",")) != set(SCENES)
+        if os.path.exists(meta_path) and partial:
             with open(meta_path) as f:
                 old = json.load(f)
             old_steps = old.get("steps", {})
+            # stages kept from the earlier run keep that run's provenance
+            for k, st in old_steps.items():
+                if k.startswith("quatbeam_") and "build" not in st and "quatbeam_build" in old:
+                    st["build"] = old["quatbeam_build"]
+                st.setdefault("started", old.get("started"))
             old_steps.update(meta["steps"])
             meta["steps"] = old_steps
+            meta["partial_runs"] = old.get("partial_runs", []) + [dict(only=sorted(only), scenes=args.scenes, started=meta["started"],
+                                                                       finished=meta["finished"], load_start=meta["load_start"], load_end=meta["load_end"])]
+            meta["started"] = min(x for x in (old.get("started"), meta["started"]) if x)
+            meta["load_start"] = old.get("load_start", meta["load_start"])
         with open(meta_path, "w") as f:
             json.dump(meta, f, indent=1)
     sh([py, os.path.join(HERE, "make_report.py"), "--runs", out, "--doc", doc, "--img", img] + quick, log)
