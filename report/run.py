@@ -119,6 +119,7 @@ def quatbeam_cells(quick):
         (3, [1, 2, 4, 8], [0.2, 0.1, 0.05, 0.025, 0.0125, 6.25e-3]),
         (4, [1, 2, 4, 8], [0.2, 0.1, 0.05, 0.025, 0.0125, 6.25e-3]),
         (4, [2, 4], [3.125e-3]),
+        (4, [4], [1.5625e-3]),
     ])
     # as published (Zupan & Zupan): 2 elements of order 3 with 4 Gauss points each
     c += grid("s2", [(3, [2], [0.2, 0.1, 0.05, 0.025, 0.0125])], tag="published", qp=4)
