@@ -21,8 +21,24 @@ sys.path.insert(0, HERE)
 LEVELS = (1e-2, 1e-3, 1e-4)
 CODES = ("quatbeam", "exudyn", "pyelastica")
 CODE_NAMES = {"quatbeam": "quatbeam", "exudyn": "Exudyn 1.13.6", "pyelastica": "PyElastica 1.0.0"}
-SCENE_NAMES = {"s3": "S3 steel rod, step load", "s3r": "S3r steel rod, smooth ramp", "s1": "S1 right-angle cantilever"}
+SCENE_NAMES = {"s3": "S3 steel rod, step load", "s3r": "S3r steel rod, smooth ramp", "s1": "S1 right-angle cantilever",
+               "s2": "S2 flying spaghetti"}
 PUBLISHED_S1 = dict(free_min=(-9.727, 15.87), elbow_max=(6.113, 25.25))
+# SCENES.md S2 (Zupan & Zupan 2019, Example 5.1): total energy about 875 once the loads are off
+# (t >= 5), constant to plotting accuracy up to t = 30; u_x of end A about 138 at t = 30
+PUBLISHED_S2 = dict(energy=875.0, ux_a=138.0, end_a_x0=6.0)
+S2_LOADS_OFF = 5.0
+S2_SECOND_HORIZON = 10.0
+
+
+def key_of(scene):
+    """The trajectory the error e is measured on: S2 end A (where the loads act), else the tip."""
+    return "end_a" if scene == "s2" else "tip"
+
+
+def key2_of(scene):
+    """The second recorded point (its error is listed, not used for e)."""
+    return {"s1": "elbow", "s2": "end_b"}.get(scene)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -47,25 +63,54 @@ def reference(recs, scene):
     return refs[-1] if refs else None
 
 
-def err(rec, ref, key="tip"):
-    """max over output times |r - r_ref| / total length; None for failed or incomplete runs."""
+def err(rec, ref, key="tip", t_max=None):
+    """max over output times (up to t_max if given) |r - r_ref| / total length; None for failed or
+    incomplete runs."""
     if not rec["ok"] or ref is None or key not in rec or key not in ref:
         return None
     a = np.asarray(rec[key], float)
     b = np.asarray(ref[key], float)
     if a.shape != b.shape or abs(rec["t_end"] - ref["t_end"]) > 1e-12:
         return None
-    return float(np.max(np.linalg.norm(a - b, axis=1)) / ref["total_length"])
+    n = len(a) if t_max is None else int(round(t_max / ref["output_dt"])) + 1
+    return float(np.max(np.linalg.norm(a[:n] - b[:n], axis=1)) / ref["total_length"])
 
 
-def diff(a, b, key="tip"):
+def diff(a, b, key=None):
+    key = key or key_of(a["scene"])
     x = np.asarray(a[key], float)
     y = np.asarray(b[key], float)
     return float(np.max(np.linalg.norm(x - y, axis=1)) / a["total_length"])
 
 
+def s2_energy(r):
+    """S2: (total energy at the first sample t >= 5, max |E - E(5)| / E(5) over t >= 5, E at the end)."""
+    if not r.get("energy") or not r.get("energy_t"):
+        return None, None, None
+    t = np.asarray(r["energy_t"], float)
+    e = np.asarray(r["energy"], float)
+    m = t >= S2_LOADS_OFF - 1e-9
+    if not m.any():
+        return None, None, None
+    a = e[m]
+    return float(a[0]), float(np.max(np.abs(a - a[0])) / abs(a[0])), float(a[-1])
+
+
+def s2_parts(rec, ref):
+    """S2 error split (over the whole horizon, / L): the chord |r_B - r_A| (rotation-invariant: shape
+    and stretch) and the mid-chord (r_A + r_B) / 2 (close to the centre of mass, whose motion the
+    total impulse fixes), against e itself; a small chord and mid-chord error with a large e is a
+    rotation (tumbling phase) error."""
+    A, B = np.asarray(rec["end_a"], float), np.asarray(rec["end_b"], float)
+    Ar, Br = np.asarray(ref["end_a"], float), np.asarray(ref["end_b"], float)
+    L = ref["total_length"]
+    chord = float(np.max(np.abs(np.linalg.norm(B - A, axis=1) - np.linalg.norm(Br - Ar, axis=1))) / L)
+    mid = float(np.max(np.linalg.norm((A + B) / 2 - (Ar + Br) / 2, axis=1)) / L)
+    return chord, mid
+
+
 def same_family(a, b):
-    return all(a.get(k) == b.get(k) for k in ("scene", "code", "elements", "order", "scheme", "placement", "t_end"))
+    return all(a.get(k) == b.get(k) for k in ("scene", "code", "elements", "order", "scheme", "placement", "t_end", "tol"))
 
 
 def extremum(ts, u, lo, hi, sign):
@@ -119,6 +164,8 @@ def cell_name(r):
             s += f", {r['scheme']}"
         if r.get("placement", "equi") != "equi":
             s += f", {r['placement']}"
+        if r.get("qp"):
+            s += f", {r['qp']} GP"
         if r.get("tol") and abs(r["tol"] - 1e-8) > 1e-20:
             s += f", tol {r['tol']:g}"
         return s
@@ -163,7 +210,9 @@ def best(runs):
 def step_study(recs, ref):
     """The reference's family (same mesh and scheme), sorted by h: successive differences and
     observed orders; the estimated step error of the reference."""
-    fam = sorted([r for r in recs if r["ok"] and same_family(r, ref) and len(r["tip"]) == len(ref["tip"])], key=lambda r: r["h"])
+    k = key_of(ref["scene"])
+    fam = sorted([r for r in recs if r["ok"] and same_family(r, ref) and r.get("qp") == ref.get("qp") and len(r[k]) == len(ref[k])],
+                 key=lambda r: r["h"])
     rows = []
     for i, r in enumerate(fam):
         d = diff(fam[i], fam[i - 1]) if i > 0 else None
@@ -188,7 +237,7 @@ def step_study(recs, ref):
 
 def mesh_check(recs, ref):
     cands = [r for r in recs if r["ok"] and r["code"] == "quatbeam" and r["scene"] == ref["scene"] and r.get("tag") == "refcheck-mesh"
-             and abs(r["h"] - ref["h"]) < 1e-15 and len(r["tip"]) == len(ref["tip"])]
+             and abs(r["h"] - ref["h"]) < 1e-15 and len(r[key_of(ref["scene"])]) == len(ref[key_of(ref["scene"])])]
     if not cands:
         return None, None
     r = cands[-1]
@@ -240,7 +289,7 @@ def plot(scene, runs_by_code, u_ref, path, title):
     if es:
         ax.set_ylim(max(min(es) / 3, 1e-9), min(max(es) * 3, 10))
     ax.set_xlabel("CPU time of the solve, one thread [s]")
-    ax.set_ylabel("error: max over outputs |r_tip - r_ref| / L")
+    ax.set_ylabel("error: max over outputs |r_A - r_A,ref| / L" if scene == "s2" else "error: max over outputs |r_tip - r_ref| / L")
     ax.set_title(title, fontsize=10)
     ax.grid(True, which="major", alpha=0.3)
     ax.legend(fontsize=7.5, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
@@ -445,6 +494,101 @@ def fmi_section(rec):
     return L
 
 
+def s2_reference_section(recs, a):
+    """S2: the reference against the published behaviour (energy after the loads, u_x of end A at
+    t = 30), the published set-up, and how the error grows in time."""
+    L = []
+    ref = a["ref"]
+    e5, drift, _ = s2_energy(ref)
+    A = np.asarray(ref["end_a"], float)
+    t_last = (len(A) - 1) * ref["output_dt"]
+    ux = A[-1, 0] - PUBLISHED_S2["end_a_x0"]
+    if e5 is not None:
+        L.append(f"Checked against the published behaviour (SCENES.md: Zupan & Zupan 2019, Example 5.1, computed with 2 elements "
+                 f"of order 3, 4 Gauss points, h = 0.1: total energy about {PUBLISHED_S2['energy']:g} once the loads are off, "
+                 f"constant to plotting accuracy; u_x of end A about {PUBLISHED_S2['ux_a']:g} at t = 30). The reference: total "
+                 f"energy **{e5:.2f} at t = 5**, constant to **{fe(drift)}** (max |E − E(5)| / E(5) up to t = {t_last:g}), "
+                 f"{100 * (e5 / PUBLISHED_S2['energy'] - 1):+.1f} % from the published value (explained below); "
+                 + (f"u_x of end A at t = 30 **{ux:.2f}** (published about {PUBLISHED_S2['ux_a']:g}).\n" if t_last >= 30 - 1e-9
+                    else f"(horizon {t_last:g}: too short for the published u_x at t = 30).\n"))
+    # the published set-up and its neighbours: energy and u_x
+    pub = [r for r in recs if r["scene"] == "s2" and r["code"] == "quatbeam" and r["elements"] == 2 and r["order"] == 3]
+    rows = []
+    for r in [ref] + [r for r in recs if r["scene"] == "s2" and r.get("tag") == "refcheck-mesh"] + sorted(
+            pub, key=lambda r: (r.get("qp") or 0, r.get("scheme", "mid"), r.get("tol", 1e-8), -r["h"])):
+        if not r["ok"]:
+            rows.append([cell_name(r), r.get("tag", ""), "FAILED", "–", "–", "–", "–"])
+            continue
+        E, d, _ = s2_energy(r)
+        ux_r = np.asarray(r["end_a"])[-1, 0] - PUBLISHED_S2["end_a_x0"]
+        rows.append([cell_name(r), r.get("tag", ""), f"{E:.2f}" if E is not None else "–", fe(d),
+                     f"{ux_r:.2f}" if t_last >= 30 - 1e-9 else "–", fe(r.get("e")) if r is not ref else "0 (reference)",
+                     fe(r.get("e_10")) if r is not ref else "0"])
+    L.append("The published set-up (2 elements of order 3: with 4 Gauss points as published, `published`, and with the library's "
+             "reduced rule, 3 points), next to the reference and its mesh check:\n")
+    L.append(table(["run", "tag", "E after the loads (t = 5)", "energy drift t ≥ 5", "u_x(A) at t = 30", "e (0–30)", "e (0–10)"], rows))
+    L.append("")
+    fine_pub = [r for r in pub if r["ok"] and r.get("qp") == 4 and r.get("scheme", "mid") == "mid" and abs(r.get("tol", 1e-8) - 1e-8) < 1e-20]
+    if fine_pub and e5 is not None:
+        fp = min(fine_pub, key=lambda r: r["h"])
+        Ep = s2_energy(fp)[0]
+        L.append(f"The published ≈ {PUBLISHED_S2['energy']:g} is the energy of the published mesh, not of the converged beam: "
+                 f"quatbeam's published set-up gives {Ep:.2f} at its smallest step (h = {fh(fp['h'])}), the converged reference "
+                 f"{e5:.2f} ({100 * (e5 / Ep - 1):+.1f} %). The energy after the loads is the work the loads did, which depends "
+                 f"on the motion of end A while they act: 2 elements of order 3 with full integration (4 points) respond "
+                 f"differently from the converged beam"
+                 + (lambda red: f"; with reduced integration the same mesh gives {s2_energy(red)[0]:.2f} (h = {fh(red['h'])}, "
+                    f"{100 * (s2_energy(red)[0] / e5 - 1):+.2f} % from the reference)" if red else "")(
+                     min([r for r in pub if r["ok"] and not r.get("qp") and r.get("scheme", "mid") == "mid"
+                          and abs(r.get("tol", 1e-8) - 1e-8) < 1e-20], key=lambda r: r["h"], default=None))
+                 + ".\n")
+        red_fine = min([r for r in pub if r["ok"] and not r.get("qp") and r.get("scheme", "mid") == "mid"
+                        and abs(r.get("tol", 1e-8) - 1e-8) < 1e-20 and r.get("e") is not None], key=lambda r: r["e"], default=None)
+        if red_fine and fp.get("e") is not None:
+            L.append(f"The same holds for the trajectory: the published set-up's error levels off at e = {fe(fp['e'])} "
+                     f"(h = {fh(fp['h'])}: its mesh error with 4 Gauss points), the same mesh with reduced integration reaches "
+                     f"{fe(red_fine['e'])} ({cell_name(red_fine)}); the grid therefore uses the library's reduced rule.\n")
+    # the error in time
+    q = [r for r in a["by_code"]["quatbeam"] if r.get("e") is not None and r["e"] < 0.5 and r.get("e_10")]
+    if q:
+        for r in q:
+            r["e_5"] = err(r, ref, "end_a", S2_LOADS_OFF)
+            r["e_chord"], r["e_mid"] = s2_parts(r, ref)
+        ratio = float(np.median([r["e"] / r["e_10"] for r in q]))
+        ratio5 = float(np.median([r["e_10"] / r["e_5"] for r in q if r["e_5"]]))
+        rot = float(np.median([max(r["e_chord"], r["e_mid"]) / r["e"] for r in q]))
+        L.append(f"**The error grows in time: a phase drift of the tumbling.** Over the {len(q)} quatbeam runs with e < 0.5, the "
+                 f"median of e(0–30) / e(0–10) is {ratio:.1f} and of e(0–10) / e(0–5) {ratio5:.1f}: after the loads the error "
+                 f"grows about linearly with time. The error of the chord length |r_B − r_A| (shape and stretch, invariant "
+                 f"under rotation) and of the mid-chord (r_A + r_B) / 2 (near the centre of mass, whose motion the total impulse "
+                 f"fixes) are a median {100 * rot:.0f} % of e (the larger of the two): the bulk of e is the beam "
+                 f"turning at a slightly wrong rate, a rotation phase error that accumulates over the free flight. The headline keeps "
+                 f"SCENES.md's horizon (0 to 30, as published); e over 0 to 10 is given as a second horizon (5 s of free "
+                 f"flight) in the headline section.\n")
+        show = {id(r): r for r in q if r.get("tag") == "published" and abs(r["h"] - 0.1) < 1e-12}
+        for lv in LEVELS:
+            c = cheapest(a["by_code"]["quatbeam"], lv)
+            if c is not None and c.get("e_10"):
+                show[id(c)] = c
+        rows = [[cell_name(r), fe(r["e_5"]), fe(r["e_10"]), fe(r["e"]), fe(r["e_chord"]), fe(r["e_mid"])]
+                for r in sorted(show.values(), key=lambda r: -r["e"])]
+        L.append("Selected runs (the published set-up at h = 0.1 and the headline runs), errors / L:\n")
+        L.append(table(["run", "e (0–5)", "e (0–10)", "e (0–30)", "chord length (0–30)", "mid-chord (0–30)"], rows))
+        L.append("")
+    bg = [r for r in recs if r["scene"] == "s2" and r["code"] == "quatbeam" and r.get("scheme", "mid") != "mid"]
+    if bg:
+        parts = []
+        for r in bg:
+            if r["ok"]:
+                E, d, Eend = s2_energy(r)
+                parts.append(f"{cell_name(r)}: E(5) = {E:.2f}, E(30) = {Eend:.2f} (drift {fe(d)}), e = {fe(r.get('e'))}")
+            else:
+                parts.append(f"{cell_name(r)}: failed at t = {r.get('fail_time')}")
+        L.append("Beta-gamma (Newmark) on the published set-up, for comparison with the energy-conserving midpoint scheme: "
+                 + "; ".join(parts) + ".\n")
+    return L
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--runs", required=True, help="folder with the *.jsonl records and meta.json")
@@ -461,7 +605,7 @@ def main():
             meta = json.load(f)
     os.makedirs(args.img, exist_ok=True)
     doc_dir = os.path.dirname(os.path.abspath(args.doc))
-    scenes = [s for s in ("s3", "s3r", "s1") if any(r["scene"] == s for r in recs)]
+    scenes = [s for s in ("s3", "s3r", "s1", "s2") if any(r["scene"] == s for r in recs)]
 
     L = []  # the document
     summary = {}
@@ -470,8 +614,11 @@ def main():
         ref = reference(recs, scene)
         runs = [r for r in recs if r["scene"] == scene]
         for r in runs:
-            r["e"] = err(r, ref) if ref is not None and r is not ref else (0.0 if r is ref else None)
+            r["e"] = err(r, ref, key_of(scene)) if ref is not None and r is not ref else (0.0 if r is ref else None)
             r["e_elbow"] = err(r, ref, "elbow") if scene == "s1" and ref is not None and r is not ref else None
+            if scene == "s2":
+                r["e_end_b"] = err(r, ref, "end_b") if ref is not None and r is not ref else None
+                r["e_10"] = err(r, ref, "end_a", S2_SECOND_HORIZON) if ref is not None and r is not ref else None
         by_code = {c: [r for r in runs if r["code"] == c and r is not ref] for c in CODES}
         study, est_step = step_study(recs, ref) if ref else ([], None)
         mesh_run, est_mesh = mesh_check(recs, ref) if ref else (None, None)
@@ -488,7 +635,8 @@ def main():
     L.append("Generated by `report/make_report.py` from the run records of `report/run.py`; every number below comes from "
              "the run described in [Reproduce](#reproduce).\n" + quick_note)
     L.append("## Headline: cheapest run that reaches each error level\n")
-    L.append("Error e = max over the output times of |r_tip(t) − r_ref(t)| / total length (SCENES.md), with **one common "
+    L.append("Error e = max over the output times of |r_tip(t) − r_ref(t)| / total length (SCENES.md; S2: r_A, end A, "
+             "where the loads act, over the whole horizon 0 to 30), with **one common "
              "reference trajectory per scene for every code**: quatbeam's finest run (see [References](#references-and-their-accuracy)). "
              "CPU = single-thread CPU seconds of the solve only (model set-up excluded). Ratio = peer CPU / quatbeam CPU at the same level.\n")
     for scene in scenes:
@@ -510,7 +658,7 @@ def main():
             for code in ("exudyn", "pyelastica"):
                 runs = a["by_code"][code]
                 if not runs:
-                    hr.append("not run" if scene == "s3r" or code == "pyelastica" else "–")
+                    hr.append("not run" if scene in ("s3r", "s2") or code == "pyelastica" else "–")
                     continue
                 p, _ = summary[(scene, lv, code)]
                 if p:
@@ -523,6 +671,21 @@ def main():
     L.append(table(["scene", "level", "quatbeam", CODE_NAMES["exudyn"], CODE_NAMES["pyelastica"]], hrows))
     L.append("\n† below three times the estimated error of the reference itself: the run agrees with the reference to this "
              "level, but the reference cannot certify it (see the convergence study below).\n")
+    if "s2" in analysis and analysis["s2"]["ref"]:
+        a = analysis["s2"]
+        q2 = [r for r in a["by_code"]["quatbeam"] if r.get("e_10") is not None]
+        rows2 = []
+        for lv in LEVELS:
+            c = min([r for r in q2 if r["e_10"] <= lv], key=lambda r: r["cpu_s"], default=None)
+            c30 = summary.get(("s2", lv, "quatbeam"))
+            rows2.append([lvl(lv), f"{ft(c30['cpu_s'])} — {cell_name(c30)}, e = {fe(c30['e'])}" if c30 else "not reached",
+                          f"{ft(c['cpu_s'])} — {cell_name(c)}, e(t ≤ 10) = {fe(c['e_10'])}" if c else "not reached"])
+        L.append("**S2 over two horizons.** S2 is a free, tumbling beam: after the loads (t ≥ 5) a small error in its spin "
+                 "becomes a phase error of the rotation that grows with time (see [S2](#s2-flying-spaghetti) under References), "
+                 "so the error over SCENES.md's horizon 0 to 30 (the headline) is several times the error over 0 to 10 "
+                 "(a second horizon, 5 s of free flight):\n")
+        L.append(table(["level", "quatbeam, e over 0 ≤ t ≤ 30 (headline)", "quatbeam, e over 0 ≤ t ≤ 10"], rows2))
+        L.append("")
 
     # PyElastica's best reachable error on S3
     if "s3" in analysis and analysis["s3"]["by_code"]["pyelastica"]:
@@ -578,7 +741,8 @@ def main():
     L.append("- **One common reference per scene.** quatbeam's finest run (tagged `reference`) is the reference for all codes; "
              "peers are *not* measured against themselves. Its own accuracy is estimated below from a step sequence on the "
              "same mesh and a coarser-mesh run at the same step.")
-    L.append("- **Outputs.** S3/S3r: tip (last node) every 1e-3 s from 0 to 1 s; S1: free end (last node) and elbow every 0.1 from 0 "
+    L.append("- **Outputs.** S3/S3r: tip (last node) every 1e-3 s from 0 to 1 s; S2: end A (node 0, loaded) and end B (last node) "
+             "every 0.1 from 0 to 30, and the total energy (kinetic + strain, its evaluation not timed); S1: free end (last node) and elbow every 0.1 from 0 "
              "to 30. A run whose step does not divide the output interval is sampled by cubic Hermite interpolation of the "
              "step states (position, velocity) — quatbeam at h > 1e-3 on S3, Exudyn at h > 0.1 on S1.")
     L.append("- **CPU time.** quatbeam: `CLOCK_THREAD_CPUTIME_ID` of the solving thread around `initialize` and the stepping "
@@ -594,8 +758,11 @@ def main():
              "`OneEndFixedBC`, a forcing class adding the tip force, `PositionVerlet`. PyElastica has no S1 set-up (PEERS.md) "
              "and neither peer was run on S3r.")
     L.append("- **quatbeam** (library API, `examples/sweep.rs`): Newton tolerance 1e-8 (its default), midpoint scheme unless "
-             "a beta-gamma scheme is named, equispaced nodes, reduced integration; failing steps are halved by the library "
-             "(counted as `halvings`).")
+             "a beta-gamma scheme is named, equispaced nodes, reduced integration (the library's default, `order` Gauss points "
+             "per element; runs marked \"N GP\" use N points: on S2 the published set-up, 2 elements of order 3 with 4 Gauss "
+             "points, is run that way, tagged `published`); failing steps are halved by the library "
+             "(counted as `halvings`). S2's loads (force (p/10, 0, 0), moment (0, p, p/2) at end A, dead) are applied linear over "
+             "each step between their end values: exact for every step dividing 2.5 (all of the sweep's but h = 0.2).")
     L.append("- **Failures are results**: every failed run (no convergence, instability) is listed in [Failures](#failures).\n")
 
     # ----------------------------------------------------------------------------- references
@@ -637,6 +804,8 @@ def main():
                          f"elbow maximum **{u2:.3f} at t = {t2:.2f}** (published {PUBLISHED_S1['elbow_max'][0]} at {PUBLISHED_S1['elbow_max'][1]}).\n")
             else:
                 L.append("(Horizon too short for the published extrema check.)\n")
+        if scene == "s2":
+            L.extend(s2_reference_section(recs, a))
         peers_here = [(c, best(a["by_code"][c])) for c in ("exudyn", "pyelastica") if a["by_code"][c]]
         if peers_here:
             L.append("Agreement of the peers' most accurate runs with this reference: " + "; ".join(
@@ -678,7 +847,16 @@ def main():
                           ft(r.get("cpu_s")), (r.get("failure") or "")[:160].replace("|", "/")])
     L.append(table(["scene", "code", "run", "last good output t", "CPU until then", "reason"], frows) if frows else "No run failed.")
     L.append("")
-    div = [r for r in recs if r["ok"] and r.get("e") is not None and r["e"] > 0.5]
+    div = [r for r in recs if r["ok"] and r.get("e") is not None and r["e"] > 0.5 and r["scene"] != "s2"]
+    lost = [r for r in recs if r["ok"] and r.get("e") is not None and r["e"] > 0.5 and r["scene"] == "s2"]
+    if lost:
+        L.append("S2 runs that completed with e above 0.5 (end A more than half the length away from the reference's at some "
+                 "time): a free beam tumbles, so a large e means the phase of the rotation is lost by t = 30, not necessarily a "
+                 "divergence; the energy drift after the loads (t ≥ 5) tells the two apart:\n")
+        L.append(table(["run", "e (0–30)", "e (0–10)", "E(5)", "energy drift t ≥ 5", "internal steps", "CPU"],
+                       [[cell_name(r), fe(r["e"]), fe(r.get("e_10")), (lambda E: f"{E:.2f}" if E is not None else "–")(s2_energy(r)[0]),
+                         fe(s2_energy(r)[1]), r.get("steps", "–"), ft(r["cpu_s"])] for r in lost]))
+        L.append("")
     if div:
         L.append("Runs that completed without an error but diverged (tip error above half the length: not a solution):\n")
         L.append(table(["scene", "code", "run", "e", "internal steps", "CPU"],
@@ -725,6 +903,23 @@ def main():
         if ords:
             reading.append(f"- **S3r shows the scheme's true order**: observed {', '.join(f'{o:.2f}' for o in ords)} under the "
                            f"smooth ramp (second order expected for the midpoint scheme).")
+    if "s2" in analysis and analysis["s2"]["ref"]:
+        a = analysis["s2"]
+        E, d, _ = s2_energy(a["ref"])
+        mids = [r for r in a["by_code"]["quatbeam"] if r["ok"] and r.get("scheme", "mid") == "mid" and r.get("energy")]
+        drifts = [(s2_energy(r)[1], r) for r in mids if s2_energy(r)[1] is not None]
+        d8 = [d for d, r in drifts if abs(r.get("tol", 1e-8) - 1e-8) < 1e-20]
+        fails = [r for r in a["by_code"]["quatbeam"] if not r["ok"]]
+        ords = [row.get("order") for row in a["study"] if row.get("order") is not None]
+        if drifts:
+            dmax, rmax = max(drifts, key=lambda x: x[0])
+            reading.append(f"- **S2: the midpoint scheme keeps the energy after the loads** in all {len(drifts)} successful midpoint runs, "
+                           f"h = 0.2 included: drift at most {fe(max(d8) if d8 else None)} relative at the default Newton tolerance 1e-8 "
+                           f"({fe(dmax)} for {cell_name(rmax)}), so the energy is no measure of accuracy here; the trajectory error "
+                           f"over 30 s is dominated by the phase drift of the tumbling"
+                           + (f", which converges at the scheme's second order (observed {', '.join(f'{o:.2f}' for o in ords)} in the "
+                              f"reference's step study)" if ords else "") + "."
+                           + (f" {len(fails)} S2 run(s) failed (listed under Failures)." if fails else ""))
     for scene in ("s3", "s1"):
         if scene not in analysis:
             continue
@@ -771,12 +966,22 @@ def main():
     L.append("## All runs\n")
     for scene in scenes:
         arows = []
-        for r in sorted([r for r in recs if r["scene"] == scene], key=lambda r: (CODES.index(r["code"]), r.get("order", 1), r["elements"], -r["h"], r.get("scheme", ""))):
-            arows.append([CODE_NAMES[r["code"]], cell_name(r), r.get("tag", "") or "", "ok" if r["ok"] else "FAILED", fe(r.get("e")),
-                          fe(r.get("e_elbow")) if scene == "s1" else "", ft(r.get("cpu_s")), len(r.get("cpu_all") or []),
-                          r.get("steps", "–"), r.get("newton") if r.get("newton") is not None else "–"])
+        for r in sorted([r for r in recs if r["scene"] == scene], key=lambda r: (CODES.index(r["code"]), r.get("order", 1), r["elements"], -r["h"], r.get("scheme", ""), r.get("qp") or 0, r.get("tol") or 0)):
+            row = [CODE_NAMES[r["code"]], cell_name(r), r.get("tag", "") or "", "ok" if r["ok"] else "FAILED", fe(r.get("e")),
+                   fe(r.get("e_elbow")) if scene == "s1" else "", ft(r.get("cpu_s")), len(r.get("cpu_all") or []),
+                   r.get("steps", "–"), r.get("newton") if r.get("newton") is not None else "–"]
+            if scene == "s2":
+                E, d, _ = s2_energy(r) if r["ok"] else (None, None, None)
+                row[5] = fe(r.get("e_end_b"))
+                row[5:6] = [row[5], fe(r.get("e_10")), f"{E:.2f}" if E is not None else "–", fe(d)]
+            arows.append(row)
         L.append(f"<details><summary>{SCENE_NAMES[scene]}: {len(arows)} runs</summary>\n")
-        L.append(table(["code", "run", "tag", "status", "e (tip)", "e (elbow)" if scene == "s1" else "", "CPU (median)", "repeats", "steps", "Newton"], arows))
+        if scene == "s2":
+            head = ["code", "run", "tag", "status", "e (end A, 0–30)", "e (end B, 0–30)", "e (end A, 0–10)", "E(5)", "energy drift t ≥ 5",
+                    "CPU (median)", "repeats", "steps", "Newton"]
+        else:
+            head = ["code", "run", "tag", "status", "e (tip)", "e (elbow)" if scene == "s1" else "", "CPU (median)", "repeats", "steps", "Newton"]
+        L.append(table(head, arows))
         L.append("\n</details>\n")
 
     # ----------------------------------------------------------------------------- reproduce
@@ -790,13 +995,16 @@ def main():
     steps = meta.get("steps", {})
     if steps:
         L.append("```sh\ncargo build --release --example sweep")
-        for k in ("quatbeam_s3", "quatbeam_s3r", "quatbeam_s1", "exudyn", "elastica", "fmi"):
+        for k in ("quatbeam_s3", "quatbeam_s3r", "quatbeam_s1", "quatbeam_s2", "exudyn", "elastica", "fmi"):
             if k in steps:
                 L.append(f"{steps[k]['command']}    # {steps[k]['wall_s']:.0f} s wall")
         L.append(f".venv-report/bin/python report/make_report.py --runs {os.path.relpath(args.runs, ROOT)} --doc {os.path.relpath(args.doc, ROOT)} --img {os.path.relpath(args.img, ROOT)}"
                  + (" --quick" if args.quick else ""))
         L.append("```\n")
-    L.append("A single cell: `cargo run --release --example sweep -- scene=s3,el=4,order=4,h=5e-4` (JSON line on stdout); "
+    L.append("One quatbeam scene, the other records kept: `.venv-report/bin/python report/run.py --only quatbeam --scenes s2`; "
+             "`--report-only` remakes this page from the records in `target/perf/`. "
+             "A single cell: `cargo run --release --example sweep -- scene=s3,el=4,order=4,h=5e-4` (JSON line on stdout; "
+             "S2: `scene=s2,el=2,order=3,h=0.1,qp=4`); "
              "`.venv-report/bin/python report/peers_exudyn.py --out x.jsonl scene=s1,el=16,h=0.1`; "
              "`.venv-report/bin/python report/peers_elastica.py --out x.jsonl el=32,h=1.6e-6`.\n")
     L.append("### Machine\n")
@@ -806,9 +1014,19 @@ def main():
         ["load average at start / end (1, 5, 15 min)", f"{', '.join(f'{x:.2f}' for x in meta.get('load_start', []))} / {', '.join(f'{x:.2f}' for x in meta.get('load_end', []))}"],
         ["platform", meta.get("platform", "?")], ["rustc", meta.get("rustc", "?")], ["python", meta.get("python", "?")],
         ["packages", ", ".join(f"{k} {v}" for k, v in meta.get("packages", {}).items())],
-        ["quatbeam commit", meta.get("git", "?")],
+        ["quatbeam commit" + (" (the last stage run; all stages below)" if meta.get("partial_runs") else ""), meta.get("git", "?")],
         ["quatbeam sweep binary", (lambda b: f"built {b.get('built', '?')} from {b.get('git', '?')}, sources sha256 {b.get('src_sha256', '?')} (src/, examples/, Cargo.*)")(meta.get("quatbeam_build", {}))], ["run", f"{meta.get('started', '?')} to {meta.get('finished', '?')}"],
     ]))
+    builds = {k: st for k, st in steps.items() if st.get("build")}
+    if len({(st["build"].get("src_sha256"), st["build"].get("git")) for st in builds.values()}) > 1 or meta.get("partial_runs"):
+        L.append("\nThe stages were not all run in one session (`--scenes` / `--only` runs added to earlier records):\n")
+        L.append(table(["stage", "session started", "sweep binary"], [
+            [k, st.get("started", "?"), (f"built {st['build'].get('built', '?')} from {st['build'].get('git', '?')}, sources sha256 "
+                                         f"{st['build'].get('src_sha256', '?')}") if st.get("build") else "–"]
+            for k, st in steps.items()]))
+        L.append("\nStages built from different commits or sources (the hash covers `src/`, `examples/` and `Cargo.*`) ran "
+                 "different builds of the library at a different machine load: compare CPU times within a scene, not across "
+                 "such stages; a full run (`bash report/run.sh`) puts every stage on one build.")
     loads = [r["load1"] for r in recs if isinstance(r.get("load1"), (int, float)) and math.isfinite(r["load1"])]
     if loads:
         L.append(f"\n1-minute load average recorded with each run: median {float(np.median(loads)):.2f}, range "
@@ -816,9 +1034,12 @@ def main():
     L.append("\nThe machine has 2 cores shared with other work; CPU times (not wall times) are reported, which load affects "
              "less, but cache and memory-bandwidth sharing still adds noise of the order of 10–30 %.\n")
     L.append("## Not covered here\n")
-    L.append("S2 (flying spaghetti)" + ("" if fmi else ", the FMI overhead (FMU through fmpy and a tight-loop harness)")
-             + " and the split of the cost per iteration into assembly, factorisation and solve are parts of issue 6 that "
-             "this report does not measure yet.\n")
+    L.append(("The FMI overhead (FMU through fmpy and a tight-loop harness) and the" if not fmi else "The")
+             + " split of the cost per iteration into assembly, factorisation and solve "
+             + ("are parts" if not fmi else "is a part") + " of issue 6 that this report does not measure yet. "
+             "S2 is run by quatbeam only (the issue asks for peers on S3 and S1), with Zupan & Zupan's inertia "
+             "rhoJ = diag(10, 10, 10); Simo & Vu-Quoc's variant diag(20, 10, 10) (SCENES.md) is not swept "
+             "(`inertia=simo` runs it cell by cell).\n")
 
     with open(args.doc, "w") as f:
         f.write("\n".join(L))
