@@ -532,7 +532,8 @@ def s2_reference_section(recs, a):
     if fine_pub and e5 is not None:
         fp = min(fine_pub, key=lambda r: r["h"])
         Ep = s2_energy(fp)[0]
-        L.append(f"The published ≈ {PUBLISHED_S2['energy']:g} is the energy of the published mesh, not of the converged beam: "
+        L.append(f"The published ≈ {PUBLISHED_S2['energy']:g} matches quatbeam on the published mesh, not the converged beam "
+                 f"(so the 1 % is, as far as these runs tell, the discretisation error of that mesh): "
                  f"quatbeam's published set-up gives {Ep:.2f} at its smallest step (h = {fh(fp['h'])}), the converged reference "
                  f"{e5:.2f} ({100 * (e5 / Ep - 1):+.1f} %). The energy after the loads is the work the loads did, which depends "
                  f"on the motion of end A while they act: 2 elements of order 3 with full integration (4 points) respond "
@@ -585,7 +586,11 @@ def s2_reference_section(recs, a):
             else:
                 parts.append(f"{cell_name(r)}: failed at t = {r.get('fail_time')}")
         L.append("Beta-gamma (Newmark) on the published set-up, for comparison with the energy-conserving midpoint scheme: "
-                 + "; ".join(parts) + ".\n")
+                 + "; ".join(parts) + "."
+                 + (" All completed to the end of the horizon: the loss of energy stability and of Newton convergence at "
+                    "h ≥ 0.1 that Simo, Tarnow & Doblaré (1995) report for Newmark-type rotation updates (SCENES.md) does not "
+                    "show in this formulation's beta-gamma scheme here; it does not conserve the energy (drift above)."
+                    if all(r["ok"] for r in bg) else "") + "\n")
     return L
 
 
