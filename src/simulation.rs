@@ -338,6 +338,10 @@ const NEGLIGIBLE_STEP: f64 = 1e-9;
 /// decreasing, is round-off: the step is converged.
 const ROUNDOFF_INCREMENT: f64 = 1e-12;
 
+/// Newton checks an iterate with a residual-only assembly first when the quadratic model
+/// predicts a residual below this multiple of the tolerance (see `step_once`).
+const PREDICTED_CONVERGENCE_MARGIN: f64 = 100.0;
+
 impl Simulation {
     /// Sets up the reference state (at rest, unstrained) and the solver.
     pub fn new(model: BeamModel, settings: SolverSettings) -> Result<Self, StepError> {
@@ -758,7 +762,31 @@ impl Simulation {
         let mut need_tangent = !(reuse && self.work.factored_for == Some(step_key) && self.work.last_step_iterations <= 4);
         let fail_nonfinite = |iterations| StepError::NonFinite { time: t, step: h, iterations };
         let lin = |source| StepError::LinearSolve { time: t, step: h, source };
+        // residual errors of the two previous iterates (quadratic convergence model)
+        let mut err_prev2 = f64::INFINITY;
+        let converged = |err: f64, err_prev: f64, inc_err: f64| {
+            // Converged: residual within tolerance (and the increment, if asked), or Newton has
+            // stalled at round-off: the residual no longer halves while the increment is below
+            // 1e-12 of the unknowns (stiff sections, EA ~ 1e7, leave residuals of eps EA |Gamma|
+            // that a tighter tolerance cannot see through).
+            let stalled = inc_err <= ROUNDOFF_INCREMENT && err > 0.5 * err_prev;
+            err == 0.0 || (err <= tol && (inc_tol.is_infinite() || inc_err <= inc_tol)) || stalled
+        };
         loop {
+            // An exact-Newton iterate that the quadratic model e_k = C e_{k-1}^2 (C from the last
+            // two residuals) expects to be converged is first checked by a residual-only
+            // assembly: the tangent of the last iterate of a step is never used. A wrong guess
+            // costs one residual-only assembly (a fraction of a tangent assembly).
+            let check_first = need_tangent && iterations > 0 && {
+                let c = if err_prev2.is_finite() && err_prev2 > 0.0 { err_prev / (err_prev2 * err_prev2) } else { 1.0 };
+                c * err_prev * err_prev <= PREDICTED_CONVERGENCE_MARGIN * tol || inc_err <= ROUNDOFF_INCREMENT
+            };
+            if check_first {
+                let err = self.assemble(kind, h, &l_start, &l_end, false);
+                if err.is_finite() && converged(err, err_prev, inc_err) {
+                    break;
+                }
+            }
             let mut err = self.assemble(kind, h, &l_start, &l_end, need_tangent);
             if need_tangent {
                 // the assembled tangent replaces the factors once factorised below
@@ -775,12 +803,7 @@ impl Simulation {
                 stats.iterations += iterations;
                 return Err(fail_nonfinite(iterations));
             }
-            // Converged: residual within tolerance (and the increment, if asked), or Newton has
-            // stalled at round-off: the residual no longer halves while the increment is below
-            // 1e-12 of the unknowns (stiff sections, EA ~ 1e7, leave residuals of eps EA |Gamma|
-            // that a tighter tolerance cannot see through).
-            let stalled = inc_err <= ROUNDOFF_INCREMENT && err > 0.5 * err_prev;
-            if err == 0.0 || (err <= tol && (inc_tol.is_infinite() || inc_err <= inc_tol)) || stalled {
+            if converged(err, err_prev, inc_err) {
                 break;
             }
             if iterations >= self.settings.max_iterations {
@@ -798,6 +821,7 @@ impl Simulation {
                     err = e;
                 }
             }
+            err_prev2 = err_prev;
             err_prev = err;
             let w = &mut self.work;
             if need_tangent {
