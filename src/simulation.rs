@@ -74,6 +74,12 @@ pub struct SolverSettings {
     /// `false` the run starts from a0 = 0, which makes scheme A first order under loads acting
     /// at t = 0 (kept for cross-checks with codes that do so).
     pub consistent_initial_acceleration: bool,
+    /// Work cap of [`Simulation::advance`]: at most this many internal step attempts
+    /// (converged or rejected, after rotation-limit subdivision and halving) per nominal step
+    /// (`ceil(duration / max_step)` of them). A call that needs more ends with
+    /// [`StepError::WorkLimit`] instead of running on (a non-dissipative scheme that keeps
+    /// failing can otherwise subdivide and halve into millions of steps). Default 10 000.
+    pub max_substeps_per_step: usize,
 }
 
 impl Default for SolverSettings {
@@ -88,6 +94,7 @@ impl Default for SolverSettings {
             linear_solver: LinearSolverKind::Auto,
             reuse_tangent: false,
             consistent_initial_acceleration: true,
+            max_substeps_per_step: 10_000,
         }
     }
 }
@@ -109,6 +116,10 @@ pub enum StepError {
     InitialAcceleration { time: f64, step: f64, source: LinearSolveError },
     /// Halving did not help down to the smallest allowed step.
     StepTooSmall { time: f64, step: f64, last: Box<StepError> },
+    /// The advance used up its work cap (`SolverSettings::max_substeps_per_step` attempts per
+    /// nominal step) before reaching its end; `time` and `step` are those of the step that
+    /// would have exceeded it.
+    WorkLimit { time: f64, step: f64, attempts: usize },
     /// A caller-supplied number is not usable.
     BadInput { what: String, value: f64 },
 }
@@ -138,6 +149,10 @@ impl fmt::Display for StepError {
             StepError::StepTooSmall { time, step, last } => write!(
                 f,
                 "step from t = {time} failed even after halving down to h = {step:.3e}; last failure: {last}"
+            ),
+            StepError::WorkLimit { time, step, attempts } => write!(
+                f,
+                "the advance gave up at t = {time} (next step h = {step:.3e}) after {attempts} internal step attempts (work cap; see max_substeps_per_step)"
             ),
             StepError::BadInput { what, value } => write!(f, "{what} = {value} is not usable"),
         }
@@ -327,6 +342,8 @@ pub struct Simulation {
     /// Length of the last internal dynamic step (0 before the first).
     last_step: f64,
     last_iterations: usize,
+    /// Internal step attempts the running `advance` may still make (its work cap).
+    attempts_left: usize,
     work: Workspace,
 }
 
@@ -441,6 +458,7 @@ impl Simulation {
             stepped: false,
             last_step: 0.0,
             last_iterations: 0,
+            attempts_left: usize::MAX,
             work,
         })
     }
@@ -553,7 +571,9 @@ impl Simulation {
 
     /// Advances by `duration` in internal steps of at most `max_step`, landing exactly on
     /// `t + duration`. Steps are further subdivided to respect the rotation limit and halved on
-    /// Newton failure. On error the state is that of the last completed internal step.
+    /// Newton failure, within the work cap `SolverSettings::max_substeps_per_step` (attempts per
+    /// nominal step; [`StepError::WorkLimit`] beyond it). On error the state is that of the last
+    /// completed internal step.
     pub fn advance(&mut self, duration: f64, max_step: f64) -> Result<StepStats, AdvanceError> {
         let t0 = self.time;
         let fail = |error| AdvanceError { last_successful_time: t0, error };
@@ -577,6 +597,7 @@ impl Simulation {
         self.last_iterations = 0;
         let n = ((duration / max_step) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
         let h = duration / n as f64;
+        self.attempts_left = n.saturating_mul(self.settings.max_substeps_per_step);
         for k in 0..n {
             let t_start = self.time;
             // land exactly on t0 + duration
@@ -679,6 +700,11 @@ impl Simulation {
             }
             return Ok(());
         }
+        if self.attempts_left == 0 {
+            let attempts = stats.steps + stats.halvings;
+            return Err(StepError::WorkLimit { time: self.time, step: h, attempts });
+        }
+        self.attempts_left -= 1;
         let saved = (self.nodes.clone(), self.points.clone(), self.time, self.reactions.clone());
         let kind = match self.settings.scheme {
             Scheme::Midpoint => StepKind::Midpoint,
@@ -1600,6 +1626,9 @@ fn check_settings(s: &SolverSettings) -> Result<(), StepError> {
     }
     if s.max_iterations == 0 {
         return bad("maxIterations (must be >= 1)", 0.0);
+    }
+    if s.max_substeps_per_step == 0 {
+        return bad("maximum substeps per step (must be >= 1)", 0.0);
     }
     if !(s.max_rotation_per_step.is_finite() && s.max_rotation_per_step > 0.0 && s.max_rotation_per_step < 3.0) {
         return bad("maximum rotation per step (must be in (0, 3) rad)", s.max_rotation_per_step);

@@ -11,7 +11,7 @@ use quatbeam::math::{rot, Vec3};
 use quatbeam::model::{BeamModel, Discretisation, Geometry, ModelSpec, Section, Segment};
 use quatbeam::scenes;
 use quatbeam::shape::NodePlacement;
-use quatbeam::simulation::{Scheme, Simulation, Snapshot, SolverSettings};
+use quatbeam::simulation::{Scheme, Simulation, Snapshot, SolverSettings, StepError};
 
 fn s3_sim(settings: SolverSettings) -> (Simulation, usize, usize) {
     let model = BeamModel::build(&scenes::s3(4, 3, NodePlacement::GaussLobatto)).unwrap();
@@ -318,3 +318,63 @@ fn spin_at_three_radians_per_step() {
     assert!(sim.max_quaternion_norm_error() <= 1e-12);
 }
 
+
+/// The work cap of `advance`: the trapezoidal scheme (non-dissipative scheme A) on the S3 step
+/// load at h = 2e-3 fails after a while, and without a cap its subdivision and halving run on
+/// for millions of internal steps. With the cap the call ends with `WorkLimit` after at most
+/// `max_substeps_per_step` attempts, the state is the last completed internal step (finite,
+/// at the reported time), and the simulation can still be rolled back and used.
+#[test]
+fn work_cap_ends_a_hopeless_advance() {
+    let cap = 200;
+    let settings = SolverSettings {
+        scheme: Scheme::BetaGamma { beta: 0.5, gamma: 0.5 },
+        max_substeps_per_step: cap,
+        ..Default::default()
+    };
+    let model = BeamModel::build(&scenes::s3(8, 2, NodePlacement::Equispaced)).unwrap();
+    let tip = model.last_node();
+    let mut sim = Simulation::new(model, settings).unwrap();
+    let id = sim.add_point_load(tip, false);
+    sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
+    let h = 2e-3;
+    let mut outcome = None;
+    for k in 0..1000 {
+        let before = sim.snapshot();
+        match sim.advance(h, h) {
+            Ok(stats) => assert!(stats.steps + stats.halvings <= cap, "step {k}: {stats:?}"),
+            Err(e) => {
+                outcome = Some((k, before, e));
+                break;
+            }
+        }
+    }
+    let Some((k, before, e)) = outcome else { panic!("the trapezoidal S3 run at h = 2e-3 did not fail within 2 s of simulated time") };
+    match &e.error {
+        StepError::WorkLimit { attempts, time, .. } => {
+            assert!(*attempts <= cap, "{attempts} attempts");
+            assert!(*time >= before.time && *time <= before.time + h, "{e}");
+        }
+        other => panic!("step {k}: expected the work cap, got {other}"),
+    }
+    assert!(e.error.to_string().contains("max_substeps_per_step"));
+    assert_eq!(e.last_successful_time, sim.time());
+    assert!(finite_state(&sim.snapshot()));
+    // roll back and continue with a dissipative scheme
+    sim.restore(&before).unwrap();
+    assert_eq!(sim.snapshot(), before);
+    let mut damped = Simulation::new(sim.model().clone(), SolverSettings { scheme: Scheme::BetaGamma { beta: 0.6, gamma: 0.6 }, ..settings }).unwrap();
+    let id = damped.add_point_load(tip, false);
+    damped.restore(&before).unwrap();
+    damped.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
+    damped.advance(h, h).expect("a dissipative step from the same state");
+}
+
+/// The work cap must be at least one attempt per step.
+#[test]
+fn work_cap_setting_is_checked() {
+    let model = BeamModel::build(&scenes::s3(2, 2, NodePlacement::Equispaced)).unwrap();
+    let e = Simulation::new(model, SolverSettings { max_substeps_per_step: 0, ..Default::default() }).err();
+    assert!(matches!(e, Some(StepError::BadInput { .. })), "{e:?}");
+    assert_eq!(SolverSettings::default().max_substeps_per_step, 10_000);
+}
