@@ -39,9 +39,20 @@ pub trait Real:
     fn sqrt(self) -> Self;
     /// Product with a real constant (cheaper than lifting the constant).
     fn scale(self, x: f64) -> Self;
+    /// Whether the type carries derivatives (`false` for `f64`: the slope of a scalar function
+    /// need not be computed then).
+    const HAS_DERIVATIVES: bool;
+    /// `g(self)` for a scalar function `g` with value `value` and slope `slope` at `self.re()`
+    /// (the chain rule, for functions evaluated in `f64`).
+    fn chain_scalar(self, value: f64, slope: f64) -> Self;
 }
 
 impl Real for f64 {
+    const HAS_DERIVATIVES: bool = false;
+    #[inline(always)]
+    fn chain_scalar(self, value: f64, _slope: f64) -> Self {
+        value
+    }
     #[inline(always)]
     fn scale(self, x: f64) -> Self {
         self * x
@@ -187,6 +198,11 @@ impl<const N: usize> One for Dual<N> {
 }
 
 impl<const N: usize> Real for Dual<N> {
+    const HAS_DERIVATIVES: bool = true;
+    #[inline(always)]
+    fn chain_scalar(self, value: f64, slope: f64) -> Self {
+        self.chain(value, slope)
+    }
     #[inline(always)]
     fn scale(self, x: f64) -> Self {
         let mut eps = self.eps;
@@ -223,9 +239,9 @@ impl<const N: usize> Real for Dual<N> {
 /// derivatives stay smooth at zero and free of the cancellation in `phi - sin(phi)`.
 const SERIES_LIMIT: f64 = 1.0;
 
-/// Horner evaluation of `sum_k (-s)^k / (2k + first)!` for k = 0..10.
+/// The coefficients `1 / (2k + first)!`, k = 0..10, of [`alternating_factorial_series`].
 #[inline(always)]
-fn alternating_factorial_series<T: Real>(s: T, first: u32) -> T {
+fn series_coefficients(first: u32) -> [f64; 10] {
     let mut fact = [0.0f64; 10];
     let mut f = (1..=first).map(f64::from).product::<f64>();
     for (k, slot) in fact.iter_mut().enumerate() {
@@ -233,11 +249,31 @@ fn alternating_factorial_series<T: Real>(s: T, first: u32) -> T {
         let n = 2 * k as u32 + first;
         f *= f64::from(n + 1) * f64::from(n + 2);
     }
-    let mut acc = T::c(fact[9]);
+    fact
+}
+
+/// Horner evaluation of `p(s) = sum_k (-s)^k / (2k + first)!` for k = 0..10, in `f64`, and, if
+/// `T` carries derivatives, of its slope `p'(s) = -sum_{k>=1} k (-s)^(k-1) / (2k + first)!`,
+/// applied to `s` by the chain rule: one scaling of the derivative part instead of a dual
+/// Horner loop. The value is computed with exactly the operations of a `T` Horner loop.
+#[inline(always)]
+fn alternating_factorial_series<T: Real>(s: T, first: u32) -> T {
+    let fact = series_coefficients(first);
+    let x = s.re();
+    let mut acc = fact[9];
     for k in (0..9).rev() {
-        acc = T::c(fact[k]) - s * acc;
+        acc = fact[k] - x * acc;
     }
-    acc
+    let slope = if T::HAS_DERIVATIVES {
+        let mut d = 9.0 * fact[9];
+        for k in (1..9).rev() {
+            d = k as f64 * fact[k] - x * d;
+        }
+        -d
+    } else {
+        0.0
+    };
+    s.chain_scalar(acc, slope)
 }
 
 /// The three coefficients of the rotation-vector maps as smooth functions of `s = |theta|^2`:
@@ -456,6 +492,22 @@ mod tests {
         assert!((db.0.eps[0] - da.0.eps[0]).abs() < 1e-12);
         assert!((db.1.eps[0] - da.1.eps[0]).abs() < 1e-12);
         assert!((db.2.eps[0] - da.2.eps[0]).abs() < 1e-11);
+    }
+
+    /// The slopes of the series branch (f64 Horner + chain rule) equal central differences of
+    /// the values, and the dual values equal the f64 ones bit for bit.
+    #[test]
+    fn series_slopes_match_differences() {
+        for s in [0.0, 1e-3, 0.3, 0.9] {
+            let d = rot_coefficients(Dual::<1>::variable(s, 0));
+            let f = rot_coefficients(s);
+            assert_eq!((d.0.re, d.1.re, d.2.re), f);
+            let e = 1e-6;
+            let (p, m) = (rot_coefficients(s + e), rot_coefficients(s - e));
+            for (slope, fd) in [(d.0.eps[0], (p.0 - m.0) / (2.0 * e)), (d.1.eps[0], (p.1 - m.1) / (2.0 * e)), (d.2.eps[0], (p.2 - m.2) / (2.0 * e))] {
+                assert!((slope - fd).abs() < 1e-9, "s = {s}: {slope} vs {fd}");
+            }
+        }
     }
 
     /// `J_r(theta) theta'` is the material curvature of the field `Lambda(theta(x))`:
