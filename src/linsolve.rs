@@ -856,17 +856,24 @@ impl LinearSolver {
         // column scales + finiteness, one pass
         let col_ptr = &self.pattern.col_ptr;
         for j in 0..self.pattern.n() {
+            // branch-free pass (max of |v|, and whether all are finite); the first
+            // non-finite value is located only on failure
+            let col = &self.values[col_ptr[j]..col_ptr[j + 1]];
             let mut scale = 0.0f64;
-            for k in col_ptr[j]..col_ptr[j + 1] {
-                let v = self.values[k];
-                if !v.is_finite() {
-                    return Err(LinearSolveError::NonFinite {
-                        index: k,
-                        row: self.pattern.row_idx[k],
-                        col: j,
-                    });
-                }
-                scale = scale.max(v.abs());
+            let mut finite = true;
+            for &v in col {
+                finite &= v.is_finite();
+                let a = v.abs();
+                scale = if a > scale { a } else { scale };
+            }
+            if !finite {
+                let off = col.iter().position(|v| !v.is_finite()).unwrap_or(0);
+                let k = col_ptr[j] + off;
+                return Err(LinearSolveError::NonFinite {
+                    index: k,
+                    row: self.pattern.row_idx[k],
+                    col: j,
+                });
             }
             self.col_scale[j] = scale;
         }
