@@ -1019,26 +1019,38 @@ impl Simulation {
                     w.mag[nd + 3] += (f[2] * na).norm() + (f[3] * da).norm();
                 }
                 if let Some(jac) = &jac {
-                    // K_ab = G_a^T D G_b with G = [[N,0],[N',0],[0,N],[0,N']] (3x3 blocks):
-                    // first E_a = G_a^T D (6 x 12), then K_ab = E_a G_b.
+                    // K_ab = G_a^T D G_b with G = [[N,0],[N',0],[0,N],[0,N']] (3x3 blocks),
+                    // through E_a = G_a^T D (6 x 12), then K_ab = E_a G_b. The kernel Jacobian
+                    // has zero blocks (point_residual_and_tangent): f0 depends on v̄ only, as
+                    // dv I, and f1..f3 not on v̄. So the translational rows of E_a are
+                    // [na dv I | N_a' D_1j] and the rotational ones [0 | N_a D_2j + N_a' D_3j]
+                    // (j = v̄', Ω̄, Ω̄'); only their nonzero parts are formed and multiplied
+                    // (the same products as the full form, so the same values).
+                    let dv = jac[0][0];
                     for a in 0..np {
                         let (na, da) = (sh[a] * wt, dsh[a] * wt);
-                        let mut ea = [[0.0f64; 12]; 6];
-                        for (r, row) in ea.iter_mut().enumerate() {
-                            // translational rows from f0 (N_a) and f1 (N_a'), rotational from f2, f3
-                            let (f0, f1) = if r < 3 { (r, 3 + r) } else { (3 + r, 6 + r) };
-                            for (col, x) in row.iter_mut().enumerate() {
-                                *x = na * jac[f0][col] + da * jac[f1][col];
+                        let nadv = na * dv;
+                        let mut ta = [[0.0f64; 9]; 3];
+                        let mut ra = [[0.0f64; 9]; 3];
+                        for i in 0..3 {
+                            for c in 0..9 {
+                                ta[i][c] = da * jac[3 + i][3 + c];
+                                ra[i][c] = na * jac[6 + i][3 + c] + da * jac[9 + i][3 + c];
                             }
                         }
                         for b in 0..np {
                             let (nb, db) = (sh[b], dsh[b]);
-                            for (r, row) in ea.iter().enumerate() {
-                                let k = &mut ke[(6 * a + r) * ne + 6 * b..(6 * a + r) * ne + 6 * b + 6];
+                            for i in 0..3 {
+                                // columns: v̄ (u blocks 0, 1) then Ω̄ (u blocks 2, 3)
+                                let k = &mut ke[(6 * a + i) * ne + 6 * b..(6 * a + i) * ne + 6 * b + 6];
                                 for c in 0..3 {
-                                    // columns: v̄ (u blocks 0, 1) then Ω̄ (u blocks 2, 3)
-                                    k[c] += nb * row[c] + db * row[3 + c];
-                                    k[3 + c] += nb * row[6 + c] + db * row[9 + c];
+                                    k[c] += nb * if c == i { nadv } else { 0.0 } + db * ta[i][c];
+                                    k[3 + c] += nb * ta[i][3 + c] + db * ta[i][6 + c];
+                                }
+                                let k = &mut ke[(6 * a + 3 + i) * ne + 6 * b..(6 * a + 3 + i) * ne + 6 * b + 6];
+                                for c in 0..3 {
+                                    k[c] += db * ra[i][c];
+                                    k[3 + c] += nb * ra[i][3 + c] + db * ra[i][6 + c];
                                 }
                             }
                         }
