@@ -20,9 +20,11 @@
 //!   resolves to Banded here, and SparseLu for reference).
 //! * rest/it = per iteration - LU(Auto): everything in a Newton iteration that is not the
 //!   linear solve (assembly, plus per-step work amortised over the step's iterations).
-//! * asm/call (advance) = (step - it/step * LU(Auto)) / (it/step + 1): the cost of one
-//!   residual + tangent assembly derived from `advance` alone (Newton assembles once more than
-//!   it solves: the last assembly only checks convergence; backtracking would add more).
+//! * asm/call (advance) = (step - it/step * LU(Auto)) / (it/step + 1): one assembly derived
+//!   from `advance` alone (Newton assembles once more than it solves: the last assembly only
+//!   checks convergence). Since commit 839a23c that check is a residual-only assembly in most
+//!   steps, so the column spreads a cheap assembly over the tangent ones and understates a
+//!   residual + tangent assembly; use `step_jacobian - dense copy` for that.
 //! * kernel: `point_residual::<f64>` vs `point_residual_and_tangent` (dual-number tangent) over all
 //!   integration points of the model at a mid-run state (t = 0.1 s), predictor inputs.
 //! * it / banded: per Newton iteration / banded LU (factor + solve), taken within each round.
