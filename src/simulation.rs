@@ -803,7 +803,9 @@ impl Simulation {
             // two residuals) expects to be converged is first checked by a residual-only
             // assembly: the tangent of the last iterate of a step is never used. A wrong guess
             // costs one residual-only assembly (a fraction of a tangent assembly).
-            let check_first = need_tangent && iterations > 0 && {
+            // (Not with tangent reuse: there an iterate is assembled without tangent anyway, and
+            // one that asks for a fresh tangent was just found unconverged.)
+            let check_first = !reuse && need_tangent && iterations > 0 && {
                 let c = if err_prev2.is_finite() && err_prev2 > 0.0 { err_prev / (err_prev2 * err_prev2) } else { 1.0 };
                 c * err_prev * err_prev <= PREDICTED_CONVERGENCE_MARGIN * tol || inc_err <= ROUNDOFF_INCREMENT
             };
