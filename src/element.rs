@@ -6,7 +6,8 @@
 //! vectors `u = (v̄, v̄', Ω̄, Ω̄')`, and the nodal residual of local node `a` is
 //! `R_r^a = Σ_g w (I_a f0 + I_a' f1)`, `R_Θ^a = Σ_g w (I_a f2 + I_a' f3)`. The kernel maps
 //! the 12 local inputs to the 12 numbers `f`, and its exact 12x12 Jacobian comes from
-//! forward-mode dual numbers: the element tangent is `Σ_g w G_a^T (df/du) G_b`.
+//! forward-mode dual numbers, or, for the midpoint scheme, from its hand-derived form
+//! (checked against the dual numbers): the element tangent is `Σ_g w G_a^T (df/du) G_b`.
 
 use crate::math::{exp_map_matrix, lift, mat_vec, quat_exp, right_tangent, rot, rot_coefficients, skew, vscale, Dual, Mat3, Quat, Real, RotOps, Vec3};
 use nalgebra::Vector3;
@@ -128,9 +129,133 @@ pub fn point_residual<T: Real>(d: &PointData, kind: StepKind, h: f64, u: &[Vecto
     }
 }
 
+/// `d(O v)/d psi` of a rotation-vector operator `O v = v + alpha W v + beta W^2 v` (`W = [psi]x`,
+/// `alpha`, `beta` functions of `s = psi.psi` with slopes `alpha_s`, `beta_s`) at a fixed `v`:
+/// `(W v) 2 alpha_s psi^T + (W^2 v) 2 beta_s psi^T - alpha [v]x - beta ([W v]x + W [v]x)`.
+#[inline]
+fn op_dpsi(psi: &Vec3, w: &Mat3, (alpha, alpha_s): (f64, f64), (beta, beta_s): (f64, f64), v: &Vec3) -> Mat3 {
+    let wv = psi.cross(v);
+    let w2v = psi.cross(&wv);
+    let sv = skew(v);
+    wv * (psi.transpose() * (2.0 * alpha_s)) + w2v * (psi.transpose() * (2.0 * beta_s)) - sv * alpha - (skew(&wv) + w * sv) * beta
+}
+
+/// Hand-derived Jacobian of the midpoint kernel (FORMULATION.md section 4) with respect to
+/// `(v̄', Ω̄, Ω̄')`: rows f1, f2, f3, columns v̄', Ω̄, Ω̄' (3x3 blocks). The same intermediate
+/// quantities as [`point_residual`] in `f64`, differentiated by the chain rule through the
+/// operators `Lambda^T`, `J_r`, `S`, `B`, `Lambda` of `psi = h Ω̄ / 2`; checked against the
+/// dual-number Jacobian in the tests.
+fn midpoint_tangent(d: &PointData, h: f64, u: &[Vec3; 4]) -> [[Mat3; 3]; 3] {
+    let [_, dvb, ob, dob] = u;
+    let hh = 0.5 * h;
+    let psi = ob * hh;
+    // coefficients and their slopes in s = psi.psi
+    let (ca, cb, cc) = rot_coefficients(Dual::<1>::variable(psi.dot(&psi), 0));
+    let (a, a_s) = (ca.re, ca.eps[0]);
+    let (b, b_s) = (cb.re, cb.eps[0]);
+    let (c, c_s) = (cc.re, cc.eps[0]);
+    let w = skew(&psi);
+    let w2 = w * w;
+    let i3 = Mat3::identity();
+    let lam_t = i3 - w * a + w2 * b;
+    let lam = i3 + w * a + w2 * b;
+    let jr = i3 - w * b + w2 * c;
+    let sm = i3 + w2 * b;
+    let bm = i3 + w2 * c;
+    let (op_lam_t, op_lam, op_jr, op_s, op_b) = ((-a, -a_s), (a, a_s), (-b, -b_s), (0.0, 0.0), (0.0, 0.0));
+    let rt_n = d.rot_n.transpose();
+    // da/dΩ̄ (row)
+    let ga = psi.transpose() * (2.0 * a_s * hh);
+    // rt_dvb = Lambda^T R_n^T v̄'
+    let q = rt_n * dvb;
+    let rt_dvb = lam_t * q;
+    let drt_p = lam_t * rt_n;
+    let drt_w = op_dpsi(&psi, &w, op_lam_t, (b, b_s), &q) * hh;
+    // gh = Lambda^T g0 + h/2 rt_dvb
+    let g0 = rt_n * d.dr_n;
+    let gh = lam_t * g0 + rt_dvb * hh;
+    let dgh_p = drt_p * hh;
+    let dgh_w = op_dpsi(&psi, &w, op_lam_t, (b, b_s), &g0) * hh + drt_w * hh;
+    // kh = Lambda^T K^n + J_r psi'
+    let dpsi = dob * hh;
+    let kh = lam_t * d.kappa_n + jr * dpsi;
+    let dkh_k = jr * hh;
+    let dkh_w = (op_dpsi(&psi, &w, op_lam_t, (b, b_s), &d.kappa_n) + op_dpsi(&psi, &w, op_jr, (c, c_s), &dpsi)) * hh;
+    let gamma1 = d.gamma_n + (sm * rt_dvb + gh.cross(ob) * a) * h;
+    let kappa1 = d.kappa_n + (bm * dob + kh.cross(ob) * a) * h;
+    let sw = skew(ob);
+    // Gamma^{n+1}, K^{n+1}
+    let dg1_p = (sm * drt_p - sw * dgh_p * a) * h;
+    let dg1_w = (sm * drt_w + op_dpsi(&psi, &w, op_s, (b, b_s), &rt_dvb) * hh + gh.cross(ob) * ga - sw * dgh_w * a + skew(&gh) * a) * h;
+    let dk1_k = (bm - sw * dkh_k * a) * h;
+    let dk1_w = (op_dpsi(&psi, &w, op_b, (c, c_s), dob) * hh + kh.cross(ob) * ga - sw * dkh_w * a + skew(&kh) * a) * h;
+    // stress resultants
+    let fac = if d.eta > 0.0 { 0.5 + d.eta / h } else { 0.5 };
+    let mut eg = (gamma1 + d.gamma_n) * 0.5 - d.gamma0;
+    let mut ek = (kappa1 + d.kappa_n) * 0.5 - d.kappa0;
+    if d.eta > 0.0 {
+        eg += (gamma1 - d.gamma_n) * (d.eta / h);
+        ek += (kappa1 - d.kappa_n) * (d.eta / h);
+    }
+    let n = d.cn.component_mul(&eg);
+    let m = d.cm.component_mul(&ek);
+    let cn = Mat3::from_diagonal(&(d.cn * fac));
+    let cm = Mat3::from_diagonal(&(d.cm * fac));
+    let dn_p = cn * dg1_p;
+    let dn_w = cn * dg1_w;
+    let dm_k = cm * dk1_k;
+    let dm_w = cm * dk1_w;
+    // f1 = h R_n Lambda S n
+    let y = sm * n;
+    let hr = d.rot_n * h;
+    let lam_s = lam * sm;
+    let df1_p = hr * (lam_s * dn_p);
+    let df1_w = hr * (lam_s * dn_w + lam * op_dpsi(&psi, &w, op_s, (b, b_s), &n) * hh + op_dpsi(&psi, &w, op_lam, (b, b_s), &y) * hh);
+    // f2 = 2 J (Ω̄ - Ω^n) + h Ω̄ x J Ω̄ + h a (n x gh + m x kh)
+    let jm = Mat3::from_diagonal(&d.inertia);
+    let jo = d.inertia.component_mul(ob);
+    let (sgh, skh, sn, sm_) = (skew(&gh), skew(&kh), skew(&n), skew(&m));
+    let ha = h * a;
+    let df2_p = (sn * dgh_p - sgh * dn_p) * ha;
+    let df2_k = (sm_ * dkh_k - skh * dm_k) * ha;
+    let df2_w = (sn * dgh_w - sgh * dn_w + sm_ * dkh_w - skh * dm_w) * ha
+        + (n.cross(&gh) + m.cross(&kh)) * ga * h
+        + jm * 2.0
+        + (sw * jm - skew(&jo)) * h;
+    // f3 = h B m
+    let df3_k = bm * dm_k * h;
+    let df3_w = (bm * dm_w + op_dpsi(&psi, &w, op_b, (c, c_s), &m) * hh) * h;
+    [[df1_p, df1_w, Mat3::zeros()], [df2_p, df2_w, df2_k], [Mat3::zeros(), df3_w, df3_k]]
+}
+
 /// Residual vectors and their Jacobian `jac[i][j] = d f_i / d u_j` (12 x 12, f and u
-/// flattened as four 3-vectors).
+/// flattened as four 3-vectors). The midpoint kernel's Jacobian is derived by hand
+/// ([`midpoint_tangent`]); the other kinds use dual numbers ([`point_residual_and_tangent_dual`]).
 pub fn point_residual_and_tangent(d: &PointData, kind: StepKind, h: f64, u: &[Vec3; 4]) -> ([Vec3; 4], [[f64; 12]; 12]) {
+    if kind != StepKind::Midpoint {
+        return point_residual_and_tangent_dual(d, kind, h, u);
+    }
+    let f = point_residual::<f64>(d, kind, h, u);
+    let blocks = midpoint_tangent(d, h, u);
+    let mut jac = [[0.0; 12]; 12];
+    for (i, row) in jac.iter_mut().enumerate().take(3) {
+        row[i] = 2.0 * d.rho_a;
+    }
+    for (bi, row) in blocks.iter().enumerate() {
+        for (bj, m) in row.iter().enumerate() {
+            for r in 0..3 {
+                for c in 0..3 {
+                    jac[3 + 3 * bi + r][3 + 3 * bj + c] = m[(r, c)];
+                }
+            }
+        }
+    }
+    (f, jac)
+}
+
+/// [`point_residual_and_tangent`] through forward-mode dual numbers (all kinds): the test
+/// oracle of the hand-derived midpoint tangent.
+pub fn point_residual_and_tangent_dual(d: &PointData, kind: StepKind, h: f64, u: &[Vec3; 4]) -> ([Vec3; 4], [[f64; 12]; 12]) {
     // v̄ enters only the translational inertia f0, linearly: its column is written by hand and
     // the dual numbers carry the 9 directions of (v̄', Ω̄, Ω̄').
     let mut ud: [Vector3<Dual<9>>; 4] = [Vector3::zeros(); 4];
@@ -280,6 +405,32 @@ mod tests {
                     for i in 0..12 {
                         let fd = (fp[i / 3][i % 3] - fm[i / 3][i % 3]) / (2.0 * eps);
                         assert!((fd - jac[i][j]).abs() <= 1e-6 * scale, "{kind:?} seed {seed} ({i},{j}): fd {fd} ad {}", jac[i][j]);
+                    }
+                }
+            }
+        }
+    }
+
+    /// The hand-derived midpoint tangent equals the dual-number one, with and without damping,
+    /// at rotations per step from 1e-4 rad (series branch of the coefficients) to about 2.5 rad
+    /// (closed-form branch, |psi|^2 >= 1).
+    #[test]
+    fn hand_midpoint_tangent_matches_dual() {
+        for seed in [1u64, 2, 77, 12345, 999] {
+            for (scale, eta) in [(1e-4, 0.0), (0.3, 0.0), (1.0, 0.01), (2.5, 0.0), (2.5, 0.02)] {
+                let (mut d, mut u) = sample_point(seed);
+                d.eta = eta;
+                let h = 0.25;
+                u[2] = u[2].normalize() * (scale / h);
+                let (f, jac) = point_residual_and_tangent(&d, StepKind::Midpoint, h, &u);
+                let (fd, jd) = point_residual_and_tangent_dual(&d, StepKind::Midpoint, h, &u);
+                for k in 0..4 {
+                    assert!((f[k] - fd[k]).norm() <= 1e-12 * (1.0 + fd[k].norm()));
+                }
+                let jmax = jd.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+                for i in 0..12 {
+                    for j in 0..12 {
+                        assert!((jac[i][j] - jd[i][j]).abs() <= 1e-12 * jmax, "seed {seed} rotation {scale} eta {eta} ({i},{j}): hand {} dual {}", jac[i][j], jd[i][j]);
                     }
                 }
             }
