@@ -228,18 +228,97 @@ fn midpoint_tangent(d: &PointData, h: f64, u: &[Vec3; 4]) -> [[Mat3; 3]; 3] {
     [[df1_p, df1_w, Mat3::zeros()], [df2_p, df2_w, df2_k], [Mat3::zeros(), df3_w, df3_k]]
 }
 
+/// Hand-derived Jacobian of the scheme A and static kernels (FORMULATION.md sections 3 and 6),
+/// blocks as in [`midpoint_tangent`]: the compatible update to t_{n+1} through `Lambda^T`,
+/// `J_r` and `Lambda` of `theta = h Ω̄`, and the inertia of scheme A.
+fn update_tangent(d: &PointData, kind: StepKind, h: f64, u: &[Vec3; 4]) -> [[Mat3; 3]; 3] {
+    let [_, dvb, ob, dob] = u;
+    let theta = ob * h;
+    let (ca, cb, cc) = rot_coefficients(Dual::<1>::variable(theta.dot(&theta), 0));
+    let (a, a_s) = (ca.re, ca.eps[0]);
+    let (b, b_s) = (cb.re, cb.eps[0]);
+    let (c, c_s) = (cc.re, cc.eps[0]);
+    let w = skew(&theta);
+    let w2 = w * w;
+    let i3 = Mat3::identity();
+    let lam_t = i3 - w * a + w2 * b;
+    let lam = i3 + w * a + w2 * b;
+    let jr = i3 - w * b + w2 * c;
+    let rt_n = d.rot_n.transpose();
+    let rdr = rt_n * (d.dr_n + dvb * h);
+    let dth = dob * h;
+    let gamma = lam_t * rdr;
+    let kappa = lam_t * d.kappa_n + jr * dth;
+    let dg_p = lam_t * rt_n * h;
+    let dg_w = op_dpsi(&theta, &w, (-a, -a_s), (b, b_s), &rdr) * h;
+    let dk_k = jr * h;
+    let dk_w = (op_dpsi(&theta, &w, (-a, -a_s), (b, b_s), &d.kappa_n) + op_dpsi(&theta, &w, (-b, -b_s), (c, c_s), &dth)) * h;
+    let damped = d.eta > 0.0 && kind != StepKind::Static;
+    let fac = if damped { 1.0 + d.eta / h } else { 1.0 };
+    let mut eg = gamma - d.gamma0;
+    let mut ek = kappa - d.kappa0;
+    if damped {
+        eg += (gamma - d.gamma_n) * (d.eta / h);
+        ek += (kappa - d.kappa_n) * (d.eta / h);
+    }
+    let n = d.cn.component_mul(&eg);
+    let m = d.cm.component_mul(&ek);
+    let cn = Mat3::from_diagonal(&(d.cn * fac));
+    let cm = Mat3::from_diagonal(&(d.cm * fac));
+    let (dn_p, dn_w) = (cn * dg_p, cn * dg_w);
+    let (dm_k, dm_w) = (cm * dk_k, cm * dk_w);
+    // f1 = R_n Lambda n
+    let df1_p = d.rot_n * lam * dn_p;
+    let df1_w = d.rot_n * (lam * dn_w + op_dpsi(&theta, &w, (a, a_s), (b, b_s), &n) * h);
+    // f2 = n x Gamma + m x K (+ J alpha + om x J om)
+    let (sg, sk, sn, sm) = (skew(&gamma), skew(&kappa), skew(&n), skew(&m));
+    let df2_p = sn * dg_p - sg * dn_p;
+    let df2_k = sm * dk_k - sk * dm_k;
+    let mut df2_w = sn * dg_w - sg * dn_w + sm * dk_w - sk * dm_w;
+    if let StepKind::BetaGamma { beta, gamma: gm } = kind {
+        let bg = 1.0 / (beta * gm * h);
+        let om = d.omega_n * ((beta - 1.0) / beta) + ob / beta;
+        let jm = Mat3::from_diagonal(&d.inertia);
+        let jo = d.inertia.component_mul(&om);
+        df2_w += jm * bg + (skew(&om) * jm - skew(&jo)) / beta;
+    }
+    // f3 = m
+    [[df1_p, df1_w, Mat3::zeros()], [df2_p, df2_w, df2_k], [Mat3::zeros(), dm_w, dm_k]]
+}
+
 /// Residual vectors and their Jacobian `jac[i][j] = d f_i / d u_j` (12 x 12, f and u
-/// flattened as four 3-vectors). The midpoint kernel's Jacobian is derived by hand
-/// ([`midpoint_tangent`]); the other kinds use dual numbers ([`point_residual_and_tangent_dual`]).
+/// flattened as four 3-vectors). The Jacobian is derived by hand ([`midpoint_tangent`],
+/// [`update_tangent`]); [`point_residual_and_tangent_dual`] is the dual-number oracle.
 pub fn point_residual_and_tangent(d: &PointData, kind: StepKind, h: f64, u: &[Vec3; 4]) -> ([Vec3; 4], [[f64; 12]; 12]) {
     if kind != StepKind::Midpoint {
-        return point_residual_and_tangent_dual(d, kind, h, u);
+        return update_residual_and_tangent(d, kind, h, u);
     }
     let f = point_residual::<f64>(d, kind, h, u);
     let blocks = midpoint_tangent(d, h, u);
+    let dv = 2.0 * d.rho_a;
+    (f, tangent_from_blocks(&blocks, dv))
+}
+
+/// [`point_residual_and_tangent`] of scheme A and the static step (kept out of line: the
+/// default midpoint path measured 4 % slower per step when both were inlined together).
+#[inline(never)]
+fn update_residual_and_tangent(d: &PointData, kind: StepKind, h: f64, u: &[Vec3; 4]) -> ([Vec3; 4], [[f64; 12]; 12]) {
+    let f = point_residual::<f64>(d, kind, h, u);
+    let blocks = update_tangent(d, kind, h, u);
+    let dv = match kind {
+        StepKind::BetaGamma { beta, gamma } => d.rho_a / (beta * gamma * h),
+        _ => 0.0,
+    };
+    (f, tangent_from_blocks(&blocks, dv))
+}
+
+/// The 12 x 12 kernel Jacobian from the v̄ diagonal `dv` and the 3x3 blocks of f1..f3 over
+/// (v̄', Ω̄, Ω̄').
+#[inline(always)]
+fn tangent_from_blocks(blocks: &[[Mat3; 3]; 3], dv: f64) -> [[f64; 12]; 12] {
     let mut jac = [[0.0; 12]; 12];
     for (i, row) in jac.iter_mut().enumerate().take(3) {
-        row[i] = 2.0 * d.rho_a;
+        row[i] = dv;
     }
     for (bi, row) in blocks.iter().enumerate() {
         for (bj, m) in row.iter().enumerate() {
@@ -250,11 +329,11 @@ pub fn point_residual_and_tangent(d: &PointData, kind: StepKind, h: f64, u: &[Ve
             }
         }
     }
-    (f, jac)
+    jac
 }
 
 /// [`point_residual_and_tangent`] through forward-mode dual numbers (all kinds): the test
-/// oracle of the hand-derived midpoint tangent.
+/// oracle of the hand-derived tangents.
 pub fn point_residual_and_tangent_dual(d: &PointData, kind: StepKind, h: f64, u: &[Vec3; 4]) -> ([Vec3; 4], [[f64; 12]; 12]) {
     // v̄ enters only the translational inertia f0, linearly: its column is written by hand and
     // the dual numbers carry the 9 directions of (v̄', Ω̄, Ω̄').
@@ -411,26 +490,27 @@ mod tests {
         }
     }
 
-    /// The hand-derived midpoint tangent equals the dual-number one, with and without damping,
-    /// at rotations per step from 1e-4 rad (series branch of the coefficients) to about 2.5 rad
-    /// (closed-form branch, |psi|^2 >= 1).
+    /// The hand-derived tangents equal the dual-number ones for all three step kinds, with and
+    /// without damping, at rotations per step from 1e-4 rad (series branch of the
+    /// coefficients) to about 2.5 rad (closed-form branch, |theta|^2 >= 1).
     #[test]
-    fn hand_midpoint_tangent_matches_dual() {
-        for seed in [1u64, 2, 77, 12345, 999] {
+    fn hand_tangent_matches_dual() {
+        let kinds = [StepKind::Midpoint, StepKind::BetaGamma { beta: 0.6, gamma: 0.55 }, StepKind::BetaGamma { beta: 0.5, gamma: 0.5 }, StepKind::Static];
+        for (kind, seed) in kinds.into_iter().flat_map(|k| [1u64, 2, 77, 12345, 999].map(|s| (k, s))) {
             for (scale, eta) in [(1e-4, 0.0), (0.3, 0.0), (1.0, 0.01), (2.5, 0.0), (2.5, 0.02)] {
                 let (mut d, mut u) = sample_point(seed);
                 d.eta = eta;
-                let h = 0.25;
+                let h = if kind == StepKind::Static { 1.0 } else { 0.25 };
                 u[2] = u[2].normalize() * (scale / h);
-                let (f, jac) = point_residual_and_tangent(&d, StepKind::Midpoint, h, &u);
-                let (fd, jd) = point_residual_and_tangent_dual(&d, StepKind::Midpoint, h, &u);
+                let (f, jac) = point_residual_and_tangent(&d, kind, h, &u);
+                let (fd, jd) = point_residual_and_tangent_dual(&d, kind, h, &u);
                 for k in 0..4 {
                     assert!((f[k] - fd[k]).norm() <= 1e-12 * (1.0 + fd[k].norm()));
                 }
                 let jmax = jd.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
                 for i in 0..12 {
                     for j in 0..12 {
-                        assert!((jac[i][j] - jd[i][j]).abs() <= 1e-12 * jmax, "seed {seed} rotation {scale} eta {eta} ({i},{j}): hand {} dual {}", jac[i][j], jd[i][j]);
+                        assert!((jac[i][j] - jd[i][j]).abs() <= 1e-12 * jmax, "{kind:?} seed {seed} rotation {scale} eta {eta} ({i},{j}): hand {} dual {}", jac[i][j], jd[i][j]);
                     }
                 }
             }
