@@ -74,6 +74,12 @@ pub struct SolverSettings {
     /// `false` the run starts from a0 = 0, which makes scheme A first order under loads acting
     /// at t = 0 (kept for cross-checks with codes that do so).
     pub consistent_initial_acceleration: bool,
+    /// Work cap of [`Simulation::advance`]: at most this many internal step attempts
+    /// (converged or rejected, after rotation-limit subdivision and halving) per nominal step
+    /// (`ceil(duration / max_step)` of them). A call that needs more ends with
+    /// [`StepError::WorkLimit`] instead of running on (a non-dissipative scheme that keeps
+    /// failing can otherwise subdivide and halve into millions of steps). Default 10 000.
+    pub max_substeps_per_step: usize,
 }
 
 impl Default for SolverSettings {
@@ -88,6 +94,7 @@ impl Default for SolverSettings {
             linear_solver: LinearSolverKind::Auto,
             reuse_tangent: false,
             consistent_initial_acceleration: true,
+            max_substeps_per_step: 10_000,
         }
     }
 }
@@ -109,6 +116,10 @@ pub enum StepError {
     InitialAcceleration { time: f64, step: f64, source: LinearSolveError },
     /// Halving did not help down to the smallest allowed step.
     StepTooSmall { time: f64, step: f64, last: Box<StepError> },
+    /// The advance used up its work cap (`SolverSettings::max_substeps_per_step` attempts per
+    /// nominal step) before reaching its end; `time` and `step` are those of the step that
+    /// would have exceeded it.
+    WorkLimit { time: f64, step: f64, attempts: usize },
     /// A caller-supplied number is not usable.
     BadInput { what: String, value: f64 },
 }
@@ -138,6 +149,10 @@ impl fmt::Display for StepError {
             StepError::StepTooSmall { time, step, last } => write!(
                 f,
                 "step from t = {time} failed even after halving down to h = {step:.3e}; last failure: {last}"
+            ),
+            StepError::WorkLimit { time, step, attempts } => write!(
+                f,
+                "the advance gave up at t = {time} (next step h = {step:.3e}) after {attempts} internal step attempts (work cap; see max_substeps_per_step)"
             ),
             StepError::BadInput { what, value } => write!(f, "{what} = {value} is not usable"),
         }
@@ -332,6 +347,8 @@ pub struct Simulation {
     /// Length of the last internal dynamic step (0 before the first).
     last_step: f64,
     last_iterations: usize,
+    /// Internal step attempts the running `advance` may still make (its work cap).
+    attempts_left: usize,
     work: Workspace,
 }
 
@@ -344,6 +361,10 @@ const STEP_COUNT_SLACK: f64 = 1e-9;
 /// A Newton increment this small relative to the unknowns, with a residual that stopped
 /// decreasing, is round-off: the step is converged.
 const ROUNDOFF_INCREMENT: f64 = 1e-12;
+
+/// Newton checks an iterate with a residual-only assembly first when the quadratic model
+/// predicts a residual below this multiple of the tolerance (see `step_once`).
+const PREDICTED_CONVERGENCE_MARGIN: f64 = 100.0;
 
 impl Simulation {
     /// Sets up the reference state (at rest, unstrained) and the solver.
@@ -447,6 +468,7 @@ impl Simulation {
             stepped: false,
             last_step: 0.0,
             last_iterations: 0,
+            attempts_left: usize::MAX,
             work,
         })
     }
@@ -559,7 +581,9 @@ impl Simulation {
 
     /// Advances by `duration` in internal steps of at most `max_step`, landing exactly on
     /// `t + duration`. Steps are further subdivided to respect the rotation limit and halved on
-    /// Newton failure. On error the state is that of the last completed internal step.
+    /// Newton failure, within the work cap `SolverSettings::max_substeps_per_step` (attempts per
+    /// nominal step; [`StepError::WorkLimit`] beyond it). On error the state is that of the last
+    /// completed internal step.
     pub fn advance(&mut self, duration: f64, max_step: f64) -> Result<StepStats, AdvanceError> {
         let t0 = self.time;
         let fail = |error| AdvanceError { last_successful_time: t0, error };
@@ -587,6 +611,7 @@ impl Simulation {
         // not one more: a surplus sub-step would change the discretisation mid-run.
         let n = ((duration / max_step) * (1.0 - STEP_COUNT_SLACK)).ceil().max(1.0) as usize;
         let h = duration / n as f64;
+        self.attempts_left = n.saturating_mul(self.settings.max_substeps_per_step);
         for k in 0..n {
             let t_start = self.time;
             // land exactly on t0 + duration
@@ -724,6 +749,11 @@ impl Simulation {
             }
             return Ok(());
         }
+        if self.attempts_left == 0 {
+            let attempts = stats.steps + stats.halvings;
+            return Err(StepError::WorkLimit { time: self.time, step: h, attempts });
+        }
+        self.attempts_left -= 1;
         let saved = (self.nodes.clone(), self.points.clone(), self.time, self.reactions.clone());
         let kind = match self.settings.scheme {
             Scheme::Midpoint => StepKind::Midpoint,
@@ -810,7 +840,33 @@ impl Simulation {
         let mut need_tangent = !(reuse && self.work.factored_for == Some(step_key) && self.work.last_step_iterations <= 4);
         let fail_nonfinite = |iterations| StepError::NonFinite { time: t, step: h, iterations };
         let lin = |source| StepError::LinearSolve { time: t, step: h, source };
+        // residual errors of the two previous iterates (quadratic convergence model)
+        let mut err_prev2 = f64::INFINITY;
+        let converged = |err: f64, err_prev: f64, inc_err: f64| {
+            // Converged: residual within tolerance (and the increment, if asked), or Newton has
+            // stalled at round-off: the residual no longer halves while the increment is below
+            // 1e-12 of the unknowns (stiff sections, EA ~ 1e7, leave residuals of eps EA |Gamma|
+            // that a tighter tolerance cannot see through).
+            let stalled = inc_err <= ROUNDOFF_INCREMENT && err > 0.5 * err_prev;
+            err == 0.0 || (err <= tol && (inc_tol.is_infinite() || inc_err <= inc_tol)) || stalled
+        };
         loop {
+            // An exact-Newton iterate that the quadratic model e_k = C e_{k-1}^2 (C from the last
+            // two residuals) expects to be converged is first checked by a residual-only
+            // assembly: the tangent of the last iterate of a step is never used. A wrong guess
+            // costs one residual-only assembly (a fraction of a tangent assembly).
+            // (Not with tangent reuse: there an iterate is assembled without tangent anyway, and
+            // one that asks for a fresh tangent was just found unconverged.)
+            let check_first = !reuse && need_tangent && iterations > 0 && {
+                let c = if err_prev2.is_finite() && err_prev2 > 0.0 { err_prev / (err_prev2 * err_prev2) } else { 1.0 };
+                c * err_prev * err_prev <= PREDICTED_CONVERGENCE_MARGIN * tol || inc_err <= ROUNDOFF_INCREMENT
+            };
+            if check_first {
+                let err = self.assemble(kind, h, &l_start, &l_end, false);
+                if err.is_finite() && converged(err, err_prev, inc_err) {
+                    break;
+                }
+            }
             let mut err = self.assemble(kind, h, &l_start, &l_end, need_tangent);
             if need_tangent {
                 // the assembled tangent replaces the factors once factorised below
@@ -827,12 +883,7 @@ impl Simulation {
                 stats.iterations += iterations;
                 return Err(fail_nonfinite(iterations));
             }
-            // Converged: residual within tolerance (and the increment, if asked), or Newton has
-            // stalled at round-off: the residual no longer halves while the increment is below
-            // 1e-12 of the unknowns (stiff sections, EA ~ 1e7, leave residuals of eps EA |Gamma|
-            // that a tighter tolerance cannot see through).
-            let stalled = inc_err <= ROUNDOFF_INCREMENT && err > 0.5 * err_prev;
-            if err == 0.0 || (err <= tol && (inc_tol.is_infinite() || inc_err <= inc_tol)) || stalled {
+            if converged(err, err_prev, inc_err) {
                 break;
             }
             if iterations >= self.settings.max_iterations {
@@ -850,6 +901,7 @@ impl Simulation {
                     err = e;
                 }
             }
+            err_prev2 = err_prev;
             err_prev = err;
             let w = &mut self.work;
             if need_tangent {
@@ -1021,26 +1073,38 @@ impl Simulation {
                     w.mag[nd + 3] += (f[2] * na).norm() + (f[3] * da).norm();
                 }
                 if let Some(jac) = &jac {
-                    // K_ab = G_a^T D G_b with G = [[N,0],[N',0],[0,N],[0,N']] (3x3 blocks):
-                    // first E_a = G_a^T D (6 x 12), then K_ab = E_a G_b.
+                    // K_ab = G_a^T D G_b with G = [[N,0],[N',0],[0,N],[0,N']] (3x3 blocks),
+                    // through E_a = G_a^T D (6 x 12), then K_ab = E_a G_b. The kernel Jacobian
+                    // has zero blocks (point_residual_and_tangent): f0 depends on v̄ only, as
+                    // dv I, and f1..f3 not on v̄. So the translational rows of E_a are
+                    // [na dv I | N_a' D_1j] and the rotational ones [0 | N_a D_2j + N_a' D_3j]
+                    // (j = v̄', Ω̄, Ω̄'); only their nonzero parts are formed and multiplied
+                    // (the same products as the full form, so the same values).
+                    let dv = jac[0][0];
                     for a in 0..np {
                         let (na, da) = (sh[a] * wt, dsh[a] * wt);
-                        let mut ea = [[0.0f64; 12]; 6];
-                        for (r, row) in ea.iter_mut().enumerate() {
-                            // translational rows from f0 (N_a) and f1 (N_a'), rotational from f2, f3
-                            let (f0, f1) = if r < 3 { (r, 3 + r) } else { (3 + r, 6 + r) };
-                            for (col, x) in row.iter_mut().enumerate() {
-                                *x = na * jac[f0][col] + da * jac[f1][col];
+                        let nadv = na * dv;
+                        let mut ta = [[0.0f64; 9]; 3];
+                        let mut ra = [[0.0f64; 9]; 3];
+                        for i in 0..3 {
+                            for c in 0..9 {
+                                ta[i][c] = da * jac[3 + i][3 + c];
+                                ra[i][c] = na * jac[6 + i][3 + c] + da * jac[9 + i][3 + c];
                             }
                         }
                         for b in 0..np {
                             let (nb, db) = (sh[b], dsh[b]);
-                            for (r, row) in ea.iter().enumerate() {
-                                let k = &mut ke[(6 * a + r) * ne + 6 * b..(6 * a + r) * ne + 6 * b + 6];
+                            for i in 0..3 {
+                                // columns: v̄ (u blocks 0, 1) then Ω̄ (u blocks 2, 3)
+                                let k = &mut ke[(6 * a + i) * ne + 6 * b..(6 * a + i) * ne + 6 * b + 6];
                                 for c in 0..3 {
-                                    // columns: v̄ (u blocks 0, 1) then Ω̄ (u blocks 2, 3)
-                                    k[c] += nb * row[c] + db * row[3 + c];
-                                    k[3 + c] += nb * row[6 + c] + db * row[9 + c];
+                                    k[c] += nb * if c == i { nadv } else { 0.0 } + db * ta[i][c];
+                                    k[3 + c] += nb * ta[i][3 + c] + db * ta[i][6 + c];
+                                }
+                                let k = &mut ke[(6 * a + 3 + i) * ne + 6 * b..(6 * a + 3 + i) * ne + 6 * b + 6];
+                                for c in 0..3 {
+                                    k[c] += db * ra[i][c];
+                                    k[3 + c] += nb * ra[i][3 + c] + db * ra[i][6 + c];
                                 }
                             }
                         }
@@ -1630,6 +1694,9 @@ fn check_settings(s: &SolverSettings) -> Result<(), StepError> {
     }
     if s.max_iterations == 0 {
         return bad("maxIterations (must be >= 1)", 0.0);
+    }
+    if s.max_substeps_per_step == 0 {
+        return bad("maximum substeps per step (must be >= 1)", 0.0);
     }
     if !(s.max_rotation_per_step.is_finite() && s.max_rotation_per_step > 0.0 && s.max_rotation_per_step < 3.0) {
         return bad("maximum rotation per step (must be in (0, 3) rad)", s.max_rotation_per_step);
