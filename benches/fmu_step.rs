@@ -35,6 +35,9 @@
 #![allow(non_snake_case)]
 
 use std::ffi::{c_char, c_void, CString};
+#[path = "common/mod.rs"]
+mod common;
+use common::{median, spread};
 use std::hint::black_box;
 use std::ptr::null_mut;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -211,25 +214,6 @@ fn lib_step(l: &mut Lib, k: usize, out: &mut [f64]) -> usize {
     let st = l.sim.advance(duration(l, k), l.max_step).expect("S3 step");
     lib_reads(l, out);
     st.iterations
-}
-
-fn median(v: &[f64]) -> f64 {
-    assert!(!v.is_empty());
-    let mut v = v.to_vec();
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
-    }
-}
-
-/// (max - min) / |median|.
-fn spread(v: &[f64]) -> f64 {
-    let lo = v.iter().copied().fold(f64::INFINITY, f64::min);
-    let hi = v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    (hi - lo) / median(v).abs()
 }
 
 /// The mean seconds per call of `f` over a batch sized (from a warm-up and a calibration

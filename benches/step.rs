@@ -28,9 +28,21 @@
 //! * kernel: `point_residual::<f64>` vs `point_residual_and_tangent` (dual-number tangent) over all
 //!   integration points of the model at a mid-run state (t = 0.1 s), predictor inputs.
 //! * it / banded: per Newton iteration / banded LU (factor + solve), taken within each round.
+//! * split table: per Newton iteration, assembly (`step_jacobian - dense copy`), banded
+//!   factorisation (factor + solve minus solve), banded solve (`solve_in_place` alone on the
+//!   factored matrix) and the rest (per-step work spread over the iterations, residual-only
+//!   checks). `-- --json PATH` writes it as JSON for report/run.py.
 
+#[path = "common/mod.rs"]
+mod common;
+use common::spread;
 use std::hint::black_box;
 use std::time::Instant;
+
+/// The median of a sample taken by value (the bench's call sites hand over their vectors).
+fn median(v: Vec<f64>) -> f64 {
+    common::median(&v)
+}
 
 use nalgebra::DMatrix;
 use quatbeam::element::{point_residual, point_residual_and_tangent, PointData, StepKind};
@@ -59,24 +71,6 @@ struct Case {
     scheme: Scheme,
     /// `SolverSettings::reuse_tangent` (default false: exact Newton).
     reuse_tangent: bool,
-}
-
-fn median(mut v: Vec<f64>) -> f64 {
-    assert!(!v.is_empty());
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
-    }
-}
-
-/// Relative spread (max - min) / median of a sample.
-fn spread(v: &[f64]) -> f64 {
-    let lo = v.iter().copied().fold(f64::INFINITY, f64::min);
-    let hi = v.iter().copied().fold(0.0, f64::max);
-    (hi - lo) / median(v.to_vec())
 }
 
 fn setup(case: &Case) -> Simulation {
@@ -261,6 +255,8 @@ struct Rounds {
     dense_copy: Vec<f64>,
     /// Auto, Banded, SparseLu
     lu: [Vec<f64>; 3],
+    /// Banded `solve_in_place` alone (forward and back substitution with the factors).
+    banded_solve: Vec<f64>,
     kernel_plain: Vec<f64>,
     kernel_dual: Vec<f64>,
     /// per iteration / banded LU, within the round
@@ -272,6 +268,7 @@ fn round(p: &mut Prepared, out: &mut Rounds, keep: bool) {
     let (dt, its, steps) = time_run(&p.base);
     let (mut sj, mut copy, mut kp, mut kd) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let mut lu: [Vec<f64>; 3] = Default::default();
+    let mut solve_only = Vec::new();
     for st in &mut p.states {
         let (sim, u) = (&mut st.sim, &st.u);
         sample(&mut sj, MICRO_SAMPLES, || {
@@ -306,6 +303,13 @@ fn round(p: &mut Prepared, out: &mut Rounds, keep: bool) {
                 s.solve_in_place(black_box(&mut x)).expect("solve");
             });
         }
+        // the banded solver holds the factors of this state now: the substitutions alone
+        let banded = &mut p.solvers[1];
+        let rhs = &st.rhs;
+        sample(&mut solve_only, MICRO_SAMPLES, || {
+            x.copy_from_slice(rhs);
+            banded.solve_in_place(black_box(&mut x)).expect("solve");
+        });
     }
     let (kind, pts) = (p.kind, &p.points);
     sample(&mut kp, KERNEL_SAMPLES, || {
@@ -333,6 +337,7 @@ fn round(p: &mut Prepared, out: &mut Rounds, keep: bool) {
     for (o, l) in out.lu.iter_mut().zip(lu) {
         o.push(median(l));
     }
+    out.banded_solve.push(median(solve_only));
     out.kernel_plain.push(median(kp) / npts);
     out.kernel_dual.push(median(kd) / npts);
     out.ratio.push(dt / its as f64 / out.lu[1].last().copied().unwrap_or(f64::NAN));
@@ -399,6 +404,9 @@ fn na_if(na: bool, x: f64) -> String {
 }
 
 fn main() {
+    // `cargo bench --bench step -- --json PATH`: also write the split table as JSON (report/run.py)
+    let args: Vec<String> = std::env::args().collect();
+    let json_path = args.iter().position(|a| a == "--json").and_then(|i| args.get(i + 1)).cloned();
     let bg = Scheme::BetaGamma { beta: 0.5, gamma: 0.5 };
     let case = |name, elements, order, scheme| Case { name, elements, order, scheme, reuse_tangent: false };
     let cases = [
@@ -474,6 +482,57 @@ fn main() {
             100.0 * npts * kd / sj,
             if case.reuse_tangent { "n/a".to_string() } else { format!("{:.0} %", 100.0 * npts * kd / asm) },
         );
+    }
+    println!("\nper Newton iteration: assembly, factorisation, solve (banded), times in us\n");
+    println!("| case | dofs | it/step | step | Newton it | assembly (residual + tangent) | factorisation | solve | rest | it / (factor + solve) |");
+    println!("|---|---|---|---|---|---|---|---|---|---|");
+    let mut json = Vec::new();
+    for ((case, p), r) in cases.iter().zip(&prepared).zip(&rounds) {
+        if case.reuse_tangent {
+            continue;
+        }
+        let step = median(r.step.clone());
+        let it = median(r.iteration.clone());
+        let its_per_step = r.iterations as f64 / r.steps as f64;
+        let asm = median(r.step_jacobian.clone()) - median(r.dense_copy.clone());
+        let fs = median(r.lu[1].clone());
+        let solve = median(r.banded_solve.clone());
+        let factor = fs - solve;
+        let rest = it - asm - fs;
+        println!(
+            "| {} | {} | {:.2} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.2} |",
+            case.name,
+            p.pattern.n(),
+            its_per_step,
+            step * us,
+            it * us,
+            asm * us,
+            factor * us,
+            solve * us,
+            rest * us,
+            median(r.ratio.clone()),
+        );
+        json.push(format!(
+            "{{\"case\": \"{}\", \"dofs\": {}, \"iterations_per_step\": {:.4}, \"step_us\": {:.3}, \"iteration_us\": {:.3}, \"assembly_us\": {:.3}, \"factor_us\": {:.3}, \"solve_us\": {:.3}, \"rest_us\": {:.3}, \"iteration_per_lu\": {:.4}, \"step_spread\": {:.4}}}",
+            case.name,
+            p.pattern.n(),
+            its_per_step,
+            step * us,
+            it * us,
+            asm * us,
+            factor * us,
+            solve * us,
+            rest * us,
+            median(r.ratio.clone()),
+            spread(&r.step),
+        ));
+    }
+    if let Some(path) = json_path {
+        let text = format!("{{\"h\": {H}, \"rounds\": {REPEATS}, \"steps\": {STEPS}, \"cases\": [\n{}\n]}}\n", json.join(",\n"));
+        if let Err(e) = std::fs::write(&path, text) {
+            eprintln!("cannot write {path}: {e}");
+            std::process::exit(1);
+        }
     }
     let min = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
     println!("\nfastest round (least disturbed by other load), times in us\n");

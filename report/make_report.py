@@ -305,6 +305,44 @@ def plot(scene, runs_by_code, u_ref, path, title):
 # FMI overhead (record of report/fmi_overhead.py, which embeds benches/fmu_step.rs records)
 
 
+def load_bench(run_dir):
+    """The split per Newton iteration from `cargo bench --bench step -- --json` (None if absent)."""
+    path = os.path.join(run_dir, "bench_step.json")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return json.load(f)
+
+
+def bench_goal(bench):
+    if not bench:
+        return ["Per Newton iteration ≤ 3× one banded LU", "not measured in this run (`cargo bench --bench step`)", "not measured"]
+    worst = max(c["iteration_per_lu"] for c in bench["cases"])
+    return ["Per Newton iteration ≤ 3× one banded LU",
+            "; ".join(f"{c['case']}: {c['iteration_per_lu']:.2f}×" for c in bench["cases"]),
+            "met" if worst <= 3 else "**not met**"]
+
+
+def bench_section(bench):
+    L = ["### Split per Newton iteration: assembly, factorisation, solve (`cargo bench --bench step`)\n"]
+    if not bench:
+        L.append("Not measured in this run (`report/run.py` runs `cargo bench --bench step -- --json target/perf/bench_step.json`).\n")
+        return L
+    rows = [[c["case"], c["dofs"], f"{c['iterations_per_step']:.2f}", f"{c['step_us']:.1f}", f"{c['iteration_us']:.1f}",
+             f"{c['assembly_us']:.1f}", f"{c['factor_us']:.1f}", f"{c['solve_us']:.1f}", f"{c['rest_us']:.1f}",
+             f"{c['iteration_per_lu']:.2f}"] for c in bench["cases"]]
+    L.append(f"S3 step load, h = {bench['h']}, medians over {bench['rounds']} interleaved rounds of {bench['steps']} steps, times in µs. "
+             "Assembly = one residual + tangent assembly (`step_jacobian` minus its dense copy); factorisation = banded "
+             "factor + solve minus the solve alone; solve = forward and back substitution on the factored matrix; rest = "
+             "per iteration minus the three (per-step work and residual-only convergence checks, spread over the "
+             "iterations; it can come out slightly negative because most final checks are residual-only and cheaper than a "
+             "full assembly). docs/benchmarks.md has the full bench tables and their spread.\n")
+    L.append(table(["case", "unknowns", "iterations / step", "step", "Newton iteration", "assembly", "factorisation", "solve",
+                    "rest", "iteration / (factor + solve)"], rows))
+    L.append("")
+    return L
+
+
 def load_fmi(run_dir):
     path = os.path.join(run_dir, "fmi_overhead.json")
     if not os.path.exists(path):
@@ -734,8 +772,9 @@ def main():
                       f"{ratio:,.0f}× ({ft(pe['cpu_s'])} vs {ft(q['cpu_s'])})" if ratio else "not reached",
                       ("met" + (", aim reached" if ratio >= 1e4 else "") if ratio >= 2000 else "**not met**") if ratio else "**not met**"])
     fmi = load_fmi(args.runs)
+    bench = load_bench(args.runs)
     grows.append(fmi_goal(fmi))
-    grows.append(["Per Newton iteration ≤ 3× one banded LU", "not measured by this report", "pending (another part of issue 6)"])
+    grows.append(bench_goal(bench))
     L.append(table(["goal", "measured", "status"], grows))
     L.append("")
 
@@ -887,7 +926,8 @@ def main():
                          ft(r["cpu_s"] / r["steps"]), ft(r["cpu_s"] / r["newton"]), f"{1e9 * r['cpu_s'] / r['newton'] / r['dofs']:.0f} ns"])
     L.append("One row per (elements, order): the run with the smallest step of that mesh (steady state of Newton).\n")
     L.append(table(["scene", "elements", "order", "unknowns", "h", "iterations / step", "CPU / step", "CPU / iteration", "per iteration and unknown"], crow))
-    L.append("\nThe split into assembly, factorisation and solve is measured by the Rust benchmarks (`cargo bench`), not by this report.\n")
+    L.append("")
+    L.extend(bench_section(bench))
 
     # ----------------------------------------------------------------------------- reading
     L.extend(fmi_section(fmi))

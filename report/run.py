@@ -1,7 +1,7 @@
 """The work-precision report from a fresh clone: quatbeam sweeps, peer runs, tables and plots.
 
     bash report/run.sh [--quick] [options]          (creates .venv-report, then runs this)
-    .venv-report/bin/python report/run.py [--quick] [--only quatbeam,exudyn,elastica,fmi] [--report-only]
+    .venv-report/bin/python report/run.py [--quick] [--only quatbeam,exudyn,elastica,bench,fmi] [--report-only]
 
 Full run: raw records in target/perf/*.jsonl (+ fmi_overhead.json), docs/performance.md and docs/img/perf_*.png.
 --scenes s2 (with --only quatbeam): run only these quatbeam sweeps; the other records in the
@@ -202,8 +202,9 @@ def capture(cmd):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="reduced sweep on a short horizon (smoke test)")
-    ap.add_argument("--only", default="quatbeam,exudyn,elastica,fmi",
-                    help="which codes to run (comma list; fmi = the FMI overhead, report/fmi_overhead.py)")
+    ap.add_argument("--only", default="quatbeam,exudyn,elastica,bench,fmi",
+                    help="which codes to run (comma list; bench = cargo bench --bench step, the split per "
+                         "Newton iteration; fmi = the FMI overhead, report/fmi_overhead.py)")
     ap.add_argument("--report-only", action="store_true", help="remake the report from the existing records")
     ap.add_argument("--scenes", default=",".join(SCENES),
                     help="which quatbeam sweeps to run (comma list of s3,s3r,s1,s2); the records of the others are kept")
@@ -307,6 +308,14 @@ def main():
                 sh([py, os.path.join(HERE, "peers_elastica.py"), "--out", res], log, stdin=fin, env=env)
             meta["steps"]["elastica"] = dict(command=f".venv-report/bin/python report/peers_elastica.py --out {os.path.relpath(res, ROOT)} < {os.path.relpath(path, ROOT)}",
                                              wall_s=time.time() - t0)
+        if "bench" in only:
+            # the split per Newton iteration (assembly, factorisation, solve): benches/step.rs
+            res = os.path.join(out, "bench_step.json")
+            wait_quiet(args.wait_quiet, args.max_wait)
+            t0 = time.time()
+            sh(["cargo", "bench", "--bench", "step", "--", "--json", res], log)
+            meta["steps"]["bench"] = dict(command=f"cargo bench --bench step -- --json {os.path.relpath(res, ROOT)}",
+                                          wall_s=time.time() - t0)
         if "fmi" in only:
             # the FMU through the exported functions (benches/fmu_step.rs), ctypes and fmpy
             res = os.path.join(out, "fmi_overhead.json")
@@ -318,7 +327,7 @@ def main():
         meta["finished"] = datetime.datetime.now().astimezone().isoformat(timespec="seconds")
         meta["load_end"] = os.getloadavg()
         old = {}
-        partial = only != {"quatbeam", "exudyn", "elastica", "fmi"} or set(args.scenes.split(",")) != set(SCENES)
+        partial = only != {"quatbeam", "exudyn", "elastica", "bench", "fmi"} or set(args.scenes.split(",")) != set(SCENES)
         if os.path.exists(meta_path) and partial:
             with open(meta_path) as f:
                 old = json.load(f)
