@@ -455,35 +455,37 @@ def chain(beam_fmu, driven_fmu, H: float, stop: float, beam: dict, load, couplin
                     Jn[:, i] = (evaluate(G + d)[0] - r0) / d[i]
                 return Jn
 
-            G = 2 * F - F_prev if k > 0 else F.copy()
-            r, pose_end = evaluate(G)
-            err = np.max(np.abs(r) / scale)
-            history = [err]
-            iters = 0
-            while err > tol:
-                if iters >= max_iterations:
-                    raise CouplingError(
-                        f"chain: the interface iteration at t = {t:g} (H = {H:g}) did not converge in "
-                        f"{max_iterations} Newton iterations: max |r|/s = {err:.3e} > {tol:g} "
-                        f"(history {', '.join(f'{e:.1e}' for e in history)})")
-                if J is None or iters == 3:
-                    J = jacobian(G, r)
-                dG = -np.linalg.solve(J, r)
-                G = G + dG
-                r_old = r
+            try:
+                G = 2 * F - F_prev if k > 0 else F.copy()
                 r, pose_end = evaluate(G)
-                if broyden:
-                    # Broyden's rank-one update: J dG = r - r_old from now on
-                    J = J + np.outer(r - r_old - J @ dG, dG) / (dG @ dG)
-                err, err_prev = np.max(np.abs(r) / scale), err
-                history.append(err)
-                iters += 1
-                # the FMUs' own Newton tolerance bounds how far r can fall: a residual that
-                # stops falling within 100 tol is that floor, not a failure
-                if err < 100 * tol and err > 0.5 * err_prev:
-                    break
-            A.fmu.freeFMUstate(sa)
-            B.fmu.freeFMUstate(sb)
+                err = np.max(np.abs(r) / scale)
+                history = [err]
+                iters = 0
+                while err > tol:
+                    if iters >= max_iterations:
+                        raise CouplingError(
+                            f"chain: the interface iteration at t = {t:g} (H = {H:g}) did not converge in "
+                            f"{max_iterations} Newton iterations: max |r|/s = {err:.3e} > {tol:g} "
+                            f"(history {', '.join(f'{e:.1e}' for e in history)})")
+                    if J is None or iters == 3:
+                        J = jacobian(G, r)
+                    dG = -np.linalg.solve(J, r)
+                    G = G + dG
+                    r_old = r
+                    r, pose_end = evaluate(G)
+                    if broyden:
+                        # Broyden's rank-one update: J dG = r - r_old from now on
+                        J = J + np.outer(r - r_old - J @ dG, dG) / (dG @ dG)
+                    err, err_prev = np.max(np.abs(r) / scale), err
+                    history.append(err)
+                    iters += 1
+                    # the FMUs' own Newton tolerance bounds how far r can fall: a residual that
+                    # stops falling within 100 tol is that floor, not a failure
+                    if err < 100 * tol and err > 0.5 * err_prev:
+                        break
+            finally:
+                A.fmu.freeFMUstate(sa)
+                B.fmu.freeFMUstate(sb)
             F_prev, F, pose = F, G, pose_end
             rows[k + 1, 4] = evals
         rows[0, 4] = 0
