@@ -279,8 +279,22 @@ pub enum LinearSolverKind {
     /// Banded LU with partial pivoting (LAPACK `dgbtrf` layout, `kl` extra
     /// superdiagonals for fill). Storage `n * (2 kl + ku + 1)`.
     Banded,
+    /// Node-block banded LU (`n` divisible by 6): LU on the 6x6 node blocks
+    /// without pivoting between blocks (no fill outside the block band), with
+    /// partial pivoting inside each diagonal block. Each `factor` checks every
+    /// factorised diagonal block (smallest pivot `> 1e-10 *` the block's
+    /// largest entry, and the scalar singularity test) and the growth
+    /// `max|L| max|U| <= 1e4 max|A|`; if a check fails, that call is redone by
+    /// the scalar [`Banded`](Self::Banded) LU (same result and errors as
+    /// `Banded`), counted by [`LinearSolver::block_fallbacks`]. Storage: the
+    /// block band `n * 6 (bl + bu + 1)` plus the fallback's band.
+    BlockBanded,
     /// Choose by the pattern. Rule (resolved in [`LinearSolver::new`]):
-    /// `Banded` if the band storage `n * (2 kl + ku + 1) * 8` bytes is at most
+    /// `BlockBanded` if `n` is divisible by 6, the pattern is a union of full
+    /// 6x6 node blocks (as `Simulation::new` builds it), both bands fit in
+    /// 256 MiB and the pattern fills at least 20 % of the block band
+    /// (`nnz >= 0.2 * n * 6 (bl + bu + 1)`, `bl`, `bu` the block bandwidths);
+    /// otherwise `Banded` if the band storage `n * (2 kl + ku + 1) * 8` bytes is at most
     /// 256 MiB **and** the pattern fills at least 20 % of the band
     /// (`nnz >= 0.2 * n * (kl + ku + 1)`); otherwise `SparseLu`.
     ///
@@ -317,6 +331,20 @@ impl LinearSolverKind {
         match self {
             Self::Auto => {
                 let n = pattern.n();
+                if let Some((bl, bu, true)) = block_structure(pattern) {
+                    let w = bl + bu + 1;
+                    let band_entries = n as f64 * (NB * w) as f64;
+                    // block band + the scalar fallback's band
+                    let (kl, ku) = pattern.bandwidths();
+                    let bytes = n
+                        .saturating_mul(NB * w + 2 * kl + ku + 1)
+                        .saturating_mul(std::mem::size_of::<f64>());
+                    if bytes <= AUTO_MAX_BAND_BYTES
+                        && pattern.nnz() as f64 >= AUTO_MIN_BAND_DENSITY * band_entries
+                    {
+                        return Self::BlockBanded;
+                    }
+                }
                 let (kl, ku) = pattern.bandwidths();
                 let band_bytes = n
                     .saturating_mul(2 * kl + ku + 1)
@@ -516,6 +544,397 @@ impl BandedLu {
 }
 
 // ---------------------------------------------------------------------------
+// Node-block banded LU back-end
+// ---------------------------------------------------------------------------
+
+/// Block size of [`LinearSolverKind::BlockBanded`]: the 6 dofs of a node.
+const NB: usize = 6;
+
+/// A dense `6 x 6` block, column-major: entry `(r, c)` at `c * 6 + r`.
+type Block = [f64; NB * NB];
+
+/// Smallest accepted `|u_cc| / max |D|` of a factorised diagonal block `D`
+/// (after the Schur-complement updates). Below it the block is numerically
+/// close to singular, its inverse factors would be large and inaccurate, and
+/// the scalar banded LU (pivoting across blocks) takes over.
+const BLOCK_PIVOT_RTOL: f64 = 1e-10;
+
+/// Largest accepted growth `max|L| * max|U| / max|A|` of the block LU (over
+/// all computed factor blocks; `max|L| >= 1` because the diagonal blocks are
+/// unit lower triangular). The LU backward error is bounded by
+/// `~ c w eps |L| |U|` (`w` = blocks per block row), so the growth multiplies
+/// the relative backward error of the solve: with the bound `1e4` it stays
+/// below `~ 1e4 * 30 * eps ~ 1e-10` in the worst case. The tangents of S1, S2
+/// and S3 in `tests/block_lu.rs` pass it without fallback and solve to
+/// relative residuals <= 1e-12 with forward errors at the `n eps kappa` level,
+/// like the scalar LU with partial pivoting. Beyond the bound the call falls
+/// back to the scalar banded LU.
+const BLOCK_GROWTH_MAX: f64 = 1e4;
+
+/// Block structure of a pattern: `(block lower bandwidth, block upper
+/// bandwidth, whether every touched 6x6 block is full)`, `None` if `n` is not
+/// a multiple of 6.
+fn block_structure(pattern: &SparsityPattern) -> Option<(usize, usize, bool)> {
+    let n = pattern.n();
+    if n % NB != 0 {
+        return None;
+    }
+    let (mut bl, mut bu) = (0usize, 0usize);
+    let mut full = true;
+    for bj in 0..n / NB {
+        // rows of the 6 columns of block column bj must be the same union of
+        // full row blocks
+        let first = pattern.col_rows(NB * bj);
+        for c in 0..NB {
+            let rows = pattern.col_rows(NB * bj + c);
+            if rows != first {
+                full = false;
+            }
+            for &i in rows {
+                let bi = i / NB;
+                bl = bl.max(bi.saturating_sub(bj));
+                bu = bu.max(bj.saturating_sub(bi));
+            }
+        }
+        if first.len() % NB != 0 {
+            full = false;
+        } else {
+            for chunk in first.chunks_exact(NB) {
+                if chunk[0] % NB != 0 || chunk[NB - 1] != chunk[0] + NB - 1 {
+                    full = false;
+                }
+            }
+        }
+    }
+    Some((bl, bu, full))
+}
+
+/// LU with partial pivoting of a 6x6 block in place (`L` unit lower, `U`
+/// upper, LAPACK `ipiv` convention: row `c` was swapped with `piv[c] >= c`).
+/// Returns the smallest `|u_cc|`, or `None` at a zero / non-finite pivot.
+#[inline]
+fn lu6(d: &mut Block, piv: &mut [u8; NB]) -> Option<f64> {
+    let mut min_piv = f64::INFINITY;
+    for c in 0..NB {
+        let mut p = c;
+        let mut best = d[c * NB + c].abs();
+        for r in c + 1..NB {
+            let v = d[c * NB + r].abs();
+            if v > best {
+                best = v;
+                p = r;
+            }
+        }
+        piv[c] = p as u8;
+        if p != c {
+            for cc in 0..NB {
+                d.swap(cc * NB + c, cc * NB + p);
+            }
+        }
+        let pivot = d[c * NB + c];
+        if !(pivot.is_finite() && pivot != 0.0) {
+            return None;
+        }
+        min_piv = min_piv.min(pivot.abs());
+        let inv = 1.0 / pivot;
+        for r in c + 1..NB {
+            d[c * NB + r] *= inv;
+        }
+        for cc in c + 1..NB {
+            let u = d[cc * NB + c];
+            for r in c + 1..NB {
+                d[cc * NB + r] -= d[c * NB + r] * u;
+            }
+        }
+    }
+    Some(min_piv)
+}
+
+/// `x <- L^{-1} P x` for one 6-vector, with the unit lower factor and row
+/// pivots of a factorised diagonal block.
+#[inline]
+fn lower_solve6(lu: &Block, piv: &[u8; NB], x: &mut [f64]) {
+    for (c, &p) in piv.iter().enumerate() {
+        x.swap(c, p as usize);
+    }
+    for m in 0..NB {
+        let xm = x[m];
+        for r in m + 1..NB {
+            x[r] -= lu[m * NB + r] * xm;
+        }
+    }
+}
+
+/// `x <- U^{-1} x` for one 6-vector.
+#[inline]
+fn upper_solve6(lu: &Block, x: &mut [f64]) {
+    for m in (0..NB).rev() {
+        let xm = x[m] / lu[m * NB + m];
+        x[m] = xm;
+        for r in 0..m {
+            x[r] -= lu[m * NB + r] * xm;
+        }
+    }
+}
+
+/// `c -= a * b` for 6x6 column-major blocks.
+#[inline]
+fn gemm6_sub(c: &mut Block, a: &Block, b: &Block) {
+    for j in 0..NB {
+        for m in 0..NB {
+            let bmj = b[j * NB + m];
+            for r in 0..NB {
+                c[j * NB + r] -= a[m * NB + r] * bmj;
+            }
+        }
+    }
+}
+
+#[inline]
+fn amax6(b: &Block) -> f64 {
+    b.iter().fold(0.0f64, |m, v| {
+        let a = v.abs();
+        if a > m {
+            a
+        } else {
+            m
+        }
+    })
+}
+
+/// Block LU on the 6x6 node blocks of a block-banded matrix: no pivoting
+/// between blocks (so no fill outside the block band), partial pivoting inside
+/// each diagonal block. Checked per call (pivots of the diagonal blocks,
+/// growth of the factors); a call that fails a check is redone by the scalar
+/// [`BandedLu`] with partial pivoting, counted in `fallbacks`.
+#[derive(Debug, Clone)]
+struct BlockBandedLu {
+    nb: usize,
+    bl: usize,
+    bu: usize,
+    /// blocks per block row, `bl + bu + 1`
+    w: usize,
+    /// block `(I, J)` at `I * w + J + bl - I` (empty in a lazy clone)
+    blocks: Vec<Block>,
+    /// row pivots of diagonal block `I`
+    piv: Vec<[u8; NB]>,
+    /// CSC values position -> flat position `block * 36 + c * 6 + r`
+    map: Vec<usize>,
+    scalar: BandedLu,
+    /// whether the last successful `factor` used `scalar`
+    use_scalar: bool,
+    /// number of `factor` calls that fell back to `scalar`
+    fallbacks: u64,
+}
+
+impl BlockBandedLu {
+    fn new(pattern: &SparsityPattern) -> Result<Self, LinearSolveError> {
+        let n = pattern.n();
+        let Some((bl, bu, _)) = block_structure(pattern) else {
+            return Err(LinearSolveError::Symbolic(format!(
+                "BlockBanded needs n divisible by {NB}, got n = {n}"
+            )));
+        };
+        let nb = n / NB;
+        let w = bl + bu + 1;
+        let mut map = Vec::with_capacity(pattern.nnz());
+        for j in 0..n {
+            let (bj, c) = (j / NB, j % NB);
+            for &i in pattern.col_rows(j) {
+                let (bi, r) = (i / NB, i % NB);
+                // bj + bl - bi >= 0 and < w by definition of bl, bu
+                map.push((bi * w + bj + bl - bi) * NB * NB + c * NB + r);
+            }
+        }
+        let mut this = Self {
+            nb,
+            bl,
+            bu,
+            w,
+            blocks: Vec::new(),
+            piv: Vec::new(),
+            map,
+            scalar: BandedLu::new(pattern)?,
+            use_scalar: false,
+            fallbacks: 0,
+        };
+        this.allocate()?;
+        Ok(this)
+    }
+
+    fn allocate(&mut self) -> Result<(), LinearSolveError> {
+        let len = self
+            .nb
+            .checked_mul(self.w)
+            .ok_or_else(|| LinearSolveError::Symbolic("block band size overflows".into()))?;
+        self.blocks.try_reserve_exact(len).map_err(|_| {
+            LinearSolveError::Symbolic(format!(
+                "cannot allocate block band storage ({len} blocks)"
+            ))
+        })?;
+        self.blocks.resize(len, [0.0; NB * NB]);
+        self.piv.try_reserve_exact(self.nb).map_err(|_| {
+            LinearSolveError::Symbolic("cannot allocate block pivot array".into())
+        })?;
+        self.piv.resize(self.nb, [0; NB]);
+        Ok(())
+    }
+
+    fn clone_structure(&self) -> Self {
+        Self {
+            nb: self.nb,
+            bl: self.bl,
+            bu: self.bu,
+            w: self.w,
+            blocks: Vec::new(),
+            piv: Vec::new(),
+            map: self.map.clone(),
+            scalar: self.scalar.clone_structure(),
+            use_scalar: false,
+            fallbacks: self.fallbacks,
+        }
+    }
+
+    fn factor(&mut self, values: &[f64], col_scale: &[f64]) -> Result<(), LinearSolveError> {
+        if self.blocks.len() != self.nb * self.w {
+            self.allocate()?;
+        }
+        if self.factor_blocks(values, col_scale) {
+            self.use_scalar = false;
+            Ok(())
+        } else {
+            self.fallbacks += 1;
+            self.use_scalar = true;
+            self.scalar.factor(values, col_scale)
+        }
+    }
+
+    /// The block LU; `false` if a safety check failed (factors unusable).
+    fn factor_blocks(&mut self, values: &[f64], col_scale: &[f64]) -> bool {
+        let (nb, bl, bu, w) = (self.nb, self.bl, self.bu, self.w);
+        let blocks = &mut self.blocks[..];
+        for b in blocks.iter_mut() {
+            *b = [0.0; NB * NB];
+        }
+        {
+            let flat = blocks.as_flattened_mut();
+            for (&pos, &v) in self.map.iter().zip(values) {
+                flat[pos] = v;
+            }
+        }
+        let a_max = col_scale.iter().fold(0.0f64, |m, &v| m.max(v));
+        if !(a_max > 0.0) {
+            return false;
+        }
+        let sing_tol = (NB * nb) as f64 * PIVOT_RTOL_PER_DOF;
+        let mut l_max = 1.0f64;
+        let mut u_max = 0.0f64;
+        for k in 0..nb {
+            let dk = k * w + bl;
+            let d_max = amax6(&blocks[dk]);
+            let Some(min_piv) = lu6(&mut blocks[dk], &mut self.piv[k]) else {
+                return false;
+            };
+            if !(min_piv > BLOCK_PIVOT_RTOL * d_max) {
+                return false;
+            }
+            // the singularity test of the scalar LU, per column of the block
+            for c in 0..NB {
+                if !(blocks[dk][c * NB + c].abs() > sing_tol * col_scale[NB * k + c]) {
+                    return false;
+                }
+            }
+            u_max = u_max.max(amax6(&blocks[dk]));
+            let diag = blocks[dk];
+            let piv = self.piv[k];
+            let jend = (k + bu).min(nb - 1);
+            let iend = (k + bl).min(nb - 1);
+            // U_kj = L_k^{-1} P_k A_kj
+            for j in k + 1..=jend {
+                let b = &mut blocks[k * w + j + bl - k];
+                for c in 0..NB {
+                    lower_solve6(&diag, &piv, &mut b[c * NB..(c + 1) * NB]);
+                }
+                u_max = u_max.max(amax6(b));
+            }
+            if iend == k {
+                continue;
+            }
+            let (top, bottom) = blocks.split_at_mut((k + 1) * w);
+            for i in k + 1..=iend {
+                let row = &mut bottom[(i - k - 1) * w..(i - k) * w];
+                // L_ik = A_ik U_k^{-1}, column by column
+                let lik = &mut row[k + bl - i];
+                for c in 0..NB {
+                    for m in 0..c {
+                        let u = diag[c * NB + m];
+                        for r in 0..NB {
+                            lik[c * NB + r] -= lik[m * NB + r] * u;
+                        }
+                    }
+                    let inv = 1.0 / diag[c * NB + c];
+                    for r in 0..NB {
+                        lik[c * NB + r] *= inv;
+                    }
+                }
+                l_max = l_max.max(amax6(lik));
+                let lik = *lik;
+                for j in k + 1..=jend {
+                    gemm6_sub(&mut row[j + bl - i], &lik, &top[k * w + j + bl - k]);
+                }
+            }
+            if !(l_max * u_max <= BLOCK_GROWTH_MAX * a_max) {
+                return false;
+            }
+        }
+        true
+    }
+
+    fn solve(&self, b: &mut [f64]) {
+        if self.use_scalar {
+            self.scalar.solve(b);
+            return;
+        }
+        let (nb, bl, bu, w) = (self.nb, self.bl, self.bu, self.w);
+        let blocks = &self.blocks[..];
+        // forward: y_k = L_k^{-1} P_k (b_k - sum_{i<k} L_ki y_i)
+        for k in 0..nb {
+            let (done, rest) = b.split_at_mut(NB * k);
+            let mut r = [0.0; NB];
+            r.copy_from_slice(&rest[..NB]);
+            for i in k.saturating_sub(bl)..k {
+                let l = &blocks[k * w + i + bl - k];
+                let y = &done[NB * i..NB * i + NB];
+                for m in 0..NB {
+                    for rr in 0..NB {
+                        r[rr] -= l[m * NB + rr] * y[m];
+                    }
+                }
+            }
+            lower_solve6(&blocks[k * w + bl], &self.piv[k], &mut r);
+            rest[..NB].copy_from_slice(&r);
+        }
+        // backward: x_k = U_k^{-1} (y_k - sum_{j>k} U_kj x_j)
+        for k in (0..nb).rev() {
+            let (head, tail) = b.split_at_mut(NB * (k + 1));
+            let mut r = [0.0; NB];
+            r.copy_from_slice(&head[NB * k..]);
+            for j in k + 1..=(k + bu).min(nb - 1) {
+                let u = &blocks[k * w + j + bl - k];
+                let x = &tail[NB * (j - k - 1)..NB * (j - k)];
+                for m in 0..NB {
+                    for rr in 0..NB {
+                        r[rr] -= u[m * NB + rr] * x[m];
+                    }
+                }
+            }
+            upper_solve6(&blocks[k * w + bl], &mut r);
+            head[NB * k..].copy_from_slice(&r);
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------
 // Sparse LU back-end (faer)
 // ---------------------------------------------------------------------------
 
@@ -691,6 +1110,7 @@ enum Backend {
     /// boxed: the faer state is much larger than the banded one
     Sparse(Box<SparseLuBackend>),
     Banded(BandedLu),
+    BlockBanded(BlockBandedLu),
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -756,6 +1176,7 @@ impl Clone for LinearSolver {
                 match &self.backend {
                     Backend::Sparse(s) => Backend::Sparse(Box::new(s.clone_full())),
                     Backend::Banded(b) => Backend::Banded(b.clone()),
+                    Backend::BlockBanded(b) => Backend::BlockBanded(b.clone()),
                 },
             ),
             (state, _) => (
@@ -767,6 +1188,7 @@ impl Clone for LinearSolver {
                 match &self.backend {
                     Backend::Sparse(s) => Backend::Sparse(Box::new(s.clone_structure())),
                     Backend::Banded(b) => Backend::Banded(b.clone_structure()),
+                    Backend::BlockBanded(b) => Backend::BlockBanded(b.clone_structure()),
                 },
             ),
         };
@@ -793,6 +1215,7 @@ impl LinearSolver {
         let kind = kind.resolve(&pattern);
         let backend = match kind {
             LinearSolverKind::Banded => Backend::Banded(BandedLu::new(&pattern)?),
+            LinearSolverKind::BlockBanded => Backend::BlockBanded(BlockBandedLu::new(&pattern)?),
             _ => Backend::Sparse(Box::new(SparseLuBackend::new(&pattern)?)),
         };
         Ok(Self {
@@ -811,7 +1234,7 @@ impl LinearSolver {
         &self.pattern
     }
 
-    /// The resolved kind (`SparseLu` or `Banded`, never `Auto`).
+    /// The resolved kind (`SparseLu`, `Banded` or `BlockBanded`, never `Auto`).
     pub fn kind(&self) -> LinearSolverKind {
         self.kind
     }
@@ -880,6 +1303,7 @@ impl LinearSolver {
         match &mut self.backend {
             Backend::Sparse(s) => s.factor(&self.pattern, &self.values, &self.col_scale)?,
             Backend::Banded(b) => b.factor(&self.values, &self.col_scale)?,
+            Backend::BlockBanded(b) => b.factor(&self.values, &self.col_scale)?,
         }
         self.state = FactorState::Factored;
         self.values_dirty = false;
@@ -912,6 +1336,29 @@ impl LinearSolver {
                 b.solve(rhs);
                 Ok(())
             }
+            Backend::BlockBanded(b) => {
+                b.solve(rhs);
+                Ok(())
+            }
+        }
+    }
+
+    /// [`LinearSolverKind::BlockBanded`] only: how many `factor` calls failed
+    /// a safety check of the block LU and were redone by the scalar banded LU
+    /// (0 for the other kinds). A clone starts with the count of its source.
+    pub fn block_fallbacks(&self) -> u64 {
+        match &self.backend {
+            Backend::BlockBanded(b) => b.fallbacks,
+            _ => 0,
+        }
+    }
+
+    /// [`LinearSolverKind::BlockBanded`] only: whether the current
+    /// factorisation is the scalar fallback (`false` for the other kinds).
+    pub fn used_block_fallback(&self) -> bool {
+        match &self.backend {
+            Backend::BlockBanded(b) => b.use_scalar,
+            _ => false,
         }
     }
 
@@ -947,6 +1394,12 @@ mod tests {
     }
 
     const KINDS: [LinearSolverKind; 2] = [LinearSolverKind::SparseLu, LinearSolverKind::Banded];
+    /// for patterns with `n` divisible by 6
+    const KINDS6: [LinearSolverKind; 3] = [
+        LinearSolverKind::SparseLu,
+        LinearSolverKind::Banded,
+        LinearSolverKind::BlockBanded,
+    ];
 
     /// Beam-chain pattern: `nodes` nodes with 6 dofs, node a coupled to node b
     /// when |a - b| <= p (full 6x6 blocks).
@@ -1036,7 +1489,7 @@ mod tests {
                     (6 * p + 5).min(6 * nodes - 1)
                 )
             );
-            for kind in KINDS {
+            for kind in KINDS6 {
                 let mut s = LinearSolver::new(pattern.clone(), kind).unwrap();
                 assert_eq!(s.kind(), kind);
                 for _ in 0..3 {
@@ -1065,7 +1518,7 @@ mod tests {
         let pattern = SparsityPattern::from_entries(n, e).unwrap();
         let (kl, ku) = pattern.bandwidths();
         assert!(kl != ku, "{kl} {ku}");
-        for kind in KINDS {
+        for kind in KINDS6 {
             let mut s = LinearSolver::new(pattern.clone(), kind).unwrap();
             for _ in 0..3 {
                 fill_random(&mut s, &mut rng);
@@ -1090,7 +1543,7 @@ mod tests {
         }
         // block-banded with explicit zeros on the diagonal
         let pattern = SparsityPattern::from_entries(60, chain_entries(10, 1)).unwrap();
-        for kind in KINDS {
+        for kind in KINDS6 {
             let mut s = LinearSolver::new(pattern.clone(), kind).unwrap();
             fill_random(&mut s, &mut rng);
             for i in 0..60 {
@@ -1105,7 +1558,7 @@ mod tests {
     fn refactor_with_new_values() {
         let pattern = SparsityPattern::from_entries(48, chain_entries(8, 2)).unwrap();
         let mut rng = SplitMix(99);
-        for kind in KINDS {
+        for kind in KINDS6 {
             let mut s = LinearSolver::new(pattern.clone(), kind).unwrap();
             fill_random(&mut s, &mut rng);
             s.factor().unwrap();
@@ -1129,7 +1582,7 @@ mod tests {
     fn singular_reports_column() {
         let pattern = SparsityPattern::from_entries(36, chain_entries(6, 1)).unwrap();
         let mut rng = SplitMix(3);
-        for kind in KINDS {
+        for kind in KINDS6 {
             // a zero column
             let mut s = LinearSolver::new(pattern.clone(), kind).unwrap();
             fill_random(&mut s, &mut rng);
@@ -1186,7 +1639,7 @@ mod tests {
     fn non_finite_values() {
         let pattern = SparsityPattern::from_entries(24, chain_entries(4, 1)).unwrap();
         let mut rng = SplitMix(11);
-        for kind in KINDS {
+        for kind in KINDS6 {
             for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
                 let mut s = LinearSolver::new(pattern.clone(), kind).unwrap();
                 fill_random(&mut s, &mut rng);
@@ -1273,8 +1726,19 @@ mod tests {
             LinearSolver::new(chain, LinearSolverKind::Auto)
                 .unwrap()
                 .kind(),
+            LinearSolverKind::BlockBanded
+        );
+        // banded but not made of full 6x6 blocks (or n not divisible by 6): Banded
+        let mut e = chain_entries(16, 2);
+        e.retain(|&(i, j)| !(i == 0 && j == 7));
+        let partial = SparsityPattern::from_entries(96, e).unwrap();
+        assert_eq!(
+            LinearSolverKind::Auto.resolve(&partial),
             LinearSolverKind::Banded
         );
+        let odd = SparsityPattern::from_entries(95, (0..95).map(|i| (i, i))).unwrap();
+        assert_eq!(LinearSolverKind::Auto.resolve(&odd), LinearSolverKind::Banded);
+        assert!(LinearSolver::new(odd, LinearSolverKind::BlockBanded).is_err());
         // closed ring: first and last node coupled -> bandwidth n - 1, sparse
         let mut e = chain_entries(64, 1);
         for i in 0..6 {
@@ -1298,7 +1762,7 @@ mod tests {
         assert_send_clone::<LinearSolver>();
         let pattern = SparsityPattern::from_entries(60, chain_entries(10, 2)).unwrap();
         let mut rng = SplitMix(5);
-        for kind in KINDS {
+        for kind in KINDS6 {
             let mut s = LinearSolver::new(pattern.clone(), kind).unwrap();
             fill_random(&mut s, &mut rng);
             s.factor().unwrap();
@@ -1335,5 +1799,124 @@ mod tests {
             fill_random(&mut e, &mut rng);
             check_against_dense(&mut e, &mut rng);
         }
+    }
+
+    /// Dense solve residual of `solver` for a random rhs: `||Ax - b||_inf /
+    /// (||A||_inf ||x||_inf)`, and the solution.
+    fn rel_residual(solver: &mut LinearSolver, b: &[f64]) -> (f64, Vec<f64>) {
+        let a = to_dense(solver);
+        let mut x = b.to_vec();
+        solver.solve_in_place(&mut x).expect("solve");
+        let xv = DVector::from_column_slice(&x);
+        let r = (&a * &xv - DVector::from_column_slice(b)).amax();
+        let anorm = a
+            .row_iter()
+            .map(|r| r.iter().map(|v| v.abs()).sum::<f64>())
+            .fold(0.0, f64::max);
+        (r / (anorm * xv.amax()), x)
+    }
+
+    #[test]
+    fn block_banded_matches_scalar_and_dense() {
+        let mut rng = SplitMix(0xB10C);
+        for &(nodes, p) in &[(1, 0), (2, 1), (5, 1), (16, 2), (16, 4), (33, 2), (12, 3)] {
+            let pattern =
+                SparsityPattern::from_entries(6 * nodes, chain_entries(nodes, p)).unwrap();
+            let n = pattern.n();
+            let mut blk = LinearSolver::new(pattern.clone(), LinearSolverKind::BlockBanded).unwrap();
+            let mut sca = LinearSolver::new(pattern.clone(), LinearSolverKind::Banded).unwrap();
+            for dominant in [false, true] {
+                for _ in 0..3 {
+                    fill_random(&mut blk, &mut rng);
+                    if dominant {
+                        for i in 0..n {
+                            let k = pattern.index_of(i, i).unwrap();
+                            blk.values_mut()[k] += 6.0 * (2 * p + 1) as f64;
+                        }
+                    }
+                    sca.values_mut().copy_from_slice(blk.values());
+                    let before = blk.block_fallbacks();
+                    check_against_dense(&mut blk, &mut rng);
+                    if dominant {
+                        // diagonally dominant: block LU never needs the fallback
+                        assert_eq!(blk.block_fallbacks(), before);
+                        assert!(!blk.used_block_fallback());
+                    }
+                    sca.factor().unwrap();
+                    let b: Vec<f64> = (0..n).map(|_| rng.uniform()).collect();
+                    let (rb, xb) = rel_residual(&mut blk, &b);
+                    let (rs, xs) = rel_residual(&mut sca, &b);
+                    assert!(rb <= 1e-14, "nodes {nodes} p {p}: block residual {rb:e}");
+                    assert!(rs <= 1e-14, "scalar residual {rs:e}");
+                    let xm = xs.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                    let d = xb.iter().zip(&xs).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+                    assert!(d <= 1e-8 * xm, "block vs scalar {d:e} (|x| {xm:e})");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn block_banded_fallback() {
+        // block 0's diagonal block is singular although the matrix is not:
+        // A = [[0, I], [I, 0]] per node pair (plus a nonzero off-diagonal
+        // coupling): no block LU without pivoting between blocks exists
+        let pattern = SparsityPattern::from_entries(36, chain_entries(6, 1)).unwrap();
+        let mut rng = SplitMix(17);
+        let mut blk = LinearSolver::new(pattern.clone(), LinearSolverKind::BlockBanded).unwrap();
+        let mut sca = LinearSolver::new(pattern.clone(), LinearSolverKind::Banded).unwrap();
+        fill_random(&mut blk, &mut rng);
+        for i in 0..6 {
+            for j in 0..6 {
+                let k = pattern.index_of(i, j).unwrap();
+                blk.values_mut()[k] = 0.0;
+            }
+        }
+        assert_eq!(blk.block_fallbacks(), 0);
+        sca.values_mut().copy_from_slice(blk.values());
+        check_against_dense(&mut blk, &mut rng);
+        assert_eq!(blk.block_fallbacks(), 1);
+        assert!(blk.used_block_fallback());
+        sca.factor().unwrap();
+        let b: Vec<f64> = (0..36).map(|_| rng.uniform()).collect();
+        let (_, xb) = rel_residual(&mut blk, &b);
+        let (_, xs) = rel_residual(&mut sca, &b);
+        assert_eq!(xb, xs, "fallback = the scalar banded LU, bit for bit");
+        // nearly singular diagonal block (rank 5 up to 1e-13): pivot check
+        fill_random(&mut blk, &mut rng);
+        for j in 0..6 {
+            let k0 = pattern.index_of(0, j).unwrap();
+            let k1 = pattern.index_of(1, j).unwrap();
+            let v = blk.values()[k0];
+            blk.values_mut()[k1] = v * (1.0 + 1e-13);
+        }
+        check_against_dense(&mut blk, &mut rng);
+        assert_eq!(blk.block_fallbacks(), 2);
+        // growth: a tiny (but well-conditioned) diagonal block with O(1)
+        // couplings makes L U^{-1} huge
+        fill_random(&mut blk, &mut rng);
+        for i in 0..6 {
+            for j in 0..6 {
+                let k = pattern.index_of(i, j).unwrap();
+                blk.values_mut()[k] = if i == j { 1e-6 } else { 0.0 };
+            }
+        }
+        check_against_dense(&mut blk, &mut rng);
+        assert_eq!(blk.block_fallbacks(), 3);
+        // back to a benign matrix: block path again
+        fill_random(&mut blk, &mut rng);
+        for i in 0..36 {
+            let k = pattern.index_of(i, i).unwrap();
+            blk.values_mut()[k] += 20.0;
+        }
+        check_against_dense(&mut blk, &mut rng);
+        assert_eq!(blk.block_fallbacks(), 3);
+        assert!(!blk.used_block_fallback());
+        // singular matrix: the fallback reports it exactly like Banded
+        let col = 9;
+        let (c0, c1) = (pattern.col_ptr()[col], pattern.col_ptr()[col + 1]);
+        blk.values_mut()[c0..c1].fill(0.0);
+        assert_eq!(blk.factor(), Err(LinearSolveError::Singular { column: col }));
+        assert_eq!(blk.block_fallbacks(), 4);
     }
 }
