@@ -1,5 +1,5 @@
 //! Micro benchmark of the Newton linear solve: `factor` + `solve_in_place`
-//! for SparseLu vs Banded on beam-chain patterns (6 dofs/node, each node
+//! for SparseLu vs Banded vs BlockBanded on beam-chain patterns (6 dofs/node, each node
 //! coupled to the nodes within `P` of it), plus a closed ring (chain whose
 //! first and last nodes are coupled) as the non-banded reference.
 //!
@@ -75,6 +75,12 @@ fn pattern(nodes: usize, p: usize, ring: bool) -> SparsityPattern {
 
 /// Median time [us] of factor + solve and allocations per call after warm-up.
 fn time(pattern: &SparsityPattern, kind: LinearSolverKind) -> (f64, f64) {
+    let (t, a, _) = time_fb(pattern, kind);
+    (t, a)
+}
+
+/// As `time`, plus the number of BlockBanded fallbacks to the scalar LU over all calls.
+fn time_fb(pattern: &SparsityPattern, kind: LinearSolverKind) -> (f64, f64, u64) {
     let mut s = LinearSolver::new(pattern.clone(), kind).expect("new");
     let n = pattern.n();
     let mut seed = 0x1234_5678u64;
@@ -105,14 +111,14 @@ fn time(pattern: &SparsityPattern, kind: LinearSolverKind) -> (f64, f64) {
         std::hint::black_box(&x);
     }
     times.sort_by(f64::total_cmp);
-    (times[REPEATS / 2], allocs as f64 / REPEATS as f64)
+    (times[REPEATS / 2], allocs as f64 / REPEATS as f64, s.block_fallbacks())
 }
 
 fn main() {
     println!("factor + solve, median of {REPEATS} repeats (after {WARMUP} warm-up), times in us");
     println!(
-        "{:>6} {:>2} {:>5} {:>9} {:>12} {:>12} {:>8} {:>9} {:>8}",
-        "n", "P", "ring", "band fill", "SparseLu", "Banded", "speedup", "allocs/it", "Auto"
+        "{:>6} {:>2} {:>5} {:>9} {:>12} {:>12} {:>12} {:>8} {:>8} {:>14} {:>12} {:>9}",
+        "n", "P", "ring", "band fill", "SparseLu", "Banded", "BlockBanded", "Sp/Band", "Band/Blk", "allocs/it", "Auto", "fallbacks"
     );
     let mut cases: Vec<(usize, usize, bool)> = Vec::new();
     for p in [2, 4] {
@@ -127,13 +133,16 @@ fn main() {
         let fill = pat.nnz() as f64 / (n as f64 * (kl + ku + 1) as f64);
         let (ts, as_) = time(&pat, LinearSolverKind::SparseLu);
         let (tb, ab) = time(&pat, LinearSolverKind::Banded);
+        let (tk, ak, fb) = time_fb(&pat, LinearSolverKind::BlockBanded);
         let auto = LinearSolverKind::Auto.resolve(&pat);
         println!(
-            "{n:>6} {p:>2} {:>5} {fill:>9.3} {ts:>12.1} {tb:>12.1} {:>8.2} {:>4.1}/{:<4.1} {:>8}",
+            "{n:>6} {p:>2} {:>5} {fill:>9.3} {ts:>12.1} {tb:>12.1} {tk:>12.1} {:>8.2} {:>8.2} {:>4.1}/{:<4.1}/{:<4.1} {:>12} {fb:>9}",
             if ring { "yes" } else { "no" },
             ts / tb,
+            tb / tk,
             as_,
             ab,
+            ak,
             format!("{auto:?}")
         );
     }

@@ -17,7 +17,7 @@
 //!   `step_jacobian - dense copy` estimates prepare + assembly.
 //! * LU: a `LinearSolver` on the pattern rebuilt exactly as `Simulation::new` builds it, filled
 //!   with the `step_jacobian` tangent; `factor()` + `solve_in_place()` timed (Auto, which
-//!   resolves to Banded here, and SparseLu for reference).
+//!   resolves to BlockBanded here, plus Banded and SparseLu for reference).
 //! * rest/it = per iteration - LU(Auto): everything in a Newton iteration that is not the
 //!   linear solve (assembly, plus per-step work amortised over the step's iterations).
 //! * asm/call (advance) = (step - it/step * LU(Auto)) / (it/step + 1): one assembly derived
@@ -28,9 +28,9 @@
 //! * kernel: `point_residual::<f64>` vs `point_residual_and_tangent` (dual-number tangent) over all
 //!   integration points of the model at a mid-run state (t = 0.1 s), predictor inputs.
 //! * it / banded: per Newton iteration / banded LU (factor + solve), taken within each round.
-//! * split table: per Newton iteration, assembly (`step_jacobian - dense copy`), banded
-//!   factorisation (factor + solve minus solve), banded solve (`solve_in_place` alone on the
-//!   factored matrix) and the rest (per-step work spread over the iterations, residual-only
+//! * split table: per Newton iteration, assembly (`step_jacobian - dense copy`), factorisation
+//!   of the Auto solver (factor + solve minus solve; Banded before commit 5354149, BlockBanded
+//!   since), its solve (`solve_in_place` alone on the factored matrix) and the rest (per-step work spread over the iterations, residual-only
 //!   checks). `-- --json PATH` writes it as JSON for report/run.py.
 
 #[path = "common/mod.rs"]
@@ -255,7 +255,7 @@ struct Rounds {
     dense_copy: Vec<f64>,
     /// Auto, Banded, SparseLu
     lu: [Vec<f64>; 3],
-    /// Banded `solve_in_place` alone (forward and back substitution with the factors).
+    /// Auto `solve_in_place` alone (forward and back substitution with the factors).
     banded_solve: Vec<f64>,
     kernel_plain: Vec<f64>,
     kernel_dual: Vec<f64>,
@@ -303,8 +303,9 @@ fn round(p: &mut Prepared, out: &mut Rounds, keep: bool) {
                 s.solve_in_place(black_box(&mut x)).expect("solve");
             });
         }
-        // the banded solver holds the factors of this state now: the substitutions alone
-        let banded = &mut p.solvers[1];
+        // the Auto solver (the one Newton uses) holds the factors of this state now: the
+        // substitutions alone
+        let banded = &mut p.solvers[0];
         let rhs = &st.rhs;
         sample(&mut solve_only, MICRO_SAMPLES, || {
             x.copy_from_slice(rhs);
@@ -483,7 +484,10 @@ fn main() {
             if case.reuse_tangent { "n/a".to_string() } else { format!("{:.0} %", 100.0 * npts * kd / asm) },
         );
     }
-    println!("\nper Newton iteration: assembly, factorisation, solve (banded), times in us\n");
+    println!(
+        "\nper Newton iteration: assembly, factorisation, solve (Auto = {:?}), times in us\n",
+        prepared.first().map(|p| p.solvers[0].kind())
+    );
     println!("| case | dofs | it/step | step | Newton it | assembly (residual + tangent) | factorisation | solve | rest | it / (factor + solve) |");
     println!("|---|---|---|---|---|---|---|---|---|---|");
     let mut json = Vec::new();
@@ -495,7 +499,7 @@ fn main() {
         let it = median(r.iteration.clone());
         let its_per_step = r.iterations as f64 / r.steps as f64;
         let asm = median(r.step_jacobian.clone()) - median(r.dense_copy.clone());
-        let fs = median(r.lu[1].clone());
+        let fs = median(r.lu[0].clone());
         let solve = median(r.banded_solve.clone());
         let factor = fs - solve;
         let rest = it - asm - fs;
