@@ -720,6 +720,10 @@ struct BlockBandedLu {
     piv: Vec<[u8; NB]>,
     /// CSC values position -> flat position `block * 36 + c * 6 + r`
     map: Vec<usize>,
+    /// per band block: structurally nonzero in the factors (pattern plus the
+    /// fill of the block elimination); the others stay exactly zero and are
+    /// skipped
+    nz: Vec<bool>,
     scalar: BandedLu,
     /// whether the last successful `factor` used `scalar`
     use_scalar: bool,
@@ -738,12 +742,27 @@ impl BlockBandedLu {
         let nb = n / NB;
         let w = bl + bu + 1;
         let mut map = Vec::with_capacity(pattern.nnz());
+        let mut nz = vec![false; nb * w];
         for j in 0..n {
             let (bj, c) = (j / NB, j % NB);
             for &i in pattern.col_rows(j) {
                 let (bi, r) = (i / NB, i % NB);
                 // bj + bl - bi >= 0 and < w by definition of bl, bu
-                map.push((bi * w + bj + bl - bi) * NB * NB + c * NB + r);
+                let blk = bi * w + bj + bl - bi;
+                nz[blk] = true;
+                map.push(blk * NB * NB + c * NB + r);
+            }
+        }
+        // symbolic block elimination: the fill of L_ik U_kj
+        for k in 0..nb {
+            for i in k + 1..=(k + bl).min(nb - 1) {
+                if nz[i * w + k + bl - i] {
+                    for j in k + 1..=(k + bu).min(nb - 1) {
+                        if nz[k * w + j + bl - k] {
+                            nz[i * w + j + bl - i] = true;
+                        }
+                    }
+                }
             }
         }
         let mut this = Self {
@@ -754,6 +773,7 @@ impl BlockBandedLu {
             blocks: Vec::new(),
             piv: Vec::new(),
             map,
+            nz,
             scalar: BandedLu::new(pattern)?,
             use_scalar: false,
             fallbacks: 0,
@@ -789,6 +809,7 @@ impl BlockBandedLu {
             blocks: Vec::new(),
             piv: Vec::new(),
             map: self.map.clone(),
+            nz: self.nz.clone(),
             scalar: self.scalar.clone_structure(),
             use_scalar: false,
             fallbacks: self.fallbacks,
@@ -812,6 +833,7 @@ impl BlockBandedLu {
     /// The block LU; `false` if a safety check failed (factors unusable).
     fn factor_blocks(&mut self, values: &[f64], col_scale: &[f64]) -> bool {
         let (nb, bl, bu, w) = (self.nb, self.bl, self.bu, self.w);
+        let nz = &self.nz[..];
         let blocks = &mut self.blocks[..];
         for b in blocks.iter_mut() {
             *b = [0.0; NB * NB];
@@ -851,6 +873,9 @@ impl BlockBandedLu {
             let iend = (k + bl).min(nb - 1);
             // U_kj = L_k^{-1} P_k A_kj
             for j in k + 1..=jend {
+                if !nz[k * w + j + bl - k] {
+                    continue;
+                }
                 let b = &mut blocks[k * w + j + bl - k];
                 for c in 0..NB {
                     lower_solve6(&diag, &piv, &mut b[c * NB..(c + 1) * NB]);
@@ -862,6 +887,9 @@ impl BlockBandedLu {
             }
             let (top, bottom) = blocks.split_at_mut((k + 1) * w);
             for i in k + 1..=iend {
+                if !nz[i * w + k + bl - i] {
+                    continue;
+                }
                 let row = &mut bottom[(i - k - 1) * w..(i - k) * w];
                 // L_ik = A_ik U_k^{-1}, column by column
                 let lik = &mut row[k + bl - i];
@@ -880,7 +908,9 @@ impl BlockBandedLu {
                 l_max = l_max.max(amax6(lik));
                 let lik = *lik;
                 for j in k + 1..=jend {
-                    gemm6_sub(&mut row[j + bl - i], &lik, &top[k * w + j + bl - k]);
+                    if nz[k * w + j + bl - k] {
+                        gemm6_sub(&mut row[j + bl - i], &lik, &top[k * w + j + bl - k]);
+                    }
                 }
             }
             if !(l_max * u_max <= BLOCK_GROWTH_MAX * a_max) {
@@ -903,6 +933,9 @@ impl BlockBandedLu {
             let mut r = [0.0; NB];
             r.copy_from_slice(&rest[..NB]);
             for i in k.saturating_sub(bl)..k {
+                if !self.nz[k * w + i + bl - k] {
+                    continue;
+                }
                 let l = &blocks[k * w + i + bl - k];
                 let y = &done[NB * i..NB * i + NB];
                 for m in 0..NB {
@@ -920,6 +953,9 @@ impl BlockBandedLu {
             let mut r = [0.0; NB];
             r.copy_from_slice(&head[NB * k..]);
             for j in k + 1..=(k + bu).min(nb - 1) {
+                if !self.nz[k * w + j + bl - k] {
+                    continue;
+                }
                 let u = &blocks[k * w + j + bl - k];
                 let x = &tail[NB * (j - k - 1)..NB * (j - k)];
                 for m in 0..NB {
