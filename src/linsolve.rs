@@ -7,12 +7,15 @@
 //! ordering, buffer sizing) once in [`LinearSolver::new`] and only the numeric
 //! factorisation in [`LinearSolver::factor`].
 //!
-//! Two back-ends sit behind the one type, selected by [`LinearSolverKind`]:
+//! Three back-ends sit behind the one type, selected by [`LinearSolverKind`]:
 //!
 //! * [`LinearSolverKind::SparseLu`]: faer's simplicial sparse LU with partial
 //!   pivoting and a COLAMD column ordering;
 //! * [`LinearSolverKind::Banded`]: a LAPACK `dgbtrf`/`dgbtrs`-style banded LU
-//!   with partial pivoting, written here.
+//!   with partial pivoting, written here;
+//! * [`LinearSolverKind::BlockBanded`]: a block LU on the 6x6 node blocks
+//!   (partial pivoting inside the diagonal blocks only), checked per call with
+//!   a counted fallback to the scalar banded LU.
 //!
 //! Typical use:
 //!
@@ -321,6 +324,13 @@ pub enum LinearSolverKind {
     /// fill 0.04). The 0.2 threshold sits between the two regimes; the memory
     /// cap keeps a huge, nearly empty band from being allocated. Both kinds
     /// made 0 heap allocations per `factor` + `solve` after warm-up.
+    ///
+    /// BlockBanded against Banded (docs/benchmarks.md, "Node-block LU"): on the
+    /// S3 tangents, factorisation 2.2-2.4x faster (8 el. P2: 19.4 -> 8.5 us,
+    /// 8 el. P4: 73.3 -> 30.2 us, 32 el. P2: 81.7 -> 36.8 us), solve 1.6-1.9x;
+    /// on the synthetic chains above (no zero blocks) 1.3-1.6x, except random
+    /// matrices that fail the growth check (n = 1536, P = 4: every call falls
+    /// back, 0.8x). 0 heap allocations per `factor` + `solve` after warm-up.
     Auto,
 }
 
