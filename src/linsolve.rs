@@ -586,7 +586,7 @@ const BLOCK_GROWTH_MAX: f64 = 1e4;
 /// a multiple of 6.
 fn block_structure(pattern: &SparsityPattern) -> Option<(usize, usize, bool)> {
     let n = pattern.n();
-    if n % NB != 0 {
+    if !n.is_multiple_of(NB) {
         return None;
     }
     let (mut bl, mut bu) = (0usize, 0usize);
@@ -606,7 +606,7 @@ fn block_structure(pattern: &SparsityPattern) -> Option<(usize, usize, bool)> {
                 bu = bu.max(bj.saturating_sub(bi));
             }
         }
-        if first.len() % NB != 0 {
+        if !first.len().is_multiple_of(NB) {
             full = false;
         } else {
             for chunk in first.chunks_exact(NB) {
@@ -841,6 +841,8 @@ impl BlockBandedLu {
     }
 
     /// The block LU; `false` if a safety check failed (factors unusable).
+    // the negated comparisons are deliberate: a NaN must fail every check
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     fn factor_blocks(&mut self, values: &[f64], col_scale: &[f64]) -> bool {
         let (nb, bl, bu, w) = (self.nb, self.bl, self.bu, self.w);
         let nz = &self.nz[..];
