@@ -86,30 +86,7 @@ fn setup(case: &Case) -> Simulation {
 
 /// The Newton pattern exactly as `Simulation::new` builds it; also the free-dof numbering.
 fn newton_pattern(model: &BeamModel) -> (SparsityPattern, Vec<Option<usize>>) {
-    let nn = model.node_count();
-    let mut dof = vec![None; nn];
-    let mut ndof = 0;
-    for (i, d) in dof.iter_mut().enumerate() {
-        if model.support[i].is_none() {
-            *d = Some(ndof);
-            ndof += 6;
-        }
-    }
-    let mut entries = Vec::new();
-    for e in &model.elements {
-        for &a in &e.nodes {
-            for &b in &e.nodes {
-                if let (Some(da), Some(db)) = (dof[a], dof[b]) {
-                    for i in 0..6 {
-                        for j in 0..6 {
-                            entries.push((da + i, db + j));
-                        }
-                    }
-                }
-            }
-        }
-    }
-    (SparsityPattern::from_entries(ndof, entries).expect("pattern"), dof)
+    quatbeam::simulation::newton_pattern(model).expect("pattern")
 }
 
 /// The step predictor `Simulation` starts Newton from: (v, Omega) of free nodes, 0 on the clamp.

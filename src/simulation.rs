@@ -330,6 +330,35 @@ struct Workspace {
     impulse_steps: usize,
 }
 
+/// The sparsity pattern of the Newton matrix of `model` (6 x 6 blocks of the free nodes that share
+/// an element) and the first free dof of each node (None for a supported node): what
+/// `Simulation::new` factorises; public for benchmarks and solver tests.
+pub fn newton_pattern(model: &BeamModel) -> Result<(SparsityPattern, Vec<Option<usize>>), crate::linsolve::LinearSolveError> {
+    let mut dof = vec![None; model.support.len()];
+    let mut ndof = 0;
+    for (i, d) in dof.iter_mut().enumerate() {
+        if model.support[i].is_none() {
+            *d = Some(ndof);
+            ndof += 6;
+        }
+    }
+    let mut entries = Vec::new();
+    for e in &model.elements {
+        for &a in &e.nodes {
+            for &b in &e.nodes {
+                if let (Some(da), Some(db)) = (dof[a], dof[b]) {
+                    for i in 0..6 {
+                        for j in 0..6 {
+                            entries.push((da + i, db + j));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Ok((SparsityPattern::from_entries(ndof, entries)?, dof))
+}
+
 /// A beam in time: model, state, loads and solver.
 #[derive(Clone)]
 pub struct Simulation {
@@ -386,30 +415,9 @@ impl Simulation {
             .iter()
             .map(|p| PointState { q: p.q0, dr: p.dr0, gamma: p.gamma0, kappa: p.kappa0 })
             .collect();
-        let mut dof = vec![None; nn];
-        let mut ndof = 0;
-        for (i, d) in dof.iter_mut().enumerate() {
-            if model.support[i].is_none() {
-                *d = Some(ndof);
-                ndof += 6;
-            }
-        }
-        let mut entries = Vec::new();
-        for e in &model.elements {
-            for &a in &e.nodes {
-                for &b in &e.nodes {
-                    if let (Some(da), Some(db)) = (dof[a], dof[b]) {
-                        for i in 0..6 {
-                            for j in 0..6 {
-                                entries.push((da + i, db + j));
-                            }
-                        }
-                    }
-                }
-            }
-        }
         let linerr = |source| StepError::LinearSolve { time: 0.0, step: 0.0, source };
-        let pattern = SparsityPattern::from_entries(ndof, entries).map_err(linerr)?;
+        let (pattern, dof) = newton_pattern(&model).map_err(linerr)?;
+        let ndof = pattern.n();
         let mut map = Vec::with_capacity(model.elements.len());
         for e in &model.elements {
             let ne = 6 * e.nodes.len();
