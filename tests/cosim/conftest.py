@@ -1,9 +1,8 @@
-"""Fixtures of the co-simulation tests: the beam FMU (as in tests/fmu: $QUATBEAM_FMU, or a fresh
-`cargo xtask fmu`), the driven-cantilever FMU of the chain, the partner FMUs built with
+"""Fixtures of the co-simulation tests (the beam FMU `beam_fmu` comes from tests/conftest.py):
+the driven-cantilever FMU of the chain, the partner FMUs built with
 pythonfmu from examples/cosim/ into a temporary directory (never committed as binaries), and the
 masters module examples/cosim/cosim.py."""
 
-import os
 import pathlib
 import subprocess
 import sys
@@ -15,15 +14,6 @@ sys.path.insert(0, str(ROOT / "examples" / "cosim"))
 sys.path.insert(0, str(ROOT))
 
 import cosim  # noqa: E402
-
-
-@pytest.fixture(scope="session")
-def beam_fmu():
-    path = pathlib.Path(os.environ.get("QUATBEAM_FMU", ROOT / "target" / "fmu" / "quatbeam.fmu"))
-    if "QUATBEAM_FMU" not in os.environ:
-        subprocess.run(["cargo", "xtask", "fmu"], cwd=ROOT, check=True)
-    assert path.exists(), f"{path} is missing (cargo xtask fmu)"
-    return path
 
 
 @pytest.fixture(scope="session")

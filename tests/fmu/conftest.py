@@ -31,12 +31,8 @@ def _cargo(*args):
 
 
 @pytest.fixture(scope="session")
-def fmu_path():
-    path = pathlib.Path(os.environ.get("QUATBEAM_FMU", ROOT / "target" / "fmu" / "quatbeam.fmu"))
-    if "QUATBEAM_FMU" not in os.environ:
-        _cargo("xtask", "fmu")  # fresh build: never test a stale FMU
-    assert path.exists(), f"{path} is missing (cargo xtask fmu)"
-    return path
+def fmu_path(beam_fmu):
+    return beam_fmu
 
 
 @pytest.fixture(scope="session")

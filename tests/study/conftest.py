@@ -1,10 +1,8 @@
-"""Fixtures of the parameter-study tests: the beam FMU (as tests/fmu: $QUATBEAM_FMU or a fresh
-`cargo xtask fmu`) and one shared local Dask cluster (2 single-threaded worker processes, no
-silent re-runs) for the tests that do not exercise run_study's own default cluster."""
+"""Fixtures of the parameter-study tests: `fmu`, the beam FMU of tests/conftest.py, and one
+shared local Dask cluster (2 single-threaded worker processes, no silent re-runs) for the tests
+that do not exercise run_study's own default cluster."""
 
-import os
 import pathlib
-import subprocess
 import sys
 
 import pytest
@@ -14,12 +12,8 @@ sys.path.insert(0, str(ROOT))
 
 
 @pytest.fixture(scope="session")
-def fmu():
-    path = pathlib.Path(os.environ.get("QUATBEAM_FMU", ROOT / "target" / "fmu" / "quatbeam.fmu"))
-    if "QUATBEAM_FMU" not in os.environ:
-        subprocess.run(["cargo", "xtask", "fmu"], cwd=ROOT, check=True)
-    assert path.exists(), f"{path} is missing (cargo xtask fmu)"
-    return path
+def fmu(beam_fmu):
+    return beam_fmu
 
 
 @pytest.fixture(scope="session")
