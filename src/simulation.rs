@@ -763,10 +763,7 @@ impl Simulation {
         }
         self.attempts_left -= 1;
         let saved = (self.nodes.clone(), self.points.clone(), self.time, self.reactions.clone());
-        let kind = match self.settings.scheme {
-            Scheme::Midpoint => StepKind::Midpoint,
-            Scheme::BetaGamma { beta, gamma } => StepKind::BetaGamma { beta, gamma },
-        };
+        let kind = self.dynamic_kind();
         match self.step_once(kind, h, &LoadValues::Timed, stats) {
             Ok(()) => {
                 stats.steps += 1;
@@ -814,28 +811,9 @@ impl Simulation {
             LoadValues::Fixed(v) => (v.to_vec(), v.to_vec()),
         };
         self.prepare_points();
-        // Predictor and prescribed unknowns.
-        let nn = self.nodes.len();
-        let (beta, _) = kind_beta_gamma(kind);
-        for i in 0..nn {
-            let (vb, ob) = match (self.model.support[i], kind) {
-                (Some(SupportKind::Clamped), _) => (Vec3::zeros(), Vec3::zeros()),
-                (Some(SupportKind::Driven), StepKind::Static) => (Vec3::zeros(), Vec3::zeros()),
-                (Some(SupportKind::Driven), _) => {
-                    let d = self.drives[i].unwrap_or_default();
-                    let (v0, w0) = d.at(t);
-                    let (v1, w1) = d.at(t + h);
-                    let rt = rot(&self.nodes[i].q).transpose();
-                    let vb = v1 * beta + v0 * (1.0 - beta);
-                    let wb = w1 * beta + w0 * (1.0 - beta);
-                    (vb, rt * wb)
-                }
-                (None, StepKind::Static) => (Vec3::zeros(), Vec3::zeros()),
-                (None, _) => (self.nodes[i].v, self.nodes[i].omega),
-            };
-            self.work.u[6 * i..6 * i + 3].copy_from_slice(vb.as_slice());
-            self.work.u[6 * i + 3..6 * i + 6].copy_from_slice(ob.as_slice());
-        }
+        let mut u = std::mem::take(&mut self.work.u);
+        self.write_predictor(kind, h, &mut u);
+        self.work.u = u;
         let tol = self.settings.tolerance;
         let mut iterations = 0;
         let mut err_prev = f64::INFINITY;
@@ -948,7 +926,7 @@ impl Simulation {
         stats.iterations += iterations;
         // rotation limit
         if kind != StepKind::Static {
-            let rmax = (0..nn).map(|i| Vec3::from_row_slice(&self.work.u[6 * i + 3..6 * i + 6]).norm() * h).fold(0.0, f64::max);
+            let rmax = (0..self.nodes.len()).map(|i| Vec3::from_row_slice(&self.work.u[6 * i + 3..6 * i + 6]).norm() * h).fold(0.0, f64::max);
             if rmax > self.settings.max_rotation_per_step * 1.5 {
                 return Err(StepError::RotationTooLarge { time: t, step: h, rotation: rmax });
             }
@@ -1380,19 +1358,54 @@ impl Simulation {
         Ok(())
     }
 
+    /// The step kind of the configured time scheme.
+    fn dynamic_kind(&self) -> StepKind {
+        match self.settings.scheme {
+            Scheme::Midpoint => StepKind::Midpoint,
+            Scheme::BetaGamma { beta, gamma } => StepKind::BetaGamma { beta, gamma },
+        }
+    }
+
+    /// Newton's start for a step of kind `kind` and length h into `u` (6 per node): free nodes
+    /// their current velocity and angular velocity, prescribed nodes their exact unknowns.
+    fn write_predictor(&self, kind: StepKind, h: f64, u: &mut [f64]) {
+        let t = self.time;
+        let (beta, _) = kind_beta_gamma(kind);
+        for i in 0..self.nodes.len() {
+            let (vb, ob) = match (self.model.support[i], kind) {
+                (Some(SupportKind::Clamped), _) => (Vec3::zeros(), Vec3::zeros()),
+                (Some(SupportKind::Driven), StepKind::Static) => (Vec3::zeros(), Vec3::zeros()),
+                (Some(SupportKind::Driven), _) => {
+                    let d = self.drives[i].unwrap_or_default();
+                    let (v0, w0) = d.at(t);
+                    let (v1, w1) = d.at(t + h);
+                    let rt = rot(&self.nodes[i].q).transpose();
+                    let vb = v1 * beta + v0 * (1.0 - beta);
+                    let wb = w1 * beta + w0 * (1.0 - beta);
+                    (vb, rt * wb)
+                }
+                (None, StepKind::Static) => (Vec3::zeros(), Vec3::zeros()),
+                (None, _) => (self.nodes[i].v, self.nodes[i].omega),
+            };
+            u[6 * i..6 * i + 3].copy_from_slice(vb.as_slice());
+            u[6 * i + 3..6 * i + 6].copy_from_slice(ob.as_slice());
+        }
+    }
+
+    /// The unknowns Newton starts the next dynamic step of length h from (6 per node, as
+    /// `step_jacobian` takes them). For tests and benchmarks.
+    pub fn step_predictor(&self, h: f64) -> Vec<f64> {
+        let mut u = vec![0.0; 6 * self.nodes.len()];
+        self.write_predictor(self.dynamic_kind(), h, &mut u);
+        u
+    }
+
     /// Residual of the next step of length `h` at the unknowns `u` (6 per node: v̄ global,
     /// Ω̄ in the node frame; prescribed nodes' entries are used as given) and the tangent of the
     /// free dofs, both over all nodes (`6 n` entries; rows and columns of supported nodes of the
     /// tangent are zero). For tests and diagnostics: the time and state do not change.
     pub fn step_jacobian(&mut self, h: f64, u: &[f64], static_step: bool) -> (Vec<f64>, nalgebra::DMatrix<f64>) {
-        let kind = if static_step {
-            StepKind::Static
-        } else {
-            match self.settings.scheme {
-                Scheme::Midpoint => StepKind::Midpoint,
-                Scheme::BetaGamma { beta, gamma } => StepKind::BetaGamma { beta, gamma },
-            }
-        };
+        let kind = if static_step { StepKind::Static } else { self.dynamic_kind() };
         let (l0, l1) = (self.loads_at(self.time), self.loads_at(self.time + h));
         self.prepare_points();
         self.work.u.copy_from_slice(u);

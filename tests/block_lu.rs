@@ -19,21 +19,10 @@ fn newton_pattern(model: &BeamModel) -> (SparsityPattern, Vec<Option<usize>>) {
     quatbeam::simulation::newton_pattern(model).expect("pattern")
 }
 
-fn predictor(sim: &Simulation) -> Vec<f64> {
-    let mut u = vec![0.0; 6 * sim.nodes().len()];
-    for (i, n) in sim.nodes().iter().enumerate() {
-        if sim.model().support[i].is_none() {
-            u[6 * i..6 * i + 3].copy_from_slice(n.v.as_slice());
-            u[6 * i + 3..6 * i + 6].copy_from_slice(n.omega.as_slice());
-        }
-    }
-    u
-}
-
 /// Factor + solve the free-dof tangent of `sim`'s next step (h, predictor) with every kind and
 /// check them against the dense solve. Returns the worst block-vs-dense relative difference.
 fn check_state(sim: &mut Simulation, h: f64, solvers: &mut [LinearSolver], dof: &[Option<usize>], what: &str) -> f64 {
-    let u = predictor(sim);
+    let u = sim.step_predictor(h);
     let (res, jac) = sim.step_jacobian(h, &u, false);
     let pattern = solvers[0].pattern().clone();
     let n = pattern.n();
