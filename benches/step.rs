@@ -89,17 +89,6 @@ fn newton_pattern(model: &BeamModel) -> (SparsityPattern, Vec<Option<usize>>) {
     quatbeam::simulation::newton_pattern(model).expect("pattern")
 }
 
-/// The step predictor `Simulation` starts Newton from: (v, Omega) of free nodes, 0 on the clamp.
-fn predictor(sim: &Simulation) -> Vec<f64> {
-    let mut u = vec![0.0; 6 * sim.nodes().len()];
-    for (i, n) in sim.nodes().iter().enumerate() {
-        if sim.model().support[i].is_none() {
-            u[6 * i..6 * i + 3].copy_from_slice(n.v.as_slice());
-            u[6 * i + 3..6 * i + 6].copy_from_slice(n.omega.as_slice());
-        }
-    }
-    u
-}
 
 /// One timed run of STEPS steps from `base`: (seconds, Newton iterations, steps).
 fn time_run(base: &Simulation) -> (f64, usize, usize) {
@@ -180,7 +169,7 @@ fn prepare(case: &Case) -> Prepared {
     for k in 0..STEPS {
         if k % (STEPS / STATES) == 0 {
             let mut s = sim.clone();
-            let u = predictor(&s);
+            let u = s.step_predictor(H);
             let (res, jac) = s.step_jacobian(H, &u, false);
             // values in CSC order and the right-hand side, as Newton hands them to the solver
             let vals: Vec<f64> = (0..pattern.n())
@@ -233,7 +222,7 @@ struct Rounds {
     /// Auto, Banded, SparseLu
     lu: [Vec<f64>; 3],
     /// Auto `solve_in_place` alone (forward and back substitution with the factors).
-    banded_solve: Vec<f64>,
+    auto_solve: Vec<f64>,
     kernel_plain: Vec<f64>,
     kernel_dual: Vec<f64>,
     /// per iteration / banded LU, within the round
@@ -282,11 +271,11 @@ fn round(p: &mut Prepared, out: &mut Rounds, keep: bool) {
         }
         // the Auto solver (the one Newton uses) holds the factors of this state now: the
         // substitutions alone
-        let banded = &mut p.solvers[0];
+        let auto = &mut p.solvers[0];
         let rhs = &st.rhs;
         sample(&mut solve_only, MICRO_SAMPLES, || {
             x.copy_from_slice(rhs);
-            banded.solve_in_place(black_box(&mut x)).expect("solve");
+            auto.solve_in_place(black_box(&mut x)).expect("solve");
         });
     }
     let (kind, pts) = (p.kind, &p.points);
@@ -315,7 +304,7 @@ fn round(p: &mut Prepared, out: &mut Rounds, keep: bool) {
     for (o, l) in out.lu.iter_mut().zip(lu) {
         o.push(median(l));
     }
-    out.banded_solve.push(median(solve_only));
+    out.auto_solve.push(median(solve_only));
     out.kernel_plain.push(median(kp) / npts);
     out.kernel_dual.push(median(kd) / npts);
     out.ratio.push(dt / its as f64 / out.lu[1].last().copied().unwrap_or(f64::NAN));
@@ -325,7 +314,7 @@ fn round(p: &mut Prepared, out: &mut Rounds, keep: bool) {
 /// `assemble` build them.
 fn point_inputs(sim: &Simulation) -> Vec<(PointData, [Vec3; 4])> {
     let model = sim.model();
-    let u = predictor(sim);
+    let u = sim.step_predictor(H);
     let mut out = Vec::new();
     for (ei, e) in model.elements.iter().enumerate() {
         let sec = model.section(ei);
@@ -465,7 +454,7 @@ fn main() {
         "\nper Newton iteration: assembly, factorisation, solve (Auto = {:?}), times in us\n",
         prepared.first().map(|p| p.solvers[0].kind())
     );
-    println!("| case | dofs | it/step | step | Newton it | assembly (residual + tangent) | factorisation | solve | rest | it / (factor + solve) |");
+    println!("| case | dofs | it/step | step | Newton it | assembly (residual + tangent) | factorisation | solve | rest | it / (factor + solve), Auto |");
     println!("|---|---|---|---|---|---|---|---|---|---|");
     let mut json = Vec::new();
     for ((case, p), r) in cases.iter().zip(&prepared).zip(&rounds) {
@@ -477,34 +466,24 @@ fn main() {
         let its_per_step = r.iterations as f64 / r.steps as f64;
         let asm = median(r.step_jacobian.clone()) - median(r.dense_copy.clone());
         let fs = median(r.lu[0].clone());
-        let solve = median(r.banded_solve.clone());
+        let solve = median(r.auto_solve.clone());
         let factor = fs - solve;
         let rest = it - asm - fs;
-        println!(
-            "| {} | {} | {:.2} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.2} |",
-            case.name,
-            p.pattern.n(),
-            its_per_step,
-            step * us,
-            it * us,
-            asm * us,
-            factor * us,
-            solve * us,
-            rest * us,
-            median(r.ratio.clone()),
-        );
+        let times = [step, it, asm, factor, solve, rest].map(|x| x * us);
+        // against the factor + solve Newton really uses (Auto), from the medians
+        let ratio = it / fs;
+        let cells: Vec<String> = times.iter().map(|x| format!("{x:.1}")).collect();
+        println!("| {} | {} | {its_per_step:.2} | {} | {ratio:.2} |", case.name, p.pattern.n(), cells.join(" | "));
+        let fields: Vec<String> = ["step_us", "iteration_us", "assembly_us", "factor_us", "solve_us", "rest_us"]
+            .iter()
+            .zip(times)
+            .map(|(k, x)| format!("\"{k}\": {x:.3}"))
+            .collect();
         json.push(format!(
-            "{{\"case\": \"{}\", \"dofs\": {}, \"iterations_per_step\": {:.4}, \"step_us\": {:.3}, \"iteration_us\": {:.3}, \"assembly_us\": {:.3}, \"factor_us\": {:.3}, \"solve_us\": {:.3}, \"rest_us\": {:.3}, \"iteration_per_lu\": {:.4}, \"step_spread\": {:.4}}}",
+            "{{\"case\": \"{}\", \"dofs\": {}, \"iterations_per_step\": {its_per_step:.4}, {}, \"iteration_per_lu\": {ratio:.4}, \"step_spread\": {:.4}}}",
             case.name,
             p.pattern.n(),
-            its_per_step,
-            step * us,
-            it * us,
-            asm * us,
-            factor * us,
-            solve * us,
-            rest * us,
-            median(r.ratio.clone()),
+            fields.join(", "),
             spread(&r.step),
         ));
     }

@@ -305,6 +305,15 @@ def plot(scene, runs_by_code, u_ref, path, title):
 # FMI overhead (record of report/fmi_overhead.py, which embeds benches/fmu_step.rs records)
 
 
+def sweep_build(meta):
+    """The build of the quatbeam sweep binary: the run's own, or (a partial run without the sweeps)
+    the one recorded with the quatbeam stages."""
+    if meta.get("quatbeam_build"):
+        return meta["quatbeam_build"]
+    builds = [st["build"] for k, st in meta.get("steps", {}).items() if k.startswith("quatbeam_") and st.get("build")]
+    return builds[0] if builds else {}
+
+
 def load_bench(run_dir):
     """The split per Newton iteration from `cargo bench --bench step -- --json` (None if absent)."""
     path = os.path.join(run_dir, "bench_step.json")
@@ -316,9 +325,9 @@ def load_bench(run_dir):
 
 def bench_goal(bench):
     if not bench:
-        return ["Per Newton iteration ≤ 3× one banded LU", "not measured in this run (`cargo bench --bench step`)", "not measured"]
+        return ["Per Newton iteration ≤ 3× one LU factorisation + solve (the one Newton uses)", "not measured in this run (`cargo bench --bench step`)", "not measured"]
     worst = max(c["iteration_per_lu"] for c in bench["cases"])
-    return ["Per Newton iteration ≤ 3× one banded LU",
+    return ["Per Newton iteration ≤ 3× one LU factorisation + solve (the one Newton uses)",
             "; ".join(f"{c['case']}: {c['iteration_per_lu']:.2f}×" for c in bench["cases"]),
             "met" if worst <= 3 else "**not met**"]
 
@@ -332,13 +341,16 @@ def bench_section(bench):
              f"{c['assembly_us']:.1f}", f"{c['factor_us']:.1f}", f"{c['solve_us']:.1f}", f"{c['rest_us']:.1f}",
              f"{c['iteration_per_lu']:.2f}"] for c in bench["cases"]]
     L.append(f"S3 step load, h = {bench['h']}, medians over {bench['rounds']} interleaved rounds of {bench['steps']} steps, times in µs. "
-             "Assembly = one residual + tangent assembly (`step_jacobian` minus its dense copy); factorisation = banded "
-             "factor + solve minus the solve alone; solve = forward and back substitution on the factored matrix; rest = "
+             "Assembly = one residual + tangent assembly (`step_jacobian` minus its dense copy); factorisation = factor + "
+             "solve of the solver Newton uses (`Auto`: the node-block banded LU on these patterns) minus its solve alone; "
+             "solve = forward and back substitution on the factored matrix; rest = "
              "per iteration minus the three (per-step work and residual-only convergence checks, spread over the "
              "iterations; it can come out slightly negative because most final checks are residual-only and cheaper than a "
              "full assembly). docs/benchmarks.md has the full bench tables and their spread.\n")
     L.append(table(["case", "unknowns", "iterations / step", "step", "Newton iteration", "assembly", "factorisation", "solve",
                     "rest", "iteration / (factor + solve)"], rows))
+    L.append("\nThe goal of issue 6 names one banded LU; the last column compares with the faster solver actually used, "
+             "which is the stricter reading.\n")
     L.append("")
     return L
 
@@ -1061,7 +1073,7 @@ def main():
         ["platform", meta.get("platform", "?")], ["rustc", meta.get("rustc", "?")], ["python", meta.get("python", "?")],
         ["packages", ", ".join(f"{k} {v}" for k, v in meta.get("packages", {}).items())],
         ["quatbeam commit" + (" (the last stage run; all stages below)" if meta.get("partial_runs") else ""), meta.get("git", "?")],
-        ["quatbeam sweep binary", (lambda b: f"built {b.get('built', '?')} from {b.get('git', '?')}, sources sha256 {b.get('src_sha256', '?')} (src/, examples/, Cargo.*)")(meta.get("quatbeam_build", {}))], ["run", f"{meta.get('started', '?')} to {meta.get('finished', '?')}"],
+        ["quatbeam sweep binary", (lambda b: f"built {b.get('built', '?')} from {b.get('git', '?')}, sources sha256 {b.get('src_sha256', '?')} (src/, examples/, Cargo.*)")(sweep_build(meta))], ["run", f"{meta.get('started', '?')} to {meta.get('finished', '?')}"],
     ]))
     builds = {k: st for k, st in steps.items() if st.get("build")}
     if len({(st["build"].get("src_sha256"), st["build"].get("git")) for st in builds.values()}) > 1 or meta.get("partial_runs"):
