@@ -2,10 +2,13 @@
 //!
 //! Layers, each using only the ones below (and [`crate::runtime`], the scene runtime that
 //! knows nothing of FMI):
-//! - [`fmi2`]: everything that says FMI 2.0 — the 34 exported C functions and their one
-//!   boundary (pointer, state and panic checks), the C types and checked pointer helpers,
-//!   the host logger, the fmi2 state-machine table and the `modelDescription.xml` writer.
-//!   An FMI 3 front end is a sibling folder over the same layers below.
+//! - [`fmi2`], [`fmi3`]: everything that says FMI 2.0 or FMI 3.0 — the exported C functions
+//!   (34 and 75) around one boundary each (pointer, state and panic checks), the C types, the
+//!   host logger's callback, the state-machine table and the `modelDescription.xml` writer.
+//! - shared by both front ends: [`boundary`] (checked pointers, the panic guard, resource
+//!   paths), [`failure`] (why a call fails, worded with each version's [`failure::Words`]),
+//!   [`logging`] (log categories, message text), [`states`] (the FMU states an instance
+//!   handed out).
 //! - [`instance`]: the version-neutral instance [`instance::Core`] (values, phase, times,
 //!   the running scene), one method per operation returning a value or an
 //!   [`instance::InstanceError`] with its [`instance::Severity`] (each front end words it);
@@ -16,10 +19,15 @@
 //!   of an instance.
 
 pub mod binding;
+pub mod boundary;
+pub mod failure;
 pub mod fmi2;
 pub mod instance;
+pub mod logging;
 pub mod phase;
 pub mod serialize;
+pub mod states;
+pub mod xml;
 
 pub use fmi2::api::*;
 

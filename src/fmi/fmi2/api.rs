@@ -14,21 +14,25 @@
 
 #![allow(non_snake_case)] // the names and parameters are those of fmi2Functions.h
 
-use super::failure::{Failure, StatusGetter};
+use super::failure::{status, WORDS};
 use super::ffi::*;
-use super::logger::{c_string, Logger};
+use super::logger::Logger;
 use super::state::Func;
 use crate::fmi::binding::{SceneInterface, Value};
-use crate::fmi::instance::{Core, Saved};
-use crate::fmi::phase::Phase;
+use crate::fmi::boundary::{guard, Guarded};
+use crate::fmi::failure::{Failure, StatusGetter};
+use crate::fmi::instance::Core;
+use crate::fmi::logging::c_string;
+use crate::fmi::states::States;
 use crate::fmi::{serialize, MODEL_IDENTIFIER};
 use crate::runtime::BuildCache;
 use crate::scene::interface::Kind;
-use std::collections::HashMap;
 use std::ffi::CString;
-use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::panic::catch_unwind;
 use std::path::PathBuf;
 use std::ptr::null_mut;
+
+pub use crate::fmi::boundary::resource_path;
 
 /// One FMU instance (the `fmi2Component` behind the opaque pointer).
 pub struct Instance {
@@ -43,37 +47,9 @@ pub struct Instance {
     /// The simulation last built for an FMU state (fmi2SetFMUstate, fmi2DeSerializeFMUstate),
     /// reused for states of the same parameters.
     builds: BuildCache<Vec<Value>>,
-    /// The FMU states this instance handed out and the host has not freed, by address (the
-    /// fmi2FMUstate the host holds): a pointer not in here is refused without being read, and
-    /// fmi2FreeInstance frees what is left.
-    states: HashMap<usize, Box<FmuState>>,
-}
-
-impl Instance {
-    /// The live state of this instance behind `s`.
-    fn state(&mut self, s: fmi2FMUstate) -> Outcome<&mut FmuState> {
-        if s.is_null() {
-            return Err(Failure::StateNull);
-        }
-        self.states.get_mut(&(s as usize)).map(|b| &mut **b).ok_or(Failure::NotOurState)
-    }
-
-    /// Stores `saved` into `*slot`: a new state if `*slot` is NULL, else into the given one
-    /// (a live state of this instance).
-    fn store_state(&mut self, slot: &mut fmi2FMUstate, saved: Saved) -> Outcome<()> {
-        if slot.is_null() {
-            self.states.try_reserve(1).map_err(|_| Failure::OutOfMemory)?;
-            let mut state = Box::new(FmuState { saved, encoded: None });
-            let key = &mut *state as *mut FmuState as usize;
-            self.states.insert(key, state);
-            *slot = key as fmi2FMUstate;
-        } else {
-            let state = self.state(*slot)?;
-            state.saved = saved;
-            state.encoded = None;
-        }
-        Ok(())
-    }
+    /// The FMU states this instance handed out and the host has not freed (a pointer not
+    /// in here is refused without being read; fmi2FreeInstance frees what is left).
+    states: States,
 }
 
 // The instance may move between threads between calls (containers step members from worker
@@ -83,38 +59,12 @@ const _: fn() = || {
     assert_send::<Instance>();
 };
 
-/// An FMU state (fmi2FMUstate points to one): owned by the instance that made it, in its
-/// [`Instance::states`], until fmi2FreeFMUstate or fmi2FreeInstance.
-struct FmuState {
-    saved: Saved,
-    /// `serialize::encode(&saved)`, made by the first fmi2SerializedFMUstateSize or
-    /// fmi2SerializeFMUstate, so that the usual pair encodes once; dropped whenever `saved`
-    /// is replaced (only [`Instance::store_state`] does that).
-    encoded: Option<Vec<u8>>,
-}
-
-impl FmuState {
-    fn encoded(&mut self) -> Outcome<&[u8]> {
-        if self.encoded.is_none() {
-            let bytes = serialize::encode(&self.saved).map_err(|_| Failure::OutOfMemory)?;
-            self.encoded = Some(bytes);
-        }
-        Ok(self.encoded.as_deref().unwrap_or_default())
-    }
-}
-
 /// What a call body returns: its status, or why it failed.
 type Outcome<T> = Result<T, Failure>;
 
-fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
-    payload
-        .downcast_ref::<&str>()
-        .map(|s| (*s).to_owned())
-        .or_else(|| payload.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "unknown panic".to_owned())
-}
-
-/// The boundary every instance-bound export goes through.
+/// The boundary every instance-bound export goes through: component non-NULL, the call
+/// allowed in the phase (`state.rs`), the panic guard; a failure is logged with the function
+/// name and answered by its status.
 fn call(c: fmi2Component, func: Func, body: impl FnOnce(&mut Instance) -> Outcome<fmi2Status>) -> fmi2Status {
     if c.is_null() {
         return fmi2Status::fmi2Error;
@@ -122,27 +72,20 @@ fn call(c: fmi2Component, func: Func, body: impl FnOnce(&mut Instance) -> Outcom
     // SAFETY: a non-NULL component comes from fmi2Instantiate (Box::into_raw) and is valid
     // until fmi2FreeInstance; the host calls one instance from one thread at a time.
     let inst = unsafe { &mut *c.cast::<Instance>() };
-    let result = catch_unwind(AssertUnwindSafe(|| {
-        if !func.allowed_in(inst.core.phase) {
-            return Err(Failure::IllegalCall);
-        }
-        body(inst)
-    }));
-    match result {
-        Ok(Ok(status)) => status,
-        Ok(Err(failure)) => {
-            let status = failure.status();
-            inst.logger.status(status, &format!("{}: {}", func.name(), failure.message(&inst.si)));
+    match guard(inst, |i| &mut i.core.phase, |p| func.allowed_in(p), body) {
+        Guarded::Done(status) => status,
+        Guarded::Refused(failure) => {
+            let status = status(&failure);
+            inst.logger.status(status, &format!("{}: {}", func.name(), failure.message(&inst.si, &WORDS)));
             status
         }
-        Err(payload) => {
-            inst.core.phase = Phase::Error;
+        Guarded::Panicked(message) => {
             inst.logger.status(
                 fmi2Status::fmi2Error,
                 &format!(
-                    "{}: internal error (panic: {}); the instance accepts only fmi2Reset, fmi2SetFMUstate, fmi2Get* and fmi2FreeInstance now",
+                    "{}: internal error (panic: {message}); the instance accepts only {} now",
                     func.name(),
-                    panic_message(payload.as_ref())
+                    WORDS.after_panic
                 ),
             );
             fmi2Status::fmi2Error
@@ -159,41 +102,6 @@ fn trace(inst: &Instance, f: impl FnOnce() -> String) {
 
 fn index(si: &SceneInterface, kind: Kind, vr: fmi2ValueReference) -> Outcome<usize> {
     si.lookup(kind, vr).ok_or(Failure::UnknownReference { vr, kind })
-}
-
-/// The file-system path of a `resourceLocation` URI (`file:///p`, `file:/p`,
-/// `file://localhost/p`, or a plain path; percent-escapes decoded).
-pub fn resource_path(uri: &str) -> Option<PathBuf> {
-    let rest = if let Some(r) = uri.strip_prefix("file://") {
-        let r = r.strip_prefix("localhost").unwrap_or(r);
-        if r.starts_with('/') {
-            r
-        } else {
-            return None;
-        }
-    } else if let Some(r) = uri.strip_prefix("file:") {
-        r
-    } else if uri.contains("://") {
-        return None;
-    } else {
-        uri
-    };
-    let bytes = rest.as_bytes();
-    let mut out = Vec::with_capacity(bytes.len());
-    let mut i = 0;
-    while i < bytes.len() {
-        if bytes[i] == b'%' {
-            // A '%' must start a complete two-digit escape.
-            let hex = std::str::from_utf8(bytes.get(i + 1..i + 3)?).ok()?;
-            out.push(u8::from_str_radix(hex, 16).ok()?);
-            i += 3;
-        } else {
-            out.push(bytes[i]);
-            i += 1;
-        }
-    }
-    let path = String::from_utf8(out).ok()?;
-    (!path.is_empty()).then(|| PathBuf::from(path))
 }
 
 // ------------------------------------------------------------------ no instance
@@ -263,7 +171,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             strings: Vec::new(),
             resources,
             builds: BuildCache::default(),
-            states: HashMap::new(),
+            states: States::default(),
         });
         trace(&inst, || format!("fmi2Instantiate: scene {:?}, resources at {:?}", inst.si.iface.scene.name, inst.resources));
         Box::into_raw(inst).cast()
@@ -576,7 +484,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FM
     call(c, Func::GetFMUstate, |inst| {
         let slot = unsafe { out(FMUstate, "FMUstate") }?;
         let saved = inst.core.save();
-        inst.store_state(slot, saved)?;
+        inst.states.store(slot, saved)?;
         Ok(fmi2Status::fmi2OK)
     })
 }
@@ -589,8 +497,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FM
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
     call(c, Func::SetFMUstate, |inst| {
-        let key = FMUstate as usize;
-        let state = inst.states.get(&key).ok_or(if FMUstate.is_null() { Failure::StateNull } else { Failure::NotOurState })?;
+        let state = inst.states.get(FMUstate)?;
         inst.core.restore(&state.saved, &mut inst.builds)?;
         Ok(fmi2Status::fmi2OK)
     })
@@ -605,11 +512,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
     call(c, Func::FreeFMUstate, |inst| {
         let slot = unsafe { out(FMUstate, "FMUstate") }?;
-        if slot.is_null() {
-            return Ok(fmi2Status::fmi2OK);
-        }
-        inst.states.remove(&(*slot as usize)).ok_or(Failure::NotOurState)?;
-        *slot = null_mut();
+        inst.states.free(slot)?;
         Ok(fmi2Status::fmi2OK)
     })
 }
@@ -621,7 +524,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2F
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
     call(c, Func::SerializedFMUstateSize, |inst| {
-        let state = inst.state(FMUstate)?;
+        let state = inst.states.get_mut(FMUstate)?;
         let size = unsafe { out(size, "size") }?;
         *size = state.encoded()?.len();
         Ok(fmi2Status::fmi2OK)
@@ -640,7 +543,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     size: usize,
 ) -> fmi2Status {
     call(c, Func::SerializeFMUstate, |inst| {
-        let state = inst.state(FMUstate)?;
+        let state = inst.states.get_mut(FMUstate)?;
         let bytes = state.encoded()?;
         if size < bytes.len() {
             return Err(Failure::BufferTooSmall { size, needed: bytes.len() });
@@ -666,7 +569,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         let bytes = unsafe { slice(serializedState.cast::<u8>(), size, "serializedState") }?;
         let slot = unsafe { out(FMUstate, "FMUstate") }?;
         let saved = serialize::decode(bytes, &inst.si, &mut inst.builds).map_err(|error| Failure::Decode { size, error })?;
-        inst.store_state(slot, saved)?;
+        inst.states.store(slot, saved)?;
         Ok(fmi2Status::fmi2OK)
     })
 }
@@ -835,17 +738,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn resource_locations() {
-        assert_eq!(resource_path("file:///tmp/x%20y/resources"), Some(PathBuf::from("/tmp/x y/resources")));
-        assert_eq!(resource_path("file:/tmp/r"), Some(PathBuf::from("/tmp/r")));
-        assert_eq!(resource_path("file://localhost/tmp/r"), Some(PathBuf::from("/tmp/r")));
-        assert_eq!(resource_path("/tmp/r"), Some(PathBuf::from("/tmp/r")));
-        assert_eq!(resource_path("http://example/r"), None);
-        assert_eq!(resource_path("file:///bad%zz"), None);
-        assert_eq!(resource_path("file:///trunc%2"), None);
-    }
+    use crate::fmi::phase::Phase;
 
     #[test]
     fn the_boundary_catches_panics() {
@@ -857,7 +750,7 @@ mod tests {
             strings: Vec::new(),
             resources: None,
             builds: BuildCache::default(),
-            states: HashMap::new(),
+            states: States::default(),
         };
         let c: fmi2Component = (&mut inst as *mut Instance).cast();
         let status = call(c, Func::Reset, |_| panic!("boom"));

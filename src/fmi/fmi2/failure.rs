@@ -1,167 +1,24 @@
-//! Why an fmi2 call fails, and its words: the status the call returns and the message it logs
-//! (FMI 2 names: fmi2Reset, fmi2SetFMUstate, fmi2LastSuccessfulTime, ...).
+//! The FMI 2 words of a failed call ([`crate::fmi::failure::Failure`]) and its status.
 
-use super::ffi::{fmi2Status, fmi2StatusKind, PointerError};
-use super::logger::UnknownCategory;
-use crate::fmi::binding::SceneInterface;
-use crate::fmi::instance::{InstanceError, NotSettable, Severity, TIME_EPS};
-use crate::fmi::serialize::DecodeError;
+use super::ffi::fmi2Status;
+use crate::fmi::failure::{Failure, Words};
 use crate::scene::interface::Kind;
 
-/// Which status getter was asked for a kind it does not answer.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum StatusGetter {
-    /// fmi2GetStatus
-    Status,
-    Real,
-    Integer,
-    Boolean,
-    String,
-}
+/// FMI 2 names in messages.
+pub const WORDS: Words = Words {
+    reset: "fmi2Reset",
+    set_state: "fmi2SetFMUstate",
+    state_size: "fmi2SerializedFMUstateSize",
+    failed_step: "(fmi2LastSuccessfulTime) and reports fmi2Terminated",
+    after_panic: "fmi2Reset, fmi2SetFMUstate, fmi2Get* and fmi2FreeInstance",
+    type_name: Kind::name,
+};
 
-/// A failed fmi2 call.
-#[derive(Debug)]
-pub enum Failure {
-    /// The function is not allowed in the instance's phase.
-    IllegalCall,
-    Pointer(PointerError),
-    Category(UnknownCategory),
-    /// No variable of this type has this value reference.
-    UnknownReference {
-        vr: u32,
-        kind: Kind,
-    },
-    StateNull,
-    /// An FMU state pointer that is not a live state of this instance.
-    NotOurState,
-    /// Memory for an FMU state could not be allocated.
-    OutOfMemory,
-    /// The serialisation buffer is too small.
-    BufferTooSmall {
-        size: usize,
-        needed: usize,
-    },
-    /// fmi2DeSerializeFMUstate of `size` bytes refused.
-    Decode {
-        size: usize,
-        error: DecodeError,
-    },
-    NoDirectionalDerivatives,
-    NoOutputDerivatives,
-    NoAsynchronousStep,
-    StatusKind {
-        kind: fmi2StatusKind,
-        getter: StatusGetter,
-    },
-    /// The instance refused or failed the operation.
-    Instance(InstanceError),
-}
-
-impl From<InstanceError> for Failure {
-    fn from(e: InstanceError) -> Failure {
-        Failure::Instance(e)
-    }
-}
-
-impl From<PointerError> for Failure {
-    fn from(e: PointerError) -> Failure {
-        Failure::Pointer(e)
-    }
-}
-
-impl Failure {
-    /// The status the call returns.
-    pub fn status(&self) -> fmi2Status {
-        match self {
-            Failure::Instance(e) if e.severity() == Severity::Discard => fmi2Status::fmi2Discard,
-            _ => fmi2Status::fmi2Error,
-        }
-    }
-
-    /// The message the call logs (without the function name), variables named from `si`.
-    pub fn message(&self, si: &SceneInterface) -> String {
-        match self {
-            Failure::IllegalCall => "Illegal call sequence.".into(),
-            Failure::Pointer(e) => e.to_string(),
-            Failure::Category(e) => e.to_string(),
-            Failure::UnknownReference { vr, kind } => format!("unknown value reference {vr}: no {} variable has it", kind.name()),
-            Failure::StateNull => "argument FMUstate is NULL".into(),
-            Failure::NotOurState => {
-                "argument FMUstate is not an FMU state of this instance (made by another instance, or freed already)".into()
-            }
-            Failure::OutOfMemory => "out of memory: the FMU state cannot be allocated; free states that are no longer needed".into(),
-            Failure::BufferTooSmall { size, needed } => {
-                format!("size = {size} is too small: the state needs {needed} bytes (fmi2SerializedFMUstateSize)")
-            }
-            Failure::Decode { size, error } => format!("the serialized state ({size} bytes) is refused: {error}"),
-            Failure::NoDirectionalDerivatives => {
-                "not provided by this FMU (providesDirectionalDerivative = \"false\")".into()
-            }
-            Failure::NoOutputDerivatives => "output derivatives are not provided (maxOutputDerivativeOrder = \"0\")".into(),
-            Failure::NoAsynchronousStep => "no asynchronous step is running".into(),
-            Failure::StatusKind { kind, getter } => match getter {
-                StatusGetter::Status => format!(
-                    "status kind {kind} is not available: fmi2DoStep never returns fmi2Pending (use fmi2GetRealStatus / fmi2GetBooleanStatus)"
-                ),
-                StatusGetter::Real => format!("status kind {kind} has no Real value (only fmi2LastSuccessfulTime = 2)"),
-                StatusGetter::Integer => format!("status kind {kind} has no Integer value"),
-                StatusGetter::Boolean => format!("status kind {kind} has no Boolean value (only fmi2Terminated = 3)"),
-                StatusGetter::String => {
-                    format!("status kind {kind} is not available: fmi2DoStep never returns fmi2Pending")
-                }
-            },
-            Failure::Instance(e) => instance_message(e, si),
-        }
-    }
-}
-
-/// An instance error in FMI 2 words.
-fn instance_message(e: &InstanceError, si: &SceneInterface) -> String {
-    let var = |i: &usize| si.describe(*i);
-    match e {
-        InstanceError::Param(e) => e.to_string(),
-        InstanceError::Build(e) => e.to_string(),
-        InstanceError::Init(e) => e.to_string(),
-        InstanceError::StartTime(start) => format!("startTime = {start} must be finite"),
-        InstanceError::StopTime { stop, start } => format!("stopTime = {stop} must be finite and >= startTime = {start}"),
-        InstanceError::NotAnOutput(i) => format!("{} is not an output", var(i)),
-        InstanceError::NoModelFor(i) => format!("{}: no model has been built (a previous error?)", var(i)),
-        InstanceError::NoModel => "no model (a previous error?)".into(),
-        InstanceError::NotSupported(port) => format!("{} is not a supported node", si.iface.scene.ports[*port].name),
-        InstanceError::NotSettable { var: i, why } => {
-            let why = match why {
-                NotSettable::TunableNow => {
-                    "a tunable parameter can be changed only before initialisation or between steps".to_owned()
-                }
-                NotSettable::FixedAfterInit(phase) => format!(
-                    "it is a fixed parameter (it defines the model) and the FMU has left initialisation (state {phase}); use fmi2Reset to change it"
-                ),
-                NotSettable::Output => "it is an output".to_owned(),
-                NotSettable::Independent => "it is the independent variable".to_owned(),
-                NotSettable::Other => "it cannot be set".to_owned(),
-            };
-            format!("cannot set {}: {why}", var(i))
-        }
-        InstanceError::NotFinite { var: i, value } => format!("{} = {value} refused: values must be finite; nothing was set", var(i)),
-        InstanceError::NotAnInput(i) => format!("{} is not an input", var(i)),
-        InstanceError::DerivativeOrder { var: i, order } => {
-            format!("{}: derivative order {order} is not supported (only 1: inputs are interpolated linearly)", var(i))
-        }
-        InstanceError::DerivativeNotFinite { var: i, value } => format!("{}: derivative {value} refused: must be finite", var(i)),
-        InstanceError::StepSize(h) => format!("communicationStepSize = {h} must be finite and > 0"),
-        InstanceError::CommunicationPoint { expected, given } => format!(
-            "expected currentCommunicationPoint = {expected:.17} but was {given:.17} (relative tolerance {TIME_EPS:e}); to go back in time use fmi2SetFMUstate"
-        ),
-        InstanceError::PastStop { target, stop } => {
-            format!("currentCommunicationPoint + communicationStepSize = {target:.17} is past stopTime = {stop:.17}")
-        }
-        InstanceError::StepRefused(e) => e.to_string(),
-        InstanceError::ForeignState { found, expected } => format!(
-            "the FMU state belongs to another scene or interface (GUID {found}; this instance runs {expected}); nothing was changed"
-        ),
-        InstanceError::Restore(e) => format!("the FMU state is refused: {e}; nothing was changed"),
-        InstanceError::StepFailed { t, target, error, last_successful_time } => format!(
-            "the step from t = {t} to t = {target} failed: {error}. The FMU holds the state at t = {last_successful_time} (fmi2LastSuccessfulTime) and reports fmi2Terminated; roll back with fmi2SetFMUstate, e.g. to retry with a smaller maxStep"
-        ),
+/// The status a failed call returns.
+pub fn status(f: &Failure) -> fmi2Status {
+    if f.is_discard() {
+        fmi2Status::fmi2Discard
+    } else {
+        fmi2Status::fmi2Error
     }
 }

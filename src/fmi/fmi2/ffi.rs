@@ -1,11 +1,8 @@
-//! C types of `fmi2TypesPlatform.h` / `fmi2FunctionTypes.h` and the checked pointer helpers.
+//! C types of `fmi2TypesPlatform.h` / `fmi2FunctionTypes.h`; the checked pointer helpers
+//! are the version-neutral ones of [`crate::fmi::boundary`], re-exported.
 #![allow(non_camel_case_types, non_upper_case_globals, non_snake_case)]
 
-//!
-//! Every raw pointer from the host becomes a reference or slice here and only here, with the
-//! null and length checks the standard implies (`nvr == 0` with NULL arrays is legal).
-
-use std::ffi::{c_char, c_int, c_uint, c_void, CStr};
+use std::ffi::{c_char, c_int, c_uint, c_void};
 
 pub type fmi2Component = *mut c_void;
 pub type fmi2ComponentEnvironment = *mut c_void;
@@ -64,80 +61,5 @@ pub struct fmi2CallbackFunctions {
     pub componentEnvironment: fmi2ComponentEnvironment,
 }
 
-/// What can be wrong with a pointer argument.
-#[derive(Debug)]
-pub struct PointerError {
-    pub argument: &'static str,
-    pub problem: &'static str,
-}
-
-impl std::fmt::Display for PointerError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "argument {} {}", self.argument, self.problem)
-    }
-}
-
-const NULL: &str = "is NULL";
-
-/// A host array of `n` elements as a slice; NULL is accepted only for `n == 0`.
-///
-/// # Safety
-/// If non-null, `ptr` must point to `n` initialised elements valid for the call.
-pub unsafe fn slice<'a, T>(ptr: *const T, n: usize, argument: &'static str) -> Result<&'a [T], PointerError> {
-    if n == 0 {
-        return Ok(&[]);
-    }
-    if ptr.is_null() {
-        return Err(PointerError { argument, problem: NULL });
-    }
-    if !ptr.is_aligned() {
-        return Err(PointerError { argument, problem: "is not aligned" });
-    }
-    // SAFETY: non-null, aligned, and the caller guarantees n valid elements.
-    Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
-}
-
-/// A host output array of `n` elements as a mutable slice; NULL only for `n == 0`.
-///
-/// # Safety
-/// If non-null, `ptr` must point to `n` writable elements valid for the call, not aliased.
-pub unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, argument: &'static str) -> Result<&'a mut [T], PointerError> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    if ptr.is_null() {
-        return Err(PointerError { argument, problem: NULL });
-    }
-    if !ptr.is_aligned() {
-        return Err(PointerError { argument, problem: "is not aligned" });
-    }
-    // SAFETY: non-null, aligned, and the caller guarantees n writable elements.
-    Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
-}
-
-/// A single output argument.
-///
-/// # Safety
-/// If non-null, `ptr` must be valid for writes of one `T`.
-pub unsafe fn out<'a, T>(ptr: *mut T, argument: &'static str) -> Result<&'a mut T, PointerError> {
-    if ptr.is_null() {
-        return Err(PointerError { argument, problem: NULL });
-    }
-    if !ptr.is_aligned() {
-        return Err(PointerError { argument, problem: "is not aligned" });
-    }
-    // SAFETY: checked non-null and aligned; validity is the caller's contract.
-    Ok(unsafe { &mut *ptr })
-}
-
-/// A NUL-terminated host string (lossy UTF-8).
-///
-/// # Safety
-/// If non-null, `ptr` must point to a NUL-terminated string valid for the call.
-pub unsafe fn string(ptr: fmi2String, argument: &'static str) -> Result<String, PointerError> {
-    if ptr.is_null() {
-        return Err(PointerError { argument, problem: NULL });
-    }
-    // SAFETY: non-null, NUL-terminated by the caller's contract.
-    Ok(unsafe { CStr::from_ptr(ptr) }.to_string_lossy().into_owned())
-}
+/// The checked pointer helpers of every front end.
+pub use crate::fmi::boundary::{out, slice, slice_mut, string, PointerError};

@@ -1,12 +1,13 @@
 //! The FMI 2.0 `modelDescription.xml` of a scene, written with serde from its version-neutral
 //! [`Interface`]: one `Serialize` type per element of the schema, rendered by quick-xml's
-//! serializer, and the house layout around them (root and `<CoSimulation>` attributes one per
+//! serializer (the elements FMI 2 and 3 share are in [`crate::fmi::xml`]), and the house layout around them (root and `<CoSimulation>` attributes one per
 //! line, one line per unit, category, variable and unknown, blank lines between sections,
 //! the numbering comments). `cargo xtask` packs this text; the FMU does not need it at run
 //! time (it compares GUIDs, which hash the interface).
 
-use crate::fmi::{LOG_CATEGORIES, MODEL_IDENTIFIER};
-use quatbeam_scene::interface::{number, value_text, Causality, Interface, Kind, Variable};
+use crate::fmi::xml::{element, one_attribute_per_line, units_categories_experiment};
+use crate::fmi::MODEL_IDENTIFIER;
+use quatbeam_scene::interface::{value_text, Causality, Interface, Kind, Variable};
 use serde::Serialize;
 
 /// Attributes of `<fmiModelDescription>`.
@@ -77,65 +78,6 @@ const CO_SIMULATION: CoSimulation = CoSimulation {
     provides_directional_derivative: false,
 };
 
-/// `<Unit>` of `<UnitDefinitions>`.
-#[derive(Serialize)]
-struct Unit {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "BaseUnit")]
-    base_unit: BaseUnit,
-    #[serde(rename = "DisplayUnit")]
-    display_units: Vec<DisplayUnit>,
-}
-
-/// `<BaseUnit>`: the SI exponents (absent = 0).
-#[derive(Default, Serialize)]
-struct BaseUnit {
-    #[serde(rename = "@kg", skip_serializing_if = "Option::is_none")]
-    kg: Option<i32>,
-    #[serde(rename = "@m", skip_serializing_if = "Option::is_none")]
-    m: Option<i32>,
-    #[serde(rename = "@s", skip_serializing_if = "Option::is_none")]
-    s: Option<i32>,
-    #[serde(rename = "@A", skip_serializing_if = "Option::is_none")]
-    a: Option<i32>,
-    #[serde(rename = "@K", skip_serializing_if = "Option::is_none")]
-    k: Option<i32>,
-    #[serde(rename = "@mol", skip_serializing_if = "Option::is_none")]
-    mol: Option<i32>,
-    #[serde(rename = "@cd", skip_serializing_if = "Option::is_none")]
-    cd: Option<i32>,
-    #[serde(rename = "@rad", skip_serializing_if = "Option::is_none")]
-    rad: Option<i32>,
-}
-
-#[derive(Serialize)]
-struct DisplayUnit {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "@factor")]
-    factor: &'static str,
-}
-
-/// `<Category>` of `<LogCategories>`.
-#[derive(Serialize)]
-struct Category {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "@description")]
-    description: &'static str,
-}
-
-#[derive(Serialize)]
-struct DefaultExperiment {
-    #[serde(rename = "@startTime", skip_serializing_if = "Option::is_none")]
-    start_time: Option<String>,
-    #[serde(rename = "@stopTime", skip_serializing_if = "Option::is_none")]
-    stop_time: Option<String>,
-    #[serde(rename = "@stepSize", skip_serializing_if = "Option::is_none")]
-    step_size: Option<String>,
-}
-
 /// `<ScalarVariable>` with its type element.
 #[derive(Serialize)]
 struct ScalarVariable<'a> {
@@ -190,29 +132,6 @@ struct Unknown {
     dependencies_kind: Option<String>,
 }
 
-/// One element as XML text (attributes in double quotes, `&<>"` escaped).
-fn element<T: Serialize>(name: &str, value: &T) -> String {
-    let mut s = String::new();
-    let mut ser = quick_xml::se::Serializer::with_root(&mut s, Some(name)).expect("a valid element name");
-    ser.set_quote_level(quick_xml::se::QuoteLevel::Partial);
-    // only strings, numbers and Booleans: writing into a String cannot fail
-    value.serialize(ser).expect("a model description element serializes");
-    s
-}
-
-/// An empty element with its attributes one per line, indented by `indent`; `close` ends it
-/// (`>` to open the element, `/>` to close it). Attribute values are escaped, so `" ` only
-/// occurs between two attributes.
-fn one_attribute_per_line(empty_element: &str, indent: &str, close: &str) -> String {
-    let inner = empty_element.trim_start_matches('<').trim_end_matches("/>");
-    let mut parts = inner.split_once(' ').map(|(tag, attrs)| (tag, attrs.split("\" "))).into_iter().flat_map(|(tag, attrs)| {
-        std::iter::once(tag.to_owned()).chain(attrs.map(|a| if a.ends_with('"') { a.to_owned() } else { format!("{a}\"") }))
-    });
-    let tag = parts.next().unwrap_or_default();
-    let attrs: Vec<String> = parts.map(|a| format!("\n{indent}  {a}")).collect();
-    format!("{indent}<{tag}{}{close}", attrs.concat())
-}
-
 fn variable(v: &Variable) -> ScalarVariable<'_> {
     let attributes = Attributes {
         unit: v.unit,
@@ -238,28 +157,6 @@ fn variable(v: &Variable) -> ScalarVariable<'_> {
             Kind::Boolean => Type::Boolean(attributes),
             Kind::String => Type::String(attributes),
         },
-    }
-}
-
-fn unit(u: &quatbeam_scene::UnitDef) -> Unit {
-    let mut base = BaseUnit::default();
-    for &(k, e) in u.base {
-        let slot = match k {
-            "kg" => &mut base.kg,
-            "m" => &mut base.m,
-            "s" => &mut base.s,
-            "A" => &mut base.a,
-            "K" => &mut base.k,
-            "mol" => &mut base.mol,
-            "cd" => &mut base.cd,
-            _ => &mut base.rad,
-        };
-        *slot = Some(e);
-    }
-    Unit {
-        name: u.name,
-        base_unit: base,
-        display_units: u.display.iter().map(|&(name, factor)| DisplayUnit { name, factor }).collect(),
     }
 }
 
@@ -290,21 +187,8 @@ pub fn model_description(iface: &Interface) -> String {
     s += &one_attribute_per_line(&element("fmiModelDescription", &root), "", ">");
     s += "\n\n";
     s += &one_attribute_per_line(&element("CoSimulation", &CO_SIMULATION), "  ", "/>");
-    s += "\n\n  <UnitDefinitions>\n";
-    for u in iface.units() {
-        s += &format!("    {}\n", element("Unit", &unit(u)));
-    }
-    s += "  </UnitDefinitions>\n\n  <LogCategories>\n";
-    for &(name, description) in LOG_CATEGORIES {
-        s += &format!("    {}\n", element("Category", &Category { name, description }));
-    }
-    s += "  </LogCategories>\n\n";
-    let e = &scene.experiment;
-    if e.start.is_some() || e.stop.is_some() || e.step.is_some() {
-        let de =
-            DefaultExperiment { start_time: e.start.map(number), stop_time: e.stop.map(number), step_size: e.step.map(number) };
-        s += &format!("  {}\n\n", element("DefaultExperiment", &de));
-    }
+    s += "\n\n";
+    s += &units_categories_experiment(iface);
     s += "  <ModelVariables>\n";
     for (i, v) in iface.variables.iter().enumerate() {
         s += &format!("    <!-- {} -->{}\n", i + 1, element("ScalarVariable", &variable(v)));
