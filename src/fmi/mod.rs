@@ -22,6 +22,7 @@ pub mod binding;
 pub mod boundary;
 pub mod failure;
 pub mod fmi2;
+pub mod fmi3;
 pub mod instance;
 pub mod logging;
 pub mod phase;

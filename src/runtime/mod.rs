@@ -243,6 +243,16 @@ impl Running {
         Ok(result?)
     }
 
+    /// The largest internal step of a dynamic advance (None: static mode, or one internal
+    /// step per advance): where a front end may pause an advance (FMI 3 intermediate update).
+    pub fn internal_step(&self) -> Option<f64> {
+        if self.static_mode {
+            None
+        } else {
+            self.max_step
+        }
+    }
+
     /// What the last advance did (0 after set-up and after [`Running::reset_counts`]).
     pub fn counts(&self) -> Counts {
         self.counts

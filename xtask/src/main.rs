@@ -1,10 +1,13 @@
 //! Developer commands (`cargo xtask <command>`, alias in `.cargo/config.toml`).
 //!
-//! - `fmu [SCENE | PATH.xml | --all]`  build the release cdylib and pack scene FMUs:
+//! - `fmu [SCENE | PATH.xml | --all] [--fmi3]`  build the release cdylib and pack scene FMUs:
 //!   no argument → `target/fmu/quatbeam.fmu` (the default scene, `cantilever`);
 //!   `SCENE` (a name in `scenes/`) or a scene file → `target/fmu/<scene>.fmu`;
-//!   `--all` → every scene of `scenes/` plus `quatbeam.fmu` (and removes scene FMUs whose scene is gone)
-//! - `interfaces [--check]`  regenerate (or only check) `modelDescription/<scene>.xml`
+//!   `--fmi3` → the FMI 3.0 FMU instead, `target/fmu/<scene>.fmi3.fmu` (`xtask/src/fmi3.rs`);
+//!   `--all` → every scene of `scenes/` plus `quatbeam.fmu`, each as FMI 2.0 and FMI 3.0 (and
+//!   removes scene FMUs whose scene is gone)
+//! - `interfaces [--check]`  regenerate (or only check) `modelDescription/<scene>.xml` and
+//!   `modelDescription/<scene>.fmi3.xml`
 //! - `guid`            print every scene's GUID
 //! - `demo`            venv + fmu + examples/default_scene.py (summary + out/default_scene.png)
 //! - `test`            venv + all FMUs + `cargo test --release --workspace` + `pytest tests -q`
@@ -13,6 +16,7 @@
 //! Each command does its own set-up on a fresh clone: the only prerequisites are the Rust
 //! toolchain and Python 3.11 with pip (network: crates.io and PyPI).
 
+mod fmi3;
 mod md;
 
 use quatbeam::fmi::fmi2::model_description::model_description;
@@ -75,7 +79,7 @@ impl std::fmt::Display for Error {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Error::Usage => f.write_str(
-                "usage: cargo xtask <fmu [SCENE | PATH.xml | --all] | interfaces [--check] | guid | demo | test | stability [--quick] | venv>",
+                "usage: cargo xtask <fmu [SCENE | PATH.xml | --all] [--fmi3] | interfaces [--check] | guid | demo | test | stability [--quick] | venv>",
             ),
             Error::Io { what, path, error } => write!(f, "cannot {what} {}: {error}", path.display()),
             Error::Move { from, to, error } => write!(f, "cannot move {} to {}: {error}", from.display(), to.display()),
@@ -225,6 +229,7 @@ fn interfaces(check_only: bool) -> Result<()> {
             println!("wrote {} ({})", out.display(), iface.guid);
         }
     }
+    fmi3::interfaces(&scene_files()?, check_only, &mut stale)?;
     if stale.is_empty() {
         Ok(())
     } else {
@@ -282,6 +287,8 @@ fn fmu_command(args: &[&str]) -> Result<()> {
 }
 
 fn fmus(args: &[&str]) -> Result<Vec<PathBuf>> {
+    let fmi3_only = args.contains(&"--fmi3");
+    let args: Vec<&str> = args.iter().copied().filter(|a| *a != "--fmi3").collect();
     // check every scene first: a broken scene fails before the long build
     let mut jobs: Vec<(PathBuf, String)> = Vec::new();
     match args.first().copied() {
@@ -303,8 +310,18 @@ fn fmus(args: &[&str]) -> Result<Vec<PathBuf>> {
         interface_of(p)?;
     }
     let binary = build_library()?;
-    let written = jobs.iter().map(|(p, n)| pack(p, n, &binary)).collect::<Result<Vec<_>>>()?;
-    if args.first() == Some(&"--all") {
+    let all = args.first() == Some(&"--all");
+    let out_dir = target_dir().join("fmu");
+    let mut written = Vec::new();
+    for (p, n) in &jobs {
+        if !fmi3_only {
+            written.push(pack(p, n, &binary)?);
+        }
+        if fmi3_only || all {
+            written.push(fmi3::pack(p, n, &binary, &out_dir)?);
+        }
+    }
+    if all {
         remove_stale_scene_fmus(&written)?;
     }
     Ok(written)
@@ -322,7 +339,10 @@ fn remove_stale_scene_fmus(current: &[PathBuf]) -> Result<()> {
         let ours = std::fs::File::open(&p)
             .ok()
             .and_then(|f| zip::ZipArchive::new(f).ok())
-            .is_some_and(|mut z| z.by_name("resources/scene.xml").is_ok() && z.by_name("binaries/linux64/quatbeam.so").is_ok());
+            .is_some_and(|mut z| {
+                z.by_name("resources/scene.xml").is_ok()
+                    && (z.by_name("binaries/linux64/quatbeam.so").is_ok() || z.by_name("binaries/x86_64-linux/quatbeam.so").is_ok())
+            });
         if ours {
             std::fs::remove_file(&p).map_err(io("remove", &p))?;
             eprintln!("xtask: removed {} (its scene is gone)", p.display());

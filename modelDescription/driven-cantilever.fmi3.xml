@@ -1,0 +1,208 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  The FMI 3.0 interface of the quatbeam scene "driven-cantilever", generated from scenes/driven-cantilever.xml by
+  src/fmi/fmi3/model_description.rs. Do not edit: change the scene file and run `cargo xtask interfaces`.
+  The FMU computes this same interface from its resources/scene.xml at fmi3InstantiateCoSimulation and
+  refuses an instantiationToken that differs (a hash of the interface, the guid of the FMI 2.0 FMU).
+-->
+<fmiModelDescription
+  fmiVersion="3.0"
+  modelName="quatbeam.driven-cantilever"
+  instantiationToken="{3a75d436-84b5-8767-36be-8db07ead2a33}"
+  description="A straight beam whose root is a driven support (velocity and angular velocity inputs, reaction outputs) with tip load inputs and tip kinematics outputs: the cantilever for coupling to other FMUs. Default parameters: the S3 steel rod, d = 10 mm, L = 1 m."
+  author="quatbeam developers"
+  version="0.1.0"
+  copyright="quatbeam developers"
+  license="MIT OR Apache-2.0"
+  generationTool="quatbeam scene compiler (scenes/driven-cantilever.xml)"
+  variableNamingConvention="structured">
+
+  <CoSimulation
+    modelIdentifier="quatbeam"
+    needsExecutionTool="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canGetAndSetFMUState="true"
+    canSerializeFMUState="true"
+    providesDirectionalDerivatives="false"
+    providesAdjointDerivatives="false"
+    providesPerElementDependencies="false"
+    canHandleVariableCommunicationStepSize="true"
+    maxOutputDerivativeOrder="0"
+    providesIntermediateUpdate="true"
+    mightReturnEarlyFromDoStep="false"
+    canReturnEarlyAfterIntermediateUpdate="true"
+    hasEventMode="false"/>
+
+  <UnitDefinitions>
+    <Unit name="m"><BaseUnit m="1"/><DisplayUnit name="mm" factor="1000"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/><DisplayUnit name="ms" factor="1000"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/><DisplayUnit name="mm/s" factor="1000"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
+    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/><DisplayUnit name="deg/s" factor="57.295779513082323"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/><DisplayUnit name="kN" factor="0.001"/><DisplayUnit name="MN" factor="1e-6"/></Unit>
+    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/><DisplayUnit name="kN.m" factor="0.001"/></Unit>
+    <Unit name="N.m2"><BaseUnit kg="1" m="3" s="-2"/><DisplayUnit name="kN.m2" factor="0.001"/></Unit>
+    <Unit name="kg/m"><BaseUnit kg="1" m="-1"/></Unit>
+    <Unit name="kg.m"><BaseUnit kg="1" m="1"/></Unit>
+    <Unit name="J"><BaseUnit kg="1" m="2" s="-2"/><DisplayUnit name="mJ" factor="1000"/></Unit>
+  </UnitDefinitions>
+
+  <LogCategories>
+    <Category name="logStatusWarning" description="Warnings: the call succeeded with a caveat."/>
+    <Category name="logStatusDiscard" description="A communication step that could not be completed (Newton failure after halving)."/>
+    <Category name="logStatusError" description="Refused calls: illegal call sequence, bad value reference, invalid value, bad pointer."/>
+    <Category name="logStatusFatal" description="Internal failures (a caught panic)."/>
+    <Category name="logCalls" description="Every FMI call with its arguments."/>
+    <Category name="logSolver" description="Per communication step: internal steps, Newton iterations, halvings."/>
+    <Category name="logAll" description="All of the above."/>
+  </LogCategories>
+
+  <DefaultExperiment startTime="0" stopTime="1" stepSize="1e-3"/>
+
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="length" valueReference="100" description="Undeformed length of the beam (must be finite and &gt; 0)" causality="parameter" variability="fixed" unit="m" displayUnit="mm" start="1" initial="exact"/>
+    <Float64 name="origin.x" valueReference="101" description="Undeformed position of the first node of the beam, global x" causality="parameter" variability="fixed" unit="m" start="0" initial="exact"/>
+    <Float64 name="origin.y" valueReference="102" description="Undeformed position of the first node of the beam, global y" causality="parameter" variability="fixed" unit="m" start="0" initial="exact"/>
+    <Float64 name="origin.z" valueReference="103" description="Undeformed position of the first node of the beam, global z" causality="parameter" variability="fixed" unit="m" start="0" initial="exact"/>
+    <Float64 name="axis.x" valueReference="104" description="Undeformed beam direction, global x component (normalised; the section axes follow by the smallest rotation from global x)" causality="parameter" variability="fixed" start="1" initial="exact"/>
+    <Float64 name="axis.y" valueReference="105" description="Undeformed beam direction, global y component" causality="parameter" variability="fixed" start="0" initial="exact"/>
+    <Float64 name="axis.z" valueReference="106" description="Undeformed beam direction, global z component" causality="parameter" variability="fixed" start="0" initial="exact"/>
+    <Float64 name="EA" valueReference="110" description="Axial stiffness E A (&gt; 0)" causality="parameter" variability="fixed" unit="N" displayUnit="kN" start="16493360" initial="exact"/>
+    <Float64 name="GA2" valueReference="111" description="Shear stiffness along section axis 2, shear coefficient included (&gt; 0)" causality="parameter" variability="fixed" unit="N" displayUnit="kN" start="5620400" initial="exact"/>
+    <Float64 name="GA3" valueReference="112" description="Shear stiffness along section axis 3, shear coefficient included (&gt; 0)" causality="parameter" variability="fixed" unit="N" displayUnit="kN" start="5620400" initial="exact"/>
+    <Float64 name="GJ" valueReference="113" description="Torsional stiffness G J (&gt; 0)" causality="parameter" variability="fixed" unit="N.m2" start="79.2943" initial="exact"/>
+    <Float64 name="EI2" valueReference="114" description="Bending stiffness about section axis 2 (&gt; 0)" causality="parameter" variability="fixed" unit="N.m2" start="103.0835" initial="exact"/>
+    <Float64 name="EI3" valueReference="115" description="Bending stiffness about section axis 3 (&gt; 0)" causality="parameter" variability="fixed" unit="N.m2" start="103.0835" initial="exact"/>
+    <Float64 name="rhoA" valueReference="116" description="Mass per unit length (&gt; 0 in dynamic mode, &gt;= 0 in static mode)" causality="parameter" variability="fixed" unit="kg/m" start="0.616538" initial="exact"/>
+    <Float64 name="rhoJ1" valueReference="117" description="Torsional mass moment of inertia per unit length (&gt; 0 in dynamic mode, &gt;= 0 in static mode)" causality="parameter" variability="fixed" unit="kg.m" start="7.70672e-6" initial="exact"/>
+    <Float64 name="rhoJ2" valueReference="118" description="Mass moment of inertia per unit length about section axis 2 (&gt; 0 in dynamic mode)" causality="parameter" variability="fixed" unit="kg.m" start="3.85336e-6" initial="exact"/>
+    <Float64 name="rhoJ3" valueReference="119" description="Mass moment of inertia per unit length about section axis 3 (&gt; 0 in dynamic mode)" causality="parameter" variability="fixed" unit="kg.m" start="3.85336e-6" initial="exact"/>
+    <Float64 name="gravity.x" valueReference="120" description="Gravitational acceleration, global x (loads the beam with rhoA g)" causality="parameter" variability="fixed" unit="m/s2" start="0" initial="exact"/>
+    <Float64 name="gravity.y" valueReference="121" description="Gravitational acceleration, global y" causality="parameter" variability="fixed" unit="m/s2" start="0" initial="exact"/>
+    <Float64 name="gravity.z" valueReference="122" description="Gravitational acceleration, global z" causality="parameter" variability="fixed" unit="m/s2" start="0" initial="exact"/>
+    <Float64 name="damping" valueReference="123" description="Stiffness-proportional (Kelvin-Voigt) damping time constant; 0 for none (&gt;= 0)" causality="parameter" variability="fixed" unit="s" displayUnit="ms" min="0" start="0" initial="exact"/>
+    <Int32 name="elements" valueReference="150" description="Number of finite elements, from 1 to 10000 (the whole model is also bounded by its memory, docs/reliability.md)" causality="parameter" variability="fixed" min="1" max="10000" start="8" initial="exact"/>
+    <Int32 name="order" valueReference="151" description="Lagrange order of every element, from 1 to 6 (order + 1 nodes per element, reduced integration)" causality="parameter" variability="fixed" min="1" max="6" start="2" initial="exact"/>
+    <Int32 name="scheme" valueReference="152" description="Time scheme: 0 = energy-conserving midpoint, 1 = beta-gamma (Newmark-type, uses beta and gamma)" causality="parameter" variability="fixed" min="0" max="1" start="0" initial="exact"/>
+    <Float64 name="beta" valueReference="153" description="beta of the beta-gamma scheme (used when scheme = 1; in (0, 1])" causality="parameter" variability="fixed" max="1" start="0.5" initial="exact"/>
+    <Float64 name="gamma" valueReference="154" description="gamma of the beta-gamma scheme (used when scheme = 1; in (0, 1])" causality="parameter" variability="fixed" max="1" start="0.5" initial="exact"/>
+    <Float64 name="maxStep" valueReference="155" description="Largest internal time step (at least 1e-9 s; at most 100000 internal steps per fmi3DoStep). Tunable: a new value set in step mode applies from the next fmi3DoStep on" causality="parameter" variability="tunable" unit="s" displayUnit="ms" min="1e-9" start="1e-3" initial="exact"/>
+    <Float64 name="tolerance" valueReference="156" description="Newton convergence tolerance on the relative residual, from 1e-14 to 0.1" causality="parameter" variability="fixed" min="1e-14" max="0.1" start="1e-8" initial="exact"/>
+    <Int32 name="maxIterations" valueReference="157" description="Newton iterations per internal step before the step is halved, from 1 to 1000" causality="parameter" variability="fixed" min="1" max="1000" start="25" initial="exact"/>
+    <Float64 name="timeLimit" valueReference="158" description="Wall-clock limit of one fmi3DoStep (at least 0.001 s): a step still unfinished then answers fmi2Discard with the state of its last completed internal step" causality="parameter" variability="fixed" unit="s" min="1e-3" start="10" initial="exact"/>
+    <Boolean name="followerLoad" valueReference="159" description="true: the tip force and moment inputs are given in the tip material frame and turn with it; false: global frame (dead load)" causality="parameter" variability="fixed" start="false" initial="exact"/>
+    <Float64 name="tip.force.x" valueReference="200" description="Force at the tip, x component (global, or tip material axis 1 if followerLoad)" causality="input" variability="continuous" intermediateUpdate="true" unit="N" displayUnit="kN" start="0"/>
+    <Float64 name="tip.force.y" valueReference="201" description="Force at the tip, y component (global, or tip material axis 2 if followerLoad)" causality="input" variability="continuous" intermediateUpdate="true" unit="N" displayUnit="kN" start="0"/>
+    <Float64 name="tip.force.z" valueReference="202" description="Force at the tip, z component (global, or tip material axis 3 if followerLoad)" causality="input" variability="continuous" intermediateUpdate="true" unit="N" displayUnit="kN" start="0"/>
+    <Float64 name="tip.moment.x" valueReference="203" description="Moment at the tip, x component (global, or tip material axis 1 if followerLoad)" causality="input" variability="continuous" intermediateUpdate="true" unit="N.m" start="0"/>
+    <Float64 name="tip.moment.y" valueReference="204" description="Moment at the tip, y component (global, or tip material axis 2 if followerLoad)" causality="input" variability="continuous" intermediateUpdate="true" unit="N.m" start="0"/>
+    <Float64 name="tip.moment.z" valueReference="205" description="Moment at the tip, z component (global, or tip material axis 3 if followerLoad)" causality="input" variability="continuous" intermediateUpdate="true" unit="N.m" start="0"/>
+    <Float64 name="root.velocity.x" valueReference="210" description="Velocity of the driven support root, global x (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)" causality="input" variability="continuous" intermediateUpdate="true" unit="m/s" start="0"/>
+    <Float64 name="root.velocity.y" valueReference="211" description="Velocity of the driven support root, global y (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)" causality="input" variability="continuous" intermediateUpdate="true" unit="m/s" start="0"/>
+    <Float64 name="root.velocity.z" valueReference="212" description="Velocity of the driven support root, global z (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)" causality="input" variability="continuous" intermediateUpdate="true" unit="m/s" start="0"/>
+    <Float64 name="root.angularVelocity.x" valueReference="213" description="Angular velocity of the driven support root, global x (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)" causality="input" variability="continuous" intermediateUpdate="true" unit="rad/s" displayUnit="deg/s" start="0"/>
+    <Float64 name="root.angularVelocity.y" valueReference="214" description="Angular velocity of the driven support root, global y (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)" causality="input" variability="continuous" intermediateUpdate="true" unit="rad/s" displayUnit="deg/s" start="0"/>
+    <Float64 name="root.angularVelocity.z" valueReference="215" description="Angular velocity of the driven support root, global z (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)" causality="input" variability="continuous" intermediateUpdate="true" unit="rad/s" displayUnit="deg/s" start="0"/>
+    <Float64 name="tip.position.x" valueReference="300" description="Tip position, global x" causality="output" variability="continuous" intermediateUpdate="true" unit="m" displayUnit="mm" initial="calculated"/>
+    <Float64 name="tip.position.y" valueReference="301" description="Tip position, global y" causality="output" variability="continuous" intermediateUpdate="true" unit="m" displayUnit="mm" initial="calculated"/>
+    <Float64 name="tip.position.z" valueReference="302" description="Tip position, global z" causality="output" variability="continuous" intermediateUpdate="true" unit="m" displayUnit="mm" initial="calculated"/>
+    <Float64 name="tip.velocity.x" valueReference="303" description="Tip velocity, global x" causality="output" variability="continuous" intermediateUpdate="true" unit="m/s" initial="calculated"/>
+    <Float64 name="tip.velocity.y" valueReference="304" description="Tip velocity, global y" causality="output" variability="continuous" intermediateUpdate="true" unit="m/s" initial="calculated"/>
+    <Float64 name="tip.velocity.z" valueReference="305" description="Tip velocity, global z" causality="output" variability="continuous" intermediateUpdate="true" unit="m/s" initial="calculated"/>
+    <Float64 name="tip.acceleration.x" valueReference="306" description="Tip acceleration, global x" causality="output" variability="continuous" intermediateUpdate="true" unit="m/s2" initial="calculated"/>
+    <Float64 name="tip.acceleration.y" valueReference="307" description="Tip acceleration, global y" causality="output" variability="continuous" intermediateUpdate="true" unit="m/s2" initial="calculated"/>
+    <Float64 name="tip.acceleration.z" valueReference="308" description="Tip acceleration, global z" causality="output" variability="continuous" intermediateUpdate="true" unit="m/s2" initial="calculated"/>
+    <Float64 name="tip.orientation.w" valueReference="309" description="Tip orientation: unit quaternion (material to global), scalar part" causality="output" variability="continuous" intermediateUpdate="true" initial="calculated"/>
+    <Float64 name="tip.orientation.x" valueReference="310" description="Tip orientation quaternion, x part" causality="output" variability="continuous" intermediateUpdate="true" initial="calculated"/>
+    <Float64 name="tip.orientation.y" valueReference="311" description="Tip orientation quaternion, y part" causality="output" variability="continuous" intermediateUpdate="true" initial="calculated"/>
+    <Float64 name="tip.orientation.z" valueReference="312" description="Tip orientation quaternion, z part" causality="output" variability="continuous" intermediateUpdate="true" initial="calculated"/>
+    <Float64 name="tip.angularVelocity.x" valueReference="313" description="Tip angular velocity, global x" causality="output" variability="continuous" intermediateUpdate="true" unit="rad/s" displayUnit="deg/s" initial="calculated"/>
+    <Float64 name="tip.angularVelocity.y" valueReference="314" description="Tip angular velocity, global y" causality="output" variability="continuous" intermediateUpdate="true" unit="rad/s" displayUnit="deg/s" initial="calculated"/>
+    <Float64 name="tip.angularVelocity.z" valueReference="315" description="Tip angular velocity, global z" causality="output" variability="continuous" intermediateUpdate="true" unit="rad/s" displayUnit="deg/s" initial="calculated"/>
+    <Float64 name="root.position.x" valueReference="320" description="Root position, global x" causality="output" variability="continuous" intermediateUpdate="true" unit="m" displayUnit="mm" initial="calculated"/>
+    <Float64 name="root.position.y" valueReference="321" description="Root position, global y" causality="output" variability="continuous" intermediateUpdate="true" unit="m" displayUnit="mm" initial="calculated"/>
+    <Float64 name="root.position.z" valueReference="322" description="Root position, global z" causality="output" variability="continuous" intermediateUpdate="true" unit="m" displayUnit="mm" initial="calculated"/>
+    <Float64 name="root.orientation.w" valueReference="323" description="Root orientation: unit quaternion (material to global), scalar part" causality="output" variability="continuous" intermediateUpdate="true" initial="calculated"/>
+    <Float64 name="root.orientation.x" valueReference="324" description="Root orientation quaternion, x part" causality="output" variability="continuous" intermediateUpdate="true" initial="calculated"/>
+    <Float64 name="root.orientation.y" valueReference="325" description="Root orientation quaternion, y part" causality="output" variability="continuous" intermediateUpdate="true" initial="calculated"/>
+    <Float64 name="root.orientation.z" valueReference="326" description="Root orientation quaternion, z part" causality="output" variability="continuous" intermediateUpdate="true" initial="calculated"/>
+    <Float64 name="root.force.x" valueReference="327" description="Force the beam exerts on its root support, global x" causality="output" variability="continuous" intermediateUpdate="true" unit="N" displayUnit="kN" initial="calculated"/>
+    <Float64 name="root.force.y" valueReference="328" description="Force the beam exerts on its root support, global y" causality="output" variability="continuous" intermediateUpdate="true" unit="N" displayUnit="kN" initial="calculated"/>
+    <Float64 name="root.force.z" valueReference="329" description="Force the beam exerts on its root support, global z" causality="output" variability="continuous" intermediateUpdate="true" unit="N" displayUnit="kN" initial="calculated"/>
+    <Float64 name="root.moment.x" valueReference="330" description="Moment the beam exerts on its root support, about the root point, global x" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m" initial="calculated"/>
+    <Float64 name="root.moment.y" valueReference="331" description="Moment the beam exerts on its root support, about the root point, global y" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m" initial="calculated"/>
+    <Float64 name="root.moment.z" valueReference="332" description="Moment the beam exerts on its root support, about the root point, global z" causality="output" variability="continuous" intermediateUpdate="true" unit="N.m" initial="calculated"/>
+    <Float64 name="energy.kinetic" valueReference="340" description="Kinetic energy of the whole beam" causality="output" variability="continuous" intermediateUpdate="true" unit="J" initial="calculated"/>
+    <Float64 name="energy.strain" valueReference="341" description="Elastic strain energy of the whole beam" causality="output" variability="continuous" intermediateUpdate="true" unit="J" initial="calculated"/>
+    <Int32 name="solver.iterations" valueReference="350" description="Newton iterations of the last fmi3DoStep, summed over its internal steps (0 after initialisation)" causality="output" variability="discrete" initial="calculated"/>
+  </ModelVariables>
+
+  <ModelStructure>
+    <Output valueReference="300" dependencies=""/>
+    <Output valueReference="301" dependencies=""/>
+    <Output valueReference="302" dependencies=""/>
+    <Output valueReference="303" dependencies=""/>
+    <Output valueReference="304" dependencies=""/>
+    <Output valueReference="305" dependencies=""/>
+    <Output valueReference="306" dependencies=""/>
+    <Output valueReference="307" dependencies=""/>
+    <Output valueReference="308" dependencies=""/>
+    <Output valueReference="309" dependencies=""/>
+    <Output valueReference="310" dependencies=""/>
+    <Output valueReference="311" dependencies=""/>
+    <Output valueReference="312" dependencies=""/>
+    <Output valueReference="313" dependencies=""/>
+    <Output valueReference="314" dependencies=""/>
+    <Output valueReference="315" dependencies=""/>
+    <Output valueReference="320" dependencies=""/>
+    <Output valueReference="321" dependencies=""/>
+    <Output valueReference="322" dependencies=""/>
+    <Output valueReference="323" dependencies=""/>
+    <Output valueReference="324" dependencies=""/>
+    <Output valueReference="325" dependencies=""/>
+    <Output valueReference="326" dependencies=""/>
+    <Output valueReference="327" dependencies=""/>
+    <Output valueReference="328" dependencies=""/>
+    <Output valueReference="329" dependencies=""/>
+    <Output valueReference="330" dependencies=""/>
+    <Output valueReference="331" dependencies=""/>
+    <Output valueReference="332" dependencies=""/>
+    <Output valueReference="340" dependencies=""/>
+    <Output valueReference="341" dependencies=""/>
+    <Output valueReference="350" dependencies=""/>
+    <!-- the consistent initial acceleration M a0 = F(t0) - Fint(t0) depends on the load inputs set in initialization mode; every other output at t0 does not -->
+    <InitialUnknown valueReference="300" dependencies=""/>
+    <InitialUnknown valueReference="301" dependencies=""/>
+    <InitialUnknown valueReference="302" dependencies=""/>
+    <InitialUnknown valueReference="303" dependencies=""/>
+    <InitialUnknown valueReference="304" dependencies=""/>
+    <InitialUnknown valueReference="305" dependencies=""/>
+    <InitialUnknown valueReference="306" dependencies="200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="307" dependencies="200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="308" dependencies="200 201 202 203 204 205" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="309" dependencies=""/>
+    <InitialUnknown valueReference="310" dependencies=""/>
+    <InitialUnknown valueReference="311" dependencies=""/>
+    <InitialUnknown valueReference="312" dependencies=""/>
+    <InitialUnknown valueReference="313" dependencies=""/>
+    <InitialUnknown valueReference="314" dependencies=""/>
+    <InitialUnknown valueReference="315" dependencies=""/>
+    <InitialUnknown valueReference="320" dependencies=""/>
+    <InitialUnknown valueReference="321" dependencies=""/>
+    <InitialUnknown valueReference="322" dependencies=""/>
+    <InitialUnknown valueReference="323" dependencies=""/>
+    <InitialUnknown valueReference="324" dependencies=""/>
+    <InitialUnknown valueReference="325" dependencies=""/>
+    <InitialUnknown valueReference="326" dependencies=""/>
+    <InitialUnknown valueReference="327" dependencies=""/>
+    <InitialUnknown valueReference="328" dependencies=""/>
+    <InitialUnknown valueReference="329" dependencies=""/>
+    <InitialUnknown valueReference="330" dependencies=""/>
+    <InitialUnknown valueReference="331" dependencies=""/>
+    <InitialUnknown valueReference="332" dependencies=""/>
+    <InitialUnknown valueReference="340" dependencies=""/>
+    <InitialUnknown valueReference="341" dependencies=""/>
+    <InitialUnknown valueReference="350" dependencies=""/>
+  </ModelStructure>
+</fmiModelDescription>
