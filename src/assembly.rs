@@ -151,12 +151,12 @@ impl Assembly {
     pub fn prepare_points(&mut self, model: &BeamModel, state: &BeamState) {
         self.pdata.clear();
         let g = model.gravity();
-        let eta = model.damping();
         let (mut ft, mut fr) = (0.0f64, 0.0f64);
-        for (ei, e) in model.elements.iter().enumerate() {
-            let sec = model.section(ei);
+        for e in &model.elements {
             for gp in 0..e.weight.len() {
                 let p = &state.points[e.first_point + gp];
+                let pref = &model.points[e.first_point + gp];
+                let sec = &model.sections[pref.section];
                 let mut v_n = Vec3::zeros();
                 let mut a_n = Vec3::zeros();
                 let mut om = Vec3::zeros();
@@ -185,15 +185,16 @@ impl Assembly {
                     dr_n: p.dr,
                     gamma_n: p.gamma,
                     kappa_n: p.kappa,
-                    gamma0: model.points[e.first_point + gp].gamma0,
-                    kappa0: model.points[e.first_point + gp].kappa0,
-                    section: e.section,
+                    gamma0: pref.gamma0,
+                    kappa0: pref.kappa0,
+                    section: pref.section,
                     v_n,
                     a_n,
                     omega_n: om,
                     alpha_n: al,
                     n_ext: g * sec.rho_a(),
-                    eta,
+                    gravity: g,
+                    eta: sec.eta,
                 });
             }
         }
@@ -258,7 +259,6 @@ impl Assembly {
         Self::element_loop(model, (&mut self.re, &mut self.ke), &mut self.res, matrix, |_, e, re, ke| {
             let np = e.nodes.len();
             let ne = 6 * np;
-            let sec = &model.sections[e.section];
             // element-frame nodal unknowns
             let ul = element_unknowns(e, u);
             for gp in 0..e.weight.len() {
@@ -266,26 +266,28 @@ impl Assembly {
                 let dsh = &e.shape_dx[gp];
                 let u = local_inputs(e, gp, &ul);
                 let d = &pdata[e.first_point + gp];
+                let sec = &model.sections[d.section];
                 let wt = e.weight[gp];
-                let (f, jac) = if tangent {
-                    let (f, jac) = point_residual_and_tangent(d, sec, kind, hh, &u);
-                    (f, Some(jac))
-                } else {
-                    (point_residual::<f64>(d, sec, kind, hh, &u), None)
-                };
-                for a in 0..np {
-                    let (na, da) = (sh[a] * wt, dsh[a] * wt);
-                    for i in 0..3 {
-                        let fr = na * f[0][i] + da * f[1][i];
-                        let ft = na * f[2][i] + da * f[3][i];
-                        re[6 * a + i] += fr;
-                        re[6 * a + 3 + i] += ft;
+                let add_residual = |f: &[Vec3; 4], re: &mut [f64], mag: &mut [f64]| {
+                    for a in 0..np {
+                        let (na, da) = (sh[a] * wt, dsh[a] * wt);
+                        for i in 0..3 {
+                            let fr = na * f[0][i] + da * f[1][i];
+                            let ft = na * f[2][i] + da * f[3][i];
+                            re[6 * a + i] += fr;
+                            re[6 * a + 3 + i] += ft;
+                        }
+                        let nd = 6 * e.nodes[a];
+                        mag[nd] += (f[0] * na).norm() + (f[1] * da).norm();
+                        mag[nd + 3] += (f[2] * na).norm() + (f[3] * da).norm();
                     }
-                    let nd = 6 * e.nodes[a];
-                    mag[nd] += (f[0] * na).norm() + (f[1] * da).norm();
-                    mag[nd + 3] += (f[2] * na).norm() + (f[3] * da).norm();
-                }
-                if let Some(jac) = &jac {
+                };
+                if !tangent {
+                    add_residual(&point_residual::<f64>(d, sec, kind, hh, &u), re, mag);
+                } else {
+                    let (f, jac) = point_residual_and_tangent(d, sec, kind, hh, &u);
+                    add_residual(&f, re, mag);
+                    let jac = &jac;
                     // K_ab = G_a^T D G_b with G = [[N,0],[N',0],[0,N],[0,N']] (3x3 blocks),
                     // through E_a = G_a^T D (6 x 12), then K_ab = E_a G_b. The kernel Jacobian
                     // has zero blocks (point_residual_and_tangent): f0 depends on v̄ only, as
@@ -321,6 +323,10 @@ impl Assembly {
                                 }
                             }
                         }
+                    }
+                    if sec.offset().is_some() {
+                        // an offset centre of mass couples f0 to Ω̄ and f2 to v̄ (7.20a)
+                        inertial_blocks(e, gp, jac, ke);
                     }
                 }
             }
@@ -464,14 +470,23 @@ impl Assembly {
         let mut any_mass = false;
         let pdata = &self.pdata;
         let matrix = Some((&mut self.solver, &self.map[..]));
-        Self::element_loop(model, (&mut self.re, &mut self.ke), &mut self.res, matrix, |ei, e, re, ke| {
+        Self::element_loop(model, (&mut self.re, &mut self.ke), &mut self.res, matrix, |_, e, re, ke| {
             let np = e.nodes.len();
             let ne = 6 * np;
-            let sec = model.section(ei);
-            let j = sec.inertia_matrix();
             for gp in 0..e.weight.len() {
                 let pi = e.first_point + gp;
                 let d = &pdata[pi];
+                let sec = &model.sections[d.section];
+                let j = sec.inertia_matrix();
+                // mass matrix (3.9), with an offset centre of mass (3.9a):
+                // [[m I, -m R [c]x], [m [c]x R^T, J]]
+                let coupling = sec.offset().map(|c| {
+                    let rc = d.rot_n * crate::math::skew(&c) * sec.rho_a();
+                    (-rc, rc.transpose() * -1.0)
+                });
+                if sec.rho_a() > 0.0 {
+                    any_mass = true;
+                }
                 let f = point_internal(d, sec, &d.rot_n, &d.omega_n);
                 let wt = e.weight[gp];
                 for a in 0..np {
@@ -486,13 +501,14 @@ impl Assembly {
                             ke[(6 * a + i) * ne + 6 * b + i] += nab * sec.rho_a();
                             for k in 0..3 {
                                 ke[(6 * a + 3 + i) * ne + 6 * b + 3 + k] += nab * j[(i, k)];
+                                if let Some((tr, rt)) = &coupling {
+                                    ke[(6 * a + i) * ne + 6 * b + 3 + k] += nab * tr[(i, k)];
+                                    ke[(6 * a + 3 + i) * ne + 6 * b + k] += nab * rt[(i, k)];
+                                }
                             }
                         }
                     }
                 }
-            }
-            if sec.rho_a() > 0.0 {
-                any_mass = true;
             }
         });
         for (li, l) in loads.point.iter().enumerate() {
@@ -562,6 +578,26 @@ impl Assembly {
             }
         }
         jac
+    }
+}
+
+/// The kernel blocks `d f0 / d Ω̄` and `d f2 / d v̄` of integration point `gp` (an offset centre of
+/// mass) added to the element matrix: `K_ab += w I_a I_b [[0, D_0Ω], [D_2v, 0]]`.
+#[inline(never)]
+fn inertial_blocks(e: &Element, gp: usize, jac: &[[f64; 12]; 12], ke: &mut [f64]) {
+    let np = e.nodes.len();
+    let ne = 6 * np;
+    let (sh, wt) = (&e.shape[gp], e.weight[gp]);
+    for a in 0..np {
+        for b in 0..np {
+            let nab = sh[a] * wt * sh[b];
+            for i in 0..3 {
+                for c in 0..3 {
+                    ke[(6 * a + i) * ne + 6 * b + 3 + c] += nab * jac[i][6 + c];
+                    ke[(6 * a + 3 + i) * ne + 6 * b + c] += nab * jac[6 + i][c];
+                }
+            }
+        }
     }
 }
 

@@ -43,7 +43,11 @@ pub struct PointData {
     pub alpha_n: Vec3,
     /// Distributed force per length (global).
     pub n_ext: Vec3,
-    /// Kelvin-Voigt damping time constant.
+    /// Gravitational acceleration (global): with an offset centre of mass it also makes the
+    /// moment `c x R^T rhoA g` per length.
+    pub gravity: Vec3,
+    /// Kelvin-Voigt damping time constant (uniform damping; 0 with per-strain damping, which
+    /// the section carries).
     pub eta: f64,
 }
 
@@ -70,7 +74,16 @@ pub fn point_residual<T: Real>(d: &PointData, s: &CrossSection, kind: Scheme, h:
                 eg += vscale(&(gamma - lift::<T>(&d.gamma_n)), d.eta / h);
                 ek += vscale(&(kappa - lift::<T>(&d.kappa_n)), d.eta / h);
             }
-            let (n, m) = s.stress(&eg, &ek);
+            let (mut n, mut m) = s.stress(&eg, &ek);
+            if s.damping_matrix.is_some() && kind != Scheme::Static {
+                // per-strain damping (1.8a), (3.6)
+                let rg = vscale(&(gamma - lift::<T>(&d.gamma_n)), 1.0 / h);
+                let rk = vscale(&(kappa - lift::<T>(&d.kappa_n)), 1.0 / h);
+                if let Some((dn, dm)) = s.damping_stress(&rg, &rk) {
+                    n += dn;
+                    m += dm;
+                }
+            }
             let f1 = mat_vec(&d.rot_n, &op.lam(&n));
             let f3 = m;
             let mut f2 = n.cross(&gamma) + m.cross(&kappa);
@@ -82,6 +95,19 @@ pub fn point_residual<T: Real>(d: &PointData, s: &CrossSection, kind: Scheme, h:
                 let alpha = lift::<T>(&(d.alpha_n * ((gm - 1.0) / gm) - d.omega_n * bg)) + vscale(ob, bg);
                 f0 += vscale(&acc, s.rho_a());
                 f2 += s.inertia_times(&alpha) + om.cross(&s.inertia_times(&om));
+                if let Some(c) = s.offset() {
+                    // offset centre of mass (3.7a): f0 += m R_{n+1} (alpha x c + om x (om x c)),
+                    // f2 += m c x R_{n+1}^T (a - g)
+                    let cl = lift::<T>(&c);
+                    let y = alpha.cross(&cl) + om.cross(&om.cross(&cl));
+                    f0 += vscale(&mat_vec(&d.rot_n, &op.lam(&y)), s.rho_a());
+                    let u = mat_vec(&rt_n, &acc) - lift::<T>(&(rt_n * d.gravity));
+                    f2 += vscale(&cl.cross(&op.lam_t(&u)), s.rho_a());
+                }
+            } else if let Some(c) = s.offset() {
+                // static: the moment of gravity at the centre of mass (3.7a)
+                let u = lift::<T>(&(rt_n * d.gravity));
+                f2 -= vscale(&lift::<T>(&c).cross(&op.lam_t(&u)), s.rho_a());
             }
             [f0, f1, f2, f3]
         }
@@ -103,13 +129,40 @@ pub fn point_residual<T: Real>(d: &PointData, s: &CrossSection, kind: Scheme, h:
                 eg += vscale(&(gamma1 - gamma_n), d.eta / h);
                 ek += vscale(&(kappa1 - kappa_n), d.eta / h);
             }
-            let (n, m) = s.stress(&eg, &ek);
-            let f0 = vscale(&(vb - lift::<T>(&d.v_n)), 2.0 * s.rho_a()) - lift::<T>(&(d.n_ext * h));
+            let (mut n, mut m) = s.stress(&eg, &ek);
+            // per-strain damping (1.8a), (4.7)
+            if s.damping_matrix.is_some() {
+                let rg = vscale(&(gamma1 - gamma_n), 1.0 / h);
+                let rk = vscale(&(kappa1 - kappa_n), 1.0 / h);
+                if let Some((dn, dm)) = s.damping_stress(&rg, &rk) {
+                    n += dn;
+                    m += dm;
+                }
+            }
+            let mut f0 = vscale(&(vb - lift::<T>(&d.v_n)), 2.0 * s.rho_a()) - lift::<T>(&(d.n_ext * h));
             let f1 = vscale(&mat_vec(&d.rot_n, &op.lam(&op.sym_lam(&n))), h);
-            let jo = s.inertia_times(ob);
-            let f2 = vscale(&s.inertia_times(&(ob - lift::<T>(&d.omega_n))), 2.0)
+            let jo = s.inertia_cm_times(ob);
+            let mut f2 = vscale(&s.inertia_cm_times(&(ob - lift::<T>(&d.omega_n))), 2.0)
                 + vscale(&ob.cross(&jo), h)
                 + (n.cross(&gh) + m.cross(&kh)) * op.a.scale(h);
+            if let Some(c) = s.offset() {
+                // offset centre of mass (4.8a): w = v + R (Omega x c) the velocity of the
+                // centre of mass, f0 += m (R_{n+1} (Omega^{n+1} x c) - R_n (Omega^n x c)),
+                // f2 += m c x S e + m h/2 a ((Ω̄ - Omega^n) x c) x e - h m a c x Lambda_h^T R_n^T g,
+                // e = Lambda_h^T R_n^T (w^{n+1} - w^n)
+                let rho = s.rho_a();
+                let cl = lift::<T>(&c);
+                let z = (vscale(ob, 2.0) - lift::<T>(&d.omega_n)).cross(&cl);
+                let r1z = mat_vec(&d.rot_n, &op.lam(&op.lam(&z)));
+                let dy = r1z - lift::<T>(&(d.rot_n * d.omega_n.cross(&c)));
+                f0 += vscale(&dy, rho);
+                let dw = vscale(&(vb - lift::<T>(&d.v_n)), 2.0) + dy;
+                let e = op.lam_t(&mat_vec(&rt_n, &dw));
+                let p = (ob - lift::<T>(&d.omega_n)).cross(&cl);
+                let gl = op.lam_t(&lift::<T>(&(rt_n * d.gravity)));
+                f2 += vscale(&cl.cross(&op.sym_lam(&e)), rho) + p.cross(&e) * op.a.scale(0.5 * h * rho)
+                    - cl.cross(&gl) * op.a.scale(h * rho);
+            }
             let f3 = vscale(&op.sym_jr(&m), h);
             [f0, f1, f2, f3]
         }
@@ -133,8 +186,18 @@ fn op_dpsi(psi: &Vec3, w: &Mat3, (alpha, alpha_s): (f64, f64), (beta, beta_s): (
 /// intermediate quantities as [`point_residual`] in `f64`, differentiated by the chain rule
 /// through the operators `Lambda^T`, `J_r`, `S`, `B`, `Lambda` of `psi = h Ω̄ / 2`; checked against
 /// the dual-number Jacobian in the tests.
-fn midpoint_tangent(d: &PointData, s: &CrossSection, h: f64, u: &[Vec3; 4]) -> [[Mat3; 3]; 3] {
-    let [_, dvb, ob, dob] = u;
+///
+/// `GENERAL = false` is the plain section (diagonal stiffness, uniform damping, centre of mass
+/// on the reference line), whose instance has none of the coupled terms' code.
+#[inline(always)]
+fn midpoint_tangent<const GENERAL: bool>(
+    d: &PointData,
+    s: &CrossSection,
+    h: f64,
+    u: &[Vec3; 4],
+    inertial: &mut Option<(Mat3, Mat3)>,
+) -> [[Mat3; 3]; 3] {
+    let [vb, dvb, ob, dob] = u;
     let hh = 0.5 * h;
     let psi = ob * hh;
     // coefficients and their slopes in s = psi.psi
@@ -186,12 +249,27 @@ fn midpoint_tangent(d: &PointData, s: &CrossSection, h: f64, u: &[Vec3; 4]) -> [
         eg += (gamma1 - d.gamma_n) * (d.eta / h);
         ek += (kappa1 - d.kappa_n) * (d.eta / h);
     }
-    let (n, m) = s.stress_f64(&eg, &ek);
-    let (cn, cm) = s.stress_tangent(fac);
+    let (mut n, mut m) = s.stress_f64(&eg, &ek);
+    let t = match &s.damping_matrix {
+        Some(dmat) if GENERAL => {
+            let (dn, dm) = six_rates(dmat, &gamma1, &d.gamma_n, &kappa1, &d.kappa_n, h);
+            n += dn;
+            m += dm;
+            s.stress_tangent_damped(0.5, 1.0 / h, dmat)
+        }
+        _ => s.stress_tangent(fac),
+    };
+    let (cn, cm) = (t.nn, t.mm);
     let dn_p = cn * dg1_p;
-    let dn_w = cn * dg1_w;
+    let mut dn_w = cn * dg1_w;
     let dm_k = cm * dk1_k;
-    let dm_w = cm * dk1_w;
+    let mut dm_w = cm * dk1_w;
+    // coupled sections: dN/dK and dM/dGamma (dN/dΩ̄', dM/dv̄')
+    let cross = t.coupling.filter(|_| GENERAL).map(|(nm, mn)| {
+        dn_w += nm * dk1_w;
+        dm_w += mn * dg1_w;
+        (nm * dk1_k, mn * dg1_p)
+    });
     // f1 = h R_n Lambda S n
     let y = sm * n;
     let hr = d.rot_n * h;
@@ -199,13 +277,13 @@ fn midpoint_tangent(d: &PointData, s: &CrossSection, h: f64, u: &[Vec3; 4]) -> [
     let df1_p = hr * (lam_s * dn_p);
     let df1_w =
         hr * (lam_s * dn_w + lam * op_dpsi(&psi, &w, op_s, (b, b_s), &n) * hh + op_dpsi(&psi, &w, op_lam, (b, b_s), &y) * hh);
-    // f2 = 2 J (Ω̄ - Ω^n) + h Ω̄ x J Ω̄ + h a (n x gh + m x kh)
-    let jm = s.inertia_matrix();
-    let jo = s.inertia_times_f64(ob);
+    // f2 = 2 J_c (Ω̄ - Ω^n) + h Ω̄ x J_c Ω̄ + h a (n x gh + m x kh)
+    let jm = s.inertia_cm_matrix();
+    let jo = s.inertia_cm_times(ob);
     let (sgh, skh, sn, sm_) = (skew(&gh), skew(&kh), skew(&n), skew(&m));
     let ha = h * a;
-    let df2_p = (sn * dgh_p - sgh * dn_p) * ha;
-    let df2_k = (sm_ * dkh_k - skh * dm_k) * ha;
+    let mut df2_p = (sn * dgh_p - sgh * dn_p) * ha;
+    let mut df2_k = (sm_ * dkh_k - skh * dm_k) * ha;
     let df2_w = (sn * dgh_w - sgh * dn_w + sm_ * dkh_w - skh * dm_w) * ha
         + (n.cross(&gh) + m.cross(&kh)) * ga * h
         + jm * 2.0
@@ -213,14 +291,71 @@ fn midpoint_tangent(d: &PointData, s: &CrossSection, h: f64, u: &[Vec3; 4]) -> [
     // f3 = h B m
     let df3_k = bm * dm_k * h;
     let df3_w = (bm * dm_w + op_dpsi(&psi, &w, op_b, (c, c_s), &m) * hh) * h;
-    [[df1_p, df1_w, Mat3::zeros()], [df2_p, df2_w, df2_k], [Mat3::zeros(), df3_w, df3_k]]
+    let mut blocks = [[df1_p, df1_w, Mat3::zeros()], [df2_p, df2_w, df2_k], [Mat3::zeros(), df3_w, df3_k]];
+    if let Some((dn_k, dm_p)) = cross {
+        blocks[0][2] = hr * (lam_s * dn_k);
+        df2_p -= skh * dm_p * ha;
+        df2_k -= sgh * dn_k * ha;
+        blocks[1][0] = df2_p;
+        blocks[1][2] = df2_k;
+        blocks[2][0] = bm * dm_p * h;
+    }
+    // offset centre of mass (4.8a), its tangent (7.20a)
+    *inertial = s.offset().filter(|_| GENERAL).map(|cv| {
+        let rho = s.rho_a();
+        let sc = skew(&cv);
+        let z = (ob * 2.0 - d.omega_n).cross(&cv);
+        let lz = lam * z;
+        let r1 = d.rot_n * lam * lam;
+        let dy = d.rot_n * (lam * lz) - d.rot_n * d.omega_n.cross(&cv);
+        let ddw_w = d.rot_n * (op_dpsi(&psi, &w, op_lam, (b, b_s), &lz) + lam * op_dpsi(&psi, &w, op_lam, (b, b_s), &z)) * hh
+            - r1 * sc * 2.0;
+        let dw = (vb - d.v_n) * 2.0 + dy;
+        let g = rt_n * dw;
+        let e = lam_t * g;
+        let de_v = lam_t * rt_n * 2.0;
+        let de_w = lam_t * rt_n * ddw_w + op_dpsi(&psi, &w, op_lam_t, (b, b_s), &g) * hh;
+        let dse_v = sm * de_v;
+        let dse_w = sm * de_w + op_dpsi(&psi, &w, op_s, (b, b_s), &e) * hh;
+        let p = (ob - d.omega_n).cross(&cv);
+        let sp = skew(&p);
+        let k2 = 0.5 * h * rho;
+        let gn = rt_n * d.gravity;
+        let gl = lam_t * gn;
+        let df2_v = sc * dse_v * rho + sp * de_v * (k2 * a);
+        let df2x_w = sc * dse_w * rho + (p.cross(&e) * ga + (skew(&e) * sc + sp * de_w) * a) * k2
+            - sc * (gl * ga + op_dpsi(&psi, &w, op_lam_t, (b, b_s), &gn) * (hh * a)) * (h * rho);
+        blocks[1][1] += df2x_w;
+        (ddw_w * rho, df2_v)
+    });
+    blocks
+}
+
+/// The per-strain damping stress `D (Gamma^{n+1} - Gamma^n, K^{n+1} - K^n) / h` in `f64`.
+#[inline]
+fn six_rates(dmat: &crate::section::Mat6, g1: &Vec3, g0: &Vec3, k1: &Vec3, k0: &Vec3, h: f64) -> (Vec3, Vec3) {
+    let mut e = nalgebra::Vector6::zeros();
+    for i in 0..3 {
+        e[i] = (g1[i] - g0[i]) * (1.0 / h);
+        e[3 + i] = (k1[i] - k0[i]) * (1.0 / h);
+    }
+    let r = dmat * e;
+    (Vec3::new(r[0], r[1], r[2]), Vec3::new(r[3], r[4], r[5]))
 }
 
 /// Hand-derived Jacobian of the scheme A and static kernels (docs/theory.md section 7.2, eqs.
 /// (7.3)-(7.8)), blocks as in [`midpoint_tangent`]: the compatible update to t_{n+1} through
 /// `Lambda^T`, `J_r` and `Lambda` of `theta = h Ω̄`, and the inertia of scheme A.
-fn update_tangent(d: &PointData, s: &CrossSection, kind: Scheme, h: f64, u: &[Vec3; 4]) -> [[Mat3; 3]; 3] {
-    let [_, dvb, ob, dob] = u;
+#[inline(always)]
+fn update_tangent<const GENERAL: bool>(
+    d: &PointData,
+    s: &CrossSection,
+    kind: Scheme,
+    h: f64,
+    u: &[Vec3; 4],
+    inertial: &mut Option<(Mat3, Mat3)>,
+) -> [[Mat3; 3]; 3] {
+    let [vb, dvb, ob, dob] = u;
     let theta = ob * h;
     let (ca, cb, cc) = rot_coefficients(Dual::<1>::variable(theta.dot(&theta), 0));
     let (a, a_s) = (ca.re, ca.eps[0]);
@@ -249,10 +384,24 @@ fn update_tangent(d: &PointData, s: &CrossSection, kind: Scheme, h: f64, u: &[Ve
         eg += (gamma - d.gamma_n) * (d.eta / h);
         ek += (kappa - d.kappa_n) * (d.eta / h);
     }
-    let (n, m) = s.stress_f64(&eg, &ek);
-    let (cn, cm) = s.stress_tangent(fac);
-    let (dn_p, dn_w) = (cn * dg_p, cn * dg_w);
-    let (dm_k, dm_w) = (cm * dk_k, cm * dk_w);
+    let (mut n, mut m) = s.stress_f64(&eg, &ek);
+    let t = match &s.damping_matrix {
+        Some(dmat) if GENERAL && kind != Scheme::Static => {
+            let (dn, dm) = six_rates(dmat, &gamma, &d.gamma_n, &kappa, &d.kappa_n, h);
+            n += dn;
+            m += dm;
+            s.stress_tangent_damped(1.0, 1.0 / h, dmat)
+        }
+        _ => s.stress_tangent(fac),
+    };
+    let (cn, cm) = (t.nn, t.mm);
+    let (dn_p, mut dn_w) = (cn * dg_p, cn * dg_w);
+    let (dm_k, mut dm_w) = (cm * dk_k, cm * dk_w);
+    let cross = t.coupling.filter(|_| GENERAL).map(|(nm, mn)| {
+        dn_w += nm * dk_w;
+        dm_w += mn * dg_w;
+        (nm * dk_k, mn * dg_p)
+    });
     // f1 = R_n Lambda n
     let df1_p = d.rot_n * lam * dn_p;
     let df1_w = d.rot_n * (lam * dn_w + op_dpsi(&theta, &w, (a, a_s), (b, b_s), &n) * h);
@@ -261,15 +410,40 @@ fn update_tangent(d: &PointData, s: &CrossSection, kind: Scheme, h: f64, u: &[Ve
     let df2_p = sn * dg_p - sg * dn_p;
     let df2_k = sm * dk_k - sk * dm_k;
     let mut df2_w = sn * dg_w - sg * dn_w + sm * dk_w - sk * dm_w;
+    let op_lam_t = ((-a, -a_s), (b, b_s));
     if let Scheme::BetaGamma { beta, gamma: gm } = kind {
         let bg = 1.0 / (beta * gm * h);
         let om = d.omega_n * ((beta - 1.0) / beta) + ob / beta;
         let jm = s.inertia_matrix();
         let jo = s.inertia_times_f64(&om);
         df2_w += jm * bg + (skew(&om) * jm - skew(&jo)) / beta;
+        if let Some(cv) = s.offset().filter(|_| GENERAL) {
+            // offset centre of mass (3.7a), its tangent (7.8a)
+            let rho = s.rho_a();
+            let sc = skew(&cv);
+            let alpha = d.alpha_n * ((gm - 1.0) / gm) - d.omega_n * bg + ob * bg;
+            let acc = d.a_n * ((gm - 1.0) / gm) - d.v_n * bg + vb * bg;
+            let y = alpha.cross(&cv) + om.cross(&om.cross(&cv));
+            let dy_w = -sc * bg + (Mat3::identity() * om.dot(&cv) + om * cv.transpose() - cv * om.transpose() * 2.0) / beta;
+            let df0_w = d.rot_n * (op_dpsi(&theta, &w, (a, a_s), (b, b_s), &y) * h + lam * dy_w) * rho;
+            let uu = rt_n * (acc - d.gravity);
+            df2_w += sc * op_dpsi(&theta, &w, op_lam_t.0, op_lam_t.1, &uu) * (h * rho);
+            *inertial = Some((df0_w, sc * lam_t * rt_n * (bg * rho)));
+        }
+    } else if let Some(cv) = s.offset().filter(|_| GENERAL) {
+        // static: the moment of gravity at the centre of mass (3.7a)
+        let uu = rt_n * d.gravity;
+        df2_w -= skew(&cv) * op_dpsi(&theta, &w, op_lam_t.0, op_lam_t.1, &uu) * (h * s.rho_a());
     }
     // f3 = m
-    [[df1_p, df1_w, Mat3::zeros()], [df2_p, df2_w, df2_k], [Mat3::zeros(), dm_w, dm_k]]
+    let mut blocks = [[df1_p, df1_w, Mat3::zeros()], [df2_p, df2_w, df2_k], [Mat3::zeros(), dm_w, dm_k]];
+    if let Some((dn_k, dm_p)) = cross {
+        blocks[0][2] = d.rot_n * lam * dn_k;
+        blocks[1][0] -= sk * dm_p;
+        blocks[1][2] -= sg * dn_k;
+        blocks[2][0] = dm_p;
+    }
+    blocks
 }
 
 /// Residual vectors and their Jacobian `jac[i][j] = d f_i / d u_j` (12 x 12, f and u
@@ -285,10 +459,34 @@ pub fn point_residual_and_tangent(
     if kind != Scheme::Midpoint {
         return update_residual_and_tangent(d, s, kind, h, u);
     }
+    if !s.is_plain() {
+        return general_residual_and_tangent(d, s, kind, h, u);
+    }
     let f = point_residual::<f64>(d, s, kind, h, u);
-    let blocks = midpoint_tangent(d, s, h, u);
+    let blocks = midpoint_tangent::<false>(d, s, h, u, &mut None);
     let dv = kind.inertia_diagonal(s.rho_a(), h);
-    (f, tangent_from_blocks(&blocks, dv))
+    (f, tangent_from_blocks(&blocks, dv, &None))
+}
+
+/// [`point_residual_and_tangent`] of a coupled section, an offset centre of mass or per-strain
+/// damping, all schemes (out of line: the plain section's path stays as short as before).
+#[inline(never)]
+fn general_residual_and_tangent(
+    d: &PointData,
+    s: &CrossSection,
+    kind: Scheme,
+    h: f64,
+    u: &[Vec3; 4],
+) -> ([Vec3; 4], [[f64; 12]; 12]) {
+    let f = point_residual::<f64>(d, s, kind, h, u);
+    let mut inertial = None;
+    let blocks = if kind == Scheme::Midpoint {
+        midpoint_tangent::<true>(d, s, h, u, &mut inertial)
+    } else {
+        update_tangent::<true>(d, s, kind, h, u, &mut inertial)
+    };
+    let dv = kind.inertia_diagonal(s.rho_a(), h);
+    (f, tangent_from_blocks(&blocks, dv, &inertial))
 }
 
 /// [`point_residual_and_tangent`] of scheme A and the static step (kept out of line: the
@@ -301,19 +499,31 @@ fn update_residual_and_tangent(
     h: f64,
     u: &[Vec3; 4],
 ) -> ([Vec3; 4], [[f64; 12]; 12]) {
+    if !s.is_plain() {
+        return general_residual_and_tangent(d, s, kind, h, u);
+    }
     let f = point_residual::<f64>(d, s, kind, h, u);
-    let blocks = update_tangent(d, s, kind, h, u);
+    let blocks = update_tangent::<false>(d, s, kind, h, u, &mut None);
     let dv = kind.inertia_diagonal(s.rho_a(), h);
-    (f, tangent_from_blocks(&blocks, dv))
+    (f, tangent_from_blocks(&blocks, dv, &None))
 }
 
-/// The 12 x 12 kernel Jacobian from the v̄ diagonal `dv` and the 3x3 blocks of f1..f3 over
-/// (v̄', Ω̄, Ω̄').
+/// The 12 x 12 kernel Jacobian from the v̄ diagonal `dv`, the 3x3 blocks of f1..f3 over
+/// (v̄', Ω̄, Ω̄') and the inertial couplings `(d f0 / d Ω̄, d f2 / d v̄)` of an offset centre of
+/// mass.
 #[inline(always)]
-fn tangent_from_blocks(blocks: &[[Mat3; 3]; 3], dv: f64) -> [[f64; 12]; 12] {
+fn tangent_from_blocks(blocks: &[[Mat3; 3]; 3], dv: f64, inertial: &Option<(Mat3, Mat3)>) -> [[f64; 12]; 12] {
     let mut jac = [[0.0; 12]; 12];
     for (i, row) in jac.iter_mut().enumerate().take(3) {
         row[i] = dv;
+    }
+    if let Some((f0w, f2v)) = inertial {
+        for r in 0..3 {
+            for c in 0..3 {
+                jac[r][6 + c] = f0w[(r, c)];
+                jac[6 + r][c] = f2v[(r, c)];
+            }
+        }
     }
     for (bi, row) in blocks.iter().enumerate() {
         for (bj, m) in row.iter().enumerate() {
@@ -336,15 +546,11 @@ pub fn point_residual_and_tangent_dual(
     h: f64,
     u: &[Vec3; 4],
 ) -> ([Vec3; 4], [[f64; 12]; 12]) {
-    // v̄ enters only the translational inertia f0, linearly: its column is written by hand and
-    // the dual numbers carry the 9 directions of (v̄', Ω̄, Ω̄').
-    let mut ud: [Vector3<Dual<9>>; 4] = [Vector3::zeros(); 4];
-    for i in 0..3 {
-        ud[0][i] = Dual::constant(u[0][i]);
-    }
-    for (k, uk) in u.iter().enumerate().skip(1) {
+    // The dual numbers carry all 12 directions of (v̄, v̄', Ω̄, Ω̄').
+    let mut ud: [Vector3<Dual<12>>; 4] = [Vector3::zeros(); 4];
+    for (k, uk) in u.iter().enumerate() {
         for i in 0..3 {
-            ud[k][i] = Dual::variable(uk[i], 3 * (k - 1) + i);
+            ud[k][i] = Dual::variable(uk[i], 3 * k + i);
         }
     }
     let f = point_residual(d, s, kind, h, &ud);
@@ -353,12 +559,8 @@ pub fn point_residual_and_tangent_dual(
     for k in 0..4 {
         for i in 0..3 {
             val[k][i] = f[k][i].re;
-            jac[3 * k + i][3..].copy_from_slice(&f[k][i].eps);
+            jac[3 * k + i].copy_from_slice(&f[k][i].eps);
         }
-    }
-    let dv = kind.inertia_diagonal(s.rho_a(), h);
-    for (i, row) in jac.iter_mut().enumerate().take(3) {
-        row[i] = dv;
     }
     (val, jac)
 }
@@ -410,7 +612,13 @@ pub fn point_update(q_n: &Quat, d: &PointData, kind: Scheme, h: f64, u: &[Vec3; 
 pub fn point_internal(d: &PointData, s: &CrossSection, rot_g: &Mat3, omega: &Vec3) -> [Vec3; 4] {
     let (n, m) = s.stress_f64(&(d.gamma_n - d.gamma0), &(d.kappa_n - d.kappa0));
     let jo = s.inertia_times_f64(omega);
-    [-d.n_ext, rot_g * n, n.cross(&d.gamma_n) + m.cross(&d.kappa_n) + omega.cross(&jo), m]
+    let mut f = [-d.n_ext, rot_g * n, n.cross(&d.gamma_n) + m.cross(&d.kappa_n) + omega.cross(&jo), m];
+    if let Some(c) = s.offset() {
+        // offset centre of mass (3.9a): the centripetal part of f0 and the moment of gravity
+        f[0] += rot_g * omega.cross(&omega.cross(&c)) * s.rho_a();
+        f[2] -= c.cross(&(rot_g.transpose() * d.gravity)) * s.rho_a();
+    }
+    f
 }
 
 #[cfg(test)]
@@ -442,12 +650,15 @@ mod tests {
             omega_n: v(1.0),
             alpha_n: v(1.0),
             n_ext: v(2.0),
+            gravity: Vec3::zeros(),
             eta: 0.01,
         };
         let u = [v(1.0), v(0.5), v(4.0), v(2.0)];
         let s = CrossSection {
             stiffness: Stiffness::Diagonal { n: Vec3::new(1e4, 5e3, 6e3), m: Vec3::new(300.0, 500.0, 700.0) },
-            inertia: Inertia { rho_a: 1.3, j: Vec3::new(10.0, 7.0, 5.0) },
+            inertia: Inertia::Diagonal { rho_a: 1.3, j: Vec3::new(10.0, 7.0, 5.0) },
+            damping_matrix: None,
+            eta: 0.0,
         };
         (d, s, u)
     }

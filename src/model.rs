@@ -6,8 +6,8 @@
 //! simulation runs on.
 
 use crate::math::{left_integral, quat_exp, rot, Mat3, Quat, Vec3};
-use crate::section::CrossSection;
-pub use crate::section::Section;
+use crate::section::{check_stations, section_at, twist_at, CrossSection, Damping};
+pub use crate::section::{Section, SectionData, Station, StationProblem};
 use crate::shape::{gauss_legendre, lagrange_basis, node_positions, NodePlacement};
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -30,14 +30,23 @@ pub struct Segment {
     pub start_frame: Option<[f64; 4]>,
     /// Number of finite elements on this segment.
     pub elements: usize,
-    /// Section properties of the whole segment.
+    /// Section properties of the whole segment (the diagonal short form; not used when
+    /// `stations` are given).
     pub section: Section,
+    /// Sections and initial twist along the segment (empty: `section` everywhere, no twist).
+    /// The first at 0, the last at 1, in increasing order; linear in between.
+    #[serde(default)]
+    pub stations: Vec<Station>,
+    /// Per-strain damping coefficients mu1..mu6 (s) of this segment (BeamDyn's, quatbeam's
+    /// strain order); `None` uses `ModelSpec::damping` for all six.
+    #[serde(default)]
+    pub damping: Option<[f64; 6]>,
 }
 
 impl Segment {
     /// A straight segment.
     pub fn straight(length: f64, elements: usize, section: Section) -> Self {
-        Segment { length, curvature: [0.0; 3], start_frame: None, elements, section }
+        Segment { length, curvature: [0.0; 3], start_frame: None, elements, section, stations: Vec::new(), damping: None }
     }
 
     /// A circular arc of the given radius through `angle` (rad), bending about the material axis
@@ -46,7 +55,15 @@ impl Segment {
         let a = Vec3::from(bend_axis);
         let a = if a.norm() > 0.0 { a / a.norm() } else { a };
         let k = a / radius;
-        Segment { length: radius * angle, curvature: [k.x, k.y, k.z], start_frame: None, elements, section }
+        Segment {
+            length: radius * angle,
+            curvature: [k.x, k.y, k.z],
+            start_frame: None,
+            elements,
+            section,
+            stations: Vec::new(),
+            damping: None,
+        }
     }
 
     /// Adds a linear pretwist (rad per unit length) about the centre line.
@@ -55,7 +72,19 @@ impl Segment {
         self
     }
 
-    /// Checks length, element count, curvature and section of segment number `si`.
+    /// Sections and twist given at stations (replacing `section`).
+    pub fn with_stations(mut self, stations: Vec<Station>) -> Self {
+        self.stations = stations;
+        self
+    }
+
+    /// Per-strain damping coefficients mu1..mu6 (s).
+    pub fn with_damping(mut self, mu: [f64; 6]) -> Self {
+        self.damping = Some(mu);
+        self
+    }
+
+    /// Checks length, element count, curvature, section, stations and damping of segment `si`.
     fn check(&self, si: usize) -> Result<(), ModelError> {
         if !(self.length.is_finite() && self.length > 0.0) {
             return Err(ModelError::BadLength { segment: si, value: self.length });
@@ -66,7 +95,24 @@ impl Segment {
         if self.curvature.iter().any(|v| !v.is_finite()) {
             return Err(ModelError::BadGeometry { what: "curvature is not finite", segment: Some(si) });
         }
+        if let Some(mu) = self.damping {
+            if let Some(&v) = mu.iter().find(|v| !v.is_finite() || **v < 0.0) {
+                return Err(ModelError::BadParameter { name: "damping coefficient mu", value: v });
+            }
+        }
+        if !self.stations.is_empty() {
+            return check_stations(&self.stations).map_err(|(station, problem)| ModelError::BadStation {
+                segment: si,
+                station,
+                problem,
+            });
+        }
         self.section.check().map_err(|b| ModelError::BadSection { segment: si, property: b.property, value: b.value })
+    }
+
+    /// Twist angle and rate at fraction `f` (zero without stations).
+    fn twist(&self, f: f64) -> (f64, f64) {
+        twist_at(&self.stations, self.length, f)
     }
 
     /// Fixes the material frame at the start of this segment (w, x, y, z; normalised on build).
@@ -166,6 +212,8 @@ pub enum ModelError {
     DuplicateSupport { node: usize },
     /// Damping or gravity not finite, or negative damping.
     BadParameter { name: &'static str, value: f64 },
+    /// A station of a segment with bad data (index from 0 in the segment's list).
+    BadStation { segment: usize, station: usize, problem: StationProblem },
 }
 
 impl fmt::Display for ModelError {
@@ -190,6 +238,7 @@ impl fmt::Display for ModelError {
             ModelError::BadNode { node } => write!(f, "{node:?} names no node of the model"),
             ModelError::DuplicateSupport { node } => write!(f, "node {node} has two supports"),
             ModelError::BadParameter { name, value } => write!(f, "{name} = {value} is not allowed"),
+            ModelError::BadStation { segment, station, problem } => write!(f, "segment {segment}, station {station}: {problem}"),
         }
     }
 }
@@ -205,8 +254,6 @@ pub struct Element {
     pub length: f64,
     /// Segment the element belongs to.
     pub segment: usize,
-    /// Index of its cross-section in [`BeamModel::sections`].
-    pub section: usize,
     /// Constant offset c_{e,a} per element node (element frame = node frame * offset), as a
     /// rotation matrix; `None` where it is the identity (everywhere but at kinks).
     pub offsets: Vec<Option<Mat3>>,
@@ -231,6 +278,8 @@ pub struct PointRef {
     pub gamma0: Vec3,
     /// Reference curvature (material).
     pub kappa0: Vec3,
+    /// Index of the point's cross-section in [`BeamModel::sections`].
+    pub section: usize,
 }
 
 /// The built, immutable finite-element model.
@@ -245,7 +294,8 @@ pub struct BeamModel {
     pub elements: Vec<Element>,
     /// Integration points of all elements, element by element.
     pub points: Vec<PointRef>,
-    /// Built cross-sections, one per segment; elements and their points refer to them by index.
+    /// Built cross-sections: one per uniform segment (shared by its points), one per
+    /// integration point of a segment with stations; points refer to them by index.
     pub sections: Vec<CrossSection>,
     /// Support per node (None = free).
     pub support: Vec<Option<SupportKind>>,
@@ -282,6 +332,11 @@ impl BeamModel {
         }
         let mut frame = unit_frame(geo.initial_frame, None)?;
         let mut pos = Vec3::from(geo.origin);
+        if let Some(seg) = geo.segments.first() {
+            seg.check(0)?;
+            // The first node carries the material frame of the beam's start (its twist).
+            frame *= quat_exp(&(Vec3::x() * seg.twist(0.0).0));
+        }
 
         let p = disc.order;
         let xi_nodes = node_positions(p, disc.placement);
@@ -291,23 +346,40 @@ impl BeamModel {
         let mut elements = Vec::new();
         let mut points = Vec::new();
         let mut segment_end = Vec::new();
+        let mut sections = Vec::with_capacity(geo.segments.len());
 
         for (si, seg) in geo.segments.iter().enumerate() {
             seg.check(si)?;
+            let damping = match seg.damping {
+                Some(mu) => Damping::PerStrain(mu),
+                None => Damping::Uniform(spec.damping),
+            };
+            let uniform = seg.stations.is_empty().then(|| {
+                sections.push(CrossSection::from_section(&seg.section, &damping));
+                sections.len() - 1
+            });
+            // The untwisted frame of the segment's start (docs/theory.md (2.1), (2.1b)).
             let start_frame = match seg.start_frame {
                 Some(q) => unit_frame(q, Some(si))?,
-                None => frame,
+                None if si == 0 => unit_frame(geo.initial_frame, None)?,
+                None => frame * quat_exp(&(Vec3::x() * -seg.twist(0.0).0)),
             };
             // Offset of this segment's frame relative to the junction node's frame.
             let junction = node_x0.len() - 1;
-            let offset = node_q0[junction].conjugate() * start_frame;
+            let offset = node_q0[junction].conjugate() * start_frame * quat_exp(&(Vec3::x() * seg.twist(0.0).0));
             let kinked = (offset.w.abs() - 1.0).abs() > 1e-15;
             let k0 = Vec3::from(seg.curvature);
             let le = seg.length / seg.elements as f64;
-            let at = |s: f64| -> (Vec3, Quat) {
+            // position, material frame and reference curvature at arc length s (2.1), (2.1b)
+            let at = |s: f64| -> (Vec3, Quat, Vec3) {
                 let r = pos + rot(&start_frame) * (left_integral(&k0, s) * Vec3::x());
-                let q = start_frame * quat_exp(&(k0 * s));
-                (r, q)
+                let (tw, rate) = seg.twist(s / seg.length);
+                if seg.stations.is_empty() {
+                    return (r, start_frame * quat_exp(&(k0 * s)), k0);
+                }
+                let q = start_frame * quat_exp(&(k0 * s)) * quat_exp(&(Vec3::x() * tw));
+                let kappa = crate::math::exp_map_matrix(&(Vec3::x() * tw)).transpose() * k0 + Vec3::x() * rate;
+                (r, q, kappa)
             };
             for e in 0..seg.elements {
                 let s0 = e as f64 * le;
@@ -318,7 +390,7 @@ impl BeamModel {
                     offsets[0] = Some(rot(&offset));
                 }
                 for xi in xi_nodes.iter().skip(1) {
-                    let (r, q) = at(s0 + (xi + 1.0) * 0.5 * le);
+                    let (r, q, _) = at(s0 + (xi + 1.0) * 0.5 * le);
                     node_x0.push(r);
                     node_q0.push(q);
                     nodes.push(node_x0.len() - 1);
@@ -332,22 +404,17 @@ impl BeamModel {
                     shape.push(n);
                     shape_dx.push(dn.iter().map(|d| d * 2.0 / le).collect());
                     weight.push(w_g[g] * 0.5 * le);
-                    let (_, q) = at(s0 + (xg + 1.0) * 0.5 * le);
-                    points.push(PointRef { q0: q, dr0: rot(&q) * Vec3::x(), gamma0: Vec3::x(), kappa0: k0 });
+                    let sg = s0 + (xg + 1.0) * 0.5 * le;
+                    let (_, q, kappa0) = at(sg);
+                    let section = uniform.unwrap_or_else(|| {
+                        sections.push(section_at(&seg.stations, sg / seg.length, &damping));
+                        sections.len() - 1
+                    });
+                    points.push(PointRef { q0: q, dr0: rot(&q) * Vec3::x(), gamma0: Vec3::x(), kappa0, section });
                 }
-                elements.push(Element {
-                    nodes,
-                    length: le,
-                    segment: si,
-                    section: si,
-                    offsets,
-                    shape,
-                    shape_dx,
-                    weight,
-                    first_point,
-                });
+                elements.push(Element { nodes, length: le, segment: si, offsets, shape, shape_dx, weight, first_point });
             }
-            let (end_r, end_q) = at(seg.length);
+            let (end_r, end_q, _) = at(seg.length);
             pos = end_r;
             frame = end_q;
             segment_end.push(node_x0.len() - 1);
@@ -363,7 +430,6 @@ impl BeamModel {
             }
             support[idx] = Some(*kind);
         }
-        let sections = geo.segments.iter().map(|seg| CrossSection::from(&seg.section)).collect();
         Ok(BeamModel { spec: spec.clone(), node_x0, node_q0, elements, points, sections, support, segment_end })
     }
 
@@ -383,9 +449,10 @@ impl BeamModel {
     pub fn node(&self, node: NodeRef) -> Result<usize, ModelError> {
         resolve_node(node, self.node_count(), &self.segment_end)
     }
-    /// Cross-section of an element.
-    pub fn section(&self, element: usize) -> &CrossSection {
-        &self.sections[self.elements[element].section]
+    /// Cross-section of integration point `point` (model-wide index).
+    #[inline(always)]
+    pub fn point_section(&self, point: usize) -> &CrossSection {
+        &self.sections[self.points[point].section]
     }
     /// Total reference length.
     pub fn total_length(&self) -> f64 {

@@ -27,12 +27,16 @@ fn point_fields(model: &BeamModel, state: &BeamState, mut f: impl FnMut(&Element
     }
 }
 
-/// Kinetic energy.
+/// Kinetic energy: `1/2 (rhoA v.v + Omega.J Omega) + rhoA v.R (Omega x c)` per length
+/// ((8.3), (1.12)).
 pub fn kinetic_energy(model: &BeamModel, state: &BeamState) -> f64 {
     let mut ke = 0.0;
-    point_fields(model, state, |e, _, w, v, om, _| {
-        let s = &model.sections[e.section];
+    point_fields(model, state, |_, pi, w, v, om, _| {
+        let s = model.point_section(pi);
         ke += 0.5 * w * (s.rho_a() * v.dot(&v) + om.dot(&s.inertia_times_f64(&om)));
+        if let Some(c) = s.offset() {
+            ke += w * s.rho_a() * v.dot(&(rot(&state.points[pi].q) * om.cross(&c)));
+        }
     });
     ke
 }
@@ -40,10 +44,10 @@ pub fn kinetic_energy(model: &BeamModel, state: &BeamState) -> f64 {
 /// Strain energy.
 pub fn strain_energy(model: &BeamModel, state: &BeamState) -> f64 {
     let mut se = 0.0;
-    for (ei, e) in model.elements.iter().enumerate() {
-        let s = model.section(ei);
+    for e in &model.elements {
         for gp in 0..e.weight.len() {
             let pi = e.first_point + gp;
+            let s = model.point_section(pi);
             let p = &state.points[pi];
             let r = &model.points[pi];
             se += e.weight[gp] * s.energy(&(p.gamma - r.gamma0), &(p.kappa - r.kappa0));
@@ -52,22 +56,34 @@ pub fn strain_energy(model: &BeamModel, state: &BeamState) -> f64 {
     se
 }
 
-/// Linear momentum.
+/// Linear momentum: ∫ rhoA (v + R (Omega x c)) (8.5).
 pub fn linear_momentum(model: &BeamModel, state: &BeamState) -> Vec3 {
     let mut p = Vec3::zeros();
-    point_fields(model, state, |e, _, w, v, _, _| {
-        p += v * (w * model.sections[e.section].rho_a());
+    point_fields(model, state, |_, pi, w, v, om, _| {
+        let s = model.point_section(pi);
+        p += v * (w * s.rho_a());
+        if let Some(c) = s.offset() {
+            p += rot(&state.points[pi].q) * om.cross(&c) * (w * s.rho_a());
+        }
     });
     p
 }
 
-/// Angular momentum about the origin: ∫ (r x rhoA v + R J Omega).
+/// Angular momentum about the origin: ∫ (r x rhoA v + R J Omega), with an offset centre of
+/// mass ∫ (r x rhoA (v + R (Omega x c)) + R (J Omega + rhoA c x R^T v)) (8.5).
 pub fn angular_momentum(model: &BeamModel, state: &BeamState) -> Vec3 {
     let mut l = Vec3::zeros();
-    point_fields(model, state, |e, pi, w, v, om, r| {
-        let s = &model.sections[e.section];
+    point_fields(model, state, |_, pi, w, v, om, r| {
+        let s = model.point_section(pi);
         let rg = rot(&state.points[pi].q);
-        l += (r.cross(&(v * s.rho_a())) + rg * s.inertia_times_f64(&om)) * w;
+        match s.offset() {
+            None => l += (r.cross(&(v * s.rho_a())) + rg * s.inertia_times_f64(&om)) * w,
+            Some(c) => {
+                let wc = v + rg * om.cross(&c);
+                let h = s.inertia_times_f64(&om) + c.cross(&(rg.transpose() * v)) * s.rho_a();
+                l += (r.cross(&(wc * s.rho_a())) + rg * h) * w;
+            }
+        }
     });
     l
 }

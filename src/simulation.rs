@@ -104,12 +104,12 @@ pub fn stiffness_contrast(model: &BeamModel) -> f64 {
     model
         .elements
         .iter()
-        .enumerate()
-        .map(|(ei, e)| {
-            let sec = model.section(ei);
+        .flat_map(|e| (e.first_point..e.first_point + e.weight.len()).map(move |pi| (e, pi)))
+        .map(|(e, pi)| {
+            let sec = model.point_section(pi);
             let (cn, _) = sec.stiffness_scale();
-            let (_, cm) = sec.stress_tangent(1.0);
-            let soft = cm[(0, 0)].min(cm[(1, 1)]).min(cm[(2, 2)]);
+            let (_, cm) = sec.stiffness_diagonals();
+            let soft = cm.min();
             if soft > 0.0 {
                 cn * e.length * e.length / soft
             } else {

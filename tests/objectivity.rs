@@ -7,7 +7,11 @@
 //! (integration-point strains Gamma and curvatures K, material angular velocities), energies
 //! and Newton iteration counts unchanged. With every step solved to round-off the two runs
 //! differ only by round-off, so the tolerance is 1e-10 relative to each quantity's magnitude
-//! (measured: at most 2e-13 after about 1000 Newton solves per run).
+//! (measured: at most 2e-13 after about 1000 Newton solves per run). The coupled variants give
+//! the straight and kinked segments coupled 6x6 stations with offset centres of mass and a
+//! varying twist, and the arc per-strain damping (issue 11).
+
+mod sections;
 
 use quatbeam::math::{quat_exp, rot, Mat3, Quat, Vec3};
 use quatbeam::model::{BeamModel, Discretisation, Geometry, ModelSpec, NodeRef, Section, Segment, SupportKind};
@@ -187,17 +191,22 @@ fn section() -> Section {
 }
 
 /// Straight segment, pretwisted arc, kinked segment; root clamped or driven.
-fn curved_spec(support: SupportKind) -> ModelSpec {
+fn curved_spec(support: SupportKind, coupled: bool) -> ModelSpec {
+    let mut segments = vec![
+        Segment::straight(1.0, 3, section()),
+        Segment::arc(0.8, 1.2, [0.0, 0.6, 0.8], 3, section()).with_pretwist(0.7),
+        Segment::straight(0.7, 2, section()).with_start_frame(quat_exp(&Vec3::new(0.9, -0.6, 1.1))),
+    ];
+    if coupled {
+        let mut rng = sections::Rng(0x4242_1717_abab_0303);
+        let diag = [2.0e4, 1.2e4, 0.9e4, 60.0, 90.0, 140.0];
+        let jc = [0.03, 0.012, 0.018];
+        segments[0].stations = sections::coupled_stations(&mut rng, diag, 1.3, 0.1, jc);
+        segments[2].stations = sections::coupled_stations(&mut rng, diag, 1.0, 0.06, jc);
+        segments[1].damping = Some([0.002, 0.001, 0.003, 0.002, 0.004, 0.001]);
+    }
     ModelSpec {
-        geometry: Geometry {
-            origin: [0.4, -0.2, 0.3],
-            initial_frame: to_arr(quat_exp(&Vec3::new(0.3, -0.4, 0.2))),
-            segments: vec![
-                Segment::straight(1.0, 3, section()),
-                Segment::arc(0.8, 1.2, [0.0, 0.6, 0.8], 3, section()).with_pretwist(0.7),
-                Segment::straight(0.7, 2, section()).with_start_frame(quat_exp(&Vec3::new(0.9, -0.6, 1.1))),
-            ],
-        },
+        geometry: Geometry { origin: [0.4, -0.2, 0.3], initial_frame: to_arr(quat_exp(&Vec3::new(0.3, -0.4, 0.2))), segments },
         discretisation: Discretisation { order: 3, placement: NodePlacement::GaussLobatto, quadrature_points: None },
         supports: vec![(NodeRef::Start, support)],
         gravity: [0.5, -1.0, -9.81],
@@ -216,8 +225,8 @@ fn settings(scheme: Scheme, default_newton: bool) -> SolverSettings {
     }
 }
 
-fn curved_pair(scheme: Scheme, support: SupportKind, rng: &mut Rng, check_iterations: bool) -> (Pair, Vec<Load>) {
-    let spec = curved_spec(support);
+fn curved_pair(scheme: Scheme, support: SupportKind, coupled: bool, rng: &mut Rng, check_iterations: bool) -> (Pair, Vec<Load>) {
+    let spec = curved_spec(support, coupled);
     let model = BeamModel::build(&spec).unwrap();
     let nodes = [model.node(NodeRef::SegmentEnd(0)).unwrap(), model.node(NodeRef::SegmentEnd(1)).unwrap(), 5, model.last_node()];
     let mut pair = Pair::new(&spec, settings(scheme, check_iterations), the_rotation());
@@ -237,8 +246,12 @@ fn curved_pair(scheme: Scheme, support: SupportKind, rng: &mut Rng, check_iterat
 /// Dynamic run of the curved, kinked beam under changing dead and follower loads and gravity,
 /// with the root clamped or driven (drive velocities rotated as well).
 fn dynamic_curved(scheme: Scheme, support: SupportKind, seed: u64, check_iterations: bool) {
+    dynamic_curved_sections(scheme, support, false, seed, check_iterations);
+}
+
+fn dynamic_curved_sections(scheme: Scheme, support: SupportKind, coupled: bool, seed: u64, check_iterations: bool) {
     let mut rng = Rng(seed);
-    let (mut p, loads) = curved_pair(scheme, support, &mut rng, check_iterations);
+    let (mut p, loads) = curved_pair(scheme, support, coupled, &mut rng, check_iterations);
     if support == SupportKind::Driven {
         p.set_drive(0, rng.vec(0.5), rng.vec(2.0), rng.vec(1.0), rng.vec(2.0));
     }
@@ -255,8 +268,12 @@ fn dynamic_curved(scheme: Scheme, support: SupportKind, seed: u64, check_iterati
 
 /// Static load path of the curved, kinked cantilever (large deflections).
 fn static_curved(check_iterations: bool) {
+    static_curved_sections(false, check_iterations);
+}
+
+fn static_curved_sections(coupled: bool, check_iterations: bool) {
     let mut rng = Rng(0xdead_beef_cafe_f00d);
-    let (mut p, loads) = curved_pair(Scheme::Midpoint, SupportKind::Clamped, &mut rng, check_iterations);
+    let (mut p, loads) = curved_pair(Scheme::Midpoint, SupportKind::Clamped, coupled, &mut rng, check_iterations);
     for stage in 0..3 {
         for (k, l) in loads.iter().enumerate() {
             let l = (l.0, l.1, rng.vec(4.0), rng.vec(1.2), Vec3::zeros(), Vec3::zeros());
@@ -323,6 +340,27 @@ fn objective_beta_gamma_driven_root() {
 #[test]
 fn objective_static() {
     static_curved(false);
+}
+
+#[test]
+fn objective_coupled_sections_midpoint_clamped() {
+    dynamic_curved_sections(Scheme::Midpoint, SupportKind::Clamped, true, 0x1111_2222_3333_4445, false);
+}
+
+#[test]
+fn objective_coupled_sections_beta_gamma_driven_root() {
+    dynamic_curved_sections(
+        Scheme::BetaGamma { beta: 0.6, gamma: 0.55 },
+        SupportKind::Driven,
+        true,
+        0x0123_4567_89ab_cdef,
+        false,
+    );
+}
+
+#[test]
+fn objective_coupled_sections_static() {
+    static_curved_sections(true, false);
 }
 
 #[test]

@@ -8,7 +8,11 @@
 //! scheme A (beta = 0.6, gamma = 0.55) and the static step. The unknowns are taken near the
 //! predictor but with a superposed rigid rotation increment of 0.5 to 1 rad per step at every node
 //! (docs/theory.md (1.4) and section 9: Lambda vs Lambda^T or J_r vs J_r^T errors are O(1) only
-//! there).
+//! there). The coupled variant replaces the sections of the straight and kinked segments by
+//! coupled 6x6 stations with offset centres of mass and a varying twist, and gives the arc
+//! per-strain damping (issue 11).
+
+mod sections;
 
 use quatbeam::math::{exp_map_matrix, quat_exp, rot, Quat, Vec3};
 use quatbeam::model::{BeamModel, Discretisation, Geometry, ModelSpec, NodeRef, Section, Segment, SupportKind};
@@ -58,19 +62,26 @@ fn frame(q: Quat) -> [f64; 4] {
     [q.w, q.i, q.j, q.k]
 }
 
-/// Straight segment, circular arc with pretwist, kinked straight segment.
-fn spec(order: usize, placement: NodePlacement, driven_start: bool) -> ModelSpec {
+/// Straight segment, circular arc with pretwist, kinked straight segment (coupled: 6x6
+/// stations with offset centres of mass and twist on the straight ones, per-strain damping on
+/// the arc).
+fn spec(order: usize, placement: NodePlacement, driven_start: bool, coupled: bool) -> ModelSpec {
     let kink = quat_exp(&Vec3::new(0.9, -0.6, 1.1));
+    let mut segments = vec![
+        Segment::straight(1.0, 2, section(1.0)),
+        Segment::arc(0.8, 1.2, [0.0, 0.6, 0.8], 2, section(0.7)).with_pretwist(0.7),
+        Segment::straight(0.7, 2, section(1.3)).with_start_frame(kink),
+    ];
+    if coupled {
+        let mut rng = sections::Rng(0x77aa_1234_5678_9abc);
+        let diag = [2.0e4, 1.2e4, 0.9e4, 60.0, 90.0, 140.0];
+        let jc = [0.03, 0.012, 0.018];
+        segments[0].stations = sections::coupled_stations(&mut rng, diag, 1.3, 0.1, jc);
+        segments[2].stations = sections::coupled_stations(&mut rng, diag.map(|d| 1.3 * d), 1.1, 0.07, jc);
+        segments[1].damping = Some([0.004, 0.001, 0.006, 0.002, 0.005, 0.003]);
+    }
     ModelSpec {
-        geometry: Geometry {
-            origin: [0.1, -0.2, 0.3],
-            initial_frame: frame(quat_exp(&Vec3::new(0.3, -0.4, 0.2))),
-            segments: vec![
-                Segment::straight(1.0, 2, section(1.0)),
-                Segment::arc(0.8, 1.2, [0.0, 0.6, 0.8], 2, section(0.7)).with_pretwist(0.7),
-                Segment::straight(0.7, 2, section(1.3)).with_start_frame(kink),
-            ],
-        },
+        geometry: Geometry { origin: [0.1, -0.2, 0.3], initial_frame: frame(quat_exp(&Vec3::new(0.3, -0.4, 0.2))), segments },
         discretisation: Discretisation { order, placement, quadrature_points: None },
         supports: vec![(NodeRef::Start, if driven_start { SupportKind::Driven } else { SupportKind::Clamped })],
         gravity: [0.5, -1.0, -9.81],
@@ -96,8 +107,8 @@ fn set_random_loads(s: &mut Scene, rng: &mut Rng, scale: f64) {
 }
 
 /// Builds the scene and moves it into a deformed, moving state by advancing under random loads.
-fn moving_scene(order: usize, placement: NodePlacement, driven: bool, scheme: Scheme, rng: &mut Rng) -> Scene {
-    let model = BeamModel::build(&spec(order, placement, driven)).unwrap();
+fn moving_scene(order: usize, placement: NodePlacement, driven: bool, coupled: bool, scheme: Scheme, rng: &mut Rng) -> Scene {
+    let model = BeamModel::build(&spec(order, placement, driven, coupled)).unwrap();
     let j0 = model.node(NodeRef::SegmentEnd(0)).unwrap();
     let j1 = model.node(NodeRef::SegmentEnd(1)).unwrap(); // the kink node
     let tip = model.last_node();
@@ -191,18 +202,23 @@ fn check(sim: &mut Simulation, h: f64, static_step: bool, u: &[f64], label: &str
 }
 
 fn run(order: usize, placement: NodePlacement, driven: bool, seed: u64) {
+    run_sections(order, placement, driven, false, seed);
+}
+
+fn run_sections(order: usize, placement: NodePlacement, driven: bool, coupled: bool, seed: u64) {
     let bg = Scheme::BetaGamma { beta: 0.6, gamma: 0.55 };
     for scheme in [Scheme::Midpoint, bg] {
         let mut rng = Rng(seed);
-        let mut s = moving_scene(order, placement, driven, scheme, &mut rng);
+        let mut s = moving_scene(order, placement, driven, coupled, scheme, &mut rng);
         let steps: &[bool] = if scheme == Scheme::Midpoint { &[false, true] } else { &[false] };
         for &static_step in steps {
             let h = if static_step { 1.0 } else { 0.05 };
             for trial in 0..2 {
                 let u = unknowns(&s.sim, h, static_step, &mut rng);
                 let label = format!(
-                    "P={order} {placement:?} {} {} trial {trial}",
+                    "P={order} {placement:?} {}{} {} trial {trial}",
                     if driven { "driven" } else { "clamped" },
+                    if coupled { " coupled" } else { "" },
                     if static_step { "static".to_string() } else { format!("{scheme:?}") }
                 );
                 let (eg, ec) = check(&mut s.sim, h, static_step, &u, &label);
@@ -234,4 +250,14 @@ fn tangent_order3_equispaced_driven() {
 #[test]
 fn tangent_order2_lobatto_driven() {
     run(2, NodePlacement::GaussLobatto, true, 0x9e37_79b9_7f4a_7c15);
+}
+
+#[test]
+fn tangent_coupled_sections_order3_lobatto_clamped() {
+    run_sections(3, NodePlacement::GaussLobatto, false, true, 0x3c6e_f372_fe94_f82b);
+}
+
+#[test]
+fn tangent_coupled_sections_order2_equispaced_driven() {
+    run_sections(2, NodePlacement::Equispaced, true, true, 0xa54f_f53a_5f1d_36f1);
 }
