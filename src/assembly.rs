@@ -15,7 +15,7 @@
 //! docs/theory.md: the point inputs (2.5), the element residual (2.6), the element tangent and
 //! the kinks (7.1); each function below cites the equations it implements.
 
-use crate::element::{point_internal, point_residual, point_residual_and_tangent, point_update, PointData};
+use crate::element::{point_internal, point_residual, point_residual_and_tangent_into, point_update, PointData};
 use crate::linsolve::{LinearSolveError, LinearSolver, LinearSolverKind, SparsityPattern};
 use crate::loads::{Loads, PointLoad, Wrench};
 use crate::math::{exp_map_matrix, lift, lift_m, quat_exp, rot, Dual, Real, Vec3};
@@ -261,6 +261,7 @@ impl Assembly {
             let ne = 6 * np;
             // element-frame nodal unknowns
             let ul = element_unknowns(e, u);
+            let mut jac_buf = [[0.0f64; 12]; 12];
             for gp in 0..e.weight.len() {
                 let sh = &e.shape[gp];
                 let dsh = &e.shape_dx[gp];
@@ -268,26 +269,25 @@ impl Assembly {
                 let d = &pdata[e.first_point + gp];
                 let sec = &model.sections[d.section];
                 let wt = e.weight[gp];
-                let add_residual = |f: &[Vec3; 4], re: &mut [f64], mag: &mut [f64]| {
-                    for a in 0..np {
-                        let (na, da) = (sh[a] * wt, dsh[a] * wt);
-                        for i in 0..3 {
-                            let fr = na * f[0][i] + da * f[1][i];
-                            let ft = na * f[2][i] + da * f[3][i];
-                            re[6 * a + i] += fr;
-                            re[6 * a + 3 + i] += ft;
-                        }
-                        let nd = 6 * e.nodes[a];
-                        mag[nd] += (f[0] * na).norm() + (f[1] * da).norm();
-                        mag[nd + 3] += (f[2] * na).norm() + (f[3] * da).norm();
-                    }
-                };
-                if !tangent {
-                    add_residual(&point_residual::<f64>(d, sec, kind, hh, &u), re, mag);
+                let f = if tangent {
+                    point_residual_and_tangent_into(d, sec, kind, hh, &u, &mut jac_buf)
                 } else {
-                    let (f, jac) = point_residual_and_tangent(d, sec, kind, hh, &u);
-                    add_residual(&f, re, mag);
-                    let jac = &jac;
+                    point_residual::<f64>(d, sec, kind, hh, &u)
+                };
+                for a in 0..np {
+                    let (na, da) = (sh[a] * wt, dsh[a] * wt);
+                    for i in 0..3 {
+                        let fr = na * f[0][i] + da * f[1][i];
+                        let ft = na * f[2][i] + da * f[3][i];
+                        re[6 * a + i] += fr;
+                        re[6 * a + 3 + i] += ft;
+                    }
+                    let nd = 6 * e.nodes[a];
+                    mag[nd] += (f[0] * na).norm() + (f[1] * da).norm();
+                    mag[nd + 3] += (f[2] * na).norm() + (f[3] * da).norm();
+                }
+                if tangent {
+                    let jac = &jac_buf;
                     // K_ab = G_a^T D G_b with G = [[N,0],[N',0],[0,N],[0,N']] (3x3 blocks),
                     // through E_a = G_a^T D (6 x 12), then K_ab = E_a G_b. The kernel Jacobian
                     // has zero blocks (point_residual_and_tangent): f0 depends on v̄ only, as
@@ -324,7 +324,7 @@ impl Assembly {
                             }
                         }
                     }
-                    if sec.offset().is_some() {
+                    if !sec.is_plain() {
                         // an offset centre of mass couples f0 to Ω̄ and f2 to v̄ (7.20a)
                         inertial_blocks(e, gp, jac, ke);
                     }

@@ -59,6 +59,22 @@ pub type PointForces<T> = [Vector3<T>; 4];
 /// Written with vector operators only ([`RotOps`]: no 3x3 products of kernel scalars), so that
 /// its dual-number evaluation stays cheap.
 pub fn point_residual<T: Real>(d: &PointData, s: &CrossSection, kind: Scheme, h: f64, u: &[Vector3<T>; 4]) -> PointForces<T> {
+    if s.is_plain() {
+        residual::<T, false>(d, s, kind, h, u)
+    } else {
+        residual::<T, true>(d, s, kind, h, u)
+    }
+}
+
+/// [`point_residual`]; `GENERAL = false` is the plain section (no coupled terms' code).
+#[inline(always)]
+fn residual<T: Real, const GENERAL: bool>(
+    d: &PointData,
+    s: &CrossSection,
+    kind: Scheme,
+    h: f64,
+    u: &[Vector3<T>; 4],
+) -> PointForces<T> {
     let [vb, dvb, ob, dob] = u;
     let rt_n = d.rot_n.transpose();
     match kind {
@@ -75,7 +91,7 @@ pub fn point_residual<T: Real>(d: &PointData, s: &CrossSection, kind: Scheme, h:
                 ek += vscale(&(kappa - lift::<T>(&d.kappa_n)), d.eta / h);
             }
             let (mut n, mut m) = s.stress(&eg, &ek);
-            if s.damping_matrix.is_some() && kind != Scheme::Static {
+            if GENERAL && s.damping_matrix.is_some() && kind != Scheme::Static {
                 // per-strain damping (1.8a), (3.6)
                 let rg = vscale(&(gamma - lift::<T>(&d.gamma_n)), 1.0 / h);
                 let rk = vscale(&(kappa - lift::<T>(&d.kappa_n)), 1.0 / h);
@@ -95,7 +111,7 @@ pub fn point_residual<T: Real>(d: &PointData, s: &CrossSection, kind: Scheme, h:
                 let alpha = lift::<T>(&(d.alpha_n * ((gm - 1.0) / gm) - d.omega_n * bg)) + vscale(ob, bg);
                 f0 += vscale(&acc, s.rho_a());
                 f2 += s.inertia_times(&alpha) + om.cross(&s.inertia_times(&om));
-                if let Some(c) = s.offset() {
+                if let Some(c) = s.offset().filter(|_| GENERAL) {
                     // offset centre of mass (3.7a): f0 += m R_{n+1} (alpha x c + om x (om x c)),
                     // f2 += m c x R_{n+1}^T (a - g)
                     let cl = lift::<T>(&c);
@@ -104,7 +120,7 @@ pub fn point_residual<T: Real>(d: &PointData, s: &CrossSection, kind: Scheme, h:
                     let u = mat_vec(&rt_n, &acc) - lift::<T>(&(rt_n * d.gravity));
                     f2 += vscale(&cl.cross(&op.lam_t(&u)), s.rho_a());
                 }
-            } else if let Some(c) = s.offset() {
+            } else if let Some(c) = s.offset().filter(|_| GENERAL) {
                 // static: the moment of gravity at the centre of mass (3.7a)
                 let u = lift::<T>(&(rt_n * d.gravity));
                 f2 -= vscale(&lift::<T>(&c).cross(&op.lam_t(&u)), s.rho_a());
@@ -131,7 +147,7 @@ pub fn point_residual<T: Real>(d: &PointData, s: &CrossSection, kind: Scheme, h:
             }
             let (mut n, mut m) = s.stress(&eg, &ek);
             // per-strain damping (1.8a), (4.7)
-            if s.damping_matrix.is_some() {
+            if GENERAL && s.damping_matrix.is_some() {
                 let rg = vscale(&(gamma1 - gamma_n), 1.0 / h);
                 let rk = vscale(&(kappa1 - kappa_n), 1.0 / h);
                 if let Some((dn, dm)) = s.damping_stress(&rg, &rk) {
@@ -145,7 +161,7 @@ pub fn point_residual<T: Real>(d: &PointData, s: &CrossSection, kind: Scheme, h:
             let mut f2 = vscale(&s.inertia_cm_times(&(ob - lift::<T>(&d.omega_n))), 2.0)
                 + vscale(&ob.cross(&jo), h)
                 + (n.cross(&gh) + m.cross(&kh)) * op.a.scale(h);
-            if let Some(c) = s.offset() {
+            if let Some(c) = s.offset().filter(|_| GENERAL) {
                 // offset centre of mass (4.8a): w = v + R (Omega x c) the velocity of the
                 // centre of mass, f0 += m (R_{n+1} (Omega^{n+1} x c) - R_n (Omega^n x c)),
                 // f2 += m c x S e + m h/2 a ((Ω̄ - Omega^n) x c) x e - h m a c x Lambda_h^T R_n^T g,
@@ -456,20 +472,37 @@ pub fn point_residual_and_tangent(
     h: f64,
     u: &[Vec3; 4],
 ) -> ([Vec3; 4], [[f64; 12]; 12]) {
-    if kind != Scheme::Midpoint {
-        return update_residual_and_tangent(d, s, kind, h, u);
-    }
+    let mut jac = [[0.0; 12]; 12];
+    let f = point_residual_and_tangent_into(d, s, kind, h, u, &mut jac);
+    (f, jac)
+}
+
+/// [`point_residual_and_tangent`] writing the Jacobian into `jac` (every entry), the form the
+/// assembly calls (no copy of the 12 x 12 array per point).
+#[inline]
+pub fn point_residual_and_tangent_into(
+    d: &PointData,
+    s: &CrossSection,
+    kind: Scheme,
+    h: f64,
+    u: &[Vec3; 4],
+    jac: &mut [[f64; 12]; 12],
+) -> [Vec3; 4] {
     if !s.is_plain() {
-        return general_residual_and_tangent(d, s, kind, h, u);
+        return general_residual_and_tangent(d, s, kind, h, u, jac);
+    }
+    if kind != Scheme::Midpoint {
+        return update_residual_and_tangent(d, s, kind, h, u, jac);
     }
     let f = point_residual::<f64>(d, s, kind, h, u);
     let blocks = midpoint_tangent::<false>(d, s, h, u, &mut None);
     let dv = kind.inertia_diagonal(s.rho_a(), h);
-    (f, tangent_from_blocks(&blocks, dv, &None))
+    tangent_from_blocks(&blocks, dv, &None, jac);
+    f
 }
 
-/// [`point_residual_and_tangent`] of a coupled section, an offset centre of mass or per-strain
-/// damping, all schemes (out of line: the plain section's path stays as short as before).
+/// [`point_residual_and_tangent_into`] of a coupled section, an offset centre of mass or
+/// per-strain damping, all schemes (out of line: the plain section's path stays as before).
 #[inline(never)]
 fn general_residual_and_tangent(
     d: &PointData,
@@ -477,7 +510,8 @@ fn general_residual_and_tangent(
     kind: Scheme,
     h: f64,
     u: &[Vec3; 4],
-) -> ([Vec3; 4], [[f64; 12]; 12]) {
+    jac: &mut [[f64; 12]; 12],
+) -> [Vec3; 4] {
     let f = point_residual::<f64>(d, s, kind, h, u);
     let mut inertial = None;
     let blocks = if kind == Scheme::Midpoint {
@@ -486,10 +520,11 @@ fn general_residual_and_tangent(
         update_tangent::<true>(d, s, kind, h, u, &mut inertial)
     };
     let dv = kind.inertia_diagonal(s.rho_a(), h);
-    (f, tangent_from_blocks(&blocks, dv, &inertial))
+    tangent_from_blocks(&blocks, dv, &inertial, jac);
+    f
 }
 
-/// [`point_residual_and_tangent`] of scheme A and the static step (kept out of line: the
+/// [`point_residual_and_tangent_into`] of scheme A and the static step (kept out of line: the
 /// default midpoint path measured 4 % slower per step when both were inlined together).
 #[inline(never)]
 fn update_residual_and_tangent(
@@ -498,22 +533,21 @@ fn update_residual_and_tangent(
     kind: Scheme,
     h: f64,
     u: &[Vec3; 4],
-) -> ([Vec3; 4], [[f64; 12]; 12]) {
-    if !s.is_plain() {
-        return general_residual_and_tangent(d, s, kind, h, u);
-    }
+    jac: &mut [[f64; 12]; 12],
+) -> [Vec3; 4] {
     let f = point_residual::<f64>(d, s, kind, h, u);
     let blocks = update_tangent::<false>(d, s, kind, h, u, &mut None);
     let dv = kind.inertia_diagonal(s.rho_a(), h);
-    (f, tangent_from_blocks(&blocks, dv, &None))
+    tangent_from_blocks(&blocks, dv, &None, jac);
+    f
 }
 
 /// The 12 x 12 kernel Jacobian from the v̄ diagonal `dv`, the 3x3 blocks of f1..f3 over
 /// (v̄', Ω̄, Ω̄') and the inertial couplings `(d f0 / d Ω̄, d f2 / d v̄)` of an offset centre of
-/// mass.
+/// mass, written into `jac`.
 #[inline(always)]
-fn tangent_from_blocks(blocks: &[[Mat3; 3]; 3], dv: f64, inertial: &Option<(Mat3, Mat3)>) -> [[f64; 12]; 12] {
-    let mut jac = [[0.0; 12]; 12];
+fn tangent_from_blocks(blocks: &[[Mat3; 3]; 3], dv: f64, inertial: &Option<(Mat3, Mat3)>, jac: &mut [[f64; 12]; 12]) {
+    *jac = [[0.0; 12]; 12];
     for (i, row) in jac.iter_mut().enumerate().take(3) {
         row[i] = dv;
     }
@@ -534,7 +568,6 @@ fn tangent_from_blocks(blocks: &[[Mat3; 3]; 3], dv: f64, inertial: &Option<(Mat3
             }
         }
     }
-    jac
 }
 
 /// [`point_residual_and_tangent`] through forward-mode dual numbers (all kinds): the test
