@@ -17,3 +17,4 @@ pub mod section;
 pub mod shape;
 pub mod simulation;
 pub mod state;
+pub mod station;
