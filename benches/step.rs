@@ -313,7 +313,7 @@ fn point_inputs(sim: &Simulation) -> Vec<(PointData, [Vec3; 4])> {
     let model = sim.model();
     let u = sim.step_predictor(H);
     let mut asm = Assembly::new(model, LinearSolverKind::Auto).expect("assembly");
-    asm.prepare_points(model, sim.state());
+    asm.prepare_points(model, sim.state(), 1.0);
     let mut out = Vec::new();
     for e in &model.elements {
         let ul = element_unknowns(e, &u);

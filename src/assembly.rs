@@ -15,9 +15,9 @@
 //! docs/theory.md: the point inputs (2.5), the element residual (2.6), the element tangent and
 //! the kinks (7.1); each function below cites the equations it implements.
 
-use crate::element::{point_internal, point_residual, point_residual_and_tangent_into, point_update, PointData};
+use crate::element::{plain, point_internal, point_residual, point_residual_and_tangent_into, point_update, PointData};
 use crate::linsolve::{LinearSolveError, LinearSolver, LinearSolverKind, SparsityPattern};
-use crate::loads::{Loads, PointLoad, Wrench};
+use crate::loads::{LineLoad, Loads, PointLoad, Wrench};
 use crate::math::{exp_map_matrix, lift, lift_m, quat_exp, rot, Dual, Real, Vec3};
 use crate::model::{BeamModel, Element, SupportKind};
 use crate::scheme::Scheme;
@@ -89,6 +89,10 @@ pub struct Assembly {
     pub rhs: Vec<f64>,
     /// Per point data of the current step ([`Assembly::prepare_points`]).
     pub pdata: Vec<PointData>,
+    /// Line loads of the current step at every integration point ([`Assembly::set_line_loads`]):
+    /// dead force, dead moment (global), follower force, follower moment (material).
+    line: Vec<[Vec3; 4]>,
+    line_active: bool,
     /// Round-off level of force and moment residual entries (before the factor h).
     roundoff: (f64, f64),
     /// The relative residual error of the last assembly without the round-off floor (the
@@ -138,6 +142,8 @@ impl Assembly {
             mag: vec![0.0; 6 * nn],
             rhs: vec![0.0; ndof],
             pdata: Vec::with_capacity(model.points.len()),
+            line: vec![[Vec3::zeros(); 4]; model.points.len()],
+            line_active: false,
             roundoff: (0.0, 0.0),
             unfloored_error: f64::INFINITY,
             re: vec![0.0; ne_max],
@@ -148,9 +154,34 @@ impl Assembly {
     /// The data of every integration point for a step from `state` (interpolated nodal
     /// history, strains at t_n, distributed loads) into [`Assembly::pdata`], and the round-off
     /// level of the residual (`rho_t`, `rho_r` of docs/theory.md (6.4)).
-    pub fn prepare_points(&mut self, model: &BeamModel, state: &BeamState) {
+    /// The line loads of a step at every integration point: the stations' values `v0`, `v1` at
+    /// the step's ends (one list per load) interpolated to the points and combined with the
+    /// weights `(w0, w1)` of the scheme (docs/theory.md (3.8a), (4.9a)).
+    pub fn set_line_loads(&mut self, loads: &[LineLoad], v0: &[Vec<Wrench>], v1: &[Vec<Wrench>], (w0, w1): (f64, f64)) {
+        if self.line_active {
+            self.line.iter_mut().for_each(|x| *x = [Vec3::zeros(); 4]);
+        }
+        self.line_active = false;
+        for (li, l) in loads.iter().enumerate() {
+            let slot = if l.follower { 2 } else { 0 };
+            for &(p, k, t) in &l.points {
+                let at = |v: &[Wrench]| {
+                    let a = v[k];
+                    let b = v.get(k + 1).copied().unwrap_or(a);
+                    (a.force * (1.0 - t) + b.force * t, a.moment * (1.0 - t) + b.moment * t)
+                };
+                let (f0, m0) = at(&v0[li]);
+                let (f1, m1) = at(&v1[li]);
+                self.line[p][slot] += f0 * w0 + f1 * w1;
+                self.line[p][slot + 1] += m0 * w0 + m1 * w1;
+                self.line_active = true;
+            }
+        }
+    }
+
+    pub fn prepare_points(&mut self, model: &BeamModel, state: &BeamState, gravity_fraction: f64) {
         self.pdata.clear();
-        let g = model.gravity();
+        let g = model.gravity() * gravity_fraction;
         let (mut ft, mut fr) = (0.0f64, 0.0f64);
         for e in &model.elements {
             for gp in 0..e.weight.len() {
@@ -180,6 +211,12 @@ impl Assembly {
                 let (cn, cm) = sec.stiffness_scale();
                 ft = ft.max(cn * p.gamma.norm());
                 fr = fr.max(cm * p.kappa.norm() + cn * p.gamma.norm() * e.length);
+                let pi = e.first_point + gp;
+                let [nd, md, nf, mf] = if self.line_active { self.line[pi] } else { [Vec3::zeros(); 4] };
+                let mut n_ext = g * sec.rho_a();
+                if self.line_active {
+                    n_ext += nd;
+                }
                 self.pdata.push(PointData {
                     rot_n: rot(&p.q),
                     dr_n: p.dr,
@@ -192,8 +229,12 @@ impl Assembly {
                     a_n,
                     omega_n: om,
                     alpha_n: al,
-                    n_ext: g * sec.rho_a(),
+                    n_ext,
                     gravity: g,
+                    m_ext: md,
+                    nf_ext: nf,
+                    mf_ext: mf,
+                    line_loaded: md != Vec3::zeros() || nf != Vec3::zeros() || mf != Vec3::zeros(),
                     eta: sec.eta,
                 });
             }
@@ -324,8 +365,9 @@ impl Assembly {
                             }
                         }
                     }
-                    if !sec.is_plain() {
-                        // an offset centre of mass couples f0 to Ω̄ and f2 to v̄ (7.20a)
+                    if !plain(d, sec) {
+                        // an offset centre of mass couples f0 to Ω̄ and f2 to v̄ (7.20a), a
+                        // follower line force f0 to Ω̄ (7.21a)
                         inertial_blocks(e, gp, jac, ke);
                     }
                 }
@@ -463,7 +505,9 @@ impl Assembly {
         loads: &Loads,
         values: &[Wrench],
     ) -> Result<(), LinearSolveError> {
-        self.prepare_points(model, state);
+        let v = loads.line_at(state.time);
+        self.set_line_loads(&loads.line, &v, &v, (0.0, 1.0));
+        self.prepare_points(model, state, 1.0);
         self.res.iter_mut().for_each(|x| *x = 0.0);
         self.solver.zero_values();
         self.factored_for = None;

@@ -46,6 +46,13 @@ pub struct PointData {
     /// Gravitational acceleration (global): with an offset centre of mass it also makes the
     /// moment `c x R^T rhoA g` per length.
     pub gravity: Vec3,
+    /// Line loads other than the dead force (which is in `n_ext`): dead moment per length
+    /// (global), follower force and moment per length (material); `line_loaded` when any is
+    /// nonzero (the general kernel path then).
+    pub m_ext: Vec3,
+    pub nf_ext: Vec3,
+    pub mf_ext: Vec3,
+    pub line_loaded: bool,
     /// Kelvin-Voigt damping time constant (uniform damping; 0 with per-strain damping, which
     /// the section carries).
     pub eta: f64,
@@ -59,11 +66,17 @@ pub type PointForces<T> = [Vector3<T>; 4];
 /// Written with vector operators only ([`RotOps`]: no 3x3 products of kernel scalars), so that
 /// its dual-number evaluation stays cheap.
 pub fn point_residual<T: Real>(d: &PointData, s: &CrossSection, kind: Scheme, h: f64, u: &[Vector3<T>; 4]) -> PointForces<T> {
-    if s.is_plain() {
+    if plain(d, s) {
         residual::<T, false>(d, s, kind, h, u)
     } else {
         residual::<T, true>(d, s, kind, h, u)
     }
+}
+
+/// Whether a point takes the plain path: plain section, no line load but a dead force.
+#[inline(always)]
+pub fn plain(d: &PointData, s: &CrossSection) -> bool {
+    s.is_plain() && !d.line_loaded
 }
 
 /// [`point_residual`]; `GENERAL = false` is the plain section (no coupled terms' code).
@@ -125,6 +138,11 @@ fn residual<T: Real, const GENERAL: bool>(
                 let u = lift::<T>(&(rt_n * d.gravity));
                 f2 -= vscale(&lift::<T>(&c).cross(&op.lam_t(&u)), s.rho_a());
             }
+            if GENERAL && d.line_loaded {
+                // line loads (3.8a): follower force in the frame at t_{n+1}, dead moment pulled back
+                f0 -= mat_vec(&d.rot_n, &op.lam(&lift::<T>(&d.nf_ext)));
+                f2 -= op.lam_t(&lift::<T>(&(rt_n * d.m_ext))) + lift::<T>(&d.mf_ext);
+            }
             [f0, f1, f2, f3]
         }
         Scheme::Midpoint => {
@@ -178,6 +196,11 @@ fn residual<T: Real, const GENERAL: bool>(
                 let gl = op.lam_t(&lift::<T>(&(rt_n * d.gravity)));
                 f2 += vscale(&cl.cross(&op.sym_lam(&e)), rho) + p.cross(&e) * op.a.scale(0.5 * h * rho)
                     - cl.cross(&gl) * op.a.scale(h * rho);
+            }
+            if GENERAL && d.line_loaded {
+                // line loads (4.9a): the mid-step frame
+                f0 -= vscale(&mat_vec(&d.rot_n, &op.lam(&lift::<T>(&d.nf_ext))), h);
+                f2 -= vscale(&op.lam_t(&lift::<T>(&(rt_n * d.m_ext))), h) + lift::<T>(&(d.mf_ext * h));
             }
             let f3 = vscale(&op.sym_jr(&m), h);
             [f0, f1, f2, f3]
@@ -344,6 +367,15 @@ fn midpoint_tangent<const GENERAL: bool>(
         blocks[1][1] += df2x_w;
         (ddw_w * rho, df2_v)
     });
+    if GENERAL && d.line_loaded {
+        // line loads (4.9a), their tangent (7.21a)
+        let f0w = -(d.rot_n * op_dpsi(&psi, &w, op_lam, (b, b_s), &d.nf_ext)) * (h * hh);
+        blocks[1][1] -= op_dpsi(&psi, &w, op_lam_t, (b, b_s), &(rt_n * d.m_ext)) * (h * hh);
+        *inertial = Some(match inertial.take() {
+            Some((a0, c0)) => (a0 + f0w, c0),
+            None => (f0w, Mat3::zeros()),
+        });
+    }
     blocks
 }
 
@@ -451,6 +483,15 @@ fn update_tangent<const GENERAL: bool>(
         let uu = rt_n * d.gravity;
         df2_w -= skew(&cv) * op_dpsi(&theta, &w, op_lam_t.0, op_lam_t.1, &uu) * (h * s.rho_a());
     }
+    if GENERAL && d.line_loaded {
+        // line loads (3.8a), their tangent (7.21a)
+        let f0w = -(d.rot_n * op_dpsi(&theta, &w, (a, a_s), (b, b_s), &d.nf_ext)) * h;
+        df2_w -= op_dpsi(&theta, &w, op_lam_t.0, op_lam_t.1, &(rt_n * d.m_ext)) * h;
+        *inertial = Some(match inertial.take() {
+            Some((a0, c0)) => (a0 + f0w, c0),
+            None => (f0w, Mat3::zeros()),
+        });
+    }
     // f3 = m
     let mut blocks = [[df1_p, df1_w, Mat3::zeros()], [df2_p, df2_w, df2_k], [Mat3::zeros(), dm_w, dm_k]];
     if let Some((dn_k, dm_p)) = cross {
@@ -488,7 +529,7 @@ pub fn point_residual_and_tangent_into(
     u: &[Vec3; 4],
     jac: &mut [[f64; 12]; 12],
 ) -> [Vec3; 4] {
-    if !s.is_plain() {
+    if !plain(d, s) {
         return general_residual_and_tangent(d, s, kind, h, u, jac);
     }
     if kind != Scheme::Midpoint {
@@ -646,6 +687,10 @@ pub fn point_internal(d: &PointData, s: &CrossSection, rot_g: &Mat3, omega: &Vec
     let (n, m) = s.stress_f64(&(d.gamma_n - d.gamma0), &(d.kappa_n - d.kappa0));
     let jo = s.inertia_times_f64(omega);
     let mut f = [-d.n_ext, rot_g * n, n.cross(&d.gamma_n) + m.cross(&d.kappa_n) + omega.cross(&jo), m];
+    if d.line_loaded {
+        f[0] -= rot_g * d.nf_ext;
+        f[2] -= rot_g.transpose() * d.m_ext + d.mf_ext;
+    }
     if let Some(c) = s.offset() {
         // offset centre of mass (3.9a): the centripetal part of f0 and the moment of gravity
         f[0] += rot_g * omega.cross(&omega.cross(&c)) * s.rho_a();
@@ -684,6 +729,10 @@ mod tests {
             alpha_n: v(1.0),
             n_ext: v(2.0),
             gravity: Vec3::zeros(),
+            m_ext: Vec3::zeros(),
+            nf_ext: Vec3::zeros(),
+            mf_ext: Vec3::zeros(),
+            line_loaded: false,
             eta: 0.01,
         };
         let u = [v(1.0), v(0.5), v(4.0), v(2.0)];

@@ -93,6 +93,17 @@ impl Scheme {
         }
     }
 
+    /// Weights of a distributed load's values at the step's ends: the midpoint scheme takes their
+    /// mean (its residual is the impulse over the step), the others the end value
+    /// (docs/theory.md (3.8a), (4.9a)).
+    #[inline]
+    pub fn distributed_weights(self) -> (f64, f64) {
+        match self {
+            Scheme::Midpoint => (0.5, 0.5),
+            Scheme::BetaGamma { .. } | Scheme::Static => (0.0, 1.0),
+        }
+    }
+
     /// Factor of the residual relative to a force (h for the midpoint scheme's impulse):
     /// `phi_h` of docs/theory.md (6.4).
     #[inline]

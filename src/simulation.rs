@@ -34,7 +34,7 @@
 //! ```
 
 use crate::assembly::{Assembly, StepInputs};
-use crate::loads::{Drive, Loads, PointLoad, Wrench};
+use crate::loads::{Drive, LineLoad, LineLoadError, Loads, PointLoad, Wrench};
 use crate::math::{rot, Quat, Vec3};
 use crate::model::{BeamModel, SupportKind};
 use crate::newton::{self, NewtonError, NewtonMemory};
@@ -186,6 +186,27 @@ impl Simulation {
     /// Sets the time derivative of a load, used from now until changed.
     pub fn set_load_rate(&mut self, id: usize, force_rate: Vec3, moment_rate: Vec3) {
         self.loads.set_load_rate(id, force_rate, moment_rate, self.state.time);
+    }
+
+    /// Adds a zero line load (force and moment per length) with stations at the fractions `at`
+    /// of segment `segment` (or of the whole beam for `None`), dead or follower; returns its id.
+    pub fn add_line_load(&mut self, segment: Option<usize>, at: &[f64], follower: bool) -> Result<usize, LineLoadError> {
+        self.loads.add_line_load(&self.model, segment, at, follower, self.state.time)
+    }
+
+    /// Sets the station values (force, moment per length) of a line load at the current time.
+    pub fn set_line_load(&mut self, id: usize, values: &[Wrench]) {
+        self.loads.set_line_load(id, values, self.state.time);
+    }
+
+    /// Sets the time derivatives of a line load's station values from the current time on.
+    pub fn set_line_load_rate(&mut self, id: usize, rates: &[Wrench]) {
+        self.loads.set_line_load_rate(id, rates, self.state.time);
+    }
+
+    /// The line loads.
+    pub fn line_loads(&self) -> &[LineLoad] {
+        &self.loads.line
     }
 
     /// The point loads.
@@ -369,10 +390,14 @@ impl Simulation {
             return Err(fail(StepError::StiffnessContrast { contrast, limit: STATIC_CONTRAST_LIMIT, static_solve: true }));
         }
         let t1 = t0 + duration;
-        let target = self.loads.at(t1);
+        let target = StaticLoads { point: self.loads.at(t1), line: self.loads.line_at(t1), gravity: 1.0 };
         self.attempts_left = self.settings.max_steps_per_call;
         self.start_call_budget();
-        let start = self.loads.static_start.clone();
+        let start = StaticLoads {
+            point: self.loads.static_start.clone(),
+            line: self.loads.static_line.clone(),
+            gravity: self.loads.static_gravity,
+        };
         let saved = self.state.clone();
         let mut stats = StepStats::default();
         let n = load_steps.max(1);
@@ -392,7 +417,9 @@ impl Simulation {
             n.omega = Vec3::zeros();
             n.alpha = Vec3::zeros();
         }
-        self.loads.static_start = target;
+        self.loads.static_start = target.point;
+        self.loads.static_line = target.line;
+        self.loads.static_gravity = 1.0;
         self.state.time = t1;
         self.initialized = true;
         self.stepped = true;
@@ -400,27 +427,33 @@ impl Simulation {
         Ok(stats)
     }
 
+    /// One increment of the static load path from load fraction `l0` to `l1` (docs/theory.md
+    /// (5.1)): every load, gravity and line loads included, at `start + l1 (target - start)`;
+    /// halved on failure.
     fn static_path(
         &mut self,
-        start: &[Wrench],
-        target: &[Wrench],
+        start: &StaticLoads,
+        target: &StaticLoads,
         l0: f64,
         l1: f64,
         depth: usize,
         stats: &mut StepStats,
     ) -> Result<(), StepError> {
-        let loads: Vec<Wrench> = start
-            .iter()
-            .zip(target)
-            .map(|(s, t)| Wrench { force: s.force + (t.force - s.force) * l1, moment: s.moment + (t.moment - s.moment) * l1 })
-            .collect();
+        let mix = |s: &Wrench, t: &Wrench| Wrench {
+            force: s.force + (t.force - s.force) * l1,
+            moment: s.moment + (t.moment - s.moment) * l1,
+        };
+        let loads: Vec<Wrench> = start.point.iter().zip(&target.point).map(|(s, t)| mix(s, t)).collect();
+        let line: Vec<Vec<Wrench>> =
+            start.line.iter().zip(&target.line).map(|(s, t)| s.iter().zip(t).map(|(s, t)| mix(s, t)).collect()).collect();
+        let gravity = start.gravity + (target.gravity - start.gravity) * l1;
         if self.attempts_left == 0 {
             let attempts = stats.steps + stats.halvings;
             return Err(StepError::WorkLimit { time: self.state.time, step: l1 - l0, attempts });
         }
         self.attempts_left -= 1;
         // a failed step leaves the state as it was
-        match self.step_once(Scheme::Static, 1.0, &LoadValues::Fixed(&loads), stats) {
+        match self.step_once(Scheme::Static, 1.0, &LoadValues::Fixed { point: &loads, line: &line, gravity }, stats) {
             Ok(()) => {
                 stats.steps += 1;
                 Ok(())
@@ -430,7 +463,7 @@ impl Simulation {
                     return Err(e);
                 }
                 if depth >= self.settings.max_halvings {
-                    return Err(StepError::StepTooSmall { time: self.state.time, step: l1 - l0, last: Box::new(e) });
+                    return Err(StepError::LoadIncrementTooSmall { time: self.state.time, from: l0, to: l1, last: Box::new(e) });
                 }
                 stats.halvings += 1;
                 let lm = 0.5 * (l0 + l1);
@@ -497,11 +530,22 @@ impl Simulation {
     /// leaves it unchanged on failure.
     fn step_once(&mut self, kind: Scheme, h: f64, loads: &LoadValues, stats: &mut StepStats) -> Result<(), StepError> {
         let t = self.state.time;
-        let (l_start, l_end) = match loads {
-            LoadValues::Timed => (self.loads_at(t), self.loads_at(t + h)),
-            LoadValues::Fixed(v) => (v.to_vec(), v.to_vec()),
+        let (l_start, l_end, gravity) = match loads {
+            LoadValues::Timed => {
+                if !self.loads.line.is_empty() {
+                    let (v0, v1) = (self.loads.line_at(t), self.loads.line_at(t + h));
+                    self.asm.set_line_loads(&self.loads.line, &v0, &v1, kind.distributed_weights());
+                }
+                (self.loads_at(t), self.loads_at(t + h), 1.0)
+            }
+            LoadValues::Fixed { point, line, gravity } => {
+                if !self.loads.line.is_empty() {
+                    self.asm.set_line_loads(&self.loads.line, line, line, (0.0, 1.0));
+                }
+                (point.to_vec(), point.to_vec(), *gravity)
+            }
         };
-        self.asm.prepare_points(&self.model, &self.state);
+        self.asm.prepare_points(&self.model, &self.state, gravity);
         write_predictor(&self.model, &self.state, &self.loads, kind, h, &mut self.asm.u);
         let step = StepInputs {
             scheme: kind,
@@ -677,6 +721,13 @@ impl Simulation {
         check("drives", loads.drives.len(), self.loads.drives.len())?;
         check("reactions", state.reactions.len(), self.state.reactions.len())?;
         check("static loads", loads.static_start.len(), loads.point.len())?;
+        check("line loads", loads.line.len(), self.loads.line.len())?;
+        check("static line loads", loads.static_line.len(), loads.line.len())?;
+        for (i, (a, b)) in loads.line.iter().zip(&self.loads.line).enumerate() {
+            if a.points != b.points || a.follower != b.follower || a.stations.len() != b.stations.len() {
+                return Err(StateError::LineLoad { load: i });
+            }
+        }
         for (i, (a, b)) in loads.drives.iter().zip(&self.loads.drives).enumerate() {
             if a.is_some() != b.is_some() {
                 return Err(StateError::Support { node: i, what: "driven support" });
@@ -719,7 +770,9 @@ impl Simulation {
     pub fn step_jacobian(&mut self, h: f64, u: &[f64], static_step: bool) -> (Vec<f64>, nalgebra::DMatrix<f64>) {
         let kind = if static_step { Scheme::Static } else { self.settings.scheme };
         let (l0, l1) = (self.loads_at(self.state.time), self.loads_at(self.state.time + h));
-        self.asm.prepare_points(&self.model, &self.state);
+        let (v0, v1) = (self.loads.line_at(self.state.time), self.loads.line_at(self.state.time + h));
+        self.asm.set_line_loads(&self.loads.line, &v0, &v1, kind.distributed_weights());
+        self.asm.prepare_points(&self.model, &self.state, 1.0);
         self.asm.u.copy_from_slice(u);
         self.asm.factored_for = None;
         let step = StepInputs {
@@ -787,6 +840,14 @@ fn write_predictor(model: &BeamModel, state: &BeamState, loads: &Loads, kind: Sc
 enum LoadValues<'a> {
     /// Loads from their time functions at the step's ends.
     Timed,
-    /// The same loads at both ends (static load steps).
-    Fixed(&'a [Wrench]),
+    /// The same loads at both ends (static load steps): point loads, line-load station values
+    /// and the fraction of gravity.
+    Fixed { point: &'a [Wrench], line: &'a [Vec<Wrench>], gravity: f64 },
+}
+
+/// Every load of a static load path at one of its ends.
+struct StaticLoads {
+    point: Vec<Wrench>,
+    line: Vec<Vec<Wrench>>,
+    gravity: f64,
 }

@@ -11,7 +11,7 @@
 //! continues bit for bit); FMU states carry a snapshot inside theirs ([`Snapshot::write`]).
 
 use crate::bytes::{frame, unframe, Kind, Reader, Writer, R};
-use crate::loads::{Drive, Loads, PointLoad, Wrench};
+use crate::loads::{Drive, LineLoad, LineStation, Loads, PointLoad, Wrench};
 use crate::math::{Quat, Vec3};
 use crate::model::BeamModel;
 
@@ -71,7 +71,7 @@ pub struct Snapshot {
 pub use crate::bytes::DecodeError;
 
 /// Format of both encodings below (bump on any change of their layout).
-pub const FORMAT: u32 = 1;
+pub const FORMAT: u32 = 2;
 const BEAM: Kind = Kind { magic: b"QBBEAM\0\0", format: FORMAT, name: "beam state" };
 const SNAPSHOT: Kind = Kind { magic: b"QBSNAP\0\0", format: FORMAT, name: "snapshot" };
 
@@ -153,8 +153,14 @@ impl BeamState {
 impl Snapshot {
     /// Writes the payload (no frame: for encodings that carry a snapshot inside theirs).
     pub fn write(&self, w: &mut Writer) {
-        let Snapshot { state, loads: Loads { point, drives, static_start }, initialized, stepped, last_step, last_iterations } =
-            self;
+        let Snapshot {
+            state,
+            loads: Loads { point, drives, static_start, line, static_line, static_gravity },
+            initialized,
+            stepped,
+            last_step,
+            last_iterations,
+        } = self;
         w.bool(*initialized);
         w.bool(*stepped);
         w.f64(*last_step);
@@ -177,6 +183,26 @@ impl Snapshot {
         }
         w.len(static_start.len());
         static_start.iter().for_each(|s| w.wrench(s));
+        w.len(line.len());
+        for (l, start) in line.iter().zip(static_line) {
+            w.bool(l.segment.is_some());
+            w.len(l.segment.unwrap_or(0));
+            w.bool(l.follower);
+            w.f64(l.t_set);
+            w.len(l.stations.len());
+            for (st, s0) in l.stations.iter().zip(start) {
+                w.f64(st.at);
+                [&st.force, &st.moment, &st.force_rate, &st.moment_rate].iter().for_each(|v| w.vec3(v));
+                w.wrench(s0);
+            }
+            w.len(l.points.len());
+            for &(p, k, t) in &l.points {
+                w.len(p);
+                w.len(k);
+                w.f64(t);
+            }
+        }
+        w.f64(*static_gravity);
     }
 
     /// Reads what [`Self::write`] wrote.
@@ -219,7 +245,42 @@ impl Snapshot {
         for _ in 0..n {
             static_start.push(r.wrench()?);
         }
-        Ok(Snapshot { state, loads: Loads { point, drives, static_start }, initialized, stepped, last_step, last_iterations })
+        let n = r.len(8 + 1 + 8 + 8 + 8)?;
+        let (mut line, mut static_line) = (Vec::with_capacity(n), Vec::with_capacity(n));
+        for _ in 0..n {
+            let has_segment = r.bool()?;
+            let segment = r.index()?;
+            let follower = r.bool()?;
+            let t_set = r.f64()?;
+            let ns = r.len(8 + 18 * 8)?;
+            let (mut stations, mut start) = (Vec::with_capacity(ns), Vec::with_capacity(ns));
+            for _ in 0..ns {
+                stations.push(LineStation {
+                    at: r.f64()?,
+                    force: r.vec3()?,
+                    moment: r.vec3()?,
+                    force_rate: r.vec3()?,
+                    moment_rate: r.vec3()?,
+                });
+                start.push(r.wrench()?);
+            }
+            let np = r.len(24)?;
+            let mut points = Vec::with_capacity(np);
+            for _ in 0..np {
+                points.push((r.index()?, r.index()?, r.f64()?));
+            }
+            line.push(LineLoad { segment: has_segment.then_some(segment), follower, stations, t_set, points });
+            static_line.push(start);
+        }
+        let static_gravity = r.f64()?;
+        Ok(Snapshot {
+            state,
+            loads: Loads { point, drives, static_start, line, static_line, static_gravity },
+            initialized,
+            stepped,
+            last_step,
+            last_iterations,
+        })
     }
 
     /// Appends the encoding of this snapshot to `out` (see the module doc).
@@ -311,6 +372,16 @@ impl Snapshot {
             shape("point loads", a.node == b.node && a.follower == b.follower, i)?;
         }
         shape("static loads", l.static_start.len() == lr.static_start.len(), l.static_start.len())?;
+        shape("line loads", l.line.len() == lr.line.len() && l.static_line.len() == l.line.len(), l.line.len())?;
+        for (i, (a, b)) in l.line.iter().zip(&lr.line).enumerate() {
+            let same = a.segment == b.segment
+                && a.follower == b.follower
+                && a.points == b.points
+                && a.stations.len() == b.stations.len()
+                && a.stations.iter().zip(&b.stations).all(|(x, y)| x.at == y.at)
+                && l.static_line[i].len() == a.stations.len();
+            shape("line loads", same, i)?;
+        }
         finite("the clock", 0, &[s.time])?;
         if !(self.last_step.is_finite() && self.last_step >= 0.0) {
             return Err(InvalidState::LastStep(self.last_step));
@@ -346,6 +417,21 @@ impl Snapshot {
         for (i, w) in l.static_start.iter().enumerate() {
             finite("static load", i, w.force.as_slice())?;
             finite("static load", i, w.moment.as_slice())?;
+        }
+        for (i, (ld, start)) in l.line.iter().zip(&l.static_line).enumerate() {
+            for st in &ld.stations {
+                for v in [&st.force, &st.moment, &st.force_rate, &st.moment_rate] {
+                    finite("line load", i, v.as_slice())?;
+                }
+            }
+            for w in start {
+                finite("line load", i, w.force.as_slice())?;
+                finite("line load", i, w.moment.as_slice())?;
+            }
+            finite("line load", i, &[ld.t_set])?;
+        }
+        if !(l.static_gravity == 0.0 || l.static_gravity == 1.0) {
+            return Err(InvalidState::Shape { what: "static gravity", index: 0 });
         }
         Ok(())
     }

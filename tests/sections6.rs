@@ -37,6 +37,10 @@ fn random_point(rng: &mut Rng, eta: f64) -> (PointData, [Vec3; 4]) {
         alpha_n: rng.vec(1.0),
         n_ext: rng.vec(2.0),
         gravity: rng.vec(10.0),
+        m_ext: rng.vec(3.0),
+        nf_ext: rng.vec(5.0),
+        mf_ext: rng.vec(2.0),
+        line_loaded: true,
         eta,
     };
     let u = [rng.vec(1.0), rng.vec(0.5), rng.vec(4.0), rng.vec(2.0)];
@@ -57,13 +61,21 @@ fn kernel_sections(rng: &mut Rng) -> Vec<(CrossSection, &'static str)> {
             "coupled, offset, per-strain damping",
         ),
         (CrossSection::from_matrices(&c, &m0, &Damping::Uniform(0.0)).unwrap(), "coupled, centred, undamped"),
+        (
+            CrossSection::from_section(
+                &Section { ea: 2e4, ga2: 1.2e4, ga3: 0.9e4, gj: 60.0, ei2: 90.0, ei3: 140.0, rho_a: 1.3, rho_j: JC },
+                &Damping::Uniform(0.01),
+            ),
+            "diagonal (general path with line loads)",
+        ),
     ]
 }
 
 /// The hand-derived kernel tangents of coupled sections equal the dual-number Jacobian (to
 /// 1e-12 of its largest entry) for the midpoint scheme, scheme A and the static step, at
-/// rotations per step from 1e-4 to 2.5 rad; the dual-number Jacobian equals central
-/// differences of the residual (to 1e-6 of the largest entry).
+/// rotations per step from 1e-4 to 2.5 rad, with and without line loads (dead and follower
+/// force and moment per length); the dual-number Jacobian equals central differences of the
+/// residual (to 1e-6 of the largest entry).
 #[test]
 fn coupled_kernel_tangents_match_dual_numbers_and_differences() {
     let kinds = [
@@ -76,9 +88,13 @@ fn coupled_kernel_tangents_match_dual_numbers_and_differences() {
     for kind in kinds {
         for trial in 0..4 {
             for (s, label) in kernel_sections(&mut rng) {
-                for scale in [1e-4, 0.3, 1.0, 2.5] {
+                for (scale, loaded) in [(1e-4, true), (0.3, false), (1.0, true), (1.0, false), (2.5, true)] {
                     let (mut d, mut u) = random_point(&mut rng, s.eta);
                     d.eta = s.eta;
+                    d.line_loaded = loaded;
+                    if !loaded {
+                        (d.m_ext, d.nf_ext, d.mf_ext) = (Vec3::zeros(), Vec3::zeros(), Vec3::zeros());
+                    }
                     let h = if kind == Scheme::Static { 1.0 } else { 0.25 };
                     u[2] = u[2].normalize() * (scale / h);
                     let (f, jac) = point_residual_and_tangent(&d, &s, kind, h, &u);

@@ -20,6 +20,10 @@ pub enum StepError {
     InitialAcceleration { time: f64, step: f64, source: LinearSolveError },
     /// Halving did not help down to the smallest allowed step.
     StepTooSmall { time: f64, step: f64, last: Box<StepError> },
+    /// A static solve: halving the load increment did not help; the increment from load
+    /// fraction `from` to `to` (of the way from the last static equilibrium to the new loads,
+    /// gravity and line loads included) failed.
+    LoadIncrementTooSmall { time: f64, from: f64, to: f64, last: Box<StepError> },
     /// The call used up its work cap (`SolverSettings::max_substeps_per_step` attempts per
     /// nominal step, at most `max_steps_per_call` attempts, `max_iterations_per_call` Newton
     /// iterations) before reaching its end; `time` and `step` are those of the step that would
@@ -86,6 +90,14 @@ impl fmt::Display for StepError {
                 f,
                 "step from t = {time} failed even after halving down to h = {step:.3e}; last failure: {last}"
             ),
+            StepError::LoadIncrementTooSmall { time, from, to, last } => write!(
+                f,
+                "static equilibrium at t = {time} was not reached: the load increment from {:.4} % to {:.4} % of the loads (gravity and line loads included) failed even after halving it {} times; last failure: {}",
+                from * 100.0,
+                to * 100.0,
+                halvings_of(*from, *to),
+                static_words(last)
+            ),
             StepError::WorkLimit { time, step, attempts } => write!(
                 f,
                 "the advance gave up at t = {time} (next step h = {step:.3e}) after {attempts} internal step attempts (work cap; see max_substeps_per_step)"
@@ -118,6 +130,29 @@ impl fmt::Display for StepError {
 
 impl std::error::Error for StepError {}
 
+/// How often a unit load path was halved to reach an increment from `from` to `to`.
+fn halvings_of(from: f64, to: f64) -> u32 {
+    let d = (to - from).abs();
+    if d > 0.0 {
+        (1.0 / d).log2().round().max(0.0) as u32
+    } else {
+        0
+    }
+}
+
+/// A failure inside a static load increment, in words of the static solve (no time step).
+fn static_words(e: &StepError) -> String {
+    match e {
+        StepError::NoConvergence { iterations, residual, .. } => {
+            format!("Newton did not converge (relative residual {residual:.3e} after {iterations} iterations)")
+        }
+        StepError::NonFinite { iterations, .. } => format!("the residual became NaN or infinite (iteration {iterations})"),
+        StepError::LinearSolve { source, .. } => format!("the linear solve failed ({source})"),
+        StepError::NonFiniteResult { what, .. } => format!("the equilibrium gave a {what} that is not finite"),
+        other => other.to_string(),
+    }
+}
+
 /// A failed [`Simulation::advance`](super::Simulation::advance): the state is that of the last completed internal step.
 #[derive(Clone, Debug, PartialEq)]
 pub struct AdvanceError {
@@ -144,6 +179,8 @@ pub enum StateError {
     Support { node: usize, what: &'static str },
     /// A load acts on a node the model does not have.
     LoadNode { node: usize, nodes: usize },
+    /// Line load `load` is placed differently in the snapshot and in the simulation.
+    LineLoad { load: usize },
 }
 
 impl fmt::Display for StateError {
@@ -153,6 +190,7 @@ impl fmt::Display for StateError {
             StateError::Count { what, snapshot, model } => write!(f, "{what}: snapshot has {snapshot}, model has {model}"),
             StateError::Support { node, what } => write!(f, "node {node}: {what} differs"),
             StateError::LoadNode { node, nodes } => write!(f, "a load acts on node {node}, the model has {nodes}"),
+            StateError::LineLoad { load } => write!(f, "line load {load} is placed differently in the snapshot"),
         }
     }
 }
