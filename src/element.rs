@@ -588,23 +588,29 @@ fn update_residual_and_tangent(
 /// mass, written into `jac`.
 #[inline(always)]
 fn tangent_from_blocks(blocks: &[[Mat3; 3]; 3], dv: f64, inertial: &Option<(Mat3, Mat3)>, jac: &mut [[f64; 12]; 12]) {
-    *jac = [[0.0; 12]; 12];
+    // every entry written once: rows of f0 (v̄ diagonal, zero or the inertial block over Ω̄),
+    // then the rows of f1..f3 (zero or the inertial block over v̄, the blocks over v̄', Ω̄, Ω̄')
     for (i, row) in jac.iter_mut().enumerate().take(3) {
+        *row = [0.0; 12];
         row[i] = dv;
-    }
-    if let Some((f0w, f2v)) = inertial {
-        for r in 0..3 {
+        if let Some((f0w, _)) = inertial {
             for c in 0..3 {
-                jac[r][6 + c] = f0w[(r, c)];
-                jac[6 + r][c] = f2v[(r, c)];
+                row[6 + c] = f0w[(i, c)];
             }
         }
     }
-    for (bi, row) in blocks.iter().enumerate() {
-        for (bj, m) in row.iter().enumerate() {
-            for r in 0..3 {
+    for (bi, brow) in blocks.iter().enumerate() {
+        for r in 0..3 {
+            let row = &mut jac[3 + 3 * bi + r];
+            for c in 0..3 {
+                row[c] = match inertial {
+                    Some((_, f2v)) if bi == 1 => f2v[(r, c)],
+                    _ => 0.0,
+                };
+            }
+            for (bj, m) in brow.iter().enumerate() {
                 for c in 0..3 {
-                    jac[3 + 3 * bi + r][3 + 3 * bj + c] = m[(r, c)];
+                    row[3 + 3 * bj + c] = m[(r, c)];
                 }
             }
         }

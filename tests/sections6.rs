@@ -424,3 +424,54 @@ fn stations_interpolate_sections_and_twist() {
     let sim = Simulation::new(model, SolverSettings::default()).unwrap();
     assert_eq!(sim.strain_energy(), 0.0);
 }
+
+/// Gravity with offset centres of mass: in free fall with coupled stations, scheme B conserves
+/// T + U + V with the potential of the centres of mass, V = -sum_g w_g rhoA g . (r_g + R_g c)
+/// (docs/theory.md 4.3), to the Newton tolerance; without the moment of gravity at the centre of
+/// mass (1.13) it would not.
+#[test]
+fn midpoint_conserves_energy_under_gravity_with_offsets() {
+    let mut rng = Rng(0x7777_0000_1111_2222);
+    let seg = Segment::straight(1.5, 4, dummy_section()).with_stations(coupled_stations(&mut rng, DIAG, 1.3, 0.15, JC));
+    let g = Vec3::new(0.0, -3.0, -9.81);
+    let spec = ModelSpec {
+        geometry: Geometry { origin: [0.0; 3], initial_frame: [1.0, 0.0, 0.0, 0.0], segments: vec![seg] },
+        discretisation: Discretisation { order: 3, placement: NodePlacement::GaussLobatto, quadrature_points: None },
+        supports: vec![],
+        gravity: g.into(),
+        damping: 0.0,
+    };
+    let model = BeamModel::build(&spec).unwrap();
+    let mut sim =
+        Simulation::new(model, SolverSettings { tolerance: 1e-12, consistent_initial_acceleration: false, ..Default::default() })
+            .unwrap();
+    sim.set_rigid_velocity(Vec3::new(1.0, 0.5, 2.0), Vec3::new(3.0, -2.0, 4.0), Vec3::zeros());
+    let potential = |sim: &Simulation| {
+        let (m, s) = (sim.model(), sim.state());
+        let mut v = 0.0;
+        for e in &m.elements {
+            for gp in 0..e.weight.len() {
+                let pi = e.first_point + gp;
+                let sec = m.point_section(pi);
+                let r: Vec3 = e.nodes.iter().enumerate().map(|(a, &n)| s.nodes[n].r * e.shape[gp][a]).sum();
+                let c = sec.offset().unwrap_or_else(Vec3::zeros);
+                v -= e.weight[gp] * sec.rho_a() * g.dot(&(r + rot(&s.points[pi].q) * c));
+            }
+        }
+        v
+    };
+    let energy = |sim: &Simulation| sim.kinetic_energy() + sim.strain_energy() + potential(sim);
+    let e0 = energy(&sim);
+    let scale = sim.kinetic_energy();
+    let mut drift = 0.0f64;
+    for _ in 0..80 {
+        sim.advance(0.01, 0.01).unwrap();
+        drift = drift.max((energy(&sim) - e0).abs() / scale);
+    }
+    println!(
+        "free fall with offsets: energy drift {drift:.2e} of the initial kinetic energy {scale:.3}, strain energy {:.3}",
+        sim.strain_energy()
+    );
+    assert!(sim.strain_energy() > 5e-5 * scale, "the beam must deform");
+    assert!(drift <= 1e-9, "energy drift {drift:e}");
+}
