@@ -15,9 +15,9 @@
 //! docs/theory.md: the point inputs (2.5), the element residual (2.6), the element tangent and
 //! the kinks (7.1); each function below cites the equations it implements.
 
-use crate::element::{point_internal, point_residual, point_residual_and_tangent, point_update, PointData};
+use crate::element::{plain, point_internal, point_residual, point_residual_and_tangent_into, point_update, PointData};
 use crate::linsolve::{LinearSolveError, LinearSolver, LinearSolverKind, SparsityPattern};
-use crate::loads::{Loads, PointLoad, Wrench};
+use crate::loads::{LineLoad, Loads, PointLoad, Wrench};
 use crate::math::{exp_map_matrix, lift, lift_m, quat_exp, rot, Dual, Real, Vec3};
 use crate::model::{BeamModel, Element, SupportKind};
 use crate::scheme::Scheme;
@@ -89,6 +89,10 @@ pub struct Assembly {
     pub rhs: Vec<f64>,
     /// Per point data of the current step ([`Assembly::prepare_points`]).
     pub pdata: Vec<PointData>,
+    /// Line loads of the current step at every integration point ([`Assembly::set_line_loads`]):
+    /// dead force, dead moment (global), follower force, follower moment (material).
+    line: Vec<[Vec3; 4]>,
+    line_active: bool,
     /// Round-off level of force and moment residual entries (before the factor h).
     roundoff: (f64, f64),
     /// The relative residual error of the last assembly without the round-off floor (the
@@ -138,6 +142,8 @@ impl Assembly {
             mag: vec![0.0; 6 * nn],
             rhs: vec![0.0; ndof],
             pdata: Vec::with_capacity(model.points.len()),
+            line: vec![[Vec3::zeros(); 4]; model.points.len()],
+            line_active: false,
             roundoff: (0.0, 0.0),
             unfloored_error: f64::INFINITY,
             re: vec![0.0; ne_max],
@@ -148,15 +154,40 @@ impl Assembly {
     /// The data of every integration point for a step from `state` (interpolated nodal
     /// history, strains at t_n, distributed loads) into [`Assembly::pdata`], and the round-off
     /// level of the residual (`rho_t`, `rho_r` of docs/theory.md (6.4)).
-    pub fn prepare_points(&mut self, model: &BeamModel, state: &BeamState) {
+    /// The line loads of a step at every integration point: the stations' values `v0`, `v1` at
+    /// the step's ends (one list per load) interpolated to the points and combined with the
+    /// weights `(w0, w1)` of the scheme (docs/theory.md (3.8a), (4.9a)).
+    pub fn set_line_loads(&mut self, loads: &[LineLoad], v0: &[Vec<Wrench>], v1: &[Vec<Wrench>], (w0, w1): (f64, f64)) {
+        if self.line_active {
+            self.line.iter_mut().for_each(|x| *x = [Vec3::zeros(); 4]);
+        }
+        self.line_active = false;
+        for (li, l) in loads.iter().enumerate() {
+            let slot = if l.follower { 2 } else { 0 };
+            for &(p, k, t) in &l.points {
+                let at = |v: &[Wrench]| {
+                    let a = v[k];
+                    let b = v.get(k + 1).copied().unwrap_or(a);
+                    (a.force * (1.0 - t) + b.force * t, a.moment * (1.0 - t) + b.moment * t)
+                };
+                let (f0, m0) = at(&v0[li]);
+                let (f1, m1) = at(&v1[li]);
+                self.line[p][slot] += f0 * w0 + f1 * w1;
+                self.line[p][slot + 1] += m0 * w0 + m1 * w1;
+                self.line_active = true;
+            }
+        }
+    }
+
+    pub fn prepare_points(&mut self, model: &BeamModel, state: &BeamState, gravity_fraction: f64) {
         self.pdata.clear();
-        let g = model.gravity();
-        let eta = model.damping();
+        let g = model.gravity() * gravity_fraction;
         let (mut ft, mut fr) = (0.0f64, 0.0f64);
-        for (ei, e) in model.elements.iter().enumerate() {
-            let sec = model.section(ei);
+        for e in &model.elements {
             for gp in 0..e.weight.len() {
                 let p = &state.points[e.first_point + gp];
+                let pref = &model.points[e.first_point + gp];
+                let sec = &model.sections[pref.section];
                 let mut v_n = Vec3::zeros();
                 let mut a_n = Vec3::zeros();
                 let mut om = Vec3::zeros();
@@ -180,20 +211,31 @@ impl Assembly {
                 let (cn, cm) = sec.stiffness_scale();
                 ft = ft.max(cn * p.gamma.norm());
                 fr = fr.max(cm * p.kappa.norm() + cn * p.gamma.norm() * e.length);
+                let pi = e.first_point + gp;
+                let [nd, md, nf, mf] = if self.line_active { self.line[pi] } else { [Vec3::zeros(); 4] };
+                let mut n_ext = g * sec.rho_a();
+                if self.line_active {
+                    n_ext += nd;
+                }
                 self.pdata.push(PointData {
                     rot_n: rot(&p.q),
                     dr_n: p.dr,
                     gamma_n: p.gamma,
                     kappa_n: p.kappa,
-                    gamma0: model.points[e.first_point + gp].gamma0,
-                    kappa0: model.points[e.first_point + gp].kappa0,
-                    section: e.section,
+                    gamma0: pref.gamma0,
+                    kappa0: pref.kappa0,
+                    section: pref.section,
                     v_n,
                     a_n,
                     omega_n: om,
                     alpha_n: al,
-                    n_ext: g * sec.rho_a(),
-                    eta,
+                    n_ext,
+                    gravity: g,
+                    m_ext: md,
+                    nf_ext: nf,
+                    mf_ext: mf,
+                    line_loaded: md != Vec3::zeros() || nf != Vec3::zeros() || mf != Vec3::zeros(),
+                    eta: sec.eta,
                 });
             }
         }
@@ -258,20 +300,20 @@ impl Assembly {
         Self::element_loop(model, (&mut self.re, &mut self.ke), &mut self.res, matrix, |_, e, re, ke| {
             let np = e.nodes.len();
             let ne = 6 * np;
-            let sec = &model.sections[e.section];
             // element-frame nodal unknowns
             let ul = element_unknowns(e, u);
+            let mut jac_buf = [[0.0f64; 12]; 12];
             for gp in 0..e.weight.len() {
                 let sh = &e.shape[gp];
                 let dsh = &e.shape_dx[gp];
                 let u = local_inputs(e, gp, &ul);
                 let d = &pdata[e.first_point + gp];
+                let sec = &model.sections[d.section];
                 let wt = e.weight[gp];
-                let (f, jac) = if tangent {
-                    let (f, jac) = point_residual_and_tangent(d, sec, kind, hh, &u);
-                    (f, Some(jac))
+                let f = if tangent {
+                    point_residual_and_tangent_into(d, sec, kind, hh, &u, &mut jac_buf)
                 } else {
-                    (point_residual::<f64>(d, sec, kind, hh, &u), None)
+                    point_residual::<f64>(d, sec, kind, hh, &u)
                 };
                 for a in 0..np {
                     let (na, da) = (sh[a] * wt, dsh[a] * wt);
@@ -285,7 +327,8 @@ impl Assembly {
                     mag[nd] += (f[0] * na).norm() + (f[1] * da).norm();
                     mag[nd + 3] += (f[2] * na).norm() + (f[3] * da).norm();
                 }
-                if let Some(jac) = &jac {
+                if tangent {
+                    let jac = &jac_buf;
                     // K_ab = G_a^T D G_b with G = [[N,0],[N',0],[0,N],[0,N']] (3x3 blocks),
                     // through E_a = G_a^T D (6 x 12), then K_ab = E_a G_b. The kernel Jacobian
                     // has zero blocks (point_residual_and_tangent): f0 depends on v̄ only, as
@@ -321,6 +364,11 @@ impl Assembly {
                                 }
                             }
                         }
+                    }
+                    if !plain(d, sec) {
+                        // an offset centre of mass couples f0 to Ω̄ and f2 to v̄ (7.20a), a
+                        // follower line force f0 to Ω̄ (7.21a)
+                        inertial_blocks(e, gp, jac, ke);
                     }
                 }
             }
@@ -457,21 +505,32 @@ impl Assembly {
         loads: &Loads,
         values: &[Wrench],
     ) -> Result<(), LinearSolveError> {
-        self.prepare_points(model, state);
+        let v = loads.line_at(state.time);
+        self.set_line_loads(&loads.line, &v, &v, (0.0, 1.0));
+        self.prepare_points(model, state, 1.0);
         self.res.iter_mut().for_each(|x| *x = 0.0);
         self.solver.zero_values();
         self.factored_for = None;
         let mut any_mass = false;
         let pdata = &self.pdata;
         let matrix = Some((&mut self.solver, &self.map[..]));
-        Self::element_loop(model, (&mut self.re, &mut self.ke), &mut self.res, matrix, |ei, e, re, ke| {
+        Self::element_loop(model, (&mut self.re, &mut self.ke), &mut self.res, matrix, |_, e, re, ke| {
             let np = e.nodes.len();
             let ne = 6 * np;
-            let sec = model.section(ei);
-            let j = sec.inertia_matrix();
             for gp in 0..e.weight.len() {
                 let pi = e.first_point + gp;
                 let d = &pdata[pi];
+                let sec = &model.sections[d.section];
+                let j = sec.inertia_matrix();
+                // mass matrix (3.9), with an offset centre of mass (3.9a):
+                // [[m I, -m R [c]x], [m [c]x R^T, J]]
+                let coupling = sec.offset().map(|c| {
+                    let rc = d.rot_n * crate::math::skew(&c) * sec.rho_a();
+                    (-rc, rc.transpose() * -1.0)
+                });
+                if sec.rho_a() > 0.0 {
+                    any_mass = true;
+                }
                 let f = point_internal(d, sec, &d.rot_n, &d.omega_n);
                 let wt = e.weight[gp];
                 for a in 0..np {
@@ -486,13 +545,14 @@ impl Assembly {
                             ke[(6 * a + i) * ne + 6 * b + i] += nab * sec.rho_a();
                             for k in 0..3 {
                                 ke[(6 * a + 3 + i) * ne + 6 * b + 3 + k] += nab * j[(i, k)];
+                                if let Some((tr, rt)) = &coupling {
+                                    ke[(6 * a + i) * ne + 6 * b + 3 + k] += nab * tr[(i, k)];
+                                    ke[(6 * a + 3 + i) * ne + 6 * b + k] += nab * rt[(i, k)];
+                                }
                             }
                         }
                     }
                 }
-            }
-            if sec.rho_a() > 0.0 {
-                any_mass = true;
             }
         });
         for (li, l) in loads.point.iter().enumerate() {
@@ -562,6 +622,26 @@ impl Assembly {
             }
         }
         jac
+    }
+}
+
+/// The kernel blocks `d f0 / d Ω̄` and `d f2 / d v̄` of integration point `gp` (an offset centre of
+/// mass) added to the element matrix: `K_ab += w I_a I_b [[0, D_0Ω], [D_2v, 0]]`.
+#[inline(never)]
+fn inertial_blocks(e: &Element, gp: usize, jac: &[[f64; 12]; 12], ke: &mut [f64]) {
+    let np = e.nodes.len();
+    let ne = 6 * np;
+    let (sh, wt) = (&e.shape[gp], e.weight[gp]);
+    for a in 0..np {
+        for b in 0..np {
+            let nab = sh[a] * wt * sh[b];
+            for i in 0..3 {
+                for c in 0..3 {
+                    ke[(6 * a + i) * ne + 6 * b + 3 + c] += nab * jac[i][6 + c];
+                    ke[(6 * a + 3 + i) * ne + 6 * b + c] += nab * jac[6 + i][c];
+                }
+            }
+        }
     }
 }
 
