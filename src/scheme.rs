@@ -48,9 +48,13 @@ impl Scheme {
         matches!(self, Scheme::BetaGamma { .. })
     }
 
-    /// Newton's start at a node: free nodes their current velocity and angular velocity
-    /// (material), driven ones the exact unknowns of their drive over `[t, t + h]`, clamped
-    /// ones (and everything in the static solve) zero (docs/theory.md (6.1)).
+    /// Newton's start at a node: driven nodes the exact unknowns of their drive over
+    /// `[t, t + h]`, clamped ones (and everything in the static solve) zero (docs/theory.md
+    /// (6.1)). A free node starts from the mean velocity and angular velocity (material) of the
+    /// last step, `v - (h_last / 2) a`, in scheme B when `last_step` is `Some(h_last)` (its
+    /// acceleration is that step's mean, (4.1), so this is the step's unknowns again: the
+    /// step means are smooth in time where the end velocities of the recursion alternate,
+    /// docs/theory.md (6.1a)); otherwise from its current velocity and angular velocity.
     #[inline]
     pub fn predictor(
         self,
@@ -59,6 +63,7 @@ impl Scheme {
         drive: impl FnOnce() -> Drive,
         t: f64,
         h: f64,
+        last_step: Option<f64>,
     ) -> (Vec3, Vec3) {
         let beta = match self {
             Scheme::BetaGamma { beta, .. } => beta,
@@ -77,6 +82,10 @@ impl Scheme {
                 (vb, rt * wb)
             }
             (None, Scheme::Static) => (Vec3::zeros(), Vec3::zeros()),
+            (None, Scheme::Midpoint) => match last_step {
+                Some(hl) => (node.v - node.a * (0.5 * hl), node.omega - node.alpha * (0.5 * hl)),
+                None => (node.v, node.omega),
+            },
             (None, _) => (node.v, node.omega),
         }
     }

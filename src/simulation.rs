@@ -70,6 +70,8 @@ pub struct Simulation {
     stepped: bool,
     /// Length of the last internal dynamic step (0 before the first).
     last_step: f64,
+    /// Scratch: the point loads at the start and the end of the running step.
+    step_loads: (Vec<Wrench>, Vec<Wrench>),
     last_iterations: usize,
     /// Internal step attempts the running `advance` may still make (its work cap).
     attempts_left: usize,
@@ -145,6 +147,7 @@ impl Simulation {
             initialized: false,
             stepped: false,
             last_step: 0.0,
+            step_loads: (Vec::new(), Vec::new()),
             last_iterations: 0,
             attempts_left: usize::MAX,
             impulses,
@@ -334,6 +337,13 @@ impl Simulation {
         self.last_iterations = stats.iterations;
         self.mean_reactions();
         Ok(stats)
+    }
+
+    /// The length of the last step when the node accelerations of the state are the means
+    /// over it (scheme B after a dynamic step; part of the snapshot, so a restored state
+    /// predicts alike): the predictor's step history ([`Scheme::predictor`]).
+    fn mean_history(&self) -> Option<f64> {
+        (self.stepped && self.settings.scheme == Scheme::Midpoint).then_some(self.last_step)
     }
 
     /// The iteration cap and the deadline of the call that starts now.
@@ -530,30 +540,43 @@ impl Simulation {
     /// leaves it unchanged on failure.
     fn step_once(&mut self, kind: Scheme, h: f64, loads: &LoadValues, stats: &mut StepStats) -> Result<(), StepError> {
         let t = self.state.time;
-        let (l_start, l_end, gravity) = match loads {
+        // the point loads at the step's ends, into buffers kept across steps (a step allocates
+        // nothing; tests/no_alloc.rs)
+        let history = self.mean_history();
+        let (l_start, l_end) = &mut self.step_loads;
+        let gravity = match loads {
             LoadValues::Timed => {
                 if !self.loads.line.is_empty() {
                     let (v0, v1) = (self.loads.line_at(t), self.loads.line_at(t + h));
                     self.asm.set_line_loads(&self.loads.line, &v0, &v1, kind.distributed_weights());
                 }
-                (self.loads_at(t), self.loads_at(t + h), 1.0)
+                l_start.clear();
+                l_start.extend(self.loads.point.iter().map(|l| l.at(t)));
+                l_end.clear();
+                l_end.extend(self.loads.point.iter().map(|l| l.at(t + h)));
+                1.0
             }
             LoadValues::Fixed { point, line, gravity } => {
                 if !self.loads.line.is_empty() {
                     self.asm.set_line_loads(&self.loads.line, line, line, (0.0, 1.0));
                 }
-                (point.to_vec(), point.to_vec(), *gravity)
+                l_start.clear();
+                l_start.extend_from_slice(point);
+                l_end.clear();
+                l_end.extend_from_slice(point);
+                *gravity
             }
         };
+        let (l_start, l_end) = (&*l_start, &*l_end);
         self.asm.prepare_points(&self.model, &self.state, gravity);
-        write_predictor(&self.model, &self.state, &self.loads, kind, h, &mut self.asm.u);
+        write_predictor(&self.model, &self.state, &self.loads, kind, h, history, &mut self.asm.u);
         let step = StepInputs {
             scheme: kind,
             h,
             nodes: &self.state.nodes,
             loads: &self.loads.point,
-            l0: &l_start,
-            l1: &l_end,
+            l0: l_start,
+            l1: l_end,
             tolerance: self.settings.tolerance,
         };
         let mut controls = self.settings.newton();
@@ -759,7 +782,7 @@ impl Simulation {
     /// `step_jacobian` takes them).
     pub fn step_predictor(&self, h: f64) -> Vec<f64> {
         let mut u = vec![0.0; 6 * self.state.nodes.len()];
-        write_predictor(&self.model, &self.state, &self.loads, self.settings.scheme, h, &mut u);
+        write_predictor(&self.model, &self.state, &self.loads, self.settings.scheme, h, self.mean_history(), &mut u);
         u
     }
 
@@ -828,10 +851,19 @@ fn unusable(state: &BeamState) -> Option<&'static str> {
 }
 
 /// Newton's start for a step of scheme `kind` and length h from `state` into `u` (6 per node).
-fn write_predictor(model: &BeamModel, state: &BeamState, loads: &Loads, kind: Scheme, h: f64, u: &mut [f64]) {
+/// `last_step`: see [`Scheme::predictor`].
+fn write_predictor(
+    model: &BeamModel,
+    state: &BeamState,
+    loads: &Loads,
+    kind: Scheme,
+    h: f64,
+    last_step: Option<f64>,
+    u: &mut [f64],
+) {
     let t = state.time;
     for (i, node) in state.nodes.iter().enumerate() {
-        let (vb, ob) = kind.predictor(model.support[i], node, || loads.drive(i), t, h);
+        let (vb, ob) = kind.predictor(model.support[i], node, || loads.drive(i), t, h, last_step);
         u[6 * i..6 * i + 3].copy_from_slice(vb.as_slice());
         u[6 * i + 3..6 * i + 6].copy_from_slice(ob.as_slice());
     }
