@@ -1,17 +1,28 @@
-//! A plain run of S3 steps for instruction counting (`valgrind --tool=callgrind`), where wall
+//! A plain run of steps for instruction counting (`valgrind --tool=callgrind`), where wall
 //! timings on the shared machine are too noisy to decide on a change.
 //!
 //!     cargo bench --bench steps --no-run
-//!     valgrind --tool=callgrind target/release/deps/steps-<hash> <elements> <order> <scheme> <steps> <h>
+//!     valgrind --tool=callgrind target/release/deps/steps-<hash> <elements> <order> <scheme> <steps> <h> [reuse] [s1|s2|s3]
 //!
-//! `scheme` is `mid` (midpoint, default settings) or `bg` (beta = gamma = 1/2). Instructions per
-//! step = (Ir of `steps` = N) - (Ir of `steps` = 0), divided by N. Prints the iteration count.
+//! `scheme` is `mid` (midpoint, default settings) or `bg` (beta = gamma = 1/2); `reuse` keeps
+//! the factorised tangent (`SolverSettings::reuse_tangent`; any other word: off). The scene is
+//! S3 (tip force step, the default), S1 (right-angle cantilever, `elements` per leg, elbow force
+//! ramp of `scenes::s1_force`) or S2 (flying spaghetti, the load history `scenes::s2_p`).
+//! Instructions per step = (Ir of `steps` = N) - (Ir of `steps` = 0), divided by N. Prints the
+//! Newton iterations.
 
 use quatbeam::math::Vec3;
-use quatbeam::model::BeamModel;
+use quatbeam::model::{BeamModel, NodeRef};
 use quatbeam::scenes;
 use quatbeam::shape::NodePlacement;
 use quatbeam::simulation::{Scheme, Simulation, SolverSettings};
+
+/// The loads of a scene over the step [t, t + h], set before the step.
+enum Load {
+    S1(usize),
+    S2(usize),
+    S3,
+}
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).filter(|a| !a.starts_with("--")).collect();
@@ -24,19 +35,49 @@ fn main() {
     };
     let steps: usize = arg(3, "200").parse().expect("steps");
     let h: f64 = arg(4, "1e-3").parse().expect("h");
-    let model = BeamModel::build(&scenes::s3(elements, order, NodePlacement::Equispaced)).expect("S3 model");
+    let reuse_tangent = arg(5, "") == "reuse";
+    let scene = arg(6, "s3");
+    let spec = match scene.as_str() {
+        "s1" => scenes::s1(elements, order, NodePlacement::Equispaced),
+        "s2" => scenes::s2(elements, order, NodePlacement::Equispaced, false),
+        _ => scenes::s3(elements, order, NodePlacement::Equispaced),
+    };
+    let model = BeamModel::build(&spec).expect("model");
     let tip = model.last_node();
-    let settings = SolverSettings { scheme, ..SolverSettings::default() };
+    let elbow = model.node(NodeRef::SegmentEnd(0));
+    let settings = SolverSettings { scheme, reuse_tangent, ..SolverSettings::default() };
     let mut sim = Simulation::new(model, settings).expect("simulation");
-    let id = sim.add_point_load(tip, false);
-    sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
+    let load = match scene.as_str() {
+        "s1" => Load::S1(sim.add_point_load(elbow.expect("S1 elbow"), false)),
+        "s2" => Load::S2(sim.add_point_load(0, false)),
+        _ => {
+            let id = sim.add_point_load(tip, false);
+            sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
+            Load::S3
+        }
+    };
     sim.initialize().expect("initial acceleration");
     let (mut its, mut n) = (0, 0);
-    for _ in 0..steps {
-        let s = sim.advance(h, h).expect("S3 step");
+    for k in 0..steps {
+        let t = k as f64 * h;
+        match load {
+            Load::S1(id) => {
+                let (f0, f1) = (scenes::s1_force(t).0, scenes::s1_force(t + h).0);
+                sim.set_load(id, Vec3::new(0.0, 0.0, f0), Vec3::zeros());
+                sim.set_load_rate(id, Vec3::new(0.0, 0.0, (f1 - f0) / h), Vec3::zeros());
+            }
+            Load::S2(id) => {
+                let (p0, p1) = (scenes::s2_p(t).0, scenes::s2_p(t + h).0);
+                let r = (p1 - p0) / h;
+                sim.set_load(id, Vec3::new(p0 / 10.0, 0.0, 0.0), Vec3::new(0.0, p0, p0 / 2.0));
+                sim.set_load_rate(id, Vec3::new(r / 10.0, 0.0, 0.0), Vec3::new(0.0, r, r / 2.0));
+            }
+            Load::S3 => {}
+        }
+        let s = sim.advance(h, h).expect("step");
         its += s.iterations;
         n += s.steps;
     }
     let tipz = sim.node_position(tip);
-    println!("{elements} el. P{order} {scheme:?} h = {h}: {n} steps, {its} iterations, tip = {tipz:?}");
+    println!("{scene} {elements} el. P{order} {scheme:?} h = {h}: {n} steps, {its} iterations, tip = {tipz:?}");
 }

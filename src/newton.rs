@@ -120,7 +120,11 @@ pub fn solve(
     let floor_tol = tol.sqrt();
     // the unfloored error of the last iterate (whether Newton still reduces it)
     let mut unfloored_prev = f64::INFINITY;
-    let converged = |err: f64, unfloored: f64, err_prev: f64, inc_err: f64, unfloored_prev: f64, iterations: usize| {
+    // whether the last increment was solved with the tangent of the iterate it started from
+    // (exact Newton); a reused tangent converges linearly, so its slow contraction is no sign
+    // of round-off
+    let mut exact_increment = false;
+    let converged = |err: f64, unfloored: f64, err_prev: f64, inc_err: f64, unfloored_prev: f64, iterations: usize, exact: bool| {
         // Converged: residual within tolerance (and the increment, if asked), or Newton has
         // stalled at round-off: the residual no longer halves while the increment is below
         // 1e-12 of the unknowns (stiff sections, EA ~ 1e7, leave residuals of eps EA |Gamma|
@@ -128,7 +132,7 @@ pub fn solve(
         let stalled = inc_err <= ROUNDOFF_INCREMENT && err > 0.5 * err_prev;
         // (or, after two iterations, the unfloored error no longer halves: a residual made of
         // round-off alone, e.g. an unloaded curved beam)
-        let at_roundoff = iterations >= 2 && unfloored > 0.5 * unfloored_prev;
+        let at_roundoff = iterations >= 2 && exact && unfloored > 0.5 * unfloored_prev;
         let residual_ok = err <= tol && (unfloored <= tol || inc_err <= floor_tol || at_roundoff);
         err == 0.0 || (residual_ok && (inc_tol.is_infinite() || inc_err <= inc_tol)) || stalled
     };
@@ -145,7 +149,7 @@ pub fn solve(
         };
         if check_first {
             let err = asm.assemble(model, step, false);
-            if err.is_finite() && converged(err, asm.unfloored_error, err_prev, inc_err, unfloored_prev, iterations) {
+            if err.is_finite() && converged(err, asm.unfloored_error, err_prev, inc_err, unfloored_prev, iterations, exact_increment) {
                 break;
             }
         }
@@ -164,7 +168,7 @@ pub fn solve(
             }
             return Err(NewtonError::NonFinite { iterations });
         }
-        if converged(err, asm.unfloored_error, err_prev, inc_err, unfloored_prev, iterations) {
+        if converged(err, asm.unfloored_error, err_prev, inc_err, unfloored_prev, iterations, exact_increment) {
             break;
         }
         if iterations >= settings.max_iterations {
@@ -187,6 +191,7 @@ pub fn solve(
         err_prev2 = err_prev;
         err_prev = err;
         unfloored_prev = asm.unfloored_error;
+        exact_increment = need_tangent;
         if need_tangent {
             asm.solver.factor().map_err(NewtonError::LinearSolve)?;
             asm.factored_for = Some(step_key);
