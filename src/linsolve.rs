@@ -796,7 +796,9 @@ impl BlockBandedLu {
         let (nb, bl, bu, w) = (self.nb, self.bl, self.bu, self.w);
         let nz = &self.nz[..];
         let blocks = &mut self.blocks[..];
-        for b in blocks.iter_mut() {
+        // only the structurally nonzero blocks: the others were zeroed when allocated and are
+        // never written
+        for (b, _) in blocks.iter_mut().zip(nz).filter(|(_, &z)| z) {
             *b = [0.0; NB * NB];
         }
         {
