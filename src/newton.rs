@@ -124,18 +124,19 @@ pub fn solve(
     // (exact Newton); a reused tangent converges linearly, so its slow contraction is no sign
     // of round-off
     let mut exact_increment = false;
-    let converged = |err: f64, unfloored: f64, err_prev: f64, inc_err: f64, unfloored_prev: f64, iterations: usize, exact: bool| {
-        // Converged: residual within tolerance (and the increment, if asked), or Newton has
-        // stalled at round-off: the residual no longer halves while the increment is below
-        // 1e-12 of the unknowns (stiff sections, EA ~ 1e7, leave residuals of eps EA |Gamma|
-        // that a tighter tolerance cannot see through).
-        let stalled = inc_err <= ROUNDOFF_INCREMENT && err > 0.5 * err_prev;
-        // (or, after two iterations, the unfloored error no longer halves: a residual made of
-        // round-off alone, e.g. an unloaded curved beam)
-        let at_roundoff = iterations >= 2 && exact && unfloored > 0.5 * unfloored_prev;
-        let residual_ok = err <= tol && (unfloored <= tol || inc_err <= floor_tol || at_roundoff);
-        err == 0.0 || (residual_ok && (inc_tol.is_infinite() || inc_err <= inc_tol)) || stalled
-    };
+    let converged =
+        |err: f64, unfloored: f64, err_prev: f64, inc_err: f64, unfloored_prev: f64, iterations: usize, exact: bool| {
+            // Converged: residual within tolerance (and the increment, if asked), or Newton has
+            // stalled at round-off: the residual no longer halves while the increment is below
+            // 1e-12 of the unknowns (stiff sections, EA ~ 1e7, leave residuals of eps EA |Gamma|
+            // that a tighter tolerance cannot see through).
+            let stalled = inc_err <= ROUNDOFF_INCREMENT && err > 0.5 * err_prev;
+            // (or, after two iterations, the unfloored error no longer halves: a residual made of
+            // round-off alone, e.g. an unloaded curved beam)
+            let at_roundoff = iterations >= 2 && exact && unfloored > 0.5 * unfloored_prev;
+            let residual_ok = err <= tol && (unfloored <= tol || inc_err <= floor_tol || at_roundoff);
+            err == 0.0 || (residual_ok && (inc_tol.is_infinite() || inc_err <= inc_tol)) || stalled
+        };
     loop {
         // An exact-Newton iterate that the quadratic model e_k = C e_{k-1}^2 (C from the last
         // two residuals) expects to be converged is first checked by a residual-only
@@ -149,7 +150,9 @@ pub fn solve(
         };
         if check_first {
             let err = asm.assemble(model, step, false);
-            if err.is_finite() && converged(err, asm.unfloored_error, err_prev, inc_err, unfloored_prev, iterations, exact_increment) {
+            if err.is_finite()
+                && converged(err, asm.unfloored_error, err_prev, inc_err, unfloored_prev, iterations, exact_increment)
+            {
                 break;
             }
         }
