@@ -14,10 +14,15 @@
 //!   the FMU's `resources/scene.xml` by the scene compiler), the variable look-up and the
 //!   binding of every variable to a parameter, load, drive or probe; [`phase`]: the phases
 //!   of an instance.
+//! - [`pack`]: a scene text → checked start values, model description and the FMU's files,
+//!   zipped with the binary (the one packer of `cargo xtask fmu` and the Python toolkit);
+//!   [`pack_abi`] its C exports for the Python packer.
 
 pub mod binding;
 pub mod fmi2;
 pub mod instance;
+pub mod pack;
+pub mod pack_abi;
 pub mod phase;
 pub mod serialize;
 

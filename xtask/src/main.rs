@@ -1,9 +1,12 @@
 //! Developer commands (`cargo xtask <command>`, alias in `.cargo/config.toml`).
 //!
-//! - `fmu [SCENE | PATH.xml | --all]`  build the release cdylib and pack scene FMUs:
+//! - `fmu [SCENE | PATH.xml | --all] [--out PATH]`  build the release cdylib and pack scene FMUs
+//!   (the library's packer, `quatbeam::fmi::pack`: start values checked as the FMU checks them):
 //!   no argument → `target/fmu/quatbeam.fmu` (the default scene, `cantilever`);
 //!   `SCENE` (a name in `scenes/`) or a scene file → `target/fmu/<scene>.fmu`;
-//!   `--all` → every scene of `scenes/` plus `quatbeam.fmu` (and removes scene FMUs whose scene is gone)
+//!   `--all` → every scene of `scenes/` plus `quatbeam.fmu`, and removes the FMUs an earlier
+//!   `--all` wrote (listed in `<dir>/.xtask-all`) whose scene is gone — never another file;
+//!   `--out PATH`: the FMU file (one scene) or the folder (`--all`, or a PATH without `.fmu`)
 //! - `interfaces [--check]`  regenerate (or only check) `modelDescription/<scene>.xml`
 //! - `guid`            print every scene's GUID
 //! - `demo`            venv + fmu + examples/default_scene.py (summary + out/default_scene.png)
@@ -16,9 +19,8 @@
 mod md;
 
 use quatbeam::fmi::fmi2::model_description::model_description;
-use quatbeam::fmi::MODEL_IDENTIFIER;
+use quatbeam::fmi::pack::{describe, write_fmu, Described, FmiVersion, PackError};
 use quatbeam_scene::interface::Interface;
-use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
@@ -32,11 +34,6 @@ enum Error {
     Io {
         what: &'static str,
         path: PathBuf,
-        error: std::io::Error,
-    },
-    Move {
-        from: PathBuf,
-        to: PathBuf,
         error: std::io::Error,
     },
     /// A command that cannot be started, or that failed.
@@ -57,6 +54,12 @@ enum Error {
         path: PathBuf,
         error: quatbeam_scene::SceneError,
     },
+    /// A scene file the packer refuses (a start value the FMU would refuse), or an FMU that
+    /// cannot be written.
+    Pack {
+        path: PathBuf,
+        error: PackError,
+    },
     /// The written modelDescription fails the independent reader.
     Inconsistent {
         path: PathBuf,
@@ -65,31 +68,26 @@ enum Error {
     Stale(Vec<String>),
     Platform,
     NoPython,
-    Zip {
-        name: String,
-        error: zip::result::ZipError,
-    },
 }
 
 impl std::fmt::Display for Error {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Error::Usage => f.write_str(
-                "usage: cargo xtask <fmu [SCENE | PATH.xml | --all] | interfaces [--check] | guid | demo | test | stability [--quick] | venv>",
+                "usage: cargo xtask <fmu [SCENE | PATH.xml | --all] [--out PATH] | interfaces [--check] | guid | demo | test | stability [--quick] | venv>",
             ),
             Error::Io { what, path, error } => write!(f, "cannot {what} {}: {error}", path.display()),
-            Error::Move { from, to, error } => write!(f, "cannot move {} to {}: {error}", from.display(), to.display()),
             Error::Start { shown, error } => write!(f, "cannot start {shown}: {error}"),
             Error::Failed { shown, status } => write!(f, "{shown} failed ({status})"),
             Error::NoScene { arg, known } => write!(f, "no scene {arg:?}: not a file, and scenes/ has {}", known.join(", ")),
             Error::Scene { path, error } => write!(f, "{}: {error}", path.display()),
+            Error::Pack { path, error } => write!(f, "{}: {error}", path.display()),
             Error::Inconsistent { path, errors } => {
                 write!(f, "the interface generated from {} is inconsistent:\n  - {}", path.display(), errors.join("\n  - "))
             }
             Error::Stale(files) => write!(f, "stale: {}; run `cargo xtask interfaces`", files.join(", ")),
             Error::Platform => f.write_str("packaging supports linux64 (x86_64 Linux) only for now"),
             Error::NoPython => f.write_str("no python3.11 (or python3) on PATH"),
-            Error::Zip { name, error } => write!(f, "zip {name}: {error}"),
         }
     }
 }
@@ -98,11 +96,6 @@ impl std::fmt::Display for Error {
 fn io(what: &'static str, path: &Path) -> impl FnOnce(std::io::Error) -> Error {
     let path = path.to_path_buf();
     move |error| Error::Io { what, path, error }
-}
-
-fn zip_err(name: impl Into<String>) -> impl FnOnce(zip::result::ZipError) -> Error {
-    let name = name.into();
-    move |error| Error::Zip { name, error }
 }
 
 /// The default scene, packed as `quatbeam.fmu`.
@@ -186,13 +179,11 @@ fn scene_path(arg: &str) -> Result<PathBuf> {
     Err(Error::NoScene { arg: arg.to_owned(), known })
 }
 
-/// A scene compiled: its file text, its interface, the FMI 2.0 modelDescription.xml the
-/// library writes for it, and that text read back by the independent reader.
+/// A scene compiled: its interface and the FMI 2.0 modelDescription.xml the library writes
+/// for it (checked by the independent reader).
 struct Compiled {
-    text: String,
     iface: Interface,
     xml: String,
-    parsed: md::ModelDescription,
 }
 
 /// Compiles a scene with the library's scene compiler and FMI 2 writer (the code the FMU
@@ -201,8 +192,8 @@ fn interface_of(path: &Path) -> Result<Compiled> {
     let text = read(path)?;
     let iface = Interface::from_scene_text(&text).map_err(|error| Error::Scene { path: path.to_path_buf(), error })?;
     let xml = model_description(&iface);
-    let parsed = md::load(&xml, &iface.guid).map_err(|errors| Error::Inconsistent { path: path.to_path_buf(), errors })?;
-    Ok(Compiled { text, iface, xml, parsed })
+    md::load(&xml, &iface.guid).map_err(|errors| Error::Inconsistent { path: path.to_path_buf(), errors })?;
+    Ok(Compiled { iface, xml })
 }
 
 fn committed(name: &str) -> PathBuf {
@@ -249,28 +240,32 @@ fn build_library() -> Result<Vec<u8>> {
     std::fs::read(&lib).map_err(io("read", &lib))
 }
 
-/// Packs one scene FMU into `target/fmu/<file_name>.fmu`.
-fn pack(path: &Path, file_name: &str, binary: &[u8]) -> Result<PathBuf> {
-    let Compiled { text, iface, xml, parsed } = interface_of(path)?;
+/// Packs the scene file `path` into `out` with the library's packer (which checks the start
+/// values as the FMU does), after checking the written model description with the
+/// independent reader.
+fn pack(path: &Path, out: &Path, binary: &[u8]) -> Result<PathBuf> {
+    let text = read(path)?;
+    let described: Described =
+        describe(&text, FmiVersion::Fmi2).map_err(|error| Error::Pack { path: path.to_path_buf(), error })?;
+    let iface = &described.iface;
+    let inconsistent = |errors| Error::Inconsistent { path: path.to_path_buf(), errors };
+    let parsed = md::load(&described.model_description, &iface.guid).map_err(inconsistent)?;
+    // the documentation the library wrote from the interface is the table the independent
+    // reader finds in the model description
+    let documentation = md::html_documentation(&parsed);
+    if !described.files.iter().any(|(name, bytes)| name == "documentation/index.html" && *bytes == documentation.as_bytes()) {
+        return Err(inconsistent(vec!["documentation/index.html differs from the model description's variables".into()]));
+    }
     let name = &iface.scene.name;
     let in_repo = path.parent().is_some_and(|d| d.ends_with("scenes"));
-    if in_repo && std::fs::read_to_string(committed(name)).ok().as_deref() != Some(xml.as_str()) {
+    if in_repo && std::fs::read_to_string(committed(name)).ok().as_deref() != Some(described.model_description.as_str()) {
         eprintln!("xtask: warning: {} is stale; run `cargo xtask interfaces`", committed(name).display());
     }
-    let id = MODEL_IDENTIFIER;
-    let out_dir = target_dir().join("fmu");
-    std::fs::create_dir_all(&out_dir).map_err(io("create", &out_dir))?;
-    let out = out_dir.join(format!("{file_name}.fmu"));
-    let tmp = out_dir.join(format!("{file_name}.fmu.partial"));
-    let entries: Vec<(String, Vec<u8>)> = vec![
-        ("modelDescription.xml".into(), xml.into_bytes()),
-        (format!("binaries/linux64/{id}.so"), binary.to_vec()),
-        ("resources/scene.xml".into(), text.into_bytes()),
-        ("documentation/index.html".into(), md::html_documentation(&parsed).into_bytes()),
-    ];
-    write_zip(&tmp, &entries)?;
-    std::fs::rename(&tmp, &out).map_err(|error| Error::Move { from: tmp.clone(), to: out.clone(), error })?;
-    Ok(out)
+    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(io("create", dir))?;
+    }
+    write_fmu(&described, binary, out).map_err(|error| Error::Pack { path: path.to_path_buf(), error })?;
+    Ok(out.to_path_buf())
 }
 
 /// `fmu` with its arguments; prints what it wrote.
@@ -281,10 +276,47 @@ fn fmu_command(args: &[&str]) -> Result<()> {
     Ok(())
 }
 
+/// The arguments of `fmu`: what to pack and `--out`.
+struct FmuArgs<'a> {
+    what: Option<&'a str>,
+    out: Option<PathBuf>,
+}
+
+fn fmu_args<'a>(args: &[&'a str]) -> Result<FmuArgs<'a>> {
+    let mut parsed = FmuArgs { what: None, out: None };
+    let mut it = args.iter();
+    while let Some(&a) = it.next() {
+        if a == "--out" || a == "-o" {
+            parsed.out = Some(PathBuf::from(it.next().ok_or(Error::Usage)?));
+        } else if let Some(p) = a.strip_prefix("--out=") {
+            parsed.out = Some(PathBuf::from(p));
+        } else if parsed.what.is_none() {
+            parsed.what = Some(a);
+        } else {
+            return Err(Error::Usage);
+        }
+    }
+    Ok(parsed)
+}
+
+/// File that lists the FMUs `fmu --all` wrote into a folder (one file name per line): the
+/// only files a later `--all` may remove.
+const ALL_MANIFEST: &str = ".xtask-all";
+
 fn fmus(args: &[&str]) -> Result<Vec<PathBuf>> {
+    let FmuArgs { what, out } = fmu_args(args)?;
+    let all = what == Some("--all");
+    // the output folder, and the file for one scene (`--out x.fmu`)
+    let (dir, file) = match &out {
+        Some(p) if !all && p.extension().is_some_and(|x| x == "fmu") => {
+            (p.parent().unwrap_or(Path::new(".")).to_path_buf(), Some(p.clone()))
+        }
+        Some(p) => (p.clone(), None),
+        None => (target_dir().join("fmu"), None),
+    };
     // check every scene first: a broken scene fails before the long build
     let mut jobs: Vec<(PathBuf, String)> = Vec::new();
-    match args.first().copied() {
+    match what {
         None => jobs.push((scene_path(DEFAULT_SCENE)?, "quatbeam".into())),
         Some("--all") => {
             jobs.push((scene_path(DEFAULT_SCENE)?, "quatbeam".into()));
@@ -300,48 +332,42 @@ fn fmus(args: &[&str]) -> Result<Vec<PathBuf>> {
         }
     }
     for (p, _) in &jobs {
-        interface_of(p)?;
+        describe(&read(p)?, FmiVersion::Fmi2).map_err(|error| Error::Pack { path: p.clone(), error })?;
     }
     let binary = build_library()?;
-    let written = jobs.iter().map(|(p, n)| pack(p, n, &binary)).collect::<Result<Vec<_>>>()?;
-    if args.first() == Some(&"--all") {
-        remove_stale_scene_fmus(&written)?;
+    let written = jobs
+        .iter()
+        .map(|(p, n)| {
+            let out = file.clone().unwrap_or_else(|| dir.join(format!("{n}.fmu")));
+            pack(p, &out, &binary)
+        })
+        .collect::<Result<Vec<_>>>()?;
+    if all {
+        remove_stale_scene_fmus(&dir, &written)?;
     }
     Ok(written)
 }
 
-/// Removes scene FMUs of `target/fmu/` that no scene file makes any more (a renamed or
-/// deleted scene): hosts that look through the directory must not find them.
-fn remove_stale_scene_fmus(current: &[PathBuf]) -> Result<()> {
-    let dir = target_dir().join("fmu");
-    let Ok(entries) = std::fs::read_dir(&dir) else { return Ok(()) };
-    for p in entries.filter_map(|e| e.ok().map(|e| e.path())) {
-        if p.extension().is_none_or(|x| x != "fmu") || current.contains(&p) {
+/// Removes the FMUs of `dir` that an earlier `fmu --all` wrote (its manifest) and this one
+/// did not (a renamed or deleted scene: hosts that look through the folder must not find
+/// them), then records what this one wrote. Files `--all` did not write are never touched.
+fn remove_stale_scene_fmus(dir: &Path, current: &[PathBuf]) -> Result<()> {
+    let manifest = dir.join(ALL_MANIFEST);
+    let names: Vec<String> = current.iter().filter_map(|p| p.file_name().map(|n| n.to_string_lossy().into_owned())).collect();
+    let before = std::fs::read_to_string(&manifest).unwrap_or_default();
+    for old in before.lines().filter(|l| !l.is_empty() && !names.iter().any(|n| n == l)) {
+        // only plain file names ending in .fmu, as this function writes them
+        if old.contains('/') || !old.ends_with(".fmu") {
             continue;
         }
-        let ours = std::fs::File::open(&p)
-            .ok()
-            .and_then(|f| zip::ZipArchive::new(f).ok())
-            .is_some_and(|mut z| z.by_name("resources/scene.xml").is_ok() && z.by_name("binaries/linux64/quatbeam.so").is_ok());
-        if ours {
+        let p = dir.join(old);
+        if p.is_file() {
             std::fs::remove_file(&p).map_err(io("remove", &p))?;
-            eprintln!("xtask: removed {} (its scene is gone)", p.display());
+            eprintln!("xtask: removed {} (an earlier `fmu --all` wrote it; its scene is gone)", p.display());
         }
     }
-    Ok(())
-}
-
-fn write_zip(path: &Path, entries: &[(String, Vec<u8>)]) -> Result<()> {
-    let file = std::fs::File::create(path).map_err(io("create", path))?;
-    let mut zip = zip::ZipWriter::new(file);
-    let options =
-        zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);
-    for (name, bytes) in entries {
-        zip.start_file(name.as_str(), options).map_err(zip_err(name))?;
-        zip.write_all(bytes).map_err(|e| Error::Zip { name: name.clone(), error: e.into() })?;
-    }
-    zip.finish().map_err(zip_err(path.display().to_string()))?;
-    Ok(())
+    let text: String = names.iter().map(|n| format!("{n}\n")).collect();
+    std::fs::write(&manifest, text).map_err(io("write", &manifest))
 }
 
 fn venv_python() -> PathBuf {
@@ -422,8 +448,38 @@ mod tests {
         for p in files {
             let c = interface_of(&p).unwrap_or_else(|e| panic!("{e}"));
             assert_eq!(read(&committed(&c.iface.scene.name)).unwrap(), c.xml, "{} is stale", p.display());
-            assert!(md::html_documentation(&c.parsed).contains(&format!("<code>{}</code>", c.iface.guid)));
+            let parsed = md::load(&c.xml, &c.iface.guid).unwrap();
+            let doc = md::html_documentation(&parsed);
+            assert!(doc.contains(&format!("<code>{}</code>", c.iface.guid)));
+            // the FMU's documentation, written by the library from the interface, is the
+            // table the independent reader finds in the model description
+            assert_eq!(quatbeam::fmi::pack::documentation(&c.iface), doc, "{}", p.display());
         }
+    }
+
+    /// `--all` removes what an earlier `--all` wrote and nothing else.
+    #[test]
+    fn all_removes_only_what_it_wrote() {
+        let dir = std::env::temp_dir().join(format!("xtask-all-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        for f in ["kept.fmu", "gone.fmu", "users.fmu"] {
+            std::fs::write(dir.join(f), b"x").unwrap();
+        }
+        std::fs::write(dir.join(ALL_MANIFEST), "kept.fmu\ngone.fmu\n../outside.fmu\n").unwrap();
+        remove_stale_scene_fmus(&dir, &[dir.join("kept.fmu"), dir.join("new.fmu")]).unwrap();
+        assert!(dir.join("kept.fmu").exists() && dir.join("users.fmu").exists());
+        assert!(!dir.join("gone.fmu").exists());
+        assert_eq!(read(&dir.join(ALL_MANIFEST)).unwrap(), "kept.fmu\nnew.fmu\n");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn fmu_arguments() {
+        let a = fmu_args(&["--all", "--out", "x"]).unwrap();
+        assert_eq!((a.what, a.out), (Some("--all"), Some(PathBuf::from("x"))));
+        let a = fmu_args(&["--out=y.fmu", "my.xml"]).unwrap();
+        assert_eq!((a.what, a.out), (Some("my.xml"), Some(PathBuf::from("y.fmu"))));
+        assert!(fmu_args(&["a", "b"]).is_err() && fmu_args(&["--out"]).is_err());
     }
 
     /// The reader catches what it is there to catch.

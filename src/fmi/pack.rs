@@ -1,0 +1,305 @@
+//! Packing a scene into an FMU, once, for every packer: `cargo xtask fmu` calls it as a
+//! library, the Python packer (`quatbeam pack`, `python -m quatbeam_fmu.pack`) through the C
+//! exports of [`super::pack_abi`], so both write the same bytes for the same scene.
+//!
+//! [`describe`] compiles the scene text, checks its start values with the rules and messages
+//! of the running FMU ([`SceneInterface::setup`] and [`Running::build`], exactly what
+//! `fmi2ExitInitializationMode` does before it computes the initial state), and returns the
+//! model description and the other files of the FMU. [`fmu_bytes`] / [`write_fmu`] zip them
+//! with the binary. Scene files reference no other files, so the FMU's `resources/` holds the
+//! scene file only.
+
+use super::binding::{SceneInterface, Value, SCENE_FILE};
+use super::{LOG_CATEGORIES, MODEL_IDENTIFIER};
+use crate::runtime::{BuildError, ParamError, Running};
+use crate::scene::interface::{Causality, Interface, Kind};
+use crate::scene::{ParamValue, SceneError};
+use std::fmt;
+use std::fmt::Write as _;
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+
+/// The FMI version of the model description and the exports the FMU is packed for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FmiVersion {
+    /// FMI 2.0 co-simulation.
+    Fmi2,
+}
+
+impl FmiVersion {
+    /// The version by its major number (2), or None if no front end writes it.
+    pub fn from_major(major: i32) -> Option<FmiVersion> {
+        match major {
+            2 => Some(FmiVersion::Fmi2),
+            _ => None,
+        }
+    }
+}
+
+/// Path of the binary inside the FMU (the FMI 2 platform folder `linux64`).
+pub fn binary_entry() -> String {
+    format!("binaries/linux64/{MODEL_IDENTIFIER}.so")
+}
+
+/// Why a scene cannot be packed.
+#[derive(Debug)]
+pub enum PackError {
+    /// The scene file does not compile.
+    Scene(SceneError),
+    /// A start value breaks its parameter's rule: the FMU would refuse it at initialisation
+    /// with this same message.
+    Values(ParamError),
+    /// The beam model of the start values cannot be built (as the FMU would fail at initialisation).
+    Build(BuildError),
+    /// No front end writes this FMI version.
+    Version(i32),
+    /// A file operation (`what`: read, write, rename) on `path`.
+    Io { what: &'static str, path: PathBuf, error: std::io::Error },
+    /// The zip archive cannot be written.
+    Zip { entry: String, error: zip::result::ZipError },
+}
+
+impl fmt::Display for PackError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            PackError::Scene(e) => write!(f, "{e}"),
+            PackError::Values(e) => {
+                write!(
+                    f,
+                    "{e} (a start value in the scene file: the FMU would refuse it at initialisation; correct the scene file)"
+                )
+            }
+            PackError::Build(e) => write!(f, "{e} (with the scene file's start values: the FMU would fail at initialisation)"),
+            PackError::Version(v) => write!(f, "FMI version {v} cannot be packed: this packer writes FMI 2.0 (version 2)"),
+            PackError::Io { what, path, error } => write!(f, "cannot {what} {}: {error}", path.display()),
+            PackError::Zip { entry, error } => write!(f, "cannot write {entry} into the FMU: {error}"),
+        }
+    }
+}
+
+impl std::error::Error for PackError {}
+
+/// A scene ready to be packed.
+#[derive(Debug)]
+pub struct Described {
+    /// The scene's interface (name, GUID, variables).
+    pub iface: Interface,
+    /// `modelDescription.xml`.
+    pub model_description: String,
+    /// Every other file of the FMU except the binary, by its path inside the FMU:
+    /// `resources/scene.xml` (the text as given), `documentation/index.html`.
+    pub files: Vec<(String, Vec<u8>)>,
+}
+
+/// Compiles `scene_text`, checks its start values as the FMU does at initialisation, and
+/// writes the model description (`version`) and the FMU's other files.
+pub fn describe(scene_text: &str, version: FmiVersion) -> Result<Described, PackError> {
+    let iface = Interface::from_scene_text(scene_text).map_err(PackError::Scene)?;
+    check_start_values(&iface)?;
+    let model_description = match version {
+        FmiVersion::Fmi2 => super::fmi2::model_description::model_description(&iface),
+    };
+    let files = vec![
+        (format!("resources/{SCENE_FILE}"), scene_text.as_bytes().to_vec()),
+        ("documentation/index.html".into(), documentation(&iface).into_bytes()),
+    ];
+    Ok(Described { iface, model_description, files })
+}
+
+/// The checks of `fmi2ExitInitializationMode` on the start values: every parameter by its
+/// rule, the memory budget, then the model and solver built (the initial state, which
+/// depends on the host's inputs, is not computed).
+fn check_start_values(iface: &Interface) -> Result<(), PackError> {
+    let si = SceneInterface::new(iface.clone());
+    let values: Vec<Value> = si.variables().iter().map(Value::start_of).collect();
+    let setup = si.setup(&values).map_err(PackError::Values)?;
+    Running::build(&setup, iface.scene.experiment.start.unwrap_or(0.0)).map_err(PackError::Build)?;
+    Ok(())
+}
+
+/// The FMU's entries in their order: model description, binary, then [`Described::files`].
+fn entries<'a>(d: &'a Described, binary: &'a [u8]) -> Vec<(String, &'a [u8])> {
+    let mut v = vec![("modelDescription.xml".to_owned(), d.model_description.as_bytes()), (binary_entry(), binary)];
+    v.extend(d.files.iter().map(|(name, bytes)| (name.clone(), bytes.as_slice())));
+    v
+}
+
+/// The FMU as bytes: a zip of the model description, `binary` and the other files
+/// (deflated, mode 0644, no timestamps beyond the zip format's fixed default).
+pub fn fmu_bytes(d: &Described, binary: &[u8]) -> Result<Vec<u8>, PackError> {
+    let mut zip = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
+    let options = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .unix_permissions(0o644)
+        .last_modified_time(zip::DateTime::default());
+    for (name, bytes) in entries(d, binary) {
+        let zip_err = |error| PackError::Zip { entry: name.clone(), error };
+        zip.start_file(name.as_str(), options).map_err(zip_err)?;
+        zip.write_all(bytes).map_err(|e| zip_err(e.into()))?;
+    }
+    let cursor = zip.finish().map_err(|error| PackError::Zip { entry: "the archive's directory".into(), error })?;
+    Ok(cursor.into_inner())
+}
+
+/// Writes the FMU to `out` (through `out.partial`, renamed when complete: a host never sees
+/// half an FMU).
+pub fn write_fmu(d: &Described, binary: &[u8], out: &Path) -> Result<(), PackError> {
+    let bytes = fmu_bytes(d, binary)?;
+    let mut partial = out.as_os_str().to_owned();
+    partial.push(".partial");
+    let partial = PathBuf::from(partial);
+    std::fs::write(&partial, bytes).map_err(|error| PackError::Io { what: "write", path: partial.clone(), error })?;
+    std::fs::rename(&partial, out).map_err(|error| PackError::Io { what: "rename", path: partial.clone(), error })
+}
+
+/// Reads the binary at `binary` and writes the FMU of `d` to `out`.
+pub fn pack_file(d: &Described, binary: &Path, out: &Path) -> Result<(), PackError> {
+    let bytes = std::fs::read(binary).map_err(|error| PackError::Io { what: "read", path: binary.to_path_buf(), error })?;
+    write_fmu(d, &bytes, out)
+}
+
+fn html_escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+/// Start value as the documentation shows it (reals in plain notation).
+fn start_text(v: Option<ParamValue>) -> String {
+    match v {
+        Some(ParamValue::Real(x)) => format!("{x}"),
+        Some(ParamValue::Integer(i)) => i.to_string(),
+        Some(ParamValue::Boolean(b)) => b.to_string(),
+        None => String::new(),
+    }
+}
+
+/// `documentation/index.html`: the scene's variables by causality, its default experiment
+/// and the log categories (the same table as the model description).
+pub fn documentation(iface: &Interface) -> String {
+    let scene = &iface.scene;
+    let mut s = String::new();
+    let _ = write!(
+        s,
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{name}</title>\n\
+         <style>body{{font-family:sans-serif;max-width:72em;margin:2em auto}}table{{border-collapse:collapse}}\
+         td,th{{border:1px solid #bbb;padding:.25em .5em;text-align:left;vertical-align:top}}th{{background:#eee}}</style>\
+         </head><body>\n<h1>{name} {version}</h1>\n<p>{desc}</p>\n\
+         <p>FMI 2.0 co-simulation, model identifier <code>{id}</code>, GUID <code>{guid}</code>.</p>\n",
+        name = html_escape(&format!("quatbeam.{}", scene.name)),
+        version = html_escape(quatbeam_scene::VERSION),
+        desc = html_escape(&scene.description),
+        id = html_escape(MODEL_IDENTIFIER),
+        guid = html_escape(&iface.guid),
+    );
+    let e = &scene.experiment;
+    if e.start.is_some() || e.stop.is_some() || e.step.is_some() {
+        let opt = |x: Option<f64>| x.map(|x| x.to_string()).unwrap_or_else(|| "-".into());
+        let _ = writeln!(
+            s,
+            "<p>Default experiment: start {} s, stop {} s, step {} s.</p>",
+            e.start.unwrap_or(0.0),
+            opt(e.stop),
+            opt(e.step)
+        );
+    }
+    for causality in [Causality::Parameter, Causality::Input, Causality::Output, Causality::Independent] {
+        let vars: Vec<_> = iface.variables.iter().filter(|v| v.causality == causality).collect();
+        if vars.is_empty() {
+            continue;
+        }
+        let _ = writeln!(s, "<h2>{}s</h2>\n<table><tr><th>name</th><th>vr</th><th>type</th><th>variability</th><th>start</th><th>unit</th><th>description</th></tr>", causality.name());
+        for v in vars {
+            let unit = if v.kind == Kind::Real { v.unit.unwrap_or("") } else { "" };
+            let _ = writeln!(
+                s,
+                "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                html_escape(&v.name),
+                v.vr,
+                v.kind.name(),
+                html_escape(v.variability.name()),
+                html_escape(&start_text(v.start)),
+                html_escape(unit),
+                html_escape(&v.description)
+            );
+        }
+        let _ = writeln!(s, "</table>");
+    }
+    let _ = writeln!(s, "<h2>Log categories</h2>\n<ul>");
+    for (name, description) in LOG_CATEGORIES {
+        let _ = writeln!(s, "<li><code>{}</code>: {}</li>", html_escape(name), html_escape(description));
+    }
+    let _ = writeln!(s, "</ul>\n</body></html>");
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi::binding::DEFAULT_SCENE;
+
+    /// `DEFAULT_SCENE` with one attribute value replaced (the first occurrence of `from`).
+    fn edited(from: &str, to: &str) -> String {
+        assert!(DEFAULT_SCENE.contains(from), "{from}");
+        DEFAULT_SCENE.replacen(from, to, 1)
+    }
+
+    /// The message the FMU logs for the same start values (the runtime's own check).
+    fn runtime_message(text: &str) -> String {
+        let iface = Interface::from_scene_text(text).unwrap();
+        let si = SceneInterface::new(iface);
+        let values: Vec<Value> = si.variables().iter().map(Value::start_of).collect();
+        si.setup(&values).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn the_default_scene_packs_with_its_committed_interface() {
+        let d = describe(DEFAULT_SCENE, FmiVersion::Fmi2).unwrap();
+        let root = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+        let committed = std::fs::read_to_string(root.join("modelDescription/cantilever.xml")).unwrap();
+        assert_eq!(d.model_description, committed);
+        assert_eq!(d.files[0], ("resources/scene.xml".to_owned(), DEFAULT_SCENE.as_bytes().to_vec()));
+        assert!(String::from_utf8_lossy(&d.files[1].1).contains(&format!("<code>{}</code>", d.iface.guid)));
+    }
+
+    /// Values the FMU refuses at initialisation are refused when packing, with its message.
+    #[test]
+    fn start_values_the_fmu_refuses_are_refused_when_packing() {
+        let cases = [
+            edited("length=\"1\"", "length=\"0\""),
+            edited("EA=\"1.649336e7\"", "EA=\"-1\""),
+            edited("order=\"2\"", "order=\"7\""),
+            edited("tolerance=\"1e-8\"", "tolerance=\"2\""),
+        ];
+        for (text, name) in cases.iter().zip(["length", "EA", "order", "tolerance"]) {
+            let e = describe(text, FmiVersion::Fmi2).unwrap_err();
+            assert!(matches!(e, PackError::Values(_)), "{e}");
+            let message = e.to_string();
+            assert!(message.starts_with(&runtime_message(text)), "{message}");
+            assert!(message.contains(name), "{message}");
+        }
+    }
+
+    #[test]
+    fn a_scene_that_does_not_compile_is_refused() {
+        let e = describe("<scene>", FmiVersion::Fmi2).unwrap_err();
+        assert!(matches!(e, PackError::Scene(_)), "{e}");
+        assert_eq!(FmiVersion::from_major(3), None);
+        assert_eq!(PackError::Version(3).to_string(), "FMI version 3 cannot be packed: this packer writes FMI 2.0 (version 2)");
+    }
+
+    /// The same scene and binary give the same bytes, and the archive holds the entries in order.
+    #[test]
+    fn fmu_bytes_are_reproducible() {
+        let d = describe(DEFAULT_SCENE, FmiVersion::Fmi2).unwrap();
+        let a = fmu_bytes(&d, b"binary").unwrap();
+        assert_eq!(a, fmu_bytes(&describe(DEFAULT_SCENE, FmiVersion::Fmi2).unwrap(), b"binary").unwrap());
+        let mut z = zip::ZipArchive::new(std::io::Cursor::new(a)).unwrap();
+        let names: Vec<String> = (0..z.len()).map(|i| z.by_index(i).unwrap().name().unwrap().into_owned()).collect();
+        assert_eq!(
+            names,
+            ["modelDescription.xml", "binaries/linux64/quatbeam.so", "resources/scene.xml", "documentation/index.html"]
+        );
+        let mut bin = String::new();
+        std::io::Read::read_to_string(&mut z.by_name("binaries/linux64/quatbeam.so").unwrap(), &mut bin).unwrap();
+        assert_eq!(bin, "binary");
+    }
+}
