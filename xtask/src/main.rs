@@ -9,6 +9,9 @@
 //!   `--out PATH`: the FMU file (one scene) or the folder (`--all`, or a PATH without `.fmu`)
 //! - `interfaces [--check]`  regenerate (or only check) `modelDescription/<scene>.xml`
 //! - `guid`            print every scene's GUID
+//! - `wheel [--install]`  the toolkit wheel `target/wheels/quatbeam-<version>-py3-none-<platform>.whl`
+//!   (setuptools, the release binary inside; `wheel.rs`); `--install`: into a fresh user venv
+//!   `target/wheel/venv` (the wheel and its `[study]` dependencies only)
 //! - `demo`            venv + fmu + examples/default_scene.py (summary + out/default_scene.png)
 //! - `test`            venv + all FMUs + `cargo test --release --workspace` + `pytest tests -q`
 //! - `stability`       venv + all FMUs + the full-horizon stability suite → docs/stability.md
@@ -17,6 +20,7 @@
 //! toolchain and Python 3.11 with pip (network: crates.io and PyPI).
 
 mod md;
+mod wheel;
 
 use quatbeam::fmi::fmi2::model_description::model_description;
 use quatbeam::fmi::pack::{describe, write_fmu, Described, FmiVersion, PackError};
@@ -68,13 +72,18 @@ enum Error {
     Stale(Vec<String>),
     Platform,
     NoPython,
+    /// `pip wheel` wrote no wheel with the expected platform tag.
+    NoWheel {
+        dir: PathBuf,
+        tag: String,
+    },
 }
 
 impl std::fmt::Display for Error {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Error::Usage => f.write_str(
-                "usage: cargo xtask <fmu [SCENE | PATH.xml | --all] [--out PATH] | interfaces [--check] | guid | demo | test | stability [--quick] | venv>",
+                "usage: cargo xtask <fmu [SCENE | PATH.xml | --all] [--out PATH] | interfaces [--check] | guid | demo | test | stability [--quick] | venv | wheel [--install]>",
             ),
             Error::Io { what, path, error } => write!(f, "cannot {what} {}: {error}", path.display()),
             Error::Start { shown, error } => write!(f, "cannot start {shown}: {error}"),
@@ -88,6 +97,7 @@ impl std::fmt::Display for Error {
             Error::Stale(files) => write!(f, "stale: {}; run `cargo xtask interfaces`", files.join(", ")),
             Error::Platform => f.write_str("packaging supports linux64 (x86_64 Linux) only for now"),
             Error::NoPython => f.write_str("no python3.11 (or python3) on PATH"),
+            Error::NoWheel { dir, tag } => write!(f, "pip wheel wrote no quatbeam wheel for the platform {tag} into {}", dir.display()),
         }
     }
 }
@@ -108,6 +118,7 @@ fn main() -> ExitCode {
         Some("fmu") => fmu_command(&rest),
         Some("interfaces") => interfaces(rest.contains(&"--check")),
         Some("guid") => guids(),
+        Some("wheel") => wheel_command(rest.contains(&"--install")),
         Some("demo") => demo(),
         Some("test") => test(),
         Some("stability") => stability(&rest),
@@ -370,6 +381,14 @@ fn remove_stale_scene_fmus(dir: &Path, current: &[PathBuf]) -> Result<()> {
     std::fs::write(&manifest, text).map_err(io("write", &manifest))
 }
 
+/// The Python that makes the venvs.
+fn base_python() -> Result<&'static str> {
+    ["python3.11", "python3"]
+        .into_iter()
+        .find(|p| Command::new(p).arg("--version").output().is_ok_and(|o| o.status.success()))
+        .ok_or(Error::NoPython)
+}
+
 fn venv_python() -> PathBuf {
     root().join(".venv").join("bin").join("python")
 }
@@ -380,11 +399,7 @@ fn venv_python() -> PathBuf {
 fn venv() -> Result<PathBuf> {
     let python = venv_python();
     if !python.exists() {
-        let base = ["python3.11", "python3"]
-            .into_iter()
-            .find(|p| Command::new(p).arg("--version").output().is_ok_and(|o| o.status.success()))
-            .ok_or(Error::NoPython)?;
-        run(Command::new(base).args(["-m", "venv", ".venv"]))?;
+        run(Command::new(base_python()?).args(["-m", "venv", ".venv"]))?;
     }
     let req = read(&root().join("requirements.txt"))? + &read(&root().join("pyproject.toml"))?;
     let stamp = root().join(".venv").join("quatbeam-requirements.txt");
@@ -402,6 +417,38 @@ fn venv() -> Result<PathBuf> {
         std::fs::write(&stamp, &req).map_err(io("write", &stamp))?;
     }
     Ok(python)
+}
+
+/// The user venv of `cargo xtask wheel`: the wheel and its dependencies only.
+fn wheel_venv() -> PathBuf {
+    target_dir().join("wheel").join("venv")
+}
+
+/// Builds the wheel (the release binary inside) with the developer venv's setuptools.
+fn build_wheel() -> Result<PathBuf> {
+    let python = venv()?;
+    let binary = build_library()?;
+    wheel::build(&python, &binary)
+}
+
+/// `wheel`: builds the wheel and, with `install`, installs it into a fresh user venv.
+fn wheel_command(install: bool) -> Result<()> {
+    let whl = build_wheel()?;
+    println!("wrote {}", whl.display());
+    if !install {
+        return Ok(());
+    }
+    let user = wheel_venv();
+    if user.exists() {
+        std::fs::remove_dir_all(&user).map_err(io("remove", &user))?;
+    }
+    run(Command::new(base_python()?).arg("-m").arg("venv").arg(&user))?;
+    let requirement = format!("{}[study]", whl.display());
+    run(Command::new(user.join("bin").join("python"))
+        .args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check", "-c", "requirements.txt"])
+        .arg(&requirement))?;
+    println!("installed into {} (try: {}/bin/quatbeam pack scenes/cantilever.xml -o out/)", user.display(), user.display());
+    Ok(())
 }
 
 fn demo() -> Result<()> {
@@ -422,9 +469,10 @@ fn python_env<'a>(cmd: &'a mut Command, fmu: &Path) -> &'a mut Command {
 fn test() -> Result<()> {
     let python = venv()?;
     let fmu = fmus(&["--all"])?.remove(0);
+    let wheel = build_wheel()?;
     run(cargo().args(["test", "--release", "--workspace", "--no-fail-fast"]))?;
     run(cargo().args(["build", "--release", "--example", "library_run", "--example", "scene_run"]))?;
-    run(python_env(Command::new(python).args(["-m", "pytest", "tests", "-q"]), &fmu))
+    run(python_env(Command::new(python).args(["-m", "pytest", "tests", "-q"]), &fmu).env("QUATBEAM_WHEEL", wheel))
 }
 
 fn stability(args: &[&str]) -> Result<()> {

@@ -1,0 +1,108 @@
+"""The toolkit wheel as a user meets it: installed into a fresh venv (the wheel and fmpy, from the
+package registry, pinned by requirements.txt), a user's scene file in a folder outside the
+repository packed with `quatbeam pack` and simulated with fmpy; the FMU is byte for byte the one
+`cargo xtask fmu` writes for the same file; start values the FMU would refuse are refused when
+packing, with the FMU's own message, in one line."""
+
+import os
+import pathlib
+import subprocess
+import sys
+import zipfile
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+# a user's scene: the S3 rod at half length, static, a 1 N tip load as the input's start value
+SCENE = (ROOT / "scenes" / "cantilever.xml").read_text().replace('name="cantilever"', 'name="my-rod"') \
+    .replace('<segment length="1"', '<segment length="0.5"').replace('static="false"', 'static="true"') \
+    .replace('force="0 0 0"', 'force="0 0 -1"')
+EI, GA, L = 103.0835, 5.6204e6, 0.5
+
+
+def _wheel() -> pathlib.Path:
+    if os.environ.get("QUATBEAM_WHEEL"):
+        return pathlib.Path(os.environ["QUATBEAM_WHEEL"]).resolve()
+    out = subprocess.run(["cargo", "xtask", "wheel"], cwd=ROOT, check=True, capture_output=True, text=True).stdout
+    return pathlib.Path(out.split("wrote ")[-1].strip())
+
+
+@pytest.fixture(scope="module")
+def user(tmp_path_factory):
+    """A fresh venv with only the wheel (and its dependencies) and a user folder outside the repository."""
+    base = tmp_path_factory.mktemp("wheel-user")
+    assert ROOT not in base.parents
+    wheel = _wheel()
+    subprocess.run([sys.executable, "-m", "venv", str(base / "venv")], check=True)
+    py = base / "venv" / "bin" / "python"
+    subprocess.run([str(py), "-m", "pip", "install", "--quiet", "--disable-pip-version-check",
+                    "-c", str(ROOT / "requirements.txt"), str(wheel), "fmpy"], check=True)
+    home = base / "user"
+    home.mkdir()
+    (home / "my-rod.xml").write_text(SCENE)
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("QUATBEAM_", "PYTHON", "VIRTUAL_ENV"))}
+    return dict(py=py, bin=base / "venv" / "bin", home=home, env=env, wheel=wheel)
+
+
+def _run(user, *cmd, check=True):
+    return subprocess.run([str(c) for c in cmd], cwd=user["home"], env=user["env"], capture_output=True, text=True,
+                          check=check)
+
+
+def test_the_wheel_carries_the_binary_and_a_platform_tag(user):
+    names = zipfile.ZipFile(user["wheel"]).namelist()
+    assert "quatbeam_fmu/binaries/linux64/quatbeam.so" in names
+    assert user["wheel"].name.startswith("quatbeam-0.1.0-py3-none-manylinux")
+    assert user["wheel"].name.endswith("_x86_64.whl")
+    # the package in the venv is the wheel's, not this checkout
+    where = _run(user, user["py"], "-c", "import quatbeam_fmu; print(quatbeam_fmu.__file__)").stdout
+    assert "site-packages" in where and str(ROOT) not in where
+
+
+def test_a_users_scene_packs_and_runs_in_a_fresh_venv(user):
+    r = _run(user, user["bin"] / "quatbeam", "pack", "my-rod.xml")
+    assert r.stdout.strip().endswith("my-rod.fmu"), r
+    code = ("from fmpy import simulate_fmu\n"
+            "r = simulate_fmu('my-rod.fmu', stop_time=1.0, output_interval=1.0, output=['tip.position.z'])\n"
+            "print(r['tip.position.z'][-1])\n")
+    z = float(_run(user, user["py"], "-c", code).stdout)
+    exact = -(L**3 / (3 * EI) + L / GA)  # Timoshenko, 0.08 % of L: linear
+    assert abs(z / exact - 1) < 1e-3, (z, exact)
+    # python -m quatbeam_fmu.pack with -o
+    r = _run(user, user["py"], "-m", "quatbeam_fmu.pack", "my-rod.xml", "-o", "fmus/rod.fmu")
+    assert (user["home"] / "fmus" / "rod.fmu").read_bytes() == (user["home"] / "my-rod.fmu").read_bytes()
+
+
+def test_the_wheel_packs_the_bytes_of_cargo_xtask_fmu(user, tmp_path):
+    _run(user, user["bin"] / "quatbeam", "pack", "my-rod.xml", "-o", "same.fmu")
+    subprocess.run(["cargo", "xtask", "fmu", str(user["home"] / "my-rod.xml"), "--out", str(tmp_path / "xtask.fmu")],
+                   cwd=ROOT, check=True, capture_output=True)
+    assert (tmp_path / "xtask.fmu").read_bytes() == (user["home"] / "same.fmu").read_bytes()
+
+
+@pytest.mark.parametrize("edit, name", [('<segment length="0.5"', '<segment length="0"'),
+                                        ('EA="1.649336e7"', 'EA="-1"'),
+                                        ('order="2"', 'order="7"'),
+                                        ('tolerance="1e-8"', 'tolerance="2"')])
+def test_values_the_fmu_refuses_are_refused_when_packing_with_its_message(user, edit, name):
+    (user["home"] / "bad.xml").write_text(SCENE.replace(edit, name))
+    r = _run(user, user["bin"] / "quatbeam", "pack", "bad.xml", check=False)
+    assert r.returncode == 1 and r.stdout == "" and not (user["home"] / "bad.fmu").exists()
+    assert len(r.stderr.strip().splitlines()) == 1 and "Traceback" not in r.stderr, r.stderr
+    # the FMU's own message for the same value, set as a start value of the good FMU
+    attr, value = name.split("=")
+    attr = {"<segment length": "length"}.get(attr, attr)
+    value = value.strip('"')
+    code = ("from fmpy import simulate_fmu\nimport sys\n"
+            "msgs = []\n"
+            "def log(*a): msgs.append(a[-1].decode())\n"
+            "try:\n"
+            f"    simulate_fmu('my-rod.fmu', start_values={{'{attr}': {value}}}, logger=log, stop_time=0.1)\n"
+            "except Exception:\n"
+            "    pass\n"
+            "print([m for m in msgs if 'not allowed' in m][0])\n")
+    _run(user, user["bin"] / "quatbeam", "pack", "my-rod.xml")
+    fmu_message = _run(user, user["py"], "-c", code).stdout.strip()
+    said = fmu_message.split(": ", 1)[1] if fmu_message.startswith("fmi2") else fmu_message
+    assert said in r.stderr, (said, r.stderr)
