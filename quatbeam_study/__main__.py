@@ -4,7 +4,7 @@
         [--set NAME=VALUE ...] --output NAME[@REDUCER] ... --stop T --step H [--skip T]
         [--address tcp://HOST:8786 | --workers N | --serial] [--out STEM]
         [--plot-x NAME --plot-y COLUMN [--plot-hue NAME] [--logx] [--logy]] [--no-progress]
-    python -m quatbeam_study examples [--img docs/img] [--data out/studies]
+    python -m quatbeam_study examples [--fmu FMU] [--img out/studies] [--data out/studies]
 
 VALUES: a comma list (1,2,4), or START:STOP:NUM (linspace), or START:STOP:NUM:log (geomspace).
 REDUCER: final (default), min, max, mean, amplitude, freq (zero crossings), fft.
@@ -73,7 +73,8 @@ def main(argv=None) -> int:
     run.add_argument("--no-progress", action="store_true")
     ex = sub.add_parser("examples", help="the example studies of docs/parameter-studies.md")
     ex.add_argument("--fmu", default=None)
-    ex.add_argument("--img", default="docs/img")
+    ex.add_argument("--img", default="out/studies", help="folder of the figures (default out/studies; the docs' "
+                    "copies: cp out/studies/study_*.png docs/img/)")
     ex.add_argument("--data", default="out/studies")
     ex.add_argument("--address")
     ex.add_argument("--workers", type=int, default=2)

@@ -1,7 +1,7 @@
 """The example studies of docs/parameter-studies.md, on the S3 steel rod (d = 10 mm, the FMU's
 default section; L/d = 100 at L = 1 m: slender). Run them all with
 
-    python -m quatbeam_study examples            # docs/img/study_*.png, out/studies/*.csv|parquet
+    python -m quatbeam_study examples            # out/studies/study_*.png, *.csv|parquet
 
 - static: tip deflection vs tip load and vs EI (8 x 8 = 64 static runs) against Timoshenko
   P L^3/(3 EI) + P L/GA;

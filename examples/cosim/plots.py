@@ -1,11 +1,13 @@
-"""The figures of docs/cosimulation.md (docs/img/cosim_*.png) and the numbers quoted there:
+"""The figures of docs/cosimulation.md (cosim_*.png) and the numbers quoted there:
 
-    .venv/bin/python examples/cosim/plots.py [--img docs/img] [--beam target/fmu/quatbeam.fmu]
+    .venv/bin/python examples/cosim/plots.py [--out out/cosim] [--beam target/fmu/quatbeam.fmu]
                                              [--driven target/fmu/driven-cantilever.fmu]
                                              [--only closed-loop,tip-body,chain]
 
 Builds the partner FMUs with pythonfmu into target/cosim/, runs the masters of cosim.py and
-prints settling times, convergence orders and frequencies.
+prints settling times, convergence orders and frequencies. The figures go to --out (default
+out/cosim, never a tracked file); the docs' copies are updated by hand:
+`cp out/cosim/cosim_*.png docs/img/`.
 """
 
 import argparse
@@ -177,13 +179,13 @@ def chain_figures(beam, driven, img):
 
 def main():
     p = argparse.ArgumentParser()
-    p.add_argument("--img", default=str(cosim.ROOT / "docs" / "img"))
+    p.add_argument("--out", default="out/cosim", help="folder of the figures (default out/cosim)")
     p.add_argument("--beam", default=str(cosim.beam_fmu_default()))
     p.add_argument("--driven", default=None, help="the driven-cantilever FMU (default: cosim.find_driven_fmu())")
     p.add_argument("--only", default="closed-loop,tip-body,chain")
     args = p.parse_args()
     only = set(args.only.split(","))
-    img = pathlib.Path(args.img)
+    img = pathlib.Path(args.out)
     img.mkdir(parents=True, exist_ok=True)
     out = cosim.ROOT / "target" / "cosim"
     if "closed-loop" in only:
