@@ -33,7 +33,7 @@ class SimulationError(RuntimeError):
     """An FMI call failed: which, when, its status and the FMU's log messages."""
 
 
-def _signal(name, spec) -> Callable[[float], float]:
+def as_signal(name, spec) -> Callable[[float], float]:
     """An input as a function of time: a callable, a (times, values) pair (linear between the
     points, held outside), or a constant."""
     if callable(spec):
@@ -59,7 +59,7 @@ def simulate(fmu, stop_time: float, step: float, inputs: dict | None = None, sta
     t_k = start_time + k step), the `inputs` {name: function of t | (times, values) | constant}
     set with their slopes at every step. Returns a structured array with 'time' and the
     `outputs` (default: every Real output) at every communication point, t_0 included."""
-    inputs = {n: _signal(n, s) for n, s in (inputs or {}).items()}
+    inputs = {n: as_signal(n, s) for n, s in (inputs or {}).items()}
     n = int(round((stop_time - start_time) / step))
     if n < 1 or not np.isclose(start_time + n * step, stop_time, rtol=1e-9, atol=1e-12):
         raise ValueError(f"stop_time - start_time = {stop_time - start_time} is not a whole number of steps {step}")

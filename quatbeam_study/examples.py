@@ -73,6 +73,8 @@ REFERENCE = {"elements": 16, "order": 6}
 
 def main(args) -> int:
     fmu = pathlib.Path(args.fmu) if args.fmu else ROOT / "target" / "fmu" / "quatbeam.fmu"
+    if not fmu.exists():
+        raise FileNotFoundError(f"no FMU {fmu}: give --fmu (the default-scene FMU, e.g. quatbeam pack cantilever.xml)")
     img, data = pathlib.Path(args.img), pathlib.Path(args.data)
     img.mkdir(parents=True, exist_ok=True)
     kw = dict(address=args.address, workers=args.workers)
@@ -145,7 +147,7 @@ def main(args) -> int:
         g = g[g["error"] > 1e-11]  # below: the Newton tolerance, not the mesh
         slope = -np.polyfit(np.log(g["elements"]), np.log(g["error"]), 1)[0]
         ax.loglog(g["elements"], g["error"], "o-", label=f"order {p}: error ~ n^-{slope:.1f}")
-    ax.set(xlabel="elements", ylabel="|tip - reference| (m)",
+    ax.set(xlabel="elements (count)", ylabel="|tip - reference| (m)",
            title="tip under P = 100 N (static, large deflection): mesh convergence")
     ax.grid(alpha=0.3, which="both")
     ax.legend()

@@ -27,13 +27,14 @@ import math
 import pathlib
 import sys
 import time
-from dataclasses import dataclass
+import zipfile
+from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
 
 from quatbeam_fmu.harness import digest as _digest, unpack
-from .runner import Experiment, run_case
+from .runner import Experiment, describe_value, is_signal, run_case
 
 META = ["run", "status", "failed_call", "message", "log", "worker", "reused_instance", "wall_s"]
 
@@ -64,6 +65,10 @@ class StudyResult:
     experiment: Experiment
     wall_s: float
     where: str
+    # {column: unit} of the inputs and outputs (from the model description; "Hz" for @freq, @fft)
+    units: dict = field(default_factory=dict)
+    # with series=True: one row per run and communication point (run, time, the outputs read)
+    series: pd.DataFrame | None = None
 
     @property
     def failed(self) -> pd.DataFrame:
@@ -88,27 +93,41 @@ class StudyResult:
         return [c for c in self.table.columns if c not in META and c not in self.experiment.outputs]
 
     def write(self, stem, plot: dict | None = None) -> list[pathlib.Path]:
-        """Writes <stem>.csv and <stem>.parquet, and <stem>.png if plot = dict(x=, y=, hue=)."""
+        """Writes <stem>.csv and <stem>.parquet, <stem>_series.parquet if the time series were
+        kept, and <stem>.png if plot = dict(x=, y=, hue=) (axes labelled with their units)."""
         stem = pathlib.Path(stem)
         stem.parent.mkdir(parents=True, exist_ok=True)
-        out = [stem.with_suffix(".csv"), stem.with_suffix(".parquet")]
+        out = [stem.with_name(stem.name + ".csv"), stem.with_name(stem.name + ".parquet")]
         self.table.to_csv(out[0], index=False)
         self.table.to_parquet(out[1], index=False)
+        if self.series is not None:
+            out.append(stem.with_name(stem.name + "_series.parquet"))
+            self.series.to_parquet(out[-1], index=False)
         if plot:
-            out.append(plot_study(self.table, path=stem.with_suffix(".png"), **plot))
+            out.append(plot_study(self.table, path=stem.with_name(stem.name + ".png"), units=self.units, **plot))
         return out
 
 
 def run_study(fmu, cases: list[dict], outputs, stop: float, step: float, fixed: dict | None = None,
               skip: float = 0.0, scheduler: str = "dask", address=None, workers: int = 2,
-              progress: bool = True, progress_file=None) -> StudyResult:
-    """Runs every case; returns a StudyResult (rows in case order)."""
+              progress: bool = True, progress_file=None, inputs: dict | None = None,
+              series: bool = False) -> StudyResult:
+    """Runs every case; returns a StudyResult (rows in case order). `inputs`: time-varying
+    inputs of every run {name: (times, values) | function of t}; `series`: keep every run's
+    time series (StudyResult.series, written as <stem>_series.parquet)."""
     fmu = pathlib.Path(fmu)
-    data = fmu.read_bytes()
+    try:
+        data = fmu.read_bytes()
+    except OSError as e:
+        raise FileNotFoundError(f"cannot read the FMU {fmu}: {e.strerror}") from None
     key = _digest(data)
     experiment = Experiment(stop=float(stop), step=float(step), outputs=tuple(outputs), fixed=dict(fixed or {}),
-                            skip=float(skip))
-    _check(unpack(fmu, data), cases, experiment)
+                            skip=float(skip), inputs=dict(inputs or {}), series=bool(series))
+    try:
+        unpacked = unpack(fmu, data)
+    except zipfile.BadZipFile:
+        raise ValueError(f"{fmu} is not an FMU (not a zip archive)") from None
+    _check(unpacked, fmu, cases, experiment)
     t0 = time.perf_counter()
     bar = _bar(len(cases), progress, progress_file)
     records = []
@@ -124,10 +143,25 @@ def run_study(fmu, cases: list[dict], outputs, stop: float, step: float, fixed: 
     bar.close()
     wall = time.perf_counter() - t0
     records.sort(key=lambda r: r["run"])
+    kept = [(r["run"], r.pop("series")) for r in records if "series" in r]
     table = pd.DataFrame.from_records(records)
     ordered = ["run", *dict.fromkeys(k for c in cases for k in c), *experiment.outputs]
     table = table[ordered + [c for c in META if c not in ordered] + [c for c in table.columns if c not in ordered + META]]
-    return StudyResult(table, experiment, wall, where)
+    frames = [pd.DataFrame({"run": run, **s}) for run, s in kept]
+    series_table = pd.concat(frames, ignore_index=True) if experiment.series and frames else None
+    return StudyResult(table, experiment, wall, where, _units(unpacked, table.columns), series_table)
+
+
+def _units(unpacked, columns) -> dict:
+    """{column: unit} of the variables among `columns` (reducers: freq and fft in Hz; a
+    variable without a unit: "1")."""
+    names = unpacked.variables
+    units = {}
+    for c in columns:
+        name, _, reducer = str(c).partition("@")
+        if name in names:
+            units[c] = "Hz" if reducer in ("freq", "fft") else (getattr(names[name], "unit", None) or "1")
+    return units
 
 
 def _run_dask(cases, experiment, key, data, name, address, workers, bar):
@@ -160,7 +194,7 @@ def _run_dask(cases, experiment, key, data, name, address, workers, bar):
                 records.append(fut.result())
             else:  # the task itself failed: a worker died (KilledWorker) or the runner raised
                 exc = fut.exception()
-                records.append({"run": i, **cases[i], "status": "WorkerDied" if "KilledWorker" in type(exc).__name__
+                records.append({"run": i, **{k: describe_value(v) for k, v in cases[i].items()}, "status": "WorkerDied" if "KilledWorker" in type(exc).__name__
                                 else "Exception", "failed_call": "", "message": f"{type(exc).__name__}: {exc}",
                                 "log": "", "worker": "", "reused_instance": False, "wall_s": math.nan,
                                 **{c: math.nan for c in experiment.outputs}})
@@ -174,17 +208,23 @@ def _run_dask(cases, experiment, key, data, name, address, workers, bar):
             client.close()
 
 
-def _check(unpacked, cases, experiment):
-    """Unknown names are a mistake in the study, not a run failure: refuse before running."""
+def _check(unpacked, fmu, cases, experiment):
+    """Unknown names are a mistake in the study, not a run failure: refuse before running
+    (messages name the FMU as the caller gave it)."""
     names = unpacked.variables
-    wrong = sorted(({k for c in cases for k in c} | set(experiment.fixed)) - set(names))
+    given = {k for c in cases for k in c} | set(experiment.fixed) | set(experiment.inputs)
+    wrong = sorted(given - set(names))
     wrong += sorted({n for n, _ in experiment.columns()} - set(names))
     if wrong:
-        raise KeyError(f"{unpacked.path}: no variables named {', '.join(map(repr, wrong))}")
+        raise KeyError(f"{fmu}: no variables named {', '.join(map(repr, wrong))}")
     settable = {"parameter", "input"}
-    bad = sorted(k for k in ({k for c in cases for k in c} | set(experiment.fixed)) if names[k].causality not in settable)
+    bad = sorted(k for k in given if names[k].causality not in settable)
     if bad:
-        raise ValueError(f"not parameters or inputs (cannot be set): {', '.join(bad)}")
+        raise ValueError(f"{fmu}: not parameters or inputs (cannot be set): {', '.join(bad)}")
+    signals = {k for c in [*cases, experiment.fixed] for k, v in c.items() if is_signal(v)} | set(experiment.inputs)
+    bad = sorted(k for k in signals if names[k].causality != "input" or names[k].type != "Real")
+    if bad:
+        raise ValueError(f"{fmu}: time-varying values need Real inputs, not: {', '.join(bad)}")
 
 
 class _NoBar:
@@ -202,10 +242,17 @@ def _bar(total, progress, file):
     return tqdm(total=total, desc="runs", unit="run", file=file or sys.stderr, mininterval=0.2)
 
 
+def axis_label(column: str, units: dict | None) -> str:
+    """'name (unit)'; a column of unknown unit is labelled as it is."""
+    unit = (units or {}).get(column)
+    return f"{column} ({unit})" if unit else column
+
+
 def plot_study(table: pd.DataFrame, x: str, y, hue: str | None = None, path=None, logx=False, logy=False,
-               title: str | None = None, reference=None):
+               title: str | None = None, reference=None, units: dict | None = None):
     """y (a column or a list) against x, one line per value of hue; failed runs as red crosses
-    on the x axis. reference: optional callable x -> y drawn dashed (e.g. linear theory)."""
+    on the x axis. reference: optional callable x -> y drawn dashed (e.g. linear theory).
+    units: {column: unit} for the axis labels (StudyResult.units)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -217,7 +264,9 @@ def plot_study(table: pd.DataFrame, x: str, y, hue: str | None = None, path=None
     for col in ys:
         for value, g in groups:
             g = g.sort_values(x)
-            label = col if hue is None else f"{col}, {hue} = {value:g}" if isinstance(value, float) else f"{col}, {hue} = {value}"
+            unit = f" {units[hue]}" if units and hue in units and units[hue] != "1" else ""
+            label = col if hue is None else f"{col}, {hue} = {value:g}{unit}" if isinstance(value, float) \
+                else f"{col}, {hue} = {value}{unit}"
             ax.plot(g[x], g[col], "o-", ms=3, lw=1, label=label)
     if reference is not None:
         xs = np.linspace(ok[x].min(), ok[x].max(), 200)
@@ -225,7 +274,8 @@ def plot_study(table: pd.DataFrame, x: str, y, hue: str | None = None, path=None
     bad = table[table["status"] != "OK"]
     if len(bad):
         ax.plot(bad[x], np.zeros(len(bad)), "rx", label=f"failed runs ({len(bad)})")
-    ax.set(xlabel=x, ylabel=ys[0] if len(ys) == 1 else "value", title=title or "")
+    ylabels = {axis_label(c, units) for c in ys}
+    ax.set(xlabel=axis_label(x, units), ylabel=ylabels.pop() if len(ylabels) == 1 else "value", title=title or "")
     if logx:
         ax.set_xscale("log")
     if logy:

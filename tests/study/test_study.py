@@ -133,3 +133,67 @@ def test_command_line(fmu, tmp_path):
     t = pd.read_csv(stem.with_suffix(".csv"))
     assert list(t["status"]) == ["OK", "Error", "OK", "Error"]
     assert stem.with_suffix(".png").exists() and stem.with_suffix(".parquet").exists()
+
+
+def test_the_command_line_works_from_any_directory_and_answers_mistakes_in_one_line(fmu, tmp_path):
+    base = [sys.executable, "-m", "quatbeam_study", "run", str(fmu), "--serial", "--no-progress",
+            "--output", "tip.position.z", "--stop", "1", "--step", "1", "--out", str(tmp_path / "s")]
+    p = subprocess.run(base + ["--grid", "tip.force.z=-1,-2", "--set", "static=true"], cwd=tmp_path,
+                       capture_output=True, text=True)
+    assert p.returncode == 0 and "2 OK, 0 failed" in p.stdout, p.stderr
+    mistakes = {"--grid lenght=1,2": "no variables named 'lenght'",
+                "--grid length=1:2": "expected a,b,c or START:STOP:NUM",
+                "--grid length=1,2 --input length=0:1,1:2": "time-varying values need Real inputs, not: length",
+                "--grid length": "expected NAME=VALUE"}
+    for args, said in mistakes.items():
+        p = subprocess.run(base + args.split(), cwd=tmp_path, capture_output=True, text=True)
+        assert p.returncode == 2 and p.stdout == "", (args, p.stdout)
+        assert p.stderr.count("\n") == 1 and said in p.stderr and "Traceback" not in p.stderr, (args, p.stderr)
+        assert "/tmp" not in p.stderr.replace(str(fmu), "FMU"), p.stderr  # no temporary paths
+    p = subprocess.run(base[:4] + ["missing.fmu"] + base[5:] + ["--grid", "length=1"], cwd=tmp_path,
+                       capture_output=True, text=True)
+    assert p.returncode == 2 and p.stderr.strip() == \
+        "python -m quatbeam_study: error: cannot read the FMU missing.fmu: No such file or directory"
+
+
+def test_time_varying_inputs_with_series_equal_the_master_helper(fmu, tmp_path, client):
+    """A ramp of the tip force (per run, over a grid of ramp heights given as tables) with each
+    run's time series kept: every series equals quatbeam_fmu.master's run of the same case bit
+    for bit (the same calls), on the cluster and serially."""
+    from quatbeam_fmu.master import simulate
+    ramps = [([0.0, 0.05, 1.0], [0.0, f, f]) for f in (-0.5, -1.0)]
+    kw = dict(outputs=["tip.position.z", "tip.position.z@min"], stop=0.2, step=0.01, series=True,
+              fixed={"elements": 4})
+    res = run_study(fmu, grid({"tip.force.z": ramps, "EI2": [100.0, 200.0]}), **kw, address=client, progress=False)
+    serial = run_study(fmu, grid({"tip.force.z": ramps, "EI2": [100.0, 200.0]}), **kw, scheduler="serial",
+                       progress=False)
+    assert (res.table["status"] == "OK").all()
+    assert res.table["tip.force.z"][0] == "table 0:0 0.05:-0.5 1:-0.5"
+    pd.testing.assert_frame_equal(res.series, serial.series, check_exact=True)
+    assert len(res.series) == 4 * 21 and list(res.series.columns) == ["run", "time", "tip.position.z"]
+    for run, (ramp, ei) in enumerate([(r, e) for r in ramps for e in (100.0, 200.0)]):
+        m = simulate(fmu, 0.2, 0.01, inputs={"tip.force.z": ramp}, start_values={"EI2": ei, "elements": 4},
+                     outputs=["tip.position.z"])
+        s = res.series[res.series["run"] == run]
+        np.testing.assert_array_equal(s["tip.position.z"].to_numpy(), m["tip.position.z"])
+        assert res.table["tip.position.z@min"][run] == m["tip.position.z"].min()
+    files = res.write(tmp_path / "ramp")
+    assert files[2].name == "ramp_series.parquet"
+    pd.testing.assert_frame_equal(pd.read_parquet(files[2]), res.series)
+    # the same inputs for every run: Experiment.inputs
+    same = run_study(fmu, [{"EI2": 100.0}], ["tip.position.z"], stop=0.2, step=0.01, fixed={"elements": 4},
+                     inputs={"tip.force.z": ramps[0]}, scheduler="serial", progress=False)
+    assert same.table["tip.position.z"][0] == res.table["tip.position.z"][0]
+
+
+def test_plot_axes_carry_units(fmu):
+    res = run_study(fmu, grid({"tip.force.z": [-1.0, -2.0], "EI2": [100.0, 200.0]}),
+                    ["tip.position.z", "solver.iterations", "tip.position.z@freq"], stop=1.0, step=1.0,
+                    fixed={"static": True}, scheduler="serial", progress=False)
+    assert res.units["tip.force.z"] == "N" and res.units["EI2"] == "N.m2" and res.units["tip.position.z"] == "m"
+    assert res.units["solver.iterations"] == "1" and res.units["tip.position.z@freq"] == "Hz"
+    from quatbeam_study import plot_study
+    fig = plot_study(res.table, x="tip.force.z", y="tip.position.z", hue="EI2", units=res.units)
+    ax = fig.axes[0]
+    assert (ax.get_xlabel(), ax.get_ylabel()) == ("tip.force.z (N)", "tip.position.z (m)")
+    assert ax.get_legend().get_texts()[0].get_text() == "tip.position.z, EI2 = 100 N.m2"
