@@ -69,3 +69,24 @@ def test_ssp_system_runs_in_fmpy_and_settles(beam_fmu, ctrl_fmu, runs, tmp_path)
 def test_too_large_a_step_destabilises_the_loop(beam_fmu, ctrl_fmu):
     r = cosim.closed_loop(beam_fmu, ctrl_fmu, 16e-3, 3.2, LOOP)
     assert math.isinf(cosim.settling(r, SET, TOL))
+
+
+def test_the_docs_master_loop_reproduces_the_figures_run(beam_fmu, ctrl_fmu, doc_block, monkeypatch, capsys):
+    """The snippet of docs/cosimulation.md, run as written (in the checkout: target/fmu, target/cosim),
+    ends where closed_loop's H = 1 ms run of the figure and table ends, bit for bit: the set point."""
+    from quatbeam_fmu.artefacts import ROOT
+    code = doc_block("docs/cosimulation.md", "<!-- docs-test: in tests/cosim/test_closed_loop.py (the master loop) -->")
+    monkeypatch.chdir(ROOT)
+    exec(compile(code.replace('"target/fmu/quatbeam.fmu"', repr(str(beam_fmu))), "docs/cosimulation.md", "exec"), {})
+    z = float(capsys.readouterr().out.split()[-1])
+    figure = cosim.closed_loop(beam_fmu, ctrl_fmu, 1e-3, STOP, LOOP)
+    assert z == figure["y"][-1]
+    assert abs(z - SET) < 1e-4 and (z - SET) * 1e3 == pytest.approx(-0.052, abs=5e-4)   # the table's -0.052 mm
+
+
+def test_the_docs_ssp_snippet_settles(beam_fmu, doc_block, monkeypatch, capsys):
+    from quatbeam_fmu.artefacts import ROOT
+    code = doc_block("docs/cosimulation.md", "<!-- docs-test: in tests/cosim/test_closed_loop.py (the SSP) -->")
+    monkeypatch.chdir(ROOT)
+    exec(compile(code.replace('"target/fmu/quatbeam.fmu"', repr(str(beam_fmu))), "docs/cosimulation.md", "exec"), {})
+    assert abs(float(capsys.readouterr().out.split()[-1]) - SET) < 2e-3

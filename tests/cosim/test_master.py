@@ -77,3 +77,11 @@ def test_names_are_checked_and_failures_say_why(beam_fmu):
         simulate(beam_fmu, 0.1, 0.01, inputs={"length": 2.0})
     with pytest.raises(SimulationError, match="fmi2ExitInitializationMode returned Error at t = 0: .*order = 7"):
         simulate(beam_fmu, 0.1, 0.01, start_values={"order": 7})
+
+
+def test_the_docs_s1_snippet(s1, doc_block, monkeypatch, capsys):
+    from quatbeam_fmu.artefacts import ROOT
+    code = doc_block("docs/cosimulation.md", "<!-- docs-test: in tests/cosim/test_master.py (S1) -->")
+    monkeypatch.chdir(ROOT)
+    exec(compile(code.replace('"target/fmu/right-angle.fmu"', repr(str(s1))), "docs/cosimulation.md", "exec"), {})
+    assert round(float(capsys.readouterr().out.split()[-1]), 4) == 6.1258
