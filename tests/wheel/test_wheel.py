@@ -6,6 +6,7 @@ packing, with the FMU's own message, in one line."""
 
 import os
 import pathlib
+import shutil
 import subprocess
 import sys
 import zipfile
@@ -15,7 +16,7 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 # a user's scene: the S3 rod at half length, static, a 1 N tip load as the input's start value
-SCENE = (ROOT / "scenes" / "cantilever.xml").read_text().replace('name="cantilever"', 'name="my-rod"') \
+SCENE = (ROOT / "scenes" / "cantilever.xml").read_text().replace('name="cantilever"', 'name="my-beam"') \
     .replace('<segment length="1"', '<segment length="0.5"').replace('static="false"', 'static="true"') \
     .replace('force="0 0 0"', 'force="0 0 -1"')
 EI, GA, L = 103.0835, 5.6204e6, 0.5
@@ -28,21 +29,28 @@ def _wheel() -> pathlib.Path:
     return pathlib.Path(out.split("wrote ")[-1].strip())
 
 
+README_BLOCK = "<!-- docs-test: in tests/wheel/test_wheel.py (the toolkit) -->"
+
+
 @pytest.fixture(scope="module")
-def user(tmp_path_factory):
-    """A fresh venv with only the wheel (and its dependencies) and a user folder outside the repository."""
-    base = tmp_path_factory.mktemp("wheel-user")
-    assert ROOT not in base.parents
+def user(tmp_path_factory, doc_block):
+    """The README's toolkit commands, run as written in a user's folder outside the repository
+    (the wheel and a scene file copied there): a fresh venv with only the wheel and fmpy (from
+    the package registry, versions pinned by requirements.txt through PIP_CONSTRAINT), the scene
+    packed, the FMU simulated by fmpy's command line."""
+    home = tmp_path_factory.mktemp("wheel-user")
+    assert ROOT not in home.parents
     wheel = _wheel()
-    subprocess.run([sys.executable, "-m", "venv", str(base / "venv")], check=True)
-    py = base / "venv" / "bin" / "python"
-    subprocess.run([str(py), "-m", "pip", "install", "--quiet", "--disable-pip-version-check",
-                    "-c", str(ROOT / "requirements.txt"), str(wheel), "fmpy"], check=True)
-    home = base / "user"
-    home.mkdir()
-    (home / "my-rod.xml").write_text(SCENE)
+    shutil.copy(wheel, home / wheel.name)
+    (home / "my-beam.xml").write_text(SCENE)
     env = {k: v for k, v in os.environ.items() if not k.startswith(("QUATBEAM_", "PYTHON", "VIRTUAL_ENV"))}
-    return dict(py=py, bin=base / "venv" / "bin", home=home, env=env, wheel=wheel)
+    env["PATH"] = os.pathsep.join(p for p in env.get("PATH", "").split(os.pathsep) if ".venv" not in p)
+    block = doc_block("README.md", README_BLOCK)
+    r = subprocess.run(["bash", "-e", "-c", block], cwd=home, env={**env, "PIP_CONSTRAINT": str(ROOT / "requirements.txt")},
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    venv = home / "beam-venv"
+    return dict(py=venv / "bin" / "python", bin=venv / "bin", home=home, env=env, wheel=wheel, csv=home / "my-beam.csv")
 
 
 def _run(user, *cmd, check=True):
@@ -61,22 +69,23 @@ def test_the_wheel_carries_the_binary_and_a_platform_tag(user):
 
 
 def test_a_users_scene_packs_and_runs_in_a_fresh_venv(user):
-    r = _run(user, user["bin"] / "quatbeam", "pack", "my-rod.xml")
-    assert r.stdout.strip().endswith("my-rod.fmu"), r
-    code = ("from fmpy import simulate_fmu\n"
-            "r = simulate_fmu('my-rod.fmu', stop_time=1.0, output_interval=1.0, output=['tip.position.z'])\n"
-            "print(r['tip.position.z'][-1])\n")
-    z = float(_run(user, user["py"], "-c", code).stdout)
+    # the README's commands packed my-beam.xml into my-beam.fmu and fmpy simulated its default experiment
+    import csv
+    rows = list(csv.DictReader(open(user["csv"])))
+    assert float(rows[-1]["time"]) == pytest.approx(1.0)
+    z = float(rows[-1]["tip.position.z"])
     exact = -(L**3 / (3 * EI) + L / GA)  # Timoshenko, 0.08 % of L: linear
     assert abs(z / exact - 1) < 1e-3, (z, exact)
-    # python -m quatbeam_fmu.pack with -o
-    r = _run(user, user["py"], "-m", "quatbeam_fmu.pack", "my-rod.xml", "-o", "fmus/rod.fmu")
-    assert (user["home"] / "fmus" / "rod.fmu").read_bytes() == (user["home"] / "my-rod.fmu").read_bytes()
+    # python -m quatbeam_fmu.pack with -o, from another directory
+    (user["home"] / "elsewhere").mkdir(exist_ok=True)
+    subprocess.run([str(user["py"]), "-m", "quatbeam_fmu.pack", "../my-beam.xml", "-o", "../fmus/rod.fmu"],
+                   cwd=user["home"] / "elsewhere", env=user["env"], check=True, capture_output=True)
+    assert (user["home"] / "fmus" / "rod.fmu").read_bytes() == (user["home"] / "my-beam.fmu").read_bytes()
 
 
 def test_the_wheel_packs_the_bytes_of_cargo_xtask_fmu(user, tmp_path):
-    _run(user, user["bin"] / "quatbeam", "pack", "my-rod.xml", "-o", "same.fmu")
-    subprocess.run(["cargo", "xtask", "fmu", str(user["home"] / "my-rod.xml"), "--out", str(tmp_path / "xtask.fmu")],
+    _run(user, user["bin"] / "quatbeam", "pack", "my-beam.xml", "-o", "same.fmu")
+    subprocess.run(["cargo", "xtask", "fmu", str(user["home"] / "my-beam.xml"), "--out", str(tmp_path / "xtask.fmu")],
                    cwd=ROOT, check=True, capture_output=True)
     assert (tmp_path / "xtask.fmu").read_bytes() == (user["home"] / "same.fmu").read_bytes()
 
@@ -98,11 +107,10 @@ def test_values_the_fmu_refuses_are_refused_when_packing_with_its_message(user, 
             "msgs = []\n"
             "def log(*a): msgs.append(a[-1].decode())\n"
             "try:\n"
-            f"    simulate_fmu('my-rod.fmu', start_values={{'{attr}': {value}}}, logger=log, stop_time=0.1)\n"
+            f"    simulate_fmu('my-beam.fmu', start_values={{'{attr}': {value}}}, logger=log, stop_time=0.1)\n"
             "except Exception:\n"
             "    pass\n"
             "print([m for m in msgs if 'not allowed' in m][0])\n")
-    _run(user, user["bin"] / "quatbeam", "pack", "my-rod.xml")
     fmu_message = _run(user, user["py"], "-c", code).stdout.strip()
     said = fmu_message.split(": ", 1)[1] if fmu_message.startswith("fmi2") else fmu_message
     assert said in r.stderr, (said, r.stderr)
