@@ -21,28 +21,36 @@ def s1():
     return artefacts.fmu_path("right-angle")
 
 
+@pytest.fixture(scope="module")
+def host_only(s1):
+    """Start values that leave the elbow force to the host: a scene schedule of the load, if the
+    scene has one (`elbow.schedule`, its scale), is switched off."""
+    from quatbeam_fmu.harness import unpack
+    return {"elbow.schedule": 0.0} if "elbow.schedule" in unpack(s1).variables else {}
+
+
 def _extrema(r):
     k, j = np.argmax(r["elbow.position.z"]), np.argmin(r["tip.position.z"])
     return r["elbow.position.z"][k], r["time"][k], r["tip.position.z"][j], r["time"][j]
 
 
-def test_with_slopes_s1_has_the_librarys_published_extrema(s1):
-    r = simulate(s1, 30.0, 0.1, inputs={"elbow.force.z": FORCE}, outputs=OUT)
+def test_with_slopes_s1_has_the_librarys_published_extrema(s1, host_only):
+    r = simulate(s1, 30.0, 0.1, inputs={"elbow.force.z": FORCE}, outputs=OUT, start_values=host_only)
     elbow, t_elbow, tip, t_tip = _extrema(r)
     assert abs(elbow - 6.126) < 5e-4 and abs(t_elbow - 25.3) < 1e-9, (elbow, t_elbow)   # measured 6.12579
     assert abs(tip + 9.714) < 5e-4 and abs(t_tip - 15.9) < 1e-9, (tip, t_tip)            # measured -9.71404
 
 
-def test_held_inputs_are_fmpys_and_cost_accuracy(s1):
-    held = simulate(s1, 30.0, 0.1, inputs={"elbow.force.z": FORCE}, outputs=OUT, slopes=False)
+def test_held_inputs_are_fmpys_and_cost_accuracy(s1, host_only):
+    held = simulate(s1, 30.0, 0.1, inputs={"elbow.force.z": FORCE}, outputs=OUT, slopes=False, start_values=host_only)
     table = np.array(list(zip(*FORCE)), dtype=[("time", float), ("elbow.force.z", float)])
-    fmpy = simulate_fmu(s1, stop_time=30.0, output_interval=0.1, input=table, output=OUT)
+    fmpy = simulate_fmu(s1, stop_time=30.0, output_interval=0.1, input=table, output=OUT, start_values=host_only)
     for name in OUT:
         np.testing.assert_allclose(held[name], fmpy[name], rtol=0, atol=1e-12)
     elbow, t_elbow, _, _ = _extrema(held)
     assert abs(elbow - 6.134) < 5e-4 and abs(t_elbow - 25.3) < 1e-9, elbow                # measured 6.13390
     # fmpy's input format is accepted as it is
-    again = simulate(s1, 30.0, 0.1, inputs=signals_of(table), outputs=OUT, slopes=False)
+    again = simulate(s1, 30.0, 0.1, inputs=signals_of(table), outputs=OUT, slopes=False, start_values=host_only)
     np.testing.assert_array_equal(again["elbow.position.z"], held["elbow.position.z"])
 
 
