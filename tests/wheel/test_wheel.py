@@ -61,7 +61,11 @@ def _run(user, *cmd, check=True):
 def test_the_wheel_carries_the_binary_and_a_platform_tag(user):
     names = zipfile.ZipFile(user["wheel"]).namelist()
     assert "quatbeam_fmu/binaries/linux64/quatbeam.so" in names
-    assert user["wheel"].name.startswith("quatbeam-0.1.0-py3-none-manylinux")
+    import tomllib
+    version = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["version"]
+    # the toolkit's version is the library's (the FMU's generationTool and version attributes)
+    assert version == tomllib.loads((ROOT / "Cargo.toml").read_text())["package"]["version"]
+    assert user["wheel"].name.startswith(f"quatbeam-{version}-py3-none-manylinux")
     assert user["wheel"].name.endswith("_x86_64.whl")
     # the package in the venv is the wheel's, not this checkout
     where = _run(user, user["py"], "-c", "import quatbeam_fmu; print(quatbeam_fmu.__file__)").stdout
