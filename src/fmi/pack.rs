@@ -34,11 +34,13 @@ impl FmiVersion {
             _ => None,
         }
     }
-}
 
-/// Path of the binary inside the FMU (the FMI 2 platform folder `linux64`).
-pub fn binary_entry() -> String {
-    format!("binaries/linux64/{MODEL_IDENTIFIER}.so")
+    /// Path of the binary inside the FMU (FMI 2's platform folder `linux64`).
+    pub fn binary_entry(self) -> String {
+        match self {
+            FmiVersion::Fmi2 => format!("binaries/linux64/{MODEL_IDENTIFIER}.so"),
+        }
+    }
 }
 
 /// Why a scene cannot be packed.
@@ -82,6 +84,8 @@ impl std::error::Error for PackError {}
 /// A scene ready to be packed.
 #[derive(Debug)]
 pub struct Described {
+    /// The FMI version the model description is written for.
+    pub version: FmiVersion,
     /// The scene's interface (name, GUID, variables).
     pub iface: Interface,
     /// `modelDescription.xml`.
@@ -103,7 +107,7 @@ pub fn describe(scene_text: &str, version: FmiVersion) -> Result<Described, Pack
         (format!("resources/{SCENE_FILE}"), scene_text.as_bytes().to_vec()),
         ("documentation/index.html".into(), documentation(&iface).into_bytes()),
     ];
-    Ok(Described { iface, model_description, files })
+    Ok(Described { version, iface, model_description, files })
 }
 
 /// The checks of `fmi2ExitInitializationMode` on the start values: every parameter by its
@@ -119,7 +123,7 @@ fn check_start_values(iface: &Interface) -> Result<(), PackError> {
 
 /// The FMU's entries in their order: model description, binary, then [`Described::files`].
 fn entries<'a>(d: &'a Described, binary: &'a [u8]) -> Vec<(String, &'a [u8])> {
-    let mut v = vec![("modelDescription.xml".to_owned(), d.model_description.as_bytes()), (binary_entry(), binary)];
+    let mut v = vec![("modelDescription.xml".to_owned(), d.model_description.as_bytes()), (d.version.binary_entry(), binary)];
     v.extend(d.files.iter().map(|(name, bytes)| (name.clone(), bytes.as_slice())));
     v
 }
