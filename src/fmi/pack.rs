@@ -24,6 +24,8 @@ use std::path::{Path, PathBuf};
 pub enum FmiVersion {
     /// FMI 2.0 co-simulation.
     Fmi2,
+    /// FMI 3.0 co-simulation.
+    Fmi3,
 }
 
 impl FmiVersion {
@@ -31,14 +33,25 @@ impl FmiVersion {
     pub fn from_major(major: i32) -> Option<FmiVersion> {
         match major {
             2 => Some(FmiVersion::Fmi2),
+            3 => Some(FmiVersion::Fmi3),
             _ => None,
         }
     }
 
-    /// Path of the binary inside the FMU (FMI 2's platform folder `linux64`).
+    /// Path of the binary inside the FMU (FMI 2's platform folder `linux64`, FMI 3's platform
+    /// tuple `x86_64-linux`).
     pub fn binary_entry(self) -> String {
         match self {
             FmiVersion::Fmi2 => format!("binaries/linux64/{MODEL_IDENTIFIER}.so"),
+            FmiVersion::Fmi3 => format!("binaries/x86_64-linux/{MODEL_IDENTIFIER}.so"),
+        }
+    }
+
+    /// The standard's name and what it calls the interface's fingerprint.
+    fn words(self) -> (&'static str, &'static str) {
+        match self {
+            FmiVersion::Fmi2 => ("FMI 2.0", "GUID"),
+            FmiVersion::Fmi3 => ("FMI 3.0", "instantiation token"),
         }
     }
 }
@@ -72,7 +85,9 @@ impl fmt::Display for PackError {
                 )
             }
             PackError::Build(e) => write!(f, "{e} (with the scene file's start values: the FMU would fail at initialisation)"),
-            PackError::Version(v) => write!(f, "FMI version {v} cannot be packed: this packer writes FMI 2.0 (version 2)"),
+            PackError::Version(v) => {
+                write!(f, "FMI version {v} cannot be packed: this packer writes FMI 2.0 (version 2) and FMI 3.0 (version 3)")
+            }
             PackError::Io { what, path, error } => write!(f, "cannot {what} {}: {error}", path.display()),
             PackError::Zip { entry, error } => write!(f, "cannot write {entry} into the FMU: {error}"),
         }
@@ -102,10 +117,11 @@ pub fn describe(scene_text: &str, version: FmiVersion) -> Result<Described, Pack
     check_start_values(&iface)?;
     let model_description = match version {
         FmiVersion::Fmi2 => super::fmi2::model_description::model_description(&iface),
+        FmiVersion::Fmi3 => super::fmi3::model_description::model_description(&iface),
     };
     let files = vec![
         (format!("resources/{SCENE_FILE}"), scene_text.as_bytes().to_vec()),
-        ("documentation/index.html".into(), documentation(&iface).into_bytes()),
+        ("documentation/index.html".into(), documentation(&iface, version).into_bytes()),
     ];
     Ok(Described { version, iface, model_description, files })
 }
@@ -177,8 +193,9 @@ fn start_text(v: Option<ParamValue>) -> String {
 }
 
 /// `documentation/index.html`: the scene's variables by causality, its default experiment
-/// and the log categories (the same table as the model description).
-pub fn documentation(iface: &Interface) -> String {
+/// and the log categories (the same table as the model description of `version`).
+pub fn documentation(iface: &Interface, version: FmiVersion) -> String {
+    let (standard, fingerprint) = version.words();
     let scene = &iface.scene;
     let mut s = String::new();
     let _ = write!(
@@ -187,7 +204,7 @@ pub fn documentation(iface: &Interface) -> String {
          <style>body{{font-family:sans-serif;max-width:72em;margin:2em auto}}table{{border-collapse:collapse}}\
          td,th{{border:1px solid #bbb;padding:.25em .5em;text-align:left;vertical-align:top}}th{{background:#eee}}</style>\
          </head><body>\n<h1>{name} {version}</h1>\n<p>{desc}</p>\n\
-         <p>FMI 2.0 co-simulation, model identifier <code>{id}</code>, GUID <code>{guid}</code>.</p>\n",
+         <p>{standard} co-simulation, model identifier <code>{id}</code>, {fingerprint} <code>{guid}</code>.</p>\n",
         name = html_escape(&format!("quatbeam.{}", scene.name)),
         version = html_escape(quatbeam_scene::VERSION),
         desc = html_escape(&scene.description),
@@ -256,8 +273,12 @@ mod tests {
 
     #[test]
     fn the_default_scene_packs_with_its_committed_interface() {
-        let d = describe(DEFAULT_SCENE, FmiVersion::Fmi2).unwrap();
         let root = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+        let fmi3 = describe(DEFAULT_SCENE, FmiVersion::Fmi3).unwrap();
+        let committed = std::fs::read_to_string(root.join("modelDescription/cantilever.fmi3.xml")).unwrap();
+        assert_eq!(fmi3.model_description, committed);
+        assert!(String::from_utf8_lossy(&fmi3.files[1].1).contains("FMI 3.0 co-simulation"));
+        let d = describe(DEFAULT_SCENE, FmiVersion::Fmi2).unwrap();
         let committed = std::fs::read_to_string(root.join("modelDescription/cantilever.xml")).unwrap();
         assert_eq!(d.model_description, committed);
         assert_eq!(d.files[0], ("resources/scene.xml".to_owned(), DEFAULT_SCENE.as_bytes().to_vec()));
@@ -286,8 +307,11 @@ mod tests {
     fn a_scene_that_does_not_compile_is_refused() {
         let e = describe("<scene>", FmiVersion::Fmi2).unwrap_err();
         assert!(matches!(e, PackError::Scene(_)), "{e}");
-        assert_eq!(FmiVersion::from_major(3), None);
-        assert_eq!(PackError::Version(3).to_string(), "FMI version 3 cannot be packed: this packer writes FMI 2.0 (version 2)");
+        assert_eq!(FmiVersion::from_major(4), None);
+        assert_eq!(
+            PackError::Version(4).to_string(),
+            "FMI version 4 cannot be packed: this packer writes FMI 2.0 (version 2) and FMI 3.0 (version 3)"
+        );
     }
 
     /// The same scene and binary give the same bytes, and the archive holds the entries in order.
@@ -305,5 +329,8 @@ mod tests {
         let mut bin = String::new();
         std::io::Read::read_to_string(&mut z.by_name("binaries/linux64/quatbeam.so").unwrap(), &mut bin).unwrap();
         assert_eq!(bin, "binary");
+        let fmi3 = fmu_bytes(&describe(DEFAULT_SCENE, FmiVersion::Fmi3).unwrap(), b"binary").unwrap();
+        let mut z3 = zip::ZipArchive::new(std::io::Cursor::new(fmi3)).unwrap();
+        assert_eq!(z3.by_index(1).unwrap().name().unwrap(), "binaries/x86_64-linux/quatbeam.so");
     }
 }

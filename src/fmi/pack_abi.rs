@@ -83,7 +83,7 @@ fn version(major: c_int) -> Result<FmiVersion, PackError> {
 }
 
 /// Checks the scene text `scene_text` as [`quatbeam_pack_scene`] does and writes its
-/// `modelDescription.xml` for FMI version `fmi_version` (2) into `out`.
+/// `modelDescription.xml` for FMI version `fmi_version` (2 or 3) into `out`.
 ///
 /// Returns the length in bytes of the model description (written NUL-terminated if
 /// `out_len` exceeds it; call again with a larger buffer otherwise), or, if the scene is
@@ -117,7 +117,7 @@ pub unsafe extern "C" fn quatbeam_describe_scene(
 }
 
 /// Checks the scene text `scene_text` (compiles it, checks its start values with the rules
-/// and messages of the running FMU) and writes the FMU for FMI version `fmi_version` (2) to
+/// and messages of the running FMU) and writes the FMU for FMI version `fmi_version` (2 or 3) to
 /// `out_path`: its model description, the binary read from `binary_path`, the scene file and
 /// the documentation, byte for byte as `cargo xtask fmu` writes them.
 ///
@@ -204,8 +204,10 @@ mod tests {
         assert!(n > 10 && short.len() == 9, "{n} {short}");
         let (n, why) = call_describe(&DEFAULT_SCENE.replacen("order=\"2\"", "order=\"7\"", 1), 2, 4096);
         assert!(n < 0 && why.len() == (-n) as usize && why.contains("order = 7"), "{n} {why}");
-        let (n, why) = call_describe(DEFAULT_SCENE, 3, 4096);
-        assert!(n < 0 && why.starts_with("FMI version 3 cannot be packed"), "{why}");
+        let (n, why) = call_describe(DEFAULT_SCENE, 4, 4096);
+        assert!(n < 0 && why.starts_with("FMI version 4 cannot be packed"), "{why}");
+        let (n, md3) = call_describe(DEFAULT_SCENE, 3, 1 << 17);
+        assert!(n > 0 && md3.contains("fmiVersion=\"3.0\""), "{n}");
         // SAFETY: NULL is allowed and refused
         let n = unsafe { quatbeam_describe_scene(std::ptr::null(), 2, std::ptr::null_mut(), 0) };
         assert_eq!(n, -("the scene text is NULL".len() as isize));

@@ -1,13 +1,17 @@
 //! Developer commands (`cargo xtask <command>`, alias in `.cargo/config.toml`).
 //!
-//! - `fmu [SCENE | PATH.xml | --all] [--out PATH]`  build the release cdylib and pack scene FMUs
-//!   (the library's packer, `quatbeam::fmi::pack`: start values checked as the FMU checks them):
+//! - `fmu [SCENE | PATH.xml | --all] [--fmi3] [--out PATH]`  build the release cdylib and pack
+//!   scene FMUs (the library's packer, `quatbeam::fmi::pack`: start values checked as the FMU
+//!   checks them):
 //!   no argument → `target/fmu/quatbeam.fmu` (the default scene, `cantilever`);
 //!   `SCENE` (a name in `scenes/`) or a scene file → `target/fmu/<scene>.fmu`;
-//!   `--all` → every scene of `scenes/` plus `quatbeam.fmu`, and removes the FMUs an earlier
-//!   `--all` wrote (listed in `<dir>/.xtask-all`) whose scene is gone — never another file;
+//!   `--fmi3` → the FMI 3.0 FMU instead, `target/fmu/<scene>.fmi3.fmu` (`xtask/src/fmi3.rs`);
+//!   `--all` → every scene of `scenes/` plus `quatbeam.fmu`, each as FMI 2.0 and FMI 3.0, and
+//!   removes the FMUs an earlier `--all` wrote (listed in `<dir>/.xtask-all`) whose scene is
+//!   gone — never another file;
 //!   `--out PATH`: the FMU file (one scene) or the folder (`--all`, or a PATH without `.fmu`)
-//! - `interfaces [--check]`  regenerate (or only check) `modelDescription/<scene>.xml`
+//! - `interfaces [--check]`  regenerate (or only check) `modelDescription/<scene>.xml` and
+//!   `modelDescription/<scene>.fmi3.xml`
 //! - `guid`            print every scene's GUID
 //! - `wheel [--install]`  the toolkit wheel `target/wheels/quatbeam-<version>-py3-none-<platform>.whl`
 //!   (setuptools, the release binary inside; `wheel.rs`); `--install`: into a fresh user venv
@@ -19,6 +23,7 @@
 //! Each command does its own set-up on a fresh clone: the only prerequisites are the Rust
 //! toolchain and Python 3.11 with pip (network: crates.io and PyPI).
 
+mod fmi3;
 mod md;
 mod wheel;
 
@@ -83,7 +88,7 @@ impl std::fmt::Display for Error {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Error::Usage => f.write_str(
-                "usage: cargo xtask <fmu [SCENE | PATH.xml | --all] [--out PATH] | interfaces [--check] | guid | demo | test | stability [--quick] | venv | wheel [--install]>",
+                "usage: cargo xtask <fmu [SCENE | PATH.xml | --all] [--fmi3] [--out PATH] | interfaces [--check] | guid | demo | test | stability [--quick] | venv | wheel [--install]>",
             ),
             Error::Io { what, path, error } => write!(f, "cannot {what} {}: {error}", path.display()),
             Error::Start { shown, error } => write!(f, "cannot start {shown}: {error}"),
@@ -227,6 +232,7 @@ fn interfaces(check_only: bool) -> Result<()> {
             println!("wrote {} ({})", out.display(), iface.guid);
         }
     }
+    fmi3::interfaces(&scene_files()?, check_only, &mut stale)?;
     if stale.is_empty() {
         Ok(())
     } else {
@@ -315,7 +321,9 @@ fn fmu_args<'a>(args: &[&'a str]) -> Result<FmuArgs<'a>> {
 const ALL_MANIFEST: &str = ".xtask-all";
 
 fn fmus(args: &[&str]) -> Result<Vec<PathBuf>> {
-    let FmuArgs { what, out } = fmu_args(args)?;
+    let fmi3_only = args.contains(&"--fmi3");
+    let args: Vec<&str> = args.iter().copied().filter(|a| *a != "--fmi3").collect();
+    let FmuArgs { what, out } = fmu_args(&args)?;
     let all = what == Some("--all");
     // the output folder, and the file for one scene (`--out x.fmu`)
     let (dir, file) = match &out {
@@ -343,16 +351,21 @@ fn fmus(args: &[&str]) -> Result<Vec<PathBuf>> {
         }
     }
     for (p, _) in &jobs {
-        describe(&read(p)?, FmiVersion::Fmi2).map_err(|error| Error::Pack { path: p.clone(), error })?;
+        let text = read(p)?;
+        for version in [FmiVersion::Fmi2, FmiVersion::Fmi3] {
+            describe(&text, version).map_err(|error| Error::Pack { path: p.clone(), error })?;
+        }
     }
     let binary = build_library()?;
-    let written = jobs
-        .iter()
-        .map(|(p, n)| {
-            let out = file.clone().unwrap_or_else(|| dir.join(format!("{n}.fmu")));
-            pack(p, &out, &binary)
-        })
-        .collect::<Result<Vec<_>>>()?;
+    let mut written = Vec::new();
+    for (p, n) in &jobs {
+        if !fmi3_only {
+            written.push(pack(p, &file.clone().unwrap_or_else(|| dir.join(format!("{n}.fmu"))), &binary)?);
+        }
+        if fmi3_only || all {
+            written.push(fmi3::pack(p, &file.clone().unwrap_or_else(|| dir.join(format!("{n}.fmi3.fmu"))), &binary)?);
+        }
+    }
     if all {
         remove_stale_scene_fmus(&dir, &written)?;
     }
@@ -501,7 +514,11 @@ mod tests {
             assert!(doc.contains(&format!("<code>{}</code>", c.iface.guid)));
             // the FMU's documentation, written by the library from the interface, is the
             // table the independent reader finds in the model description
-            assert_eq!(quatbeam::fmi::pack::documentation(&c.iface), doc, "{}", p.display());
+            assert_eq!(quatbeam::fmi::pack::documentation(&c.iface, FmiVersion::Fmi2), doc, "{}", p.display());
+            let fmi3 = doc
+                .replace("FMI 2.0 co-simulation", "FMI 3.0 co-simulation")
+                .replace("GUID <code>", "instantiation token <code>");
+            assert_eq!(quatbeam::fmi::pack::documentation(&c.iface, FmiVersion::Fmi3), fmi3, "{}", p.display());
         }
     }
 
