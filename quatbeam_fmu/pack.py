@@ -2,6 +2,7 @@
 
     quatbeam pack my-beam.xml                 # → my-beam.fmu beside the scene file (the scene's name)
     quatbeam pack my-beam.xml -o out/beam.fmu
+    quatbeam pack my-beam.xml --fmi 3         # the FMI 3.0 FMU, my-beam.fmi3.fmu
     python -m quatbeam_fmu.pack my-beam.xml   # the same
 
 The work is done by the quatbeam binary itself (its C exports `quatbeam_describe_scene` and
@@ -25,7 +26,7 @@ import pathlib
 import sys
 
 PACKAGED = pathlib.Path(__file__).resolve().parent / "binaries" / "linux64" / "quatbeam.so"
-FMI_VERSION = 2
+FMI_VERSIONS = (2, 3)
 
 
 class PackError(Exception):
@@ -71,14 +72,15 @@ def _scene_text(scene) -> str:
         raise PackError(f"the scene file {path} is not UTF-8 text") from None
 
 
-def describe(scene, binary=None) -> str:
-    """The modelDescription.xml of the scene file `scene` (its start values checked first)."""
+def describe(scene, binary=None, fmi: int = 2) -> str:
+    """The modelDescription.xml (FMI `fmi`: 2 or 3) of the scene file `scene` (its start values
+    checked first)."""
     lib = _library(pathlib.Path(binary or binary_path()))
     text = _scene_text(scene).encode()
     size = 1 << 16
     while True:
         buf = ctypes.create_string_buffer(size)
-        n = lib.quatbeam_describe_scene(text, FMI_VERSION, buf, size)
+        n = lib.quatbeam_describe_scene(text, fmi, buf, size)
         if abs(n) < size:
             break
         size = abs(n) + 1
@@ -87,9 +89,10 @@ def describe(scene, binary=None) -> str:
     return buf.value.decode()
 
 
-def pack(scene, out=None, binary=None) -> pathlib.Path:
-    """Packs the scene file `scene` into an FMU; returns its path. `out`: the FMU file, or a
-    folder for `<scene name>.fmu` (default: the scene file's folder)."""
+def pack(scene, out=None, binary=None, fmi: int = 2) -> pathlib.Path:
+    """Packs the scene file `scene` into an FMU of FMI version `fmi` (2 or 3); returns its path.
+    `out`: the FMU file, or a folder for `<scene name>.fmu` (`.fmi3.fmu` for FMI 3; default:
+    the scene file's folder)."""
     scene = pathlib.Path(scene)
     binary = pathlib.Path(binary or binary_path())
     lib = _library(binary)
@@ -99,10 +102,10 @@ def pack(scene, out=None, binary=None) -> pathlib.Path:
     if target.suffix != ".fmu":
         # a folder: the FMU is named after the scene (its name attribute), which describe() checks
         import xml.etree.ElementTree as ET
-        name = ET.fromstring(describe(scene, binary)).get("modelName", "quatbeam.model").removeprefix("quatbeam.")
-        target = target / f"{name}.fmu"
+        name = ET.fromstring(describe(scene, binary, fmi)).get("modelName", "quatbeam.model").removeprefix("quatbeam.")
+        target = target / (f"{name}.fmu" if fmi == 2 else f"{name}.fmi{fmi}.fmu")
     target.parent.mkdir(parents=True, exist_ok=True)
-    rc = lib.quatbeam_pack_scene(text, str(binary).encode(), str(target).encode(), FMI_VERSION, msg, len(msg))
+    rc = lib.quatbeam_pack_scene(text, str(binary).encode(), str(target).encode(), fmi, msg, len(msg))
     if rc != 0:
         raise PackError(f"{scene}: {msg.value.decode()}")
     return target
@@ -114,9 +117,10 @@ def main(argv=None, prog="python -m quatbeam_fmu.pack") -> int:
     parser.add_argument("scene", help="the scene file (format: scenes/README.md of the quatbeam repository)")
     parser.add_argument("-o", "--out", help="the FMU file, or a folder for <scene name>.fmu "
                         "(default: the scene file's folder)")
+    parser.add_argument("--fmi", type=int, choices=FMI_VERSIONS, default=2, help="the FMI version (default 2)")
     args = parser.parse_args(argv)
     try:
-        path = pack(args.scene, args.out)
+        path = pack(args.scene, args.out, fmi=args.fmi)
     except PackError as e:
         print(f"{parser.prog}: {e}", file=sys.stderr)
         return 1
