@@ -1,6 +1,6 @@
 //! The beam's surroundings, `<environment>`: gravity and stiffness-proportional damping.
 
-use crate::error::R;
+use crate::error::{Entity, SceneError, ValueProblem, Violation, R};
 use crate::params::{field, Builder, Rule, P, V3};
 use serde::Deserialize;
 
@@ -12,11 +12,24 @@ pub struct RawEnvironment {
     pub gravity: Option<String>,
     #[serde(rename = "@damping")]
     pub damping: Option<String>,
+    /// Six damping coefficients, one per strain component (quatbeam's order).
+    #[serde(rename = "@mu")]
+    pub mu: Option<String>,
 }
 
-/// `<environment>`: gravity and damping.
-pub(crate) fn environment(b: &mut Builder, env: Option<&RawEnvironment>) -> R<(Option<V3>, Option<P>)> {
-    let Some(env) = env else { return Ok((None, None)) };
+/// Gravity, the single damping time constant, the six per-component coefficients.
+pub(crate) type Surroundings = (Option<V3>, Option<P>, Option<[P; 6]>);
+
+/// The strain components in quatbeam's order, for the descriptions of mu1..mu6.
+const COMPONENTS: [&str; 6] =
+    ["extension", "shear along axis 2", "shear along axis 3", "torsion", "bending about axis 2", "bending about axis 3"];
+
+/// `<environment>`: gravity and damping (one time constant, or six per strain component).
+pub(crate) fn environment(b: &mut Builder, env: Option<&RawEnvironment>) -> R<Surroundings> {
+    let Some(env) = env else { return Ok((None, None, None)) };
+    if env.damping.is_some() && env.mu.is_some() {
+        return Err(SceneError::rule(Entity::Environment, Violation::DampingAndMu));
+    }
     let gravity = match &env.gravity {
         Some(t) => Some(b.vector::<3>("gravity".into(), t, &field(Some("m/s2"), None, Rule::Finite), |i, c| {
             if i == 0 {
@@ -36,5 +49,37 @@ pub(crate) fn environment(b: &mut Builder, env: Option<&RawEnvironment>) -> R<(O
         )?),
         None => None,
     };
-    Ok((gravity, damping))
+    let mu = match &env.mu {
+        Some(t) => {
+            let v = vector6("mu", t)?;
+            let mut out = [0; 6];
+            for i in 0..6 {
+                out[i] = b.real(
+                    format!("mu{}", i + 1),
+                    &v[i],
+                    &field(Some("s"), Some("ms"), Rule::NonNegative),
+                    format!(
+                        "Stiffness-proportional damping coefficient of strain component {} ({}): damping stress mu{} times row {} of the stiffness times the strain rate (>= 0)",
+                        i + 1,
+                        COMPONENTS[i],
+                        i + 1,
+                        i + 1
+                    ),
+                )?;
+            }
+            Some(out)
+        }
+        None => None,
+    };
+    Ok((gravity, damping, mu))
+}
+
+/// Six number texts of `mu`.
+fn vector6(what: &str, text: &str) -> R<Vec<String>> {
+    let parts: Vec<String> =
+        text.split(|c: char| c.is_whitespace() || c == ',').filter(|s| !s.is_empty()).map(str::to_owned).collect();
+    if parts.len() != 6 {
+        return Err(SceneError::Value { name: what.to_owned(), text: text.to_owned(), problem: ValueProblem::Count(6) });
+    }
+    Ok(parts)
 }

@@ -19,6 +19,12 @@ pub enum Entity {
     Section(String),
     Discretisation,
     Solver,
+    /// `<environment>`.
+    Environment,
+    /// An output station by its name.
+    Station(String),
+    /// A line load by its name.
+    LineLoad(String),
     /// A port by its name.
     Port(String),
     /// The scene's whole-beam `<outputs>`.
@@ -34,6 +40,9 @@ impl fmt::Display for Entity {
             Entity::Section(s) => write!(f, "section {s}"),
             Entity::Discretisation => f.write_str("discretisation"),
             Entity::Solver => f.write_str("solver"),
+            Entity::Environment => f.write_str("<environment>"),
+            Entity::Station(s) => write!(f, "station {s}"),
+            Entity::LineLoad(s) => write!(f, "line load {s}"),
             Entity::Port(p) => write!(f, "port {p}"),
             Entity::Outputs => f.write_str("<outputs>"),
         }
@@ -112,6 +121,111 @@ pub enum Violation {
     UnknownRelative(String),
     /// `relativeTo` names the port itself.
     RelativeToItself,
+    /// A `<section>` with none of the forms' attributes.
+    NoSectionForm,
+    /// A `<section>` mixing the attributes of several forms.
+    SeveralSectionForms,
+    /// Both G and nu.
+    BothGAndNu,
+    /// `shape` is not circle, tube or rectangle.
+    Shape(String),
+    /// A dimension the shape does not have.
+    NotForShape { attribute: &'static str, shape: String },
+    /// `convention` is not quatbeam or beamdyn.
+    Convention(String),
+    /// A table both in a file and inline.
+    FileAndRows,
+    /// A table without rows.
+    EmptyTable,
+    /// The last station is not at 1 (or there is only one); the last eta, as text.
+    TableEnd(String),
+    /// A table file name that is not a plain name next to the scene.
+    FileName(String),
+    /// A table row (`row`: which, e.g. "row 3" or "blade.csv line 5 (station 3)") is wrong.
+    BadRow { row: String, problem: RowProblem },
+    /// Both `damping` and `mu`.
+    DampingAndMu,
+    /// `at` of a station or line load is not a fraction list / arc length the format has.
+    StationAt(String),
+    /// A line load's stations are not increasing fractions from 0 to 1.
+    LineLoadStations(String),
+}
+
+/// What is wrong with one row (station) of a section table.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RowProblem {
+    /// A datum the row needs is absent.
+    Missing(&'static str),
+    /// Not this many numbers.
+    Count {
+        what: &'static str,
+        expected: usize,
+        found: usize,
+    },
+    /// A field that is not a (finite) number.
+    NotANumber(String),
+    /// Neither the full matrices (stiffness, mass) nor the short form (EA .. rhoJ3), or both.
+    Form,
+    /// A header problem (a column missing or unknown).
+    Column(String),
+    /// eta outside 0..1.
+    EtaOutside(f64),
+    /// The first station is not at 0.
+    FirstNotAtStart(f64),
+    /// eta not above the previous station's.
+    NotIncreasing {
+        eta: f64,
+        previous: f64,
+    },
+    /// Entry (i, j) differs from (j, i) (1-based).
+    NotSymmetric {
+        matrix: &'static str,
+        i: usize,
+        j: usize,
+        a: f64,
+        b: f64,
+    },
+    NotPositiveDefinite {
+        matrix: &'static str,
+    },
+    /// The mass per length is not positive.
+    MassNotPositive(f64),
+    /// The mass matrix is not of the rigid-section form (what is wrong).
+    MassForm(&'static str),
+}
+
+/// Values in a row problem are finite numbers read from the table (never NaN), so equality is total.
+impl Eq for RowProblem {}
+
+impl fmt::Display for RowProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let n = |x: &f64| crate::interface::number(*x);
+        match self {
+            RowProblem::Missing(w) => write!(f, "{w} is missing"),
+            RowProblem::Count { what, expected, found } => write!(f, "{expected} {what} expected, {found} found"),
+            RowProblem::NotANumber(s) => write!(f, "{s:?} is not a finite number"),
+            RowProblem::Form => f.write_str(
+                "give either stiffness and mass (36 numbers each, row-major) or the short form EA, GA2, GA3, GJ, EI2, EI3, rhoA, rhoJ1, rhoJ2, rhoJ3",
+            ),
+            RowProblem::Column(s) => write!(f, "header: {s}"),
+            RowProblem::EtaOutside(e) => write!(f, "eta = {} must be a fraction of the segment, from 0 to 1", n(e)),
+            RowProblem::FirstNotAtStart(e) => write!(f, "the first station must be at eta = 0 (the segment's start), not {}", n(e)),
+            RowProblem::NotIncreasing { eta, previous } => {
+                write!(f, "eta = {} must be greater than the previous station's {}", n(eta), n(previous))
+            }
+            RowProblem::NotSymmetric { matrix, i, j, a, b } => write!(
+                f,
+                "the {matrix} matrix is not symmetric: entry ({i}, {j}) = {} but ({j}, {i}) = {}",
+                n(a),
+                n(b)
+            ),
+            RowProblem::NotPositiveDefinite { matrix } => {
+                write!(f, "the {matrix} matrix is not positive definite (a deformation or motion would cost no energy, or gain it)")
+            }
+            RowProblem::MassNotPositive(m) => write!(f, "the mass per length (entry (1, 1)) = {} must be > 0", n(m)),
+            RowProblem::MassForm(w) => write!(f, "the mass matrix is not that of a rigid section: {w}"),
+        }
+    }
 }
 
 impl fmt::Display for Violation {
@@ -154,6 +268,31 @@ impl fmt::Display for Violation {
             Violation::DrivenVelocityOutput(q) => write!(f, "{q} of a driven support is its input, not an output"),
             Violation::UnknownRelative(o) => write!(f, "relativeTo = {o:?} names no port"),
             Violation::RelativeToItself => f.write_str("relativeTo names the port itself"),
+            Violation::NoSectionForm => f.write_str(
+                "give the short form (EA .. EI3, rhoA .. rhoJ3), material and shape (E, G or nu, rho, shape and its dimensions) or a table (file, or <row> stations)",
+            ),
+            Violation::SeveralSectionForms => f.write_str(
+                "mixes the attributes of several forms: give the short form, material and shape, or a table, not several",
+            ),
+            Violation::BothGAndNu => f.write_str("give G or nu, not both"),
+            Violation::Shape(s) => write!(f, "shape = {s:?} must be circle, tube or rectangle"),
+            Violation::NotForShape { attribute, shape } => write!(f, "{attribute} is not a dimension of a {shape}"),
+            Violation::Convention(c) => write!(f, "convention = {c:?} must be quatbeam or beamdyn"),
+            Violation::FileAndRows => f.write_str("give the table in a file or as <row> stations, not both"),
+            Violation::EmptyTable => f.write_str("the section table has no stations"),
+            Violation::TableEnd(e) => {
+                write!(f, "the last station must be at eta = 1 (the segment's end), not {e}: a table needs stations at 0 and 1")
+            }
+            Violation::FileName(n) => write!(
+                f,
+                "file = {n:?} must be a plain file name next to the scene file (letters, digits, '-', '_', '.'; no folders)"
+            ),
+            Violation::BadRow { row, problem } => write!(f, "{row}: {problem}"),
+            Violation::DampingAndMu => f.write_str("give damping (one time constant) or mu (six), not both"),
+            Violation::StationAt(a) => write!(f, "at = {a:?} must be a fraction of the beam's length from 0 to 1"),
+            Violation::LineLoadStations(a) => {
+                write!(f, "at = {a:?} must list at least two increasing fractions of the beam's length from 0 to 1")
+            }
         }
     }
 }
@@ -186,6 +325,9 @@ pub enum SceneError {
     TwoParameters(String),
     /// An entity breaks a rule of the format.
     Rule { at: Entity, rule: Violation },
+    /// A file the scene refers to cannot be read (`problem`: the reason, or that the scene was
+    /// compiled from text, with no folder to look in).
+    File { file: String, problem: String },
     /// More variables than the value-reference blocks hold.
     TooManyVariables { scene: String },
     /// Two interface variables would have the same name.
@@ -231,6 +373,7 @@ impl fmt::Display for SceneError {
                 write!(f, "two data are called {n:?}: name the entities (segments, sections) so their parameters differ")
             }
             SceneError::Rule { at, rule } => write!(f, "{at}: {rule}"),
+            SceneError::File { file, problem } => write!(f, "cannot read the file {file:?} the scene refers to: {problem}"),
             SceneError::TooManyVariables { scene } => {
                 write!(f, "scene {scene}: too many variables for the value-reference blocks")
             }

@@ -8,10 +8,13 @@
 //! new decade. B = 100, or 1000 for scenes too large for that.
 
 use crate::error::SceneError;
+use crate::lineload::LineLoad;
 use crate::outputs::Global;
 use crate::params::{Group, ParamValue, Rule, P};
 use crate::port::{Load, Port, Quantity, Support};
 use crate::scene::Scene;
+use crate::section::SectionForm;
+use crate::station::StationQuantity;
 use crate::units::{UnitDef, UNITS};
 use std::fmt::Write as _;
 
@@ -80,6 +83,8 @@ pub enum Probe {
     Port { port: usize, quantity: Quantity, component: usize },
     /// A quantity at `port` relative to port `to`, in the frame of `to`.
     Relative { port: usize, to: usize, quantity: Quantity, component: usize },
+    /// A quantity at output station `station` (global, or local: its material axes).
+    Station { station: usize, quantity: StationQuantity, component: usize },
     /// A whole-beam or solver output (`component` of a vector).
     Global { output: Global, component: usize },
 }
@@ -100,6 +105,14 @@ pub enum Role {
     Drive {
         port: usize,
         angular: bool,
+        component: usize,
+    },
+    /// Component of the line force (or line moment) input at station `station` (0-based) of
+    /// line load `load`.
+    LineLoad {
+        load: usize,
+        station: usize,
+        moment: bool,
         component: usize,
     },
     Output(Probe),
@@ -135,9 +148,21 @@ pub struct Interface {
 }
 
 impl Interface {
-    /// Parses a scene file and generates its interface.
+    /// Parses a scene given as text and generates its interface (a scene that refers to a file
+    /// needs [`Interface::from_scene_file`]).
     pub fn from_scene_text(text: &str) -> Result<Interface, SceneError> {
         generate(crate::parse(text)?)
+    }
+
+    /// Reads a scene file and the files it refers to (plain names in its folder: in an FMU,
+    /// `resources/`) and generates its interface.
+    pub fn from_scene_file(path: &std::path::Path) -> Result<Interface, SceneError> {
+        let read = |p: &std::path::Path| {
+            std::fs::read_to_string(p).map_err(|e| SceneError::File { file: p.display().to_string(), problem: e.to_string() })
+        };
+        let text = read(path)?;
+        let dir = path.parent().map(std::path::Path::to_path_buf).unwrap_or_default();
+        generate(crate::parse_with_files(&text, &|name: &str| read(&dir.join(name)))?)
     }
 
     /// Index of the variable called `name`.
@@ -206,6 +231,42 @@ fn quantity_unit(q: Quantity) -> (Option<&'static str>, Option<&'static str>) {
         Quantity::AngularAcceleration => (Some("rad/s2"), None),
         Quantity::Force => (Some("N"), Some("kN")),
         Quantity::Moment => (Some("N.m"), None),
+    }
+}
+
+fn station_unit(q: StationQuantity) -> (Option<&'static str>, Option<&'static str>) {
+    match q {
+        StationQuantity::Position => (Some("m"), Some("mm")),
+        StationQuantity::Velocity => (Some("m/s"), None),
+        StationQuantity::Orientation => (None, None),
+        StationQuantity::AngularVelocity => (Some("rad/s"), Some("deg/s")),
+        StationQuantity::Force | StationQuantity::LocalForce => (Some("N"), Some("kN")),
+        StationQuantity::Moment | StationQuantity::LocalMoment => (Some("N.m"), Some("kN.m")),
+    }
+}
+
+fn station_description(st: &str, q: StationQuantity, c: usize) -> String {
+    let t = title(st);
+    let comp = ["w", "x", "y", "z"];
+    let inner = "the part of the beam beyond the station on the part before it";
+    match q {
+        StationQuantity::Position => format!("{t} station position, global {}", XYZ[c]),
+        StationQuantity::Velocity => format!("{t} station velocity, global {}", XYZ[c]),
+        StationQuantity::Orientation if c == 0 => {
+            format!("{t} station orientation: unit quaternion (section frame to global), scalar part")
+        }
+        StationQuantity::Orientation => format!("{t} station orientation quaternion, {} part", comp[c]),
+        StationQuantity::AngularVelocity => format!("{t} station angular velocity, global {}", XYZ[c]),
+        StationQuantity::Force => format!("Internal force at station {st} (of {inner}), global {}", XYZ[c]),
+        StationQuantity::Moment => {
+            format!("Internal moment at station {st} (of {inner}, about the station point), global {}", XYZ[c])
+        }
+        StationQuantity::LocalForce => {
+            format!("Internal force at station {st}, along its material axis {} (axis 1: axial force)", c + 1)
+        }
+        StationQuantity::LocalMoment => {
+            format!("Internal moment at station {st}, about its material axis {} (axis 1: torsion)", c + 1)
+        }
     }
 }
 
@@ -317,6 +378,10 @@ fn layout(scene: &Scene, b: u32) -> Option<(Vec<Variable>, Vec<usize>)> {
             drive_inputs(pi, port, &mut c, &mut vars);
         }
     }
+    for (li, l) in scene.line_loads.iter().enumerate() {
+        c.align();
+        line_inputs(scene, li, l, &mut c, &mut vars);
+    }
     if c.next > 3 * b {
         return None;
     }
@@ -398,6 +463,41 @@ fn load_inputs(scene: &Scene, pi: usize, load: &Load, c: &mut Counter, vars: &mu
     }
 }
 
+/// The line force and moment inputs at every station of line load `li`.
+fn line_inputs(scene: &Scene, li: usize, l: &LineLoad, c: &mut Counter, vars: &mut Vec<Variable>) {
+    let follower = l.follower.map(|f| scene.params[f].name.clone());
+    for (k, at) in l.at.iter().enumerate() {
+        for (moment, start, word, unit) in [(false, l.force, "Line force", "N/m"), (true, l.moment, "Line moment", "N.m/m")] {
+            let Some(start) = start else { continue };
+            for (j, axis) in XYZ.iter().enumerate() {
+                let frame = match &follower {
+                    Some(f) => format!("{axis} component (global, or material axis {} there if {f})", j + 1),
+                    None => format!("global {axis} (dead load)"),
+                };
+                vars.push(Variable {
+                    name: format!("{}[{}].{}.{axis}", l.name, k + 1, if moment { "moment" } else { "force" }),
+                    vr: c.take(),
+                    causality: Causality::Input,
+                    variability: Variability::Continuous,
+                    kind: Kind::Real,
+                    start: Some(ParamValue::Real(start[j])),
+                    min: None,
+                    max: None,
+                    unit: Some(unit),
+                    display_unit: None,
+                    description: format!(
+                        "{word} per length of {} at station {} (fraction {} of the beam's length; linear between stations), {frame}",
+                        l.name,
+                        k + 1,
+                        number(*at)
+                    ),
+                    role: Role::LineLoad { load: li, station: k, moment, component: j },
+                });
+            }
+        }
+    }
+}
+
 /// The velocity and angular velocity inputs of the driven support at port `pi`.
 fn drive_inputs(pi: usize, port: &Port, c: &mut Counter, vars: &mut Vec<Variable>) {
     let pn = &port.name;
@@ -458,6 +558,22 @@ fn outputs(scene: &Scene, c: &mut Counter, vars: &mut Vec<Variable>) {
             }
         }
     }
+    for (si, st) in scene.stations.iter().enumerate() {
+        c.align();
+        for &q in &st.outputs {
+            let (unit, display) = station_unit(q);
+            for (k, comp) in q.components().iter().enumerate() {
+                vars.push(real_output(
+                    format!("{}.{}.{comp}", st.name, q.name()),
+                    c.take(),
+                    unit,
+                    display,
+                    station_description(&st.name, q, k),
+                    Probe::Station { station: si, quantity: q, component: k },
+                ));
+            }
+        }
+    }
     let mut group = "";
     for &g in &scene.globals {
         let head = g.name().split('.').next().unwrap_or("");
@@ -513,7 +629,9 @@ impl Interface {
         if !accel {
             return Vec::new();
         }
-        (0..self.variables.len()).filter(|&k| matches!(self.variables[k].role, Role::Load { .. })).collect()
+        (0..self.variables.len())
+            .filter(|&k| matches!(self.variables[k].role, Role::Load { .. } | Role::LineLoad { .. }))
+            .collect()
     }
 
     /// The interface as one text, every datum a front end writes into its model description
@@ -553,6 +671,11 @@ impl Interface {
                 deps.join(" "),
                 v.description
             );
+        }
+        for sec in &s.sections {
+            if let SectionForm::Table(table) = &sec.form {
+                let _ = writeln!(t, "table {:?} {}", sec.name.as_deref().unwrap_or(""), table.canonical_text());
+            }
         }
         t
     }

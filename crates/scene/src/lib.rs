@@ -40,24 +40,30 @@ mod experiment;
 mod geometry;
 mod initial;
 pub mod interface;
+mod lineload;
 mod outputs;
 mod params;
 mod port;
 mod scene;
 mod section;
 mod solver;
+mod station;
+mod table;
 mod units;
 
 pub use discretisation::Placement;
-pub use error::{Entity, SceneError, ValueProblem, Violation};
+pub use error::{Entity, RowProblem, SceneError, ValueProblem, Violation};
 pub use experiment::Experiment;
 pub use geometry::{Frame, Segment, Shape, MAX_ELEMENTS};
+pub use lineload::LineLoad;
 pub use outputs::Global;
 pub use params::{Group, Param, ParamValue, Rule, P, V3};
 pub use port::{At, Load, Port, Quantity, Support};
-pub use scene::{parse, Scene};
-pub use section::Section;
+pub use scene::{parse, parse_with_files, Scene};
+pub use section::{CrossShape, Section, SectionForm, Shear};
 pub use solver::{Solver, MAX_ITERATIONS, MAX_LOAD_STEPS, MAX_ROTATION_RANGE, MIN_MAX_STEP, TOLERANCE_RANGE};
+pub use station::{Along, Station, StationQuantity};
+pub use table::{convert, from_beamdyn, Convention, Mat6, Row, Table, BEAMDYN_INDEX};
 pub use units::{UnitDef, UNITS};
 
 /// The scene file as written: one serde type per element (`deny_unknown_fields`, so a typo is
@@ -67,10 +73,13 @@ pub mod raw {
     pub use crate::environment::RawEnvironment;
     pub use crate::geometry::{RawGeometry, RawSegment};
     pub use crate::initial::RawInitial;
+    pub use crate::lineload::RawLineLoad;
     pub use crate::port::{RawDrive, RawLoad, RawOutputs, RawPort};
     pub use crate::scene::RawScene;
     pub use crate::section::RawSection;
     pub use crate::solver::RawSolver;
+    pub use crate::station::RawStation;
+    pub use crate::table::RawRow;
 }
 
 /// Version of the scene compiler, written into every interface (its canonical text and the
@@ -102,8 +111,7 @@ mod tests {
         let files = scene_files();
         assert!(files.len() >= 5, "{files:?}");
         for f in files {
-            let iface = Interface::from_scene_text(&std::fs::read_to_string(&f).unwrap())
-                .unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+            let iface = Interface::from_scene_file(&f).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
             assert_eq!(Some(iface.scene.name.as_str()), f.file_stem().and_then(|s| s.to_str()), "scene name = file name");
         }
     }

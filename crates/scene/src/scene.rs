@@ -7,11 +7,13 @@ use crate::error::{SceneError, R};
 use crate::experiment::{experiment, Experiment};
 use crate::geometry::{check_segment_names, elements, origin_and_frame, segment, segment_shape, Frame, RawGeometry, Segment};
 use crate::initial::{initial, RawInitial};
+use crate::lineload::{line_follower, line_load, LineLoad, RawLineLoad};
 use crate::outputs::{globals, Global};
 use crate::params::{check_unique_params, Builder, Group, Param, P, V3};
 use crate::port::{follower, port, resolve_relative, Port, RawPort};
 use crate::section::{section, RawSection, Section};
 use crate::solver::{solver, RawSolver, Solver};
+use crate::station::{station, RawStation, Station};
 use serde::Deserialize;
 
 /// `<scene>`: the root, with the experiment times.
@@ -37,6 +39,10 @@ pub struct RawScene {
     pub solver: Option<RawSolver>,
     #[serde(rename = "port", default)]
     pub ports: Vec<RawPort>,
+    #[serde(rename = "lineLoad", default)]
+    pub line_loads: Vec<RawLineLoad>,
+    #[serde(rename = "station", default)]
+    pub stations: Vec<RawStation>,
     pub outputs: Option<String>,
 }
 
@@ -54,6 +60,8 @@ pub struct Scene {
     pub sections: Vec<Section>,
     pub gravity: Option<V3>,
     pub damping: Option<P>,
+    /// Per strain component damping coefficients mu1..mu6 (quatbeam's order).
+    pub mu: Option<[P; 6]>,
     pub initial_velocity: Option<V3>,
     pub initial_angular_velocity: Option<V3>,
     pub initial_about: Option<V3>,
@@ -62,7 +70,11 @@ pub struct Scene {
     pub quadrature: Option<P>,
     pub solver: Solver,
     pub ports: Vec<Port>,
+    pub line_loads: Vec<LineLoad>,
+    pub stations: Vec<Station>,
     pub globals: Vec<Global>,
+    /// The files the scene refers to (section tables), plain names next to the scene file.
+    pub files: Vec<String>,
 }
 
 impl Scene {
@@ -76,11 +88,23 @@ impl Scene {
     }
 }
 
-/// Parses and checks a scene file: the entities in the order their parameters are laid out
-/// (geometry, sections, environment, initial motion; then the numerics block: elements,
-/// discretisation, solver, load frames). Errors name the entity, the attribute and the value
-/// at fault.
+/// Parses and checks a scene given as text alone: a scene that refers to a file (a section
+/// table) is refused, since there is no folder to read it from ([`parse_with_files`],
+/// [`crate::interface::Interface::from_scene_file`]).
 pub fn parse(text: &str) -> R<Scene> {
+    parse_with_files(text, &|f: &str| {
+        Err(SceneError::File {
+            file: f.to_owned(),
+            problem: "the scene was given as text, without the folder its files are in (compile it from its file)".into(),
+        })
+    })
+}
+
+/// Parses and checks a scene file: the entities in the order their parameters are laid out
+/// (geometry, sections, environment, initial motion, stations; then the numerics block:
+/// elements, discretisation, solver, load frames). `read_file` gives the text of a file the
+/// scene refers to by name. Errors name the entity, the attribute and the value at fault.
+pub fn parse_with_files(text: &str, read_file: &dyn Fn(&str) -> R<String>) -> R<Scene> {
     let raw: RawScene = quick_xml::de::from_str(text)?;
     check_scene_name(&raw.name)?;
     let experiment = experiment(&raw.start_time, &raw.stop_time, &raw.step_size)?;
@@ -99,15 +123,28 @@ pub fn parse(text: &str) -> R<Scene> {
     let single_section = raw.sections.len() == 1;
     let mut sections = Vec::new();
     for (k, s) in raw.sections.iter().enumerate() {
-        let section = section(&mut b, s, k, single_section, &sections)?;
+        let section = section(&mut b, s, k, single_section, &sections, read_file)?;
         sections.push(section);
     }
     let mut segments =
         segs.iter().zip(shapes).enumerate().map(|(i, (s, shape))| segment(s, i, shape, &sections)).collect::<R<Vec<_>>>()?;
     b.align();
-    let (gravity, damping) = environment(&mut b, raw.environment.as_ref())?;
+    let (gravity, damping, mu) = environment(&mut b, raw.environment.as_ref())?;
     b.align();
     let (initial_velocity, initial_angular_velocity, initial_about) = initial(&mut b, raw.initial.as_ref())?;
+    let mut taken: Vec<String> = raw.ports.iter().map(|p| p.name.clone()).collect();
+    let mut stations = Vec::new();
+    for rs in &raw.stations {
+        let st = station(&mut b, rs, &taken)?;
+        taken.push(st.name.clone());
+        stations.push(st);
+    }
+    let mut line_loads = Vec::new();
+    for rl in &raw.line_loads {
+        let l = line_load(rl, &taken)?;
+        taken.push(l.name.clone());
+        line_loads.push(l);
+    }
 
     // numerics: elements, order, quadrature, solver, load frames
     b.group = Group::Numerics;
@@ -127,6 +164,9 @@ pub fn parse(text: &str) -> R<Scene> {
     for (rp, p) in raw.ports.iter().zip(&mut ports) {
         follower(&mut b, rp, p)?;
     }
+    for (rl, l) in raw.line_loads.iter().zip(&mut line_loads) {
+        line_follower(&mut b, rl, l)?;
+    }
     let globals = globals(raw.outputs.as_deref().unwrap_or(""))?;
     if ports.is_empty() {
         return Err(SceneError::Needs("<port>"));
@@ -143,6 +183,7 @@ pub fn parse(text: &str) -> R<Scene> {
         sections,
         gravity,
         damping,
+        mu,
         initial_velocity,
         initial_angular_velocity,
         initial_about,
@@ -151,7 +192,10 @@ pub fn parse(text: &str) -> R<Scene> {
         quadrature,
         solver,
         ports,
+        line_loads,
+        stations,
         globals,
+        files: raw.sections.iter().filter_map(|s| s.file.clone()).collect(),
     })
 }
 

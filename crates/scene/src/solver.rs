@@ -156,10 +156,10 @@ pub(crate) fn solver(b: &mut Builder, raw: Option<&RawSolver>, sections: &[Secti
         }
     }
     let is_static_scene = solver.static_mode.is_some_and(|p| b.params[p].start == ParamValue::Boolean(true));
-    if solver.static_mode.is_none() && sections.iter().any(|s| s.mass.is_none()) {
+    if solver.static_mode.is_none() && sections.iter().any(|s| !s.has_mass()) {
         return Err(SceneError::DynamicWithoutMass);
     }
-    if is_static_scene && solver.max_step.is_some() && sections.iter().all(|s| s.mass.is_none()) {
+    if is_static_scene && solver.max_step.is_some() && sections.iter().all(|s| !s.has_mass()) {
         return Err(SceneError::rule(Entity::Solver, Violation::MaxStepWithoutMass));
     }
     Ok(solver)

@@ -25,4 +25,8 @@ pub const UNITS: &[UnitDef] = &[
     UnitDef { name: "rad/s2", base: &[("s", -2), ("rad", 1)], display: &[("deg/s2", "57.295779513082323")] },
     UnitDef { name: "N.s", base: &[("kg", 1), ("m", 1), ("s", -1)], display: &[] },
     UnitDef { name: "N.m.s", base: &[("kg", 1), ("m", 2), ("s", -1)], display: &[] },
+    UnitDef { name: "Pa", base: &[("kg", 1), ("m", -1), ("s", -2)], display: &[("MPa", "1e-6"), ("GPa", "1e-9")] },
+    UnitDef { name: "kg/m3", base: &[("kg", 1), ("m", -3)], display: &[] },
+    UnitDef { name: "N/m", base: &[("kg", 1), ("s", -2)], display: &[("kN/m", "0.001")] },
+    UnitDef { name: "N.m/m", base: &[("kg", 1), ("m", 1), ("s", -2)], display: &[] },
 ];
