@@ -192,6 +192,8 @@ pub enum RowProblem {
     MassNotPositive(f64),
     /// The mass matrix is not of the rigid-section form (what is wrong).
     MassForm(&'static str),
+    /// Some rows have mass data and others not.
+    MassInSomeRows,
 }
 
 /// Values in a row problem are finite numbers read from the table (never NaN), so equality is total.
@@ -224,6 +226,9 @@ impl fmt::Display for RowProblem {
             }
             RowProblem::MassNotPositive(m) => write!(f, "the mass per length (entry (1, 1)) = {} must be > 0", n(m)),
             RowProblem::MassForm(w) => write!(f, "the mass matrix is not that of a rigid section: {w}"),
+            RowProblem::MassInSomeRows => {
+                f.write_str("give mass data in every row or in none (a table without mass is for static scenes)")
+            }
         }
     }
 }

@@ -120,7 +120,7 @@ impl Section {
         match &self.form {
             SectionForm::Diagonal { mass, .. } => mass.is_some(),
             SectionForm::Material { rho, .. } => rho.is_some(),
-            SectionForm::Table(_) => true,
+            SectionForm::Table(t) => t.has_mass,
         }
     }
 }

@@ -93,13 +93,16 @@ pub struct Table {
     pub file: Option<String>,
     /// The convention it was written in (its matrices are kept in quatbeam's).
     pub convention: Convention,
+    /// Whether the rows carry mass (a table without is massless: static scenes only, its
+    /// mass matrices zero).
+    pub has_mass: bool,
     pub rows: Vec<Row>,
 }
 
 impl Table {
     /// Every number of the table in one line (what the interface's GUID covers).
     pub fn canonical_text(&self) -> String {
-        let mut t = format!("convention={} rows={}", self.convention.name(), self.rows.len());
+        let mut t = format!("convention={} mass={} rows={}", self.convention.name(), self.has_mass, self.rows.len());
         for r in &self.rows {
             t.push_str(&format!(" | {:x} {:x}", r.eta.to_bits(), r.twist.to_bits()));
             for x in r.stiffness.iter().chain(&r.mass).flatten() {
@@ -133,10 +136,10 @@ pub fn from_beamdyn(b: &Mat6) -> Mat6 {
 /// minus its axis 3, the reference line: its reader stores the negated value as the
 /// right-handed rotation angle, BeamDyn's `kp_coordinate(:,4) = -twist`), quatbeam's kept.
 /// The one place where a convention is applied.
-pub fn convert(convention: Convention, twist: f64, stiffness: Mat6, mass: Mat6) -> (f64, Mat6, Mat6) {
+pub fn convert(convention: Convention, twist: f64, stiffness: Mat6, mass: Option<Mat6>) -> (f64, Mat6, Option<Mat6>) {
     match convention {
         Convention::Quatbeam => (twist, stiffness, mass),
-        Convention::BeamDyn => (-twist, from_beamdyn(&stiffness), from_beamdyn(&mass)),
+        Convention::BeamDyn => (-twist, from_beamdyn(&stiffness), mass.map(|m| from_beamdyn(&m))),
     }
 }
 
@@ -230,7 +233,14 @@ fn check_mass(m: &Mat6) -> Result<(), RowProblem> {
 }
 
 /// A row's matrices checked (symmetric part kept) and the station order.
-fn check_row(eta: f64, twist: f64, stiffness: Mat6, mass: Mat6, prev: Option<f64>, first: bool) -> Result<Row, RowProblem> {
+fn check_row(
+    eta: f64,
+    twist: f64,
+    stiffness: Mat6,
+    mass: Option<Mat6>,
+    prev: Option<f64>,
+    first: bool,
+) -> Result<Row, RowProblem> {
     if !(0.0..=1.0).contains(&eta) {
         return Err(RowProblem::EtaOutside(eta));
     }
@@ -246,8 +256,14 @@ fn check_row(eta: f64, twist: f64, stiffness: Mat6, mass: Mat6, prev: Option<f64
     if !positive_definite(&stiffness) {
         return Err(RowProblem::NotPositiveDefinite { matrix: "stiffness" });
     }
-    let mass = symmetric(&mass, "mass")?;
-    check_mass(&mass)?;
+    let mass = match mass {
+        Some(m) => {
+            let m = symmetric(&m, "mass")?;
+            check_mass(&m)?;
+            m
+        }
+        None => [[0.0; 6]; 6],
+    };
     Ok(Row { eta, twist, stiffness, mass })
 }
 
@@ -273,9 +289,9 @@ fn mat6(v: &[f64]) -> Mat6 {
 }
 
 /// Short form in matrices: stiffness diag(EA, GA2, GA3, GJ, EI2, EI3), mass
-/// diag(rhoA, rhoA, rhoA, rhoJ1, rhoJ2, rhoJ3).
-fn short_matrices(v: [f64; 10]) -> (Mat6, Mat6) {
-    (diag([v[0], v[1], v[2], v[3], v[4], v[5]]), diag([v[6], v[6], v[6], v[7], v[8], v[9]]))
+/// diag(rhoA, rhoA, rhoA, rhoJ1, rhoJ2, rhoJ3) (None without the four masses).
+fn short_matrices(k: [f64; 6], m: Option<[f64; 4]>) -> (Mat6, Option<Mat6>) {
+    (diag(k), m.map(|m| diag([m[0], m[0], m[0], m[1], m[2], m[3]])))
 }
 
 const SHORT: [&str; 10] = ["EA", "GA2", "GA3", "GJ", "EI2", "EI3", "rhoA", "rhoJ1", "rhoJ2", "rhoJ3"];
@@ -287,21 +303,24 @@ pub(crate) fn table(s: &crate::section::RawSection, at: &Entity, read_file: &dyn
         Some("beamdyn") => Convention::BeamDyn,
         Some(c) => return Err(SceneError::rule(at.clone(), Violation::Convention(c.to_owned()))),
     };
+    if let Some(f) = &s.file {
+        check_file_name(f, at)?;
+    }
     let rows = match (&s.file, s.rows.is_empty()) {
         (Some(_), false) => return Err(SceneError::rule(at.clone(), Violation::FileAndRows)),
         (Some(f), true) => {
-            check_file_name(f, at)?;
             let text = read_file(f)?;
             csv_rows(&text, f, convention, at)?
         }
         (None, false) => inline_rows(&s.rows, convention, at)?,
         (None, true) => return Err(SceneError::rule(at.clone(), Violation::EmptyTable)),
     };
+    let (rows, has_mass) = rows;
     if rows.len() < 2 || rows.last().is_some_and(|r| r.eta != 1.0) {
         let last = rows.last().map_or(0.0, |r| r.eta);
         return Err(SceneError::rule(at.clone(), Violation::TableEnd(crate::interface::number(last))));
     }
-    Ok(Table { file: s.file.clone(), convention, rows })
+    Ok(Table { file: s.file.clone(), convention, has_mass, rows })
 }
 
 /// A table file is a plain name next to the scene file (it is packed beside it into the FMU's
@@ -318,8 +337,9 @@ fn check_file_name(f: &str, at: &Entity) -> R<()> {
     }
 }
 
-fn inline_rows(raw: &[RawRow], convention: Convention, at: &Entity) -> R<Vec<Row>> {
+fn inline_rows(raw: &[RawRow], convention: Convention, at: &Entity) -> R<(Vec<Row>, bool)> {
     let mut rows: Vec<Row> = Vec::new();
+    let mut has_mass = None;
     for (k, r) in raw.iter().enumerate() {
         let bad = |problem| SceneError::rule(at.clone(), Violation::BadRow { row: format!("row {}", k + 1), problem });
         let one = |t: &Option<String>, what: &'static str| -> Result<f64, RowProblem> {
@@ -329,43 +349,58 @@ fn inline_rows(raw: &[RawRow], convention: Convention, at: &Entity) -> R<Vec<Row
                 v => Err(RowProblem::Count { what, expected: 1, found: v.len() }),
             }
         };
+        let matrix = |text: &String, what: &'static str| -> Result<Mat6, RowProblem> {
+            let v = numbers(text)?;
+            if v.len() != 36 {
+                return Err(RowProblem::Count { what, expected: 36, found: v.len() });
+            }
+            Ok(mat6(&v))
+        };
         let eta = one(&r.eta, "eta").map_err(bad)?;
         let twist = if r.twist.is_some() { one(&r.twist, "twist").map_err(bad)? } else { 0.0 };
-        let short = [&r.ea, &r.ga2, &r.ga3, &r.gj, &r.ei2, &r.ei3, &r.rho_a, &r.rho_j1, &r.rho_j2, &r.rho_j3];
-        let (stiffness, mass) = match (&r.stiffness, &r.mass, short.iter().any(|a| a.is_some())) {
-            (Some(k), Some(m), false) => {
-                let mut mats = [[[0.0; 6]; 6]; 2];
-                for (slot, text, what) in [(0, k, "stiffness"), (1, m, "mass")] {
-                    let v = numbers(text).map_err(bad)?;
-                    if v.len() != 36 {
-                        return Err(bad(RowProblem::Count { what, expected: 36, found: v.len() }));
-                    }
-                    mats[slot] = mat6(&v);
-                }
-                (mats[0], mats[1])
+        let stiff = [&r.ea, &r.ga2, &r.ga3, &r.gj, &r.ei2, &r.ei3];
+        let masses = [&r.rho_a, &r.rho_j1, &r.rho_j2, &r.rho_j3];
+        let short = stiff.iter().chain(&masses).any(|a| a.is_some());
+        let (stiffness, mass) = match (&r.stiffness, short) {
+            (Some(kt), false) => {
+                (matrix(kt, "stiffness").map_err(bad)?, r.mass.as_ref().map(|m| matrix(m, "mass")).transpose().map_err(bad)?)
             }
-            (None, None, true) => {
-                let mut v = [0.0; 10];
-                for (i, t) in short.iter().enumerate() {
-                    v[i] = one(t, SHORT[i]).map_err(bad)?;
+            (None, true) if r.mass.is_none() => {
+                let mut kv = [0.0; 6];
+                for (i, t) in stiff.iter().enumerate() {
+                    kv[i] = one(t, SHORT[i]).map_err(bad)?;
                 }
-                short_matrices(v)
+                let mv = match masses.iter().filter(|m| m.is_some()).count() {
+                    0 => None,
+                    4 => {
+                        let mut mv = [0.0; 4];
+                        for (i, t) in masses.iter().enumerate() {
+                            mv[i] = one(t, SHORT[6 + i]).map_err(bad)?;
+                        }
+                        Some(mv)
+                    }
+                    _ => return Err(bad(RowProblem::Missing("rhoA, rhoJ1, rhoJ2 and rhoJ3 (all or none)"))),
+                };
+                short_matrices(kv, mv)
             }
             _ => return Err(bad(RowProblem::Form)),
         };
+        if *has_mass.get_or_insert(mass.is_some()) != mass.is_some() {
+            return Err(bad(RowProblem::MassInSomeRows));
+        }
         let (twist, stiffness, mass) = convert(convention, twist, stiffness, mass);
         let row = check_row(eta, twist, stiffness, mass, rows.last().map(|r| r.eta), k == 0).map_err(bad)?;
         rows.push(row);
     }
-    Ok(rows)
+    Ok((rows, has_mass.unwrap_or(false)))
 }
 
 /// The columns a table file may have.
 enum Columns {
-    /// Column index of eta, twist (and its factor to rad), K11..K66 and M11..M66.
-    Full { eta: usize, twist: Option<(usize, f64)>, k: [usize; 36], m: [usize; 36] },
-    /// Column index of eta, twist, EA..rhoJ3.
-    Short { eta: usize, twist: Option<(usize, f64)>, v: [usize; 10] },
+    /// Column index of eta, twist (and its factor to rad), K11..K66 and M11..M66 (if given).
+    Full { eta: usize, twist: Option<(usize, f64)>, k: [usize; 36], m: Option<[usize; 36]> },
+    /// Column index of eta, twist, EA..EI3 and rhoA..rhoJ3 (if given).
+    Short { eta: usize, twist: Option<(usize, f64)>, k: [usize; 6], m: Option<[usize; 4]> },
 }
 
 fn columns(header: &[&str]) -> Result<Columns, RowProblem> {
@@ -378,27 +413,28 @@ fn columns(header: &[&str]) -> Result<Columns, RowProblem> {
         (None, Some(i)) => Some((i, std::f64::consts::PI / 180.0)),
         (None, None) => None,
     };
-    let full = find("K11").is_some() || find("M11").is_some();
-    let cols = if full {
-        let mut k = [0; 36];
-        let mut m = [0; 36];
-        for i in 0..6 {
-            for j in 0..6 {
-                for (letter, slot) in [("K", &mut k), ("M", &mut m)] {
-                    let name = format!("{letter}{}{}", i + 1, j + 1);
-                    slot[6 * i + j] = find(&name).ok_or_else(|| RowProblem::Column(format!("{name} is missing")))?;
-                    known.push(name);
-                }
-            }
+    let mut all = |names: &[String]| -> Result<Option<Vec<usize>>, RowProblem> {
+        let found: Vec<Option<usize>> = names.iter().map(|n| find(n)).collect();
+        known.extend(names.iter().cloned());
+        match found.iter().position(Option::is_none) {
+            None => Ok(Some(found.into_iter().flatten().collect())),
+            Some(_) if found.iter().all(Option::is_none) => Ok(None),
+            Some(i) => Err(RowProblem::Column(format!("{} is missing", names[i]))),
         }
-        Columns::Full { eta, twist, k, m }
+    };
+    let matrix = |letter: &str| (0..36).map(|i| format!("{letter}{}{}", i / 6 + 1, i % 6 + 1)).collect::<Vec<_>>();
+    let cols = if let Some(k) = all(&matrix("K"))? {
+        let m = all(&matrix("M"))?;
+        Columns::Full { eta, twist, k: k.try_into().unwrap_or([0; 36]), m: m.map(|m| m.try_into().unwrap_or([0; 36])) }
     } else {
-        let mut v = [0; 10];
-        for (i, n) in SHORT.iter().enumerate() {
-            v[i] = find(n).ok_or_else(|| RowProblem::Column(format!("{n} is missing (or give K11..K66 and M11..M66)")))?;
-            known.push((*n).into());
-        }
-        Columns::Short { eta, twist, v }
+        let names: Vec<String> = SHORT.iter().map(|s| (*s).to_owned()).collect();
+        let k = all(&names[..6])?.ok_or_else(|| {
+            RowProblem::Column(
+                "give K11..K66 (and M11..M66) or EA, GA2, GA3, GJ, EI2, EI3 (and rhoA, rhoJ1, rhoJ2, rhoJ3)".into(),
+            )
+        })?;
+        let m = all(&names[6..])?;
+        Columns::Short { eta, twist, k: k.try_into().unwrap_or([0; 6]), m: m.map(|m| m.try_into().unwrap_or([0; 4])) }
     };
     if let Some(h) = header.iter().find(|h| !known.iter().any(|k| k == *h)) {
         return Err(RowProblem::Column(format!("{h} is not a column of a section table")));
@@ -408,7 +444,7 @@ fn columns(header: &[&str]) -> Result<Columns, RowProblem> {
 
 /// The rows of a CSV table: comment lines (`#`) and blank lines skipped, a header naming the
 /// columns, one station per line; messages name the file line.
-fn csv_rows(text: &str, file: &str, convention: Convention, at: &Entity) -> R<Vec<Row>> {
+fn csv_rows(text: &str, file: &str, convention: Convention, at: &Entity) -> R<(Vec<Row>, bool)> {
     let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
     let bad_at = |line: usize, station: Option<usize>, problem| {
         let row = match station {
@@ -422,6 +458,10 @@ fn csv_rows(text: &str, file: &str, convention: Convention, at: &Entity) -> R<Ve
     };
     let header: Vec<&str> = header.split(',').map(str::trim).collect();
     let cols = columns(&header).map_err(|p| bad_at(hl, None, p))?;
+    let has_mass = match &cols {
+        Columns::Full { m, .. } => m.is_some(),
+        Columns::Short { m, .. } => m.is_some(),
+    };
     let mut rows: Vec<Row> = Vec::new();
     for (n, (line, l)) in lines.enumerate() {
         let bad = |p| bad_at(line, Some(n + 1), p);
@@ -437,20 +477,20 @@ fn csv_rows(text: &str, file: &str, convention: Convention, at: &Entity) -> R<Ve
             })
             .collect::<Result<Vec<f64>, _>>()
             .map_err(bad)?;
-        let (eta, twist, stiffness, mass) = match &cols {
-            Columns::Full { eta, twist, k, m } => {
-                (v[*eta], twist.map_or(0.0, |(c, f)| v[c] * f), mat6(&k.map(|c| v[c])), mat6(&m.map(|c| v[c])))
+        let (eta, twist) = match &cols {
+            Columns::Full { eta, twist, .. } | Columns::Short { eta, twist, .. } => {
+                (v[*eta], twist.map_or(0.0, |(c, f)| v[c] * f))
             }
-            Columns::Short { eta, twist, v: c } => {
-                let (ks, ms) = short_matrices(c.map(|i| v[i]));
-                (v[*eta], twist.map_or(0.0, |(c, f)| v[c] * f), ks, ms)
-            }
+        };
+        let (stiffness, mass) = match &cols {
+            Columns::Full { k, m, .. } => (mat6(&k.map(|c| v[c])), m.map(|m| mat6(&m.map(|c| v[c])))),
+            Columns::Short { k, m, .. } => short_matrices(k.map(|c| v[c]), m.map(|m| m.map(|c| v[c]))),
         };
         let (twist, stiffness, mass) = convert(convention, twist, stiffness, mass);
         let row = check_row(eta, twist, stiffness, mass, rows.last().map(|r| r.eta), n == 0).map_err(bad)?;
         rows.push(row);
     }
-    Ok(rows)
+    Ok((rows, has_mass))
 }
 
 #[cfg(test)]
