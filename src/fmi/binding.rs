@@ -101,6 +101,8 @@ pub struct SceneInterface {
     /// input component (velocity, angular velocity), so that [`SceneInterface::apply_inputs`]
     /// visits the inputs only and allocates nothing.
     port_inputs: Vec<PortInputs>,
+    /// Per line load and station, the variable index of each line force and moment component.
+    line_inputs: Vec<Vec<[[Option<usize>; 3]; 2]>>,
 }
 
 /// Value references up to this use the dense look-up table (the generator lays them out in
@@ -145,6 +147,8 @@ impl SceneInterface {
         });
         let mut port_inputs: Vec<PortInputs> =
             iface.scene.ports.iter().map(|p| PortInputs { has_load: p.load.is_some(), ..PortInputs::default() }).collect();
+        let mut line_inputs: Vec<Vec<[[Option<usize>; 3]; 2]>> =
+            iface.scene.line_loads.iter().map(|l| vec![[[None; 3]; 2]; l.at.len()]).collect();
         for (i, v) in iface.variables.iter().enumerate() {
             match v.role {
                 Role::Load { port, moment, component } => {
@@ -157,10 +161,15 @@ impl SceneInterface {
                         p.drive.get_or_insert([[None; 3]; 2])[usize::from(angular)][component] = Some(i);
                     }
                 }
+                Role::LineLoad { load, station, moment, component } => {
+                    if let Some(st) = line_inputs.get_mut(load).and_then(|l: &mut Vec<_>| l.get_mut(station)) {
+                        st[usize::from(moment)][component] = Some(i);
+                    }
+                }
                 _ => {}
             }
         }
-        Arc::new(SceneInterface { iface, by_ref, dense, port_inputs })
+        Arc::new(SceneInterface { iface, by_ref, dense, port_inputs, line_inputs })
     }
 
     /// The built-in default scene (`cantilever`).
@@ -183,11 +192,11 @@ impl SceneInterface {
                 resources: resources.map(Path::to_path_buf),
             });
         };
-        let text = match std::fs::read_to_string(&file) {
-            Ok(t) => t,
-            Err(error) => return Err(LoadError::Read { file, error }),
-        };
-        let iface = match Interface::from_scene_text(&text) {
+        if let Err(error) = std::fs::read_to_string(&file) {
+            return Err(LoadError::Read { file, error });
+        }
+        // the scene and the files it refers to (section tables), next to it in resources/
+        let iface = match Interface::from_scene_file(&file) {
             Ok(i) => i,
             Err(error) => return Err(LoadError::Refused { file, error }),
         };
@@ -255,6 +264,12 @@ impl SceneInterface {
             if let Some(d) = &p.drive {
                 let ((v, dv), (w, dw)) = (read(&d[0]), read(&d[1]));
                 running.set_drive(port, v, w, dv, dw);
+            }
+        }
+        for (load, stations) in self.line_inputs.iter().enumerate() {
+            for (station, st) in stations.iter().enumerate() {
+                let ((f, df), (m, dm)) = (read(&st[0]), read(&st[1]));
+                running.set_line_load(load, station, f, m, df, dm);
             }
         }
     }

@@ -387,7 +387,7 @@ impl Core {
                     _ => Value::Real(x),
                 })
             }
-            Role::Param(_) | Role::Load { .. } | Role::Drive { .. } => Ok(self.values[i].clone()),
+            Role::Param(_) | Role::Load { .. } | Role::Drive { .. } | Role::LineLoad { .. } => Ok(self.values[i].clone()),
         }
     }
 

@@ -21,6 +21,7 @@
 //! assert!(w < 0.0);
 //! ```
 
+mod material;
 mod setup;
 
 pub use setup::{setup, ModelSize, Must, ParamError, Setup, MEMORY_BUDGET};

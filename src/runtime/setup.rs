@@ -2,10 +2,13 @@
 //! (time scheme, static or dynamic, maxStep, load steps, ports, loads, initial motion), every
 //! value checked against its rule with a [`ParamError`] naming the parameter and the value.
 
+use super::material::{resultants, ShapeSize};
 use crate::math::{quat_exp, Quat, Vec3};
-use crate::model::{frame_along, Discretisation, Geometry, ModelSpec, NodeRef, Section, Segment, SupportKind};
+use crate::model::{
+    frame_along, Discretisation, Geometry, ModelSpec, NodeRef, Section, SectionData, Segment, Station, SupportKind,
+};
 use crate::scene::interface::number;
-use crate::scene::{At, Frame, ParamValue, Placement, Rule, Scene, Shape, Support, P, V3};
+use crate::scene::{At, CrossShape, Frame, ParamValue, Placement, Rule, Scene, SectionForm, Shape, Shear, Support, Table, P, V3};
 use crate::shape::NodePlacement;
 use crate::simulation::{Scheme, SolverSettings};
 use std::fmt;
@@ -25,6 +28,10 @@ pub enum Must {
     AtLeast(f64),
     /// An integer in the closed range.
     IntRange(i32, i32),
+    /// Finite, > 0 and at most half the diameter (given) of its tube.
+    HalfDiameter(f64),
+    /// Finite, >= 0 and at most the beam's length (given).
+    WithinLength(f64),
 }
 
 impl fmt::Display for Must {
@@ -37,6 +44,8 @@ impl fmt::Display for Must {
             Must::Range(lo, hi) => write!(f, "from {} to {}", number(*lo), number(*hi)),
             Must::AtLeast(lo) => write!(f, "at least {}", number(*lo)),
             Must::IntRange(lo, hi) => write!(f, "from {lo} to {hi}"),
+            Must::HalfDiameter(r) => write!(f, "finite, > 0 and at most half the tube's diameter, {}", number(*r)),
+            Must::WithinLength(l) => write!(f, "from 0 to the beam's length, {}", number(*l)),
         }
     }
 }
@@ -300,7 +309,7 @@ pub fn setup(scene: &Scene, value: &dyn Fn(P) -> ParamValue) -> Result<Setup, Pa
     let scheme = scheme(&r)?;
     check_every_parameter(&r)?;
     if !static_mode {
-        if let Some(s) = scene.sections.iter().find(|s| s.mass.is_none()) {
+        if let Some(s) = scene.sections.iter().find(|s| !s.has_mass()) {
             return Err(ParamError::Massless { section: s.name.clone() });
         }
     }
@@ -358,27 +367,128 @@ fn check_every_parameter(r: &Reader) -> Result<(), ParamError> {
     Ok(())
 }
 
-fn section(r: &Reader, s: &crate::scene::Section) -> Result<Section, ParamError> {
-    let k = s.stiffness;
-    let (rho_a, rho_j) = match &s.mass {
-        Some(m) => (r.real(m[0])?, [r.real(m[1])?, r.real(m[2])?, r.real(m[3])?]),
-        None => (0.0, [0.0; 3]),
-    };
-    Ok(Section {
-        ea: r.real(k[0])?,
-        ga2: r.real(k[1])?,
-        ga3: r.real(k[2])?,
-        gj: r.real(k[3])?,
-        ei2: r.real(k[4])?,
-        ei3: r.real(k[5])?,
-        rho_a,
-        rho_j,
+/// A segment's section as the core takes it: uniform, or stations along the segment.
+#[derive(Clone, Debug, PartialEq)]
+enum Along {
+    Uniform(Section),
+    Stations(Vec<Station>),
+}
+
+fn section(r: &Reader, s: &crate::scene::Section) -> Result<Along, ParamError> {
+    Ok(match &s.form {
+        SectionForm::Diagonal { stiffness: k, mass } => {
+            let (rho_a, rho_j) = match mass {
+                Some(m) => (r.real(m[0])?, [r.real(m[1])?, r.real(m[2])?, r.real(m[3])?]),
+                None => (0.0, [0.0; 3]),
+            };
+            Along::Uniform(Section {
+                ea: r.real(k[0])?,
+                ga2: r.real(k[1])?,
+                ga3: r.real(k[2])?,
+                gj: r.real(k[3])?,
+                ei2: r.real(k[4])?,
+                ei3: r.real(k[5])?,
+                rho_a,
+                rho_j,
+            })
+        }
+        SectionForm::Material { e, shear, rho, shape } => {
+            let e = r.real(*e)?;
+            let g = match shear {
+                Shear::G(g) => r.real(*g)?,
+                Shear::Nu(nu) => e / (2.0 * (1.0 + r.real(*nu)?)),
+            };
+            let rho = rho.map(|p| r.real(p)).transpose()?.unwrap_or(0.0);
+            let size = match shape {
+                CrossShape::Circle { diameter } => ShapeSize::Circle { diameter: r.real(*diameter)? },
+                CrossShape::Tube { diameter, thickness } => {
+                    let d = r.real(*diameter)?;
+                    let t = r.real(*thickness)?;
+                    if t > 0.5 * d {
+                        let name = r.name(*thickness).to_owned();
+                        return Err(ParamError::NotAllowed { name, value: value_text(t), must: Must::HalfDiameter(0.5 * d) });
+                    }
+                    ShapeSize::Tube { diameter: d, thickness: t }
+                }
+                CrossShape::Rectangle { width, height } => {
+                    ShapeSize::Rectangle { width: r.real(*width)?, height: r.real(*height)? }
+                }
+            };
+            let (k, m) = resultants(e, g, rho, size);
+            Along::Uniform(Section {
+                ea: k[0],
+                ga2: k[1],
+                ga3: k[2],
+                gj: k[3],
+                ei2: k[4],
+                ei3: k[5],
+                rho_a: m[0],
+                rho_j: [m[1], m[2], m[3]],
+            })
+        }
+        SectionForm::Table(t) => Along::Stations(stations(t)),
     })
 }
 
-fn segment(r: &Reader, s: &crate::scene::Segment, sections: &[Section]) -> Result<Segment, ParamError> {
+/// The short form of a diagonal station (stiffness and mass matrices without couplings, the
+/// translational masses equal), else None.
+fn diagonal(k: &crate::scene::Mat6, m: &crate::scene::Mat6) -> Option<Section> {
+    let off = (0..6).any(|i| (0..6).any(|j| i != j && (k[i][j] != 0.0 || m[i][j] != 0.0)));
+    if off || m[1][1] != m[0][0] || m[2][2] != m[0][0] {
+        return None;
+    }
+    Some(Section {
+        ea: k[0][0],
+        ga2: k[1][1],
+        ga3: k[2][2],
+        gj: k[3][3],
+        ei2: k[4][4],
+        ei3: k[5][5],
+        rho_a: m[0][0],
+        rho_j: [m[3][3], m[4][4], m[5][5]],
+    })
+}
+
+/// A table's rows as the core's stations: all in the short form if every row is diagonal (the
+/// cheaper kernel), else all full matrices.
+fn stations(t: &Table) -> Vec<Station> {
+    let short: Option<Vec<Section>> = t.rows.iter().map(|row| diagonal(&row.stiffness, &row.mass)).collect();
+    t.rows
+        .iter()
+        .enumerate()
+        .map(|(i, row)| Station {
+            at: row.eta,
+            twist: row.twist,
+            section: match &short {
+                Some(s) => SectionData::Diagonal(s[i]),
+                None => SectionData::Full { stiffness: row.stiffness, mass: row.mass },
+            },
+        })
+        .collect()
+}
+
+fn segment(r: &Reader, s: &crate::scene::Segment, sections: &[Along], mu: Option<[f64; 6]>) -> Result<Segment, ParamError> {
     let elements = r.int(s.elements)?;
-    let section = sections[s.section];
+    // with stations, the segment's own section is the first station's diagonal (unused by the core)
+    let (section, stations) = match &sections[s.section] {
+        Along::Uniform(sec) => (*sec, Vec::new()),
+        Along::Stations(st) => {
+            let first = match &st[0].section {
+                SectionData::Diagonal(d) => *d,
+                SectionData::Full { stiffness: k, mass: m } => Section {
+                    ea: k[0][0],
+                    ga2: k[1][1],
+                    ga3: k[2][2],
+                    gj: k[3][3],
+                    ei2: k[4][4],
+                    ei3: k[5][5],
+                    rho_a: m[0][0],
+                    rho_j: [m[3][3], m[4][4], m[5][5]],
+                },
+            };
+            (first, st.clone())
+        }
+    };
     let mut seg = match &s.shape {
         Shape::Straight { length, curvature } => {
             let mut seg = Segment::straight(r.real(*length)?, elements, section);
@@ -399,6 +509,12 @@ fn segment(r: &Reader, s: &crate::scene::Segment, sections: &[Section]) -> Resul
     if let Some(f) = &s.frame {
         seg = seg.with_start_frame(r.frame(f)?);
     }
+    if !stations.is_empty() {
+        seg = seg.with_stations(stations);
+    }
+    if let Some(mu) = mu {
+        seg = seg.with_damping(mu);
+    }
     Ok(seg)
 }
 
@@ -414,7 +530,11 @@ fn node(at: At) -> NodeRef {
 fn model_spec(r: &Reader) -> Result<ModelSpec, ParamError> {
     let scene = r.scene;
     let sections = scene.sections.iter().map(|s| section(r, s)).collect::<Result<Vec<_>, _>>()?;
-    let segments = scene.segments.iter().map(|s| segment(r, s, &sections)).collect::<Result<Vec<_>, _>>()?;
+    let mu = match &scene.mu {
+        Some(m) => Some([r.real(m[0])?, r.real(m[1])?, r.real(m[2])?, r.real(m[3])?, r.real(m[4])?, r.real(m[5])?]),
+        None => None,
+    };
+    let segments = scene.segments.iter().map(|s| segment(r, s, &sections, mu)).collect::<Result<Vec<_>, _>>()?;
     let initial_frame = match &scene.frame {
         Some(f) => as_array(r.frame(f)?),
         None => [1.0, 0.0, 0.0, 0.0],
@@ -500,7 +620,7 @@ mod tests {
             .collect();
         files.sort();
         for f in files {
-            let iface = Interface::from_scene_text(&std::fs::read_to_string(&f).unwrap()).unwrap();
+            let iface = Interface::from_scene_file(&f).unwrap();
             let s = setup(&iface.scene, &|p| iface.scene.params[p].start).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
             crate::model::BeamModel::build(&s.spec).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
         }

@@ -14,6 +14,7 @@
 //! toolchain and Python 3.11 with pip (network: crates.io and PyPI).
 
 mod md;
+mod resources;
 
 use quatbeam::fmi::fmi2::model_description::model_description;
 use quatbeam::fmi::MODEL_IDENTIFIER;
@@ -199,7 +200,7 @@ struct Compiled {
 /// runs), and checks the written text with the independent reader.
 fn interface_of(path: &Path) -> Result<Compiled> {
     let text = read(path)?;
-    let iface = Interface::from_scene_text(&text).map_err(|error| Error::Scene { path: path.to_path_buf(), error })?;
+    let iface = Interface::from_scene_file(path).map_err(|error| Error::Scene { path: path.to_path_buf(), error })?;
     let xml = model_description(&iface);
     let parsed = md::load(&xml, &iface.guid).map_err(|errors| Error::Inconsistent { path: path.to_path_buf(), errors })?;
     Ok(Compiled { text, iface, xml, parsed })
@@ -262,12 +263,13 @@ fn pack(path: &Path, file_name: &str, binary: &[u8]) -> Result<PathBuf> {
     std::fs::create_dir_all(&out_dir).map_err(io("create", &out_dir))?;
     let out = out_dir.join(format!("{file_name}.fmu"));
     let tmp = out_dir.join(format!("{file_name}.fmu.partial"));
-    let entries: Vec<(String, Vec<u8>)> = vec![
+    let mut entries: Vec<(String, Vec<u8>)> = vec![
         ("modelDescription.xml".into(), xml.into_bytes()),
         (format!("binaries/linux64/{id}.so"), binary.to_vec()),
         ("resources/scene.xml".into(), text.into_bytes()),
         ("documentation/index.html".into(), md::html_documentation(&parsed).into_bytes()),
     ];
+    entries.extend(resources::scene_resources(path, &iface).map_err(io("read the files of", path))?);
     write_zip(&tmp, &entries)?;
     std::fs::rename(&tmp, &out).map_err(|error| Error::Move { from: tmp.clone(), to: out.clone(), error })?;
     Ok(out)

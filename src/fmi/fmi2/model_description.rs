@@ -355,8 +355,7 @@ mod tests {
         files.sort();
         assert!(files.len() >= 5, "{files:?}");
         for f in files {
-            let iface = Interface::from_scene_text(&std::fs::read_to_string(&f).unwrap())
-                .unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+            let iface = Interface::from_scene_file(&f).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
             let md = root.join("modelDescription").join(format!("{}.xml", iface.scene.name));
             let committed = std::fs::read_to_string(&md).unwrap_or_default();
             assert!(
