@@ -34,18 +34,5 @@
   <port name="tip" at="end">
     <outputs>position velocity orientation angularVelocity</outputs>
   </port>
-  <lineLoad name="aero" at="0 0.2 0.4 0.6 0.8 1" force="0 0 0" moment="0 0 0" follower="false"/>
-  <station name="rootSection" at="0">
-    <outputs>force moment localForce localMoment</outputs>
-  </station>
-  <station name="span25" at="0.25">
-    <outputs>position orientation localForce localMoment</outputs>
-  </station>
-  <station name="span50" at="0.5">
-    <outputs>position orientation velocity angularVelocity localForce localMoment</outputs>
-  </station>
-  <station name="span75" at="0.75">
-    <outputs>position orientation localForce localMoment</outputs>
-  </station>
   <outputs>energy.kinetic energy.strain solver.iterations</outputs>
 </scene>

@@ -196,6 +196,11 @@ impl Running {
         }
     }
 
+    /// Sets the line load input at `station` of line load `load` (line force, moment at the
+    /// current time, and their slopes); scenes with line loads are refused at set-up until the
+    /// core carries them, so there is none to set.
+    pub fn set_line_load(&mut self, _load: usize, _station: usize, _force: Vec3, _moment: Vec3, _df: Vec3, _dm: Vec3) {}
+
     /// Sets the drive input of the driven support at `port` (velocity, angular velocity at
     /// the current time, and their slopes for the next advance).
     pub fn set_drive(&mut self, port: usize, velocity: Vec3, angular_velocity: Vec3, velocity_rate: Vec3, angular_rate: Vec3) {
@@ -305,6 +310,8 @@ impl Running {
                 };
                 v[component]
             }
+            // set-up refuses scenes with output stations until the core evaluates them
+            Probe::Station { .. } => f64::NAN,
             Probe::Global { output, component } => match output {
                 Global::KineticEnergy => sim.kinetic_energy(),
                 Global::StrainEnergy => sim.strain_energy(),

@@ -65,6 +65,8 @@ pub enum ParamError {
     Massless { section: Option<String> },
     /// The model's estimated memory ([`ModelSize::bytes`]) exceeds [`MEMORY_BUDGET`].
     TooLarge(ModelSize),
+    /// The scene uses an entity this build cannot run yet (output stations, line loads).
+    Unsupported(&'static str),
 }
 
 /// Most memory (bytes) a scene's model may need by [`ModelSize::bytes`]: 512 MiB.
@@ -160,6 +162,7 @@ impl fmt::Display for ParamError {
                     "parameter static = false is not allowed: {which} has no mass data (rhoA, rhoJ1 to rhoJ3), so this scene solves statics only"
                 )
             }
+            ParamError::Unsupported(what) => write!(f, "this build of quatbeam cannot run {what} yet"),
             ParamError::TooLarge(s) => {
                 let segments = if s.segments == 1 { "1 segment".to_owned() } else { format!("{} segments", s.segments) };
                 write!(
@@ -313,6 +316,12 @@ pub fn setup(scene: &Scene, value: &dyn Fn(P) -> ParamValue) -> Result<Setup, Pa
             return Err(ParamError::Massless { section: s.name.clone() });
         }
     }
+    if !scene.stations.is_empty() {
+        return Err(ParamError::Unsupported("output stations"));
+    }
+    if !scene.line_loads.is_empty() {
+        return Err(ParamError::Unsupported("line loads"));
+    }
     let sv = &scene.solver;
     let spec = model_spec(&r)?;
     let size = ModelSize::of(&spec);
@@ -461,7 +470,7 @@ fn stations(t: &Table) -> Vec<Station> {
             twist: row.twist,
             section: match &short {
                 Some(s) => SectionData::Diagonal(s[i]),
-                None => SectionData::Full { stiffness: row.stiffness, mass: row.mass },
+                None => SectionData::Full { stiffness: Box::new(row.stiffness), mass: Box::new(row.mass) },
             },
         })
         .collect()

@@ -14,6 +14,39 @@ fn blade() -> Interface {
     Interface::from_scene_file(&scenes().join("nrel5mw-blade.xml")).unwrap()
 }
 
+/// Line loads and output stations added to the blade scene (the scene file gets them when the
+/// runtime runs them).
+const EXTRAS: &str = r#"  <lineLoad name="aero" at="0 0.2 0.4 0.6 0.8 1" force="0 0 0" moment="0 0 0" follower="false"/>
+  <station name="rootSection" at="0">
+    <outputs>force moment localForce localMoment</outputs>
+  </station>
+  <station name="span25" at="0.25">
+    <outputs>position orientation localForce localMoment</outputs>
+  </station>
+  <station name="span50" at="0.5">
+    <outputs>position orientation velocity angularVelocity localForce localMoment</outputs>
+  </station>
+  <station name="span75" at="0.75">
+    <outputs>position orientation localForce localMoment</outputs>
+  </station>
+"#;
+
+/// The blade scene's text with [`EXTRAS`].
+fn blade_text() -> String {
+    let text = std::fs::read_to_string(scenes().join("nrel5mw-blade.xml")).unwrap();
+    text.replacen("  <outputs>energy", &format!("{EXTRAS}  <outputs>energy"), 1)
+}
+
+fn csv() -> String {
+    std::fs::read_to_string(scenes().join("nrel5mw-sections.csv")).unwrap()
+}
+
+/// The blade with line loads and stations.
+fn blade_full() -> Interface {
+    let csv = csv();
+    quatbeam_scene::interface::generate(parse_with_files(&blade_text(), &|_| Ok(csv.clone())).unwrap()).unwrap()
+}
+
 fn table(iface: &Interface) -> &Table {
     match &iface.scene.sections[0].form {
         SectionForm::Table(t) => t,
@@ -58,7 +91,7 @@ fn the_nrel_table_reads_in_quatbeam_order() {
 /// inputs, the driven root its velocity inputs, the stations their outputs.
 #[test]
 fn the_blade_interface() {
-    let iface = blade();
+    let iface = blade_full();
     let names: Vec<&str> = iface.variables.iter().map(|v| v.name.as_str()).collect();
     for n in ["mu1", "mu6", "blade.length", "aero[1].force.x", "aero[6].moment.z", "root.angularVelocity.x"] {
         assert!(names.contains(&n), "{n}");
@@ -213,8 +246,8 @@ fn bad_inline_rows_and_sections() {
 /// and line loads.
 #[test]
 fn line_loads_and_stations() {
-    let base = std::fs::read_to_string(scenes().join("nrel5mw-blade.xml")).unwrap();
-    let csv = std::fs::read_to_string(scenes().join("nrel5mw-sections.csv")).unwrap();
+    let base = blade_text();
+    let csv = csv();
     let parse = |text: &str| parse_with_files(text, &|_| Ok(csv.clone()));
     let e = parse(&base.replacen("at=\"0 0.2 0.4 0.6 0.8 1\"", "at=\"0 0.4 0.2\"", 1)).unwrap_err().to_string();
     assert!(e.contains("line load aero: at = \"0 0.4 0.2\" must list at least two increasing fractions"), "{e}");
