@@ -14,7 +14,8 @@ import pathlib
 import subprocess
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-SCENES = ["bend-45", "cantilever", "driven-cantilever", "flying-spaghetti", "right-angle", "spin-up", "tumbling"]
+SCENES = ["bend-45", "cantilever", "composite-beam", "driven-cantilever", "flying-spaghetti", "nrel5mw-blade", "right-angle",
+          "spin-up", "tumbling"]
 _built: set[tuple] = set()
 
 

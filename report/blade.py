@@ -44,12 +44,11 @@ OUT = ROOT / "out" / "blade"
 IMG = ROOT / "docs" / "img"
 
 
-def run(elements: int, order: int, dt: float, t_end: float, scheme: str = "midpoint", gravity=(0.0, -9.8, 0.0),
-        static: bool = False) -> dict:
+def run(elements: int, order: int, dt: float, t_end: float, quadrature: int = 6, scheme: str = "midpoint") -> dict:
     """One run of the blade FMU: tip displacement and root moment at every communication step
-    dt (maxStep = dt), and the CPU time of the stepping."""
-    params = {"blade.elements": elements, "order": order, "maxStep": dt, "scheme": 1 if scheme == "beta-gamma" else 0,
-              "gravity.x": gravity[0], "gravity.y": gravity[1], "gravity.z": gravity[2]}
+    dt (maxStep = dt), and the CPU time of the stepping (process time: fmpy's calls included)."""
+    params = {"blade.elements": elements, "order": order, "quadraturePoints": quadrature, "maxStep": dt,
+              "scheme": 1 if scheme == "beta-gamma" else 0}
     names = ["tip.position.x", "tip.position.y", "tip.position.z", "root.moment.x"]
     slave = Slave(fmu_path("nrel5mw-blade"), name=f"blade-{elements}x{order}")
     try:
@@ -69,7 +68,7 @@ def run(elements: int, order: int, dt: float, t_end: float, scheme: str = "midpo
     finally:
         slave.free()
     disp = rows[:, :3] - TIP0
-    return dict(elements=elements, order=order, dt=dt, scheme=scheme, t=ts.tolist(), dx=disp[:, 0].tolist(),
+    return dict(elements=elements, order=order, quadrature=quadrature, dt=dt, scheme=scheme, t=ts.tolist(), dx=disp[:, 0].tolist(),
                 dy=disp[:, 1].tolist(), dz=disp[:, 2].tolist(), mx=rows[:, 3].tolist(), cpu=cpu, wall=wall,
                 iterations=iterations)
 
@@ -108,7 +107,7 @@ def differences(a: dict, b: dict, t_max: float) -> dict:
     return out
 
 
-def plots(r: dict, path_tip: pathlib.Path, path_mx: pathlib.Path):
+def plots(r: dict, path_tip: pathlib.Path, path_mx: pathlib.Path, ref: dict | None = None):
     import matplotlib
 
     matplotlib.use("Agg")
@@ -119,6 +118,8 @@ def plots(r: dict, path_tip: pathlib.Path, path_mx: pathlib.Path):
     fig, ax = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
     for i, k in enumerate(("dx", "dy", "dz")):
         ax[i].plot(t, r[k], lw=0.8, label=f"quatbeam ({r['elements']} elements of order {r['order']}, dt = {r['dt']} s)")
+        if ref is not None:
+            ax[i].plot(ref["t"], ref[k], lw=0.6, ls="--", color="k", label="quatbeam converged" if i == 0 else None)
         ax[i].plot(bt, [BEAMDYN[x][i] for x in bt], "o", ms=5, mfc="none", color="C3", label="BeamDyn")
         ax[i].set_ylabel(f"tip {k} (m)")
         ax[i].grid(alpha=0.3)
@@ -167,43 +168,54 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="2 s horizon, fewer runs")
     ap.add_argument("--t-end", type=float, default=None)
-    ap.add_argument("--elements", type=int, default=8, help="elements of the compared run")
+    ap.add_argument("--elements", type=int, default=6, help="elements of the compared run")
     ap.add_argument("--order", type=int, default=4, help="order of the compared run")
     ap.add_argument("--dt", type=float, default=0.01, help="step of the compared run (s)")
+    ap.add_argument("--quadrature", type=int, default=6, help="Gauss points per element of the compared run")
     args = ap.parse_args(argv)
     t_end = args.t_end or (2.0 if args.quick else 30.0)
     OUT.mkdir(parents=True, exist_ok=True)
     IMG.mkdir(parents=True, exist_ok=True)
 
     # the compared run, at BeamDyn's step
-    main_run = run(args.elements, args.order, args.dt, t_end)
+    main_run = run(args.elements, args.order, args.dt, t_end, quadrature=args.quadrature)
     s = summary(main_run)
     (OUT / "main.json").write_text(json.dumps(main_run))
     print(f"## quatbeam {args.elements} elements of order {args.order}, dt = {args.dt} s: CPU {main_run['cpu']:.3f} s "
           f"for {t_end:g} s ({main_run['cpu'] / t_end * 1e3:.1f} ms per simulated second; BeamDyn {BEAMDYN_CPU_30S / 30 * 1e3:.0f})")
     print(table_beamdyn(s))
 
-    # convergence against a reference: elements, order, step (the horizon of the comparison of shapes)
-    t_conv = min(t_end, 2.0 if args.quick else 5.0)
-    ref = run(16, 6, 0.0025, t_conv)
+    # errors against a converged reference: at BeamDyn's listed times (the only times BeamDyn's
+    # own error is known) and the largest over the horizon
+    ref = run(24, 6, 0.0025, t_end, quadrature=8)
     (OUT / "reference.json").write_text(json.dumps(ref))
-    rows = ["| elements | order | dt (s) | max abs error tip dx, dy, dz (m) | root Mx (N.m) | CPU per simulated s (ms) |",
-            "|---|---|---|---|---|---|"]
-    cases = [(2, 4, 0.01), (4, 4, 0.01), (8, 4, 0.01), (4, 2, 0.01), (8, 2, 0.01), (16, 2, 0.01), (4, 6, 0.01),
-             (8, 4, 0.005), (8, 4, 0.0025), (8, 6, 0.0025)]
+    listed = [t for t in BEAMDYN if t <= t_end + 1e-9]
+
+    def at_listed(r):
+        return max(abs(at(r, k, t) - at(ref, k, t)) for t in listed for k in ("dx", "dy", "dz"))
+
+    bd_err = max(abs(BEAMDYN[t][i] - at(ref, k, t)) for t in listed for i, k in enumerate(("dx", "dy", "dz")))
+    rows = ["| elements | order | Gauss points | dt (s) | tip error at BeamDyn's times (m) | largest tip error 0..T (m) | root Mx error 0..T (N.m) | CPU for the run (s) | CPU per simulated s (ms) |",
+            "|---|---|---|---|---|---|---|---|---|"]
+    rows.append(f"| BeamDyn: 1 | 5 | trapezoid at 49 stations | 0.01 | {bd_err:.2e} | | | {BEAMDYN_CPU_30S * t_end / 30:.2f} (0.95 ms per step) | {BEAMDYN_CPU_30S / 30 * 1e3:.0f} |")
+    cases = [(2, 4, 6, 0.01), (4, 4, 6, 0.01), (6, 4, 6, 0.01), (8, 4, 6, 0.01), (4, 2, 4, 0.01), (8, 2, 4, 0.01),
+             (16, 2, 4, 0.01), (2, 6, 8, 0.01), (4, 6, 8, 0.01), (4, 4, 6, 0.02), (6, 4, 6, 0.02), (6, 4, 6, 0.025),
+             (6, 3, 4, 0.02), (12, 2, 3, 0.02), (8, 4, 6, 0.005), (8, 4, 6, 0.0025), (1, 5, 10, 0.01)]
     if args.quick:
         cases = cases[:3]
     conv = []
-    for e, p, dt in cases:
-        r = run(e, p, dt, t_conv)
-        d = differences(r, ref, t_conv)
-        conv.append(dict(elements=e, order=p, dt=dt, **d, cpu=r["cpu"] / t_conv))
-        rows.append(f"| {e} | {p} | {dt:g} | {d['dx']:.2e}, {d['dy']:.2e}, {d['dz']:.2e} | {d['mx']:.3g} | {r['cpu'] / t_conv * 1e3:.1f} |")
-    (OUT / "convergence.json").write_text(json.dumps(conv))
-    print(f"\n## convergence, 0..{t_conv:g} s, against 16 elements of order 6 at dt = 0.0025 s")
+    for e, p, q, dt in cases:
+        r = run(e, p, dt, t_end, quadrature=q)
+        d = differences(r, ref, t_end)
+        tip = max(d["dx"], d["dy"], d["dz"])
+        conv.append(dict(elements=e, order=p, quadrature=q, dt=dt, listed=at_listed(r), tip=tip, mx=d["mx"], cpu=r["cpu"]))
+        rows.append(f"| {e} | {p} | {q} | {dt:g} | {at_listed(r):.2e} | {tip:.2e} | {d['mx']:.3g} | {r['cpu']:.3f} | {r['cpu'] / t_end * 1e3:.1f} |")
+    (OUT / "convergence.json").write_text(json.dumps(dict(beamdyn_error=bd_err, cases=conv)))
+    print(f"\n## accuracy and CPU, 0..{t_end:g} s, against 24 elements of order 6 (8 Gauss points) at dt = 0.0025 s "
+          f"(its CPU {ref['cpu']:.2f} s)")
     print("\n".join(rows))
     # BeamDyn's step against quatbeam's own converged one over the whole horizon
-    plots(main_run, IMG / "blade-tip.png", IMG / "blade-root-moment.png")
+    plots(main_run, IMG / "blade-tip.png", IMG / "blade-root-moment.png", ref)
     print(f"\nwrote {IMG / 'blade-tip.png'}, {IMG / 'blade-root-moment.png'}, {OUT}/*.json")
 
 

@@ -22,11 +22,11 @@
        description="The NREL 5-MW reference wind turbine blade (61.5 m, 49 stations of 6x6 section matrices from BeamDyn's example blade), root driven (velocity and angular velocity inputs), gravity, distributed line-load inputs at six stations, root reactions, span-station resultants and tip kinematics as outputs."
        startTime="0" stopTime="30" stepSize="0.01">
   <geometry origin="0 0 1" frame="0.5 -0.5 -0.5 -0.5">
-    <segment name="blade" length="61.5" elements="8" section="table"/>
+    <segment name="blade" length="61.5" elements="6" section="table"/>
   </geometry>
   <section name="table" file="nrel5mw-sections.csv" convention="beamdyn"/>
   <environment gravity="0 -9.8 0" mu="1e-3 1e-3 1e-3 0.0022 0.0014 0.0022"/>
-  <discretisation order="4" placement="lobatto"/>
+  <discretisation order="4" placement="lobatto" quadraturePoints="6"/>
   <solver scheme="midpoint" beta="0.5" gamma="0.5" maxStep="0.01" tolerance="1e-8" maxIterations="25" timeLimit="10"/>
   <port name="root" at="start" support="driven">
     <outputs>position orientation force moment</outputs>

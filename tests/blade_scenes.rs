@@ -121,7 +121,6 @@ fn the_blade_static_root_moment_is_g_times_the_first_mass_moment() {
     for (elements, order, quadrature, tol) in [(8, 4, 8, 2e-3), (32, 4, 8, 2e-4)] {
         let text = std::fs::read_to_string(scene_path("nrel5mw-blade"))
             .unwrap()
-            .replace(r#"placement="lobatto"/>"#, &format!(r#"placement="lobatto" quadraturePoints="{quadrature}"/>"#))
             .replace(r#"scheme="midpoint""#, r#"static="true" scheme="midpoint""#);
         let dir = std::env::temp_dir().join(format!("quatbeam-blade-static-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
@@ -129,7 +128,12 @@ fn the_blade_static_root_moment_is_g_times_the_first_mass_moment() {
         std::fs::copy(scene_path("nrel5mw-blade").with_file_name("nrel5mw-sections.csv"), dir.join("nrel5mw-sections.csv"))
             .unwrap();
         let iface = Interface::from_scene_file(&dir.join("nrel5mw-blade.xml")).unwrap();
-        let mut run = build(&iface, &[("blade.elements", ParamValue::Integer(elements))]);
+        let set = [
+            ("blade.elements", ParamValue::Integer(elements)),
+            ("order", ParamValue::Integer(order)),
+            ("quadraturePoints", ParamValue::Integer(quadrature)),
+        ];
+        let mut run = build(&iface, &set);
         run.initialize().unwrap();
         let m = port_vec(&run, &iface, "root", Quantity::Moment);
         assert!((m.x / exact - 1.0).abs() < tol, "{elements} x {order}: root Mx {} against g S = {exact}", m.x);
@@ -146,20 +150,12 @@ fn the_blade_static_root_moment_is_g_times_the_first_mass_moment() {
 /// discretisation (one element of order 5, fine quadrature, dt = 0.01 s) quatbeam reproduces
 /// BeamDyn's tip displacement (0.09674689, -0.8793278, -0.008200127) m within 4 % in dx and
 /// 0.5 % in dy, dz, and its root moment 5.448470e6 N.m within 1.5 % (BeamDyn reports the
-/// instantaneous moment, quatbeam the mean over the step); the scene's own discretisation (8
-/// elements of order 4) is within 2.5 % of BeamDyn in dy, where BeamDyn's single element is off
+/// instantaneous moment, quatbeam the mean over the step); the scene's own discretisation (6
+/// elements of order 4, 6 Gauss points) is within 2.5 % of BeamDyn in dy, where BeamDyn's single element is off
 /// the converged solution by 1.4 % (docs/blade.md).
 #[test]
 fn the_blade_gravity_step_against_beamdyn_at_half_a_second() {
     let beamdyn = [0.09674689, -0.8793278, -0.008200127];
-    let text = std::fs::read_to_string(scene_path("nrel5mw-blade"))
-        .unwrap()
-        .replace(r#"placement="lobatto"/>"#, r#"placement="lobatto" quadraturePoints="10"/>"#);
-    let dir = std::env::temp_dir().join(format!("quatbeam-blade-dynamic-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(dir.join("nrel5mw-blade.xml"), &text).unwrap();
-    std::fs::copy(scene_path("nrel5mw-blade").with_file_name("nrel5mw-sections.csv"), dir.join("nrel5mw-sections.csv")).unwrap();
-    let fine = Interface::from_scene_file(&dir.join("nrel5mw-blade.xml")).unwrap();
     let scene = Interface::from_scene_file(&scene_path("nrel5mw-blade")).unwrap();
     let run_to = |iface: &Interface, set: &[(&str, ParamValue)]| {
         let mut run = build(iface, set);
@@ -170,7 +166,12 @@ fn the_blade_gravity_step_against_beamdyn_at_half_a_second() {
         let tip = port_vec(&run, iface, "tip", Quantity::Position) - Vec3::new(0.0, 0.0, 62.5);
         (tip, port_vec(&run, iface, "root", Quantity::Moment).x)
     };
-    let (tip, mx) = run_to(&fine, &[("blade.elements", ParamValue::Integer(1)), ("order", ParamValue::Integer(5))]);
+    let beamdyn_mesh = [
+        ("blade.elements", ParamValue::Integer(1)),
+        ("order", ParamValue::Integer(5)),
+        ("quadraturePoints", ParamValue::Integer(10)),
+    ];
+    let (tip, mx) = run_to(&scene, &beamdyn_mesh);
     let rel = |a: f64, b: f64| (a / b - 1.0).abs();
     assert!(rel(tip.x, beamdyn[0]) < 0.04, "dx {}", tip.x);
     assert!(rel(tip.y, beamdyn[1]) < 0.005, "dy {}", tip.y);
@@ -179,5 +180,4 @@ fn the_blade_gravity_step_against_beamdyn_at_half_a_second() {
     let (tip, mx) = run_to(&scene, &[]);
     assert!(rel(tip.y, beamdyn[1]) < 0.025, "dy {}", tip.y);
     assert!(rel(mx, 5.448470e6) < 0.015, "Mx {mx}");
-    std::fs::remove_dir_all(&dir).ok();
 }

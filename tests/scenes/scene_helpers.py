@@ -76,7 +76,7 @@ def nominal(inputs, h):
 
 
 STEP = {"cantilever": 1e-3, "driven-cantilever": 1e-3, "right-angle": 0.1, "flying-spaghetti": 0.1, "bend-45": 0.25, "spin-up": 0.02,
-        "tumbling": 0.01}
+        "tumbling": 0.01, "nrel5mw-blade": 0.01, "composite-beam": 1.0}
 INPUTS = {
     "cantilever": loads.s3_inputs,
     # the root swung about z at 2 rad/s^2 (velocity of the root point zero) under a tip load
@@ -86,4 +86,8 @@ INPUTS = {
     "bend-45": lambda t, h: {"tip.force.z": (600.0 * t, 600.0)},
     "spin-up": loads.s6_inputs(6.0),
     "tumbling": lambda t, h: {},
+    # the root held (zero drive inputs: the clamped blade under gravity of BeamDyn's case)
+    "nrel5mw-blade": lambda t, h: {},
+    # the published tip load of Wang et al. (2017), 150 lbf along z
+    "composite-beam": lambda t, h: {"tip.force.z": (667.233242289075, 0.0)},
 }

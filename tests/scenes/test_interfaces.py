@@ -80,6 +80,19 @@ EXPECTED = {
         + v("endB.velocity") + q("endB.orientation") + ENERGY + MOMENTA
         + ["solver.iterations", "solver.steps", "solver.halvings", "solver.quaternionNormError",
            "solver.compatibilityDrift"]),
+    "nrel5mw-blade": dict(
+        parameters=["blade.length"] + v("origin") + q("frame") + v("gravity") + [f"mu{i}" for i in range(1, 7)]
+        + ["blade.elements", "order", "quadraturePoints"] + SOLVER + ["timeLimit"],
+        inputs=v("root.velocity") + v("root.angularVelocity"),
+        outputs=v("root.position") + q("root.orientation") + v("root.force") + v("root.moment") + v("tip.position")
+        + v("tip.velocity") + q("tip.orientation") + v("tip.angularVelocity")
+        + ["energy.kinetic", "energy.strain", "solver.iterations"]),
+    "composite-beam": dict(
+        parameters=["length"] + v("axis") + ["elements", "order", "tolerance", "maxIterations", "static", "loadSteps",
+                                             "timeLimit", "followerLoad"],
+        inputs=v("tip.force") + v("tip.moment"),
+        outputs=v("tip.position") + q("tip.orientation") + v("root.force") + v("root.moment")
+        + ["energy.strain", "solver.iterations"]),
 }
 
 
