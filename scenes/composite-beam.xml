@@ -45,5 +45,8 @@
   <port name="root" at="start" support="clamped">
     <outputs>force moment</outputs>
   </port>
+  <station name="rootSection" at="0">
+    <outputs>force moment localForce localMoment</outputs>
+  </station>
   <outputs>energy.strain solver.iterations</outputs>
 </scene>

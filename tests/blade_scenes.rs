@@ -7,7 +7,7 @@
 use quatbeam::math::Vec3;
 use quatbeam::runtime::{setup, Running};
 use quatbeam::scene::interface::{Interface, Probe};
-use quatbeam::scene::{ParamValue, Quantity};
+use quatbeam::scene::{ParamValue, Quantity, StationQuantity};
 use std::path::PathBuf;
 
 fn scene_path(name: &str) -> PathBuf {
@@ -21,6 +21,12 @@ fn build(iface: &Interface, set: &[(&str, ParamValue)]) -> Running {
         set.iter().map(|(n, v)| (sc.param(n).unwrap_or_else(|| panic!("no parameter {n}")), *v)).collect();
     let s = setup(sc, &|p| over.iter().find(|(k, _)| *k == p).map_or(sc.params[p].start, |(_, v)| *v)).unwrap();
     Running::build(&s, 0.0).unwrap()
+}
+
+fn station_vec(run: &Running, iface: &Interface, station: &str, q: StationQuantity) -> Vec3 {
+    let s = iface.scene.stations.iter().position(|x| x.name == station).unwrap();
+    let c = |component| run.read(Probe::Station { station: s, quantity: q, component }).unwrap();
+    Vec3::new(c(0), c(1), c(2))
 }
 
 fn port_vec(run: &Running, iface: &Interface, port: &str, q: Quantity) -> Vec3 {
@@ -89,6 +95,16 @@ fn the_composite_beam_matches_beamdyns_converged_solution() {
         // the root reaction is the tip load and its moment about the root (statics, exact)
         let r = port_vec(&run, &iface, "root", Quantity::Force);
         assert!((r - f).norm() < 1e-8 * f.norm(), "{r}");
+        let m = port_vec(&run, &iface, "root", Quantity::Moment);
+        let arm = port_vec(&run, &iface, "tip", Quantity::Position);
+        assert!((m - arm.cross(&f)).norm() < 1e-8 * m.norm(), "{m}");
+        // the root section's internal resultants are the loads outboard of it: the tip force
+        // and its moment about the root point (the station's moment from the integration
+        // points, to their discretisation error)
+        let sf = station_vec(&run, &iface, "rootSection", StationQuantity::Force);
+        let sm = station_vec(&run, &iface, "rootSection", StationQuantity::Moment);
+        assert!((sf - f).norm() < 1e-10 * f.norm(), "{elements} x {order}: station force {sf}");
+        assert!((sm - m).norm() < tol * m.norm(), "{elements} x {order}: station moment {sm} against {m}");
     }
 }
 
@@ -142,6 +158,15 @@ fn the_blade_static_root_moment_is_g_times_the_first_mass_moment() {
         assert!((f.y / (-9.8 * mass) - 1.0).abs() < tol && f.x.abs() < 1e-6 * f.y.abs(), "root force {f}");
         let tip = port_vec(&run, &iface, "tip", Quantity::Position) - Vec3::new(0.0, 0.0, 62.5);
         assert!(tip.y < -0.3 && tip.y > -0.6, "static tip deflection {tip}");
+        // the root section's resultants, extrapolated from the first element's integration
+        // points under the distributed weight: the support reaction to the discretisation error
+        // (measured 9.4e-2 and 4.8e-2 at 8 elements, 1.8e-2 and 1.3e-2 at 32: the port's
+        // reaction is the accurate root load, the station's converges to it)
+        let sf = station_vec(&run, &iface, "rootSection", StationQuantity::Force);
+        let sm = station_vec(&run, &iface, "rootSection", StationQuantity::Moment);
+        let station_tol = if elements == 8 { 0.12 } else { 0.025 };
+        assert!((sf - f).norm() < station_tol * f.norm(), "{elements}: station force {sf} against {f}");
+        assert!((sm - m).norm() < station_tol * m.norm(), "{elements}: station moment {sm} against {m}");
         std::fs::remove_dir_all(&dir).ok();
     }
 }

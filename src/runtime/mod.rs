@@ -29,8 +29,9 @@ pub use setup::{setup, ModelSize, Must, ParamError, Setup, MEMORY_BUDGET};
 use crate::math::{rot, Vec3};
 use crate::model::{BeamModel, ModelError};
 use crate::scene::interface::Probe;
-use crate::scene::{Global, Quantity};
+use crate::scene::{Global, Quantity, StationQuantity};
 use crate::simulation::{AdvanceError, Simulation, Snapshot, StateError, StepError, StepStats};
+use crate::station::{locate, StationError, StationPoint};
 use std::fmt;
 
 /// Why a set-up cannot be built into a running simulation.
@@ -40,6 +41,8 @@ pub enum BuildError {
     Model(ModelError),
     /// The solver cannot be set up for the model.
     Solver(StepError),
+    /// An output station names no point of the beam.
+    Station(StationError),
 }
 
 impl fmt::Display for BuildError {
@@ -47,6 +50,7 @@ impl fmt::Display for BuildError {
         match self {
             BuildError::Model(e) => write!(f, "the beam model cannot be built: {e}"),
             BuildError::Solver(e) => write!(f, "the solver cannot be set up: {e}"),
+            BuildError::Station(e) => write!(f, "an output station cannot be placed: {e}"),
         }
     }
 }
@@ -145,6 +149,8 @@ pub struct Counts {
 pub struct Running {
     sim: Simulation,
     nodes: Vec<usize>,
+    /// Every output station, resolved into its element once.
+    stations: Vec<StationPoint>,
     load_ids: Vec<Option<usize>>,
     static_mode: bool,
     load_steps: usize,
@@ -158,6 +164,8 @@ impl Running {
     pub fn build(setup: &Setup, t0: f64) -> Result<Running, BuildError> {
         let model = BeamModel::build(&setup.spec)?;
         let nodes = setup.ports.iter().map(|n| model.node(*n)).collect::<Result<Vec<_>, _>>()?;
+        let stations =
+            setup.stations.iter().map(|p| locate(&model, *p)).collect::<Result<Vec<_>, _>>().map_err(BuildError::Station)?;
         let mut sim = Simulation::new(model, setup.settings).map_err(BuildError::Solver)?;
         sim.set_time(t0);
         let load_ids =
@@ -168,6 +176,7 @@ impl Running {
         Ok(Running {
             sim,
             nodes,
+            stations,
             load_ids,
             static_mode: setup.static_mode,
             load_steps: setup.load_steps,
@@ -310,8 +319,24 @@ impl Running {
                 };
                 v[component]
             }
-            // set-up refuses scenes with output stations until the core evaluates them
-            Probe::Station { .. } => f64::NAN,
+            Probe::Station { station, quantity, component } => {
+                let point = &self.stations[station];
+                let (model, state) = (sim.model(), sim.state());
+                let v = match quantity {
+                    StationQuantity::Orientation => {
+                        let q = point.kinematics(model, state).orientation;
+                        return Ok([q.w, q.i, q.j, q.k][component]);
+                    }
+                    StationQuantity::Position => point.kinematics(model, state).position,
+                    StationQuantity::Velocity => point.kinematics(model, state).velocity,
+                    StationQuantity::AngularVelocity => point.kinematics(model, state).angular_velocity,
+                    StationQuantity::Force => point.values(model, state).force,
+                    StationQuantity::Moment => point.values(model, state).moment,
+                    StationQuantity::LocalForce => point.values(model, state).force_local,
+                    StationQuantity::LocalMoment => point.values(model, state).moment_local,
+                };
+                v[component]
+            }
             Probe::Global { output, component } => match output {
                 Global::KineticEnergy => sim.kinetic_energy(),
                 Global::StrainEnergy => sim.strain_energy(),

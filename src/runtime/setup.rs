@@ -11,6 +11,7 @@ use crate::scene::interface::number;
 use crate::scene::{At, CrossShape, Frame, ParamValue, Placement, Rule, Scene, SectionForm, Shape, Shear, Support, Table, P, V3};
 use crate::shape::NodePlacement;
 use crate::simulation::{Scheme, SolverSettings};
+use crate::station::Place;
 use std::fmt;
 use std::time::Duration;
 
@@ -208,6 +209,8 @@ pub struct Setup {
     pub loads: Vec<Option<bool>>,
     /// Initial rigid-body motion (v0, w0, about).
     pub initial: Option<(Vec3, Vec3, Vec3)>,
+    /// The place of every output station (arc length from the beam's start).
+    pub stations: Vec<Place>,
 }
 
 /// Reads parameter values with their rules; messages name the parameter and the value.
@@ -316,9 +319,6 @@ pub fn setup(scene: &Scene, value: &dyn Fn(P) -> ParamValue) -> Result<Setup, Pa
             return Err(ParamError::Massless { section: s.name.clone() });
         }
     }
-    if !scene.stations.is_empty() {
-        return Err(ParamError::Unsupported("output stations"));
-    }
     if !scene.line_loads.is_empty() {
         return Err(ParamError::Unsupported("line loads"));
     }
@@ -328,6 +328,7 @@ pub fn setup(scene: &Scene, value: &dyn Fn(P) -> ParamValue) -> Result<Setup, Pa
     if size.bytes() > MEMORY_BUDGET {
         return Err(ParamError::TooLarge(size));
     }
+    let stations = output_stations(&r, &spec)?;
     Ok(Setup {
         spec,
         settings: settings(&r, scheme)?,
@@ -337,7 +338,29 @@ pub fn setup(scene: &Scene, value: &dyn Fn(P) -> ParamValue) -> Result<Setup, Pa
         ports: scene.ports.iter().map(|p| node(p.at)).collect(),
         loads: loads(&r)?,
         initial: initial(&r)?,
+        stations,
     })
+}
+
+/// Every output station as an arc length along the reference line: a fraction of the whole
+/// beam's length, or an arc length within it.
+fn output_stations(r: &Reader, spec: &ModelSpec) -> Result<Vec<Place>, ParamError> {
+    let length: f64 = spec.geometry.segments.iter().map(|s| s.length).sum();
+    r.scene
+        .stations
+        .iter()
+        .map(|st| match st.along {
+            crate::scene::Along::Fraction(p) => Ok(Place::ArcLength(r.real(p)? * length)),
+            crate::scene::Along::ArcLength(p) => {
+                let s = r.real(p)?;
+                if s > length {
+                    let name = r.name(p).to_owned();
+                    return Err(ParamError::NotAllowed { name, value: value_text(s), must: Must::WithinLength(length) });
+                }
+                Ok(Place::ArcLength(s))
+            }
+        })
+        .collect()
 }
 
 /// The time scheme (beta and gamma are read, and checked, only for beta-gamma).
@@ -435,7 +458,7 @@ fn section(r: &Reader, s: &crate::scene::Section) -> Result<Along, ParamError> {
                 rho_j: [m[1], m[2], m[3]],
             })
         }
-        SectionForm::Table(t) => Along::Stations(stations(t)),
+        SectionForm::Table(t) => Along::Stations(table_stations(t)),
     })
 }
 
@@ -460,7 +483,7 @@ fn diagonal(k: &crate::scene::Mat6, m: &crate::scene::Mat6) -> Option<Section> {
 
 /// A table's rows as the core's stations: all in the short form if every row is diagonal (the
 /// cheaper kernel), else all full matrices.
-fn stations(t: &Table) -> Vec<Station> {
+fn table_stations(t: &Table) -> Vec<Station> {
     let short: Option<Vec<Section>> = t.rows.iter().map(|row| diagonal(&row.stiffness, &row.mass)).collect();
     t.rows
         .iter()

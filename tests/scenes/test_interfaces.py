@@ -82,16 +82,23 @@ EXPECTED = {
            "solver.compatibilityDrift"]),
     "nrel5mw-blade": dict(
         parameters=["blade.length"] + v("origin") + q("frame") + v("gravity") + [f"mu{i}" for i in range(1, 7)]
-        + ["blade.elements", "order", "quadraturePoints"] + SOLVER + ["timeLimit"],
+        + ["rootSection.at", "span25.at", "span50.at", "span75.at", "blade.elements", "order", "quadraturePoints"]
+        + SOLVER + ["timeLimit"],
         inputs=v("root.velocity") + v("root.angularVelocity"),
         outputs=v("root.position") + q("root.orientation") + v("root.force") + v("root.moment") + v("tip.position")
         + v("tip.velocity") + q("tip.orientation") + v("tip.angularVelocity")
+        + v("rootSection.force") + v("rootSection.moment") + v("rootSection.localForce") + v("rootSection.localMoment")
+        + v("span25.position") + q("span25.orientation") + v("span25.localForce") + v("span25.localMoment")
+        + v("span50.position") + q("span50.orientation") + v("span50.velocity") + v("span50.angularVelocity")
+        + v("span50.localForce") + v("span50.localMoment")
+        + v("span75.position") + q("span75.orientation") + v("span75.localForce") + v("span75.localMoment")
         + ["energy.kinetic", "energy.strain", "solver.iterations"]),
     "composite-beam": dict(
-        parameters=["length"] + v("axis") + ["elements", "order", "tolerance", "maxIterations", "static", "loadSteps",
-                                             "timeLimit", "followerLoad"],
+        parameters=["length"] + v("axis") + ["rootSection.at", "elements", "order", "tolerance", "maxIterations", "static",
+                                             "loadSteps", "timeLimit", "followerLoad"],
         inputs=v("tip.force") + v("tip.moment"),
         outputs=v("tip.position") + q("tip.orientation") + v("root.force") + v("root.moment")
+        + v("rootSection.force") + v("rootSection.moment") + v("rootSection.localForce") + v("rootSection.localMoment")
         + ["energy.strain", "solver.iterations"]),
 }
 
@@ -140,8 +147,10 @@ def test_variables_are_exactly_the_scenes(scene):
         if var.causality in ("parameter", "input"):
             assert var.start is not None, var.name
     # value-reference blocks
-    blocks = {"independent": range(0, 100), "parameter": range(100, 200), "input": range(200, 300),
-              "output": range(300, 400)}
+    # blocks of 100, or of 1000 for scenes too large for that (scenes/README.md)
+    b = 100 if all(var.valueReference < 400 for var in u.md.modelVariables) else 1000
+    blocks = {"independent": range(0, b), "parameter": range(b, 2 * b), "input": range(2 * b, 3 * b),
+              "output": range(3 * b, 4 * b)}
     for var in u.md.modelVariables:
         assert var.valueReference in blocks[var.causality], var.name
     cs = u.md.coSimulation

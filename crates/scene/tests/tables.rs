@@ -14,21 +14,8 @@ fn blade() -> Interface {
     Interface::from_scene_file(&scenes().join("nrel5mw-blade.xml")).unwrap()
 }
 
-/// Line loads and output stations added to the blade scene (the scene file gets them when the
-/// runtime runs them).
+/// A line load added to the blade scene (the scene file gets it when the runtime runs it).
 const EXTRAS: &str = r#"  <lineLoad name="aero" at="0 0.2 0.4 0.6 0.8 1" force="0 0 0" moment="0 0 0" follower="false"/>
-  <station name="rootSection" at="0">
-    <outputs>force moment localForce localMoment</outputs>
-  </station>
-  <station name="span25" at="0.25">
-    <outputs>position orientation localForce localMoment</outputs>
-  </station>
-  <station name="span50" at="0.5">
-    <outputs>position orientation velocity angularVelocity localForce localMoment</outputs>
-  </station>
-  <station name="span75" at="0.75">
-    <outputs>position orientation localForce localMoment</outputs>
-  </station>
 "#;
 
 /// The blade scene's text with [`EXTRAS`].
