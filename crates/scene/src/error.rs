@@ -142,7 +142,7 @@ pub enum Violation {
     /// A table file name that is not a plain name next to the scene.
     FileName(String),
     /// A table row (`row`: which, e.g. "row 3" or "blade.csv line 5 (station 3)") is wrong.
-    BadRow { row: String, problem: RowProblem },
+    BadRow { row: String, problem: Box<RowProblem> },
     /// Both `damping` and `mu`.
     DampingAndMu,
     /// `at` of a station or line load is not a fraction list / arc length the format has.

@@ -155,25 +155,21 @@ fn diag(d: [f64; 6]) -> Mat6 {
 /// Whether `m` is positive definite (Cholesky with pivots above round-off of its scale).
 fn positive_definite(m: &Mat6) -> bool {
     let scale = (0..6).map(|i| m[i][i].abs()).fold(0.0, f64::max);
-    if !(scale > 0.0) {
+    if scale.is_nan() || scale <= 0.0 {
         return false;
     }
     let mut l = [[0.0; 6]; 6];
     for j in 0..6 {
-        let mut d = m[j][j];
-        for k in 0..j {
-            d -= l[j][k] * l[j][k];
-        }
-        if !(d > 1e-13 * scale) {
+        let (done, _) = l[j].split_at(j);
+        let d = m[j][j] - done.iter().map(|x| x * x).sum::<f64>();
+        if d.is_nan() || d <= 1e-13 * scale {
             return false;
         }
-        l[j][j] = d.sqrt();
+        let pivot = d.sqrt();
+        l[j][j] = pivot;
         for i in j + 1..6 {
-            let mut s = m[i][j];
-            for k in 0..j {
-                s -= l[i][k] * l[j][k];
-            }
-            l[i][j] = s / l[j][j];
+            let s = m[i][j] - l[i][..j].iter().zip(&l[j][..j]).map(|(a, b)| a * b).sum::<f64>();
+            l[i][j] = s / pivot;
         }
     }
     true
@@ -201,21 +197,17 @@ fn symmetric(m: &Mat6, matrix: &'static str) -> Result<Mat6, RowProblem> {
 /// the section plane), and the whole matrix positive definite.
 fn check_mass(m: &Mat6) -> Result<(), RowProblem> {
     let mass = m[0][0];
-    if !(mass > 0.0) {
+    if mass.is_nan() || mass <= 0.0 {
         return Err(RowProblem::MassNotPositive(mass));
     }
     let tol = 1e-6 * mass;
-    for i in 0..3 {
-        for j in 0..3 {
-            let want = if i == j { mass } else { 0.0 };
-            if (m[i][j] - want).abs() > tol {
-                return Err(RowProblem::MassForm("the translational block must be the mass per length times the identity"));
-            }
-        }
+    let pairs = || (0..3).flat_map(|i| (0..3).map(move |j| (i, j)));
+    if pairs().any(|(i, j)| (m[i][j] - if i == j { mass } else { 0.0 }).abs() > tol) {
+        return Err(RowProblem::MassForm("the translational block must be the mass per length times the identity"));
     }
     let scale = (mass * (0..6).map(|i| m[i][i].abs()).fold(0.0, f64::max)).sqrt();
-    for i in 0..3 {
-        for j in 0..3 {
+    for (i, j) in pairs() {
+        {
             if (m[i][3 + j] + m[j][3 + i]).abs() > 1e-6 * scale.max(1e-300) {
                 return Err(RowProblem::MassForm(
                     "the coupling of velocity and angular velocity must be skew (mass times the centre-of-mass offset)",
@@ -341,7 +333,9 @@ fn inline_rows(raw: &[RawRow], convention: Convention, at: &Entity) -> R<(Vec<Ro
     let mut rows: Vec<Row> = Vec::new();
     let mut has_mass = None;
     for (k, r) in raw.iter().enumerate() {
-        let bad = |problem| SceneError::rule(at.clone(), Violation::BadRow { row: format!("row {}", k + 1), problem });
+        let bad = |problem| {
+            SceneError::rule(at.clone(), Violation::BadRow { row: format!("row {}", k + 1), problem: Box::new(problem) })
+        };
         let one = |t: &Option<String>, what: &'static str| -> Result<f64, RowProblem> {
             let t = t.as_deref().ok_or(RowProblem::Missing(what))?;
             match numbers(t)?.as_slice() {
@@ -398,7 +392,7 @@ fn inline_rows(raw: &[RawRow], convention: Convention, at: &Entity) -> R<(Vec<Ro
 /// The columns a table file may have.
 enum Columns {
     /// Column index of eta, twist (and its factor to rad), K11..K66 and M11..M66 (if given).
-    Full { eta: usize, twist: Option<(usize, f64)>, k: [usize; 36], m: Option<[usize; 36]> },
+    Full { eta: usize, twist: Option<(usize, f64)>, k: Box<[usize; 36]>, m: Option<Box<[usize; 36]>> },
     /// Column index of eta, twist, EA..EI3 and rhoA..rhoJ3 (if given).
     Short { eta: usize, twist: Option<(usize, f64)>, k: [usize; 6], m: Option<[usize; 4]> },
 }
@@ -425,7 +419,8 @@ fn columns(header: &[&str]) -> Result<Columns, RowProblem> {
     let matrix = |letter: &str| (0..36).map(|i| format!("{letter}{}{}", i / 6 + 1, i % 6 + 1)).collect::<Vec<_>>();
     let cols = if let Some(k) = all(&matrix("K"))? {
         let m = all(&matrix("M"))?;
-        Columns::Full { eta, twist, k: k.try_into().unwrap_or([0; 36]), m: m.map(|m| m.try_into().unwrap_or([0; 36])) }
+        let k = Box::new(k.try_into().unwrap_or([0; 36]));
+        Columns::Full { eta, twist, k, m: m.map(|m| Box::new(m.try_into().unwrap_or([0; 36]))) }
     } else {
         let names: Vec<String> = SHORT.iter().map(|s| (*s).to_owned()).collect();
         let k = all(&names[..6])?.ok_or_else(|| {
@@ -451,7 +446,7 @@ fn csv_rows(text: &str, file: &str, convention: Convention, at: &Entity) -> R<(V
             Some(s) => format!("{file} line {} (station {s})", line + 1),
             None => format!("{file} line {}", line + 1),
         };
-        SceneError::rule(at.clone(), Violation::BadRow { row, problem })
+        SceneError::rule(at.clone(), Violation::BadRow { row, problem: Box::new(problem) })
     };
     let Some((hl, header)) = lines.next() else {
         return Err(SceneError::rule(at.clone(), Violation::EmptyTable));
@@ -483,7 +478,7 @@ fn csv_rows(text: &str, file: &str, convention: Convention, at: &Entity) -> R<(V
             }
         };
         let (stiffness, mass) = match &cols {
-            Columns::Full { k, m, .. } => (mat6(&k.map(|c| v[c])), m.map(|m| mat6(&m.map(|c| v[c])))),
+            Columns::Full { k, m, .. } => (mat6(&k.map(|c| v[c])), m.as_ref().map(|m| mat6(&m.map(|c| v[c])))),
             Columns::Short { k, m, .. } => short_matrices(k.map(|c| v[c]), m.map(|m| m.map(|c| v[c]))),
         };
         let (twist, stiffness, mass) = convert(convention, twist, stiffness, mass);
