@@ -37,6 +37,10 @@ fn random_point(rng: &mut Rng, eta: f64) -> (PointData, [Vec3; 4]) {
         alpha_n: rng.vec(1.0),
         n_ext: rng.vec(2.0),
         gravity: rng.vec(10.0),
+        m_ext: rng.vec(3.0),
+        nf_ext: rng.vec(5.0),
+        mf_ext: rng.vec(2.0),
+        line_loaded: true,
         eta,
     };
     let u = [rng.vec(1.0), rng.vec(0.5), rng.vec(4.0), rng.vec(2.0)];
@@ -57,13 +61,21 @@ fn kernel_sections(rng: &mut Rng) -> Vec<(CrossSection, &'static str)> {
             "coupled, offset, per-strain damping",
         ),
         (CrossSection::from_matrices(&c, &m0, &Damping::Uniform(0.0)).unwrap(), "coupled, centred, undamped"),
+        (
+            CrossSection::from_section(
+                &Section { ea: 2e4, ga2: 1.2e4, ga3: 0.9e4, gj: 60.0, ei2: 90.0, ei3: 140.0, rho_a: 1.3, rho_j: JC },
+                &Damping::Uniform(0.01),
+            ),
+            "diagonal (general path with line loads)",
+        ),
     ]
 }
 
 /// The hand-derived kernel tangents of coupled sections equal the dual-number Jacobian (to
 /// 1e-12 of its largest entry) for the midpoint scheme, scheme A and the static step, at
-/// rotations per step from 1e-4 to 2.5 rad; the dual-number Jacobian equals central
-/// differences of the residual (to 1e-6 of the largest entry).
+/// rotations per step from 1e-4 to 2.5 rad, with and without line loads (dead and follower
+/// force and moment per length); the dual-number Jacobian equals central differences of the
+/// residual (to 1e-6 of the largest entry).
 #[test]
 fn coupled_kernel_tangents_match_dual_numbers_and_differences() {
     let kinds = [
@@ -76,9 +88,13 @@ fn coupled_kernel_tangents_match_dual_numbers_and_differences() {
     for kind in kinds {
         for trial in 0..4 {
             for (s, label) in kernel_sections(&mut rng) {
-                for scale in [1e-4, 0.3, 1.0, 2.5] {
+                for (scale, loaded) in [(1e-4, true), (0.3, false), (1.0, true), (1.0, false), (2.5, true)] {
                     let (mut d, mut u) = random_point(&mut rng, s.eta);
                     d.eta = s.eta;
+                    d.line_loaded = loaded;
+                    if !loaded {
+                        (d.m_ext, d.nf_ext, d.mf_ext) = (Vec3::zeros(), Vec3::zeros(), Vec3::zeros());
+                    }
                     let h = if kind == Scheme::Static { 1.0 } else { 0.25 };
                     u[2] = u[2].normalize() * (scale / h);
                     let (f, jac) = point_residual_and_tangent(&d, &s, kind, h, &u);
@@ -407,4 +423,55 @@ fn stations_interpolate_sections_and_twist() {
     // the reference state is unstrained
     let sim = Simulation::new(model, SolverSettings::default()).unwrap();
     assert_eq!(sim.strain_energy(), 0.0);
+}
+
+/// Gravity with offset centres of mass: in free fall with coupled stations, scheme B conserves
+/// T + U + V with the potential of the centres of mass, V = -sum_g w_g rhoA g . (r_g + R_g c)
+/// (docs/theory.md 4.3), to the Newton tolerance; without the moment of gravity at the centre of
+/// mass (1.13) it would not.
+#[test]
+fn midpoint_conserves_energy_under_gravity_with_offsets() {
+    let mut rng = Rng(0x7777_0000_1111_2222);
+    let seg = Segment::straight(1.5, 4, dummy_section()).with_stations(coupled_stations(&mut rng, DIAG, 1.3, 0.15, JC));
+    let g = Vec3::new(0.0, -3.0, -9.81);
+    let spec = ModelSpec {
+        geometry: Geometry { origin: [0.0; 3], initial_frame: [1.0, 0.0, 0.0, 0.0], segments: vec![seg] },
+        discretisation: Discretisation { order: 3, placement: NodePlacement::GaussLobatto, quadrature_points: None },
+        supports: vec![],
+        gravity: g.into(),
+        damping: 0.0,
+    };
+    let model = BeamModel::build(&spec).unwrap();
+    let mut sim =
+        Simulation::new(model, SolverSettings { tolerance: 1e-12, consistent_initial_acceleration: false, ..Default::default() })
+            .unwrap();
+    sim.set_rigid_velocity(Vec3::new(1.0, 0.5, 2.0), Vec3::new(3.0, -2.0, 4.0), Vec3::zeros());
+    let potential = |sim: &Simulation| {
+        let (m, s) = (sim.model(), sim.state());
+        let mut v = 0.0;
+        for e in &m.elements {
+            for gp in 0..e.weight.len() {
+                let pi = e.first_point + gp;
+                let sec = m.point_section(pi);
+                let r: Vec3 = e.nodes.iter().enumerate().map(|(a, &n)| s.nodes[n].r * e.shape[gp][a]).sum();
+                let c = sec.offset().unwrap_or_else(Vec3::zeros);
+                v -= e.weight[gp] * sec.rho_a() * g.dot(&(r + rot(&s.points[pi].q) * c));
+            }
+        }
+        v
+    };
+    let energy = |sim: &Simulation| sim.kinetic_energy() + sim.strain_energy() + potential(sim);
+    let e0 = energy(&sim);
+    let scale = sim.kinetic_energy();
+    let mut drift = 0.0f64;
+    for _ in 0..80 {
+        sim.advance(0.01, 0.01).unwrap();
+        drift = drift.max((energy(&sim) - e0).abs() / scale);
+    }
+    println!(
+        "free fall with offsets: energy drift {drift:.2e} of the initial kinetic energy {scale:.3}, strain energy {:.3}",
+        sim.strain_energy()
+    );
+    assert!(sim.strain_energy() > 5e-5 * scale, "the beam must deform");
+    assert!(drift <= 1e-9, "energy drift {drift:e}");
 }
