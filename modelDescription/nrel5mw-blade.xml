@@ -8,8 +8,8 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="quatbeam.nrel5mw-blade"
-  guid="{cbe19db8-eaee-3348-cb62-b2709b6f8c19}"
-  description="The NREL 5-MW reference wind turbine blade (61.5 m, 49 stations of 6x6 section matrices from BeamDyn's example blade), root driven (velocity and angular velocity inputs), gravity; root reactions, span-station resultants and tip kinematics as outputs."
+  guid="{15349d2e-9c12-7676-7d46-7a52440d9aa3}"
+  description="The NREL 5-MW reference wind turbine blade (61.5 m, 49 stations of 6x6 section matrices from BeamDyn's example blade), root driven (velocity and angular velocity inputs), gravity, distributed line-load inputs at six stations; root reactions, span-station resultants and tip kinematics as outputs."
   author="quatbeam developers"
   version="0.1.0"
   copyright="quatbeam developers"
@@ -40,6 +40,8 @@
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/><DisplayUnit name="kN" factor="0.001"/><DisplayUnit name="MN" factor="1e-6"/></Unit>
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/><DisplayUnit name="kN.m" factor="0.001"/></Unit>
     <Unit name="J"><BaseUnit kg="1" m="2" s="-2"/><DisplayUnit name="mJ" factor="1000"/></Unit>
+    <Unit name="N/m"><BaseUnit kg="1" s="-2"/><DisplayUnit name="kN/m" factor="0.001"/></Unit>
+    <Unit name="N.m/m"><BaseUnit kg="1" m="1" s="-2"/></Unit>
   </UnitDefinitions>
 
   <LogCategories>
@@ -87,139 +89,139 @@
     <!-- 30 --><ScalarVariable name="tolerance" valueReference="1507" causality="parameter" variability="fixed" initial="exact" description="Newton convergence tolerance on the relative residual, from 1e-14 to 0.1"><Real start="1e-8" min="1e-14" max="0.1"/></ScalarVariable>
     <!-- 31 --><ScalarVariable name="maxIterations" valueReference="1508" causality="parameter" variability="fixed" initial="exact" description="Newton iterations per internal step before the step is halved, from 1 to 1000"><Integer start="25" min="1" max="1000"/></ScalarVariable>
     <!-- 32 --><ScalarVariable name="timeLimit" valueReference="1509" causality="parameter" variability="fixed" initial="exact" description="Wall-clock limit of one fmi2DoStep (at least 0.001 s): a step still unfinished then answers fmi2Discard with the state of its last completed internal step"><Real unit="s" start="10" min="1e-3"/></ScalarVariable>
-    <!-- 33 --><ScalarVariable name="root.velocity.x" valueReference="2000" causality="input" variability="continuous" description="Velocity of the driven support root, global x (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="m/s" start="0"/></ScalarVariable>
-    <!-- 34 --><ScalarVariable name="root.velocity.y" valueReference="2001" causality="input" variability="continuous" description="Velocity of the driven support root, global y (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="m/s" start="0"/></ScalarVariable>
-    <!-- 35 --><ScalarVariable name="root.velocity.z" valueReference="2002" causality="input" variability="continuous" description="Velocity of the driven support root, global z (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="m/s" start="0"/></ScalarVariable>
-    <!-- 36 --><ScalarVariable name="root.angularVelocity.x" valueReference="2003" causality="input" variability="continuous" description="Angular velocity of the driven support root, global x (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="rad/s" displayUnit="deg/s" start="0"/></ScalarVariable>
-    <!-- 37 --><ScalarVariable name="root.angularVelocity.y" valueReference="2004" causality="input" variability="continuous" description="Angular velocity of the driven support root, global y (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="rad/s" displayUnit="deg/s" start="0"/></ScalarVariable>
-    <!-- 38 --><ScalarVariable name="root.angularVelocity.z" valueReference="2005" causality="input" variability="continuous" description="Angular velocity of the driven support root, global z (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="rad/s" displayUnit="deg/s" start="0"/></ScalarVariable>
-    <!-- 39 --><ScalarVariable name="root.position.x" valueReference="3000" causality="output" variability="continuous" initial="calculated" description="Root position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 40 --><ScalarVariable name="root.position.y" valueReference="3001" causality="output" variability="continuous" initial="calculated" description="Root position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 41 --><ScalarVariable name="root.position.z" valueReference="3002" causality="output" variability="continuous" initial="calculated" description="Root position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 42 --><ScalarVariable name="root.orientation.w" valueReference="3003" causality="output" variability="continuous" initial="calculated" description="Root orientation: unit quaternion (material to global), scalar part"><Real/></ScalarVariable>
-    <!-- 43 --><ScalarVariable name="root.orientation.x" valueReference="3004" causality="output" variability="continuous" initial="calculated" description="Root orientation quaternion, x part"><Real/></ScalarVariable>
-    <!-- 44 --><ScalarVariable name="root.orientation.y" valueReference="3005" causality="output" variability="continuous" initial="calculated" description="Root orientation quaternion, y part"><Real/></ScalarVariable>
-    <!-- 45 --><ScalarVariable name="root.orientation.z" valueReference="3006" causality="output" variability="continuous" initial="calculated" description="Root orientation quaternion, z part"><Real/></ScalarVariable>
-    <!-- 46 --><ScalarVariable name="root.force.x" valueReference="3007" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its root support, global x"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 47 --><ScalarVariable name="root.force.y" valueReference="3008" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its root support, global y"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 48 --><ScalarVariable name="root.force.z" valueReference="3009" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its root support, global z"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 49 --><ScalarVariable name="root.moment.x" valueReference="3010" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its root support, about the root point, global x"><Real unit="N.m"/></ScalarVariable>
-    <!-- 50 --><ScalarVariable name="root.moment.y" valueReference="3011" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its root support, about the root point, global y"><Real unit="N.m"/></ScalarVariable>
-    <!-- 51 --><ScalarVariable name="root.moment.z" valueReference="3012" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its root support, about the root point, global z"><Real unit="N.m"/></ScalarVariable>
-    <!-- 52 --><ScalarVariable name="tip.position.x" valueReference="3020" causality="output" variability="continuous" initial="calculated" description="Tip position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 53 --><ScalarVariable name="tip.position.y" valueReference="3021" causality="output" variability="continuous" initial="calculated" description="Tip position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 54 --><ScalarVariable name="tip.position.z" valueReference="3022" causality="output" variability="continuous" initial="calculated" description="Tip position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 55 --><ScalarVariable name="tip.velocity.x" valueReference="3023" causality="output" variability="continuous" initial="calculated" description="Tip velocity, global x"><Real unit="m/s"/></ScalarVariable>
-    <!-- 56 --><ScalarVariable name="tip.velocity.y" valueReference="3024" causality="output" variability="continuous" initial="calculated" description="Tip velocity, global y"><Real unit="m/s"/></ScalarVariable>
-    <!-- 57 --><ScalarVariable name="tip.velocity.z" valueReference="3025" causality="output" variability="continuous" initial="calculated" description="Tip velocity, global z"><Real unit="m/s"/></ScalarVariable>
-    <!-- 58 --><ScalarVariable name="tip.orientation.w" valueReference="3026" causality="output" variability="continuous" initial="calculated" description="Tip orientation: unit quaternion (material to global), scalar part"><Real/></ScalarVariable>
-    <!-- 59 --><ScalarVariable name="tip.orientation.x" valueReference="3027" causality="output" variability="continuous" initial="calculated" description="Tip orientation quaternion, x part"><Real/></ScalarVariable>
-    <!-- 60 --><ScalarVariable name="tip.orientation.y" valueReference="3028" causality="output" variability="continuous" initial="calculated" description="Tip orientation quaternion, y part"><Real/></ScalarVariable>
-    <!-- 61 --><ScalarVariable name="tip.orientation.z" valueReference="3029" causality="output" variability="continuous" initial="calculated" description="Tip orientation quaternion, z part"><Real/></ScalarVariable>
-    <!-- 62 --><ScalarVariable name="tip.angularVelocity.x" valueReference="3030" causality="output" variability="continuous" initial="calculated" description="Tip angular velocity, global x"><Real unit="rad/s" displayUnit="deg/s"/></ScalarVariable>
-    <!-- 63 --><ScalarVariable name="tip.angularVelocity.y" valueReference="3031" causality="output" variability="continuous" initial="calculated" description="Tip angular velocity, global y"><Real unit="rad/s" displayUnit="deg/s"/></ScalarVariable>
-    <!-- 64 --><ScalarVariable name="tip.angularVelocity.z" valueReference="3032" causality="output" variability="continuous" initial="calculated" description="Tip angular velocity, global z"><Real unit="rad/s" displayUnit="deg/s"/></ScalarVariable>
-    <!-- 65 --><ScalarVariable name="rootSection.force.x" valueReference="3040" causality="output" variability="continuous" initial="calculated" description="Internal force at station rootSection (of the part of the beam beyond the station on the part before it), global x"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 66 --><ScalarVariable name="rootSection.force.y" valueReference="3041" causality="output" variability="continuous" initial="calculated" description="Internal force at station rootSection (of the part of the beam beyond the station on the part before it), global y"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 67 --><ScalarVariable name="rootSection.force.z" valueReference="3042" causality="output" variability="continuous" initial="calculated" description="Internal force at station rootSection (of the part of the beam beyond the station on the part before it), global z"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 68 --><ScalarVariable name="rootSection.moment.x" valueReference="3043" causality="output" variability="continuous" initial="calculated" description="Internal moment at station rootSection (of the part of the beam beyond the station on the part before it, about the station point), global x"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
-    <!-- 69 --><ScalarVariable name="rootSection.moment.y" valueReference="3044" causality="output" variability="continuous" initial="calculated" description="Internal moment at station rootSection (of the part of the beam beyond the station on the part before it, about the station point), global y"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
-    <!-- 70 --><ScalarVariable name="rootSection.moment.z" valueReference="3045" causality="output" variability="continuous" initial="calculated" description="Internal moment at station rootSection (of the part of the beam beyond the station on the part before it, about the station point), global z"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
-    <!-- 71 --><ScalarVariable name="rootSection.localForce.x" valueReference="3046" causality="output" variability="continuous" initial="calculated" description="Internal force at station rootSection, along its material axis 1 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 72 --><ScalarVariable name="rootSection.localForce.y" valueReference="3047" causality="output" variability="continuous" initial="calculated" description="Internal force at station rootSection, along its material axis 2 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 73 --><ScalarVariable name="rootSection.localForce.z" valueReference="3048" causality="output" variability="continuous" initial="calculated" description="Internal force at station rootSection, along its material axis 3 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 74 --><ScalarVariable name="rootSection.localMoment.x" valueReference="3049" causality="output" variability="continuous" initial="calculated" description="Internal moment at station rootSection, about its material axis 1 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
-    <!-- 75 --><ScalarVariable name="rootSection.localMoment.y" valueReference="3050" causality="output" variability="continuous" initial="calculated" description="Internal moment at station rootSection, about its material axis 2 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
-    <!-- 76 --><ScalarVariable name="rootSection.localMoment.z" valueReference="3051" causality="output" variability="continuous" initial="calculated" description="Internal moment at station rootSection, about its material axis 3 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
-    <!-- 77 --><ScalarVariable name="span25.position.x" valueReference="3060" causality="output" variability="continuous" initial="calculated" description="Span25 station position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 78 --><ScalarVariable name="span25.position.y" valueReference="3061" causality="output" variability="continuous" initial="calculated" description="Span25 station position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 79 --><ScalarVariable name="span25.position.z" valueReference="3062" causality="output" variability="continuous" initial="calculated" description="Span25 station position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 80 --><ScalarVariable name="span25.orientation.w" valueReference="3063" causality="output" variability="continuous" initial="calculated" description="Span25 station orientation: unit quaternion (section frame to global), scalar part"><Real/></ScalarVariable>
-    <!-- 81 --><ScalarVariable name="span25.orientation.x" valueReference="3064" causality="output" variability="continuous" initial="calculated" description="Span25 station orientation quaternion, x part"><Real/></ScalarVariable>
-    <!-- 82 --><ScalarVariable name="span25.orientation.y" valueReference="3065" causality="output" variability="continuous" initial="calculated" description="Span25 station orientation quaternion, y part"><Real/></ScalarVariable>
-    <!-- 83 --><ScalarVariable name="span25.orientation.z" valueReference="3066" causality="output" variability="continuous" initial="calculated" description="Span25 station orientation quaternion, z part"><Real/></ScalarVariable>
-    <!-- 84 --><ScalarVariable name="span25.localForce.x" valueReference="3067" causality="output" variability="continuous" initial="calculated" description="Internal force at station span25, along its material axis 1 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 85 --><ScalarVariable name="span25.localForce.y" valueReference="3068" causality="output" variability="continuous" initial="calculated" description="Internal force at station span25, along its material axis 2 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 86 --><ScalarVariable name="span25.localForce.z" valueReference="3069" causality="output" variability="continuous" initial="calculated" description="Internal force at station span25, along its material axis 3 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 87 --><ScalarVariable name="span25.localMoment.x" valueReference="3070" causality="output" variability="continuous" initial="calculated" description="Internal moment at station span25, about its material axis 1 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
-    <!-- 88 --><ScalarVariable name="span25.localMoment.y" valueReference="3071" causality="output" variability="continuous" initial="calculated" description="Internal moment at station span25, about its material axis 2 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
-    <!-- 89 --><ScalarVariable name="span25.localMoment.z" valueReference="3072" causality="output" variability="continuous" initial="calculated" description="Internal moment at station span25, about its material axis 3 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
-    <!-- 90 --><ScalarVariable name="span50.position.x" valueReference="3080" causality="output" variability="continuous" initial="calculated" description="Span50 station position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 91 --><ScalarVariable name="span50.position.y" valueReference="3081" causality="output" variability="continuous" initial="calculated" description="Span50 station position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 92 --><ScalarVariable name="span50.position.z" valueReference="3082" causality="output" variability="continuous" initial="calculated" description="Span50 station position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 93 --><ScalarVariable name="span50.orientation.w" valueReference="3083" causality="output" variability="continuous" initial="calculated" description="Span50 station orientation: unit quaternion (section frame to global), scalar part"><Real/></ScalarVariable>
-    <!-- 94 --><ScalarVariable name="span50.orientation.x" valueReference="3084" causality="output" variability="continuous" initial="calculated" description="Span50 station orientation quaternion, x part"><Real/></ScalarVariable>
-    <!-- 95 --><ScalarVariable name="span50.orientation.y" valueReference="3085" causality="output" variability="continuous" initial="calculated" description="Span50 station orientation quaternion, y part"><Real/></ScalarVariable>
-    <!-- 96 --><ScalarVariable name="span50.orientation.z" valueReference="3086" causality="output" variability="continuous" initial="calculated" description="Span50 station orientation quaternion, z part"><Real/></ScalarVariable>
-    <!-- 97 --><ScalarVariable name="span50.velocity.x" valueReference="3087" causality="output" variability="continuous" initial="calculated" description="Span50 station velocity, global x"><Real unit="m/s"/></ScalarVariable>
-    <!-- 98 --><ScalarVariable name="span50.velocity.y" valueReference="3088" causality="output" variability="continuous" initial="calculated" description="Span50 station velocity, global y"><Real unit="m/s"/></ScalarVariable>
-    <!-- 99 --><ScalarVariable name="span50.velocity.z" valueReference="3089" causality="output" variability="continuous" initial="calculated" description="Span50 station velocity, global z"><Real unit="m/s"/></ScalarVariable>
-    <!-- 100 --><ScalarVariable name="span50.angularVelocity.x" valueReference="3090" causality="output" variability="continuous" initial="calculated" description="Span50 station angular velocity, global x"><Real unit="rad/s" displayUnit="deg/s"/></ScalarVariable>
-    <!-- 101 --><ScalarVariable name="span50.angularVelocity.y" valueReference="3091" causality="output" variability="continuous" initial="calculated" description="Span50 station angular velocity, global y"><Real unit="rad/s" displayUnit="deg/s"/></ScalarVariable>
-    <!-- 102 --><ScalarVariable name="span50.angularVelocity.z" valueReference="3092" causality="output" variability="continuous" initial="calculated" description="Span50 station angular velocity, global z"><Real unit="rad/s" displayUnit="deg/s"/></ScalarVariable>
-    <!-- 103 --><ScalarVariable name="span50.localForce.x" valueReference="3093" causality="output" variability="continuous" initial="calculated" description="Internal force at station span50, along its material axis 1 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 104 --><ScalarVariable name="span50.localForce.y" valueReference="3094" causality="output" variability="continuous" initial="calculated" description="Internal force at station span50, along its material axis 2 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 105 --><ScalarVariable name="span50.localForce.z" valueReference="3095" causality="output" variability="continuous" initial="calculated" description="Internal force at station span50, along its material axis 3 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 106 --><ScalarVariable name="span50.localMoment.x" valueReference="3096" causality="output" variability="continuous" initial="calculated" description="Internal moment at station span50, about its material axis 1 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
-    <!-- 107 --><ScalarVariable name="span50.localMoment.y" valueReference="3097" causality="output" variability="continuous" initial="calculated" description="Internal moment at station span50, about its material axis 2 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
-    <!-- 108 --><ScalarVariable name="span50.localMoment.z" valueReference="3098" causality="output" variability="continuous" initial="calculated" description="Internal moment at station span50, about its material axis 3 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
-    <!-- 109 --><ScalarVariable name="span75.position.x" valueReference="3100" causality="output" variability="continuous" initial="calculated" description="Span75 station position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 110 --><ScalarVariable name="span75.position.y" valueReference="3101" causality="output" variability="continuous" initial="calculated" description="Span75 station position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 111 --><ScalarVariable name="span75.position.z" valueReference="3102" causality="output" variability="continuous" initial="calculated" description="Span75 station position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 112 --><ScalarVariable name="span75.orientation.w" valueReference="3103" causality="output" variability="continuous" initial="calculated" description="Span75 station orientation: unit quaternion (section frame to global), scalar part"><Real/></ScalarVariable>
-    <!-- 113 --><ScalarVariable name="span75.orientation.x" valueReference="3104" causality="output" variability="continuous" initial="calculated" description="Span75 station orientation quaternion, x part"><Real/></ScalarVariable>
-    <!-- 114 --><ScalarVariable name="span75.orientation.y" valueReference="3105" causality="output" variability="continuous" initial="calculated" description="Span75 station orientation quaternion, y part"><Real/></ScalarVariable>
-    <!-- 115 --><ScalarVariable name="span75.orientation.z" valueReference="3106" causality="output" variability="continuous" initial="calculated" description="Span75 station orientation quaternion, z part"><Real/></ScalarVariable>
-    <!-- 116 --><ScalarVariable name="span75.localForce.x" valueReference="3107" causality="output" variability="continuous" initial="calculated" description="Internal force at station span75, along its material axis 1 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 117 --><ScalarVariable name="span75.localForce.y" valueReference="3108" causality="output" variability="continuous" initial="calculated" description="Internal force at station span75, along its material axis 2 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 118 --><ScalarVariable name="span75.localForce.z" valueReference="3109" causality="output" variability="continuous" initial="calculated" description="Internal force at station span75, along its material axis 3 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 119 --><ScalarVariable name="span75.localMoment.x" valueReference="3110" causality="output" variability="continuous" initial="calculated" description="Internal moment at station span75, about its material axis 1 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
-    <!-- 120 --><ScalarVariable name="span75.localMoment.y" valueReference="3111" causality="output" variability="continuous" initial="calculated" description="Internal moment at station span75, about its material axis 2 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
-    <!-- 121 --><ScalarVariable name="span75.localMoment.z" valueReference="3112" causality="output" variability="continuous" initial="calculated" description="Internal moment at station span75, about its material axis 3 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
-    <!-- 122 --><ScalarVariable name="energy.kinetic" valueReference="3120" causality="output" variability="continuous" initial="calculated" description="Kinetic energy of the whole beam"><Real unit="J"/></ScalarVariable>
-    <!-- 123 --><ScalarVariable name="energy.strain" valueReference="3121" causality="output" variability="continuous" initial="calculated" description="Elastic strain energy of the whole beam"><Real unit="J"/></ScalarVariable>
-    <!-- 124 --><ScalarVariable name="solver.iterations" valueReference="3130" causality="output" variability="discrete" initial="calculated" description="Newton iterations of the last fmi2DoStep, summed over its internal steps (0 after initialisation)"><Integer/></ScalarVariable>
+    <!-- 33 --><ScalarVariable name="aero.follower" valueReference="1510" causality="parameter" variability="fixed" initial="exact" description="true: the line loads aero[k] are given in the material frame at their station and turn with it; false: global frame (dead load)"><Boolean start="false"/></ScalarVariable>
+    <!-- 34 --><ScalarVariable name="root.velocity.x" valueReference="2000" causality="input" variability="continuous" description="Velocity of the driven support root, global x (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 35 --><ScalarVariable name="root.velocity.y" valueReference="2001" causality="input" variability="continuous" description="Velocity of the driven support root, global y (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 36 --><ScalarVariable name="root.velocity.z" valueReference="2002" causality="input" variability="continuous" description="Velocity of the driven support root, global z (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 37 --><ScalarVariable name="root.angularVelocity.x" valueReference="2003" causality="input" variability="continuous" description="Angular velocity of the driven support root, global x (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="rad/s" displayUnit="deg/s" start="0"/></ScalarVariable>
+    <!-- 38 --><ScalarVariable name="root.angularVelocity.y" valueReference="2004" causality="input" variability="continuous" description="Angular velocity of the driven support root, global y (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="rad/s" displayUnit="deg/s" start="0"/></ScalarVariable>
+    <!-- 39 --><ScalarVariable name="root.angularVelocity.z" valueReference="2005" causality="input" variability="continuous" description="Angular velocity of the driven support root, global z (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="rad/s" displayUnit="deg/s" start="0"/></ScalarVariable>
+    <!-- 40 --><ScalarVariable name="aero[1].force.x" valueReference="2010" causality="input" variability="continuous" description="Line force per length of aero at station 1 (fraction 0 of the beam's length; linear between stations), x component (global, or material axis 1 there if aero.follower)"><Real unit="N/m" start="0"/></ScalarVariable>
+    <!-- 41 --><ScalarVariable name="aero[1].force.y" valueReference="2011" causality="input" variability="continuous" description="Line force per length of aero at station 1 (fraction 0 of the beam's length; linear between stations), y component (global, or material axis 2 there if aero.follower)"><Real unit="N/m" start="0"/></ScalarVariable>
+    <!-- 42 --><ScalarVariable name="aero[1].force.z" valueReference="2012" causality="input" variability="continuous" description="Line force per length of aero at station 1 (fraction 0 of the beam's length; linear between stations), z component (global, or material axis 3 there if aero.follower)"><Real unit="N/m" start="0"/></ScalarVariable>
+    <!-- 43 --><ScalarVariable name="aero[1].moment.x" valueReference="2013" causality="input" variability="continuous" description="Line moment per length of aero at station 1 (fraction 0 of the beam's length; linear between stations), x component (global, or material axis 1 there if aero.follower)"><Real unit="N.m/m" start="0"/></ScalarVariable>
+    <!-- 44 --><ScalarVariable name="aero[1].moment.y" valueReference="2014" causality="input" variability="continuous" description="Line moment per length of aero at station 1 (fraction 0 of the beam's length; linear between stations), y component (global, or material axis 2 there if aero.follower)"><Real unit="N.m/m" start="0"/></ScalarVariable>
+    <!-- 45 --><ScalarVariable name="aero[1].moment.z" valueReference="2015" causality="input" variability="continuous" description="Line moment per length of aero at station 1 (fraction 0 of the beam's length; linear between stations), z component (global, or material axis 3 there if aero.follower)"><Real unit="N.m/m" start="0"/></ScalarVariable>
+    <!-- 46 --><ScalarVariable name="aero[2].force.x" valueReference="2016" causality="input" variability="continuous" description="Line force per length of aero at station 2 (fraction 0.2 of the beam's length; linear between stations), x component (global, or material axis 1 there if aero.follower)"><Real unit="N/m" start="0"/></ScalarVariable>
+    <!-- 47 --><ScalarVariable name="aero[2].force.y" valueReference="2017" causality="input" variability="continuous" description="Line force per length of aero at station 2 (fraction 0.2 of the beam's length; linear between stations), y component (global, or material axis 2 there if aero.follower)"><Real unit="N/m" start="0"/></ScalarVariable>
+    <!-- 48 --><ScalarVariable name="aero[2].force.z" valueReference="2018" causality="input" variability="continuous" description="Line force per length of aero at station 2 (fraction 0.2 of the beam's length; linear between stations), z component (global, or material axis 3 there if aero.follower)"><Real unit="N/m" start="0"/></ScalarVariable>
+    <!-- 49 --><ScalarVariable name="aero[2].moment.x" valueReference="2019" causality="input" variability="continuous" description="Line moment per length of aero at station 2 (fraction 0.2 of the beam's length; linear between stations), x component (global, or material axis 1 there if aero.follower)"><Real unit="N.m/m" start="0"/></ScalarVariable>
+    <!-- 50 --><ScalarVariable name="aero[2].moment.y" valueReference="2020" causality="input" variability="continuous" description="Line moment per length of aero at station 2 (fraction 0.2 of the beam's length; linear between stations), y component (global, or material axis 2 there if aero.follower)"><Real unit="N.m/m" start="0"/></ScalarVariable>
+    <!-- 51 --><ScalarVariable name="aero[2].moment.z" valueReference="2021" causality="input" variability="continuous" description="Line moment per length of aero at station 2 (fraction 0.2 of the beam's length; linear between stations), z component (global, or material axis 3 there if aero.follower)"><Real unit="N.m/m" start="0"/></ScalarVariable>
+    <!-- 52 --><ScalarVariable name="aero[3].force.x" valueReference="2022" causality="input" variability="continuous" description="Line force per length of aero at station 3 (fraction 0.4 of the beam's length; linear between stations), x component (global, or material axis 1 there if aero.follower)"><Real unit="N/m" start="0"/></ScalarVariable>
+    <!-- 53 --><ScalarVariable name="aero[3].force.y" valueReference="2023" causality="input" variability="continuous" description="Line force per length of aero at station 3 (fraction 0.4 of the beam's length; linear between stations), y component (global, or material axis 2 there if aero.follower)"><Real unit="N/m" start="0"/></ScalarVariable>
+    <!-- 54 --><ScalarVariable name="aero[3].force.z" valueReference="2024" causality="input" variability="continuous" description="Line force per length of aero at station 3 (fraction 0.4 of the beam's length; linear between stations), z component (global, or material axis 3 there if aero.follower)"><Real unit="N/m" start="0"/></ScalarVariable>
+    <!-- 55 --><ScalarVariable name="aero[3].moment.x" valueReference="2025" causality="input" variability="continuous" description="Line moment per length of aero at station 3 (fraction 0.4 of the beam's length; linear between stations), x component (global, or material axis 1 there if aero.follower)"><Real unit="N.m/m" start="0"/></ScalarVariable>
+    <!-- 56 --><ScalarVariable name="aero[3].moment.y" valueReference="2026" causality="input" variability="continuous" description="Line moment per length of aero at station 3 (fraction 0.4 of the beam's length; linear between stations), y component (global, or material axis 2 there if aero.follower)"><Real unit="N.m/m" start="0"/></ScalarVariable>
+    <!-- 57 --><ScalarVariable name="aero[3].moment.z" valueReference="2027" causality="input" variability="continuous" description="Line moment per length of aero at station 3 (fraction 0.4 of the beam's length; linear between stations), z component (global, or material axis 3 there if aero.follower)"><Real unit="N.m/m" start="0"/></ScalarVariable>
+    <!-- 58 --><ScalarVariable name="aero[4].force.x" valueReference="2028" causality="input" variability="continuous" description="Line force per length of aero at station 4 (fraction 0.6 of the beam's length; linear between stations), x component (global, or material axis 1 there if aero.follower)"><Real unit="N/m" start="0"/></ScalarVariable>
+    <!-- 59 --><ScalarVariable name="aero[4].force.y" valueReference="2029" causality="input" variability="continuous" description="Line force per length of aero at station 4 (fraction 0.6 of the beam's length; linear between stations), y component (global, or material axis 2 there if aero.follower)"><Real unit="N/m" start="0"/></ScalarVariable>
+    <!-- 60 --><ScalarVariable name="aero[4].force.z" valueReference="2030" causality="input" variability="continuous" description="Line force per length of aero at station 4 (fraction 0.6 of the beam's length; linear between stations), z component (global, or material axis 3 there if aero.follower)"><Real unit="N/m" start="0"/></ScalarVariable>
+    <!-- 61 --><ScalarVariable name="aero[4].moment.x" valueReference="2031" causality="input" variability="continuous" description="Line moment per length of aero at station 4 (fraction 0.6 of the beam's length; linear between stations), x component (global, or material axis 1 there if aero.follower)"><Real unit="N.m/m" start="0"/></ScalarVariable>
+    <!-- 62 --><ScalarVariable name="aero[4].moment.y" valueReference="2032" causality="input" variability="continuous" description="Line moment per length of aero at station 4 (fraction 0.6 of the beam's length; linear between stations), y component (global, or material axis 2 there if aero.follower)"><Real unit="N.m/m" start="0"/></ScalarVariable>
+    <!-- 63 --><ScalarVariable name="aero[4].moment.z" valueReference="2033" causality="input" variability="continuous" description="Line moment per length of aero at station 4 (fraction 0.6 of the beam's length; linear between stations), z component (global, or material axis 3 there if aero.follower)"><Real unit="N.m/m" start="0"/></ScalarVariable>
+    <!-- 64 --><ScalarVariable name="aero[5].force.x" valueReference="2034" causality="input" variability="continuous" description="Line force per length of aero at station 5 (fraction 0.8 of the beam's length; linear between stations), x component (global, or material axis 1 there if aero.follower)"><Real unit="N/m" start="0"/></ScalarVariable>
+    <!-- 65 --><ScalarVariable name="aero[5].force.y" valueReference="2035" causality="input" variability="continuous" description="Line force per length of aero at station 5 (fraction 0.8 of the beam's length; linear between stations), y component (global, or material axis 2 there if aero.follower)"><Real unit="N/m" start="0"/></ScalarVariable>
+    <!-- 66 --><ScalarVariable name="aero[5].force.z" valueReference="2036" causality="input" variability="continuous" description="Line force per length of aero at station 5 (fraction 0.8 of the beam's length; linear between stations), z component (global, or material axis 3 there if aero.follower)"><Real unit="N/m" start="0"/></ScalarVariable>
+    <!-- 67 --><ScalarVariable name="aero[5].moment.x" valueReference="2037" causality="input" variability="continuous" description="Line moment per length of aero at station 5 (fraction 0.8 of the beam's length; linear between stations), x component (global, or material axis 1 there if aero.follower)"><Real unit="N.m/m" start="0"/></ScalarVariable>
+    <!-- 68 --><ScalarVariable name="aero[5].moment.y" valueReference="2038" causality="input" variability="continuous" description="Line moment per length of aero at station 5 (fraction 0.8 of the beam's length; linear between stations), y component (global, or material axis 2 there if aero.follower)"><Real unit="N.m/m" start="0"/></ScalarVariable>
+    <!-- 69 --><ScalarVariable name="aero[5].moment.z" valueReference="2039" causality="input" variability="continuous" description="Line moment per length of aero at station 5 (fraction 0.8 of the beam's length; linear between stations), z component (global, or material axis 3 there if aero.follower)"><Real unit="N.m/m" start="0"/></ScalarVariable>
+    <!-- 70 --><ScalarVariable name="aero[6].force.x" valueReference="2040" causality="input" variability="continuous" description="Line force per length of aero at station 6 (fraction 1 of the beam's length; linear between stations), x component (global, or material axis 1 there if aero.follower)"><Real unit="N/m" start="0"/></ScalarVariable>
+    <!-- 71 --><ScalarVariable name="aero[6].force.y" valueReference="2041" causality="input" variability="continuous" description="Line force per length of aero at station 6 (fraction 1 of the beam's length; linear between stations), y component (global, or material axis 2 there if aero.follower)"><Real unit="N/m" start="0"/></ScalarVariable>
+    <!-- 72 --><ScalarVariable name="aero[6].force.z" valueReference="2042" causality="input" variability="continuous" description="Line force per length of aero at station 6 (fraction 1 of the beam's length; linear between stations), z component (global, or material axis 3 there if aero.follower)"><Real unit="N/m" start="0"/></ScalarVariable>
+    <!-- 73 --><ScalarVariable name="aero[6].moment.x" valueReference="2043" causality="input" variability="continuous" description="Line moment per length of aero at station 6 (fraction 1 of the beam's length; linear between stations), x component (global, or material axis 1 there if aero.follower)"><Real unit="N.m/m" start="0"/></ScalarVariable>
+    <!-- 74 --><ScalarVariable name="aero[6].moment.y" valueReference="2044" causality="input" variability="continuous" description="Line moment per length of aero at station 6 (fraction 1 of the beam's length; linear between stations), y component (global, or material axis 2 there if aero.follower)"><Real unit="N.m/m" start="0"/></ScalarVariable>
+    <!-- 75 --><ScalarVariable name="aero[6].moment.z" valueReference="2045" causality="input" variability="continuous" description="Line moment per length of aero at station 6 (fraction 1 of the beam's length; linear between stations), z component (global, or material axis 3 there if aero.follower)"><Real unit="N.m/m" start="0"/></ScalarVariable>
+    <!-- 76 --><ScalarVariable name="root.position.x" valueReference="3000" causality="output" variability="continuous" initial="calculated" description="Root position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 77 --><ScalarVariable name="root.position.y" valueReference="3001" causality="output" variability="continuous" initial="calculated" description="Root position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 78 --><ScalarVariable name="root.position.z" valueReference="3002" causality="output" variability="continuous" initial="calculated" description="Root position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 79 --><ScalarVariable name="root.orientation.w" valueReference="3003" causality="output" variability="continuous" initial="calculated" description="Root orientation: unit quaternion (material to global), scalar part"><Real/></ScalarVariable>
+    <!-- 80 --><ScalarVariable name="root.orientation.x" valueReference="3004" causality="output" variability="continuous" initial="calculated" description="Root orientation quaternion, x part"><Real/></ScalarVariable>
+    <!-- 81 --><ScalarVariable name="root.orientation.y" valueReference="3005" causality="output" variability="continuous" initial="calculated" description="Root orientation quaternion, y part"><Real/></ScalarVariable>
+    <!-- 82 --><ScalarVariable name="root.orientation.z" valueReference="3006" causality="output" variability="continuous" initial="calculated" description="Root orientation quaternion, z part"><Real/></ScalarVariable>
+    <!-- 83 --><ScalarVariable name="root.force.x" valueReference="3007" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its root support, global x"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 84 --><ScalarVariable name="root.force.y" valueReference="3008" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its root support, global y"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 85 --><ScalarVariable name="root.force.z" valueReference="3009" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its root support, global z"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 86 --><ScalarVariable name="root.moment.x" valueReference="3010" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its root support, about the root point, global x"><Real unit="N.m"/></ScalarVariable>
+    <!-- 87 --><ScalarVariable name="root.moment.y" valueReference="3011" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its root support, about the root point, global y"><Real unit="N.m"/></ScalarVariable>
+    <!-- 88 --><ScalarVariable name="root.moment.z" valueReference="3012" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its root support, about the root point, global z"><Real unit="N.m"/></ScalarVariable>
+    <!-- 89 --><ScalarVariable name="tip.position.x" valueReference="3020" causality="output" variability="continuous" initial="calculated" description="Tip position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 90 --><ScalarVariable name="tip.position.y" valueReference="3021" causality="output" variability="continuous" initial="calculated" description="Tip position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 91 --><ScalarVariable name="tip.position.z" valueReference="3022" causality="output" variability="continuous" initial="calculated" description="Tip position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 92 --><ScalarVariable name="tip.velocity.x" valueReference="3023" causality="output" variability="continuous" initial="calculated" description="Tip velocity, global x"><Real unit="m/s"/></ScalarVariable>
+    <!-- 93 --><ScalarVariable name="tip.velocity.y" valueReference="3024" causality="output" variability="continuous" initial="calculated" description="Tip velocity, global y"><Real unit="m/s"/></ScalarVariable>
+    <!-- 94 --><ScalarVariable name="tip.velocity.z" valueReference="3025" causality="output" variability="continuous" initial="calculated" description="Tip velocity, global z"><Real unit="m/s"/></ScalarVariable>
+    <!-- 95 --><ScalarVariable name="tip.orientation.w" valueReference="3026" causality="output" variability="continuous" initial="calculated" description="Tip orientation: unit quaternion (material to global), scalar part"><Real/></ScalarVariable>
+    <!-- 96 --><ScalarVariable name="tip.orientation.x" valueReference="3027" causality="output" variability="continuous" initial="calculated" description="Tip orientation quaternion, x part"><Real/></ScalarVariable>
+    <!-- 97 --><ScalarVariable name="tip.orientation.y" valueReference="3028" causality="output" variability="continuous" initial="calculated" description="Tip orientation quaternion, y part"><Real/></ScalarVariable>
+    <!-- 98 --><ScalarVariable name="tip.orientation.z" valueReference="3029" causality="output" variability="continuous" initial="calculated" description="Tip orientation quaternion, z part"><Real/></ScalarVariable>
+    <!-- 99 --><ScalarVariable name="tip.angularVelocity.x" valueReference="3030" causality="output" variability="continuous" initial="calculated" description="Tip angular velocity, global x"><Real unit="rad/s" displayUnit="deg/s"/></ScalarVariable>
+    <!-- 100 --><ScalarVariable name="tip.angularVelocity.y" valueReference="3031" causality="output" variability="continuous" initial="calculated" description="Tip angular velocity, global y"><Real unit="rad/s" displayUnit="deg/s"/></ScalarVariable>
+    <!-- 101 --><ScalarVariable name="tip.angularVelocity.z" valueReference="3032" causality="output" variability="continuous" initial="calculated" description="Tip angular velocity, global z"><Real unit="rad/s" displayUnit="deg/s"/></ScalarVariable>
+    <!-- 102 --><ScalarVariable name="rootSection.force.x" valueReference="3040" causality="output" variability="continuous" initial="calculated" description="Internal force at station rootSection (of the part of the beam beyond the station on the part before it), global x"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 103 --><ScalarVariable name="rootSection.force.y" valueReference="3041" causality="output" variability="continuous" initial="calculated" description="Internal force at station rootSection (of the part of the beam beyond the station on the part before it), global y"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 104 --><ScalarVariable name="rootSection.force.z" valueReference="3042" causality="output" variability="continuous" initial="calculated" description="Internal force at station rootSection (of the part of the beam beyond the station on the part before it), global z"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 105 --><ScalarVariable name="rootSection.moment.x" valueReference="3043" causality="output" variability="continuous" initial="calculated" description="Internal moment at station rootSection (of the part of the beam beyond the station on the part before it, about the station point), global x"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
+    <!-- 106 --><ScalarVariable name="rootSection.moment.y" valueReference="3044" causality="output" variability="continuous" initial="calculated" description="Internal moment at station rootSection (of the part of the beam beyond the station on the part before it, about the station point), global y"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
+    <!-- 107 --><ScalarVariable name="rootSection.moment.z" valueReference="3045" causality="output" variability="continuous" initial="calculated" description="Internal moment at station rootSection (of the part of the beam beyond the station on the part before it, about the station point), global z"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
+    <!-- 108 --><ScalarVariable name="rootSection.localForce.x" valueReference="3046" causality="output" variability="continuous" initial="calculated" description="Internal force at station rootSection, along its material axis 1 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 109 --><ScalarVariable name="rootSection.localForce.y" valueReference="3047" causality="output" variability="continuous" initial="calculated" description="Internal force at station rootSection, along its material axis 2 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 110 --><ScalarVariable name="rootSection.localForce.z" valueReference="3048" causality="output" variability="continuous" initial="calculated" description="Internal force at station rootSection, along its material axis 3 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 111 --><ScalarVariable name="rootSection.localMoment.x" valueReference="3049" causality="output" variability="continuous" initial="calculated" description="Internal moment at station rootSection, about its material axis 1 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
+    <!-- 112 --><ScalarVariable name="rootSection.localMoment.y" valueReference="3050" causality="output" variability="continuous" initial="calculated" description="Internal moment at station rootSection, about its material axis 2 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
+    <!-- 113 --><ScalarVariable name="rootSection.localMoment.z" valueReference="3051" causality="output" variability="continuous" initial="calculated" description="Internal moment at station rootSection, about its material axis 3 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
+    <!-- 114 --><ScalarVariable name="span25.position.x" valueReference="3060" causality="output" variability="continuous" initial="calculated" description="Span25 station position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 115 --><ScalarVariable name="span25.position.y" valueReference="3061" causality="output" variability="continuous" initial="calculated" description="Span25 station position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 116 --><ScalarVariable name="span25.position.z" valueReference="3062" causality="output" variability="continuous" initial="calculated" description="Span25 station position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 117 --><ScalarVariable name="span25.orientation.w" valueReference="3063" causality="output" variability="continuous" initial="calculated" description="Span25 station orientation: unit quaternion (section frame to global), scalar part"><Real/></ScalarVariable>
+    <!-- 118 --><ScalarVariable name="span25.orientation.x" valueReference="3064" causality="output" variability="continuous" initial="calculated" description="Span25 station orientation quaternion, x part"><Real/></ScalarVariable>
+    <!-- 119 --><ScalarVariable name="span25.orientation.y" valueReference="3065" causality="output" variability="continuous" initial="calculated" description="Span25 station orientation quaternion, y part"><Real/></ScalarVariable>
+    <!-- 120 --><ScalarVariable name="span25.orientation.z" valueReference="3066" causality="output" variability="continuous" initial="calculated" description="Span25 station orientation quaternion, z part"><Real/></ScalarVariable>
+    <!-- 121 --><ScalarVariable name="span25.localForce.x" valueReference="3067" causality="output" variability="continuous" initial="calculated" description="Internal force at station span25, along its material axis 1 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 122 --><ScalarVariable name="span25.localForce.y" valueReference="3068" causality="output" variability="continuous" initial="calculated" description="Internal force at station span25, along its material axis 2 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 123 --><ScalarVariable name="span25.localForce.z" valueReference="3069" causality="output" variability="continuous" initial="calculated" description="Internal force at station span25, along its material axis 3 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 124 --><ScalarVariable name="span25.localMoment.x" valueReference="3070" causality="output" variability="continuous" initial="calculated" description="Internal moment at station span25, about its material axis 1 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
+    <!-- 125 --><ScalarVariable name="span25.localMoment.y" valueReference="3071" causality="output" variability="continuous" initial="calculated" description="Internal moment at station span25, about its material axis 2 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
+    <!-- 126 --><ScalarVariable name="span25.localMoment.z" valueReference="3072" causality="output" variability="continuous" initial="calculated" description="Internal moment at station span25, about its material axis 3 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
+    <!-- 127 --><ScalarVariable name="span50.position.x" valueReference="3080" causality="output" variability="continuous" initial="calculated" description="Span50 station position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 128 --><ScalarVariable name="span50.position.y" valueReference="3081" causality="output" variability="continuous" initial="calculated" description="Span50 station position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 129 --><ScalarVariable name="span50.position.z" valueReference="3082" causality="output" variability="continuous" initial="calculated" description="Span50 station position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 130 --><ScalarVariable name="span50.orientation.w" valueReference="3083" causality="output" variability="continuous" initial="calculated" description="Span50 station orientation: unit quaternion (section frame to global), scalar part"><Real/></ScalarVariable>
+    <!-- 131 --><ScalarVariable name="span50.orientation.x" valueReference="3084" causality="output" variability="continuous" initial="calculated" description="Span50 station orientation quaternion, x part"><Real/></ScalarVariable>
+    <!-- 132 --><ScalarVariable name="span50.orientation.y" valueReference="3085" causality="output" variability="continuous" initial="calculated" description="Span50 station orientation quaternion, y part"><Real/></ScalarVariable>
+    <!-- 133 --><ScalarVariable name="span50.orientation.z" valueReference="3086" causality="output" variability="continuous" initial="calculated" description="Span50 station orientation quaternion, z part"><Real/></ScalarVariable>
+    <!-- 134 --><ScalarVariable name="span50.velocity.x" valueReference="3087" causality="output" variability="continuous" initial="calculated" description="Span50 station velocity, global x"><Real unit="m/s"/></ScalarVariable>
+    <!-- 135 --><ScalarVariable name="span50.velocity.y" valueReference="3088" causality="output" variability="continuous" initial="calculated" description="Span50 station velocity, global y"><Real unit="m/s"/></ScalarVariable>
+    <!-- 136 --><ScalarVariable name="span50.velocity.z" valueReference="3089" causality="output" variability="continuous" initial="calculated" description="Span50 station velocity, global z"><Real unit="m/s"/></ScalarVariable>
+    <!-- 137 --><ScalarVariable name="span50.angularVelocity.x" valueReference="3090" causality="output" variability="continuous" initial="calculated" description="Span50 station angular velocity, global x"><Real unit="rad/s" displayUnit="deg/s"/></ScalarVariable>
+    <!-- 138 --><ScalarVariable name="span50.angularVelocity.y" valueReference="3091" causality="output" variability="continuous" initial="calculated" description="Span50 station angular velocity, global y"><Real unit="rad/s" displayUnit="deg/s"/></ScalarVariable>
+    <!-- 139 --><ScalarVariable name="span50.angularVelocity.z" valueReference="3092" causality="output" variability="continuous" initial="calculated" description="Span50 station angular velocity, global z"><Real unit="rad/s" displayUnit="deg/s"/></ScalarVariable>
+    <!-- 140 --><ScalarVariable name="span50.localForce.x" valueReference="3093" causality="output" variability="continuous" initial="calculated" description="Internal force at station span50, along its material axis 1 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 141 --><ScalarVariable name="span50.localForce.y" valueReference="3094" causality="output" variability="continuous" initial="calculated" description="Internal force at station span50, along its material axis 2 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 142 --><ScalarVariable name="span50.localForce.z" valueReference="3095" causality="output" variability="continuous" initial="calculated" description="Internal force at station span50, along its material axis 3 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 143 --><ScalarVariable name="span50.localMoment.x" valueReference="3096" causality="output" variability="continuous" initial="calculated" description="Internal moment at station span50, about its material axis 1 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
+    <!-- 144 --><ScalarVariable name="span50.localMoment.y" valueReference="3097" causality="output" variability="continuous" initial="calculated" description="Internal moment at station span50, about its material axis 2 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
+    <!-- 145 --><ScalarVariable name="span50.localMoment.z" valueReference="3098" causality="output" variability="continuous" initial="calculated" description="Internal moment at station span50, about its material axis 3 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
+    <!-- 146 --><ScalarVariable name="span75.position.x" valueReference="3100" causality="output" variability="continuous" initial="calculated" description="Span75 station position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 147 --><ScalarVariable name="span75.position.y" valueReference="3101" causality="output" variability="continuous" initial="calculated" description="Span75 station position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 148 --><ScalarVariable name="span75.position.z" valueReference="3102" causality="output" variability="continuous" initial="calculated" description="Span75 station position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 149 --><ScalarVariable name="span75.orientation.w" valueReference="3103" causality="output" variability="continuous" initial="calculated" description="Span75 station orientation: unit quaternion (section frame to global), scalar part"><Real/></ScalarVariable>
+    <!-- 150 --><ScalarVariable name="span75.orientation.x" valueReference="3104" causality="output" variability="continuous" initial="calculated" description="Span75 station orientation quaternion, x part"><Real/></ScalarVariable>
+    <!-- 151 --><ScalarVariable name="span75.orientation.y" valueReference="3105" causality="output" variability="continuous" initial="calculated" description="Span75 station orientation quaternion, y part"><Real/></ScalarVariable>
+    <!-- 152 --><ScalarVariable name="span75.orientation.z" valueReference="3106" causality="output" variability="continuous" initial="calculated" description="Span75 station orientation quaternion, z part"><Real/></ScalarVariable>
+    <!-- 153 --><ScalarVariable name="span75.localForce.x" valueReference="3107" causality="output" variability="continuous" initial="calculated" description="Internal force at station span75, along its material axis 1 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 154 --><ScalarVariable name="span75.localForce.y" valueReference="3108" causality="output" variability="continuous" initial="calculated" description="Internal force at station span75, along its material axis 2 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 155 --><ScalarVariable name="span75.localForce.z" valueReference="3109" causality="output" variability="continuous" initial="calculated" description="Internal force at station span75, along its material axis 3 (axis 1: axial force)"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 156 --><ScalarVariable name="span75.localMoment.x" valueReference="3110" causality="output" variability="continuous" initial="calculated" description="Internal moment at station span75, about its material axis 1 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
+    <!-- 157 --><ScalarVariable name="span75.localMoment.y" valueReference="3111" causality="output" variability="continuous" initial="calculated" description="Internal moment at station span75, about its material axis 2 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
+    <!-- 158 --><ScalarVariable name="span75.localMoment.z" valueReference="3112" causality="output" variability="continuous" initial="calculated" description="Internal moment at station span75, about its material axis 3 (axis 1: torsion)"><Real unit="N.m" displayUnit="kN.m"/></ScalarVariable>
+    <!-- 159 --><ScalarVariable name="energy.kinetic" valueReference="3120" causality="output" variability="continuous" initial="calculated" description="Kinetic energy of the whole beam"><Real unit="J"/></ScalarVariable>
+    <!-- 160 --><ScalarVariable name="energy.strain" valueReference="3121" causality="output" variability="continuous" initial="calculated" description="Elastic strain energy of the whole beam"><Real unit="J"/></ScalarVariable>
+    <!-- 161 --><ScalarVariable name="solver.iterations" valueReference="3130" causality="output" variability="discrete" initial="calculated" description="Newton iterations of the last fmi2DoStep, summed over its internal steps (0 after initialisation)"><Integer/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
     <Outputs>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
@@ -269,46 +271,46 @@
       <Unknown index="122" dependencies=""/>
       <Unknown index="123" dependencies=""/>
       <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
+      <Unknown index="134" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies=""/>
+      <Unknown index="138" dependencies=""/>
+      <Unknown index="139" dependencies=""/>
+      <Unknown index="140" dependencies=""/>
+      <Unknown index="141" dependencies=""/>
+      <Unknown index="142" dependencies=""/>
+      <Unknown index="143" dependencies=""/>
+      <Unknown index="144" dependencies=""/>
+      <Unknown index="145" dependencies=""/>
+      <Unknown index="146" dependencies=""/>
+      <Unknown index="147" dependencies=""/>
+      <Unknown index="148" dependencies=""/>
+      <Unknown index="149" dependencies=""/>
+      <Unknown index="150" dependencies=""/>
+      <Unknown index="151" dependencies=""/>
+      <Unknown index="152" dependencies=""/>
+      <Unknown index="153" dependencies=""/>
+      <Unknown index="154" dependencies=""/>
+      <Unknown index="155" dependencies=""/>
+      <Unknown index="156" dependencies=""/>
+      <Unknown index="157" dependencies=""/>
+      <Unknown index="158" dependencies=""/>
+      <Unknown index="159" dependencies=""/>
+      <Unknown index="160" dependencies=""/>
+      <Unknown index="161" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <!-- the consistent initial acceleration M a0 = F(t0) - Fint(t0) depends on the load inputs set in initialization mode; every other output at t0 does not -->
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
@@ -358,6 +360,43 @@
       <Unknown index="122" dependencies=""/>
       <Unknown index="123" dependencies=""/>
       <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
+      <Unknown index="134" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies=""/>
+      <Unknown index="138" dependencies=""/>
+      <Unknown index="139" dependencies=""/>
+      <Unknown index="140" dependencies=""/>
+      <Unknown index="141" dependencies=""/>
+      <Unknown index="142" dependencies=""/>
+      <Unknown index="143" dependencies=""/>
+      <Unknown index="144" dependencies=""/>
+      <Unknown index="145" dependencies=""/>
+      <Unknown index="146" dependencies=""/>
+      <Unknown index="147" dependencies=""/>
+      <Unknown index="148" dependencies=""/>
+      <Unknown index="149" dependencies=""/>
+      <Unknown index="150" dependencies=""/>
+      <Unknown index="151" dependencies=""/>
+      <Unknown index="152" dependencies=""/>
+      <Unknown index="153" dependencies=""/>
+      <Unknown index="154" dependencies=""/>
+      <Unknown index="155" dependencies=""/>
+      <Unknown index="156" dependencies=""/>
+      <Unknown index="157" dependencies=""/>
+      <Unknown index="158" dependencies=""/>
+      <Unknown index="159" dependencies=""/>
+      <Unknown index="160" dependencies=""/>
+      <Unknown index="161" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

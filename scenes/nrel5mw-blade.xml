@@ -14,11 +14,12 @@
   Gravity (0, -9.8, 0) m/s2 as in BeamDyn's case bd_5MW_dynamic_gravity_Az00 (docs/blade.md
   compares the two). The root is a driven support: its velocity and angular velocity are inputs
   (zero: the clamped blade of the BeamDyn case; a spinning hub gives w and v = w x (r_root - hub)).
-  Outputs: root reaction, tip kinematics, internal resultants at the root section and at
-  three span stations (global and in the section frame). Format: scenes/README.md.
+  Distributed (aerodynamic) loads at six stations are inputs, linear between them. Outputs:
+  root reaction, tip kinematics, internal resultants at the root section and at three span
+  stations (global and in the section frame). Format: scenes/README.md.
 -->
 <scene name="nrel5mw-blade"
-       description="The NREL 5-MW reference wind turbine blade (61.5 m, 49 stations of 6x6 section matrices from BeamDyn's example blade), root driven (velocity and angular velocity inputs), gravity; root reactions, span-station resultants and tip kinematics as outputs."
+       description="The NREL 5-MW reference wind turbine blade (61.5 m, 49 stations of 6x6 section matrices from BeamDyn's example blade), root driven (velocity and angular velocity inputs), gravity, distributed line-load inputs at six stations; root reactions, span-station resultants and tip kinematics as outputs."
        startTime="0" stopTime="30" stepSize="0.01">
   <geometry origin="0 0 1" frame="0.5 -0.5 -0.5 -0.5">
     <segment name="blade" length="61.5" elements="6" section="table"/>
@@ -33,6 +34,7 @@
   <port name="tip" at="end">
     <outputs>position velocity orientation angularVelocity</outputs>
   </port>
+  <lineLoad name="aero" at="0 0.2 0.4 0.6 0.8 1" force="0 0 0" moment="0 0 0" follower="false"/>
   <station name="rootSection" at="0">
     <outputs>force moment localForce localMoment</outputs>
   </station>

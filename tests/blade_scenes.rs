@@ -206,3 +206,37 @@ fn the_blade_gravity_step_against_beamdyn_at_half_a_second() {
     assert!(rel(tip.y, beamdyn[1]) < 0.025, "dy {}", tip.y);
     assert!(rel(mx, 5.448470e6) < 0.015, "Mx {mx}");
 }
+
+/// A uniform line load (two stations of equal value, the scene's `<lineLoad>` inputs) on the
+/// static cantilever: the root reaction is q L and q L^2 / 2 (exact: the load is integrated
+/// with the element quadrature), the tip deflection Timoshenko's q L^4 / (8 EI) + q L^2 / (2 GA)
+/// to the geometric nonlinearity of the small load; a linear load from 0 at the root to q at
+/// the tip gives q L / 2 and q L^2 / 3.
+#[test]
+fn line_load_inputs_reach_the_beam() {
+    let text =
+        std::fs::read_to_string(scene_path("cantilever")).unwrap().replace(r#"static="false""#, r#"static="true""#).replace(
+            "  <outputs>energy",
+            "  <lineLoad name=\"q\" at=\"0 1\" force=\"0 0 0\" follower=\"false\"/>\n  <outputs>energy",
+        );
+    let iface = Interface::from_scene_text(&text).unwrap();
+    let names: Vec<&str> = iface.variables.iter().map(|v| v.name.as_str()).collect();
+    assert!(names.contains(&"q[2].force.z") && names.contains(&"q.follower"));
+    let (q, l, ei, ga) = (1.0, 1.0, 103.0835, 5.6204e6);
+    for (q0, q1, force, moment) in [(q, q, q * l, q * l * l / 2.0), (0.0, q, q * l / 2.0, q * l * l / 3.0)] {
+        let mut run = build(&iface, &[]);
+        let zero = Vec3::zeros();
+        run.set_line_load(0, 0, Vec3::new(0.0, 0.0, -q0), zero, zero, zero);
+        run.set_line_load(0, 1, Vec3::new(0.0, 0.0, -q1), zero, zero, zero);
+        run.initialize().unwrap();
+        let f = port_vec(&run, &iface, "root", Quantity::Force);
+        let m = port_vec(&run, &iface, "root", Quantity::Moment);
+        assert!((f.z + force).abs() < 1e-12 * force, "{f}");
+        assert!((m.y - moment).abs() < 1e-5 * moment, "{m} against {moment}");
+        if q0 == q1 {
+            let w = port_vec(&run, &iface, "tip", Quantity::Position).z;
+            let timoshenko = q * l.powi(4) / (8.0 * ei) + q * l * l / (2.0 * ga);
+            assert!((-w / timoshenko - 1.0).abs() < 1e-5, "{} against {timoshenko}", -w);
+        }
+    }
+}

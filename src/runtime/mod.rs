@@ -26,6 +26,7 @@ mod setup;
 
 pub use setup::{setup, ModelSize, Must, ParamError, Setup, MEMORY_BUDGET};
 
+use crate::loads::{LineLoadError, Wrench};
 use crate::math::{rot, Vec3};
 use crate::model::{BeamModel, ModelError};
 use crate::scene::interface::Probe;
@@ -43,6 +44,8 @@ pub enum BuildError {
     Solver(StepError),
     /// An output station names no point of the beam.
     Station(StationError),
+    /// A line load cannot be placed on the beam.
+    LineLoad(LineLoadError),
 }
 
 impl fmt::Display for BuildError {
@@ -51,6 +54,7 @@ impl fmt::Display for BuildError {
             BuildError::Model(e) => write!(f, "the beam model cannot be built: {e}"),
             BuildError::Solver(e) => write!(f, "the solver cannot be set up: {e}"),
             BuildError::Station(e) => write!(f, "an output station cannot be placed: {e}"),
+            BuildError::LineLoad(e) => write!(f, "a line load cannot be placed: {e}"),
         }
     }
 }
@@ -152,6 +156,8 @@ pub struct Running {
     /// Every output station, resolved into its element once.
     stations: Vec<StationPoint>,
     load_ids: Vec<Option<usize>>,
+    /// Per line load: its id in the simulation and the stations' values and rates as last set.
+    line_loads: Vec<(usize, Vec<Wrench>, Vec<Wrench>)>,
     static_mode: bool,
     load_steps: usize,
     /// Largest internal step (None: one internal step per advance).
@@ -173,11 +179,21 @@ impl Running {
         if let Some((v, w, about)) = setup.initial {
             sim.set_rigid_velocity(v, w, about);
         }
+        let zero = Wrench { force: Vec3::zeros(), moment: Vec3::zeros() };
+        let line_loads = setup
+            .line_loads
+            .iter()
+            .map(|(at, follower)| {
+                let id = sim.add_line_load(None, at, *follower).map_err(BuildError::LineLoad)?;
+                Ok((id, vec![zero; at.len()], vec![zero; at.len()]))
+            })
+            .collect::<Result<Vec<_>, BuildError>>()?;
         Ok(Running {
             sim,
             nodes,
             stations,
             load_ids,
+            line_loads,
             static_mode: setup.static_mode,
             load_steps: setup.load_steps,
             max_step: setup.max_step,
@@ -205,10 +221,19 @@ impl Running {
         }
     }
 
-    /// Sets the line load input at `station` of line load `load` (line force, moment at the
-    /// current time, and their slopes); scenes with line loads are refused at set-up until the
-    /// core carries them, so there is none to set.
-    pub fn set_line_load(&mut self, _load: usize, _station: usize, _force: Vec3, _moment: Vec3, _df: Vec3, _dm: Vec3) {}
+    /// Sets the line load input at `station` of line load `load` (line force and moment per
+    /// length at the current time, and their slopes for the next advance); the other
+    /// stations keep their values.
+    pub fn set_line_load(&mut self, load: usize, station: usize, force: Vec3, moment: Vec3, force_rate: Vec3, moment_rate: Vec3) {
+        let Some((id, values, rates)) = self.line_loads.get_mut(load) else { return };
+        if station >= values.len() {
+            return;
+        }
+        values[station] = Wrench { force, moment };
+        rates[station] = Wrench { force: force_rate, moment: moment_rate };
+        self.sim.set_line_load(*id, values);
+        self.sim.set_line_load_rate(*id, rates);
+    }
 
     /// Sets the drive input of the driven support at `port` (velocity, angular velocity at
     /// the current time, and their slopes for the next advance).

@@ -66,8 +66,6 @@ pub enum ParamError {
     Massless { section: Option<String> },
     /// The model's estimated memory ([`ModelSize::bytes`]) exceeds [`MEMORY_BUDGET`].
     TooLarge(ModelSize),
-    /// The scene uses an entity this build cannot run yet (output stations, line loads).
-    Unsupported(&'static str),
 }
 
 /// Most memory (bytes) a scene's model may need by [`ModelSize::bytes`]: 512 MiB.
@@ -163,7 +161,6 @@ impl fmt::Display for ParamError {
                     "parameter static = false is not allowed: {which} has no mass data (rhoA, rhoJ1 to rhoJ3), so this scene solves statics only"
                 )
             }
-            ParamError::Unsupported(what) => write!(f, "this build of quatbeam cannot run {what} yet"),
             ParamError::TooLarge(s) => {
                 let segments = if s.segments == 1 { "1 segment".to_owned() } else { format!("{} segments", s.segments) };
                 write!(
@@ -211,6 +208,8 @@ pub struct Setup {
     pub initial: Option<(Vec3, Vec3, Vec3)>,
     /// The place of every output station (arc length from the beam's start).
     pub stations: Vec<Place>,
+    /// Every line load: its stations (fractions of the whole beam) and whether it follows.
+    pub line_loads: Vec<(Vec<f64>, bool)>,
 }
 
 /// Reads parameter values with their rules; messages name the parameter and the value.
@@ -319,9 +318,6 @@ pub fn setup(scene: &Scene, value: &dyn Fn(P) -> ParamValue) -> Result<Setup, Pa
             return Err(ParamError::Massless { section: s.name.clone() });
         }
     }
-    if !scene.line_loads.is_empty() {
-        return Err(ParamError::Unsupported("line loads"));
-    }
     let sv = &scene.solver;
     let spec = model_spec(&r)?;
     let size = ModelSize::of(&spec);
@@ -339,6 +335,11 @@ pub fn setup(scene: &Scene, value: &dyn Fn(P) -> ParamValue) -> Result<Setup, Pa
         loads: loads(&r)?,
         initial: initial(&r)?,
         stations,
+        line_loads: scene
+            .line_loads
+            .iter()
+            .map(|l| Ok((l.at.clone(), l.follower.map(|f| r.boolean(f)).transpose()?.unwrap_or(false))))
+            .collect::<Result<Vec<_>, ParamError>>()?,
     })
 }
 

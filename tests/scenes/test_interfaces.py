@@ -83,8 +83,9 @@ EXPECTED = {
     "nrel5mw-blade": dict(
         parameters=["blade.length"] + v("origin") + q("frame") + v("gravity") + [f"mu{i}" for i in range(1, 7)]
         + ["rootSection.at", "span25.at", "span50.at", "span75.at", "blade.elements", "order", "quadraturePoints"]
-        + SOLVER + ["timeLimit"],
-        inputs=v("root.velocity") + v("root.angularVelocity"),
+        + SOLVER + ["timeLimit", "aero.follower"],
+        inputs=v("root.velocity") + v("root.angularVelocity")
+        + [n for k in range(1, 7) for n in v(f"aero[{k}].force") + v(f"aero[{k}].moment")],
         outputs=v("root.position") + q("root.orientation") + v("root.force") + v("root.moment") + v("tip.position")
         + v("tip.velocity") + q("tip.orientation") + v("tip.angularVelocity")
         + v("rootSection.force") + v("rootSection.moment") + v("rootSection.localForce") + v("rootSection.localMoment")

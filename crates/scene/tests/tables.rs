@@ -14,14 +14,9 @@ fn blade() -> Interface {
     Interface::from_scene_file(&scenes().join("nrel5mw-blade.xml")).unwrap()
 }
 
-/// A line load added to the blade scene (the scene file gets it when the runtime runs it).
-const EXTRAS: &str = r#"  <lineLoad name="aero" at="0 0.2 0.4 0.6 0.8 1" force="0 0 0" moment="0 0 0" follower="false"/>
-"#;
-
-/// The blade scene's text with [`EXTRAS`].
+/// The blade scene's text.
 fn blade_text() -> String {
-    let text = std::fs::read_to_string(scenes().join("nrel5mw-blade.xml")).unwrap();
-    text.replacen("  <outputs>energy", &format!("{EXTRAS}  <outputs>energy"), 1)
+    std::fs::read_to_string(scenes().join("nrel5mw-blade.xml")).unwrap()
 }
 
 fn csv() -> String {
