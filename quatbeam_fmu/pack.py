@@ -53,9 +53,9 @@ def _library(path: pathlib.Path) -> ctypes.CDLL:
             raise PackError(f"the quatbeam binary {path} is missing: reinstall the quatbeam package, or in a "
                             "checkout run `cargo build --release`")
         lib = ctypes.CDLL(key)
-        lib.quatbeam_describe_scene.argtypes = [ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_size_t]
+        lib.quatbeam_describe_scene.argtypes = [ctypes.c_char_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_size_t]
         lib.quatbeam_describe_scene.restype = ctypes.c_ssize_t
-        lib.quatbeam_pack_scene.argtypes = [ctypes.c_char_p, ctypes.c_char_p, ctypes.c_char_p, ctypes.c_int,
+        lib.quatbeam_pack_scene.argtypes = [ctypes.c_char_p, ctypes.c_char_p, ctypes.c_char_p, ctypes.c_char_p, ctypes.c_int,
                                             ctypes.c_char_p, ctypes.c_size_t]
         lib.quatbeam_pack_scene.restype = ctypes.c_int
         _LIBS[key] = lib
@@ -72,6 +72,11 @@ def _scene_text(scene) -> str:
         raise PackError(f"the scene file {path} is not UTF-8 text") from None
 
 
+def _folder(scene) -> bytes:
+    """The scene file's folder: where the files it refers to (section tables) are."""
+    return str(pathlib.Path(scene).resolve().parent).encode()
+
+
 def describe(scene, binary=None, fmi: int = 2) -> str:
     """The modelDescription.xml (FMI `fmi`: 2 or 3) of the scene file `scene` (its start values
     checked first)."""
@@ -80,7 +85,7 @@ def describe(scene, binary=None, fmi: int = 2) -> str:
     size = 1 << 16
     while True:
         buf = ctypes.create_string_buffer(size)
-        n = lib.quatbeam_describe_scene(text, fmi, buf, size)
+        n = lib.quatbeam_describe_scene(text, _folder(scene), fmi, buf, size)
         if abs(n) < size:
             break
         size = abs(n) + 1
@@ -105,7 +110,7 @@ def pack(scene, out=None, binary=None, fmi: int = 2) -> pathlib.Path:
         name = ET.fromstring(describe(scene, binary, fmi)).get("modelName", "quatbeam.model").removeprefix("quatbeam.")
         target = target / (f"{name}.fmu" if fmi == 2 else f"{name}.fmi{fmi}.fmu")
     target.parent.mkdir(parents=True, exist_ok=True)
-    rc = lib.quatbeam_pack_scene(text, str(binary).encode(), str(target).encode(), fmi, msg, len(msg))
+    rc = lib.quatbeam_pack_scene(text, _folder(scene), str(binary).encode(), str(target).encode(), fmi, msg, len(msg))
     if rc != 0:
         raise PackError(f"{scene}: {msg.value.decode()}")
     return target

@@ -111,18 +111,48 @@ pub struct Described {
 }
 
 /// Compiles `scene_text`, checks its start values as the FMU does at initialisation, and
-/// writes the model description (`version`) and the FMU's other files.
+/// writes the model description (`version`) and the FMU's other files. A scene that refers to
+/// files (section tables) needs their folder: [`describe_in`].
 pub fn describe(scene_text: &str, version: FmiVersion) -> Result<Described, PackError> {
     let iface = Interface::from_scene_text(scene_text).map_err(PackError::Scene)?;
+    described(scene_text, iface, Vec::new(), version)
+}
+
+/// [`describe`] of a scene whose referenced files (plain names) are in `dir`: each is packed
+/// beside the scene as `resources/<name>`, where the FMU's scene compiler looks for it.
+pub fn describe_in(scene_text: &str, dir: &Path, version: FmiVersion) -> Result<Described, PackError> {
+    let iface = Interface::from_scene_text_in(scene_text, dir).map_err(PackError::Scene)?;
+    let mut extra = Vec::new();
+    for name in &iface.scene.files {
+        let path = dir.join(name);
+        let bytes = std::fs::read(&path).map_err(|error| PackError::Io { what: "read", path: path.clone(), error })?;
+        extra.push((format!("resources/{name}"), bytes));
+    }
+    described(scene_text, iface, extra, version)
+}
+
+/// [`describe_in`] of the scene file `path` (its folder holds the files it refers to).
+pub fn describe_file(path: &Path, version: FmiVersion) -> Result<Described, PackError> {
+    let text = std::fs::read_to_string(path).map_err(|error| PackError::Io { what: "read", path: path.to_path_buf(), error })?;
+    describe_in(&text, path.parent().unwrap_or(Path::new("")), version)
+}
+
+fn described(
+    scene_text: &str,
+    iface: Interface,
+    extra: Vec<(String, Vec<u8>)>,
+    version: FmiVersion,
+) -> Result<Described, PackError> {
     check_start_values(&iface)?;
     let model_description = match version {
         FmiVersion::Fmi2 => super::fmi2::model_description::model_description(&iface),
         FmiVersion::Fmi3 => super::fmi3::model_description::model_description(&iface),
     };
-    let files = vec![
+    let mut files = vec![
         (format!("resources/{SCENE_FILE}"), scene_text.as_bytes().to_vec()),
         ("documentation/index.html".into(), documentation(&iface, version).into_bytes()),
     ];
+    files.extend(extra);
     Ok(Described { version, iface, model_description, files })
 }
 

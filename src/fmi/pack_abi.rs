@@ -9,7 +9,7 @@
 //! Every non-NULL string argument is NUL-terminated; `out` / `message` is NULL or points to
 //! `out_len` / `message_len` writable bytes.
 
-use super::pack::{describe, pack_file, FmiVersion, PackError};
+use super::pack::{describe, describe_in, pack_file, FmiVersion, PackError};
 use std::ffi::{c_char, c_int, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::Path;
@@ -54,6 +54,26 @@ unsafe fn text<'a>(p: *const c_char, what: &'static str) -> Result<&'a str, ArgE
     unsafe { CStr::from_ptr(p) }.to_str().map_err(|_| ArgError::NotUtf8(what))
 }
 
+/// The folder of the files a scene refers to: NULL when it refers to none.
+///
+/// # Safety
+/// `p` is NULL or a NUL-terminated string.
+unsafe fn folder<'a>(p: *const c_char) -> Result<Option<&'a Path>, ArgError> {
+    if p.is_null() {
+        return Ok(None);
+    }
+    // SAFETY: the contract of the exports
+    unsafe { text(p, "scene_dir") }.map(|d| Some(Path::new(d)))
+}
+
+/// [`describe`] or, with the scene's folder, [`describe_in`].
+fn described(t: &str, dir: Option<&Path>, v: FmiVersion) -> Result<super::pack::Described, PackError> {
+    match dir {
+        Some(dir) => describe_in(t, dir, v),
+        None => describe(t, v),
+    }
+}
+
 /// Copies `s` into `out` (at most `len - 1` bytes and a NUL; nothing if `out` is NULL or
 /// `len` is 0) and returns its full length in bytes.
 ///
@@ -82,7 +102,8 @@ fn version(major: c_int) -> Result<FmiVersion, PackError> {
     FmiVersion::from_major(major).ok_or(PackError::Version(major))
 }
 
-/// Checks the scene text `scene_text` as [`quatbeam_pack_scene`] does and writes its
+/// Checks the scene text `scene_text` (whose referenced files are in the folder `scene_dir`,
+/// or NULL when it refers to none) as [`quatbeam_pack_scene`] does and writes its
 /// `modelDescription.xml` for FMI version `fmi_version` (2 or 3) into `out`.
 ///
 /// Returns the length in bytes of the model description (written NUL-terminated if
@@ -94,17 +115,18 @@ fn version(major: c_int) -> Result<FmiVersion, PackError> {
 #[no_mangle]
 pub unsafe extern "C" fn quatbeam_describe_scene(
     scene_text: *const c_char,
+    scene_dir: *const c_char,
     fmi_version: c_int,
     out: *mut c_char,
     out_len: usize,
 ) -> isize {
     let answer = guarded(|| {
         // SAFETY: the exports' contract
-        let t = match unsafe { text(scene_text, "the scene text") } {
-            Ok(t) => t,
-            Err(e) => return e.into(),
+        let (t, dir) = match unsafe { (text(scene_text, "the scene text"), folder(scene_dir)) } {
+            (Ok(t), Ok(dir)) => (t, dir),
+            (Err(e), _) | (_, Err(e)) => return e.into(),
         };
-        match version(fmi_version).and_then(|v| describe(t, v)) {
+        match version(fmi_version).and_then(|v| described(t, dir, v)) {
             Ok(d) => Answer::Done(d.model_description),
             Err(e) => e.into(),
         }
@@ -116,7 +138,8 @@ pub unsafe extern "C" fn quatbeam_describe_scene(
     }
 }
 
-/// Checks the scene text `scene_text` (compiles it, checks its start values with the rules
+/// Checks the scene text `scene_text` (its referenced files, e.g. section tables, in the
+/// folder `scene_dir`, NULL when it refers to none; they are packed into `resources/`; compiles it, checks its start values with the rules
 /// and messages of the running FMU) and writes the FMU for FMI version `fmi_version` (2 or 3) to
 /// `out_path`: its model description, the binary read from `binary_path`, the scene file and
 /// the documentation, byte for byte as `cargo xtask fmu` writes them.
@@ -130,6 +153,7 @@ pub unsafe extern "C" fn quatbeam_describe_scene(
 #[no_mangle]
 pub unsafe extern "C" fn quatbeam_pack_scene(
     scene_text: *const c_char,
+    scene_dir: *const c_char,
     binary_path: *const c_char,
     out_path: *const c_char,
     fmi_version: c_int,
@@ -142,16 +166,17 @@ pub unsafe extern "C" fn quatbeam_pack_scene(
             (|| {
                 Ok::<_, ArgError>((
                     text(scene_text, "the scene text")?,
+                    folder(scene_dir)?,
                     text(binary_path, "binary_path")?,
                     text(out_path, "out_path")?,
                 ))
             })()
         };
-        let (t, binary, out) = match args {
+        let (t, dir, binary, out) = match args {
             Ok(a) => a,
             Err(e) => return e.into(),
         };
-        let packed = version(fmi_version).and_then(|v| describe(t, v)).and_then(|d| {
+        let packed = version(fmi_version).and_then(|v| described(t, dir, v)).and_then(|d| {
             pack_file(&d, Path::new(binary), Path::new(out))?;
             Ok(d.iface.scene.name)
         });
@@ -184,7 +209,7 @@ mod tests {
         let t = CString::new(text).unwrap();
         let mut buf = vec![1 as c_char; len];
         // SAFETY: a NUL-terminated text and a buffer of `len` bytes
-        let n = unsafe { quatbeam_describe_scene(t.as_ptr(), version, buf.as_mut_ptr(), len) };
+        let n = unsafe { quatbeam_describe_scene(t.as_ptr(), std::ptr::null(), version, buf.as_mut_ptr(), len) };
         let s = if len > 0 {
             // SAFETY: `give` NUL-terminates within the buffer
             unsafe { CStr::from_ptr(buf.as_ptr()) }.to_string_lossy().into_owned()
@@ -209,7 +234,7 @@ mod tests {
         let (n, md3) = call_describe(DEFAULT_SCENE, 3, 1 << 17);
         assert!(n > 0 && md3.contains("fmiVersion=\"3.0\""), "{n}");
         // SAFETY: NULL is allowed and refused
-        let n = unsafe { quatbeam_describe_scene(std::ptr::null(), 2, std::ptr::null_mut(), 0) };
+        let n = unsafe { quatbeam_describe_scene(std::ptr::null(), std::ptr::null(), 2, std::ptr::null_mut(), 0) };
         assert_eq!(n, -("the scene text is NULL".len() as isize));
     }
 
@@ -224,7 +249,8 @@ mod tests {
         let (t, b, o) = (c(DEFAULT_SCENE), c(binary.to_str().unwrap()), c(out.to_str().unwrap()));
         let mut msg = vec![0 as c_char; 256];
         // SAFETY: NUL-terminated texts and a buffer of 256 bytes
-        let rc = unsafe { quatbeam_pack_scene(t.as_ptr(), b.as_ptr(), o.as_ptr(), 2, msg.as_mut_ptr(), msg.len()) };
+        let rc =
+            unsafe { quatbeam_pack_scene(t.as_ptr(), std::ptr::null(), b.as_ptr(), o.as_ptr(), 2, msg.as_mut_ptr(), msg.len()) };
         // SAFETY: NUL-terminated by `give`
         let said = unsafe { CStr::from_ptr(msg.as_ptr()) }.to_string_lossy().into_owned();
         assert_eq!((rc, said.as_str()), (0, "cantilever"));
@@ -232,7 +258,9 @@ mod tests {
         assert_eq!(std::fs::read(&out).unwrap(), crate::fmi::pack::fmu_bytes(&d, b"not a real binary").unwrap());
         let missing = c(dir.join("missing.so").to_str().unwrap());
         // SAFETY: as above
-        let rc = unsafe { quatbeam_pack_scene(t.as_ptr(), missing.as_ptr(), o.as_ptr(), 2, msg.as_mut_ptr(), msg.len()) };
+        let rc = unsafe {
+            quatbeam_pack_scene(t.as_ptr(), std::ptr::null(), missing.as_ptr(), o.as_ptr(), 2, msg.as_mut_ptr(), msg.len())
+        };
         // SAFETY: as above
         let said = unsafe { CStr::from_ptr(msg.as_ptr()) }.to_string_lossy().into_owned();
         assert!(rc == 1 && said.starts_with("cannot read") && said.contains("missing.so"), "{said}");

@@ -21,15 +21,18 @@
 //! assert!(w < 0.0);
 //! ```
 
+mod material;
 mod setup;
 
 pub use setup::{setup, ModelSize, Must, ParamError, Setup, MEMORY_BUDGET};
 
+use crate::loads::{LineLoadError, Wrench};
 use crate::math::{rot, Vec3};
 use crate::model::{BeamModel, ModelError};
 use crate::scene::interface::Probe;
-use crate::scene::{Global, Quantity};
+use crate::scene::{Global, Quantity, StationQuantity};
 use crate::simulation::{AdvanceError, Simulation, Snapshot, StateError, StepError, StepStats};
+use crate::station::{locate, StationError, StationPoint};
 use std::fmt;
 
 /// Why a set-up cannot be built into a running simulation.
@@ -39,6 +42,10 @@ pub enum BuildError {
     Model(ModelError),
     /// The solver cannot be set up for the model.
     Solver(StepError),
+    /// An output station names no point of the beam.
+    Station(StationError),
+    /// A line load cannot be placed on the beam.
+    LineLoad(LineLoadError),
 }
 
 impl fmt::Display for BuildError {
@@ -46,6 +53,8 @@ impl fmt::Display for BuildError {
         match self {
             BuildError::Model(e) => write!(f, "the beam model cannot be built: {e}"),
             BuildError::Solver(e) => write!(f, "the solver cannot be set up: {e}"),
+            BuildError::Station(e) => write!(f, "an output station cannot be placed: {e}"),
+            BuildError::LineLoad(e) => write!(f, "a line load cannot be placed: {e}"),
         }
     }
 }
@@ -144,7 +153,11 @@ pub struct Counts {
 pub struct Running {
     sim: Simulation,
     nodes: Vec<usize>,
+    /// Every output station, resolved into its element once.
+    stations: Vec<StationPoint>,
     load_ids: Vec<Option<usize>>,
+    /// Per line load: its id in the simulation and the stations' values and rates as last set.
+    line_loads: Vec<(usize, Vec<Wrench>, Vec<Wrench>)>,
     static_mode: bool,
     load_steps: usize,
     /// Largest internal step (None: one internal step per advance).
@@ -157,6 +170,8 @@ impl Running {
     pub fn build(setup: &Setup, t0: f64) -> Result<Running, BuildError> {
         let model = BeamModel::build(&setup.spec)?;
         let nodes = setup.ports.iter().map(|n| model.node(*n)).collect::<Result<Vec<_>, _>>()?;
+        let stations =
+            setup.stations.iter().map(|p| locate(&model, *p)).collect::<Result<Vec<_>, _>>().map_err(BuildError::Station)?;
         let mut sim = Simulation::new(model, setup.settings).map_err(BuildError::Solver)?;
         sim.set_time(t0);
         let load_ids =
@@ -164,10 +179,21 @@ impl Running {
         if let Some((v, w, about)) = setup.initial {
             sim.set_rigid_velocity(v, w, about);
         }
+        let zero = Wrench { force: Vec3::zeros(), moment: Vec3::zeros() };
+        let line_loads = setup
+            .line_loads
+            .iter()
+            .map(|(at, follower)| {
+                let id = sim.add_line_load(None, at, *follower).map_err(BuildError::LineLoad)?;
+                Ok((id, vec![zero; at.len()], vec![zero; at.len()]))
+            })
+            .collect::<Result<Vec<_>, BuildError>>()?;
         Ok(Running {
             sim,
             nodes,
+            stations,
             load_ids,
+            line_loads,
             static_mode: setup.static_mode,
             load_steps: setup.load_steps,
             max_step: setup.max_step,
@@ -193,6 +219,20 @@ impl Running {
             self.sim.set_load(*id, force, moment);
             self.sim.set_load_rate(*id, force_rate, moment_rate);
         }
+    }
+
+    /// Sets the line load input at `station` of line load `load` (line force and moment per
+    /// length at the current time, and their slopes for the next advance); the other
+    /// stations keep their values.
+    pub fn set_line_load(&mut self, load: usize, station: usize, force: Vec3, moment: Vec3, force_rate: Vec3, moment_rate: Vec3) {
+        let Some((id, values, rates)) = self.line_loads.get_mut(load) else { return };
+        if station >= values.len() {
+            return;
+        }
+        values[station] = Wrench { force, moment };
+        rates[station] = Wrench { force: force_rate, moment: moment_rate };
+        self.sim.set_line_load(*id, values);
+        self.sim.set_line_load_rate(*id, rates);
     }
 
     /// Sets the drive input of the driven support at `port` (velocity, angular velocity at
@@ -311,6 +351,24 @@ impl Running {
                         let q = sim.node_orientation(b).conjugate() * sim.node_orientation(a);
                         return Ok([q.w, q.i, q.j, q.k][component]);
                     }
+                };
+                v[component]
+            }
+            Probe::Station { station, quantity, component } => {
+                let point = &self.stations[station];
+                let (model, state) = (sim.model(), sim.state());
+                let v = match quantity {
+                    StationQuantity::Orientation => {
+                        let q = point.kinematics(model, state).orientation;
+                        return Ok([q.w, q.i, q.j, q.k][component]);
+                    }
+                    StationQuantity::Position => point.kinematics(model, state).position,
+                    StationQuantity::Velocity => point.kinematics(model, state).velocity,
+                    StationQuantity::AngularVelocity => point.kinematics(model, state).angular_velocity,
+                    StationQuantity::Force => point.values(model, state).force,
+                    StationQuantity::Moment => point.values(model, state).moment,
+                    StationQuantity::LocalForce => point.values(model, state).force_local,
+                    StationQuantity::LocalMoment => point.values(model, state).moment_local,
                 };
                 v[component]
             }

@@ -6,7 +6,7 @@
 
 use super::{committed, interface_of, io, read, Compiled, Error, Result};
 use quatbeam::fmi::fmi3::model_description::model_description;
-use quatbeam::fmi::pack::{describe, write_fmu, FmiVersion};
+use quatbeam::fmi::pack::{describe_file, write_fmu, FmiVersion};
 use std::path::{Path, PathBuf};
 
 /// The committed FMI 3 model description of a scene.
@@ -49,8 +49,7 @@ pub fn interfaces(scenes: &[PathBuf], check_only: bool, stale: &mut Vec<String>)
 /// Packs the FMI 3.0 FMU of the scene file `path` into `out` with the library's packer (start
 /// values checked as the FMU checks them), after the independent checks of `fmi3_of`.
 pub fn pack(path: &Path, out: &Path, binary: &[u8]) -> Result<PathBuf> {
-    let text = read(path)?;
-    let described = describe(&text, FmiVersion::Fmi3).map_err(|error| Error::Pack { path: path.to_path_buf(), error })?;
+    let described = describe_file(path, FmiVersion::Fmi3).map_err(|error| Error::Pack { path: path.to_path_buf(), error })?;
     let (Compiled { iface, .. }, xml) = fmi3_of(path)?;
     if described.model_description != xml {
         let errors = vec!["the packer's FMI 3 model description is not the interface's".to_owned()];

@@ -28,7 +28,7 @@ mod md;
 mod wheel;
 
 use quatbeam::fmi::fmi2::model_description::model_description;
-use quatbeam::fmi::pack::{describe, write_fmu, Described, FmiVersion, PackError};
+use quatbeam::fmi::pack::{describe_file, write_fmu, Described, FmiVersion, PackError};
 use quatbeam_scene::interface::Interface;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -205,8 +205,7 @@ struct Compiled {
 /// Compiles a scene with the library's scene compiler and FMI 2 writer (the code the FMU
 /// runs), and checks the written text with the independent reader.
 fn interface_of(path: &Path) -> Result<Compiled> {
-    let text = read(path)?;
-    let iface = Interface::from_scene_text(&text).map_err(|error| Error::Scene { path: path.to_path_buf(), error })?;
+    let iface = Interface::from_scene_file(path).map_err(|error| Error::Scene { path: path.to_path_buf(), error })?;
     let xml = model_description(&iface);
     md::load(&xml, &iface.guid).map_err(|errors| Error::Inconsistent { path: path.to_path_buf(), errors })?;
     Ok(Compiled { iface, xml })
@@ -261,9 +260,8 @@ fn build_library() -> Result<Vec<u8>> {
 /// values as the FMU does), after checking the written model description with the
 /// independent reader.
 fn pack(path: &Path, out: &Path, binary: &[u8]) -> Result<PathBuf> {
-    let text = read(path)?;
     let described: Described =
-        describe(&text, FmiVersion::Fmi2).map_err(|error| Error::Pack { path: path.to_path_buf(), error })?;
+        describe_file(path, FmiVersion::Fmi2).map_err(|error| Error::Pack { path: path.to_path_buf(), error })?;
     let iface = &described.iface;
     let inconsistent = |errors| Error::Inconsistent { path: path.to_path_buf(), errors };
     let parsed = md::load(&described.model_description, &iface.guid).map_err(inconsistent)?;
@@ -351,9 +349,8 @@ fn fmus(args: &[&str]) -> Result<Vec<PathBuf>> {
         }
     }
     for (p, _) in &jobs {
-        let text = read(p)?;
         for version in [FmiVersion::Fmi2, FmiVersion::Fmi3] {
-            describe(&text, version).map_err(|error| Error::Pack { path: p.clone(), error })?;
+            describe_file(p, version).map_err(|error| Error::Pack { path: p.clone(), error })?;
         }
     }
     let binary = build_library()?;
