@@ -944,3 +944,125 @@ fn early_return_after_an_intermediate_update() {
     assert_eq!((status, early, last), (OK, false, 5e-3));
     unsafe { fmi3FreeInstance(c) };
 }
+
+// ------------------------------------------------------------------ the shape as arrays
+
+/// The default scene as a static scene with a `<shape points="7">` (the points at 1/6 of the
+/// length apart: between the nodes of the 8 elements), in a fresh resources folder: the
+/// folder and the interface.
+fn shape_scene(tag: &str) -> (std::path::PathBuf, quatbeam::scene::interface::Interface) {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/cantilever.xml"))
+        .unwrap()
+        .replace("<scene name=\"cantilever\"", "<scene name=\"shape-test\"")
+        .replace("static=\"false\"", "static=\"true\" loadSteps=\"10\"")
+        .replace("</scene>", "  <shape points=\"7\"/>\n</scene>");
+    let dir = std::env::temp_dir().join(format!("quatbeam-fmi3-shape-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("scene.xml"), &text).unwrap();
+    (dir, quatbeam::scene::interface::Interface::from_scene_text(&text).unwrap())
+}
+
+/// Pure bending by a tip moment M = EI kappa about y is a circle of curvature kappa (an exact
+/// solution of the geometrically exact beam): the FMI 3 arrays `shape.position` and
+/// `shape.orientation` at the 7 points, 5 of them inside elements, against
+/// r(s) = (sin(ks)/k, 0, -(1 - cos(ks))/k), q(s) = (cos(ks/2), 0, sin(ks/2), 0); the last point is
+/// the tip output bit for bit; the FMI 2 scalars `shape[i].position.x` ... are the arrays bit for
+/// bit.
+#[test]
+fn shape_arrays_of_pure_bending_are_a_circle_and_equal_the_fmi2_scalars() {
+    use quatbeam::fmi::fmi2::ffi::{fmi2CallbackFunctions, fmi2Status};
+    use quatbeam::fmi::fmi3::layout::{Layout, Var};
+    use quatbeam::fmi::*;
+    let _serial = serial();
+    let (dir, iface) = shape_scene("circle");
+    let layout = Layout::new(&iface);
+    let array_vr = |name: &str| {
+        layout.vars.iter().find_map(|v| matches!(v, Var::Array { name: n, .. } if *n == name).then(|| v.vr(&iface))).unwrap()
+    };
+    let (pos, ori, points) = (array_vr("shape.position"), array_vr("shape.orientation"), layout.points_vr.unwrap());
+    let scalar = |name: &str| iface.variables[iface.index_of(name).unwrap()].vr;
+    let kappa = 1.0;
+    let m = 103.0835 * kappa;
+    let host = Host::new();
+    let c = host.instantiate(&iface.guid, Some(&dir));
+    unsafe {
+        assert_eq!(fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!(fmi3SetFloat64(c, &scalar("tip.moment.y"), 1, &m, 1), OK);
+        assert_eq!(fmi3ExitInitializationMode(c), OK, "{}", host.last());
+    }
+    let mut n = 0u64;
+    assert_eq!(unsafe { fmi3GetUInt64(c, &points, 1, &mut n, 1) }, OK);
+    assert_eq!(n, 7);
+    let (mut r, mut q) = (vec![0.0; 21], vec![0.0; 28]);
+    let both = [pos, ori];
+    let mut rq = vec![0.0; 49];
+    assert_eq!(unsafe { fmi3GetFloat64(c, both.as_ptr(), 2, rq.as_mut_ptr(), 49) }, OK, "{}", host.last());
+    assert_eq!(unsafe { fmi3GetFloat64(c, &pos, 1, r.as_mut_ptr(), 21) }, OK);
+    assert_eq!(unsafe { fmi3GetFloat64(c, &ori, 1, q.as_mut_ptr(), 28) }, OK);
+    assert_eq!(rq[..21], r[..]);
+    assert_eq!(rq[21..], q[..]);
+    let (mut worst_r, mut worst_q) = (0.0_f64, 0.0_f64);
+    for i in 0..7 {
+        let s = i as f64 / 6.0;
+        let exact_r = [(kappa * s).sin() / kappa, 0.0, -(1.0 - (kappa * s).cos()) / kappa];
+        let exact_q = [(kappa * s / 2.0).cos(), 0.0, (kappa * s / 2.0).sin(), 0.0];
+        for k in 0..3 {
+            worst_r = worst_r.max((r[3 * i + k] - exact_r[k]).abs());
+        }
+        for k in 0..4 {
+            worst_q = worst_q.max((q[4 * i + k] - exact_q[k]).abs());
+        }
+    }
+    println!("pure bending, 8 elements of order 2: largest error of the shape points {worst_r:.2e} m, of their quaternions {worst_q:.2e}");
+    // positions: the discretisation error of quadratic elements between the nodes (1.2e-5 m);
+    // the relative-rotation interpolation of a constant curvature is exact to round-off
+    assert!(worst_r < 3e-5 && worst_q < 1e-10, "{worst_r:e} {worst_q:e}");
+    let mut tip = [0.0; 3];
+    let tips = [scalar("tip.position.x"), scalar("tip.position.y"), scalar("tip.position.z")];
+    assert_eq!(unsafe { fmi3GetFloat64(c, tips.as_ptr(), 3, tip.as_mut_ptr(), 3) }, OK);
+    assert_eq!(tip[..], r[18..21]);
+    // refused: too few values, an element scalar of FMI 2, setting an array, setting N
+    assert_eq!(unsafe { fmi3GetFloat64(c, &pos, 1, r.as_mut_ptr(), 3) }, ERROR);
+    refused(&host, "fmi3GetFloat64: ", "nValues = 3 but the variables asked for have 21 values");
+    let element = scalar("shape[1].position.x");
+    assert_eq!(unsafe { fmi3GetFloat64(c, &element, 1, r.as_mut_ptr(), 1) }, ERROR);
+    refused(&host, "fmi3GetFloat64: ", &format!("unknown value reference {element}"));
+    assert_eq!(unsafe { fmi3SetFloat64(c, &pos, 1, r.as_ptr(), 1) }, ERROR);
+    refused(&host, "fmi3SetFloat64: ", "it is an output");
+    assert_eq!(unsafe { fmi3SetUInt64(c, &points, 1, &9, 1) }, ERROR);
+    refused(&host, "fmi3SetUInt64: ", "shape.points is fixed by the scene file");
+    assert_eq!(unsafe { fmi3GetUInt64(c, &pos, 1, &mut n, 1) }, ERROR);
+    refused(&host, "fmi3GetUInt64: ", "this FMU has no UInt64 variables");
+
+    // FMI 2: the same scene's scalars
+    let callbacks = fmi2CallbackFunctions {
+        logger: None,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: null_mut(),
+    };
+    let (name, guid) = (CString::new("two").unwrap(), CString::new(iface.guid.clone()).unwrap());
+    let res = CString::new(format!("file://{}", dir.display())).unwrap();
+    let two = unsafe { fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), res.as_ptr(), &callbacks, 0, 0) };
+    assert!(!two.is_null());
+    let names: Vec<u32> = (0..7)
+        .flat_map(|i| ["x", "y", "z"].map(|c| format!("shape[{i}].position.{c}")))
+        .chain((0..7).flat_map(|i| ["w", "x", "y", "z"].map(|c| format!("shape[{i}].orientation.{c}"))))
+        .map(|n| scalar(&n))
+        .collect();
+    let mut scalars = vec![0.0; 49];
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(two, 0, 0.0, 0.0, 0, 0.0), fmi2Status::fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(two), fmi2Status::fmi2OK);
+        assert_eq!(fmi2SetReal(two, &scalar("tip.moment.y"), 1, &m), fmi2Status::fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(two), fmi2Status::fmi2OK);
+        assert_eq!(fmi2GetReal(two, names.as_ptr(), 49, scalars.as_mut_ptr()), fmi2Status::fmi2OK);
+    }
+    assert!(scalars.iter().zip(&rq).all(|(a, b)| a.to_bits() == b.to_bits()), "FMI 2 scalars = FMI 3 arrays");
+    unsafe {
+        fmi2FreeInstance(two);
+        fmi3FreeInstance(c);
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

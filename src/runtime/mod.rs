@@ -22,6 +22,7 @@
 //! ```
 
 mod setup;
+mod shape;
 
 pub use setup::{setup, ModelSize, Must, ParamError, Setup, MEMORY_BUDGET};
 
@@ -313,6 +314,13 @@ impl Running {
                     }
                 };
                 v[component]
+            }
+            Probe::Shape { point, points, quantity, component } => {
+                let (r, q) = shape::point(sim, point as f64 / (points - 1) as f64);
+                match quantity {
+                    Quantity::Position => r[component],
+                    _ => [q.w, q.i, q.j, q.k][component],
+                }
             }
             Probe::Global { output, component } => match output {
                 Global::KineticEnergy => sim.kinetic_energy(),

@@ -112,6 +112,8 @@ pub enum Violation {
     UnknownRelative(String),
     /// `relativeTo` names the port itself.
     RelativeToItself,
+    /// `<shape points>` is not a whole number from 2 to 1000.
+    ShapePoints(String),
 }
 
 impl fmt::Display for Violation {
@@ -154,6 +156,7 @@ impl fmt::Display for Violation {
             Violation::DrivenVelocityOutput(q) => write!(f, "{q} of a driven support is its input, not an output"),
             Violation::UnknownRelative(o) => write!(f, "relativeTo = {o:?} names no port"),
             Violation::RelativeToItself => f.write_str("relativeTo names the port itself"),
+            Violation::ShapePoints(p) => write!(f, "<shape points = {p:?}> must be a whole number from 2 to 1000"),
         }
     }
 }

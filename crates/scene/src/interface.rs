@@ -82,6 +82,9 @@ pub enum Probe {
     Relative { port: usize, to: usize, quantity: Quantity, component: usize },
     /// A whole-beam or solver output (`component` of a vector).
     Global { output: Global, component: usize },
+    /// Point `point` of the `points` of the scene's `<shape>` (position or orientation,
+    /// global frame).
+    Shape { point: usize, points: usize, quantity: Quantity, component: usize },
 }
 
 /// What a variable is bound to.
@@ -475,6 +478,32 @@ fn outputs(scene: &Scene, c: &mut Counter, vars: &mut Vec<Variable>) {
                 v.variability = Variability::Discrete;
             }
             vars.push(v);
+        }
+    }
+    if let Some(shape) = scene.shape {
+        c.align();
+        for point in 0..shape.points {
+            let at = crate::interface::number(shape.fraction(point));
+            for q in [Quantity::Position, Quantity::Orientation] {
+                let (unit, display) = quantity_unit(q);
+                for (k, comp) in q.components().iter().enumerate() {
+                    let what = match q {
+                        Quantity::Position => format!("position, global {comp}"),
+                        _ => format!("orientation quaternion (material to global), {comp} part"),
+                    };
+                    vars.push(real_output(
+                        format!("shape[{point}].{}.{comp}", q.name()),
+                        c.take(),
+                        unit,
+                        display,
+                        format!(
+                            "Centreline point {point} of {} (at {at} of the arc length from the start): {what}",
+                            shape.points
+                        ),
+                        Probe::Shape { point, points: shape.points, quantity: q, component: k },
+                    ));
+                }
+            }
         }
     }
 }

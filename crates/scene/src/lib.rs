@@ -45,6 +45,7 @@ mod params;
 mod port;
 mod scene;
 mod section;
+mod shape;
 mod solver;
 mod units;
 
@@ -57,6 +58,7 @@ pub use params::{Group, Param, ParamValue, Rule, P, V3};
 pub use port::{At, Load, Port, Quantity, Support};
 pub use scene::{parse, Scene};
 pub use section::Section;
+pub use shape::{Centreline, POINTS_RANGE};
 pub use solver::{Solver, MAX_ITERATIONS, MAX_LOAD_STEPS, MAX_ROTATION_RANGE, MIN_MAX_STEP, TOLERANCE_RANGE};
 pub use units::{UnitDef, UNITS};
 
@@ -70,6 +72,7 @@ pub mod raw {
     pub use crate::port::{RawDrive, RawLoad, RawOutputs, RawPort};
     pub use crate::scene::RawScene;
     pub use crate::section::RawSection;
+    pub use crate::shape::RawShape;
     pub use crate::solver::RawSolver;
 }
 

@@ -11,6 +11,7 @@ use crate::outputs::{globals, Global};
 use crate::params::{check_unique_params, Builder, Group, Param, P, V3};
 use crate::port::{follower, port, resolve_relative, Port, RawPort};
 use crate::section::{section, RawSection, Section};
+use crate::shape::{shape, Centreline, RawShape};
 use crate::solver::{solver, RawSolver, Solver};
 use serde::Deserialize;
 
@@ -38,6 +39,7 @@ pub struct RawScene {
     #[serde(rename = "port", default)]
     pub ports: Vec<RawPort>,
     pub outputs: Option<String>,
+    pub shape: Option<RawShape>,
 }
 
 /// A checked scene: the entities, each datum a parameter index.
@@ -63,6 +65,8 @@ pub struct Scene {
     pub solver: Solver,
     pub ports: Vec<Port>,
     pub globals: Vec<Global>,
+    /// The centreline outputs (`<shape>`), if any.
+    pub shape: Option<Centreline>,
 }
 
 impl Scene {
@@ -128,6 +132,7 @@ pub fn parse(text: &str) -> R<Scene> {
         follower(&mut b, rp, p)?;
     }
     let globals = globals(raw.outputs.as_deref().unwrap_or(""))?;
+    let shape = shape(raw.shape.as_ref())?;
     if ports.is_empty() {
         return Err(SceneError::Needs("<port>"));
     }
@@ -152,6 +157,7 @@ pub fn parse(text: &str) -> R<Scene> {
         solver,
         ports,
         globals,
+        shape,
     })
 }
 

@@ -24,6 +24,7 @@
 #![allow(non_snake_case)] // the names and parameters are those of fmi3Functions.h
 
 use super::ffi::*;
+use super::layout::Layout;
 use super::logger::Logger;
 use super::state::Func;
 use crate::fmi::binding::{SceneInterface, Value};
@@ -74,6 +75,8 @@ struct Intermediate {
 pub struct Instance {
     logger: Logger,
     si: std::sync::Arc<SceneInterface>,
+    /// The FMI 3 variables of the scene (the shape as arrays).
+    layout: std::sync::Arc<Layout>,
     core: Core,
     /// Strings handed out by fmi3GetString, kept alive until the next fmi3GetString.
     strings: Vec<CString>,
@@ -275,6 +278,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         }
         let inst = Box::new(Instance {
             logger,
+            layout: std::sync::Arc::new(Layout::new(&si.iface)),
             core: Core::new(si.clone()),
             si,
             strings: Vec::new(),
@@ -433,12 +437,13 @@ pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
 
 // ------------------------------------------------------------------ getters and setters
 
-/// The variable index of `vr` of type `kind`.
-fn index(si: &SceneInterface, kind: Kind, vr: fmi3ValueReference) -> Outcome<usize> {
-    si.lookup(kind, vr).ok_or(Failure::UnknownReference { vr, kind })
+/// The interface variables behind `vr` for a getter or setter of type `kind` (one for a
+/// scalar, the elements of an array).
+fn targets(layout: &Layout, si: &SceneInterface, kind: Kind, vr: fmi3ValueReference) -> Outcome<Vec<usize>> {
+    layout.values(&si.iface, kind, vr).map(<[usize]>::to_vec).ok_or(Failure::UnknownReference { vr, kind })
 }
 
-/// Every variable is a scalar: `nValues` must equal `nValueReferences`.
+/// `nValues` must be the number of values of the variables asked for.
 fn check_count(n_values: usize, expected: usize) -> Outcome<()> {
     if n_values == expected {
         Ok(())
@@ -471,15 +476,23 @@ fn get_values<T>(
     n_values: usize,
     mut convert: impl FnMut(&mut Instance, Value) -> T,
 ) -> Outcome<()> {
-    check_count(n_values, nvr)?;
-    // SAFETY: arrays of nvr elements per the contract, checked for NULL.
+    // SAFETY: arrays of nvr and nValues elements per the contract, checked for NULL.
     let vrs = unsafe { slice(vr, nvr, "valueReferences") }?;
-    let out = unsafe { slice_mut(value, nvr, "values") }?;
-    for (k, &r) in vrs.iter().enumerate() {
-        let i = index(&inst.si, kind, r)?;
-        intermediate_check(inst, i, false)?;
-        let v = inst.core.get(i)?;
-        out[k] = convert(inst, v);
+    let layout = std::sync::Arc::clone(&inst.layout);
+    let mut total = 0;
+    for &r in vrs {
+        total += layout.values(&inst.si.iface, kind, r).ok_or(Failure::UnknownReference { vr: r, kind })?.len();
+    }
+    check_count(n_values, total)?;
+    let out = unsafe { slice_mut(value, n_values, "values") }?;
+    let mut k = 0;
+    for &r in vrs {
+        for &i in layout.values(&inst.si.iface, kind, r).unwrap_or_default() {
+            intermediate_check(inst, i, false)?;
+            let v = inst.core.get(i)?;
+            out[k] = convert(inst, v);
+            k += 1;
+        }
     }
     Ok(())
 }
@@ -501,7 +514,8 @@ fn set_values<T: Copy>(
         .iter()
         .zip(vals)
         .map(|(&r, &x)| {
-            let i = index(&inst.si, kind, r)?;
+            // the settable variables are scalars (arrays are outputs: refused as such)
+            let i = targets(&inst.layout, &inst.si, kind, r)?[0];
             intermediate_check(inst, i, true)?;
             Ok((i, convert(x)?))
         })
@@ -724,7 +738,59 @@ no_variables_of_type! {
     fmi3GetUInt16 fmi3SetUInt16 fmi3UInt16, "UInt16";
     fmi3GetUInt32 fmi3SetUInt32 fmi3UInt32, "UInt32";
     fmi3GetInt64 fmi3SetInt64 fmi3Int64, "Int64";
-    fmi3GetUInt64 fmi3SetUInt64 fmi3UInt64, "UInt64";
+}
+
+/// Why `shape.points` cannot be set.
+const POINTS_FIXED: &str =
+    "configuration mode: shape.points is fixed by the scene file (<shape points=...>); change it there and pack the FMU again";
+
+/// `fmi3GetUInt64`: the structural parameter `shape.points` of a scene with a `<shape>`.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetUInt64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3UInt64,
+    nValues: usize,
+) -> fmi3Status {
+    run(instance, Func::Get("fmi3GetUInt64"), |inst| {
+        check_count(nValues, nValueReferences)?;
+        let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+        let out = unsafe { slice_mut(values, nValues, "values") }?;
+        for (k, &r) in vrs.iter().enumerate() {
+            match inst.layout.get(r) {
+                Some(super::layout::Var::Points { n, .. }) => out[k] = *n as u64,
+                _ => return Err(Failure::NoVariablesOfType { vr: r, type_name: "UInt64" }),
+            }
+        }
+        Ok(())
+    })
+}
+
+/// `fmi3SetUInt64`: `shape.points` is fixed by the scene file; there are no other UInt64
+/// variables.
+///
+/// # Safety
+/// See the module documentation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetUInt64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    _values: *const fmi3UInt64,
+    _nValues: usize,
+) -> fmi3Status {
+    run(instance, Func::Set("fmi3SetUInt64"), |inst| {
+        let vrs = unsafe { slice(valueReferences, nValueReferences, "valueReferences") }?;
+        match vrs.first() {
+            None => Ok(()),
+            Some(&r) if inst.layout.points_vr == Some(r) => Err(Failure::NotSupported(POINTS_FIXED)),
+            Some(&vr) => Err(Failure::NoVariablesOfType { vr, type_name: "UInt64" }),
+        }
+    })
 }
 
 /// `fmi3GetBinary`: this FMU has no Binary variables.
@@ -1136,7 +1202,8 @@ macro_rules! not_supported {
     )*};
 }
 
-const CONFIGURATION: &str = "configuration mode: the FMU has no structural parameters";
+const CONFIGURATION: &str =
+    "configuration mode: no structural parameter can be changed (shape.points, of a scene with a <shape>, is fixed by the scene file)";
 const CLOCKS: &str = "clocks: the FMU has none";
 const MODEL_EXCHANGE: &str = "model exchange: the FMU implements co-simulation only";
 const SCHEDULED: &str = "scheduled execution: the FMU implements co-simulation only";
@@ -1177,6 +1244,7 @@ mod tests {
         let si = SceneInterface::default_scene().expect("default scene");
         let mut inst = Instance {
             logger: Logger::new(None, null_mut(), false),
+            layout: std::sync::Arc::new(Layout::new(&si.iface)),
             core: Core::new(si.clone()),
             si,
             strings: Vec::new(),

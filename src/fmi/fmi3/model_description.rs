@@ -7,6 +7,7 @@
 //! `intermediateUpdate="true"` (the FMU provides intermediate update).
 
 use super::api::type_name;
+use super::layout::{Layout, Var as Fmi3Var};
 use crate::fmi::xml::{element, one_attribute_per_line, units_categories_experiment};
 use crate::fmi::MODEL_IDENTIFIER;
 use quatbeam_scene::interface::{value_text, Causality, Interface, Kind, Variable};
@@ -114,6 +115,17 @@ struct Var<'a> {
     start: Option<String>,
     #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
     initial: Option<&'static str>,
+    #[serde(rename = "Dimension")]
+    dimensions: Vec<Dimension>,
+}
+
+/// `<Dimension>` of an array: a structural parameter's value reference or a fixed size.
+#[derive(Serialize)]
+struct Dimension {
+    #[serde(rename = "@valueReference", skip_serializing_if = "Option::is_none")]
+    value_reference: Option<u32>,
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    start: Option<usize>,
 }
 
 /// `<Output>` / `<InitialUnknown>` of `<ModelStructure>` (value references, not indices).
@@ -147,6 +159,55 @@ fn variable(v: &Variable) -> Var<'_> {
             Causality::Output => Some("calculated"),
             _ => None,
         },
+        dimensions: Vec::new(),
+    }
+}
+
+/// The element of an FMI 3 variable that is not a scalar of the interface: the structural
+/// parameter `shape.points` or an array of the shape.
+fn shape_element<'a>(iface: &'a Interface, var: &Fmi3Var, points_vr: u32) -> Var<'a> {
+    let base = |name, vr, description, causality, variability| Var {
+        name,
+        value_reference: vr,
+        description,
+        causality,
+        variability,
+        intermediate_update: None,
+        unit: None,
+        display_unit: None,
+        min: None,
+        max: None,
+        start: None,
+        initial: None,
+        dimensions: Vec::new(),
+    };
+    match var {
+        Fmi3Var::Points { vr, n } => Var {
+            start: Some(n.to_string()),
+            ..base(
+                "shape.points",
+                *vr,
+                "Centreline points of shape.position and shape.orientation, equally spaced in arc length from the start (fixed by the scene file's <shape points>)".into(),
+                "structuralParameter",
+                "fixed",
+            )
+        },
+        Fmi3Var::Array { name, vr, elements, columns, .. } => {
+            let first = &iface.variables[elements[0]];
+            let what = if *columns == 3 { "position, global x y z" } else { "orientation quaternion (material to global), w x y z" };
+            Var {
+                intermediate_update: Some(true),
+                unit: first.unit,
+                display_unit: first.display_unit,
+                initial: Some("calculated"),
+                dimensions: vec![
+                    Dimension { value_reference: Some(points_vr), start: None },
+                    Dimension { value_reference: None, start: Some(*columns) },
+                ],
+                ..base(name, *vr, format!("Centreline points (shape.points rows, from the start): {what}"), "output", "continuous")
+            }
+        }
+        Fmi3Var::Scalar(i) => variable(&iface.variables[*i]),
     }
 }
 
@@ -178,22 +239,37 @@ pub fn model_description(iface: &Interface) -> String {
     s += &one_attribute_per_line(&element("CoSimulation", &CO_SIMULATION), "  ", "/>");
     s += "\n\n";
     s += &units_categories_experiment(iface);
+    let layout = Layout::new(iface);
+    let points_vr = layout.points_vr.unwrap_or_default();
     s += "  <ModelVariables>\n";
-    for v in &iface.variables {
-        s += &format!("    {}\n", element(type_name(v.kind), &variable(v)));
+    for var in &layout.vars {
+        let (tag, v) = match var {
+            Fmi3Var::Scalar(i) => (type_name(iface.variables[*i].kind), variable(&iface.variables[*i])),
+            Fmi3Var::Points { .. } => ("UInt64", shape_element(iface, var, points_vr)),
+            Fmi3Var::Array { .. } => ("Float64", shape_element(iface, var, points_vr)),
+        };
+        s += &format!("    {}\n", element(tag, &v));
     }
     s += "  </ModelVariables>\n\n  <ModelStructure>\n";
-    let outputs: Vec<&Variable> = iface.variables.iter().filter(|v| v.causality == Causality::Output).collect();
-    for v in &outputs {
-        let unknown = Unknown { value_reference: v.vr, dependencies: String::new(), dependencies_kind: None };
+    // the outputs: (value reference, interface index of a scalar)
+    let outputs: Vec<(u32, Option<usize>)> = layout
+        .vars
+        .iter()
+        .filter_map(|var| match var {
+            Fmi3Var::Scalar(i) if iface.variables[*i].causality == Causality::Output => Some((iface.variables[*i].vr, Some(*i))),
+            Fmi3Var::Array { vr, .. } => Some((*vr, None)),
+            _ => None,
+        })
+        .collect();
+    for &(vr, _) in &outputs {
+        let unknown = Unknown { value_reference: vr, dependencies: String::new(), dependencies_kind: None };
         s += &format!("    {}\n", element("Output", &unknown));
     }
     s += "    <!-- the consistent initial acceleration M a0 = F(t0) - Fint(t0) depends on the load inputs set in initialization mode; every other output at t0 does not -->\n";
-    for v in &outputs {
-        let i = iface.variables.iter().position(|w| std::ptr::eq(w, *v)).unwrap_or_default();
-        let deps = iface.initial_dependencies(i);
+    for &(vr, scalar) in &outputs {
+        let deps = scalar.map(|i| iface.initial_dependencies(i)).unwrap_or_default();
         let unknown = Unknown {
-            value_reference: v.vr,
+            value_reference: vr,
             dependencies: deps.iter().map(|&d| iface.variables[d].vr.to_string()).collect::<Vec<_>>().join(" "),
             dependencies_kind: (!deps.is_empty()).then(|| vec!["dependent"; deps.len()].join(" ")),
         };

@@ -1,0 +1,62 @@
+//! The deformed shape, `<shape points="N"/>`: the centreline at N points equally spaced in
+//! arc length from the start of the beam (point 0) to its end (point N - 1), each with its
+//! position and orientation. N is structural (it sizes the interface): FMI 2.0 gets a fixed
+//! block of scalar outputs `shape[i].position.x|y|z`, `shape[i].orientation.w|x|y|z`; FMI 3.0
+//! the arrays `shape.position` (N x 3) and `shape.orientation` (N x 4), sized by the structural
+//! parameter `shape.points`. Evaluated only when read.
+
+use crate::error::{Entity, SceneError, Violation, R};
+use serde::Deserialize;
+
+/// The fewest and the most points of a shape.
+pub const POINTS_RANGE: (usize, usize) = (2, 1000);
+
+/// `<shape>`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawShape {
+    #[serde(rename = "@points")]
+    pub points: String,
+}
+
+/// The checked `<shape>`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Centreline {
+    /// N, the points from start to end.
+    pub points: usize,
+}
+
+impl Centreline {
+    /// The fraction of the beam's arc length at point `i` (0 at the start, 1 at the end).
+    pub fn fraction(&self, i: usize) -> f64 {
+        i as f64 / (self.points - 1) as f64
+    }
+}
+
+/// The scene's `<shape>`, if it has one.
+pub(crate) fn shape(raw: Option<&RawShape>) -> R<Option<Centreline>> {
+    let Some(raw) = raw else { return Ok(None) };
+    let text = raw.points.trim();
+    let points = text.parse::<usize>().ok().filter(|n| (POINTS_RANGE.0..=POINTS_RANGE.1).contains(n));
+    match points {
+        Some(points) => Ok(Some(Centreline { points })),
+        None => Err(SceneError::rule(Entity::Outputs, Violation::ShapePoints(text.to_owned()))),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn points_from_two_to_a_thousand() {
+        let raw = |p: &str| RawShape { points: p.into() };
+        assert_eq!(shape(None).unwrap(), None);
+        assert_eq!(shape(Some(&raw("11"))).unwrap(), Some(Centreline { points: 11 }));
+        assert_eq!(shape(Some(&raw("11"))).unwrap().unwrap().fraction(5), 0.5);
+        for bad in ["1", "1001", "-3", "2.5", "x"] {
+            let e = shape(Some(&raw(bad))).unwrap_err();
+            assert!(e.to_string().contains("points"), "{e}");
+        }
+    }
+}
