@@ -3,10 +3,12 @@ centreline with the tip path traced, axes in metres, from a result file or a liv
 
     python -m quatbeam_fmu.animate result.csv [--out beam.gif] [--fps 25] [--frames 120]
     python -m quatbeam_fmu.animate target/fmu/cantilever.fmu --stop-time 1 --output-interval 1e-3
+    python -m quatbeam_fmu.animate scenes/cantilever.xml --points 21 --input tip.force.z=-80 --stop-time 1
     python -m quatbeam_fmu.animate result.csv --strip docs/img/cantilever-strip.png --panels 5
 
-The centreline is read from the shape outputs of a scene (`shape[i].position.x|y|z`, i = 0 ..
-N-1 from the root, FMI 2.0 scalars) if the result has them, else from every
+The centreline is read from the shape outputs of a scene (`<shape points="N"/>`): the FMI 3.0
+array `shape.position` (N x 3) or the FMI 2.0 scalars `shape[i].position.x|y|z` (i = 0 .. N-1
+from the start) if the result has them, else from every
 `<port>.position.x|y|z` in the order of the columns, a port named `tip` last (a coarse
 polyline: add a `<shape>` to the scene for the deformed shape). The path of the last point is
 traced. A result is an
@@ -30,8 +32,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib import animation  # noqa: E402
 
-__all__ = ["Frames", "frames", "read_csv", "simulate", "render_gif", "render_mp4", "render_strip", "main"]
+__all__ = ["Frames", "frames", "read_csv", "simulate", "shape_fmu", "render_gif", "render_mp4", "render_strip", "main"]
 
+ARRAY = "shape.position"
 SHAPE = re.compile(r"^shape\[(\d+)\]\.position\.([xyz])$")
 PORT = re.compile(r"^(.+)\.position\.([xyz])$")
 
@@ -91,6 +94,9 @@ def frames(result) -> Frames:
     names = result.dtype.names
     if "time" not in names:
         raise ValueError("the result has no time column")
+    if ARRAY in names:
+        # FMI 3.0: the array output shape.position, N x 3 per time
+        return Frames(result["time"], result[ARRAY], [f"shape[{i}]" for i in range(result[ARRAY].shape[1])])
     cols = _columns(names)
     if len(cols) < 2:
         raise ValueError(
@@ -120,11 +126,44 @@ def simulate(fmu, stop_time=None, output_interval=None, **kw) -> np.ndarray:
 
     md = read_model_description(str(fmu))
     names = [v.name for v in md.modelVariables if v.causality == "output"]
+    if ARRAY in names:
+        return simulate_fmu(str(fmu), stop_time=stop_time, output_interval=output_interval, output=[ARRAY], **kw)
     cols = _columns(names)
     if len(cols) < 2:
         raise ValueError(f"{fmu} has no centreline outputs (shape[i].position.* or two port positions)")
     outputs = [n for c in cols for n in c[1:]]
     return simulate_fmu(str(fmu), stop_time=stop_time, output_interval=output_interval, output=outputs, **kw)
+
+
+def shape_fmu(scene, points=21, out_dir=None) -> pathlib.Path:
+    """The FMI 3.0 FMU of a scene file with `<shape points="N"/>` added (a copy named
+    `<scene>-shape`, written to `out_dir`, default `out/`), packed by `cargo xtask fmu PATH
+    --fmi3`: the FMU of a scene that has no shape outputs of its own."""
+    from . import artefacts
+
+    scene = pathlib.Path(scene)
+    text = scene.read_text(encoding="utf-8")
+    name = re.search(r'<scene\s+name="([^"]+)"', text)
+    if name is None or "<shape" in text:
+        raise ValueError(f"{scene}: not a scene file without <shape>")
+    shaped = name.group(1) + "-shape"
+    text = text.replace(f'name="{name.group(1)}"', f'name="{shaped}"', 1).replace("</scene>", f'  <shape points="{points}"/>\n</scene>')
+    out_dir = pathlib.Path(out_dir or artefacts.ROOT / "out")
+    out_dir.mkdir(parents=True, exist_ok=True)
+    path = out_dir / f"{shaped}.xml"
+    path.write_text(text, encoding="utf-8")
+    artefacts.cargo("xtask", "fmu", str(path), "--fmi3")
+    fmu = artefacts.target_dir() / "fmu" / f"{shaped}.fmi3.fmu"
+    assert fmu.exists(), f"{fmu} was not written"
+    return fmu
+
+
+def _inputs(pairs):
+    """`name=value` pairs as a constant fmpy input signal (None if there are none)."""
+    if not pairs:
+        return None
+    names, values = zip(*(p.split("=", 1) for p in pairs))
+    return np.array([(0.0, *map(float, values))], dtype=[("time", float)] + [(n, float) for n in names])
 
 
 def _limits(f: Frames):
@@ -220,7 +259,9 @@ def render_strip(f: Frames, path, panels=5, title="quatbeam") -> pathlib.Path:
 
 def main(argv=None):
     p = argparse.ArgumentParser(prog="python -m quatbeam_fmu.animate", description=__doc__.split("\n\n")[0])
-    p.add_argument("source", help="a result CSV (fmpy) or an FMU to simulate")
+    p.add_argument("source", help="a result CSV (fmpy), an FMU to simulate, or a scene file (with --points)")
+    p.add_argument("--points", type=int, default=21, help="scene file source: the shape's points")
+    p.add_argument("--input", action="append", default=[], metavar="NAME=VALUE", help="FMU source: a constant input")
     p.add_argument("--out", help="the GIF to write (default: the source's name with .gif)")
     p.add_argument("--fps", type=float, default=25)
     p.add_argument("--frames", type=int, default=120, help="at most this many frames in the GIF")
@@ -232,8 +273,10 @@ def main(argv=None):
     p.add_argument("--title", help="the title (default: the source's name)")
     a = p.parse_args(argv)
     src = pathlib.Path(a.source)
+    if src.suffix == ".xml":
+        src = shape_fmu(src, points=a.points)
     if src.suffix == ".fmu":
-        result = simulate(src, stop_time=a.stop_time, output_interval=a.output_interval)
+        result = simulate(src, stop_time=a.stop_time, output_interval=a.output_interval, input=_inputs(a.input))
     else:
         result = read_csv(src)
     f = frames(result)
