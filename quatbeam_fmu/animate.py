@@ -166,6 +166,40 @@ def _inputs(pairs):
     return np.array([(0.0, *map(float, values))], dtype=[("time", float)] + [(n, float) for n in names])
 
 
+def _table(times, inputs):
+    """An fmpy input table of the host inputs `inputs(t, h) -> {name: (value, slope)}` at `times`."""
+    rows = [inputs(t, 1e-9) for t in times]
+    names = sorted(rows[0])
+    table = np.zeros(len(times), dtype=[("time", float)] + [(n, float) for n in names])
+    table["time"] = times
+    for n in names:
+        table[n] = [r[n][0] for r in rows]
+    return table
+
+
+def benchmark_strips(out_dir, points=21, panels=5):
+    """The frame strip of each benchmark scene with a scene file (docs/scenes.md: S1, S2, S3,
+    S5, S6), driven by the hosts' inputs of `quatbeam_fmu.loads`, into `out_dir/<scene>-strip.png`."""
+    from . import artefacts, loads
+
+    runs = {
+        # scene: (stop time, output interval, inputs, panels)
+        "right-angle": (10.0, 0.05, loads.s1_inputs, panels),
+        "flying-spaghetti": (10.0, 0.05, loads.s2_inputs, panels),
+        "cantilever": (1.0, 0.01, loads.s3_inputs, panels),
+        # static: each step solves equilibrium under the force set at its start (200 N/s ramp)
+        "bend-45": (3.0, 0.25, lambda t, h: {"tip.force.z": (200.0 * t, 0.0)}, 4),
+        "spin-up": (20.0, 0.05, loads.s6_inputs(6.0, slopes=False), panels),
+    }
+    written = []
+    for scene, (stop, dt, inputs, n) in runs.items():
+        fmu = shape_fmu(artefacts.ROOT / "scenes" / f"{scene}.xml", points=points)
+        times = np.arange(0.0, stop + dt / 2, dt)
+        r = simulate(fmu, stop_time=stop, output_interval=dt, input=_table(times, inputs))
+        written.append(render_strip(frames(r), pathlib.Path(out_dir) / f"{scene}-strip.png", panels=n, title=scene))
+    return written
+
+
 def _limits(f: Frames):
     """Equal-scale axis limits (metres) that hold every frame, with a margin."""
     lo, hi = f.points.reshape(-1, 3).min(axis=0), f.points.reshape(-1, 3).max(axis=0)
@@ -271,7 +305,12 @@ def main(argv=None):
     p.add_argument("--stop-time", type=float, help="FMU source: simulation stop time [s]")
     p.add_argument("--output-interval", type=float, help="FMU source: output interval [s]")
     p.add_argument("--title", help="the title (default: the source's name)")
+    p.add_argument("--benchmark-strips", metavar="DIR", help="write the frame strip of each benchmark scene into DIR (source: ignored)")
     a = p.parse_args(argv)
+    if a.benchmark_strips:
+        for path in benchmark_strips(a.benchmark_strips, points=a.points, panels=a.panels):
+            print(f"wrote {path}")
+        return 0
     src = pathlib.Path(a.source)
     if src.suffix == ".xml":
         src = shape_fmu(src, points=a.points)

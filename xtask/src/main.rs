@@ -9,7 +9,8 @@
 //! - `interfaces [--check]`  regenerate (or only check) `modelDescription/<scene>.xml` and
 //!   `modelDescription/<scene>.fmi3.xml`
 //! - `guid`            print every scene's GUID
-//! - `demo`            venv + fmu + examples/default_scene.py (summary + out/default_scene.png)
+//! - `demo`            venv + fmu + examples/default_scene.py (summary + out/default_scene.png) +
+//!   the animation out/default_scene.gif (`python -m quatbeam_fmu.animate`)
 //! - `test`            venv + all FMUs + `cargo test --release --workspace` + `pytest tests -q`
 //! - `stability`       venv + all FMUs + the full-horizon stability suite → docs/stability.md
 //!
@@ -336,13 +337,10 @@ fn remove_stale_scene_fmus(current: &[PathBuf]) -> Result<()> {
         if p.extension().is_none_or(|x| x != "fmu") || current.contains(&p) {
             continue;
         }
-        let ours = std::fs::File::open(&p)
-            .ok()
-            .and_then(|f| zip::ZipArchive::new(f).ok())
-            .is_some_and(|mut z| {
-                z.by_name("resources/scene.xml").is_ok()
-                    && (z.by_name("binaries/linux64/quatbeam.so").is_ok() || z.by_name("binaries/x86_64-linux/quatbeam.so").is_ok())
-            });
+        let ours = std::fs::File::open(&p).ok().and_then(|f| zip::ZipArchive::new(f).ok()).is_some_and(|mut z| {
+            z.by_name("resources/scene.xml").is_ok()
+                && (z.by_name("binaries/linux64/quatbeam.so").is_ok() || z.by_name("binaries/x86_64-linux/quatbeam.so").is_ok())
+        });
         if ours {
             std::fs::remove_file(&p).map_err(io("remove", &p))?;
             eprintln!("xtask: removed {} (its scene is gone)", p.display());
@@ -401,7 +399,28 @@ fn venv() -> Result<PathBuf> {
 fn demo() -> Result<()> {
     let python = venv()?;
     let fmu = fmus(&[])?.remove(0);
-    run(Command::new(python).arg("examples/default_scene.py").arg(&fmu))
+    run(Command::new(&python).arg("examples/default_scene.py").arg(&fmu))?;
+    // the deformed beam over time: the default scene's FMI 3 FMU with 21 shape points
+    // (quatbeam_fmu/animate.py) → out/default_scene.gif
+    run(Command::new(python).args([
+        "-m",
+        "quatbeam_fmu.animate",
+        "scenes/cantilever.xml",
+        "--points",
+        "21",
+        "--input",
+        "tip.force.y=30",
+        "--input",
+        "tip.force.z=-80",
+        "--stop-time",
+        "1",
+        "--output-interval",
+        "0.01",
+        "--out",
+        "out/default_scene.gif",
+        "--title",
+        "default scene (S3), tip force (0, 30, -80) N",
+    ]))
 }
 
 /// Environment of the Python tests: where the FMUs and the library reference runs are.
