@@ -437,10 +437,10 @@ pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
 
 // ------------------------------------------------------------------ getters and setters
 
-/// The interface variables behind `vr` for a getter or setter of type `kind` (one for a
-/// scalar, the elements of an array).
-fn targets(layout: &Layout, si: &SceneInterface, kind: Kind, vr: fmi3ValueReference) -> Outcome<Vec<usize>> {
-    layout.values(&si.iface, kind, vr).map(<[usize]>::to_vec).ok_or(Failure::UnknownReference { vr, kind })
+/// The interface variable a setter of type `kind` sets for `vr` (arrays are outputs: their
+/// first element, refused as an output).
+fn settable_target(layout: &Layout, si: &SceneInterface, kind: Kind, vr: fmi3ValueReference) -> Outcome<usize> {
+    layout.values(&si.iface, kind, vr).and_then(|v| v.first().copied()).ok_or(Failure::UnknownReference { vr, kind })
 }
 
 /// `nValues` must be the number of values of the variables asked for.
@@ -483,6 +483,7 @@ fn get_values<T>(
     for &r in vrs {
         total += layout.values(&inst.si.iface, kind, r).ok_or(Failure::UnknownReference { vr: r, kind })?.len();
     }
+    // (the second pass below finds every value reference again: a look-up in a table)
     check_count(n_values, total)?;
     let out = unsafe { slice_mut(value, n_values, "values") }?;
     let mut k = 0;
@@ -515,7 +516,7 @@ fn set_values<T: Copy>(
         .zip(vals)
         .map(|(&r, &x)| {
             // the settable variables are scalars (arrays are outputs: refused as such)
-            let i = targets(&inst.layout, &inst.si, kind, r)?[0];
+            let i = settable_target(&inst.layout, &inst.si, kind, r)?;
             intermediate_check(inst, i, true)?;
             Ok((i, convert(x)?))
         })

@@ -24,11 +24,17 @@ pub enum Var {
     Array { name: &'static str, vr: u32, quantity: Quantity, elements: Vec<usize>, columns: usize },
 }
 
+/// Value references up to this use the dense look-up table.
+const DENSE_VR_LIMIT: u32 = 1 << 16;
+
 /// The FMI 3 variables in model-description order, and their look-up by value reference.
 #[derive(Clone, Debug, Default)]
 pub struct Layout {
     pub vars: Vec<Var>,
     by_vr: HashMap<u32, usize>,
+    /// Look-up without hashing (as [`crate::fmi::binding::SceneInterface`]'s): index + 1 at
+    /// `dense[vr]` (0: none), for value references up to [`DENSE_VR_LIMIT`].
+    dense: Vec<u32>,
     /// The value reference of `shape.points`, if the scene has a shape.
     pub points_vr: Option<u32>,
 }
@@ -61,13 +67,26 @@ impl Layout {
             }
             vars.splice(at..at, arrays);
         }
-        let by_vr = vars.iter().enumerate().map(|(k, v)| (v.vr(iface), k)).collect();
-        Layout { vars, by_vr, points_vr }
+        let by_vr: HashMap<u32, usize> = vars.iter().enumerate().map(|(k, v)| (v.vr(iface), k)).collect();
+        let mut dense = Vec::new();
+        if by_vr.keys().all(|&vr| vr <= DENSE_VR_LIMIT) {
+            dense = vec![0; by_vr.keys().max().map_or(0, |&m| m as usize + 1)];
+            for (&vr, &k) in &by_vr {
+                dense[vr as usize] = u32::try_from(k + 1).unwrap_or(0);
+            }
+        }
+        Layout { vars, by_vr, dense, points_vr }
     }
 
     /// The variable with value reference `vr`.
     pub fn get(&self, vr: u32) -> Option<&Var> {
-        self.by_vr.get(&vr).map(|&k| &self.vars[k])
+        if self.dense.is_empty() {
+            return self.by_vr.get(&vr).map(|&k| &self.vars[k]);
+        }
+        match self.dense.get(vr as usize) {
+            Some(&k) if k > 0 => Some(&self.vars[k as usize - 1]),
+            _ => None,
+        }
     }
 
     /// The interface variables that answer `vr` for a getter of `kind`: one for a scalar, the
