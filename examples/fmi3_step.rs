@@ -46,8 +46,13 @@ fn load(t: f64) -> [f64; 6] {
 }
 
 fn fmi2(steps: usize, h: f64, run: &mut Run) -> f64 {
-    let callbacks =
-        fmi2CallbackFunctions { logger: None, allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: null_mut() };
+    let callbacks = fmi2CallbackFunctions {
+        logger: None,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: null_mut(),
+    };
     let si = SceneInterface::default_scene().expect("the built-in scene");
     let (name, guid) = (CString::new("fmi2").unwrap(), CString::new(si.guid()).unwrap());
     let c: fmi2Component = unsafe { fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), null(), &callbacks, 0, 0) };
@@ -77,7 +82,9 @@ fn fmi2(steps: usize, h: f64, run: &mut Run) -> f64 {
 fn fmi3(steps: usize, h: f64, run: &mut Run) -> f64 {
     let si = SceneInterface::default_scene().expect("the built-in scene");
     let (name, token) = (CString::new("fmi3").unwrap(), CString::new(si.guid()).unwrap());
-    let c = unsafe { fmi3InstantiateCoSimulation(name.as_ptr(), token.as_ptr(), null(), 0, 0, 0, 0, null(), 0, null_mut(), None, None) };
+    let c = unsafe {
+        fmi3InstantiateCoSimulation(name.as_ptr(), token.as_ptr(), null(), 0, 0, 0, 0, null(), 0, null_mut(), None, None)
+    };
     let ok = fmi3Status::fmi3OK;
     let (ni, no) = (run.inputs.len(), run.outputs.len());
     unsafe {

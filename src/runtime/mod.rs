@@ -22,7 +22,6 @@
 //! ```
 
 mod setup;
-mod shape;
 
 pub use setup::{setup, ModelSize, Must, ParamError, Setup, MEMORY_BUDGET};
 
@@ -31,6 +30,7 @@ use crate::model::{BeamModel, ModelError};
 use crate::scene::interface::Probe;
 use crate::scene::{Global, Quantity};
 use crate::simulation::{AdvanceError, Simulation, Snapshot, StateError, StepError, StepStats};
+use crate::station::{self, Place, StationError, StationPoint};
 use std::fmt;
 
 /// Why a set-up cannot be built into a running simulation.
@@ -40,6 +40,8 @@ pub enum BuildError {
     Model(ModelError),
     /// The solver cannot be set up for the model.
     Solver(StepError),
+    /// A point of the scene's `<shape>` is not on the beam.
+    Shape(StationError),
 }
 
 impl fmt::Display for BuildError {
@@ -47,6 +49,7 @@ impl fmt::Display for BuildError {
         match self {
             BuildError::Model(e) => write!(f, "the beam model cannot be built: {e}"),
             BuildError::Solver(e) => write!(f, "the solver cannot be set up: {e}"),
+            BuildError::Shape(e) => write!(f, "the shape outputs cannot be placed: {e}"),
         }
     }
 }
@@ -151,6 +154,9 @@ pub struct Running {
     /// Largest internal step (None: one internal step per advance).
     max_step: Option<f64>,
     counts: Counts,
+    /// The points of the scene's `<shape>`, located once (equally spaced in reference arc
+    /// length from the start), read when asked.
+    shape: Vec<StationPoint>,
 }
 
 impl Running {
@@ -165,6 +171,16 @@ impl Running {
         if let Some((v, w, about)) = setup.initial {
             sim.set_rigid_velocity(v, w, about);
         }
+        let shape = match setup.shape_points {
+            None => Vec::new(),
+            Some(n) => {
+                let length = sim.model().total_length();
+                (0..n)
+                    .map(|i| station::locate(sim.model(), Place::ArcLength(length * i as f64 / (n - 1).max(1) as f64)))
+                    .collect::<Result<_, _>>()
+                    .map_err(BuildError::Shape)?
+            }
+        };
         Ok(Running {
             sim,
             nodes,
@@ -173,6 +189,7 @@ impl Running {
             load_steps: setup.load_steps,
             max_step: setup.max_step,
             counts: Counts::default(),
+            shape,
         })
     }
 
@@ -315,11 +332,11 @@ impl Running {
                 };
                 v[component]
             }
-            Probe::Shape { point, points, quantity, component } => {
-                let (r, q) = shape::point(sim, point as f64 / (points - 1) as f64);
+            Probe::Shape { point, quantity, component, .. } => {
+                let k = self.shape[point].kinematics(sim.model(), sim.state());
                 match quantity {
-                    Quantity::Position => r[component],
-                    _ => [q.w, q.i, q.j, q.k][component],
+                    Quantity::Position => k.position[component],
+                    _ => [k.orientation.w, k.orientation.i, k.orientation.j, k.orientation.k][component],
                 }
             }
             Probe::Global { output, component } => match output {

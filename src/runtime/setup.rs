@@ -196,6 +196,8 @@ pub struct Setup {
     pub loads: Vec<Option<bool>>,
     /// Initial rigid-body motion (v0, w0, about).
     pub initial: Option<(Vec3, Vec3, Vec3)>,
+    /// The points of the scene's `<shape>` (None: no shape outputs).
+    pub shape_points: Option<usize>,
 }
 
 /// Reads parameter values with their rules; messages name the parameter and the value.
@@ -319,6 +321,7 @@ pub fn setup(scene: &Scene, value: &dyn Fn(P) -> ParamValue) -> Result<Setup, Pa
         ports: scene.ports.iter().map(|p| node(p.at)).collect(),
         loads: loads(&r)?,
         initial: initial(&r)?,
+        shape_points: scene.shape.map(|s| s.points),
     })
 }
 

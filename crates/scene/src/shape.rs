@@ -3,7 +3,8 @@
 //! position and orientation. N is structural (it sizes the interface): FMI 2.0 gets a fixed
 //! block of scalar outputs `shape[i].position.x|y|z`, `shape[i].orientation.w|x|y|z`; FMI 3.0
 //! the arrays `shape.position` (N x 3) and `shape.orientation` (N x 4), sized by the structural
-//! parameter `shape.points`. Evaluated only when read.
+//! parameter `shape.points`. The runtime locates the points once (the core's output stations,
+//! `src/station.rs`) and evaluates them only when read.
 
 use crate::error::{Entity, SceneError, Violation, R};
 use serde::Deserialize;
