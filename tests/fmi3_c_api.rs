@@ -955,7 +955,7 @@ fn shape_scene(tag: &str) -> (std::path::PathBuf, quatbeam::scene::interface::In
         .unwrap()
         .replace("<scene name=\"cantilever\"", "<scene name=\"shape-test\"")
         .replace("static=\"false\"", "static=\"true\" loadSteps=\"10\"")
-        .replace("</scene>", "  <shape points=\"7\"/>\n</scene>");
+        .replace("</scene>", "  <shape points=\"7\" resultants=\"true\"/>\n</scene>");
     let dir = std::env::temp_dir().join(format!("quatbeam-fmi3-shape-{tag}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("scene.xml"), &text).unwrap();
@@ -967,7 +967,7 @@ fn shape_scene(tag: &str) -> (std::path::PathBuf, quatbeam::scene::interface::In
 /// `shape.orientation` at the 7 points, 5 of them inside elements, against
 /// r(s) = (sin(ks)/k, 0, -(1 - cos(ks))/k), q(s) = (cos(ks/2), 0, sin(ks/2), 0); the last point is
 /// the tip output bit for bit; the FMI 2 scalars `shape[i].position.x` ... are the arrays bit for
-/// bit.
+/// bit. The resultants: no force, the tip moment at every point (`shape.force`, `shape.moment`).
 #[test]
 fn shape_arrays_of_pure_bending_are_a_circle_and_equal_the_fmi2_scalars() {
     use quatbeam::fmi::fmi2::ffi::{fmi2CallbackFunctions, fmi2Status};
@@ -1017,6 +1017,14 @@ fn shape_arrays_of_pure_bending_are_a_circle_and_equal_the_fmi2_scalars() {
     // positions: the discretisation error of quadratic elements between the nodes (1.2e-5 m);
     // the relative-rotation interpolation of a constant curvature is exact to round-off
     assert!(worst_r < 3e-5 && worst_q < 1e-10, "{worst_r:e} {worst_q:e}");
+    let (mut force, mut moment) = (vec![0.0; 21], vec![0.0; 21]);
+    assert_eq!(unsafe { fmi3GetFloat64(c, &array_vr("shape.force"), 1, force.as_mut_ptr(), 21) }, OK);
+    assert_eq!(unsafe { fmi3GetFloat64(c, &array_vr("shape.moment"), 1, moment.as_mut_ptr(), 21) }, OK);
+    for i in 0..7 {
+        let (f, mo) = (&force[3 * i..3 * i + 3], &moment[3 * i..3 * i + 3]);
+        assert!(f.iter().all(|x| x.abs() < 1e-6 * m), "point {i}: force {f:?}");
+        assert!((mo[1] - m).abs() < 1e-6 * m && mo[0].abs() < 1e-6 * m && mo[2].abs() < 1e-6 * m, "point {i}: moment {mo:?}");
+    }
     let mut tip = [0.0; 3];
     let tips = [scalar("tip.position.x"), scalar("tip.position.y"), scalar("tip.position.z")];
     assert_eq!(unsafe { fmi3GetFloat64(c, tips.as_ptr(), 3, tip.as_mut_ptr(), 3) }, OK);
@@ -1049,17 +1057,20 @@ fn shape_arrays_of_pure_bending_are_a_circle_and_equal_the_fmi2_scalars() {
     let names: Vec<u32> = (0..7)
         .flat_map(|i| ["x", "y", "z"].map(|c| format!("shape[{i}].position.{c}")))
         .chain((0..7).flat_map(|i| ["w", "x", "y", "z"].map(|c| format!("shape[{i}].orientation.{c}"))))
+        .chain((0..7).flat_map(|i| ["x", "y", "z"].map(|c| format!("shape[{i}].force.{c}"))))
+        .chain((0..7).flat_map(|i| ["x", "y", "z"].map(|c| format!("shape[{i}].moment.{c}"))))
         .map(|n| scalar(&n))
         .collect();
-    let mut scalars = vec![0.0; 49];
+    let mut scalars = vec![0.0; 91];
     unsafe {
         assert_eq!(fmi2SetupExperiment(two, 0, 0.0, 0.0, 0, 0.0), fmi2Status::fmi2OK);
         assert_eq!(fmi2EnterInitializationMode(two), fmi2Status::fmi2OK);
         assert_eq!(fmi2SetReal(two, &scalar("tip.moment.y"), 1, &m), fmi2Status::fmi2OK);
         assert_eq!(fmi2ExitInitializationMode(two), fmi2Status::fmi2OK);
-        assert_eq!(fmi2GetReal(two, names.as_ptr(), 49, scalars.as_mut_ptr()), fmi2Status::fmi2OK);
+        assert_eq!(fmi2GetReal(two, names.as_ptr(), 91, scalars.as_mut_ptr()), fmi2Status::fmi2OK);
     }
-    assert!(scalars.iter().zip(&rq).all(|(a, b)| a.to_bits() == b.to_bits()), "FMI 2 scalars = FMI 3 arrays");
+    let arrays: Vec<f64> = rq.iter().chain(&force).chain(&moment).copied().collect();
+    assert!(scalars.iter().zip(&arrays).all(|(a, b)| a.to_bits() == b.to_bits()), "FMI 2 scalars = FMI 3 arrays");
     unsafe {
         fmi2FreeInstance(two);
         fmi3FreeInstance(c);

@@ -333,10 +333,15 @@ impl Running {
                 v[component]
             }
             Probe::Shape { point, quantity, component, .. } => {
-                let k = self.shape[point].kinematics(sim.model(), sim.state());
+                let at = &self.shape[point];
                 match quantity {
-                    Quantity::Position => k.position[component],
-                    _ => [k.orientation.w, k.orientation.i, k.orientation.j, k.orientation.k][component],
+                    Quantity::Position => at.kinematics(sim.model(), sim.state()).position[component],
+                    Quantity::Force => at.values(sim.model(), sim.state()).force[component],
+                    Quantity::Moment => at.values(sim.model(), sim.state()).moment[component],
+                    _ => {
+                        let q = at.kinematics(sim.model(), sim.state()).orientation;
+                        [q.w, q.i, q.j, q.k][component]
+                    }
                 }
             }
             Probe::Global { output, component } => match output {

@@ -114,6 +114,8 @@ pub enum Violation {
     RelativeToItself,
     /// `<shape points>` is not a whole number from 2 to 1000.
     ShapePoints(String),
+    /// `<shape resultants>` is not true or false.
+    ShapeResultants(String),
 }
 
 impl fmt::Display for Violation {
@@ -157,6 +159,7 @@ impl fmt::Display for Violation {
             Violation::UnknownRelative(o) => write!(f, "relativeTo = {o:?} names no port"),
             Violation::RelativeToItself => f.write_str("relativeTo names the port itself"),
             Violation::ShapePoints(p) => write!(f, "<shape points = {p:?}> must be a whole number from 2 to 1000"),
+            Violation::ShapeResultants(r) => write!(f, "<shape resultants = {r:?}> must be true or false"),
         }
     }
 }

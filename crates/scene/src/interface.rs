@@ -482,14 +482,21 @@ fn outputs(scene: &Scene, c: &mut Counter, vars: &mut Vec<Variable>) {
     }
     if let Some(shape) = scene.shape {
         c.align();
+        let resultants: &[Quantity] = if shape.resultants { &[Quantity::Force, Quantity::Moment] } else { &[] };
         for point in 0..shape.points {
             let at = crate::interface::number(shape.fraction(point));
-            for q in [Quantity::Position, Quantity::Orientation] {
+            for &q in [Quantity::Position, Quantity::Orientation].iter().chain(resultants) {
                 let (unit, display) = quantity_unit(q);
                 for (k, comp) in q.components().iter().enumerate() {
                     let what = match q {
                         Quantity::Position => format!("position, global {comp}"),
-                        _ => format!("orientation quaternion (material to global), {comp} part"),
+                        Quantity::Orientation => format!("orientation quaternion (material to global), {comp} part"),
+                        Quantity::Force => {
+                            format!("internal force resultant (the part beyond the point on the part before it), global {comp}")
+                        }
+                        _ => {
+                            format!("internal moment resultant (the part beyond the point on the part before it), global {comp}")
+                        }
                     };
                     vars.push(real_output(
                         format!("shape[{point}].{}.{comp}", q.name()),

@@ -1,6 +1,7 @@
-//! The deformed shape, `<shape points="N"/>`: the centreline at N points equally spaced in
-//! arc length from the start of the beam (point 0) to its end (point N - 1), each with its
-//! position and orientation. N is structural (it sizes the interface): FMI 2.0 gets a fixed
+//! The deformed shape, `<shape points="N" resultants="false"/>`: the centreline at N points
+//! equally spaced in arc length from the start of the beam (point 0) to its end (point N - 1),
+//! each with its position and orientation and, with `resultants="true"`, the internal force
+//! and moment resultants there (global). N is structural (it sizes the interface): FMI 2.0 gets a fixed
 //! block of scalar outputs `shape[i].position.x|y|z`, `shape[i].orientation.w|x|y|z`; FMI 3.0
 //! the arrays `shape.position` (N x 3) and `shape.orientation` (N x 4), sized by the structural
 //! parameter `shape.points`. The runtime locates the points once (the core's output stations,
@@ -18,6 +19,8 @@ pub const POINTS_RANGE: (usize, usize) = (2, 1000);
 pub struct RawShape {
     #[serde(rename = "@points")]
     pub points: String,
+    #[serde(rename = "@resultants")]
+    pub resultants: Option<String>,
 }
 
 /// The checked `<shape>`.
@@ -25,6 +28,8 @@ pub struct RawShape {
 pub struct Centreline {
     /// N, the points from start to end.
     pub points: usize,
+    /// The internal force and moment resultants at the points too.
+    pub resultants: bool,
 }
 
 impl Centreline {
@@ -39,10 +44,15 @@ pub(crate) fn shape(raw: Option<&RawShape>) -> R<Option<Centreline>> {
     let Some(raw) = raw else { return Ok(None) };
     let text = raw.points.trim();
     let points = text.parse::<usize>().ok().filter(|n| (POINTS_RANGE.0..=POINTS_RANGE.1).contains(n));
-    match points {
-        Some(points) => Ok(Some(Centreline { points })),
-        None => Err(SceneError::rule(Entity::Outputs, Violation::ShapePoints(text.to_owned()))),
-    }
+    let Some(points) = points else {
+        return Err(SceneError::rule(Entity::Outputs, Violation::ShapePoints(text.to_owned())));
+    };
+    let resultants = match raw.resultants.as_deref().map(str::trim) {
+        None | Some("false") => false,
+        Some("true") => true,
+        Some(other) => return Err(SceneError::rule(Entity::Outputs, Violation::ShapeResultants(other.to_owned()))),
+    };
+    Ok(Some(Centreline { points, resultants }))
 }
 
 #[cfg(test)]
@@ -51,9 +61,13 @@ mod tests {
 
     #[test]
     fn points_from_two_to_a_thousand() {
-        let raw = |p: &str| RawShape { points: p.into() };
+        let raw = |p: &str| RawShape { points: p.into(), resultants: None };
         assert_eq!(shape(None).unwrap(), None);
-        assert_eq!(shape(Some(&raw("11"))).unwrap(), Some(Centreline { points: 11 }));
+        assert_eq!(shape(Some(&raw("11"))).unwrap(), Some(Centreline { points: 11, resultants: false }));
+        let with = RawShape { points: "3".into(), resultants: Some("true".into()) };
+        assert_eq!(shape(Some(&with)).unwrap(), Some(Centreline { points: 3, resultants: true }));
+        let bad = RawShape { points: "3".into(), resultants: Some("yes".into()) };
+        assert!(shape(Some(&bad)).unwrap_err().to_string().contains("resultants"));
         assert_eq!(shape(Some(&raw("11"))).unwrap().unwrap().fraction(5), 0.5);
         for bad in ["1", "1001", "-3", "2.5", "x"] {
             let e = shape(Some(&raw(bad))).unwrap_err();

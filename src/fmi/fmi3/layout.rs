@@ -1,6 +1,6 @@
 //! The FMI 3 variables of a scene's interface: every scalar of the interface, except the
-//! centreline points of a `<shape>`, which FMI 3 gets as arrays — `shape.position` (N x 3)
-//! and `shape.orientation` (N x 4), sized by the structural parameter `shape.points` (N) —
+//! centreline points of a `<shape>`, which FMI 3 gets as arrays — `shape.position` (N x 3),
+//! `shape.orientation` (N x 4) and with resultants `shape.force`, `shape.moment` (N x 3), sized by the structural parameter `shape.points` (N) —
 //! where FMI 2 has the scalars `shape[i].position.x` .... The model-description writer and
 //! the getters read this one layout, so they cannot disagree.
 //!
@@ -55,8 +55,16 @@ impl Layout {
             points_vr = Some(vr);
             let at = vars.iter().filter(|v| matches!(v, Var::Scalar(i) if *i < first)).count();
             let mut arrays = vec![Var::Points { vr, n: centreline.points }];
-            for (name, quantity) in [("shape.position", Quantity::Position), ("shape.orientation", Quantity::Orientation)] {
+            for (name, quantity) in [
+                ("shape.position", Quantity::Position),
+                ("shape.orientation", Quantity::Orientation),
+                ("shape.force", Quantity::Force),
+                ("shape.moment", Quantity::Moment),
+            ] {
                 let elements: Vec<usize> = shape.iter().filter(|(q, _)| *q == quantity).map(|(_, i)| *i).collect();
+                if elements.is_empty() {
+                    continue;
+                }
                 arrays.push(Var::Array {
                     name,
                     vr: iface.variables[elements[0]].vr,

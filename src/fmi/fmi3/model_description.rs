@@ -10,6 +10,7 @@ use super::api::type_name;
 use super::layout::{Layout, Var as Fmi3Var};
 use crate::fmi::xml::{element, one_attribute_per_line, units_categories_experiment};
 use crate::fmi::MODEL_IDENTIFIER;
+use crate::scene::Quantity;
 use quatbeam_scene::interface::{value_text, Causality, Interface, Kind, Variable};
 use serde::Serialize;
 
@@ -192,9 +193,14 @@ fn shape_element<'a>(iface: &'a Interface, var: &Fmi3Var, points_vr: u32) -> Var
                 "fixed",
             )
         },
-        Fmi3Var::Array { name, vr, elements, columns, .. } => {
+        Fmi3Var::Array { name, vr, elements, columns, quantity } => {
             let first = &iface.variables[elements[0]];
-            let what = if *columns == 3 { "position, global x y z" } else { "orientation quaternion (material to global), w x y z" };
+            let what = match quantity {
+                Quantity::Position => "position, global x y z",
+                Quantity::Orientation => "orientation quaternion (material to global), w x y z",
+                Quantity::Force => "internal force resultant (the part beyond the point on the part before it), global x y z",
+                _ => "internal moment resultant (the part beyond the point on the part before it), global x y z",
+            };
             Var {
                 intermediate_update: Some(true),
                 unit: first.unit,
