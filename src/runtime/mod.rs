@@ -32,7 +32,7 @@ use crate::model::{BeamModel, ModelError};
 use crate::scene::interface::Probe;
 use crate::scene::{Global, Quantity, StationQuantity};
 use crate::simulation::{AdvanceError, Simulation, Snapshot, StateError, StepError, StepStats};
-use crate::station::{locate, StationError, StationPoint};
+use crate::station::{self, locate, Place, StationError, StationPoint};
 use std::fmt;
 
 /// Why a set-up cannot be built into a running simulation.
@@ -46,6 +46,8 @@ pub enum BuildError {
     Station(StationError),
     /// A line load cannot be placed on the beam.
     LineLoad(LineLoadError),
+    /// A point of the scene's `<shape>` is not on the beam.
+    Shape(StationError),
 }
 
 impl fmt::Display for BuildError {
@@ -55,6 +57,7 @@ impl fmt::Display for BuildError {
             BuildError::Solver(e) => write!(f, "the solver cannot be set up: {e}"),
             BuildError::Station(e) => write!(f, "an output station cannot be placed: {e}"),
             BuildError::LineLoad(e) => write!(f, "a line load cannot be placed: {e}"),
+            BuildError::Shape(e) => write!(f, "the shape outputs cannot be placed: {e}"),
         }
     }
 }
@@ -163,6 +166,9 @@ pub struct Running {
     /// Largest internal step (None: one internal step per advance).
     max_step: Option<f64>,
     counts: Counts,
+    /// The points of the scene's `<shape>`, located once (equally spaced in reference arc
+    /// length from the start), read when asked.
+    shape: Vec<StationPoint>,
 }
 
 impl Running {
@@ -188,6 +194,16 @@ impl Running {
                 Ok((id, vec![zero; at.len()], vec![zero; at.len()]))
             })
             .collect::<Result<Vec<_>, BuildError>>()?;
+        let shape = match setup.shape_points {
+            None => Vec::new(),
+            Some(n) => {
+                let length = sim.model().total_length();
+                (0..n)
+                    .map(|i| station::locate(sim.model(), Place::ArcLength(length * i as f64 / (n - 1).max(1) as f64)))
+                    .collect::<Result<_, _>>()
+                    .map_err(BuildError::Shape)?
+            }
+        };
         Ok(Running {
             sim,
             nodes,
@@ -198,6 +214,7 @@ impl Running {
             load_steps: setup.load_steps,
             max_step: setup.max_step,
             counts: Counts::default(),
+            shape,
         })
     }
 
@@ -371,6 +388,18 @@ impl Running {
                     StationQuantity::LocalMoment => point.values(model, state).moment_local,
                 };
                 v[component]
+            }
+            Probe::Shape { point, quantity, component, .. } => {
+                let at = &self.shape[point];
+                match quantity {
+                    Quantity::Position => at.kinematics(sim.model(), sim.state()).position[component],
+                    Quantity::Force => at.values(sim.model(), sim.state()).force[component],
+                    Quantity::Moment => at.values(sim.model(), sim.state()).moment[component],
+                    _ => {
+                        let q = at.kinematics(sim.model(), sim.state()).orientation;
+                        [q.w, q.i, q.j, q.k][component]
+                    }
+                }
             }
             Probe::Global { output, component } => match output {
                 Global::KineticEnergy => sim.kinetic_energy(),

@@ -210,6 +210,8 @@ pub struct Setup {
     pub stations: Vec<Place>,
     /// Every line load: its stations (fractions of the whole beam) and whether it follows.
     pub line_loads: Vec<(Vec<f64>, bool)>,
+    /// The points of the scene's `<shape>` (None: no shape outputs).
+    pub shape_points: Option<usize>,
 }
 
 /// Reads parameter values with their rules; messages name the parameter and the value.
@@ -340,6 +342,7 @@ pub fn setup(scene: &Scene, value: &dyn Fn(P) -> ParamValue) -> Result<Setup, Pa
             .iter()
             .map(|l| Ok((l.at.clone(), l.follower.map(|f| r.boolean(f)).transpose()?.unwrap_or(false))))
             .collect::<Result<Vec<_>, ParamError>>()?,
+        shape_points: scene.shape.map(|s| s.points),
     })
 }
 

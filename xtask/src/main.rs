@@ -16,7 +16,8 @@
 //! - `wheel [--install]`  the toolkit wheel `target/wheels/quatbeam-<version>-py3-none-<platform>.whl`
 //!   (setuptools, the release binary inside; `wheel.rs`); `--install`: into a fresh user venv
 //!   `target/wheel/venv` (the wheel and its `[study]` dependencies only)
-//! - `demo`            venv + fmu + examples/default_scene.py (summary + out/default_scene.png)
+//! - `demo`            venv + fmu + examples/default_scene.py (summary + out/default_scene.png) +
+//!   the animation out/default_scene.gif (`python -m quatbeam_fmu.animate`)
 //! - `test`            venv + all FMUs + `cargo test --release --workspace` + `pytest tests -q`
 //! - `stability`       venv + all FMUs + the full-horizon stability suite → docs/stability.md
 //!
@@ -464,7 +465,28 @@ fn wheel_command(install: bool) -> Result<()> {
 fn demo() -> Result<()> {
     let python = venv()?;
     let fmu = fmus(&[])?.remove(0);
-    run(Command::new(python).arg("examples/default_scene.py").arg(&fmu))
+    run(Command::new(&python).arg("examples/default_scene.py").arg(&fmu))?;
+    // the deformed beam over time: the default scene's FMI 3 FMU with 21 shape points
+    // (quatbeam_fmu/animate.py) → out/default_scene.gif
+    run(Command::new(python).args([
+        "-m",
+        "quatbeam_fmu.animate",
+        "scenes/cantilever.xml",
+        "--points",
+        "21",
+        "--input",
+        "tip.force.y=30",
+        "--input",
+        "tip.force.z=-80",
+        "--stop-time",
+        "1",
+        "--output-interval",
+        "0.01",
+        "--out",
+        "out/default_scene.gif",
+        "--title",
+        "default scene (S3), tip force (0, 30, -80) N",
+    ]))
 }
 
 /// Environment of the Python tests: where the FMUs and the library reference runs are.

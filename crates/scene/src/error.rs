@@ -121,6 +121,10 @@ pub enum Violation {
     UnknownRelative(String),
     /// `relativeTo` names the port itself.
     RelativeToItself,
+    /// `<shape points>` is not a whole number from 2 to 1000.
+    ShapePoints(String),
+    /// `<shape resultants>` is not true or false.
+    ShapeResultants(String),
     /// A `<section>` with none of the forms' attributes.
     NoSectionForm,
     /// A `<section>` mixing the attributes of several forms.
@@ -273,6 +277,8 @@ impl fmt::Display for Violation {
             Violation::DrivenVelocityOutput(q) => write!(f, "{q} of a driven support is its input, not an output"),
             Violation::UnknownRelative(o) => write!(f, "relativeTo = {o:?} names no port"),
             Violation::RelativeToItself => f.write_str("relativeTo names the port itself"),
+            Violation::ShapePoints(p) => write!(f, "<shape points = {p:?}> must be a whole number from 2 to 1000"),
+            Violation::ShapeResultants(r) => write!(f, "<shape resultants = {r:?}> must be true or false"),
             Violation::NoSectionForm => f.write_str(
                 "give the short form (EA .. EI3, rhoA .. rhoJ3), material and shape (E, G or nu, rho, shape and its dimensions) or a table (file, or <row> stations)",
             ),

@@ -12,6 +12,7 @@ use crate::outputs::{globals, Global};
 use crate::params::{check_unique_params, Builder, Group, Param, P, V3};
 use crate::port::{follower, port, resolve_relative, Port, RawPort};
 use crate::section::{section, RawSection, Section};
+use crate::shape::{shape, Centreline, RawShape};
 use crate::solver::{solver, RawSolver, Solver};
 use crate::station::{station, RawStation, Station};
 use serde::Deserialize;
@@ -44,6 +45,7 @@ pub struct RawScene {
     #[serde(rename = "station", default)]
     pub stations: Vec<RawStation>,
     pub outputs: Option<String>,
+    pub shape: Option<RawShape>,
 }
 
 /// A checked scene: the entities, each datum a parameter index.
@@ -75,6 +77,8 @@ pub struct Scene {
     pub globals: Vec<Global>,
     /// The files the scene refers to (section tables), plain names next to the scene file.
     pub files: Vec<String>,
+    /// The centreline outputs (`<shape>`), if any.
+    pub shape: Option<Centreline>,
 }
 
 impl Scene {
@@ -168,6 +172,7 @@ pub fn parse_with_files(text: &str, read_file: &dyn Fn(&str) -> R<String>) -> R<
         line_follower(&mut b, rl, l)?;
     }
     let globals = globals(raw.outputs.as_deref().unwrap_or(""))?;
+    let shape = shape(raw.shape.as_ref())?;
     if ports.is_empty() {
         return Err(SceneError::Needs("<port>"));
     }
@@ -196,6 +201,7 @@ pub fn parse_with_files(text: &str, read_file: &dyn Fn(&str) -> R<String>) -> R<
         stations,
         globals,
         files: raw.sections.iter().filter_map(|s| s.file.clone()).collect(),
+        shape,
     })
 }
 
