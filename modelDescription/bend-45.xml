@@ -8,7 +8,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="quatbeam.bend-45"
-  guid="{b9fe5dcd-ee03-2730-e0e7-d00d94126cc7}"
+  guid="{0a0073f0-05a0-ef75-ebae-9b6dc96ea0b4}"
   description="S5, the 45-degree bend (Bathe and Bolourchi 1979), static: an arc of radius 100 clamped at the origin with a dead tip force input; every fmi2DoStep solves equilibrium under the inputs at its end."
   author="quatbeam developers"
   version="0.1.0"
@@ -77,30 +77,30 @@
     <!-- 21 --><ScalarVariable name="loadSteps" valueReference="155" causality="parameter" variability="fixed" initial="exact" description="Static mode: equal load increments per fmi2DoStep, each halved on failure, from 1 to 10000"><Integer start="5" min="1" max="10000"/></ScalarVariable>
     <!-- 22 --><ScalarVariable name="timeLimit" valueReference="156" causality="parameter" variability="fixed" initial="exact" description="Wall-clock limit of one fmi2DoStep (at least 0.001 s): a step still unfinished then answers fmi2Discard with the state of its last completed internal step"><Real unit="s" start="10" min="1e-3"/></ScalarVariable>
     <!-- 23 --><ScalarVariable name="followerLoad" valueReference="157" causality="parameter" variability="fixed" initial="exact" description="true: the tip force inputs are given in the tip material frame and turn with it; false: global frame (dead load)"><Boolean start="false"/></ScalarVariable>
-    <!-- 24 --><ScalarVariable name="tip.force.x" valueReference="200" causality="input" variability="continuous" description="Force at the tip, x component (global, or tip material axis 1 if followerLoad)"><Real unit="N" displayUnit="kN" start="0"/></ScalarVariable>
-    <!-- 25 --><ScalarVariable name="tip.force.y" valueReference="201" causality="input" variability="continuous" description="Force at the tip, y component (global, or tip material axis 2 if followerLoad)"><Real unit="N" displayUnit="kN" start="0"/></ScalarVariable>
-    <!-- 26 --><ScalarVariable name="tip.force.z" valueReference="202" causality="input" variability="continuous" description="Force at the tip, z component (global, or tip material axis 3 if followerLoad)"><Real unit="N" displayUnit="kN" start="0"/></ScalarVariable>
-    <!-- 27 --><ScalarVariable name="root.force.x" valueReference="300" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its root support, global x"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 28 --><ScalarVariable name="root.force.y" valueReference="301" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its root support, global y"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 29 --><ScalarVariable name="root.force.z" valueReference="302" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its root support, global z"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 30 --><ScalarVariable name="root.moment.x" valueReference="303" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its root support, about the root point, global x"><Real unit="N.m"/></ScalarVariable>
-    <!-- 31 --><ScalarVariable name="root.moment.y" valueReference="304" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its root support, about the root point, global y"><Real unit="N.m"/></ScalarVariable>
-    <!-- 32 --><ScalarVariable name="root.moment.z" valueReference="305" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its root support, about the root point, global z"><Real unit="N.m"/></ScalarVariable>
-    <!-- 33 --><ScalarVariable name="tip.position.x" valueReference="310" causality="output" variability="continuous" initial="calculated" description="Tip position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 34 --><ScalarVariable name="tip.position.y" valueReference="311" causality="output" variability="continuous" initial="calculated" description="Tip position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 35 --><ScalarVariable name="tip.position.z" valueReference="312" causality="output" variability="continuous" initial="calculated" description="Tip position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 36 --><ScalarVariable name="tip.orientation.w" valueReference="313" causality="output" variability="continuous" initial="calculated" description="Tip orientation: unit quaternion (material to global), scalar part"><Real/></ScalarVariable>
-    <!-- 37 --><ScalarVariable name="tip.orientation.x" valueReference="314" causality="output" variability="continuous" initial="calculated" description="Tip orientation quaternion, x part"><Real/></ScalarVariable>
-    <!-- 38 --><ScalarVariable name="tip.orientation.y" valueReference="315" causality="output" variability="continuous" initial="calculated" description="Tip orientation quaternion, y part"><Real/></ScalarVariable>
-    <!-- 39 --><ScalarVariable name="tip.orientation.z" valueReference="316" causality="output" variability="continuous" initial="calculated" description="Tip orientation quaternion, z part"><Real/></ScalarVariable>
-    <!-- 40 --><ScalarVariable name="energy.strain" valueReference="320" causality="output" variability="continuous" initial="calculated" description="Elastic strain energy of the whole beam"><Real unit="J"/></ScalarVariable>
-    <!-- 41 --><ScalarVariable name="solver.iterations" valueReference="330" causality="output" variability="discrete" initial="calculated" description="Newton iterations of the last fmi2DoStep, summed over its internal steps (0 after initialisation)"><Integer/></ScalarVariable>
-    <!-- 42 --><ScalarVariable name="solver.steps" valueReference="331" causality="output" variability="discrete" initial="calculated" description="Internal time steps (static: load increments) of the last fmi2DoStep, after subdivision and halving (0 after initialisation)"><Integer/></ScalarVariable>
+    <!-- 24 --><ScalarVariable name="tip.schedule" valueReference="158" causality="parameter" variability="fixed" initial="exact" description="Factor on the scheduled loads or drive of port tip (the &lt;schedule&gt; tables of the scene file; 1 as written, 0 switches them off); they add to the inputs"><Real start="1"/></ScalarVariable>
+    <!-- 25 --><ScalarVariable name="tip.force.x" valueReference="200" causality="input" variability="continuous" description="Force at the tip, x component (global, or tip material axis 1 if followerLoad)"><Real unit="N" displayUnit="kN" start="0"/></ScalarVariable>
+    <!-- 26 --><ScalarVariable name="tip.force.y" valueReference="201" causality="input" variability="continuous" description="Force at the tip, y component (global, or tip material axis 2 if followerLoad)"><Real unit="N" displayUnit="kN" start="0"/></ScalarVariable>
+    <!-- 27 --><ScalarVariable name="tip.force.z" valueReference="202" causality="input" variability="continuous" description="Force at the tip, z component (global, or tip material axis 3 if followerLoad)"><Real unit="N" displayUnit="kN" start="0"/></ScalarVariable>
+    <!-- 28 --><ScalarVariable name="root.force.x" valueReference="300" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its root support, global x"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 29 --><ScalarVariable name="root.force.y" valueReference="301" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its root support, global y"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 30 --><ScalarVariable name="root.force.z" valueReference="302" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its root support, global z"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 31 --><ScalarVariable name="root.moment.x" valueReference="303" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its root support, about the root point, global x"><Real unit="N.m"/></ScalarVariable>
+    <!-- 32 --><ScalarVariable name="root.moment.y" valueReference="304" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its root support, about the root point, global y"><Real unit="N.m"/></ScalarVariable>
+    <!-- 33 --><ScalarVariable name="root.moment.z" valueReference="305" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its root support, about the root point, global z"><Real unit="N.m"/></ScalarVariable>
+    <!-- 34 --><ScalarVariable name="tip.position.x" valueReference="310" causality="output" variability="continuous" initial="calculated" description="Tip position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 35 --><ScalarVariable name="tip.position.y" valueReference="311" causality="output" variability="continuous" initial="calculated" description="Tip position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 36 --><ScalarVariable name="tip.position.z" valueReference="312" causality="output" variability="continuous" initial="calculated" description="Tip position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 37 --><ScalarVariable name="tip.orientation.w" valueReference="313" causality="output" variability="continuous" initial="calculated" description="Tip orientation: unit quaternion (material to global), scalar part"><Real/></ScalarVariable>
+    <!-- 38 --><ScalarVariable name="tip.orientation.x" valueReference="314" causality="output" variability="continuous" initial="calculated" description="Tip orientation quaternion, x part"><Real/></ScalarVariable>
+    <!-- 39 --><ScalarVariable name="tip.orientation.y" valueReference="315" causality="output" variability="continuous" initial="calculated" description="Tip orientation quaternion, y part"><Real/></ScalarVariable>
+    <!-- 40 --><ScalarVariable name="tip.orientation.z" valueReference="316" causality="output" variability="continuous" initial="calculated" description="Tip orientation quaternion, z part"><Real/></ScalarVariable>
+    <!-- 41 --><ScalarVariable name="energy.strain" valueReference="320" causality="output" variability="continuous" initial="calculated" description="Elastic strain energy of the whole beam"><Real unit="J"/></ScalarVariable>
+    <!-- 42 --><ScalarVariable name="solver.iterations" valueReference="330" causality="output" variability="discrete" initial="calculated" description="Newton iterations of the last fmi2DoStep, summed over its internal steps (0 after initialisation)"><Integer/></ScalarVariable>
+    <!-- 43 --><ScalarVariable name="solver.steps" valueReference="331" causality="output" variability="discrete" initial="calculated" description="Internal time steps (static: load increments) of the last fmi2DoStep, after subdivision and halving (0 after initialisation)"><Integer/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
     <Outputs>
-      <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
       <Unknown index="30" dependencies=""/>
@@ -116,10 +116,10 @@
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
       <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <!-- the consistent initial acceleration M a0 = F(t0) - Fint(t0) depends on the load inputs set in initialization mode; every other output at t0 does not -->
-      <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
       <Unknown index="30" dependencies=""/>
@@ -135,6 +135,7 @@
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
       <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -8,7 +8,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="quatbeam.flying-spaghetti"
-  guid="{bf8ddddc-cc30-0968-46fb-9a7e7cec3486}"
+  guid="{7053f249-8bad-e7c5-ec3d-db1b1b566fa8}"
   description="S2, the flying spaghetti (Simo and Vu-Quoc 1988; Zupan and Zupan 2019): a free beam from (6,0,0) (end A) to (0,0,8), force and moment inputs at end A; energies and momenta of the whole beam."
   author="quatbeam developers"
   version="0.1.0"
@@ -93,52 +93,52 @@
     <!-- 31 --><ScalarVariable name="maxIterations" valueReference="158" causality="parameter" variability="fixed" initial="exact" description="Newton iterations per internal step before the step is halved, from 1 to 1000"><Integer start="25" min="1" max="1000"/></ScalarVariable>
     <!-- 32 --><ScalarVariable name="timeLimit" valueReference="159" causality="parameter" variability="fixed" initial="exact" description="Wall-clock limit of one fmi2DoStep (at least 0.001 s): a step still unfinished then answers fmi2Discard with the state of its last completed internal step"><Real unit="s" start="10" min="1e-3"/></ScalarVariable>
     <!-- 33 --><ScalarVariable name="followerLoad" valueReference="160" causality="parameter" variability="fixed" initial="exact" description="true: the endA force and moment inputs are given in the endA material frame and turn with it; false: global frame (dead load)"><Boolean start="false"/></ScalarVariable>
-    <!-- 34 --><ScalarVariable name="endA.force.x" valueReference="200" causality="input" variability="continuous" description="Force at the endA, x component (global, or endA material axis 1 if followerLoad)"><Real unit="N" displayUnit="kN" start="0"/></ScalarVariable>
-    <!-- 35 --><ScalarVariable name="endA.force.y" valueReference="201" causality="input" variability="continuous" description="Force at the endA, y component (global, or endA material axis 2 if followerLoad)"><Real unit="N" displayUnit="kN" start="0"/></ScalarVariable>
-    <!-- 36 --><ScalarVariable name="endA.force.z" valueReference="202" causality="input" variability="continuous" description="Force at the endA, z component (global, or endA material axis 3 if followerLoad)"><Real unit="N" displayUnit="kN" start="0"/></ScalarVariable>
-    <!-- 37 --><ScalarVariable name="endA.moment.x" valueReference="203" causality="input" variability="continuous" description="Moment at the endA, x component (global, or endA material axis 1 if followerLoad)"><Real unit="N.m" start="0"/></ScalarVariable>
-    <!-- 38 --><ScalarVariable name="endA.moment.y" valueReference="204" causality="input" variability="continuous" description="Moment at the endA, y component (global, or endA material axis 2 if followerLoad)"><Real unit="N.m" start="0"/></ScalarVariable>
-    <!-- 39 --><ScalarVariable name="endA.moment.z" valueReference="205" causality="input" variability="continuous" description="Moment at the endA, z component (global, or endA material axis 3 if followerLoad)"><Real unit="N.m" start="0"/></ScalarVariable>
-    <!-- 40 --><ScalarVariable name="endA.position.x" valueReference="300" causality="output" variability="continuous" initial="calculated" description="EndA position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 41 --><ScalarVariable name="endA.position.y" valueReference="301" causality="output" variability="continuous" initial="calculated" description="EndA position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 42 --><ScalarVariable name="endA.position.z" valueReference="302" causality="output" variability="continuous" initial="calculated" description="EndA position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 43 --><ScalarVariable name="endA.velocity.x" valueReference="303" causality="output" variability="continuous" initial="calculated" description="EndA velocity, global x"><Real unit="m/s"/></ScalarVariable>
-    <!-- 44 --><ScalarVariable name="endA.velocity.y" valueReference="304" causality="output" variability="continuous" initial="calculated" description="EndA velocity, global y"><Real unit="m/s"/></ScalarVariable>
-    <!-- 45 --><ScalarVariable name="endA.velocity.z" valueReference="305" causality="output" variability="continuous" initial="calculated" description="EndA velocity, global z"><Real unit="m/s"/></ScalarVariable>
-    <!-- 46 --><ScalarVariable name="endA.orientation.w" valueReference="306" causality="output" variability="continuous" initial="calculated" description="EndA orientation: unit quaternion (material to global), scalar part"><Real/></ScalarVariable>
-    <!-- 47 --><ScalarVariable name="endA.orientation.x" valueReference="307" causality="output" variability="continuous" initial="calculated" description="EndA orientation quaternion, x part"><Real/></ScalarVariable>
-    <!-- 48 --><ScalarVariable name="endA.orientation.y" valueReference="308" causality="output" variability="continuous" initial="calculated" description="EndA orientation quaternion, y part"><Real/></ScalarVariable>
-    <!-- 49 --><ScalarVariable name="endA.orientation.z" valueReference="309" causality="output" variability="continuous" initial="calculated" description="EndA orientation quaternion, z part"><Real/></ScalarVariable>
-    <!-- 50 --><ScalarVariable name="endA.angularVelocity.x" valueReference="310" causality="output" variability="continuous" initial="calculated" description="EndA angular velocity, global x"><Real unit="rad/s" displayUnit="deg/s"/></ScalarVariable>
-    <!-- 51 --><ScalarVariable name="endA.angularVelocity.y" valueReference="311" causality="output" variability="continuous" initial="calculated" description="EndA angular velocity, global y"><Real unit="rad/s" displayUnit="deg/s"/></ScalarVariable>
-    <!-- 52 --><ScalarVariable name="endA.angularVelocity.z" valueReference="312" causality="output" variability="continuous" initial="calculated" description="EndA angular velocity, global z"><Real unit="rad/s" displayUnit="deg/s"/></ScalarVariable>
-    <!-- 53 --><ScalarVariable name="endB.position.x" valueReference="320" causality="output" variability="continuous" initial="calculated" description="EndB position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 54 --><ScalarVariable name="endB.position.y" valueReference="321" causality="output" variability="continuous" initial="calculated" description="EndB position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 55 --><ScalarVariable name="endB.position.z" valueReference="322" causality="output" variability="continuous" initial="calculated" description="EndB position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 56 --><ScalarVariable name="endB.velocity.x" valueReference="323" causality="output" variability="continuous" initial="calculated" description="EndB velocity, global x"><Real unit="m/s"/></ScalarVariable>
-    <!-- 57 --><ScalarVariable name="endB.velocity.y" valueReference="324" causality="output" variability="continuous" initial="calculated" description="EndB velocity, global y"><Real unit="m/s"/></ScalarVariable>
-    <!-- 58 --><ScalarVariable name="endB.velocity.z" valueReference="325" causality="output" variability="continuous" initial="calculated" description="EndB velocity, global z"><Real unit="m/s"/></ScalarVariable>
-    <!-- 59 --><ScalarVariable name="endB.orientation.w" valueReference="326" causality="output" variability="continuous" initial="calculated" description="EndB orientation: unit quaternion (material to global), scalar part"><Real/></ScalarVariable>
-    <!-- 60 --><ScalarVariable name="endB.orientation.x" valueReference="327" causality="output" variability="continuous" initial="calculated" description="EndB orientation quaternion, x part"><Real/></ScalarVariable>
-    <!-- 61 --><ScalarVariable name="endB.orientation.y" valueReference="328" causality="output" variability="continuous" initial="calculated" description="EndB orientation quaternion, y part"><Real/></ScalarVariable>
-    <!-- 62 --><ScalarVariable name="endB.orientation.z" valueReference="329" causality="output" variability="continuous" initial="calculated" description="EndB orientation quaternion, z part"><Real/></ScalarVariable>
-    <!-- 63 --><ScalarVariable name="energy.kinetic" valueReference="330" causality="output" variability="continuous" initial="calculated" description="Kinetic energy of the whole beam"><Real unit="J"/></ScalarVariable>
-    <!-- 64 --><ScalarVariable name="energy.strain" valueReference="331" causality="output" variability="continuous" initial="calculated" description="Elastic strain energy of the whole beam"><Real unit="J"/></ScalarVariable>
-    <!-- 65 --><ScalarVariable name="energy.total" valueReference="332" causality="output" variability="continuous" initial="calculated" description="Kinetic plus strain energy of the whole beam (work of the loads not included)"><Real unit="J"/></ScalarVariable>
-    <!-- 66 --><ScalarVariable name="momentum.linear.x" valueReference="340" causality="output" variability="continuous" initial="calculated" description="Linear momentum of the whole beam, global x"><Real unit="N.s"/></ScalarVariable>
-    <!-- 67 --><ScalarVariable name="momentum.linear.y" valueReference="341" causality="output" variability="continuous" initial="calculated" description="Linear momentum of the whole beam, global y"><Real unit="N.s"/></ScalarVariable>
-    <!-- 68 --><ScalarVariable name="momentum.linear.z" valueReference="342" causality="output" variability="continuous" initial="calculated" description="Linear momentum of the whole beam, global z"><Real unit="N.s"/></ScalarVariable>
-    <!-- 69 --><ScalarVariable name="momentum.angular.x" valueReference="343" causality="output" variability="continuous" initial="calculated" description="Angular momentum of the whole beam about the global origin, global x"><Real unit="N.m.s"/></ScalarVariable>
-    <!-- 70 --><ScalarVariable name="momentum.angular.y" valueReference="344" causality="output" variability="continuous" initial="calculated" description="Angular momentum of the whole beam about the global origin, global y"><Real unit="N.m.s"/></ScalarVariable>
-    <!-- 71 --><ScalarVariable name="momentum.angular.z" valueReference="345" causality="output" variability="continuous" initial="calculated" description="Angular momentum of the whole beam about the global origin, global z"><Real unit="N.m.s"/></ScalarVariable>
-    <!-- 72 --><ScalarVariable name="solver.iterations" valueReference="350" causality="output" variability="discrete" initial="calculated" description="Newton iterations of the last fmi2DoStep, summed over its internal steps (0 after initialisation)"><Integer/></ScalarVariable>
-    <!-- 73 --><ScalarVariable name="solver.steps" valueReference="351" causality="output" variability="discrete" initial="calculated" description="Internal time steps (static: load increments) of the last fmi2DoStep, after subdivision and halving (0 after initialisation)"><Integer/></ScalarVariable>
-    <!-- 74 --><ScalarVariable name="solver.quaternionNormError" valueReference="352" causality="output" variability="continuous" initial="calculated" description="Largest | |q| - 1 | over every stored quaternion, nodes and integration points (a diagnostic: round-off level)"><Real/></ScalarVariable>
+    <!-- 34 --><ScalarVariable name="endA.schedule" valueReference="161" causality="parameter" variability="fixed" initial="exact" description="Factor on the scheduled loads or drive of port endA (the &lt;schedule&gt; tables of the scene file; 1 as written, 0 switches them off); they add to the inputs"><Real start="1"/></ScalarVariable>
+    <!-- 35 --><ScalarVariable name="endA.force.x" valueReference="200" causality="input" variability="continuous" description="Force at the endA, x component (global, or endA material axis 1 if followerLoad)"><Real unit="N" displayUnit="kN" start="0"/></ScalarVariable>
+    <!-- 36 --><ScalarVariable name="endA.force.y" valueReference="201" causality="input" variability="continuous" description="Force at the endA, y component (global, or endA material axis 2 if followerLoad)"><Real unit="N" displayUnit="kN" start="0"/></ScalarVariable>
+    <!-- 37 --><ScalarVariable name="endA.force.z" valueReference="202" causality="input" variability="continuous" description="Force at the endA, z component (global, or endA material axis 3 if followerLoad)"><Real unit="N" displayUnit="kN" start="0"/></ScalarVariable>
+    <!-- 38 --><ScalarVariable name="endA.moment.x" valueReference="203" causality="input" variability="continuous" description="Moment at the endA, x component (global, or endA material axis 1 if followerLoad)"><Real unit="N.m" start="0"/></ScalarVariable>
+    <!-- 39 --><ScalarVariable name="endA.moment.y" valueReference="204" causality="input" variability="continuous" description="Moment at the endA, y component (global, or endA material axis 2 if followerLoad)"><Real unit="N.m" start="0"/></ScalarVariable>
+    <!-- 40 --><ScalarVariable name="endA.moment.z" valueReference="205" causality="input" variability="continuous" description="Moment at the endA, z component (global, or endA material axis 3 if followerLoad)"><Real unit="N.m" start="0"/></ScalarVariable>
+    <!-- 41 --><ScalarVariable name="endA.position.x" valueReference="300" causality="output" variability="continuous" initial="calculated" description="EndA position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 42 --><ScalarVariable name="endA.position.y" valueReference="301" causality="output" variability="continuous" initial="calculated" description="EndA position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 43 --><ScalarVariable name="endA.position.z" valueReference="302" causality="output" variability="continuous" initial="calculated" description="EndA position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 44 --><ScalarVariable name="endA.velocity.x" valueReference="303" causality="output" variability="continuous" initial="calculated" description="EndA velocity, global x"><Real unit="m/s"/></ScalarVariable>
+    <!-- 45 --><ScalarVariable name="endA.velocity.y" valueReference="304" causality="output" variability="continuous" initial="calculated" description="EndA velocity, global y"><Real unit="m/s"/></ScalarVariable>
+    <!-- 46 --><ScalarVariable name="endA.velocity.z" valueReference="305" causality="output" variability="continuous" initial="calculated" description="EndA velocity, global z"><Real unit="m/s"/></ScalarVariable>
+    <!-- 47 --><ScalarVariable name="endA.orientation.w" valueReference="306" causality="output" variability="continuous" initial="calculated" description="EndA orientation: unit quaternion (material to global), scalar part"><Real/></ScalarVariable>
+    <!-- 48 --><ScalarVariable name="endA.orientation.x" valueReference="307" causality="output" variability="continuous" initial="calculated" description="EndA orientation quaternion, x part"><Real/></ScalarVariable>
+    <!-- 49 --><ScalarVariable name="endA.orientation.y" valueReference="308" causality="output" variability="continuous" initial="calculated" description="EndA orientation quaternion, y part"><Real/></ScalarVariable>
+    <!-- 50 --><ScalarVariable name="endA.orientation.z" valueReference="309" causality="output" variability="continuous" initial="calculated" description="EndA orientation quaternion, z part"><Real/></ScalarVariable>
+    <!-- 51 --><ScalarVariable name="endA.angularVelocity.x" valueReference="310" causality="output" variability="continuous" initial="calculated" description="EndA angular velocity, global x"><Real unit="rad/s" displayUnit="deg/s"/></ScalarVariable>
+    <!-- 52 --><ScalarVariable name="endA.angularVelocity.y" valueReference="311" causality="output" variability="continuous" initial="calculated" description="EndA angular velocity, global y"><Real unit="rad/s" displayUnit="deg/s"/></ScalarVariable>
+    <!-- 53 --><ScalarVariable name="endA.angularVelocity.z" valueReference="312" causality="output" variability="continuous" initial="calculated" description="EndA angular velocity, global z"><Real unit="rad/s" displayUnit="deg/s"/></ScalarVariable>
+    <!-- 54 --><ScalarVariable name="endB.position.x" valueReference="320" causality="output" variability="continuous" initial="calculated" description="EndB position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 55 --><ScalarVariable name="endB.position.y" valueReference="321" causality="output" variability="continuous" initial="calculated" description="EndB position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 56 --><ScalarVariable name="endB.position.z" valueReference="322" causality="output" variability="continuous" initial="calculated" description="EndB position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 57 --><ScalarVariable name="endB.velocity.x" valueReference="323" causality="output" variability="continuous" initial="calculated" description="EndB velocity, global x"><Real unit="m/s"/></ScalarVariable>
+    <!-- 58 --><ScalarVariable name="endB.velocity.y" valueReference="324" causality="output" variability="continuous" initial="calculated" description="EndB velocity, global y"><Real unit="m/s"/></ScalarVariable>
+    <!-- 59 --><ScalarVariable name="endB.velocity.z" valueReference="325" causality="output" variability="continuous" initial="calculated" description="EndB velocity, global z"><Real unit="m/s"/></ScalarVariable>
+    <!-- 60 --><ScalarVariable name="endB.orientation.w" valueReference="326" causality="output" variability="continuous" initial="calculated" description="EndB orientation: unit quaternion (material to global), scalar part"><Real/></ScalarVariable>
+    <!-- 61 --><ScalarVariable name="endB.orientation.x" valueReference="327" causality="output" variability="continuous" initial="calculated" description="EndB orientation quaternion, x part"><Real/></ScalarVariable>
+    <!-- 62 --><ScalarVariable name="endB.orientation.y" valueReference="328" causality="output" variability="continuous" initial="calculated" description="EndB orientation quaternion, y part"><Real/></ScalarVariable>
+    <!-- 63 --><ScalarVariable name="endB.orientation.z" valueReference="329" causality="output" variability="continuous" initial="calculated" description="EndB orientation quaternion, z part"><Real/></ScalarVariable>
+    <!-- 64 --><ScalarVariable name="energy.kinetic" valueReference="330" causality="output" variability="continuous" initial="calculated" description="Kinetic energy of the whole beam"><Real unit="J"/></ScalarVariable>
+    <!-- 65 --><ScalarVariable name="energy.strain" valueReference="331" causality="output" variability="continuous" initial="calculated" description="Elastic strain energy of the whole beam"><Real unit="J"/></ScalarVariable>
+    <!-- 66 --><ScalarVariable name="energy.total" valueReference="332" causality="output" variability="continuous" initial="calculated" description="Kinetic plus strain energy of the whole beam (work of the loads not included)"><Real unit="J"/></ScalarVariable>
+    <!-- 67 --><ScalarVariable name="momentum.linear.x" valueReference="340" causality="output" variability="continuous" initial="calculated" description="Linear momentum of the whole beam, global x"><Real unit="N.s"/></ScalarVariable>
+    <!-- 68 --><ScalarVariable name="momentum.linear.y" valueReference="341" causality="output" variability="continuous" initial="calculated" description="Linear momentum of the whole beam, global y"><Real unit="N.s"/></ScalarVariable>
+    <!-- 69 --><ScalarVariable name="momentum.linear.z" valueReference="342" causality="output" variability="continuous" initial="calculated" description="Linear momentum of the whole beam, global z"><Real unit="N.s"/></ScalarVariable>
+    <!-- 70 --><ScalarVariable name="momentum.angular.x" valueReference="343" causality="output" variability="continuous" initial="calculated" description="Angular momentum of the whole beam about the global origin, global x"><Real unit="N.m.s"/></ScalarVariable>
+    <!-- 71 --><ScalarVariable name="momentum.angular.y" valueReference="344" causality="output" variability="continuous" initial="calculated" description="Angular momentum of the whole beam about the global origin, global y"><Real unit="N.m.s"/></ScalarVariable>
+    <!-- 72 --><ScalarVariable name="momentum.angular.z" valueReference="345" causality="output" variability="continuous" initial="calculated" description="Angular momentum of the whole beam about the global origin, global z"><Real unit="N.m.s"/></ScalarVariable>
+    <!-- 73 --><ScalarVariable name="solver.iterations" valueReference="350" causality="output" variability="discrete" initial="calculated" description="Newton iterations of the last fmi2DoStep, summed over its internal steps (0 after initialisation)"><Integer/></ScalarVariable>
+    <!-- 74 --><ScalarVariable name="solver.steps" valueReference="351" causality="output" variability="discrete" initial="calculated" description="Internal time steps (static: load increments) of the last fmi2DoStep, after subdivision and halving (0 after initialisation)"><Integer/></ScalarVariable>
+    <!-- 75 --><ScalarVariable name="solver.quaternionNormError" valueReference="352" causality="output" variability="continuous" initial="calculated" description="Largest | |q| - 1 | over every stored quaternion, nodes and integration points (a diagnostic: round-off level)"><Real/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
     <Outputs>
-      <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
       <Unknown index="42" dependencies=""/>
       <Unknown index="43" dependencies=""/>
@@ -173,10 +173,10 @@
       <Unknown index="72" dependencies=""/>
       <Unknown index="73" dependencies=""/>
       <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <!-- the consistent initial acceleration M a0 = F(t0) - Fint(t0) depends on the load inputs set in initialization mode; every other output at t0 does not -->
-      <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
       <Unknown index="42" dependencies=""/>
       <Unknown index="43" dependencies=""/>
@@ -211,6 +211,7 @@
       <Unknown index="72" dependencies=""/>
       <Unknown index="73" dependencies=""/>
       <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

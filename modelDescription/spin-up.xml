@@ -8,7 +8,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="quatbeam.spin-up"
-  guid="{206da7ea-cec2-8986-f267-b5106ae2df18}"
+  guid="{f63e3cde-f3d6-445e-7b5c-65f4087a3ef8}"
   description="S6, the spin-up of a flexible beam (Kane, Ryan and Banerjee 1987; Simo and Vu-Quoc 1986): a beam of length 10 clamped to a driven hub whose velocity and angular velocity are inputs; tip outputs in the global frame and relative to the rotating hub frame."
   author="quatbeam developers"
   version="0.1.0"
@@ -86,56 +86,56 @@
     <!-- 26 --><ScalarVariable name="tolerance" valueReference="156" causality="parameter" variability="fixed" initial="exact" description="Newton convergence tolerance on the relative residual, from 1e-14 to 0.1"><Real start="1e-8" min="1e-14" max="0.1"/></ScalarVariable>
     <!-- 27 --><ScalarVariable name="maxIterations" valueReference="157" causality="parameter" variability="fixed" initial="exact" description="Newton iterations per internal step before the step is halved, from 1 to 1000"><Integer start="25" min="1" max="1000"/></ScalarVariable>
     <!-- 28 --><ScalarVariable name="timeLimit" valueReference="158" causality="parameter" variability="fixed" initial="exact" description="Wall-clock limit of one fmi2DoStep (at least 0.001 s): a step still unfinished then answers fmi2Discard with the state of its last completed internal step"><Real unit="s" start="10" min="1e-3"/></ScalarVariable>
-    <!-- 29 --><ScalarVariable name="hub.velocity.x" valueReference="200" causality="input" variability="continuous" description="Velocity of the driven support hub, global x (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="m/s" start="0"/></ScalarVariable>
-    <!-- 30 --><ScalarVariable name="hub.velocity.y" valueReference="201" causality="input" variability="continuous" description="Velocity of the driven support hub, global y (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="m/s" start="0"/></ScalarVariable>
-    <!-- 31 --><ScalarVariable name="hub.velocity.z" valueReference="202" causality="input" variability="continuous" description="Velocity of the driven support hub, global z (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="m/s" start="0"/></ScalarVariable>
-    <!-- 32 --><ScalarVariable name="hub.angularVelocity.x" valueReference="203" causality="input" variability="continuous" description="Angular velocity of the driven support hub, global x (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="rad/s" displayUnit="deg/s" start="0"/></ScalarVariable>
-    <!-- 33 --><ScalarVariable name="hub.angularVelocity.y" valueReference="204" causality="input" variability="continuous" description="Angular velocity of the driven support hub, global y (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="rad/s" displayUnit="deg/s" start="0"/></ScalarVariable>
-    <!-- 34 --><ScalarVariable name="hub.angularVelocity.z" valueReference="205" causality="input" variability="continuous" description="Angular velocity of the driven support hub, global z (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="rad/s" displayUnit="deg/s" start="0"/></ScalarVariable>
-    <!-- 35 --><ScalarVariable name="hub.position.x" valueReference="300" causality="output" variability="continuous" initial="calculated" description="Hub position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 36 --><ScalarVariable name="hub.position.y" valueReference="301" causality="output" variability="continuous" initial="calculated" description="Hub position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 37 --><ScalarVariable name="hub.position.z" valueReference="302" causality="output" variability="continuous" initial="calculated" description="Hub position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 38 --><ScalarVariable name="hub.orientation.w" valueReference="303" causality="output" variability="continuous" initial="calculated" description="Hub orientation: unit quaternion (material to global), scalar part"><Real/></ScalarVariable>
-    <!-- 39 --><ScalarVariable name="hub.orientation.x" valueReference="304" causality="output" variability="continuous" initial="calculated" description="Hub orientation quaternion, x part"><Real/></ScalarVariable>
-    <!-- 40 --><ScalarVariable name="hub.orientation.y" valueReference="305" causality="output" variability="continuous" initial="calculated" description="Hub orientation quaternion, y part"><Real/></ScalarVariable>
-    <!-- 41 --><ScalarVariable name="hub.orientation.z" valueReference="306" causality="output" variability="continuous" initial="calculated" description="Hub orientation quaternion, z part"><Real/></ScalarVariable>
-    <!-- 42 --><ScalarVariable name="hub.force.x" valueReference="307" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its hub support, global x"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 43 --><ScalarVariable name="hub.force.y" valueReference="308" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its hub support, global y"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 44 --><ScalarVariable name="hub.force.z" valueReference="309" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its hub support, global z"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 45 --><ScalarVariable name="hub.moment.x" valueReference="310" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its hub support, about the hub point, global x"><Real unit="N.m"/></ScalarVariable>
-    <!-- 46 --><ScalarVariable name="hub.moment.y" valueReference="311" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its hub support, about the hub point, global y"><Real unit="N.m"/></ScalarVariable>
-    <!-- 47 --><ScalarVariable name="hub.moment.z" valueReference="312" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its hub support, about the hub point, global z"><Real unit="N.m"/></ScalarVariable>
-    <!-- 48 --><ScalarVariable name="tip.position.x" valueReference="320" causality="output" variability="continuous" initial="calculated" description="Tip position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 49 --><ScalarVariable name="tip.position.y" valueReference="321" causality="output" variability="continuous" initial="calculated" description="Tip position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 50 --><ScalarVariable name="tip.position.z" valueReference="322" causality="output" variability="continuous" initial="calculated" description="Tip position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 51 --><ScalarVariable name="tip.velocity.x" valueReference="323" causality="output" variability="continuous" initial="calculated" description="Tip velocity, global x"><Real unit="m/s"/></ScalarVariable>
-    <!-- 52 --><ScalarVariable name="tip.velocity.y" valueReference="324" causality="output" variability="continuous" initial="calculated" description="Tip velocity, global y"><Real unit="m/s"/></ScalarVariable>
-    <!-- 53 --><ScalarVariable name="tip.velocity.z" valueReference="325" causality="output" variability="continuous" initial="calculated" description="Tip velocity, global z"><Real unit="m/s"/></ScalarVariable>
-    <!-- 54 --><ScalarVariable name="tip.orientation.w" valueReference="326" causality="output" variability="continuous" initial="calculated" description="Tip orientation: unit quaternion (material to global), scalar part"><Real/></ScalarVariable>
-    <!-- 55 --><ScalarVariable name="tip.orientation.x" valueReference="327" causality="output" variability="continuous" initial="calculated" description="Tip orientation quaternion, x part"><Real/></ScalarVariable>
-    <!-- 56 --><ScalarVariable name="tip.orientation.y" valueReference="328" causality="output" variability="continuous" initial="calculated" description="Tip orientation quaternion, y part"><Real/></ScalarVariable>
-    <!-- 57 --><ScalarVariable name="tip.orientation.z" valueReference="329" causality="output" variability="continuous" initial="calculated" description="Tip orientation quaternion, z part"><Real/></ScalarVariable>
-    <!-- 58 --><ScalarVariable name="tip.relative.position.x" valueReference="330" causality="output" variability="continuous" initial="calculated" description="Tip position relative to hub, along hub material axis 1: R_hub^T (r_tip - r_hub)"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 59 --><ScalarVariable name="tip.relative.position.y" valueReference="331" causality="output" variability="continuous" initial="calculated" description="Tip position relative to hub, along hub material axis 2: R_hub^T (r_tip - r_hub)"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 60 --><ScalarVariable name="tip.relative.position.z" valueReference="332" causality="output" variability="continuous" initial="calculated" description="Tip position relative to hub, along hub material axis 3: R_hub^T (r_tip - r_hub)"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 61 --><ScalarVariable name="tip.relative.velocity.x" valueReference="333" causality="output" variability="continuous" initial="calculated" description="Tip velocity relative to the moving frame of hub, along hub material axis 1: R_hub^T (v_tip - v_hub - w_hub x (r_tip - r_hub))"><Real unit="m/s"/></ScalarVariable>
-    <!-- 62 --><ScalarVariable name="tip.relative.velocity.y" valueReference="334" causality="output" variability="continuous" initial="calculated" description="Tip velocity relative to the moving frame of hub, along hub material axis 2: R_hub^T (v_tip - v_hub - w_hub x (r_tip - r_hub))"><Real unit="m/s"/></ScalarVariable>
-    <!-- 63 --><ScalarVariable name="tip.relative.velocity.z" valueReference="335" causality="output" variability="continuous" initial="calculated" description="Tip velocity relative to the moving frame of hub, along hub material axis 3: R_hub^T (v_tip - v_hub - w_hub x (r_tip - r_hub))"><Real unit="m/s"/></ScalarVariable>
-    <!-- 64 --><ScalarVariable name="tip.relative.orientation.w" valueReference="336" causality="output" variability="continuous" initial="calculated" description="Tip orientation relative to hub: unit quaternion q_hub* q_tip, scalar part"><Real/></ScalarVariable>
-    <!-- 65 --><ScalarVariable name="tip.relative.orientation.x" valueReference="337" causality="output" variability="continuous" initial="calculated" description="Tip orientation relative to hub (q_hub* q_tip), x part"><Real/></ScalarVariable>
-    <!-- 66 --><ScalarVariable name="tip.relative.orientation.y" valueReference="338" causality="output" variability="continuous" initial="calculated" description="Tip orientation relative to hub (q_hub* q_tip), y part"><Real/></ScalarVariable>
-    <!-- 67 --><ScalarVariable name="tip.relative.orientation.z" valueReference="339" causality="output" variability="continuous" initial="calculated" description="Tip orientation relative to hub (q_hub* q_tip), z part"><Real/></ScalarVariable>
-    <!-- 68 --><ScalarVariable name="energy.kinetic" valueReference="340" causality="output" variability="continuous" initial="calculated" description="Kinetic energy of the whole beam"><Real unit="J"/></ScalarVariable>
-    <!-- 69 --><ScalarVariable name="energy.strain" valueReference="341" causality="output" variability="continuous" initial="calculated" description="Elastic strain energy of the whole beam"><Real unit="J"/></ScalarVariable>
-    <!-- 70 --><ScalarVariable name="energy.total" valueReference="342" causality="output" variability="continuous" initial="calculated" description="Kinetic plus strain energy of the whole beam (work of the loads not included)"><Real unit="J"/></ScalarVariable>
-    <!-- 71 --><ScalarVariable name="solver.iterations" valueReference="350" causality="output" variability="discrete" initial="calculated" description="Newton iterations of the last fmi2DoStep, summed over its internal steps (0 after initialisation)"><Integer/></ScalarVariable>
-    <!-- 72 --><ScalarVariable name="solver.steps" valueReference="351" causality="output" variability="discrete" initial="calculated" description="Internal time steps (static: load increments) of the last fmi2DoStep, after subdivision and halving (0 after initialisation)"><Integer/></ScalarVariable>
-    <!-- 73 --><ScalarVariable name="solver.quaternionNormError" valueReference="352" causality="output" variability="continuous" initial="calculated" description="Largest | |q| - 1 | over every stored quaternion, nodes and integration points (a diagnostic: round-off level)"><Real/></ScalarVariable>
+    <!-- 29 --><ScalarVariable name="hub.schedule" valueReference="159" causality="parameter" variability="fixed" initial="exact" description="Factor on the scheduled loads or drive of port hub (the &lt;schedule&gt; tables of the scene file; 1 as written, 0 switches them off); they add to the inputs"><Real start="1"/></ScalarVariable>
+    <!-- 30 --><ScalarVariable name="hub.velocity.x" valueReference="200" causality="input" variability="continuous" description="Velocity of the driven support hub, global x (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 31 --><ScalarVariable name="hub.velocity.y" valueReference="201" causality="input" variability="continuous" description="Velocity of the driven support hub, global y (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 32 --><ScalarVariable name="hub.velocity.z" valueReference="202" causality="input" variability="continuous" description="Velocity of the driven support hub, global z (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="m/s" start="0"/></ScalarVariable>
+    <!-- 33 --><ScalarVariable name="hub.angularVelocity.x" valueReference="203" causality="input" variability="continuous" description="Angular velocity of the driven support hub, global x (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="rad/s" displayUnit="deg/s" start="0"/></ScalarVariable>
+    <!-- 34 --><ScalarVariable name="hub.angularVelocity.y" valueReference="204" causality="input" variability="continuous" description="Angular velocity of the driven support hub, global y (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="rad/s" displayUnit="deg/s" start="0"/></ScalarVariable>
+    <!-- 35 --><ScalarVariable name="hub.angularVelocity.z" valueReference="205" causality="input" variability="continuous" description="Angular velocity of the driven support hub, global z (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)"><Real unit="rad/s" displayUnit="deg/s" start="0"/></ScalarVariable>
+    <!-- 36 --><ScalarVariable name="hub.position.x" valueReference="300" causality="output" variability="continuous" initial="calculated" description="Hub position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 37 --><ScalarVariable name="hub.position.y" valueReference="301" causality="output" variability="continuous" initial="calculated" description="Hub position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 38 --><ScalarVariable name="hub.position.z" valueReference="302" causality="output" variability="continuous" initial="calculated" description="Hub position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 39 --><ScalarVariable name="hub.orientation.w" valueReference="303" causality="output" variability="continuous" initial="calculated" description="Hub orientation: unit quaternion (material to global), scalar part"><Real/></ScalarVariable>
+    <!-- 40 --><ScalarVariable name="hub.orientation.x" valueReference="304" causality="output" variability="continuous" initial="calculated" description="Hub orientation quaternion, x part"><Real/></ScalarVariable>
+    <!-- 41 --><ScalarVariable name="hub.orientation.y" valueReference="305" causality="output" variability="continuous" initial="calculated" description="Hub orientation quaternion, y part"><Real/></ScalarVariable>
+    <!-- 42 --><ScalarVariable name="hub.orientation.z" valueReference="306" causality="output" variability="continuous" initial="calculated" description="Hub orientation quaternion, z part"><Real/></ScalarVariable>
+    <!-- 43 --><ScalarVariable name="hub.force.x" valueReference="307" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its hub support, global x"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 44 --><ScalarVariable name="hub.force.y" valueReference="308" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its hub support, global y"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 45 --><ScalarVariable name="hub.force.z" valueReference="309" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its hub support, global z"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 46 --><ScalarVariable name="hub.moment.x" valueReference="310" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its hub support, about the hub point, global x"><Real unit="N.m"/></ScalarVariable>
+    <!-- 47 --><ScalarVariable name="hub.moment.y" valueReference="311" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its hub support, about the hub point, global y"><Real unit="N.m"/></ScalarVariable>
+    <!-- 48 --><ScalarVariable name="hub.moment.z" valueReference="312" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its hub support, about the hub point, global z"><Real unit="N.m"/></ScalarVariable>
+    <!-- 49 --><ScalarVariable name="tip.position.x" valueReference="320" causality="output" variability="continuous" initial="calculated" description="Tip position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 50 --><ScalarVariable name="tip.position.y" valueReference="321" causality="output" variability="continuous" initial="calculated" description="Tip position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 51 --><ScalarVariable name="tip.position.z" valueReference="322" causality="output" variability="continuous" initial="calculated" description="Tip position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 52 --><ScalarVariable name="tip.velocity.x" valueReference="323" causality="output" variability="continuous" initial="calculated" description="Tip velocity, global x"><Real unit="m/s"/></ScalarVariable>
+    <!-- 53 --><ScalarVariable name="tip.velocity.y" valueReference="324" causality="output" variability="continuous" initial="calculated" description="Tip velocity, global y"><Real unit="m/s"/></ScalarVariable>
+    <!-- 54 --><ScalarVariable name="tip.velocity.z" valueReference="325" causality="output" variability="continuous" initial="calculated" description="Tip velocity, global z"><Real unit="m/s"/></ScalarVariable>
+    <!-- 55 --><ScalarVariable name="tip.orientation.w" valueReference="326" causality="output" variability="continuous" initial="calculated" description="Tip orientation: unit quaternion (material to global), scalar part"><Real/></ScalarVariable>
+    <!-- 56 --><ScalarVariable name="tip.orientation.x" valueReference="327" causality="output" variability="continuous" initial="calculated" description="Tip orientation quaternion, x part"><Real/></ScalarVariable>
+    <!-- 57 --><ScalarVariable name="tip.orientation.y" valueReference="328" causality="output" variability="continuous" initial="calculated" description="Tip orientation quaternion, y part"><Real/></ScalarVariable>
+    <!-- 58 --><ScalarVariable name="tip.orientation.z" valueReference="329" causality="output" variability="continuous" initial="calculated" description="Tip orientation quaternion, z part"><Real/></ScalarVariable>
+    <!-- 59 --><ScalarVariable name="tip.relative.position.x" valueReference="330" causality="output" variability="continuous" initial="calculated" description="Tip position relative to hub, along hub material axis 1: R_hub^T (r_tip - r_hub)"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 60 --><ScalarVariable name="tip.relative.position.y" valueReference="331" causality="output" variability="continuous" initial="calculated" description="Tip position relative to hub, along hub material axis 2: R_hub^T (r_tip - r_hub)"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 61 --><ScalarVariable name="tip.relative.position.z" valueReference="332" causality="output" variability="continuous" initial="calculated" description="Tip position relative to hub, along hub material axis 3: R_hub^T (r_tip - r_hub)"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 62 --><ScalarVariable name="tip.relative.velocity.x" valueReference="333" causality="output" variability="continuous" initial="calculated" description="Tip velocity relative to the moving frame of hub, along hub material axis 1: R_hub^T (v_tip - v_hub - w_hub x (r_tip - r_hub))"><Real unit="m/s"/></ScalarVariable>
+    <!-- 63 --><ScalarVariable name="tip.relative.velocity.y" valueReference="334" causality="output" variability="continuous" initial="calculated" description="Tip velocity relative to the moving frame of hub, along hub material axis 2: R_hub^T (v_tip - v_hub - w_hub x (r_tip - r_hub))"><Real unit="m/s"/></ScalarVariable>
+    <!-- 64 --><ScalarVariable name="tip.relative.velocity.z" valueReference="335" causality="output" variability="continuous" initial="calculated" description="Tip velocity relative to the moving frame of hub, along hub material axis 3: R_hub^T (v_tip - v_hub - w_hub x (r_tip - r_hub))"><Real unit="m/s"/></ScalarVariable>
+    <!-- 65 --><ScalarVariable name="tip.relative.orientation.w" valueReference="336" causality="output" variability="continuous" initial="calculated" description="Tip orientation relative to hub: unit quaternion q_hub* q_tip, scalar part"><Real/></ScalarVariable>
+    <!-- 66 --><ScalarVariable name="tip.relative.orientation.x" valueReference="337" causality="output" variability="continuous" initial="calculated" description="Tip orientation relative to hub (q_hub* q_tip), x part"><Real/></ScalarVariable>
+    <!-- 67 --><ScalarVariable name="tip.relative.orientation.y" valueReference="338" causality="output" variability="continuous" initial="calculated" description="Tip orientation relative to hub (q_hub* q_tip), y part"><Real/></ScalarVariable>
+    <!-- 68 --><ScalarVariable name="tip.relative.orientation.z" valueReference="339" causality="output" variability="continuous" initial="calculated" description="Tip orientation relative to hub (q_hub* q_tip), z part"><Real/></ScalarVariable>
+    <!-- 69 --><ScalarVariable name="energy.kinetic" valueReference="340" causality="output" variability="continuous" initial="calculated" description="Kinetic energy of the whole beam"><Real unit="J"/></ScalarVariable>
+    <!-- 70 --><ScalarVariable name="energy.strain" valueReference="341" causality="output" variability="continuous" initial="calculated" description="Elastic strain energy of the whole beam"><Real unit="J"/></ScalarVariable>
+    <!-- 71 --><ScalarVariable name="energy.total" valueReference="342" causality="output" variability="continuous" initial="calculated" description="Kinetic plus strain energy of the whole beam (work of the loads not included)"><Real unit="J"/></ScalarVariable>
+    <!-- 72 --><ScalarVariable name="solver.iterations" valueReference="350" causality="output" variability="discrete" initial="calculated" description="Newton iterations of the last fmi2DoStep, summed over its internal steps (0 after initialisation)"><Integer/></ScalarVariable>
+    <!-- 73 --><ScalarVariable name="solver.steps" valueReference="351" causality="output" variability="discrete" initial="calculated" description="Internal time steps (static: load increments) of the last fmi2DoStep, after subdivision and halving (0 after initialisation)"><Integer/></ScalarVariable>
+    <!-- 74 --><ScalarVariable name="solver.quaternionNormError" valueReference="352" causality="output" variability="continuous" initial="calculated" description="Largest | |q| - 1 | over every stored quaternion, nodes and integration points (a diagnostic: round-off level)"><Real/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
     <Outputs>
-      <Unknown index="35" dependencies=""/>
       <Unknown index="36" dependencies=""/>
       <Unknown index="37" dependencies=""/>
       <Unknown index="38" dependencies=""/>
@@ -174,10 +174,10 @@
       <Unknown index="71" dependencies=""/>
       <Unknown index="72" dependencies=""/>
       <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <!-- the consistent initial acceleration M a0 = F(t0) - Fint(t0) depends on the load inputs set in initialization mode; every other output at t0 does not -->
-      <Unknown index="35" dependencies=""/>
       <Unknown index="36" dependencies=""/>
       <Unknown index="37" dependencies=""/>
       <Unknown index="38" dependencies=""/>
@@ -216,6 +216,7 @@
       <Unknown index="71" dependencies=""/>
       <Unknown index="72" dependencies=""/>
       <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

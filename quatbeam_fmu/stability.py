@@ -172,13 +172,13 @@ def cases():
     for h in (0.1, 0.2, 0.5):
         for k in ("B", "A", "A0.6"):
             out.append(Case(f"a-S2-{k}-h{h}", "a", "flying-spaghetti", h, 100.0, 30.0,
-                            {**scheme(k), "maxStep": h}, s2_inputs,
+                            {**scheme(k), "maxStep": h, "endA.schedule": 0.0}, s2_inputs,
                             expect_ok=(k != "A" or h < 0.2), label=f"S2, scheme {SCHEME_NAMES[k]}, h = {h}"))
     # (b) S1 to t = 200 at h = 0.25 and 0.5
     for h in (0.25, 0.5):
         for k in ("B", "A", "A0.6"):
             out.append(Case(f"b-S1-{k}-h{h}", "b", "right-angle", h, 200.0, 50.0,
-                            {**scheme(k), "maxStep": h}, s1_inputs,
+                            {**scheme(k), "maxStep": h, "elbow.schedule": 0.0}, s1_inputs,
                             expect_ok=(k != "A"), label=f"S1, scheme {SCHEME_NAMES[k]}, h = {h}"))
     # (c) S3 stiff rod: maxStep 1e-2, 5e-3, 2e-3, 8 to 32 elements, output every 1e-2 s
     for n in (8, 16, 32):
@@ -193,7 +193,7 @@ def cases():
                         {"maxStep": h}, None, label=f"tumbling rod, 50 rad/s, h = {h}"))
     # (e) S6 spin-up at w_s = 6 and 10 rad/s, hub rate input with slopes
     for ws in (6.0, 10.0):
-        out.append(Case(f"e-S6-ws{ws:g}", "e", "spin-up", 0.02, 40.0, 22.0, {}, s6_inputs(ws),
+        out.append(Case(f"e-S6-ws{ws:g}", "e", "spin-up", 0.02, 40.0, 22.0, {"hub.schedule": 0.0}, s6_inputs(ws),
                         label=f"S6 spin-up, w_s = {ws:g} rad/s, h = 0.02"))
     # (f) rotation increments near zero and near pi per step (tumbling rod)
     w = np.array([0.1, 0.0, 1.0])

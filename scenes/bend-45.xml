@@ -2,7 +2,8 @@
 <!--
   S5 of docs/scenes.md: the 45-degree bend of Bathe & Bolourchi (1979), static. A circular
   arc of radius 100 in the x-y plane from (0,0,0) with tangent +y about the centre (100,0,0),
-  clamped at the origin; the host sets the dead tip force along +z (300, 450, 600). No mass:
+  clamped at the origin; the dead tip force along +z is scheduled to the published 300, 450,
+  600 at t = 1, 2, 3 (tip force inputs add to it; tip.schedule = 0 switches it off). No mass:
   the scene solves statics only. Format: scenes/README.md.
 -->
 <scene name="bend-45"
@@ -20,6 +21,8 @@
   </port>
   <port name="tip" at="end">
     <load force="0 0 0" follower="false"/>
+    <!-- the published loads 300, 450, 600 at t = 1, 2, 3 (one communication step each) -->
+    <schedule times="0 1 2 3" values="0 300 450 600" force="0 0 1"/>
     <outputs>position orientation</outputs>
   </port>
   <outputs>energy.strain solver.iterations solver.steps</outputs>

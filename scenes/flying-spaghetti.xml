@@ -2,7 +2,8 @@
 <!--
   S2 of docs/scenes.md: the flying spaghetti (Simo & Vu-Quoc 1988; Zupan & Zupan 2019,
   Example 5.1). A free beam of length 10 from (6,0,0) (end A) to (0,0,8), thrown by a dead
-  force and moments at end A: F_x = p/10, M_y = p, M_z = p/2 with p = 80 t, 400 - 80 t, then 0.
+  force and moments at end A: F_x = p/10, M_y = p, M_z = p/2 with p = 80 t, 400 - 80 t, then 0
+  (scheduled; the inputs at end A add to it, endA.schedule = 0 switches it off).
   As published: 2 elements of order 3 with 4 Gauss points, h = 0.1. Format: scenes/README.md.
 -->
 <scene name="flying-spaghetti"
@@ -18,6 +19,8 @@
   <solver scheme="midpoint" beta="0.5" gamma="0.5" maxStep="0.1" tolerance="1e-8" maxIterations="25" timeLimit="10"/>
   <port name="endA" at="start">
     <load force="0 0 0" moment="0 0 0" follower="false"/>
+    <!-- p = 80 t, 400 - 80 t, then 0 (peak 200 at t = 2.5); F_x = p/10, M_y = p, M_z = p/2 -->
+    <schedule times="0 2.5 5" values="0 200 0" force="0.1 0 0" moment="0 1 0.5"/>
     <outputs>position velocity orientation angularVelocity</outputs>
   </port>
   <port name="endB" at="end">

@@ -2,7 +2,8 @@
 <!--
   S1 of docs/scenes.md: the right-angle cantilever of Simo & Vu-Quoc (1988). Leg 1 from
   (0,0,0) to (0,10,0), leg 2 from the elbow to (-10,10,0), a rigid kink at the elbow, clamped
-  at the root. The host drives the out-of-plane elbow force (F_z = 50 t, 50 (2 - t), then 0).
+  at the root. The out-of-plane elbow force (F_z = 50 t, 50 (2 - t), then 0) is scheduled (a host's
+  force inputs add to it; elbow.schedule = 0 switches it off).
   Format: scenes/README.md.
 -->
 <scene name="right-angle"
@@ -23,6 +24,8 @@
   </port>
   <port name="elbow" at="leg1.end">
     <load force="0 0 0" follower="false"/>
+    <!-- S1's force history, F_z = 50 t, 50 (2 - t), then 0: added to the force inputs -->
+    <schedule times="0 1 2" values="0 1 0" force="0 0 50"/>
     <outputs>position velocity</outputs>
   </port>
   <port name="tip" at="end">

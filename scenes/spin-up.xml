@@ -3,7 +3,8 @@
   S6 of docs/scenes.md: the spin-up of a flexible beam (Kane, Ryan & Banerjee 1987; Simo &
   Vu-Quoc 1986). A beam of length 10 along +x clamped to a hub at its root. The hub is a driven
   support: the host gives its velocity and angular velocity (global; with slopes through
-  fmi2SetRealInputDerivatives), e.g. w_z = theta'(t) of the spin-up profile; the FMU reports the
+  fmi2SetRealInputDerivatives) on top of the scheduled spin-up w_z = theta'(t) of docs/scenes.md
+  (hub.schedule = 0 switches it off); the FMU reports the
   hub pose and the reaction, and the tip both globally and relative to the rotating hub frame
   (the chord: tip.relative.position.y is the tip deflection). Format: scenes/README.md.
 -->
@@ -18,6 +19,8 @@
   <discretisation order="3" placement="lobatto"/>
   <solver scheme="midpoint" beta="0.5" gamma="0.5" maxStep="0.02" tolerance="1e-8" maxIterations="25" timeLimit="10"/>
   <port name="hub" at="start" support="driven">
+    <!-- w_z = theta'(t) = w_s (s - sin(2 pi s) / (2 pi)), s = t / T_s, T_s = 15, w_s = 6; then w_s -->
+    <schedule ramp="cycloidal" start="0" duration="15" angularVelocity="0 0 6"/>
     <outputs>position orientation force moment</outputs>
   </port>
   <port name="tip" at="end">

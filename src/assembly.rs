@@ -504,7 +504,8 @@ impl Assembly {
                 self.res[6 * l.node + 3 + i] -= mm[i];
             }
         }
-        // supported nodes: prescribed accelerations
+        // supported nodes: prescribed accelerations (a drive's schedule included)
+        let t = state.time;
         for (i, s) in model.support.iter().enumerate() {
             let n = &mut state.nodes[i];
             match s {
@@ -513,9 +514,9 @@ impl Assembly {
                     n.alpha = Vec3::zeros();
                 }
                 Some(SupportKind::Driven) => {
-                    let d = loads.drive(i);
-                    n.a = d.velocity_rate;
-                    n.alpha = rot(&n.q).transpose() * d.angular_rate;
+                    let (a, alpha) = loads.drive(i).rate_at(t);
+                    n.a = a;
+                    n.alpha = rot(&n.q).transpose() * alpha;
                 }
                 None => {}
             }

@@ -9,6 +9,7 @@ pub mod math;
 pub mod model;
 pub mod newton;
 pub mod outputs;
+pub mod profile;
 pub mod runtime;
 pub mod scene;
 pub mod scenes;

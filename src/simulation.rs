@@ -39,6 +39,7 @@ use crate::math::{rot, Quat, Vec3};
 use crate::model::{BeamModel, SupportKind};
 use crate::newton::{self, NewtonError, NewtonMemory};
 use crate::outputs;
+use crate::profile::Profile;
 pub use crate::scheme::Scheme;
 pub use crate::state::{BeamState, NodeState, PointState, Snapshot};
 use std::sync::Arc;
@@ -197,7 +198,17 @@ impl Simulation {
     /// (global) at the current time and their rates. Ignored for a node that is not driven.
     pub fn set_drive(&mut self, node: usize, velocity: Vec3, angular_velocity: Vec3, velocity_rate: Vec3, angular_rate: Vec3) {
         let t_set = self.state.time;
-        self.loads.set_drive(node, Drive { velocity, angular_velocity, velocity_rate, angular_rate, t_set });
+        self.loads.set_drive(node, Drive { velocity, angular_velocity, velocity_rate, angular_rate, t_set, profile: None });
+    }
+
+    /// Gives load `id` a scheduled part that adds to its set values (None: none).
+    pub fn set_load_profile(&mut self, id: usize, profile: Option<Arc<Profile>>) {
+        self.loads.set_load_profile(id, profile);
+    }
+
+    /// Gives the drive of a driven node a scheduled part that adds to its set motion.
+    pub fn set_drive_profile(&mut self, node: usize, profile: Option<Arc<Profile>>) {
+        self.loads.set_drive_profile(node, profile);
     }
 
     /// Gives every free or driven node the velocity of a rigid motion, `v = velocity +
@@ -691,7 +702,7 @@ impl Simulation {
             return Err(StateError::LoadNode { node: l.node, nodes: self.state.nodes.len() });
         }
         self.state = state.clone();
-        self.loads = loads.clone();
+        self.loads.restore(loads);
         self.initialized = s.initialized;
         self.stepped = s.stepped;
         self.last_step = s.last_step;

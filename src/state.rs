@@ -161,7 +161,7 @@ impl Snapshot {
         w.len(*last_iterations);
         state.write(w);
         w.len(point.len());
-        for PointLoad { node, follower, force, moment, force_rate, moment_rate, t_set } in point {
+        for PointLoad { node, follower, force, moment, force_rate, moment_rate, t_set, .. } in point {
             w.len(*node);
             w.bool(*follower);
             [force, moment, force_rate, moment_rate].iter().for_each(|v| w.vec3(v));
@@ -170,7 +170,7 @@ impl Snapshot {
         w.len(drives.len());
         for d in drives {
             w.bool(d.is_some());
-            if let Some(Drive { velocity, angular_velocity, velocity_rate, angular_rate, t_set }) = d {
+            if let Some(Drive { velocity, angular_velocity, velocity_rate, angular_rate, t_set, .. }) = d {
                 [velocity, angular_velocity, velocity_rate, angular_rate].iter().for_each(|v| w.vec3(v));
                 w.f64(*t_set);
             }
@@ -197,6 +197,7 @@ impl Snapshot {
                 force_rate: r.vec3()?,
                 moment_rate: r.vec3()?,
                 t_set: r.f64()?,
+                profile: None,
             });
         }
         let n = r.len(1)?;
@@ -209,6 +210,7 @@ impl Snapshot {
                     velocity_rate: r.vec3()?,
                     angular_rate: r.vec3()?,
                     t_set: r.f64()?,
+                    profile: None,
                 })
             } else {
                 None
@@ -378,7 +380,14 @@ mod tests {
         loads.set_load_rate(id, v(6.0), v(7.0), 0.09);
         loads.set_drive(
             4,
-            Drive { velocity: v(1.5), angular_velocity: v(2.5), velocity_rate: v(3.5), angular_rate: v(4.5), t_set: 0.2 },
+            Drive {
+                velocity: v(1.5),
+                angular_velocity: v(2.5),
+                velocity_rate: v(3.5),
+                angular_rate: v(4.5),
+                t_set: 0.2,
+                profile: None,
+            },
         );
         loads.static_start[0] = Wrench::new(v(8.0), v(8.5));
         Snapshot { state, loads, initialized: true, stepped: false, last_step: 1e-3, last_iterations: 17 }

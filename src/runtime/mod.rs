@@ -159,10 +159,17 @@ impl Running {
         let nodes = setup.ports.iter().map(|n| model.node(*n)).collect::<Result<Vec<_>, _>>()?;
         let mut sim = Simulation::new(model, setup.settings).map_err(BuildError::Solver)?;
         sim.set_time(t0);
-        let load_ids =
+        let load_ids: Vec<Option<usize>> =
             setup.loads.iter().zip(&nodes).map(|(l, &node)| l.map(|follower| sim.add_point_load(node, follower))).collect();
         if let Some((v, w, about)) = setup.initial {
             sim.set_rigid_velocity(v, w, about);
+        }
+        // scheduled loads and drives (the scene's <schedule>s): added to the inputs
+        for (pi, profile) in setup.schedules.iter().enumerate().filter(|(_, p)| p.is_some()) {
+            match load_ids[pi] {
+                Some(id) => sim.set_load_profile(id, profile.clone()),
+                None => sim.set_drive_profile(nodes[pi], profile.clone()),
+            }
         }
         Ok(Running {
             sim,

@@ -4,11 +4,14 @@
 
 use crate::math::{quat_exp, Quat, Vec3};
 use crate::model::{frame_along, Discretisation, Geometry, ModelSpec, NodeRef, Section, Segment, SupportKind};
+use crate::profile::{Profile, Term, TimeFunction};
 use crate::scene::interface::number;
 use crate::scene::{At, Frame, ParamValue, Placement, Rule, Scene, Shape, Support, P, V3};
+use crate::scene::{Scheduled, TimeTable};
 use crate::shape::NodePlacement;
 use crate::simulation::{Scheme, SolverSettings};
 use std::fmt;
+use std::sync::Arc;
 use std::time::Duration;
 
 /// What a refused value must be.
@@ -196,6 +199,8 @@ pub struct Setup {
     pub loads: Vec<Option<bool>>,
     /// Initial rigid-body motion (v0, w0, about).
     pub initial: Option<(Vec3, Vec3, Vec3)>,
+    /// Per port: its scheduled load (force, moment) or drive (velocity, angular velocity).
+    pub schedules: Vec<Option<Arc<Profile>>>,
 }
 
 /// Reads parameter values with their rules; messages name the parameter and the value.
@@ -319,6 +324,7 @@ pub fn setup(scene: &Scene, value: &dyn Fn(P) -> ParamValue) -> Result<Setup, Pa
         ports: scene.ports.iter().map(|p| node(p.at)).collect(),
         loads: loads(&r)?,
         initial: initial(&r)?,
+        schedules: schedules(&r)?,
     })
 }
 
@@ -467,6 +473,36 @@ fn loads(r: &Reader) -> Result<Vec<Option<bool>>, ParamError> {
         .ports
         .iter()
         .map(|p| p.load.as_ref().map(|l| l.follower.map(|f| r.boolean(f)).transpose().map(|b| b.unwrap_or(false))).transpose())
+        .collect()
+}
+
+/// Every port's schedules as one profile, scaled by its `<port>.schedule` parameter.
+fn schedules(r: &Reader) -> Result<Vec<Option<Arc<Profile>>>, ParamError> {
+    let term = |table: &TimeTable, amplitudes: &[(Scheduled, [f64; 3])], scale: f64| {
+        let function = match table {
+            TimeTable::Linear { times, values } => TimeFunction::Linear { times: times.clone(), values: values.clone() },
+            TimeTable::Cosine { start, duration } => TimeFunction::Cosine { start: *start, duration: *duration },
+            TimeTable::Cycloidal { start, duration } => TimeFunction::Cycloidal { start: *start, duration: *duration },
+        };
+        let (mut a, mut b) = (Vec3::zeros(), Vec3::zeros());
+        for (q, v) in amplitudes {
+            let v = Vec3::from(*v) * scale;
+            match q {
+                Scheduled::Force | Scheduled::Velocity => a += v,
+                Scheduled::Moment | Scheduled::AngularVelocity => b += v,
+            }
+        }
+        Term { function, a, b }
+    };
+    r.scene
+        .ports
+        .iter()
+        .map(|p| {
+            let Some(sp) = p.schedule_scale else { return Ok(None) };
+            let scale = r.real(sp)?;
+            let terms = p.schedules.iter().map(|s| term(&s.table, &s.amplitudes, scale)).collect();
+            Ok(Some(Arc::new(Profile { terms })))
+        })
         .collect()
 }
 

@@ -48,25 +48,27 @@ EXPECTED = {
         + v("root.moment") + ["energy.kinetic", "energy.strain", "solver.iterations"]),
     "right-angle": dict(
         parameters=["leg1.length", "leg2.length"] + v("leg2.rotation") + v("rotation") + SECTION + MASS + ENV
-        + ["leg1.elements", "leg2.elements", "order"] + SOLVER + ["timeLimit", "followerLoad"],
+        + ["leg1.elements", "leg2.elements", "order"] + SOLVER + ["timeLimit", "followerLoad", "elbow.schedule"],
         inputs=v("elbow.force"),
         outputs=v("root.force") + v("root.moment") + v("elbow.position") + v("elbow.velocity") + v("tip.position")
         + v("tip.velocity") + ENERGY + ["solver.iterations", "solver.steps", "solver.quaternionNormError"]),
     "flying-spaghetti": dict(
         parameters=["length"] + v("origin") + v("axis") + SECTION + MASS + ENV
-        + ["elements", "order", "quadraturePoints"] + SOLVER + ["timeLimit", "followerLoad"],
+        + ["elements", "order", "quadraturePoints"] + SOLVER + ["timeLimit", "followerLoad", "endA.schedule"],
         inputs=v("endA.force") + v("endA.moment"),
         outputs=v("endA.position") + v("endA.velocity") + q("endA.orientation") + v("endA.angularVelocity")
         + v("endB.position") + v("endB.velocity") + q("endB.orientation") + ENERGY + MOMENTA
         + ["solver.iterations", "solver.steps", "solver.quaternionNormError"]),
     "bend-45": dict(
         parameters=["radius", "angle"] + v("bend") + v("rotation") + SECTION
-        + ["elements", "order", "tolerance", "maxIterations", "static", "loadSteps", "timeLimit", "followerLoad"],
+        + ["elements", "order", "tolerance", "maxIterations", "static", "loadSteps", "timeLimit", "followerLoad",
+           "tip.schedule"],
         inputs=v("tip.force"),
         outputs=v("root.force") + v("root.moment") + v("tip.position") + q("tip.orientation")
         + ["energy.strain", "solver.iterations", "solver.steps"]),
     "spin-up": dict(
-        parameters=["length"] + v("axis") + SECTION + MASS + ENV + ["elements", "order"] + SOLVER + ["timeLimit"],
+        parameters=["length"] + v("axis") + SECTION + MASS + ENV + ["elements", "order"] + SOLVER
+        + ["timeLimit", "hub.schedule"],
         inputs=v("hub.velocity") + v("hub.angularVelocity"),
         outputs=v("hub.position") + q("hub.orientation") + v("hub.force") + v("hub.moment") + v("tip.position")
         + v("tip.velocity") + q("tip.orientation") + v("tip.relative.position") + v("tip.relative.velocity")

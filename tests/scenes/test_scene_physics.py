@@ -13,6 +13,9 @@ from quatbeam_fmu.loads import s1_force, s1_inputs, s2_inputs, s6_hub, s6_inputs
 from scene_helpers import drive, fmu_path, grid, library, library_exact_s6, nominal, scene_fmu
 
 TOL = 1e-12
+# the hosts below give each benchmark's history as inputs: the scenes' own schedules off
+OFF = {"right-angle": {"elbow.schedule": 0.0}, "flying-spaghetti": {"endA.schedule": 0.0},
+       "spin-up": {"hub.schedule": 0.0}, "bend-45": {"tip.schedule": 0.0}}
 
 
 def assert_same(fmu_rows, names, lib, tol=TOL):
@@ -31,7 +34,7 @@ def fmu_run(scene, steps, inputs, params=None):
     u = scene_fmu(scene)
     inst = Slave(u)
     first = {k: v for k, (v, _) in inputs(*steps[0]).items()}
-    inst.start(parameters=params, inputs=first)
+    inst.start(parameters={**OFF[scene], **(params or {})}, inputs=first)
     names = inst.outputs()
     rows = drive(inst, steps, inputs, names)
     its = inst.fmu.getInteger([u.vr["solver.iterations"]])[0]
@@ -63,7 +66,8 @@ def test_s1_through_simulate_fmu_equals_the_library_run():
     sig = np.array(list(zip(t, [s1_force(x) for x in t])), dtype=[("time", float), ("elbow.force.z", float)])
     u = scene_fmu("right-angle")
     names = [n for n in u.names("output") if u.variables[n].type == "Real"]
-    r = simulate_fmu(str(fmu_path("right-angle")), stop_time=30.0, output_interval=0.1, input=sig, output=names)
+    r = simulate_fmu(str(fmu_path("right-angle")), stop_time=30.0, output_interval=0.1, input=sig, output=names,
+                     start_values=OFF["right-angle"])
     steps = grid(30.0, 0.1)
 
     def held(x, h):  # the value fmpy sets at the left end of each step
@@ -102,7 +106,7 @@ def test_s6_spin_up_through_fmpy_stays_bounded():
     t = np.linspace(0.0, 40.0, 2001)
     w = np.array([s6_hub(x, 6.0)[1] for x in t])
     sig = np.array(list(zip(t, w)), dtype=[("time", float), ("hub.angularVelocity.z", float)])
-    r = simulate_fmu(str(fmu_path("spin-up")), stop_time=40.0, output_interval=0.02, input=sig,
+    r = simulate_fmu(str(fmu_path("spin-up")), stop_time=40.0, output_interval=0.02, input=sig, start_values=OFF["spin-up"],
                      output=["tip.relative.position.y", "tip.relative.position.x", "hub.orientation.w",
                              "hub.orientation.z", "tip.position.x", "tip.position.y", "hub.position.x",
                              "hub.position.y", "solver.quaternionNormError"])
@@ -132,7 +136,7 @@ def test_s6_hub_inputs_converge_to_the_exact_motion():
     for slopes in (False, True):
         errors[slopes] = []
         for H in (0.32, 0.16, 0.08):
-            inst = Slave(u).start()
+            inst = Slave(u).start(parameters=OFF["spin-up"])
             rows = drive(inst, grid(T, H), s6_inputs(6.0, slopes), names)
             inst.free()
             m = int(round(H / h))
@@ -150,7 +154,7 @@ def test_s5_bend_reaches_the_converged_tips():
     """S5 static, tip force 300, 450, 600 in three fmi2DoSteps (5 load increments each): within
     0.05 of the mesh-converged values of docs/scenes.md S5."""
     u = scene_fmu("bend-45")
-    inst = Slave(u).start()
+    inst = Slave(u).start(parameters=OFF["bend-45"])
     converged = {300: (22.244, 58.778, 40.193), 450: (18.508, 52.237, 48.504), 600: (15.684, 47.150, 53.476)}
     for k, (p, tip) in enumerate(converged.items()):
         inst.set({"tip.force.z": float(p)})

@@ -112,6 +112,22 @@ pub enum Violation {
     UnknownRelative(String),
     /// `relativeTo` names the port itself.
     RelativeToItself,
+    /// A schedule with neither a table (times, values) nor a ramp, or both.
+    ScheduleShape,
+    /// start/duration given with a table.
+    ScheduleStartWithTable,
+    /// A table whose times and values differ in number (or are empty).
+    ScheduleLengths { times: usize, values: usize },
+    /// A table time not after the one before it.
+    ScheduleTimesOrder(String, String),
+    /// A ramp of zero or negative duration.
+    ScheduleDuration(String),
+    /// An unknown ramp kind.
+    ScheduleRamp(String),
+    /// A scheduled quantity the port has no input for.
+    ScheduleQuantity(&'static str),
+    /// A schedule without any amplitude.
+    ScheduleEmpty,
 }
 
 impl fmt::Display for Violation {
@@ -154,6 +170,26 @@ impl fmt::Display for Violation {
             Violation::DrivenVelocityOutput(q) => write!(f, "{q} of a driven support is its input, not an output"),
             Violation::UnknownRelative(o) => write!(f, "relativeTo = {o:?} names no port"),
             Violation::RelativeToItself => f.write_str("relativeTo names the port itself"),
+            Violation::ScheduleShape => {
+                f.write_str("a <schedule> takes either times and values (a table) or ramp and duration (a smooth ramp)")
+            }
+            Violation::ScheduleStartWithTable => {
+                f.write_str("start and duration belong to a ramp; a table gives its times in times")
+            }
+            Violation::ScheduleLengths { times, values } => {
+                write!(f, "the schedule has {times} times and {values} values; give one value per time (at least one)")
+            }
+            Violation::ScheduleTimesOrder(a, b) => write!(f, "the schedule's times must increase ({a} is followed by {b})"),
+            Violation::ScheduleDuration(d) => write!(f, "the schedule's ramp duration = {d} must be > 0"),
+            Violation::ScheduleRamp(r) => write!(f, "ramp = \"{r}\" must be cosine or cycloidal"),
+            Violation::ScheduleQuantity(q) => write!(
+                f,
+                "a scheduled {q} needs {}",
+                if q.starts_with('v') || q.starts_with('a') { "support=\"driven\" on the port" } else { "a <load> on the port" }
+            ),
+            Violation::ScheduleEmpty => {
+                f.write_str("a <schedule> needs the amplitude it multiplies: force, moment, velocity or angularVelocity")
+            }
         }
     }
 }

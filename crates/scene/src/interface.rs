@@ -554,6 +554,12 @@ impl Interface {
                 v.description
             );
         }
+        // the time tables of the ports (scene data that are no variables; absent: no line)
+        for p in &s.ports {
+            for sc in &p.schedules {
+                let _ = writeln!(t, "schedule port={:?} {:?} {:?}", p.name, sc.table, sc.amplitudes);
+            }
+        }
         t
     }
 }

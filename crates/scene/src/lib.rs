@@ -12,7 +12,7 @@
 //! every datum text), its checked type and the function checking one into the other:
 //! `scene` (`<scene>` and [`parse`]), `geometry` (`<geometry>`, `<segment>`), `section`,
 //! `environment`, `initial`, `discretisation`, `solver`, `port` (`<port>`, `<load>`,
-//! `<drive>`, its `<outputs>`), `outputs` (the scene's `<outputs>`), `experiment`; under
+//! `<drive>`, its `<outputs>`), `schedule` (a port's `<schedule>` time tables), `outputs` (the scene's `<outputs>`), `experiment`; under
 //! them `params` (the [`Param`]s and their builder), `error`, `units`; over them `interface`.
 //!
 //! Where to add: a new datum of an entity (an attribute of its element) goes into that
@@ -44,6 +44,7 @@ mod outputs;
 mod params;
 mod port;
 mod scene;
+mod schedule;
 mod section;
 mod solver;
 mod units;
@@ -56,6 +57,7 @@ pub use outputs::Global;
 pub use params::{Group, Param, ParamValue, Rule, P, V3};
 pub use port::{At, Load, Port, Quantity, Support};
 pub use scene::{parse, Scene};
+pub use schedule::{Schedule, Scheduled, TimeTable};
 pub use section::Section;
 pub use solver::{Solver, MAX_ITERATIONS, MAX_LOAD_STEPS, MAX_ROTATION_RANGE, MIN_MAX_STEP, TOLERANCE_RANGE};
 pub use units::{UnitDef, UNITS};
@@ -69,6 +71,7 @@ pub mod raw {
     pub use crate::initial::RawInitial;
     pub use crate::port::{RawDrive, RawLoad, RawOutputs, RawPort};
     pub use crate::scene::RawScene;
+    pub use crate::schedule::RawSchedule;
     pub use crate::section::RawSection;
     pub use crate::solver::RawSolver;
 }

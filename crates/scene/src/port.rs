@@ -1,9 +1,11 @@
 //! A port, `<port>`: a named node (`at`) with its support, `<load>`, `<drive>` and
-//! `<outputs>` (global, or `relativeTo` another port), and the load's follower switch.
+//! `<outputs>` (global, or `relativeTo` another port), and the load's follower switch (its
+//! `<schedule>`s are read by `crate::schedule`).
 
 use crate::error::{Entity, SceneError, Violation, R};
 use crate::geometry::RawSegment;
 use crate::params::{identifier, vec3, Builder, P};
+use crate::schedule::{RawSchedule, Schedule};
 use serde::Deserialize;
 
 /// `<port>`: a named node with its support, load, drive and outputs.
@@ -20,6 +22,8 @@ pub struct RawPort {
     pub drive: Option<RawDrive>,
     #[serde(rename = "outputs", default)]
     pub outputs: Vec<RawOutputs>,
+    #[serde(rename = "schedule", default)]
+    pub schedules: Vec<RawSchedule>,
 }
 
 /// `<load>`: start values of the force and moment inputs.
@@ -132,6 +136,10 @@ pub struct Port {
     pub outputs: Vec<Quantity>,
     /// Outputs relative to another port (index), in that port's frame.
     pub relative: Option<(usize, Vec<Quantity>)>,
+    /// Time tables adding to the port's load or drive inputs (crate::schedule).
+    pub schedules: Vec<Schedule>,
+    /// The parameter scaling every schedule of the port (Some iff there are schedules).
+    pub schedule_scale: Option<P>,
 }
 
 /// Where `at` sits: start, end, or a segment end named `<segment>.start|end`.
@@ -226,7 +234,7 @@ pub(crate) fn port(rp: &RawPort, segs: &[RawSegment], before: &[Port]) -> R<Port
     }
     // relativeTo is resolved by `resolve_relative`, once every port name is known
     let relative = relative.map(|qs| (usize::MAX, qs));
-    Ok(Port { name: pn.clone(), at, support, load, drive_start, outputs, relative })
+    Ok(Port { name: pn.clone(), at, support, load, drive_start, outputs, relative, schedules: Vec::new(), schedule_scale: None })
 }
 
 /// A port's global outputs and its relative ones (at most one `<outputs>` of each kind).

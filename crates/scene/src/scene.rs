@@ -10,6 +10,7 @@ use crate::initial::{initial, RawInitial};
 use crate::outputs::{globals, Global};
 use crate::params::{check_unique_params, Builder, Group, Param, P, V3};
 use crate::port::{follower, port, resolve_relative, Port, RawPort};
+use crate::schedule::schedules;
 use crate::section::{section, RawSection, Section};
 use crate::solver::{solver, RawSolver, Solver};
 use serde::Deserialize;
@@ -126,6 +127,10 @@ pub fn parse(text: &str) -> R<Scene> {
     // load-frame switches: after the solver block (value-reference order of the cantilever)
     for (rp, p) in raw.ports.iter().zip(&mut ports) {
         follower(&mut b, rp, p)?;
+    }
+    // schedule scales: after the load switches
+    for (rp, p) in raw.ports.iter().zip(&mut ports) {
+        (p.schedules, p.schedule_scale) = schedules(&mut b, rp, p.support, p.load.is_some())?;
     }
     let globals = globals(raw.outputs.as_deref().unwrap_or(""))?;
     if ports.is_empty() {
