@@ -8,13 +8,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="quatbeam.bend-45"
-  guid="{0a0073f0-05a0-ef75-ebae-9b6dc96ea0b4}"
+  guid="{7fc76a02-828e-290d-0195-802ba7c5bf79}"
   description="S5, the 45-degree bend (Bathe and Bolourchi 1979), static: an arc of radius 100 clamped at the origin with a dead tip force input; every fmi2DoStep solves equilibrium under the inputs at its end."
   author="quatbeam developers"
-  version="0.1.0"
+  version="0.2.0"
   copyright="quatbeam developers"
   license="MIT OR Apache-2.0"
-  generationTool="quatbeam scene compiler (scenes/bend-45.xml)"
+  generationTool="quatbeam 0.2.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
 

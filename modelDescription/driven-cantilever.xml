@@ -8,13 +8,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="quatbeam.driven-cantilever"
-  guid="{3a75d436-84b5-8767-36be-8db07ead2a33}"
+  guid="{90f31f46-bba2-1ca0-f2b4-502e0f4d986c}"
   description="A straight beam whose root is a driven support (velocity and angular velocity inputs, reaction outputs) with tip load inputs and tip kinematics outputs: the cantilever for coupling to other FMUs. Default parameters: the S3 steel rod, d = 10 mm, L = 1 m."
   author="quatbeam developers"
-  version="0.1.0"
+  version="0.2.0"
   copyright="quatbeam developers"
   license="MIT OR Apache-2.0"
-  generationTool="quatbeam scene compiler (scenes/driven-cantilever.xml)"
+  generationTool="quatbeam 0.2.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
 

@@ -8,13 +8,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="quatbeam.flying-spaghetti"
-  guid="{7053f249-8bad-e7c5-ec3d-db1b1b566fa8}"
+  guid="{f6429687-c0aa-c35d-7bf1-1e8617afd3e7}"
   description="S2, the flying spaghetti (Simo and Vu-Quoc 1988; Zupan and Zupan 2019): a free beam from (6,0,0) (end A) to (0,0,8), force and moment inputs at end A; energies and momenta of the whole beam."
   author="quatbeam developers"
-  version="0.1.0"
+  version="0.2.0"
   copyright="quatbeam developers"
   license="MIT OR Apache-2.0"
-  generationTool="quatbeam scene compiler (scenes/flying-spaghetti.xml)"
+  generationTool="quatbeam 0.2.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
 

@@ -8,13 +8,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="quatbeam.spin-up"
-  guid="{f63e3cde-f3d6-445e-7b5c-65f4087a3ef8}"
+  guid="{f042fbca-6942-c651-0e59-275f953c3ccb}"
   description="S6, the spin-up of a flexible beam (Kane, Ryan and Banerjee 1987; Simo and Vu-Quoc 1986): a beam of length 10 clamped to a driven hub whose velocity and angular velocity are inputs; tip outputs in the global frame and relative to the rotating hub frame."
   author="quatbeam developers"
-  version="0.1.0"
+  version="0.2.0"
   copyright="quatbeam developers"
   license="MIT OR Apache-2.0"
-  generationTool="quatbeam scene compiler (scenes/spin-up.xml)"
+  generationTool="quatbeam 0.2.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
 

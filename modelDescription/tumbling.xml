@@ -8,13 +8,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="quatbeam.tumbling"
-  guid="{725345b8-e5fb-bd10-354f-851d26bbd51f}"
+  guid="{7c684b0e-9959-98f4-df81-0bf8f66122e0}"
   description="A free steel rod (the S3 section, L = 1 m) tumbling at 50 rad/s about z with a spin about its axis, no load: energies and momenta of the whole beam, end positions."
   author="quatbeam developers"
-  version="0.1.0"
+  version="0.2.0"
   copyright="quatbeam developers"
   license="MIT OR Apache-2.0"
-  generationTool="quatbeam scene compiler (scenes/tumbling.xml)"
+  generationTool="quatbeam 0.2.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
 

@@ -2,6 +2,7 @@
 (the scene file packed in resources/, the committed modelDescription/<scene>.xml)."""
 
 import pathlib
+import re
 import shutil
 import subprocess
 import sys
@@ -147,7 +148,11 @@ def test_one_source_of_truth(scene):
         assert {"modelDescription.xml", "binaries/linux64/quatbeam.so", "resources/scene.xml",
                 "documentation/index.html"} <= names
         assert z.read("resources/scene.xml").decode() == (ROOT / "scenes" / f"{scene}.xml").read_text()
-        assert z.read("modelDescription.xml").decode() == (ROOT / "modelDescription" / f"{scene}.xml").read_text()
+        # the packed copy adds its generation date (one attribute line); the committed one has none
+        packed = z.read("modelDescription.xml").decode()
+        dated = re.search(r'\n  generationDateAndTime="(\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ)"', packed)
+        assert dated, "generationDateAndTime in ISO 8601 UTC"
+        assert packed.replace(dated.group(0), "", 1) == (ROOT / "modelDescription" / f"{scene}.xml").read_text()
         html = z.read("documentation/index.html").decode()
     for var in scene_fmu(scene).md.modelVariables:
         assert f"<code>{var.name}</code>" in html

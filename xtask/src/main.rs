@@ -1,6 +1,7 @@
 //! Developer commands (`cargo xtask <command>`, alias in `.cargo/config.toml`).
 //!
-//! - `fmu [SCENE | PATH.xml | --all]`  build the release cdylib and pack scene FMUs:
+//! - `fmu [--native] [SCENE | PATH.xml | --all]`  build the cdylib (portable, glibc 2.17, with
+//!   cargo-zigbuild from PyPI; `--native`: the host's toolchain; xtask/src/build.rs) and pack scene FMUs:
 //!   no argument → `target/fmu/quatbeam.fmu` (the default scene, `cantilever`);
 //!   `SCENE` (a name in `scenes/`) or a scene file → `target/fmu/<scene>.fmu`;
 //!   `--all` → every scene of `scenes/` plus `quatbeam.fmu` (and removes scene FMUs whose scene is gone)
@@ -13,9 +14,10 @@
 //! Each command does its own set-up on a fresh clone: the only prerequisites are the Rust
 //! toolchain and Python 3.11 with pip (network: crates.io and PyPI).
 
+mod build;
 mod md;
 
-use quatbeam::fmi::fmi2::model_description::model_description;
+use quatbeam::fmi::fmi2::model_description::{model_description, model_description_generated};
 use quatbeam::fmi::MODEL_IDENTIFIER;
 use quatbeam_scene::interface::Interface;
 use std::io::Write as _;
@@ -69,13 +71,22 @@ enum Error {
         name: String,
         error: zip::result::ZipError,
     },
+    /// A built binary that fails its checks (xtask/src/build.rs).
+    Binary {
+        path: PathBuf,
+        problem: build::BinaryProblem,
+    },
+    /// The tools directory cannot go on PATH (a ':' in its path).
+    ToolsPath,
+    /// SOURCE_DATE_EPOCH is not a number of seconds.
+    SourceDateEpoch(String),
 }
 
 impl std::fmt::Display for Error {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Error::Usage => f.write_str(
-                "usage: cargo xtask <fmu [SCENE | PATH.xml | --all] | interfaces [--check] | guid | demo | test | stability [--quick] | venv>",
+                "usage: cargo xtask <fmu [--native] [SCENE | PATH.xml | --all] | interfaces [--check] | guid | demo | test | stability [--quick] | venv>",
             ),
             Error::Io { what, path, error } => write!(f, "cannot {what} {}: {error}", path.display()),
             Error::Move { from, to, error } => write!(f, "cannot move {} to {}: {error}", from.display(), to.display()),
@@ -90,6 +101,11 @@ impl std::fmt::Display for Error {
             Error::Platform => f.write_str("packaging supports linux64 (x86_64 Linux) only for now"),
             Error::NoPython => f.write_str("no python3.11 (or python3) on PATH"),
             Error::Zip { name, error } => write!(f, "zip {name}: {error}"),
+            Error::Binary { path, problem } => write!(f, "the built library {} {problem}", path.display()),
+            Error::SourceDateEpoch(v) => {
+                write!(f, "SOURCE_DATE_EPOCH = {v:?} must be whole seconds since 1970-01-01 (or unset: the build time)")
+            }
+            Error::ToolsPath => write!(f, "the tools directory {} cannot be put on PATH", target_dir().join("tools").display()),
         }
     }
 }
@@ -240,15 +256,6 @@ fn guids() -> Result<()> {
     Ok(())
 }
 
-fn build_library() -> Result<Vec<u8>> {
-    if !cfg!(all(target_os = "linux", target_arch = "x86_64")) {
-        return Err(Error::Platform);
-    }
-    run(cargo().args(["build", "--release", "--package", "quatbeam", "--lib"]))?;
-    let lib = target_dir().join("release").join("libquatbeam.so");
-    std::fs::read(&lib).map_err(io("read", &lib))
-}
-
 /// Packs one scene FMU into `target/fmu/<file_name>.fmu`.
 fn pack(path: &Path, file_name: &str, binary: &[u8]) -> Result<PathBuf> {
     let Compiled { text, iface, xml, parsed } = interface_of(path)?;
@@ -257,6 +264,9 @@ fn pack(path: &Path, file_name: &str, binary: &[u8]) -> Result<PathBuf> {
     if in_repo && std::fs::read_to_string(committed(name)).ok().as_deref() != Some(xml.as_str()) {
         eprintln!("xtask: warning: {} is stale; run `cargo xtask interfaces`", committed(name).display());
     }
+    // the packed copy carries its generation date (SOURCE_DATE_EPOCH when set), the committed one none
+    let xml = model_description_generated(&iface, Some(&build::generation_date()?));
+    md::load(&xml, &iface.guid).map_err(|errors| Error::Inconsistent { path: path.to_path_buf(), errors })?;
     let id = MODEL_IDENTIFIER;
     let out_dir = target_dir().join("fmu");
     std::fs::create_dir_all(&out_dir).map_err(io("create", &out_dir))?;
@@ -281,7 +291,10 @@ fn fmu_command(args: &[&str]) -> Result<()> {
     Ok(())
 }
 
+/// Packs the FMUs `args` names (`--native`: the binary of the host's toolchain, see build.rs).
 fn fmus(args: &[&str]) -> Result<Vec<PathBuf>> {
+    let toolchain = if args.contains(&"--native") { build::Toolchain::Native } else { build::Toolchain::Portable };
+    let args: Vec<&str> = args.iter().copied().filter(|a| *a != "--native").collect();
     // check every scene first: a broken scene fails before the long build
     let mut jobs: Vec<(PathBuf, String)> = Vec::new();
     match args.first().copied() {
@@ -302,7 +315,7 @@ fn fmus(args: &[&str]) -> Result<Vec<PathBuf>> {
     for (p, _) in &jobs {
         interface_of(p)?;
     }
-    let binary = build_library()?;
+    let binary = build::build_library(toolchain)?.bytes;
     let written = jobs.iter().map(|(p, n)| pack(p, n, &binary)).collect::<Result<Vec<_>>>()?;
     if args.first() == Some(&"--all") {
         remove_stale_scene_fmus(&written)?;
@@ -344,6 +357,14 @@ fn write_zip(path: &Path, entries: &[(String, Vec<u8>)]) -> Result<()> {
     Ok(())
 }
 
+/// The Python that venvs are made from.
+fn base_python() -> Result<&'static str> {
+    ["python3.11", "python3"]
+        .into_iter()
+        .find(|p| Command::new(p).arg("--version").output().is_ok_and(|o| o.status.success()))
+        .ok_or(Error::NoPython)
+}
+
 fn venv_python() -> PathBuf {
     root().join(".venv").join("bin").join("python")
 }
@@ -354,11 +375,7 @@ fn venv_python() -> PathBuf {
 fn venv() -> Result<PathBuf> {
     let python = venv_python();
     if !python.exists() {
-        let base = ["python3.11", "python3"]
-            .into_iter()
-            .find(|p| Command::new(p).arg("--version").output().is_ok_and(|o| o.status.success()))
-            .ok_or(Error::NoPython)?;
-        run(Command::new(base).args(["-m", "venv", ".venv"]))?;
+        run(Command::new(base_python()?).args(["-m", "venv", ".venv"]))?;
     }
     let req = read(&root().join("requirements.txt"))? + &read(&root().join("pyproject.toml"))?;
     let stamp = root().join(".venv").join("quatbeam-requirements.txt");

@@ -30,6 +30,8 @@ struct ModelDescription<'a> {
     license: &'a str,
     #[serde(rename = "@generationTool")]
     generation_tool: String,
+    #[serde(rename = "@generationDateAndTime", skip_serializing_if = "Option::is_none")]
+    generation_date: Option<&'a str>,
     #[serde(rename = "@variableNamingConvention")]
     variable_naming_convention: &'a str,
     #[serde(rename = "@numberOfEventIndicators")]
@@ -263,8 +265,15 @@ fn unit(u: &quatbeam_scene::UnitDef) -> Unit {
     }
 }
 
-/// The `modelDescription.xml` text of a scene's interface.
+/// The `modelDescription.xml` text of a scene's interface, as committed in `modelDescription/`
+/// (no generation date, so the copies are reproducible).
 pub fn model_description(iface: &Interface) -> String {
+    model_description_generated(iface, None)
+}
+
+/// The same text with `generationDateAndTime` (ISO 8601 UTC, e.g. `2026-12-17T09:00:00Z`):
+/// what a packed FMU carries. The date is outside the GUID's canonical text.
+pub fn model_description_generated(iface: &Interface, generation_date: Option<&str>) -> String {
     let scene = &iface.scene;
     let name = &scene.name;
     let mut s = format!(
@@ -283,7 +292,8 @@ pub fn model_description(iface: &Interface) -> String {
         version: quatbeam_scene::VERSION,
         copyright: "quatbeam developers",
         license: "MIT OR Apache-2.0",
-        generation_tool: format!("quatbeam scene compiler (scenes/{name}.xml)"),
+        generation_tool: format!("quatbeam {}", quatbeam_scene::VERSION),
+        generation_date,
         variable_naming_convention: "structured",
         number_of_event_indicators: 0,
     };
@@ -341,6 +351,20 @@ mod tests {
     #[test]
     fn version_is_the_crate_version() {
         assert_eq!(quatbeam_scene::VERSION, env!("CARGO_PKG_VERSION"));
+    }
+
+    /// A packed FMU's text is the committed one plus its generation date, one attribute; the
+    /// generation tool names the release.
+    #[test]
+    fn the_generation_date_is_one_attribute_outside_the_copies() {
+        let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/cantilever.xml")).unwrap();
+        let iface = Interface::from_scene_text(&text).unwrap();
+        let plain = model_description(&iface);
+        let dated = model_description_generated(&iface, Some("2026-12-17T09:00:00Z"));
+        assert!(!plain.contains("generationDateAndTime"));
+        assert_eq!(dated.replacen("\n  generationDateAndTime=\"2026-12-17T09:00:00Z\"", "", 1), plain);
+        assert!(plain.contains(&format!("\n  generationTool=\"quatbeam {}\"", env!("CARGO_PKG_VERSION"))), "{plain}");
+        assert!(plain.contains(&format!("\n  version=\"{}\"", env!("CARGO_PKG_VERSION"))));
     }
 
     /// Each committed modelDescription/<scene>.xml is the text its scene file generates.
