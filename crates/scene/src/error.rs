@@ -126,6 +126,10 @@ pub enum Violation {
     ScheduleRamp(String),
     /// A scheduled quantity the port has no input for.
     ScheduleQuantity(&'static str),
+    /// An arc bending about material axis 1 (the beam's own axis: a twist, not a bend).
+    BendAlongAxis,
+    /// A segment whose start frame turns the beam back onto the segment before it.
+    FoldBack(String),
     /// A schedule without any amplitude.
     ScheduleEmpty,
 }
@@ -187,6 +191,13 @@ impl fmt::Display for Violation {
                 "a scheduled {q} needs {}",
                 if q.starts_with('v') || q.starts_with('a') { "support=\"driven\" on the port" } else { "a <load> on the port" }
             ),
+            Violation::BendAlongAxis => f.write_str(
+                "bend is along the beam's own axis (material axis 1): an arc bends about axis 2 or 3; a twist is pretwist",
+            ),
+            Violation::FoldBack(before) => write!(
+                f,
+                "its start frame turns the beam back by 180 degrees onto {before}: the segments would lie on each other"
+            ),
             Violation::ScheduleEmpty => {
                 f.write_str("a <schedule> needs the amplitude it multiplies: force, moment, velocity or angularVelocity")
             }
@@ -197,9 +208,18 @@ impl fmt::Display for Violation {
 /// Why a scene file does not compile.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum SceneError {
-    /// Not well-formed XML, or an element or attribute the format does not have (the
-    /// reader's message names it).
+    /// A reader's message that has no plainer form here.
     Xml(String),
+    /// Not well-formed XML.
+    Syntax { message: String, line: usize, column: usize },
+    /// An attribute the element does not have.
+    UnknownAttribute { element: String, attribute: String, line: usize, column: usize, suggestion: Option<String> },
+    /// An element the format does not have where it stands.
+    UnknownElement { element: String, parent: String, line: usize, column: usize, suggestion: Option<String> },
+    /// A required attribute (`@name`) or child element is absent.
+    MissingField { element: String, field: String, line: usize, column: usize },
+    /// Any other error, with where in the file it is.
+    Located { line: usize, column: usize, error: Box<SceneError> },
     /// The scene name is not usable as a file name.
     SceneName(String),
     /// A name that must be an identifier is not (`kind`: segment, section, port).
@@ -233,12 +253,65 @@ impl SceneError {
     pub fn rule(at: Entity, rule: Violation) -> SceneError {
         SceneError::Rule { at, rule }
     }
+
+    /// The error without its place in the file.
+    pub fn unlocated(&self) -> &SceneError {
+        match self {
+            SceneError::Located { error, .. } => error,
+            e => e,
+        }
+    }
+
+    /// Line and column in the scene file, where known.
+    pub fn line_column(&self) -> Option<(usize, usize)> {
+        match self {
+            SceneError::Syntax { line, column, .. }
+            | SceneError::UnknownAttribute { line, column, .. }
+            | SceneError::UnknownElement { line, column, .. }
+            | SceneError::MissingField { line, column, .. }
+            | SceneError::Located { line, column, .. } => Some((*line, *column)),
+            _ => None,
+        }
+    }
+
+    /// This error with its place in `text` (the scene file it came from), where one is found.
+    pub(crate) fn located(self, text: &str) -> SceneError {
+        if self.line_column().is_some() {
+            return self;
+        }
+        match place(text, &self) {
+            Some((line, column)) => SceneError::Located { line, column, error: Box::new(self) },
+            None => self,
+        }
+    }
 }
 
 impl fmt::Display for SceneError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             SceneError::Xml(e) => write!(f, "not a valid scene file: {e}"),
+            SceneError::Syntax { message, line, column } => {
+                write!(f, "not well-formed XML at line {line}, column {column}: {message}")
+            }
+            SceneError::UnknownAttribute { element, attribute, line, column, suggestion } => {
+                write!(f, "unknown attribute {attribute} on <{element}> (line {line}, column {column})")?;
+                match suggestion {
+                    Some(s) => write!(f, "; did you mean {s}?"),
+                    None => Ok(()),
+                }
+            }
+            SceneError::UnknownElement { element, parent, line, column, suggestion } => {
+                write!(f, "unknown element <{element}> in <{parent}> (line {line}, column {column})")?;
+                match suggestion {
+                    Some(s) => write!(f, "; did you mean <{s}>?"),
+                    None => Ok(()),
+                }
+            }
+            SceneError::MissingField { element, field, line, column } => match field.strip_prefix('@') {
+                Some(a) => write!(f, "<{element}> (line {line}, column {column}) needs the attribute {a}"),
+                None => write!(f, "<{element}> (line {line}, column {column}) needs a <{field}> element"),
+            },
+            SceneError::Located { line, column, error } => write!(f, "{error} (line {line}, column {column})"),
             SceneError::SceneName(n) => {
                 write!(f, "scene name {n:?} must be lower-case letters, digits and '-' (it names the FMU file)")
             }
@@ -277,8 +350,257 @@ impl fmt::Display for SceneError {
 
 impl std::error::Error for SceneError {}
 
-impl From<quick_xml::DeError> for SceneError {
-    fn from(e: quick_xml::DeError) -> SceneError {
-        SceneError::Xml(e.to_string())
+
+
+// ------------------------------------------------------------------ where in the file
+
+/// A start tag of the scene file: element name, byte offset of its `<`, its attributes with
+/// the byte offset of each name, its parent (index).
+struct Tag {
+    name: String,
+    at: usize,
+    attributes: Vec<(String, String, usize)>,
+    parent: Option<usize>,
+}
+
+/// Every start tag of `text` in document order; stops at the first XML syntax error and
+/// returns its byte offset too.
+fn tags(text: &str) -> (Vec<Tag>, Option<usize>) {
+    use quick_xml::events::Event;
+    let mut reader = quick_xml::Reader::from_str(text);
+    let mut out: Vec<Tag> = Vec::new();
+    let mut open: Vec<usize> = Vec::new();
+    loop {
+        let start = reader.buffer_position() as usize;
+        match reader.read_event() {
+            Ok(Event::Start(e)) | Ok(Event::Empty(e)) => {
+                let empty = text.as_bytes().get(reader.buffer_position() as usize - 2) == Some(&b'/');
+                let end = reader.buffer_position() as usize;
+                let raw = &text[start..end.min(text.len())];
+                let mut attributes = Vec::new();
+                for a in e.attributes().flatten() {
+                    let key = String::from_utf8_lossy(a.key.as_ref()).into_owned();
+                    let value = a.unescape_value().map(|v| v.into_owned()).unwrap_or_default();
+                    let offset = find_attribute(raw, &key).map(|o| start + o).unwrap_or(start);
+                    attributes.push((key, value, offset));
+                }
+                let name = String::from_utf8_lossy(e.name().as_ref()).into_owned();
+                out.push(Tag { name, at: start, attributes, parent: open.last().copied() });
+                if !empty {
+                    open.push(out.len() - 1);
+                }
+            }
+            Ok(Event::End(_)) => {
+                open.pop();
+            }
+            Ok(Event::Eof) => return (out, None),
+            Ok(_) => {}
+            Err(_) => return (out, Some(reader.error_position() as usize)),
+        }
     }
+}
+
+/// Offset of attribute `key` (a whole name followed by `=`) in a raw start tag.
+fn find_attribute(raw: &str, key: &str) -> Option<usize> {
+    let b = raw.as_bytes();
+    let mut from = 0;
+    while let Some(i) = raw[from..].find(key).map(|i| i + from) {
+        let before = i.checked_sub(1).map(|j| b[j]);
+        let after = raw[i + key.len()..].trim_start().starts_with('=');
+        if before.is_some_and(|c| c.is_ascii_whitespace()) && after {
+            return Some(i);
+        }
+        from = i + key.len();
+    }
+    None
+}
+
+/// 1-based line and column (in characters) of a byte offset.
+fn line_column(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..offset.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let column = before.rsplit('\n').next().map(|l| l.chars().count()).unwrap_or(0) + 1;
+    (line, column)
+}
+
+/// The closest name to `wrong` among `known` (at most a third of its letters differ).
+fn closest<'a>(wrong: &str, known: &[&'a str]) -> Option<&'a str> {
+    fn distance(a: &str, b: &str) -> usize {
+        let (a, b): (Vec<char>, Vec<char>) = (a.to_lowercase().chars().collect(), b.to_lowercase().chars().collect());
+        let mut row: Vec<usize> = (0..=b.len()).collect();
+        for i in 1..=a.len() {
+            let mut prev = row[0];
+            row[0] = i;
+            for j in 1..=b.len() {
+                let cur = row[j];
+                row[j] = (row[j] + 1).min(row[j - 1] + 1).min(prev + usize::from(a[i - 1] != b[j - 1]));
+                prev = cur;
+            }
+        }
+        row[b.len()]
+    }
+    known
+        .iter()
+        .map(|k| (distance(wrong, k), *k))
+        .filter(|(d, _)| *d <= wrong.chars().count().div_ceil(3).max(1))
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, k)| k)
+}
+
+/// The names between backticks in a serde message (`unknown field `x`, expected `a`, `b``).
+fn backticked(msg: &str) -> Vec<&str> {
+    msg.split('`').skip(1).step_by(2).collect()
+}
+
+/// Required attributes and children, for the reader's "missing field" (element, field).
+const REQUIRED: &[(&str, &str)] =
+    &[("scene", "@name"), ("port", "@name"), ("port", "@at"), ("scene", "geometry"), ("scene", "discretisation")];
+
+/// The reader's message in plain words, pointing at the place in the file.
+pub(crate) fn plain_xml_error(text: &str, msg: &str) -> SceneError {
+    let (tags, syntax) = tags(text);
+    if let Some(at) = syntax {
+        let (line, column) = line_column(text, at);
+        let what = msg.strip_prefix("XML error: ").unwrap_or(msg);
+        return SceneError::Syntax { message: what.replace('`', ""), line, column };
+    }
+    let names = backticked(msg);
+    if msg.starts_with("unknown field") || msg.starts_with("unknown variant") {
+        let Some(field) = names.first() else { return SceneError::Xml(msg.to_owned()) };
+        let expected: Vec<&str> = names[1..].iter().map(|n| n.trim_start_matches('@')).collect();
+        if let Some(attribute) = field.strip_prefix('@') {
+            // the first element carrying that attribute
+            for t in &tags {
+                if let Some((_, _, at)) = t.attributes.iter().find(|(k, ..)| k == attribute) {
+                    let (line, column) = line_column(text, *at);
+                    return SceneError::UnknownAttribute {
+                        element: t.name.clone(),
+                        attribute: attribute.to_owned(),
+                        line,
+                        column,
+                        suggestion: closest(attribute, &expected).map(str::to_owned),
+                    };
+                }
+            }
+        } else if let Some(t) = tags.iter().find(|t| t.name == *field) {
+            let (line, column) = line_column(text, t.at);
+            let parent = t.parent.map(|p| tags[p].name.clone()).unwrap_or_default();
+            return SceneError::UnknownElement {
+                element: field.to_string(),
+                parent,
+                line,
+                column,
+                suggestion: closest(field, &expected).map(str::to_owned),
+            };
+        }
+    }
+    if msg.starts_with("missing field") {
+        if let Some(field) = names.first() {
+            for (element, f) in REQUIRED.iter().filter(|(_, f)| f == field) {
+                let lacking = (0..tags.len()).find(|&i| {
+                    tags[i].name == *element
+                        && match f.strip_prefix('@') {
+                            Some(a) => !tags[i].attributes.iter().any(|(k, ..)| k == a),
+                            None => !tags.iter().any(|c| c.parent == Some(i) && c.name == *f),
+                        }
+                });
+                if let Some(t) = lacking.map(|i| &tags[i]) {
+                    let (line, column) = line_column(text, t.at);
+                    return SceneError::MissingField { element: t.name.clone(), field: f.to_string(), line, column };
+                }
+            }
+        }
+    }
+    SceneError::Xml(msg.to_owned())
+}
+
+/// The place an error of the checked scene refers to: the element of its entity, or the
+/// attribute of its datum, as (line, column).
+pub(crate) fn place(text: &str, e: &SceneError) -> Option<(usize, usize)> {
+    let (tags, _) = tags(text);
+    let named = |element: &str, label: &str| -> Option<usize> {
+        let of_kind: Vec<usize> = (0..tags.len()).filter(|&i| tags[i].name == element).collect();
+        of_kind
+            .iter()
+            .copied()
+            .find(|&i| tags[i].attributes.iter().any(|(k, v, _)| k == "name" && v == label))
+            .or_else(|| label.parse::<usize>().ok().and_then(|n| of_kind.get(n.checked_sub(1)?).copied()))
+    };
+    let within = |root: usize, attr: &str| -> Option<usize> {
+        // the root or a descendant carrying the attribute
+        (root..tags.len())
+            .filter(|&i| {
+                let mut p = Some(i);
+                while let Some(j) = p {
+                    if j == root {
+                        return true;
+                    }
+                    p = tags[j].parent;
+                }
+                false
+            })
+            .find_map(|i| tags[i].attributes.iter().find(|(k, ..)| k == attr).map(|(_, _, at)| *at))
+    };
+    let first = |element: &str| tags.iter().position(|t| t.name == element);
+    let offset = match e {
+        SceneError::Rule { at, rule } => {
+            let root = match at {
+                Entity::Scene => first("scene"),
+                Entity::Geometry => first("geometry"),
+                Entity::Segment(l) => named("segment", l),
+                Entity::Section(l) => named("section", l),
+                Entity::Discretisation => first("discretisation"),
+                Entity::Solver => first("solver"),
+                Entity::Port(p) => named("port", p),
+                Entity::Outputs => tags.iter().position(|t| t.name == "outputs" && t.parent.is_some_and(|p| tags[p].name == "scene")),
+            }?;
+            let attribute = match rule {
+                Violation::Missing(_) => None,
+                Violation::At(_) => Some("at"),
+                Violation::Support(_) => Some("support"),
+                Violation::Placement(_) => Some("placement"),
+                Violation::Scheme(_) => Some("scheme"),
+                Violation::UnknownSection(_) => Some("section"),
+                Violation::BendOnStraight | Violation::BendAlongAxis => Some("bend"),
+                Violation::CurvatureOnArc => Some("curvature"),
+                Violation::UnknownRelative(_) | Violation::RelativeToItself => Some("relativeTo"),
+                Violation::ScheduleTimesOrder(..) | Violation::ScheduleLengths { .. } => Some("times"),
+                Violation::ScheduleDuration(_) => Some("duration"),
+                Violation::ScheduleRamp(_) => Some("ramp"),
+                _ => None,
+            };
+            attribute.and_then(|a| within(root, a)).unwrap_or(tags[root].at)
+        }
+        SceneError::Value { name, .. } => {
+            // "leg1.length" / "length" / "gravity.x" / "port tip: load force"
+            if let Some(rest) = name.strip_prefix("port ") {
+                let (port, what) = rest.split_once(": ")?;
+                let root = named("port", port)?;
+                within(root, what.rsplit(' ').next()?)?
+            } else {
+                let parts: Vec<&str> = name.split('.').collect();
+                let candidates: Vec<(Option<&str>, &str)> = match parts.as_slice() {
+                    [a] => vec![(None, *a)],
+                    [a, b] => vec![(Some(*a), *b), (None, *a)],
+                    [a, b, ..] => vec![(Some(*a), *b), (None, *a)],
+                    [] => vec![],
+                };
+                candidates.into_iter().find_map(|(owner, attr)| match owner {
+                    Some(o) => tags
+                        .iter()
+                        .position(|t| t.attributes.iter().any(|(k, v, _)| k == "name" && v == o))
+                        .and_then(|root| within(root, attr)),
+                    None => tags.iter().find_map(|t| t.attributes.iter().find(|(k, ..)| k == attr).map(|(_, _, at)| *at)),
+                })?
+            }
+        }
+        SceneError::TwoNamed { name, .. } | SceneError::NotAnIdentifier { name, .. } | SceneError::PortNameTaken(name) => {
+            tags.iter().rev().find_map(|t| t.attributes.iter().find(|(k, v, _)| k == "name" && v == name).map(|(_, _, at)| *at))?
+        }
+        SceneError::SceneName(_) => tags.first()?.at,
+        SceneError::Needs("<segment>") => tags[first("geometry")?].at,
+        SceneError::InitialWithoutMotion => tags[first("initial")?].at,
+        _ => return None,
+    };
+    Some(line_column(text, offset))
 }

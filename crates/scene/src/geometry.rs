@@ -2,7 +2,7 @@
 //! `<segment>`s (straight or arc shape, pretwist, kink frame, section, elements).
 
 use crate::error::{Entity, SceneError, Violation, R};
-use crate::params::{field, identifier, label, Builder, Rule, P, V3};
+use crate::params::{field, identifier, label, Builder, Param, ParamValue, Rule, P, V3};
 use crate::section::Section;
 use serde::Deserialize;
 use std::collections::BTreeSet;
@@ -183,6 +183,10 @@ pub(crate) fn segment_shape(
                     i + 1
                 )
             })?;
+            let v = start_values(&b.params, &bend);
+            if v[1] * v[1] + v[2] * v[2] <= 1e-12 * (v[0] * v[0]) {
+                return Err(SceneError::rule(at, Violation::BendAlongAxis));
+            }
             Shape::Arc { radius, angle, bend }
         }
         _ => return Err(SceneError::rule(at, Violation::NoShape)),
@@ -266,4 +270,124 @@ pub(crate) fn elements(b: &mut Builder, s: &RawSegment, i: usize, single_segment
             "Number of finite elements{on}, from 1 to 10000 (the whole model is also bounded by its memory, docs/reliability.md)"
         ),
     )
+}
+
+// ------------------------------------------------------------------ degenerate geometry
+
+type M3 = [[f64; 3]; 3];
+
+fn start_values<const N: usize>(params: &[Param], v: &[P; N]) -> [f64; N] {
+    v.map(|p| match params[p].start {
+        ParamValue::Real(x) => x,
+        _ => 0.0,
+    })
+}
+
+fn mul(a: &M3, b: &M3) -> M3 {
+    let mut c = [[0.0; 3]; 3];
+    for (i, row) in c.iter_mut().enumerate() {
+        for (j, x) in row.iter_mut().enumerate() {
+            *x = (0..3).map(|k| a[i][k] * b[k][j]).sum();
+        }
+    }
+    c
+}
+
+/// The rotation matrix of a rotation vector (Rodrigues).
+fn rotation(v: [f64; 3]) -> M3 {
+    let th = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    if th < 1e-300 {
+        return [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    }
+    let k = v.map(|x| x / th);
+    let (s, c) = th.sin_cos();
+    let mut r = [[0.0; 3]; 3];
+    for (i, row) in r.iter_mut().enumerate() {
+        for (j, x) in row.iter_mut().enumerate() {
+            let skew = match (i, j) {
+                (0, 1) => -k[2],
+                (0, 2) => k[1],
+                (1, 0) => k[2],
+                (1, 2) => -k[0],
+                (2, 0) => -k[1],
+                (2, 1) => k[0],
+                _ => 0.0,
+            };
+            *x = if i == j { c } else { 0.0 } + s * skew + (1.0 - c) * k[i] * k[j];
+        }
+    }
+    r
+}
+
+/// The frame a [`Frame`] gives (start values), as the model builds it (axis: smallest
+/// rotation from global x, a half turn about z for -x).
+fn frame_matrix(params: &[Param], f: &Frame) -> M3 {
+    match f {
+        Frame::Rotation(v) => rotation(start_values(params, v)),
+        Frame::Axis(v) => {
+            let d = start_values(params, v);
+            let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+            let d = d.map(|x| x / n.max(1e-300));
+            let axis = [0.0, -d[2], d[1]];
+            let s = (d[1] * d[1] + d[2] * d[2]).sqrt();
+            if d[0] < -1.0 + 1e-12 {
+                rotation([0.0, 0.0, std::f64::consts::PI])
+            } else if s < 1e-300 {
+                rotation([0.0; 3])
+            } else {
+                rotation(axis.map(|x| x / s * s.atan2(d[0])))
+            }
+        }
+        Frame::Quaternion(q) => {
+            let q = start_values(params, q);
+            let n = q.iter().map(|x| x * x).sum::<f64>().sqrt().max(1e-300);
+            let [w, x, y, z] = q.map(|c| c / n);
+            [
+                [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y)],
+                [2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x)],
+                [2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y)],
+            ]
+        }
+    }
+}
+
+/// Refuses a kink that turns the beam back onto itself: a segment whose start tangent
+/// (material axis 1 of its frame) is opposite to the end tangent of the segment before it
+/// (to 1e-9; frames from the start values, the end frame R exp(L K0) of docs/theory.md (2.2)).
+pub(crate) fn check_fold_back(params: &[Param], frame: Option<&Frame>, segments: &[Segment]) -> R<()> {
+    let value = |p: P| match params[p].start {
+        ParamValue::Real(x) => x,
+        _ => 0.0,
+    };
+    let mut r = frame.map(|f| frame_matrix(params, f)).unwrap_or_else(|| rotation([0.0; 3]));
+    for (i, s) in segments.iter().enumerate() {
+        if let (Some(f), true) = (&s.frame, i > 0) {
+            let next = frame_matrix(params, f);
+            let dot: f64 = (0..3).map(|k| r[k][0] * next[k][0]).sum();
+            if dot < -1.0 + 1e-9 {
+                let before = label(&segments[i - 1].name, i - 1);
+                return Err(SceneError::rule(
+                    Entity::Segment(label(&s.name, i)),
+                    Violation::FoldBack(format!("segment {before}")),
+                ));
+            }
+            r = next;
+        }
+        let twist = s.pretwist.map(value).unwrap_or(0.0);
+        let turn = match &s.shape {
+            Shape::Straight { length, curvature } => {
+                let k = curvature.map(|c| start_values(params, &c)).unwrap_or([0.0; 3]);
+                let l = value(*length);
+                [(k[0] + twist) * l, k[1] * l, k[2] * l]
+            }
+            Shape::Arc { radius, angle, bend } => {
+                let b = start_values(params, bend);
+                let n = (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]).sqrt().max(1e-300);
+                let (a, l) = (value(*angle), value(*radius) * value(*angle));
+                [b[0] / n * a + twist * l, b[1] / n * a, b[2] / n * a]
+            }
+        };
+        r = mul(&r, &rotation(turn));
+    }
+    Ok(())
 }

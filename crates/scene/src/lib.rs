@@ -116,7 +116,7 @@ mod tests {
         let base = std::fs::read_to_string(root().join("scenes/cantilever.xml")).unwrap();
         for (from, to, expect) in [
             ("length=\"1\"", "length=\"x\"", "length = \"x\": \"x\" is not a number"),
-            ("length=\"1\"", "lenght=\"1\"", "unknown field `@lenght`"),
+            ("length=\"1\"", "lenght=\"1\"", "unknown attribute lenght on <segment> (line 11, column 14); did you mean length?"),
             ("at=\"end\"", "at=\"middle\"", "port tip: at = \"middle\""),
             ("<outputs>force moment</outputs>", "<outputs>force torque</outputs>", "unknown output \"torque\""),
             ("support=\"clamped\"", "", "the reaction force exists only at a supported port"),
@@ -129,12 +129,58 @@ mod tests {
         }
         // the typed value says which entity and rule
         let err = parse(&base.replacen("at=\"end\"", "at=\"middle\"", 1)).unwrap_err();
-        assert_eq!(err, SceneError::rule(Entity::Port("tip".into()), Violation::At("middle".into())));
+        assert_eq!(err.unlocated(), &SceneError::rule(Entity::Port("tip".into()), Violation::At("middle".into())));
         let err = parse(&base.replacen("length=\"1\"", "length=\"x\"", 1)).unwrap_err();
         assert_eq!(
-            err,
-            SceneError::Value { name: "length".into(), text: "x".into(), problem: ValueProblem::NotANumber("x".into()) }
+            err.unlocated(),
+            &SceneError::Value { name: "length".into(), text: "x".into(), problem: ValueProblem::NotANumber("x".into()) }
         );
+    }
+
+    /// Every kind of message points at the line and column of what is wrong, in plain words
+    /// (no reader jargon such as "field" or "@"), and names segments by their names.
+    #[test]
+    fn scene_errors_say_where_in_plain_words() {
+        let cantilever = std::fs::read_to_string(root().join("scenes/cantilever.xml")).unwrap();
+        let right_angle = std::fs::read_to_string(root().join("scenes/right-angle.xml")).unwrap();
+        for (base, from, to, expect) in [
+            (&cantilever, "at=\"end\"", "at=\"middle\"", "port tip: at = \"middle\" must be start, end"),
+            (&cantilever, "at=\"end\"", "at=\"middle\"", "(line 18, column 20)"),
+            (&cantilever, " at=\"end\"", "", "<port> (line 18, column 3) needs the attribute at"),
+            (&cantilever, "<segment ", "<segmnt ", "unknown element <segmnt> in <geometry> (line 11, column 5); did you mean <segment>?"),
+            (&cantilever, "</geometry>", "</geometri>", "not well-formed XML at line 12"),
+            (&cantilever, "EI2=\"103.0835\"", "EI2=\"10x\"", "EI2 = \"10x\": \"10x\" is not a number (line 13, column 71)"),
+            (&cantilever, "order=\"2\"", "order=\"2.5\"", "order = \"2.5\" is not an integer (line 16, column 19)"),
+            (&right_angle, "name=\"leg2\" length=\"10\"", "name=\"leg2\" radius=\"10\"", "segment leg2: give either length"),
+            (&right_angle, "rotation=\"0 0 3.141592653589793\"", "rotation=\"0 0 -1.5707963267948966\"",
+             "segment leg2: its start frame turns the beam back by 180 degrees onto segment leg1"),
+            (&right_angle, "name=\"leg2\" length=\"10\"", "name=\"leg2\" length=\"10\" pretwist=\"q\"", "leg2.pretwist = \"q\""),
+        ] {
+            let text = base.replacen(from, to, 1);
+            assert_ne!(&text, base, "{from}");
+            let msg = parse(&text).expect_err(expect).to_string();
+            assert!(msg.contains(expect), "{msg}\n  expected: {expect}");
+            assert!(!msg.contains('`') && !msg.contains('@') && !msg.contains("field"), "{msg}");
+        }
+        // a located error keeps its typed value
+        let err = parse(&right_angle.replacen("rotation=\"0 0 3.141592653589793\"", "rotation=\"0 0 -1.5707963267948966\"", 1))
+            .unwrap_err();
+        assert!(err.line_column().is_some_and(|(l, _)| l == 16), "{err}");
+        assert_eq!(err.unlocated(), &SceneError::rule(Entity::Segment("leg2".into()), Violation::FoldBack("segment leg1".into())));
+    }
+
+    /// An arc must bend about axis 2 or 3: about the beam's own axis it would be a twist.
+    #[test]
+    fn a_bend_about_the_beams_axis_is_refused() {
+        let bend = std::fs::read_to_string(root().join("scenes/bend-45.xml")).unwrap();
+        let err = parse(&bend.replacen("bend=\"0 0 -1\"", "bend=\"1 0 0\"", 1)).unwrap_err();
+        assert_eq!(err.unlocated(), &SceneError::rule(Entity::Segment("1".into()), Violation::BendAlongAxis));
+        assert!(err.to_string().contains("bend is along the beam's own axis"), "{err}");
+        assert!(parse(&bend.replacen("bend=\"0 0 -1\"", "bend=\"0.1 0 -1\"", 1)).is_ok(), "a helix is fine");
+        // a kink of 179 degrees is allowed, 180 is not
+        let text = std::fs::read_to_string(root().join("scenes/right-angle.xml")).unwrap();
+        let almost = 1.5707963267948966 - 179.0f64.to_radians();
+        assert!(parse(&text.replacen("rotation=\"0 0 3.141592653589793\"", &format!("rotation=\"0 0 {almost}\""), 1)).is_ok());
     }
 
     /// The GUID follows every datum of the interface and nothing else.

@@ -3,9 +3,11 @@
 
 use crate::discretisation::{discretisation, Placement, RawDiscretisation};
 use crate::environment::{environment, RawEnvironment};
-use crate::error::{SceneError, R};
+use crate::error::{plain_xml_error, SceneError, R};
 use crate::experiment::{experiment, Experiment};
-use crate::geometry::{check_segment_names, elements, origin_and_frame, segment, segment_shape, Frame, RawGeometry, Segment};
+use crate::geometry::{
+    check_fold_back, check_segment_names, elements, origin_and_frame, segment, segment_shape, Frame, RawGeometry, Segment,
+};
 use crate::initial::{initial, RawInitial};
 use crate::outputs::{globals, Global};
 use crate::params::{check_unique_params, Builder, Group, Param, P, V3};
@@ -80,9 +82,13 @@ impl Scene {
 /// Parses and checks a scene file: the entities in the order their parameters are laid out
 /// (geometry, sections, environment, initial motion; then the numerics block: elements,
 /// discretisation, solver, load frames). Errors name the entity, the attribute and the value
-/// at fault.
+/// at fault, and the line and column where the file says it.
 pub fn parse(text: &str) -> R<Scene> {
-    let raw: RawScene = quick_xml::de::from_str(text)?;
+    parse_unlocated(text).map_err(|e| e.located(text))
+}
+
+fn parse_unlocated(text: &str) -> R<Scene> {
+    let raw: RawScene = quick_xml::de::from_str(text).map_err(|e| plain_xml_error(text, &e.to_string()))?;
     check_scene_name(&raw.name)?;
     let experiment = experiment(&raw.start_time, &raw.stop_time, &raw.step_size)?;
     let segs = &raw.geometry.segments;
@@ -97,6 +103,19 @@ pub fn parse(text: &str) -> R<Scene> {
     let single_segment = segs.len() == 1 && segs[0].name.is_none();
     let shapes = segs.iter().enumerate().map(|(i, s)| segment_shape(&mut b, s, i, single_segment)).collect::<R<Vec<_>>>()?;
     let (origin, frame) = origin_and_frame(&mut b, &raw.geometry)?;
+    let shapes_and_frames: Vec<Segment> = shapes
+        .iter()
+        .zip(segs)
+        .map(|((shape, pretwist, f), s)| Segment {
+            name: s.name.clone(),
+            shape: shape.clone(),
+            pretwist: *pretwist,
+            frame: f.clone(),
+            elements: 0,
+            section: 0,
+        })
+        .collect();
+    check_fold_back(&b.params, frame.as_ref(), &shapes_and_frames)?;
     let single_section = raw.sections.len() == 1;
     let mut sections = Vec::new();
     for (k, s) in raw.sections.iter().enumerate() {

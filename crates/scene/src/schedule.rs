@@ -215,9 +215,9 @@ mod tests {
         ] {
             let text = base.replacen(from, to, 1);
             assert_ne!(text, base, "{from}");
-            assert_eq!(parse(&text).unwrap_err(), SceneError::rule(elbow(), rule), "{to}");
+            assert_eq!(parse(&text).unwrap_err().unlocated(), &SceneError::rule(elbow(), rule), "{to}");
         }
         let msg = parse(&base.replacen("times=\"0 1 2\"", "times=\"0 2 1\"", 1)).unwrap_err().to_string();
-        assert_eq!(msg, "port elbow: the schedule's times must increase (2 is followed by 1)");
+        assert_eq!(msg, "port elbow: the schedule's times must increase (2 is followed by 1) (line 28, column 15)");
     }
 }
