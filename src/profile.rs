@@ -3,7 +3,7 @@
 //! A [`Profile`] is a sum of terms p_k(t) (a_k, b_k): a scalar time function times two
 //! vectors (force and moment of a point load, or velocity and angular velocity of a drive).
 //! It adds to what a host sets (`crate::loads`): F(t) = F_set + F' (t - t_set) + Σ p_k(t) a_k.
-//! The time functions (docs/theory.md, "Scheduled loads and drives"):
+//! The time functions (the `<schedule>` of scenes/README.md):
 //!
 //! - piecewise linear through (t_j, p_j), held at p_0 before t_0 and at the last value after
 //!   the last time;

@@ -379,7 +379,9 @@ fn work_cap_ends_a_hopeless_advance() {
         }
         other => panic!("step {k}: expected the work cap, got {other}"),
     }
-    assert!(e.error.to_string().contains("max_substeps_per_step"));
+    // the message says what a user can change (FMI parameters), no internal setting names
+    let msg = e.error.to_string();
+    assert!(msg.contains("take a smaller maxStep or shorter communication steps") && !msg.contains('_'), "{msg}");
     assert_eq!(e.last_successful_time, sim.time());
     assert!(finite_state(&sim.snapshot()));
     // roll back and continue with a dissipative scheme

@@ -31,6 +31,18 @@ pub enum Value {
     String(String),
 }
 
+/// A value as a user writes it (`-80`, `true`, `"text"`), for the log.
+impl fmt::Display for Value {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Value::Real(x) => write!(f, "{x}"),
+            Value::Integer(i) => write!(f, "{i}"),
+            Value::Boolean(b) => write!(f, "{b}"),
+            Value::String(s) => write!(f, "\"{s}\""),
+        }
+    }
+}
+
 impl Value {
     /// The start value of a variable (outputs and time: zero of their type, unused).
     pub fn start_of(v: &Variable) -> Value {

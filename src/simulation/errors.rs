@@ -88,7 +88,7 @@ impl fmt::Display for StepError {
             ),
             StepError::WorkLimit { time, step, attempts } => write!(
                 f,
-                "the advance gave up at t = {time} (next step h = {step:.3e}) after {attempts} internal step attempts (work cap; see max_substeps_per_step)"
+                "the step from t = {time} was given up after {attempts} internal step attempts (the most one call may make; the last tried h = {step:.3e}): the internal steps keep failing; take a smaller maxStep or shorter communication steps, or a looser tolerance"
             ),
             StepError::TooManySteps { duration, max_step, steps, limit } => write!(
                 f,

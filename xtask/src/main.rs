@@ -315,7 +315,9 @@ fn fmus(args: &[&str]) -> Result<Vec<PathBuf>> {
     for (p, _) in &jobs {
         interface_of(p)?;
     }
-    let binary = build::build_library(toolchain)?.bytes;
+    let library = build::build_library(toolchain)?;
+    eprintln!("xtask: binary {} ({} bytes, checked)", library.path.display(), library.bytes.len());
+    let binary = library.bytes;
     let written = jobs.iter().map(|(p, n)| pack(p, n, &binary)).collect::<Result<Vec<_>>>()?;
     if args.first() == Some(&"--all") {
         remove_stale_scene_fmus(&written)?;

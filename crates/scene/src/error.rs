@@ -350,8 +350,6 @@ impl fmt::Display for SceneError {
 
 impl std::error::Error for SceneError {}
 
-
-
 // ------------------------------------------------------------------ where in the file
 
 /// A start tag of the scene file: element name, byte offset of its `<`, its attributes with
@@ -552,7 +550,9 @@ pub(crate) fn place(text: &str, e: &SceneError) -> Option<(usize, usize)> {
                 Entity::Discretisation => first("discretisation"),
                 Entity::Solver => first("solver"),
                 Entity::Port(p) => named("port", p),
-                Entity::Outputs => tags.iter().position(|t| t.name == "outputs" && t.parent.is_some_and(|p| tags[p].name == "scene")),
+                Entity::Outputs => {
+                    tags.iter().position(|t| t.name == "outputs" && t.parent.is_some_and(|p| tags[p].name == "scene"))
+                }
             }?;
             let attribute = match rule {
                 Violation::Missing(_) => None,
@@ -594,9 +594,10 @@ pub(crate) fn place(text: &str, e: &SceneError) -> Option<(usize, usize)> {
                 })?
             }
         }
-        SceneError::TwoNamed { name, .. } | SceneError::NotAnIdentifier { name, .. } | SceneError::PortNameTaken(name) => {
-            tags.iter().rev().find_map(|t| t.attributes.iter().find(|(k, v, _)| k == "name" && v == name).map(|(_, _, at)| *at))?
-        }
+        SceneError::TwoNamed { name, .. } | SceneError::NotAnIdentifier { name, .. } | SceneError::PortNameTaken(name) => tags
+            .iter()
+            .rev()
+            .find_map(|t| t.attributes.iter().find(|(k, v, _)| k == "name" && v == name).map(|(_, _, at)| *at))?,
         SceneError::SceneName(_) => tags.first()?.at,
         SceneError::Needs("<segment>") => tags[first("geometry")?].at,
         SceneError::InitialWithoutMotion => tags[first("initial")?].at,

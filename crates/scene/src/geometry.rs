@@ -353,7 +353,8 @@ fn frame_matrix(params: &[Param], f: &Frame) -> M3 {
 
 /// Refuses a kink that turns the beam back onto itself: a segment whose start tangent
 /// (material axis 1 of its frame) is opposite to the end tangent of the segment before it
-/// (to 1e-9; frames from the start values, the end frame R exp(L K0) of docs/theory.md (2.2)).
+/// (to 1e-9; frames from the start values, the end frame R_s exp(L [K0]x) of docs/theory.md
+/// (2.1); the kink of (2.2)).
 pub(crate) fn check_fold_back(params: &[Param], frame: Option<&Frame>, segments: &[Segment]) -> R<()> {
     let value = |p: P| match params[p].start {
         ParamValue::Real(x) => x,

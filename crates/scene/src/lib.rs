@@ -147,13 +147,22 @@ mod tests {
             (&cantilever, "at=\"end\"", "at=\"middle\"", "port tip: at = \"middle\" must be start, end"),
             (&cantilever, "at=\"end\"", "at=\"middle\"", "(line 18, column 20)"),
             (&cantilever, " at=\"end\"", "", "<port> (line 18, column 3) needs the attribute at"),
-            (&cantilever, "<segment ", "<segmnt ", "unknown element <segmnt> in <geometry> (line 11, column 5); did you mean <segment>?"),
+            (
+                &cantilever,
+                "<segment ",
+                "<segmnt ",
+                "unknown element <segmnt> in <geometry> (line 11, column 5); did you mean <segment>?",
+            ),
             (&cantilever, "</geometry>", "</geometri>", "not well-formed XML at line 12"),
             (&cantilever, "EI2=\"103.0835\"", "EI2=\"10x\"", "EI2 = \"10x\": \"10x\" is not a number (line 13, column 71)"),
             (&cantilever, "order=\"2\"", "order=\"2.5\"", "order = \"2.5\" is not an integer (line 16, column 19)"),
             (&right_angle, "name=\"leg2\" length=\"10\"", "name=\"leg2\" radius=\"10\"", "segment leg2: give either length"),
-            (&right_angle, "rotation=\"0 0 3.141592653589793\"", "rotation=\"0 0 -1.5707963267948966\"",
-             "segment leg2: its start frame turns the beam back by 180 degrees onto segment leg1"),
+            (
+                &right_angle,
+                "rotation=\"0 0 3.141592653589793\"",
+                "rotation=\"0 0 -1.5707963267948966\"",
+                "segment leg2: its start frame turns the beam back by 180 degrees onto segment leg1",
+            ),
             (&right_angle, "name=\"leg2\" length=\"10\"", "name=\"leg2\" length=\"10\" pretwist=\"q\"", "leg2.pretwist = \"q\""),
         ] {
             let text = base.replacen(from, to, 1);
@@ -166,7 +175,10 @@ mod tests {
         let err = parse(&right_angle.replacen("rotation=\"0 0 3.141592653589793\"", "rotation=\"0 0 -1.5707963267948966\"", 1))
             .unwrap_err();
         assert!(err.line_column().is_some_and(|(l, _)| l == 16), "{err}");
-        assert_eq!(err.unlocated(), &SceneError::rule(Entity::Segment("leg2".into()), Violation::FoldBack("segment leg1".into())));
+        assert_eq!(
+            err.unlocated(),
+            &SceneError::rule(Entity::Segment("leg2".into()), Violation::FoldBack("segment leg1".into()))
+        );
     }
 
     /// An arc must bend about axis 2 or 3: about the beam's own axis it would be a twist.
@@ -179,7 +191,7 @@ mod tests {
         assert!(parse(&bend.replacen("bend=\"0 0 -1\"", "bend=\"0.1 0 -1\"", 1)).is_ok(), "a helix is fine");
         // a kink of 179 degrees is allowed, 180 is not
         let text = std::fs::read_to_string(root().join("scenes/right-angle.xml")).unwrap();
-        let almost = 1.5707963267948966 - 179.0f64.to_radians();
+        let almost = std::f64::consts::FRAC_PI_2 - 179.0f64.to_radians();
         assert!(parse(&text.replacen("rotation=\"0 0 3.141592653589793\"", &format!("rotation=\"0 0 {almost}\""), 1)).is_ok());
     }
 

@@ -265,7 +265,13 @@ pub unsafe extern "C" fn fmi2Instantiate(
             builds: BuildCache::default(),
             states: HashMap::new(),
         });
-        trace(&inst, || format!("fmi2Instantiate: scene {:?}, resources at {:?}", inst.si.iface.scene.name, inst.resources));
+        trace(&inst, || {
+            let at = match &inst.resources {
+                Some(p) => format!("resources at {}", p.display()),
+                None => "no resources location (the built-in scene)".to_owned(),
+            };
+            format!("fmi2Instantiate: scene {}, {at}", inst.si.iface.scene.name)
+        });
         Box::into_raw(inst).cast()
     });
     result.unwrap_or(null_mut())
@@ -422,7 +428,7 @@ fn set_values<T: Copy>(
     let assignments =
         vrs.iter().zip(vals).map(|(&r, &x)| Ok((index(&inst.si, kind, r)?, convert(x)?))).collect::<Outcome<Vec<_>>>()?;
     trace(inst, || {
-        let list: Vec<String> = assignments.iter().map(|(i, v)| format!("{} = {v:?}", inst.si.variables()[*i].name)).collect();
+        let list: Vec<String> = assignments.iter().map(|(i, v)| format!("{} = {v}", inst.si.variables()[*i].name)).collect();
         format!("fmi2Set{}: {}", kind.name(), list.join(", "))
     });
     inst.core.set(assignments)?;
