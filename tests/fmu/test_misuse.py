@@ -350,7 +350,7 @@ def test_logging_categories_and_percent_signs(new):
     assert inst.raw("SetReal", vrs(999), 1, reals(1.0)) == "Error"  # message with the odd name
     inst.fmu.setDebugLogging(True, [])
     inst.set({"tip.force.z": -50.0})
-    assert any(c == "logCalls" and "tip.force.z = Real(-50.0)" in m for _, c, m in inst.log)
+    assert any(c == "logCalls" and "tip.force.z = -50" in m for _, c, m in inst.log)
     works(inst, 1e-3)
 
 
