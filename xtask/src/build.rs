@@ -36,7 +36,7 @@ pub struct Library {
 
 /// The oldest glibc the portable binary supports (major, minor).
 pub const GLIBC_BASELINE: (u32, u32) = (2, 17);
-/// Largest accepted size of the stripped binary (measured 1.43 MB).
+/// Largest accepted size of the stripped binary (measured 1.49 MB).
 pub const MAX_BYTES: usize = 3 << 20;
 /// The tools of the portable build, from PyPI.
 const ZIG_TOOLS: [&str; 2] = ["ziglang==0.17.1", "cargo-zigbuild==0.24.1"];
