@@ -8,10 +8,10 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="quatbeam.bend-45"
-  instantiationToken="{b9fe5dcd-ee03-2730-e0e7-d00d94126cc7}"
+  instantiationToken="{7fc76a02-828e-290d-0195-802ba7c5bf79}"
   description="S5, the 45-degree bend (Bathe and Bolourchi 1979), static: an arc of radius 100 clamped at the origin with a dead tip force input; every fmi2DoStep solves equilibrium under the inputs at its end."
   author="quatbeam developers"
-  version="0.1.0"
+  version="0.2.0"
   copyright="quatbeam developers"
   license="MIT OR Apache-2.0"
   generationTool="quatbeam scene compiler (scenes/bend-45.xml)"
@@ -79,6 +79,7 @@
     <Int32 name="loadSteps" valueReference="155" description="Static mode: equal load increments per fmi3DoStep, each halved on failure, from 1 to 10000" causality="parameter" variability="fixed" min="1" max="10000" start="5" initial="exact"/>
     <Float64 name="timeLimit" valueReference="156" description="Wall-clock limit of one fmi3DoStep (at least 0.001 s): a step still unfinished then answers fmi2Discard with the state of its last completed internal step" causality="parameter" variability="fixed" unit="s" min="1e-3" start="10" initial="exact"/>
     <Boolean name="followerLoad" valueReference="157" description="true: the tip force inputs are given in the tip material frame and turn with it; false: global frame (dead load)" causality="parameter" variability="fixed" start="false" initial="exact"/>
+    <Float64 name="tip.schedule" valueReference="158" description="Factor on the scheduled loads or drive of port tip (the &lt;schedule&gt; tables of the scene file; 1 as written, 0 switches them off); they add to the inputs" causality="parameter" variability="fixed" start="1" initial="exact"/>
     <Float64 name="tip.force.x" valueReference="200" description="Force at the tip, x component (global, or tip material axis 1 if followerLoad)" causality="input" variability="continuous" intermediateUpdate="true" unit="N" displayUnit="kN" start="0"/>
     <Float64 name="tip.force.y" valueReference="201" description="Force at the tip, y component (global, or tip material axis 2 if followerLoad)" causality="input" variability="continuous" intermediateUpdate="true" unit="N" displayUnit="kN" start="0"/>
     <Float64 name="tip.force.z" valueReference="202" description="Force at the tip, z component (global, or tip material axis 3 if followerLoad)" causality="input" variability="continuous" intermediateUpdate="true" unit="N" displayUnit="kN" start="0"/>

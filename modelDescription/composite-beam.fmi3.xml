@@ -8,10 +8,10 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="quatbeam.composite-beam"
-  instantiationToken="{374eab72-5aa2-230f-1b5b-c9e7ae27ad84}"
+  instantiationToken="{4500733d-4e9b-771d-e414-efc8f8670b29}"
   description="A straight composite cantilever with bend-twist coupling (the static benchmark of Wang et al. 2017, BeamDyn): a full 6x6 section table, clamped root, tip force and moment inputs, static equilibrium at every step; tip pose, root reaction and root-section resultants as outputs."
   author="quatbeam developers"
-  version="0.1.0"
+  version="0.2.0"
   copyright="quatbeam developers"
   license="MIT OR Apache-2.0"
   generationTool="quatbeam scene compiler (scenes/composite-beam.xml)"

@@ -8,10 +8,10 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="quatbeam.flying-spaghetti"
-  instantiationToken="{bf8ddddc-cc30-0968-46fb-9a7e7cec3486}"
+  instantiationToken="{f6429687-c0aa-c35d-7bf1-1e8617afd3e7}"
   description="S2, the flying spaghetti (Simo and Vu-Quoc 1988; Zupan and Zupan 2019): a free beam from (6,0,0) (end A) to (0,0,8), force and moment inputs at end A; energies and momenta of the whole beam."
   author="quatbeam developers"
-  version="0.1.0"
+  version="0.2.0"
   copyright="quatbeam developers"
   license="MIT OR Apache-2.0"
   generationTool="quatbeam scene compiler (scenes/flying-spaghetti.xml)"
@@ -95,6 +95,7 @@
     <Int32 name="maxIterations" valueReference="158" description="Newton iterations per internal step before the step is halved, from 1 to 1000" causality="parameter" variability="fixed" min="1" max="1000" start="25" initial="exact"/>
     <Float64 name="timeLimit" valueReference="159" description="Wall-clock limit of one fmi3DoStep (at least 0.001 s): a step still unfinished then answers fmi2Discard with the state of its last completed internal step" causality="parameter" variability="fixed" unit="s" min="1e-3" start="10" initial="exact"/>
     <Boolean name="followerLoad" valueReference="160" description="true: the endA force and moment inputs are given in the endA material frame and turn with it; false: global frame (dead load)" causality="parameter" variability="fixed" start="false" initial="exact"/>
+    <Float64 name="endA.schedule" valueReference="161" description="Factor on the scheduled loads or drive of port endA (the &lt;schedule&gt; tables of the scene file; 1 as written, 0 switches them off); they add to the inputs" causality="parameter" variability="fixed" start="1" initial="exact"/>
     <Float64 name="endA.force.x" valueReference="200" description="Force at the endA, x component (global, or endA material axis 1 if followerLoad)" causality="input" variability="continuous" intermediateUpdate="true" unit="N" displayUnit="kN" start="0"/>
     <Float64 name="endA.force.y" valueReference="201" description="Force at the endA, y component (global, or endA material axis 2 if followerLoad)" causality="input" variability="continuous" intermediateUpdate="true" unit="N" displayUnit="kN" start="0"/>
     <Float64 name="endA.force.z" valueReference="202" description="Force at the endA, z component (global, or endA material axis 3 if followerLoad)" causality="input" variability="continuous" intermediateUpdate="true" unit="N" displayUnit="kN" start="0"/>

@@ -8,10 +8,10 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="quatbeam.nrel5mw-blade"
-  instantiationToken="{15349d2e-9c12-7676-7d46-7a52440d9aa3}"
+  instantiationToken="{7e6fb3c9-3708-99d3-f913-356febb91b8a}"
   description="The NREL 5-MW reference wind turbine blade (61.5 m, 49 stations of 6x6 section matrices from BeamDyn's example blade), root driven (velocity and angular velocity inputs), gravity, distributed line-load inputs at six stations; root reactions, span-station resultants and tip kinematics as outputs."
   author="quatbeam developers"
-  version="0.1.0"
+  version="0.2.0"
   copyright="quatbeam developers"
   license="MIT OR Apache-2.0"
   generationTool="quatbeam scene compiler (scenes/nrel5mw-blade.xml)"

@@ -70,6 +70,8 @@ pub enum PackError {
     Version(i32),
     /// A file operation (`what`: read, write, rename) on `path`.
     Io { what: &'static str, path: PathBuf, error: std::io::Error },
+    /// `SOURCE_DATE_EPOCH` is set but not whole seconds.
+    SourceDateEpoch(String),
     /// The zip archive cannot be written.
     Zip { entry: String, error: zip::result::ZipError },
 }
@@ -87,6 +89,9 @@ impl fmt::Display for PackError {
             PackError::Build(e) => write!(f, "{e} (with the scene file's start values: the FMU would fail at initialisation)"),
             PackError::Version(v) => {
                 write!(f, "FMI version {v} cannot be packed: this packer writes FMI 2.0 (version 2) and FMI 3.0 (version 3)")
+            }
+            PackError::SourceDateEpoch(v) => {
+                write!(f, "SOURCE_DATE_EPOCH = {v:?} must be whole seconds since 1970-01-01 (or unset: the packing time)")
             }
             PackError::Io { what, path, error } => write!(f, "cannot {what} {}: {error}", path.display()),
             PackError::Zip { entry, error } => write!(f, "cannot write {entry} into the FMU: {error}"),
@@ -167,22 +172,58 @@ fn check_start_values(iface: &Interface) -> Result<(), PackError> {
     Ok(())
 }
 
-/// The FMU's entries in their order: model description, binary, then [`Described::files`].
-fn entries<'a>(d: &'a Described, binary: &'a [u8]) -> Vec<(String, &'a [u8])> {
-    let mut v = vec![("modelDescription.xml".to_owned(), d.model_description.as_bytes()), (d.version.binary_entry(), binary)];
+/// The FMU's entries in their order: model description (`model_description`: the dated
+/// text), binary, then [`Described::files`].
+fn entries<'a>(d: &'a Described, binary: &'a [u8], model_description: &'a str) -> Vec<(String, &'a [u8])> {
+    let mut v = vec![("modelDescription.xml".to_owned(), model_description.as_bytes()), (d.version.binary_entry(), binary)];
     v.extend(d.files.iter().map(|(name, bytes)| (name.clone(), bytes.as_slice())));
     v
 }
 
-/// The FMU as bytes: a zip of the model description, `binary` and the other files
-/// (deflated, mode 0644, no timestamps beyond the zip format's fixed default).
-pub fn fmu_bytes(d: &Described, binary: &[u8]) -> Result<Vec<u8>, PackError> {
+/// The model description a packed FMU carries: [`Described::model_description`] with its
+/// `generationDateAndTime` (FMI 2.0; the FMI 3.0 text carries none). The committed copies in
+/// `modelDescription/` are the undated text, so they stay reproducible.
+pub fn dated_model_description(d: &Described, generation_date: &str) -> String {
+    match d.version {
+        FmiVersion::Fmi2 => super::fmi2::model_description::model_description_generated(&d.iface, Some(generation_date)),
+        FmiVersion::Fmi3 => d.model_description.clone(),
+    }
+}
+
+/// The FMU's `generationDateAndTime`: `SOURCE_DATE_EPOCH` (whole seconds, for reproducible
+/// builds) when set, else now; ISO 8601 UTC.
+pub fn generation_date() -> Result<String, PackError> {
+    let secs = match std::env::var("SOURCE_DATE_EPOCH") {
+        Ok(v) => v.trim().parse::<u64>().map_err(|_| PackError::SourceDateEpoch(v.clone()))?,
+        Err(_) => std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_secs()).unwrap_or(0),
+    };
+    Ok(iso8601_utc(secs))
+}
+
+/// Seconds since 1970-01-01T00:00:00Z as `YYYY-MM-DDThh:mm:ssZ` (proleptic Gregorian calendar;
+/// the days-to-civil conversion of H. Hinnant, "chrono-compatible low-level date algorithms").
+pub fn iso8601_utc(secs: u64) -> String {
+    let (days, rem) = ((secs / 86_400) as i64, secs % 86_400);
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z - era * 146_097;
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let day = doy - (153 * mp + 2) / 5 + 1;
+    let month = if mp < 10 { mp + 3 } else { mp - 9 };
+    let year = yoe + era * 400 + i64::from(month <= 2);
+    format!("{year:04}-{month:02}-{day:02}T{:02}:{:02}:{:02}Z", rem / 3600, rem % 3600 / 60, rem % 60)
+}
+
+pub fn fmu_bytes(d: &Described, binary: &[u8], generation_date: &str) -> Result<Vec<u8>, PackError> {
+    let model_description = dated_model_description(d, generation_date);
     let mut zip = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
     let options = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .unix_permissions(0o644)
         .last_modified_time(zip::DateTime::default());
-    for (name, bytes) in entries(d, binary) {
+    for (name, bytes) in entries(d, binary, &model_description) {
         let zip_err = |error| PackError::Zip { entry: name.clone(), error };
         zip.start_file(name.as_str(), options).map_err(zip_err)?;
         zip.write_all(bytes).map_err(|e| zip_err(e.into()))?;
@@ -194,7 +235,7 @@ pub fn fmu_bytes(d: &Described, binary: &[u8]) -> Result<Vec<u8>, PackError> {
 /// Writes the FMU to `out` (through `out.partial`, renamed when complete: a host never sees
 /// half an FMU).
 pub fn write_fmu(d: &Described, binary: &[u8], out: &Path) -> Result<(), PackError> {
-    let bytes = fmu_bytes(d, binary)?;
+    let bytes = fmu_bytes(d, binary, &generation_date()?)?;
     let mut partial = out.as_os_str().to_owned();
     partial.push(".partial");
     let partial = PathBuf::from(partial);
@@ -285,6 +326,7 @@ pub fn documentation(iface: &Interface, version: FmiVersion) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    const DATE: &str = "2026-12-17T09:00:00Z";
     use crate::fmi::binding::DEFAULT_SCENE;
 
     /// `DEFAULT_SCENE` with one attribute value replaced (the first occurrence of `from`).
@@ -299,6 +341,13 @@ mod tests {
         let si = SceneInterface::new(iface);
         let values: Vec<Value> = si.variables().iter().map(Value::start_of).collect();
         si.setup(&values).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn dates_are_iso8601_utc() {
+        assert_eq!(iso8601_utc(0), "1970-01-01T00:00:00Z");
+        assert_eq!(iso8601_utc(951_782_400), "2000-02-29T00:00:00Z");
+        assert_eq!(iso8601_utc(1_797_411_600), "2026-12-16T09:00:00Z");
     }
 
     #[test]
@@ -348,8 +397,8 @@ mod tests {
     #[test]
     fn fmu_bytes_are_reproducible() {
         let d = describe(DEFAULT_SCENE, FmiVersion::Fmi2).unwrap();
-        let a = fmu_bytes(&d, b"binary").unwrap();
-        assert_eq!(a, fmu_bytes(&describe(DEFAULT_SCENE, FmiVersion::Fmi2).unwrap(), b"binary").unwrap());
+        let a = fmu_bytes(&d, b"binary", DATE).unwrap();
+        assert_eq!(a, fmu_bytes(&describe(DEFAULT_SCENE, FmiVersion::Fmi2).unwrap(), b"binary", DATE).unwrap());
         let mut z = zip::ZipArchive::new(std::io::Cursor::new(a)).unwrap();
         let names: Vec<String> = (0..z.len()).map(|i| z.by_index(i).unwrap().name().unwrap().into_owned()).collect();
         assert_eq!(
@@ -359,7 +408,7 @@ mod tests {
         let mut bin = String::new();
         std::io::Read::read_to_string(&mut z.by_name("binaries/linux64/quatbeam.so").unwrap(), &mut bin).unwrap();
         assert_eq!(bin, "binary");
-        let fmi3 = fmu_bytes(&describe(DEFAULT_SCENE, FmiVersion::Fmi3).unwrap(), b"binary").unwrap();
+        let fmi3 = fmu_bytes(&describe(DEFAULT_SCENE, FmiVersion::Fmi3).unwrap(), b"binary", DATE).unwrap();
         let mut z3 = zip::ZipArchive::new(std::io::Cursor::new(fmi3)).unwrap();
         assert_eq!(z3.by_index(1).unwrap().name().unwrap(), "binaries/x86_64-linux/quatbeam.so");
     }

@@ -249,13 +249,18 @@ mod tests {
         let (t, b, o) = (c(DEFAULT_SCENE), c(binary.to_str().unwrap()), c(out.to_str().unwrap()));
         let mut msg = vec![0 as c_char; 256];
         // SAFETY: NUL-terminated texts and a buffer of 256 bytes
+        let before = crate::fmi::pack::generation_date().unwrap();
         let rc =
             unsafe { quatbeam_pack_scene(t.as_ptr(), std::ptr::null(), b.as_ptr(), o.as_ptr(), 2, msg.as_mut_ptr(), msg.len()) };
+        let after = crate::fmi::pack::generation_date().unwrap();
         // SAFETY: NUL-terminated by `give`
         let said = unsafe { CStr::from_ptr(msg.as_ptr()) }.to_string_lossy().into_owned();
         assert_eq!((rc, said.as_str()), (0, "cantilever"));
         let d = describe(DEFAULT_SCENE, FmiVersion::Fmi2).unwrap();
-        assert_eq!(std::fs::read(&out).unwrap(), crate::fmi::pack::fmu_bytes(&d, b"not a real binary").unwrap());
+        // the FMU is dated when it is packed: the second before or after the call
+        let written = std::fs::read(&out).unwrap();
+        let dated = |date: &str| crate::fmi::pack::fmu_bytes(&d, b"not a real binary", date).unwrap();
+        assert!(written == dated(&before) || written == dated(&after));
         let missing = c(dir.join("missing.so").to_str().unwrap());
         // SAFETY: as above
         let rc = unsafe {

@@ -180,7 +180,7 @@ impl Running {
             setup.stations.iter().map(|p| locate(&model, *p)).collect::<Result<Vec<_>, _>>().map_err(BuildError::Station)?;
         let mut sim = Simulation::new(model, setup.settings).map_err(BuildError::Solver)?;
         sim.set_time(t0);
-        let load_ids =
+        let load_ids: Vec<Option<usize>> =
             setup.loads.iter().zip(&nodes).map(|(l, &node)| l.map(|follower| sim.add_point_load(node, follower))).collect();
         if let Some((v, w, about)) = setup.initial {
             sim.set_rigid_velocity(v, w, about);
@@ -204,6 +204,13 @@ impl Running {
                     .map_err(BuildError::Shape)?
             }
         };
+        // scheduled loads and drives (the scene's <schedule>s): added to the inputs
+        for (pi, profile) in setup.schedules.iter().enumerate().filter(|(_, p)| p.is_some()) {
+            match load_ids[pi] {
+                Some(id) => sim.set_load_profile(id, profile.clone()),
+                None => sim.set_drive_profile(nodes[pi], profile.clone()),
+            }
+        }
         Ok(Running {
             sim,
             nodes,

@@ -64,7 +64,7 @@ def test_the_wheel_carries_the_binary_and_a_platform_tag(user):
     import tomllib
     version = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["version"]
     # the toolkit's version is the library's (the FMU's generationTool and version attributes)
-    assert version == tomllib.loads((ROOT / "Cargo.toml").read_text())["package"]["version"]
+    assert version == tomllib.loads((ROOT / "Cargo.toml").read_text())["workspace"]["package"]["version"]
     assert user["wheel"].name.startswith(f"quatbeam-{version}-py3-none-manylinux")
     assert user["wheel"].name.endswith("_x86_64.whl")
     # the package in the venv is the wheel's, not this checkout

@@ -1,7 +1,8 @@
 //! Developer commands (`cargo xtask <command>`, alias in `.cargo/config.toml`).
 //!
-//! - `fmu [SCENE | PATH.xml | --all] [--fmi3] [--out PATH]`  build the release cdylib and pack
-//!   scene FMUs (the library's packer, `quatbeam::fmi::pack`: start values checked as the FMU
+//! - `fmu [--native] [SCENE | PATH.xml | --all] [--fmi3] [--out PATH]`  build the cdylib (portable,
+//!   glibc 2.17, with cargo-zigbuild from PyPI; `--native`: the host's toolchain; `build.rs`) and
+//!   pack scene FMUs (the library's packer, `quatbeam::fmi::pack`: start values checked as the FMU
 //!   checks them):
 //!   no argument → `target/fmu/quatbeam.fmu` (the default scene, `cantilever`);
 //!   `SCENE` (a name in `scenes/`) or a scene file → `target/fmu/<scene>.fmu`;
@@ -17,13 +18,14 @@
 //!   (setuptools, the release binary inside; `wheel.rs`); `--install`: into a fresh user venv
 //!   `target/wheel/venv` (the wheel and its `[study]` dependencies only)
 //! - `demo`            venv + fmu + examples/default_scene.py (summary + out/default_scene.png) +
-//!   the animation out/default_scene.gif (`python -m quatbeam_fmu.animate`)
+//!   the animation out/default_scene.gif (`python -m quatbeam_fmu.animate`) + the toolkit wheel
 //! - `test`            venv + all FMUs + `cargo test --release --workspace` + `pytest tests -q`
 //! - `stability`       venv + all FMUs + the full-horizon stability suite → docs/stability.md
 //!
 //! Each command does its own set-up on a fresh clone: the only prerequisites are the Rust
 //! toolchain and Python 3.11 with pip (network: crates.io and PyPI).
 
+mod build;
 mod fmi3;
 mod md;
 mod wheel;
@@ -83,13 +85,20 @@ enum Error {
         dir: PathBuf,
         tag: String,
     },
+    /// A built binary that fails its checks (xtask/src/build.rs).
+    Binary {
+        path: PathBuf,
+        problem: build::BinaryProblem,
+    },
+    /// The tools directory cannot go on PATH (a ':' in its path).
+    ToolsPath,
 }
 
 impl std::fmt::Display for Error {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Error::Usage => f.write_str(
-                "usage: cargo xtask <fmu [SCENE | PATH.xml | --all] [--fmi3] [--out PATH] | interfaces [--check] | guid | demo | test | stability [--quick] | venv | wheel [--install]>",
+                "usage: cargo xtask <fmu [--native] [SCENE | PATH.xml | --all] [--fmi3] [--out PATH] | interfaces [--check] | guid | demo | test | stability [--quick] | venv | wheel [--install]>",
             ),
             Error::Io { what, path, error } => write!(f, "cannot {what} {}: {error}", path.display()),
             Error::Start { shown, error } => write!(f, "cannot start {shown}: {error}"),
@@ -104,6 +113,8 @@ impl std::fmt::Display for Error {
             Error::Platform => f.write_str("packaging supports linux64 (x86_64 Linux) only for now"),
             Error::NoPython => f.write_str("no python3.11 (or python3) on PATH"),
             Error::NoWheel { dir, tag } => write!(f, "pip wheel wrote no quatbeam wheel for the platform {tag} into {}", dir.display()),
+            Error::Binary { path, problem } => write!(f, "the built library {} {problem}", path.display()),
+            Error::ToolsPath => write!(f, "the tools directory {} cannot be put on PATH", target_dir().join("tools").display()),
         }
     }
 }
@@ -248,15 +259,6 @@ fn guids() -> Result<()> {
     Ok(())
 }
 
-fn build_library() -> Result<Vec<u8>> {
-    if !cfg!(all(target_os = "linux", target_arch = "x86_64")) {
-        return Err(Error::Platform);
-    }
-    run(cargo().args(["build", "--release", "--package", "quatbeam", "--lib"]))?;
-    let lib = target_dir().join("release").join("libquatbeam.so");
-    std::fs::read(&lib).map_err(io("read", &lib))
-}
-
 /// Packs the scene file `path` into `out` with the library's packer (which checks the start
 /// values as the FMU does), after checking the written model description with the
 /// independent reader.
@@ -321,7 +323,8 @@ const ALL_MANIFEST: &str = ".xtask-all";
 
 fn fmus(args: &[&str]) -> Result<Vec<PathBuf>> {
     let fmi3_only = args.contains(&"--fmi3");
-    let args: Vec<&str> = args.iter().copied().filter(|a| *a != "--fmi3").collect();
+    let toolchain = if args.contains(&"--native") { build::Toolchain::Native } else { build::Toolchain::Portable };
+    let args: Vec<&str> = args.iter().copied().filter(|a| *a != "--fmi3" && *a != "--native").collect();
     let FmuArgs { what, out } = fmu_args(&args)?;
     let all = what == Some("--all");
     // the output folder, and the file for one scene (`--out x.fmu`)
@@ -354,7 +357,9 @@ fn fmus(args: &[&str]) -> Result<Vec<PathBuf>> {
             describe_file(p, version).map_err(|error| Error::Pack { path: p.clone(), error })?;
         }
     }
-    let binary = build_library()?;
+    let library = build::build_library(toolchain)?;
+    eprintln!("xtask: binary {} ({} bytes, checked)", library.path.display(), library.bytes.len());
+    let binary = library.bytes;
     let mut written = Vec::new();
     for (p, n) in &jobs {
         if !fmi3_only {
@@ -438,7 +443,7 @@ fn wheel_venv() -> PathBuf {
 /// Builds the wheel (the release binary inside) with the developer venv's setuptools.
 fn build_wheel() -> Result<PathBuf> {
     let python = venv()?;
-    let binary = build_library()?;
+    let binary = build::build_library(build::Toolchain::Portable)?.bytes;
     wheel::build(&python, &binary)
 }
 
@@ -486,7 +491,10 @@ fn demo() -> Result<()> {
         "out/default_scene.gif",
         "--title",
         "default scene (S3), tip force (0, 30, -80) N",
-    ]))
+    ]))?;
+    // the toolkit wheel (the same binary inside) for users without a Rust toolchain
+    println!("wrote {}", build_wheel()?.display());
+    Ok(())
 }
 
 /// Environment of the Python tests: where the FMUs and the library reference runs are.
@@ -499,6 +507,12 @@ fn python_env<'a>(cmd: &'a mut Command, fmu: &Path) -> &'a mut Command {
 }
 
 fn test() -> Result<()> {
+    // one generation date for every FMU this run packs (here and in the tests' own packing),
+    // so that the tests can compare FMUs byte for byte
+    if std::env::var_os("SOURCE_DATE_EPOCH").is_none() {
+        let now = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_secs()).unwrap_or(0);
+        std::env::set_var("SOURCE_DATE_EPOCH", now.to_string());
+    }
     let python = venv()?;
     let fmu = fmus(&["--all"])?.remove(0);
     let wheel = build_wheel()?;

@@ -718,6 +718,12 @@ impl Interface {
                 let _ = writeln!(t, "table {:?} {}", sec.name.as_deref().unwrap_or(""), table.canonical_text());
             }
         }
+        // the time tables of the ports (scene data that are no variables; absent: no line)
+        for p in &s.ports {
+            for sc in &p.schedules {
+                let _ = writeln!(t, "schedule port={:?} {:?} {:?}", p.name, sc.table, sc.amplitudes);
+            }
+        }
         t
     }
 }

@@ -3,14 +3,17 @@
 
 use crate::discretisation::{discretisation, Placement, RawDiscretisation};
 use crate::environment::{environment, RawEnvironment};
-use crate::error::{SceneError, R};
+use crate::error::{plain_xml_error, SceneError, R};
 use crate::experiment::{experiment, Experiment};
-use crate::geometry::{check_segment_names, elements, origin_and_frame, segment, segment_shape, Frame, RawGeometry, Segment};
+use crate::geometry::{
+    check_fold_back, check_segment_names, elements, origin_and_frame, segment, segment_shape, Frame, RawGeometry, Segment,
+};
 use crate::initial::{initial, RawInitial};
 use crate::lineload::{line_follower, line_load, LineLoad, RawLineLoad};
 use crate::outputs::{globals, Global};
 use crate::params::{check_unique_params, Builder, Group, Param, P, V3};
 use crate::port::{follower, port, resolve_relative, Port, RawPort};
+use crate::schedule::schedules;
 use crate::section::{section, RawSection, Section};
 use crate::shape::{shape, Centreline, RawShape};
 use crate::solver::{solver, RawSolver, Solver};
@@ -107,9 +110,14 @@ pub fn parse(text: &str) -> R<Scene> {
 /// Parses and checks a scene file: the entities in the order their parameters are laid out
 /// (geometry, sections, environment, initial motion, stations; then the numerics block:
 /// elements, discretisation, solver, load frames). `read_file` gives the text of a file the
-/// scene refers to by name. Errors name the entity, the attribute and the value at fault.
+/// scene refers to by name. Errors name the entity, the attribute and the value at fault, and
+/// the line and column where the file says it.
 pub fn parse_with_files(text: &str, read_file: &dyn Fn(&str) -> R<String>) -> R<Scene> {
-    let raw: RawScene = quick_xml::de::from_str(text)?;
+    parse_unlocated(text, read_file).map_err(|e| e.located(text))
+}
+
+fn parse_unlocated(text: &str, read_file: &dyn Fn(&str) -> R<String>) -> R<Scene> {
+    let raw: RawScene = quick_xml::de::from_str(text).map_err(|e| plain_xml_error(text, &e.to_string()))?;
     check_scene_name(&raw.name)?;
     let experiment = experiment(&raw.start_time, &raw.stop_time, &raw.step_size)?;
     let segs = &raw.geometry.segments;
@@ -124,6 +132,19 @@ pub fn parse_with_files(text: &str, read_file: &dyn Fn(&str) -> R<String>) -> R<
     let single_segment = segs.len() == 1 && segs[0].name.is_none();
     let shapes = segs.iter().enumerate().map(|(i, s)| segment_shape(&mut b, s, i, single_segment)).collect::<R<Vec<_>>>()?;
     let (origin, frame) = origin_and_frame(&mut b, &raw.geometry)?;
+    let shapes_and_frames: Vec<Segment> = shapes
+        .iter()
+        .zip(segs)
+        .map(|((shape, pretwist, f), s)| Segment {
+            name: s.name.clone(),
+            shape: shape.clone(),
+            pretwist: *pretwist,
+            frame: f.clone(),
+            elements: 0,
+            section: 0,
+        })
+        .collect();
+    check_fold_back(&b.params, frame.as_ref(), &shapes_and_frames)?;
     let single_section = raw.sections.len() == 1;
     let mut sections = Vec::new();
     for (k, s) in raw.sections.iter().enumerate() {
@@ -170,6 +191,10 @@ pub fn parse_with_files(text: &str, read_file: &dyn Fn(&str) -> R<String>) -> R<
     }
     for (rl, l) in raw.line_loads.iter().zip(&mut line_loads) {
         line_follower(&mut b, rl, l)?;
+    }
+    // schedule scales: after the load switches
+    for (rp, p) in raw.ports.iter().zip(&mut ports) {
+        (p.schedules, p.schedule_scale) = schedules(&mut b, rp, p.support, p.load.is_some())?;
     }
     let globals = globals(raw.outputs.as_deref().unwrap_or(""))?;
     let shape = shape(raw.shape.as_ref())?;
