@@ -48,6 +48,13 @@ impl Scheme {
         matches!(self, Scheme::BetaGamma { .. })
     }
 
+    /// Whether the nodes' accelerations after a step are the mean over that step (scheme B, the
+    /// acceleration at the step's middle to second order) rather than the value at its end
+    /// (scheme A): where the local error estimate samples them (docs/theory.md (6.9)).
+    pub fn stores_mean_acceleration(self) -> bool {
+        self == Scheme::Midpoint
+    }
+
     /// Newton's start at a node: free nodes their current velocity and angular velocity
     /// (material), driven ones the exact unknowns of their drive over `[t, t + h]`, clamped
     /// ones (and everything in the static solve) zero (docs/theory.md (6.1)).

@@ -44,8 +44,10 @@ pub use crate::state::{BeamState, NodeState, PointState, Snapshot};
 use std::sync::Arc;
 use std::time::Instant;
 
+mod control;
 mod errors;
 mod settings;
+pub use control::{local_error, ErrorControl, ERROR_TOLERANCE_RANGE, NEWTON_FRACTION};
 pub use errors::{AdvanceError, StateError, StepError};
 use settings::check_settings;
 pub use settings::{SolverSettings, StepStats, MIN_TOLERANCE};
@@ -82,6 +84,8 @@ pub struct Simulation {
     impulses: Impulses,
     asm: Assembly,
     newton: NewtonMemory,
+    /// The step-size controller's memory and estimates (error control only).
+    control: control::ControlMemory,
 }
 
 /// Steps shorter than this fraction of the last internal step taken only advance the clock
@@ -150,6 +154,7 @@ impl Simulation {
             impulses,
             asm,
             newton,
+            control: control::ControlMemory::default(),
         })
     }
 
@@ -310,6 +315,20 @@ impl Simulation {
         }
         self.last_iterations = 0;
         self.reset_impulses();
+        if let Some(ec) = self.settings.error_control {
+            self.start_call_budget();
+            let r = self.advance_controlled(t0 + duration, max_step, ec, &mut stats);
+            self.last_iterations = stats.iterations;
+            if let Err(error) = r {
+                if self.state.time == t0 {
+                    self.last_iterations = previous_iterations;
+                }
+                return Err(AdvanceError { last_successful_time: self.state.time, error });
+            }
+            self.state.time = t0 + duration;
+            self.mean_reactions();
+            return Ok(stats);
+        }
         // A duration that exceeds a multiple of max_step only by round-off (a host's t_k + H
         // carries the round-off of t_k: 2e-12 of H = 1 ms at t = 8 s) takes that many steps,
         // not one more: a surplus sub-step would change the discretisation mid-run.
@@ -554,7 +573,7 @@ impl Simulation {
             loads: &self.loads.point,
             l0: &l_start,
             l1: &l_end,
-            tolerance: self.settings.tolerance,
+            tolerance: self.settings.newton_tolerance(),
         };
         let mut controls = self.settings.newton();
         // the call's iteration cap binds when it is below the per-step limit
@@ -747,6 +766,9 @@ impl Simulation {
         self.stepped = s.stepped;
         self.last_step = s.last_step;
         self.last_iterations = s.last_iterations;
+        // the controller restarts from the restored step (its estimates are not in the snapshot)
+        self.control.h_next = s.last_step;
+        self.control.ratio_prev = 1.0;
         Ok(())
     }
 

@@ -18,6 +18,9 @@ pub enum StepError {
     /// free beam with reduced integration): use `quadrature_points = order + 1`, or start from
     /// a0 = 0 (`consistent_initial_acceleration = false`).
     InitialAcceleration { time: f64, step: f64, source: LinearSolveError },
+    /// Error control: the step's local error estimate stays above the tolerance (by `ratio`,
+    /// docs/theory.md (6.11)) down to the shortest step.
+    ToleranceNotMet { time: f64, step: f64, ratio: f64 },
     /// Halving did not help down to the smallest allowed step.
     StepTooSmall { time: f64, step: f64, last: Box<StepError> },
     /// A static solve: halving the load increment did not help; the increment from load
@@ -85,6 +88,10 @@ impl fmt::Display for StepError {
             StepError::InitialAcceleration { time, source, .. } => write!(
                 f,
                 "the consistent initial acceleration at t = {time} cannot be computed ({source}); the mass matrix of a free beam with reduced integration is singular: use order + 1 quadrature points or start from zero acceleration"
+            ),
+            StepError::ToleranceNotMet { time, step, ratio } => write!(
+                f,
+                "the time error of the step from t = {time} with h = {step:.3e} is {ratio:.3e} times the step tolerance (stepTolerance); loosen the step tolerance or smooth the inputs"
             ),
             StepError::StepTooSmall { time, step, last } => write!(
                 f,

@@ -1,6 +1,6 @@
 //! Newton and stepping controls, and the statistics of a run.
 
-use super::StepError;
+use super::{ErrorControl, StepError, ERROR_TOLERANCE_RANGE};
 use crate::linsolve::LinearSolverKind;
 use crate::newton::NewtonSettings;
 use crate::scheme::Scheme;
@@ -64,6 +64,10 @@ pub struct SolverSettings {
     /// with [`StepError::TimeLimit`], the state that of its last completed internal step.
     /// Default 10 s; `None` switches it off.
     pub time_limit: Option<Duration>,
+    /// Error-controlled internal steps (docs/accuracy.md): `None` (the default) steps at
+    /// `max_step` as always; `Some` chooses each step from its local error estimate, at most
+    /// `max_step`, and tightens Newton's tolerance to follow ([`ErrorControl::newton_tolerance`]).
+    pub error_control: Option<ErrorControl>,
 }
 
 impl SolverSettings {
@@ -74,10 +78,15 @@ impl SolverSettings {
         check_settings(self)
     }
 
+    /// Newton's residual tolerance: `tolerance`, tightened by the error control if it is on.
+    pub fn newton_tolerance(&self) -> f64 {
+        self.error_control.map_or(self.tolerance, |ec| ec.newton_tolerance(self.tolerance))
+    }
+
     /// The controls Newton takes from these settings.
     pub fn newton(&self) -> NewtonSettings {
         NewtonSettings {
-            tolerance: self.tolerance,
+            tolerance: self.newton_tolerance(),
             increment_tolerance: self.increment_tolerance,
             max_iterations: self.max_iterations,
             reuse_tangent: self.reuse_tangent,
@@ -102,6 +111,7 @@ impl Default for SolverSettings {
             max_steps_per_call: 100_000,
             max_iterations_per_call: 1_000_000,
             time_limit: Some(Duration::from_secs(10)),
+            error_control: None,
         }
     }
 }
@@ -151,6 +161,15 @@ pub(super) fn check_settings(s: &SolverSettings) -> Result<(), StepError> {
     if let Some(t) = s.time_limit {
         if t.is_zero() {
             return bad("time limit per call in seconds (must be > 0)", 0.0);
+        }
+    }
+    if let Some(ec) = s.error_control {
+        let (lo, hi) = ERROR_TOLERANCE_RANGE;
+        if !(ec.tolerance.is_finite() && ec.tolerance >= lo && ec.tolerance <= hi) {
+            return bad("step tolerance (must be in 1e-12 to 0.1)", ec.tolerance);
+        }
+        if !(ec.time_scale.is_finite() && ec.time_scale > 0.0) {
+            return bad("time scale of the step tolerance in seconds (must be > 0)", ec.time_scale);
         }
     }
     if !(s.max_rotation_per_step.is_finite() && s.max_rotation_per_step > 0.0 && s.max_rotation_per_step < 3.0) {

@@ -1,0 +1,221 @@
+//! Error-controlled internal steps (docs/accuracy.md; docs/theory.md (6.8)-(6.12)): the local
+//! error estimate of a converged step, the PI step-size controller, rejection and retry from the
+//! saved state, and steps that land exactly on the end of the `advance`.
+//!
+//! Both schemes are second order with the local error of the trapezoidal rule in the node
+//! positions and frames, `h^3/12` times the third derivative (6.8). The third derivative comes
+//! from the change of acceleration across the step (6.9): scheme A stores the acceleration at
+//! the step's end, scheme B the mean over the last step (the acceleration at its middle to second
+//! order). The error of a step, relative (6.10), is the largest over the nodes of the position
+//! error over the beam's length and the rotation error over one radian. The controller keeps the
+//! error per unit step below the tolerance (6.11), so that the sum over a run, the accumulated
+//! estimate, stays below `tolerance x elapsed / time_scale`, and the global error is
+//! proportional to the tolerance. It changes h only between steps: what a step conserves (the
+//! energy of scheme B) it still conserves.
+
+use super::{copy_state, LoadValues, Simulation, StepError, StepStats, NEGLIGIBLE_ON_CLOCK};
+use crate::math::Vec3;
+use crate::state::BeamState;
+
+/// Error control of the internal steps: on with a relative tolerance.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ErrorControl {
+    /// Relative local error per unit step (docs/theory.md (6.11)): the largest local position
+    /// error over the beam's length (rotation error in radians) of a step of length h is kept
+    /// below `tolerance x h / time_scale`. Accepted in 1e-12 to 0.1.
+    pub tolerance: f64,
+    /// The time over which the tolerance is the accumulated error (s); default 1 s.
+    pub time_scale: f64,
+}
+
+impl ErrorControl {
+    /// Error control with `tolerance` over the default time scale of 1 s.
+    pub fn new(tolerance: f64) -> Self {
+        ErrorControl { tolerance, time_scale: 1.0 }
+    }
+
+    /// The Newton tolerance that does not fight this step tolerance: the given Newton tolerance,
+    /// tightened to `NEWTON_FRACTION x tolerance` when that is smaller (docs/accuracy.md).
+    pub fn newton_tolerance(&self, newton: f64) -> f64 {
+        newton.min(NEWTON_FRACTION * self.tolerance).max(super::MIN_TOLERANCE)
+    }
+}
+
+/// The tolerance range of [`ErrorControl`].
+pub const ERROR_TOLERANCE_RANGE: (f64, f64) = (1e-12, 0.1);
+/// Newton's residual tolerance as a fraction of the step tolerance at most.
+pub const NEWTON_FRACTION: f64 = 1e-3;
+/// Controller constants (docs/theory.md (6.12)): safety factor, exponents of the PI law for an
+/// error per unit step of order 2, and the limits of one change of h.
+const SAFETY: f64 = 0.9;
+const ORDER: f64 = 2.0;
+const BETA2: f64 = 0.4 / ORDER / 5.0;
+const BETA1: f64 = 1.0 / ORDER - 0.75 * BETA2;
+const GROW_MAX: f64 = 2.0;
+const SHRINK_MIN: f64 = 0.2;
+/// The shortest controlled step as a fraction of the maximum step (2^-40: the halving depth of
+/// the fixed-step path, `max_halvings`, several times over).
+const MIN_STEP_FRACTION: f64 = 1e-12;
+/// Shrink factor of a step whose Newton failed.
+const FAILED_SHRINK: f64 = 0.25;
+
+/// What the controller remembers between steps, and the estimates a host may read.
+#[derive(Clone, Debug, Default)]
+pub(super) struct ControlMemory {
+    /// The next step the controller proposes (0: none yet, start from the maximum step).
+    pub h_next: f64,
+    /// The last accepted step's error ratio (6.11) (1 before the first).
+    pub ratio_prev: f64,
+    /// The last accepted step's relative local estimate (6.10).
+    pub last_estimate: f64,
+    /// The sum of the local estimates of the accepted steps since the start.
+    pub accumulated: f64,
+    /// Steps rejected for their error since the start.
+    pub rejected: usize,
+    /// The state at the start of the running attempt.
+    pub saved: Option<BeamState>,
+}
+
+/// The relative local error estimate (docs/theory.md (6.8)-(6.10)) of the step of length `h`
+/// from `before` to `after`. `prev_step` is the step that ended at `before` (0 when `before` holds
+/// a point acceleration: the start of the run, or scheme A), `mean_acc` whether the scheme stores
+/// the mean acceleration of the last step (scheme B), `length` the beam's length.
+pub fn local_error(before: &BeamState, after: &BeamState, h: f64, prev_step: f64, mean_acc: bool, length: f64) -> f64 {
+    // (6.9): the time between the two acceleration samples
+    let dt = if mean_acc {
+        if prev_step > 0.0 {
+            0.5 * (h + prev_step)
+        } else {
+            0.5 * h
+        }
+    } else {
+        h
+    };
+    let c = h * h * h / (12.0 * dt);
+    let rel = |a0: &Vec3, a1: &Vec3, scale: f64| c * (a1 - a0).norm() / scale;
+    before
+        .nodes
+        .iter()
+        .zip(&after.nodes)
+        .map(|(n0, n1)| rel(&n0.a, &n1.a, length).max(rel(&n0.alpha, &n1.alpha, 1.0)))
+        .fold(0.0, f64::max)
+}
+
+/// The PI step-size factor (docs/theory.md (6.12)) after an accepted step of error ratio `r`
+/// following one of ratio `r_prev`.
+fn accepted_factor(r: f64, r_prev: f64) -> f64 {
+    let r = r.max(1e-10);
+    (SAFETY * r.powf(-BETA1) * r_prev.max(1e-10).powf(BETA2)).clamp(SHRINK_MIN, GROW_MAX)
+}
+
+/// The factor after a step rejected with error ratio `r` > 1.
+fn rejected_factor(r: f64) -> f64 {
+    (SAFETY * r.powf(-1.0 / ORDER)).clamp(SHRINK_MIN, 1.0)
+}
+
+impl Simulation {
+    /// The relative local error estimate of the last accepted internal step (docs/accuracy.md);
+    /// 0 without error control or before the first step.
+    pub fn last_error_estimate(&self) -> f64 {
+        self.control.last_estimate
+    }
+    /// The sum of the local error estimates of the accepted steps since the start (relative to
+    /// the beam's length): an estimate of the global time error, not a bound.
+    pub fn accumulated_error_estimate(&self) -> f64 {
+        self.control.accumulated
+    }
+    /// The length of the last internal step (0 before the first).
+    pub fn last_step_size(&self) -> f64 {
+        self.last_step
+    }
+    /// Steps rejected by the error control since the start.
+    pub fn rejected_steps(&self) -> usize {
+        self.control.rejected
+    }
+
+    /// Error-controlled steps from now to `t_end`, each at most `max_step`, the last landing
+    /// exactly on `t_end` (docs/theory.md (6.11), (6.12)). On error the state is that of the
+    /// last accepted step.
+    pub(super) fn advance_controlled(
+        &mut self,
+        t_end: f64,
+        max_step: f64,
+        ec: ErrorControl,
+        stats: &mut StepStats,
+    ) -> Result<(), StepError> {
+        self.attempts_left = self.settings.max_steps_per_call;
+        let kind = self.settings.scheme;
+        let length = self.model.total_length();
+        let mut saved = self.control.saved.take().unwrap_or_else(|| self.state.clone());
+        if self.control.ratio_prev <= 0.0 {
+            self.control.ratio_prev = 1.0;
+        }
+        let mut last_failure = None;
+        let mut last_ratio = 0.0;
+        let result = loop {
+            let t = self.state.time;
+            let remaining = t_end - t;
+            if remaining <= NEGLIGIBLE_ON_CLOCK * t_end.abs() || remaining <= 0.0 {
+                break Ok(());
+            }
+            let proposal = if self.control.h_next > 0.0 { self.control.h_next } else { max_step };
+            let mut h = proposal.min(max_step);
+            // the rotation limit, ahead (the predictor's angular velocity)
+            let wmax = self.state.nodes.iter().map(|n| n.omega.norm()).fold(0.0, f64::max);
+            if wmax * h > self.settings.max_rotation_per_step {
+                h = self.settings.max_rotation_per_step / wmax;
+            }
+            // land on t_end: take the rest if it fits, half of it if it is less than two steps
+            let last = h >= remaining * (1.0 - 1e-9);
+            if last {
+                h = remaining;
+            } else if 2.0 * h > remaining {
+                h = 0.5 * remaining;
+            }
+            if h <= MIN_STEP_FRACTION * max_step || h <= 4.0 * f64::EPSILON * t.abs() {
+                let last = last_failure.take().unwrap_or(StepError::ToleranceNotMet { time: t, step: h, ratio: last_ratio });
+                break Err(StepError::StepTooSmall { time: t, step: h, last: Box::new(last) });
+            }
+            if self.attempts_left == 0 {
+                break Err(StepError::WorkLimit { time: t, step: h, attempts: stats.steps + stats.halvings });
+            }
+            self.attempts_left -= 1;
+            copy_state(&mut saved, &self.state);
+            match self.step_once(kind, h, &LoadValues::Timed, stats) {
+                Err(e) if e.ends_the_call() => break Err(e),
+                Err(e) => {
+                    // Newton failed: retry shorter
+                    last_failure = Some(e);
+                    stats.halvings += 1;
+                    self.control.h_next = h * FAILED_SHRINK;
+                }
+                Ok(()) => {
+                    let prev = if self.stepped && kind.stores_mean_acceleration() { self.last_step } else { 0.0 };
+                    let est = local_error(&saved, &self.state, h, prev, kind.stores_mean_acceleration(), length);
+                    let r = est * ec.time_scale / (h * ec.tolerance);
+                    last_ratio = r;
+                    if r > 1.0 {
+                        copy_state(&mut self.state, &saved);
+                        self.control.rejected += 1;
+                        self.control.h_next = h * rejected_factor(r);
+                        continue;
+                    }
+                    stats.steps += 1;
+                    self.stepped = true;
+                    self.last_step = h;
+                    self.state.time = if last { t_end } else { t + h };
+                    self.add_impulses(h);
+                    self.control.last_estimate = est;
+                    self.control.accumulated += est;
+                    let next = h * accepted_factor(r, self.control.ratio_prev);
+                    // a step shortened (to land, by the rotation limit) keeps the proposal it was cut from
+                    self.control.h_next = if h < proposal { next.max(proposal) } else { next };
+                    last_failure = None;
+                    self.control.ratio_prev = r;
+                }
+            }
+        };
+        self.control.saved = Some(saved);
+        result
+    }
+}

@@ -1,0 +1,259 @@
+//! Error-controlled internal steps (docs/accuracy.md, docs/theory.md (6.8)-(6.12)): tolerance
+//! proportionality of the global error on S1, S2, S3r and S6 (docs/scenes.md), the honesty of
+//! the accumulated estimate, S2's energy under error control, and the cost against fixed steps.
+//! Short horizons and coarse meshes; the references are fixed-step runs refined until their own
+//! error (from the next halving) is far below the errors measured.
+
+use quatbeam::math::Vec3;
+use quatbeam::model::{BeamModel, NodeRef};
+use quatbeam::scenes;
+use quatbeam::shape::NodePlacement;
+use quatbeam::simulation::{ErrorControl, Simulation, SolverSettings};
+
+/// A scene of the test: its model, its inputs at the start of each communication step, the
+/// observed node, the communication step and the horizon.
+struct Case {
+    name: &'static str,
+    model: fn() -> BeamModel,
+    inputs: fn(&mut Simulation, f64, f64),
+    node: fn(&BeamModel) -> usize,
+    comm: f64,
+    horizon: f64,
+}
+
+/// Piecewise linear inputs over one communication step: value at t and the rate to t + H.
+fn linear(f: impl Fn(f64) -> f64, t: f64, h: f64) -> (f64, f64) {
+    let (a, b) = (f(t), f(t + h));
+    (a, (b - a) / h)
+}
+
+fn s1() -> Case {
+    Case {
+        name: "S1",
+        model: || BeamModel::build(&scenes::s1(2, 2, NodePlacement::Equispaced)).unwrap(),
+        inputs: |sim, t, h| {
+            let (f, df) = linear(|t| scenes::s1_force(t).0, t, h);
+            sim.set_load(0, Vec3::new(0.0, 0.0, f), Vec3::zeros());
+            sim.set_load_rate(0, Vec3::new(0.0, 0.0, df), Vec3::zeros());
+        },
+        node: |m| m.last_node(),
+        comm: 0.1,
+        horizon: 4.0,
+    }
+}
+
+fn s2() -> Case {
+    Case {
+        name: "S2",
+        // full quadrature: the reduced one leaves a free beam's mass matrix singular, and the
+        // massless mode's velocities alternate from step to step (docs/accuracy.md)
+        model: || {
+            let mut spec = scenes::s2(2, 2, NodePlacement::Equispaced, false);
+            spec.discretisation.quadrature_points = Some(3);
+            BeamModel::build(&spec).unwrap()
+        },
+        inputs: |sim, t, h| {
+            let (p, dp) = linear(|t| scenes::s2_p(t).0, t, h);
+            sim.set_load(0, Vec3::new(p / 10.0, 0.0, 0.0), Vec3::new(0.0, p, p / 2.0));
+            sim.set_load_rate(0, Vec3::new(dp / 10.0, 0.0, 0.0), Vec3::new(0.0, dp, dp / 2.0));
+        },
+        node: |_| 0,
+        comm: 0.1,
+        horizon: 6.0,
+    }
+}
+
+fn s3r() -> Case {
+    Case {
+        name: "S3r",
+        model: || BeamModel::build(&scenes::s3(2, 2, NodePlacement::Equispaced)).unwrap(),
+        inputs: |sim, t, h| {
+            let (a, da) = linear(|t| scenes::s3r_ramp(t).0, t, h);
+            let f = Vec3::from(scenes::S3_FORCE);
+            sim.set_load(0, f * a, Vec3::zeros());
+            sim.set_load_rate(0, f * da, Vec3::zeros());
+        },
+        node: |m| m.last_node(),
+        comm: 0.01,
+        horizon: 0.3,
+    }
+}
+
+fn s6() -> Case {
+    Case {
+        name: "S6",
+        model: || BeamModel::build(&scenes::s6(2, 2, NodePlacement::Equispaced)).unwrap(),
+        inputs: |sim, t, h| {
+            let (w, dw) = linear(|t| scenes::s6_hub(t, 6.0, 15.0).1, t, h);
+            sim.set_drive(0, Vec3::zeros(), Vec3::new(0.0, 0.0, w), Vec3::zeros(), Vec3::new(0.0, 0.0, dw));
+        },
+        node: |m| m.last_node(),
+        comm: 0.1,
+        horizon: 5.0,
+    }
+}
+
+/// One run: the observed node's position at every communication point, the accumulated
+/// estimate, the Newton iterations, and the largest change of the energy after `quiet_after`.
+struct Run {
+    trace: Vec<Vec3>,
+    accumulated: f64,
+    iterations: usize,
+    steps: usize,
+    energy_drift: f64,
+}
+
+fn run(case: &Case, settings: SolverSettings, max_step: f64, quiet_after: f64) -> Run {
+    let model = (case.model)();
+    let node = (case.node)(&model);
+    let mut sim = Simulation::new(model, settings).unwrap();
+    if case.name != "S6" {
+        let target = if case.name == "S1" { sim.model().node(NodeRef::SegmentEnd(0)).unwrap() } else { sim.model().last_node() };
+        let target = if case.name == "S2" { 0 } else { target };
+        sim.add_point_load(target, false);
+    }
+    let n = (case.horizon / case.comm).round() as usize;
+    let (mut trace, mut iterations, mut steps) = (Vec::new(), 0, 0);
+    let mut energy: Option<f64> = None;
+    let mut energy_drift: f64 = 0.0;
+    for k in 0..n {
+        let t = k as f64 * case.comm;
+        (case.inputs)(&mut sim, t, case.comm);
+        let stats = sim.advance(case.comm, max_step).unwrap_or_else(|e| panic!("{} at t = {t}: {e}", case.name));
+        iterations += stats.iterations;
+        steps += stats.steps;
+        trace.push(sim.node_position(node));
+        if sim.time() >= quiet_after - 1e-9 {
+            let e = sim.kinetic_energy() + sim.strain_energy();
+            let e0 = *energy.get_or_insert(e);
+            energy_drift = energy_drift.max((e - e0).abs() / e0.abs());
+        }
+    }
+    Run { trace, accumulated: sim.accumulated_error_estimate(), iterations, steps, energy_drift }
+}
+
+fn error(a: &[Vec3], b: &[Vec3], length: f64) -> f64 {
+    a.iter().zip(b).map(|(x, y)| (x - y).norm()).fold(0.0, f64::max) / length
+}
+
+fn controlled(tol: f64) -> SolverSettings {
+    SolverSettings { error_control: Some(ErrorControl::new(tol)), tolerance: 1e-10, ..Default::default() }
+}
+
+fn fixed() -> SolverSettings {
+    SolverSettings { tolerance: 1e-10, ..Default::default() }
+}
+
+/// The reference of a case: fixed steps `h_ref`, with its own error from the run at 2 h_ref.
+fn reference(case: &Case, h_ref: f64) -> (Vec<Vec3>, f64) {
+    let length = (case.model)().total_length();
+    let fine = run(case, fixed(), h_ref, f64::INFINITY).trace;
+    let coarse = run(case, fixed(), 2.0 * h_ref, f64::INFINITY).trace;
+    // second order: the error of the fine run is a third of the difference
+    let own = error(&fine, &coarse, length) / 3.0;
+    (fine, own)
+}
+
+/// Least-squares slope of log(error) over log(tolerance).
+fn slope(tols: &[f64], errs: &[f64]) -> f64 {
+    let x: Vec<f64> = tols.iter().map(|t| t.ln()).collect();
+    let y: Vec<f64> = errs.iter().map(|e| e.ln()).collect();
+    let n = x.len() as f64;
+    let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
+    let sxy: f64 = x.iter().zip(&y).map(|(a, b)| (a - mx) * (b - my)).sum();
+    let sxx: f64 = x.iter().map(|a| (a - mx) * (a - mx)).sum();
+    sxy / sxx
+}
+
+fn proportionality(case: Case, h_ref: f64, tols: &[f64]) {
+    let length = (case.model)().total_length();
+    let (reference, own) = reference(&case, h_ref);
+    let mut errs = Vec::new();
+    for &tol in tols {
+        let r = run(&case, controlled(tol), case.comm, f64::INFINITY);
+        let e = error(&r.trace, &reference, length);
+        println!(
+            "{} tol {tol:.0e}: error {e:.3e} (e/tol {:.2}), accumulated estimate {:.3e} (est/err {:.2}), {} steps, {} iterations; reference error {own:.1e}",
+            case.name,
+            e / tol,
+            r.accumulated,
+            r.accumulated / e,
+            r.steps,
+            r.iterations
+        );
+        assert!(own < 0.1 * e, "{}: the reference error {own:.2e} is not far below {e:.2e}", case.name);
+        errs.push((e, r.accumulated));
+    }
+    let e: Vec<f64> = errs.iter().map(|x| x.0).collect();
+    let k = slope(tols, &e);
+    println!("{}: fitted slope {k:.3}", case.name);
+    // monotone, and within 10x of C tol for one C (the geometric mean of e / tol)
+    assert!(e.windows(2).all(|w| w[1] < w[0]), "{}: errors not monotone in the tolerance: {e:?}", case.name);
+    let c = (e.iter().zip(tols).map(|(e, t)| (e / t).ln()).sum::<f64>() / e.len() as f64).exp();
+    for (e, t) in e.iter().zip(tols) {
+        assert!(
+            *e < 10.0 * c * t && *e > 0.1 * c * t,
+            "{}: error {e:.2e} at tol {t:.0e} is not within 10x of {c:.2} tol",
+            case.name
+        );
+    }
+    // the estimate is conservative: never under the measured error by more than 2, over it by
+    // at most 100 (the sum of the local estimates does not see the cancellation of phase errors
+    // between modes and half-periods; docs/accuracy.md reports the factors)
+    for (e, acc) in &errs {
+        assert!(acc / e < 100.0 && acc / e > 0.5, "{}: accumulated estimate {acc:.2e} against the error {e:.2e}", case.name);
+    }
+}
+
+#[test]
+fn s1_tolerance_proportionality_and_honest_estimate() {
+    proportionality(s1(), 5e-4, &[1e-2, 1e-3, 1e-4, 1e-5]);
+}
+
+#[test]
+fn s2_tolerance_proportionality_and_honest_estimate() {
+    proportionality(s2(), 5e-4, &[1e-2, 1e-3, 1e-4, 1e-5]);
+}
+
+#[test]
+fn s3r_tolerance_proportionality_and_honest_estimate() {
+    proportionality(s3r(), 1e-5, &[1e-1, 1e-2, 1e-3, 1e-4]);
+}
+
+#[test]
+fn s6_tolerance_proportionality_and_honest_estimate() {
+    proportionality(s6(), 5e-4, &[1e-2, 1e-3, 1e-4, 1e-5]);
+}
+
+/// S2 under error control keeps the energy constant once the loads are off (t >= 5) to the
+/// Newton tolerance: the controller changes h only between steps, and every step of scheme B
+/// conserves energy (docs/theory.md (4.14)).
+#[test]
+fn s2_energy_constant_under_error_control() {
+    let mut case = s2();
+    case.horizon = 8.0;
+    let settings = SolverSettings { error_control: Some(ErrorControl::new(1e-3)), tolerance: 1e-10, ..Default::default() };
+    let r = run(&case, settings, case.comm, 5.0);
+    println!("S2 error control 1e-3: energy drift after the loads {:.2e} in {} steps", r.energy_drift, r.steps);
+    assert!(r.energy_drift < 1e-9, "energy drift {:.2e}", r.energy_drift);
+}
+
+/// The steps land exactly on every communication point, whatever the controller proposes, and
+/// no step exceeds the maximum step.
+#[test]
+fn controlled_steps_land_on_communication_points_within_max_step() {
+    let case = s1();
+    let mut sim = Simulation::new((case.model)(), controlled(1e-3)).unwrap();
+    let elbow = sim.model().node(NodeRef::SegmentEnd(0)).unwrap();
+    sim.add_point_load(elbow, false);
+    let (comm, max_step) = (0.07, 0.05);
+    for k in 0..40 {
+        let t = k as f64 * comm;
+        (case.inputs)(&mut sim, t, comm);
+        let before = sim.time();
+        sim.advance(comm, max_step).unwrap();
+        assert_eq!(sim.time(), before + comm);
+        assert!(sim.last_step_size() <= max_step && sim.last_step_size() > 0.0);
+        assert!(sim.last_error_estimate() <= 1e-3 * sim.last_step_size());
+    }
+}
