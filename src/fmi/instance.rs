@@ -166,6 +166,9 @@ pub struct Core {
     pub slopes: Vec<f64>,
     pub start_time: f64,
     pub stop_time: Option<f64>,
+    /// The host's relative tolerance (fmi2SetupExperiment, fmi3EnterInitializationMode):
+    /// error-controlled steps at it (docs/accuracy.md).
+    pub host_tolerance: Option<f64>,
     /// The current communication point.
     pub time: f64,
     pub running: Option<Running>,
@@ -214,6 +217,7 @@ impl Core {
             slopes: vec![0.0; n],
             start_time: 0.0,
             stop_time: None,
+            host_tolerance: None,
             time: 0.0,
             running: None,
             model_stale: true,
@@ -242,6 +246,7 @@ impl Core {
             slopes: self.slopes.clone(),
             start_time: self.start_time,
             stop_time: self.stop_time,
+            host_tolerance: self.host_tolerance,
             time: self.time,
             running: None,
             model_stale: self.model_stale,
@@ -298,6 +303,7 @@ impl Core {
             slopes: c.slopes.clone(),
             start_time: c.start_time,
             stop_time: c.stop_time,
+            host_tolerance: self.host_tolerance,
             time: c.time,
             running,
             model_stale: c.model_stale,
@@ -308,8 +314,8 @@ impl Core {
         Ok(())
     }
 
-    /// The experiment's start and (optional) stop time. (A host tolerance is not used: Newton
-    /// uses the scene's `tolerance` parameter.)
+    /// The experiment's start and (optional) stop time (the host's tolerance:
+    /// [`Core::set_host_tolerance`]).
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Outcome<()> {
         if !start.is_finite() {
             return Err(InstanceError::StartTime(start));
@@ -326,6 +332,15 @@ impl Core {
         Ok(())
     }
 
+    /// The host's relative tolerance, if it sets one: the internal steps are error controlled
+    /// at it (docs/accuracy.md), whatever the scene's `stepTolerance`.
+    pub fn set_host_tolerance(&mut self, tolerance: Option<f64>) {
+        if self.host_tolerance != tolerance {
+            self.host_tolerance = tolerance;
+            self.model_stale = true;
+        }
+    }
+
     /// The end of the simulation: only inspection, states, reset and free are left.
     pub fn terminate(&mut self) {
         self.phase = Phase::Terminated;
@@ -340,7 +355,8 @@ impl Core {
     /// initial state if an input changed: outputs are valid afterwards (initialisation mode).
     fn prepare(&mut self) -> Outcome<()> {
         if self.model_stale || self.running.is_none() {
-            let setup = self.si.setup(&self.values)?;
+            let mut setup = self.si.setup(&self.values)?;
+            setup.use_host_tolerance(self.host_tolerance, self.stop_time.map(|s| s - self.start_time));
             self.running = Some(Running::build(&setup, self.start_time)?);
             self.model_stale = false;
             self.inputs_stale = true;

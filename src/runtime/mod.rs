@@ -325,6 +325,9 @@ impl Running {
                 Global::Halvings => f64::from(counts.halvings),
                 Global::QuaternionNormError => sim.max_quaternion_norm_error(),
                 Global::CompatibilityDrift => sim.compatibility_drift(),
+                Global::ErrorEstimate => sim.last_error_estimate(),
+                Global::AccumulatedErrorEstimate => sim.accumulated_error_estimate(),
+                Global::StepSize => sim.last_step_size(),
             },
         })
     }
@@ -408,6 +411,65 @@ mod tests {
         let stats = run.advance_to(1.0).unwrap();
         assert!(stats.steps >= 5, "{stats:?}");
         assert_eq!(run.simulation().time(), 1.0);
+    }
+
+    /// Time error control from the scene's `stepTolerance` and from a host tolerance: the steps
+    /// are chosen by the controller (at most maxStep, landing on every communication point),
+    /// the tip agrees with a fine fixed-step run to the tolerance's order, and the estimates are
+    /// outputs. `stepTolerance = 0` is the fixed-step run, bit for bit.
+    #[test]
+    fn step_tolerance_and_host_tolerance_switch_error_control_on() {
+        let path = format!("{}/scenes/cantilever.xml", env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(path).unwrap();
+        let with = |tol: &str| {
+            let t = text.replacen("<solver ", &format!("<solver stepTolerance=\"{tol}\" "), 1);
+            let iface = Interface::from_scene_text(&t).unwrap();
+            let s = setup(&iface.scene, &|p| iface.scene.params[p].start).unwrap();
+            (iface, s)
+        };
+        let run_to = |s: &Setup, tip: usize, end: f64, comm: f64| {
+            // the smooth load of S3r (a step load excites modes of 1e5 Hz that the control
+            // resolves: docs/accuracy.md)
+            let f = Vec3::new(0.0, 30.0, -80.0);
+            let mut run = Running::build(s, 0.0).unwrap();
+            run.initialize().unwrap();
+            let n = (end / comm).round() as usize;
+            let mut steps = 0;
+            for k in 1..=n {
+                let t = (k - 1) as f64 * comm;
+                let (a0, a1) = (crate::scenes::s3r_ramp(t).0, crate::scenes::s3r_ramp(t + comm).0);
+                run.set_load(tip, f * a0, Vec3::zeros(), f * ((a1 - a0) / comm), Vec3::zeros());
+                steps += run.advance_to(k as f64 * comm).unwrap().steps;
+                assert_eq!(run.simulation().time(), k as f64 * comm);
+            }
+            (run, steps)
+        };
+        let (iface, fixed) = scene("cantilever");
+        let tip = iface.scene.port("tip").unwrap();
+        let node = |run: &Running| run.simulation().node_position(run.nodes[tip]);
+        let (a, _) = run_to(&fixed, tip, 0.02, 1e-3);
+        let (_, zero) = with("0");
+        assert!(zero.settings.error_control.is_none());
+        let (b, _) = run_to(&zero, tip, 0.02, 1e-3);
+        assert_eq!(node(&a).map(f64::to_bits), node(&b).map(f64::to_bits));
+        let (_, controlled) = with("1e-4");
+        assert_eq!(controlled.settings.error_control.map(|e| e.tolerance), Some(1e-4));
+        let mut fine = fixed.clone();
+        fine.max_step = Some(1e-5);
+        let (reference, _) = run_to(&fine, tip, 0.02, 1e-3);
+        let (c, steps) = run_to(&controlled, tip, 0.02, 1e-3);
+        let error = (node(&c) - node(&reference)).norm();
+        let sim = c.simulation();
+        assert!(sim.accumulated_error_estimate() > 0.0 && sim.last_error_estimate() > 0.0);
+        assert!(sim.last_step_size() > 0.0 && sim.last_step_size() <= 1e-3);
+        assert!(error < 1e-4 * 0.02 * 10.0, "error {error:.2e} in {steps} steps");
+        // a host tolerance replaces the scene's: error control over the experiment's duration
+        let mut host = fixed.clone();
+        host.use_host_tolerance(Some(1e-3), Some(0.02));
+        let ec = host.settings.error_control.unwrap();
+        assert_eq!((ec.tolerance, ec.time_scale), (1e-3, 0.02));
+        let (h, _) = run_to(&host, tip, 0.02, 1e-3);
+        assert!(h.simulation().accumulated_error_estimate() <= 1e-3 * 1.01);
     }
 
     /// The cantilever with `maxStep` set, loaded at its tip.

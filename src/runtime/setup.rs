@@ -7,7 +7,7 @@ use crate::model::{frame_along, Discretisation, Geometry, ModelSpec, NodeRef, Se
 use crate::scene::interface::number;
 use crate::scene::{At, Frame, ParamValue, Placement, Rule, Scene, Shape, Support, P, V3};
 use crate::shape::NodePlacement;
-use crate::simulation::{Scheme, SolverSettings};
+use crate::simulation::{ErrorControl, Scheme, SolverSettings, ERROR_TOLERANCE_RANGE};
 use std::fmt;
 use std::time::Duration;
 
@@ -196,6 +196,20 @@ pub struct Setup {
     pub loads: Vec<Option<bool>>,
     /// Initial rigid-body motion (v0, w0, about).
     pub initial: Option<(Vec3, Vec3, Vec3)>,
+}
+
+impl Setup {
+    /// Error-controlled steps at the host's relative tolerance, if it set one (clamped into
+    /// [`ERROR_TOLERANCE_RANGE`]), over the experiment's duration if it is known (the
+    /// accumulated estimate is then the tolerance at its end), else per second
+    /// (docs/accuracy.md). Replaces the scene's `stepTolerance`.
+    pub fn use_host_tolerance(&mut self, tolerance: Option<f64>, duration: Option<f64>) {
+        if let Some(t) = tolerance.filter(|t| t.is_finite() && *t > 0.0) {
+            let (lo, hi) = ERROR_TOLERANCE_RANGE;
+            let time_scale = duration.filter(|d| d.is_finite() && *d > 0.0).unwrap_or(1.0);
+            self.settings.error_control = Some(ErrorControl { tolerance: t.clamp(lo, hi), time_scale });
+        }
+    }
 }
 
 /// Reads parameter values with their rules; messages name the parameter and the value.
@@ -456,6 +470,10 @@ fn settings(r: &Reader, scheme: Scheme) -> Result<SolverSettings, ParamError> {
         time_limit: match sv.time_limit {
             Some(p) => Some(Duration::from_secs_f64(r.real(p)?)),
             None => defaults.time_limit,
+        },
+        error_control: match sv.step_tolerance.map(|p| r.real(p)).transpose()? {
+            Some(t) if t > 0.0 => Some(ErrorControl::new(t.max(ERROR_TOLERANCE_RANGE.0))),
+            _ => None,
         },
         ..defaults
     })

@@ -272,6 +272,17 @@ fn global_description(g: Global, c: usize) -> (String, Option<&'static str>, Opt
             None,
             None,
         ),
+        Global::ErrorEstimate => (
+            "Estimate of the local time error of the last internal step, relative to the beam length (rotations in rad); 0 without time error control (stepTolerance or a host tolerance). An estimate, not a bound".into(),
+            None,
+            None,
+        ),
+        Global::AccumulatedErrorEstimate => (
+            "Sum of the local time error estimates since the start, relative to the beam length: an estimate of the time error of the positions (measured 2 to 40 times above it on the benchmark scenes), not a bound; 0 without time error control".into(),
+            None,
+            None,
+        ),
+        Global::StepSize => ("Length of the last internal time step".into(), Some("s"), None),
     }
 }
 

@@ -16,6 +16,9 @@ pub enum Global {
     Halvings,
     QuaternionNormError,
     CompatibilityDrift,
+    ErrorEstimate,
+    AccumulatedErrorEstimate,
+    StepSize,
 }
 
 impl Global {
@@ -30,6 +33,9 @@ impl Global {
         ("solver.halvings", Global::Halvings),
         ("solver.quaternionNormError", Global::QuaternionNormError),
         ("solver.compatibilityDrift", Global::CompatibilityDrift),
+        ("solver.errorEstimate", Global::ErrorEstimate),
+        ("solver.accumulatedErrorEstimate", Global::AccumulatedErrorEstimate),
+        ("solver.stepSize", Global::StepSize),
     ];
     pub fn name(self) -> &'static str {
         Global::ALL.iter().find(|(_, g)| *g == self).map(|(n, _)| *n).unwrap_or("?")

@@ -24,6 +24,9 @@ pub const MIN_TIME_LIMIT: f64 = 1e-3;
 /// `maxRotationPerStep` (rad): from a limit that still lets a step halve 12 times and land
 /// under it to just under pi (a rotation increment's logarithm is unique below pi).
 pub const MAX_ROTATION_RANGE: (f64, f64) = (1e-3, 3.0);
+/// `stepTolerance`: 0 for fixed steps, else the relative time error per second of the
+/// error-controlled steps, from 1e-12 to 0.1 (docs/accuracy.md).
+pub const STEP_TOLERANCE_RANGE: (f64, f64) = (0.0, 0.1);
 
 /// `<solver>`: scheme, step, Newton and static settings.
 #[derive(Debug, Deserialize)]
@@ -49,6 +52,8 @@ pub struct RawSolver {
     pub max_rotation: Option<String>,
     #[serde(rename = "@timeLimit")]
     pub time_limit: Option<String>,
+    #[serde(rename = "@stepTolerance")]
+    pub step_tolerance: Option<String>,
 }
 
 /// Solver data the file states (each a parameter); None takes the built-in default.
@@ -64,6 +69,7 @@ pub struct Solver {
     pub load_steps: Option<P>,
     pub max_rotation: Option<P>,
     pub time_limit: Option<P>,
+    pub step_tolerance: Option<P>,
 }
 
 /// `<solver>`: each stated datum a parameter; checked against the sections' mass data.
@@ -152,6 +158,14 @@ pub(crate) fn solver(b: &mut Builder, raw: Option<&RawSolver>, sections: &[Secti
                 t,
                 &field(Some("s"), None, Rule::AtLeast(MIN_TIME_LIMIT)),
                 "Wall-clock limit of one fmi2DoStep (at least 0.001 s): a step still unfinished then answers fmi2Discard with the state of its last completed internal step".into(),
+            )?);
+        }
+        if let Some(t) = &s.step_tolerance {
+            solver.step_tolerance = Some(b.real(
+                "stepTolerance".into(),
+                t,
+                &field(None, None, Rule::Range(STEP_TOLERANCE_RANGE.0, STEP_TOLERANCE_RANGE.1)),
+                "Time error control: 0 = fixed internal steps of maxStep; else the relative local time error per second (position over the beam length, rotation in rad) each internal step is kept under, from 1e-12 to 0.1, steps at most maxStep; Newton's tolerance is tightened to 1e-3 of it. A host tolerance (fmi2SetupExperiment) replaces it. Not the Newton tolerance `tolerance`".into(),
             )?);
         }
     }

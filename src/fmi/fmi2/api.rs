@@ -231,11 +231,12 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     call(c, Func::SetupExperiment, |inst| {
         let stop = (stopTimeDefined != 0).then_some(stopTime);
         inst.core.setup_experiment(startTime, stop)?;
+        inst.core.set_host_tolerance((toleranceDefined != 0).then_some(tolerance));
         trace(inst, || {
             let stop = stop.map_or("undefined".to_owned(), |s| s.to_string());
             match toleranceDefined != 0 {
                 true => format!(
-                    "fmi2SetupExperiment: startTime = {startTime}, stopTime = {stop}; the host tolerance {tolerance} is not used: Newton uses the parameter `tolerance`"
+                    "fmi2SetupExperiment: startTime = {startTime}, stopTime = {stop}; the internal steps are error controlled at the host's relative tolerance {tolerance} (in place of the parameter stepTolerance)"
                 ),
                 false => format!("fmi2SetupExperiment: startTime = {startTime}, stopTime = {stop}"),
             }

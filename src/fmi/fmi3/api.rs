@@ -342,8 +342,8 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
     })
 }
 
-/// `fmi3EnterInitializationMode`: the experiment's start and stop time (the host tolerance
-/// is not used: Newton uses the parameter `tolerance`).
+/// `fmi3EnterInitializationMode`: the experiment's start and stop time and the host's tolerance,
+/// at which the internal steps are error controlled (docs/accuracy.md).
 ///
 /// # Safety
 /// See the module documentation.
@@ -359,12 +359,13 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
     run(instance, Func::EnterInitializationMode, |inst| {
         let stop = (stopTimeDefined != 0).then_some(stopTime);
         inst.core.setup_experiment(startTime, stop)?;
+        inst.core.set_host_tolerance((toleranceDefined != 0).then_some(tolerance));
         inst.core.enter_initialization();
         trace(inst, || {
             let stop = stop.map_or("undefined".to_owned(), |s| s.to_string());
             match toleranceDefined != 0 {
                 true => format!(
-                    "fmi3EnterInitializationMode: startTime = {startTime}, stopTime = {stop}; the host tolerance {tolerance} is not used: Newton uses the parameter `tolerance`"
+                    "fmi3EnterInitializationMode: startTime = {startTime}, stopTime = {stop}; the internal steps are error controlled at the host's relative tolerance {tolerance} (in place of the parameter stepTolerance)"
                 ),
                 false => format!("fmi3EnterInitializationMode: startTime = {startTime}, stopTime = {stop}"),
             }
