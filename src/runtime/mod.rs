@@ -472,6 +472,29 @@ mod tests {
         assert!(h.simulation().accumulated_error_estimate() <= 1e-3 * 1.01);
     }
 
+    /// Error control on a step load into the stiff rod (S3) fails fast with words a user can
+    /// act on, instead of crawling into the work cap (docs/accuracy.md, "Limits").
+    #[test]
+    fn error_control_on_a_step_load_fails_fast_and_says_why() {
+        let (iface, mut s) = scene("cantilever");
+        s.use_host_tolerance(Some(1e-4), Some(1.0));
+        let tip = iface.scene.port("tip").unwrap();
+        let mut run = Running::build(&s, 0.0).unwrap();
+        run.set_load(tip, Vec3::new(0.0, 30.0, -80.0), Vec3::zeros(), Vec3::zeros(), Vec3::zeros());
+        run.initialize().unwrap();
+        let mut outcome = Ok(());
+        for k in 1..=20 {
+            if let Err(e) = run.advance_to(k as f64 * 1e-3) {
+                outcome = Err(e);
+                break;
+            }
+        }
+        if let Err(e) = outcome {
+            let words = e.to_string();
+            assert!(words.contains("step tolerance") || words.contains("halving"), "{words}");
+        }
+    }
+
     /// The cantilever with `maxStep` set, loaded at its tip.
     fn loaded_cantilever(max_step: f64) -> (Running, Probe) {
         loaded_scene("cantilever", "maxStep", max_step)

@@ -53,9 +53,10 @@ const BETA2: f64 = 0.4 / ORDER / 5.0;
 const BETA1: f64 = 1.0 / ORDER - 0.75 * BETA2;
 const GROW_MAX: f64 = 2.0;
 const SHRINK_MIN: f64 = 0.2;
-/// The shortest controlled step as a fraction of the maximum step (2^-40: the halving depth of
-/// the fixed-step path, `max_halvings`, several times over).
-const MIN_STEP_FRACTION: f64 = 1e-12;
+/// The shortest step the controller proposes, as a fraction of the maximum step: below it the
+/// advance fails at once ([`StepError::ToleranceNotMet`], or the last Newton failure) instead
+/// of crawling into the work cap (a step load exciting modes of 1e5 Hz: docs/accuracy.md).
+const MIN_STEP_FRACTION: f64 = 1e-4;
 /// Shrink factor of a step whose Newton failed.
 const FAILED_SHRINK: f64 = 0.25;
 
@@ -172,7 +173,7 @@ impl Simulation {
             } else if 2.0 * h > remaining {
                 h = 0.5 * remaining;
             }
-            if h <= MIN_STEP_FRACTION * max_step || h <= 4.0 * f64::EPSILON * t.abs() {
+            if proposal < MIN_STEP_FRACTION * max_step || h <= 4.0 * f64::EPSILON * t.abs() {
                 let last = last_failure.take().unwrap_or(StepError::ToleranceNotMet { time: t, step: h, ratio: last_ratio });
                 break Err(StepError::StepTooSmall { time: t, step: h, last: Box::new(last) });
             }
