@@ -8,10 +8,10 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="quatbeam.right-angle"
-  instantiationToken="{5c073392-5c7b-0c1f-78dc-161161f7bdc2}"
+  instantiationToken="{46a64405-cb32-32d1-9c06-d0d0e738069d}"
   description="S1, the right-angle cantilever (Simo and Vu-Quoc 1988): two legs of length 10 meeting rigidly at an elbow, clamped at the root, with a force input at the elbow; positions at the elbow and the free end, energies."
   author="quatbeam developers"
-  version="0.1.0"
+  version="0.2.0"
   copyright="quatbeam developers"
   license="MIT OR Apache-2.0"
   generationTool="quatbeam scene compiler (scenes/right-angle.xml)"
@@ -94,6 +94,7 @@
     <Int32 name="maxIterations" valueReference="158" description="Newton iterations per internal step before the step is halved, from 1 to 1000" causality="parameter" variability="fixed" min="1" max="1000" start="25" initial="exact"/>
     <Float64 name="timeLimit" valueReference="159" description="Wall-clock limit of one fmi3DoStep (at least 0.001 s): a step still unfinished then answers fmi2Discard with the state of its last completed internal step" causality="parameter" variability="fixed" unit="s" min="1e-3" start="10" initial="exact"/>
     <Boolean name="followerLoad" valueReference="160" description="true: the elbow force inputs are given in the elbow material frame and turn with it; false: global frame (dead load)" causality="parameter" variability="fixed" start="false" initial="exact"/>
+    <Float64 name="elbow.schedule" valueReference="161" description="Factor on the scheduled loads or drive of port elbow (the &lt;schedule&gt; tables of the scene file; 1 as written, 0 switches them off); they add to the inputs" causality="parameter" variability="fixed" start="1" initial="exact"/>
     <Float64 name="elbow.force.x" valueReference="200" description="Force at the elbow, x component (global, or elbow material axis 1 if followerLoad)" causality="input" variability="continuous" intermediateUpdate="true" unit="N" displayUnit="kN" start="0"/>
     <Float64 name="elbow.force.y" valueReference="201" description="Force at the elbow, y component (global, or elbow material axis 2 if followerLoad)" causality="input" variability="continuous" intermediateUpdate="true" unit="N" displayUnit="kN" start="0"/>
     <Float64 name="elbow.force.z" valueReference="202" description="Force at the elbow, z component (global, or elbow material axis 3 if followerLoad)" causality="input" variability="continuous" intermediateUpdate="true" unit="N" displayUnit="kN" start="0"/>

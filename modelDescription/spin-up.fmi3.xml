@@ -8,10 +8,10 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="quatbeam.spin-up"
-  instantiationToken="{206da7ea-cec2-8986-f267-b5106ae2df18}"
+  instantiationToken="{f042fbca-6942-c651-0e59-275f953c3ccb}"
   description="S6, the spin-up of a flexible beam (Kane, Ryan and Banerjee 1987; Simo and Vu-Quoc 1986): a beam of length 10 clamped to a driven hub whose velocity and angular velocity are inputs; tip outputs in the global frame and relative to the rotating hub frame."
   author="quatbeam developers"
-  version="0.1.0"
+  version="0.2.0"
   copyright="quatbeam developers"
   license="MIT OR Apache-2.0"
   generationTool="quatbeam scene compiler (scenes/spin-up.xml)"
@@ -88,6 +88,7 @@
     <Float64 name="tolerance" valueReference="156" description="Newton convergence tolerance on the relative residual, from 1e-14 to 0.1" causality="parameter" variability="fixed" min="1e-14" max="0.1" start="1e-8" initial="exact"/>
     <Int32 name="maxIterations" valueReference="157" description="Newton iterations per internal step before the step is halved, from 1 to 1000" causality="parameter" variability="fixed" min="1" max="1000" start="25" initial="exact"/>
     <Float64 name="timeLimit" valueReference="158" description="Wall-clock limit of one fmi3DoStep (at least 0.001 s): a step still unfinished then answers fmi2Discard with the state of its last completed internal step" causality="parameter" variability="fixed" unit="s" min="1e-3" start="10" initial="exact"/>
+    <Float64 name="hub.schedule" valueReference="159" description="Factor on the scheduled loads or drive of port hub (the &lt;schedule&gt; tables of the scene file; 1 as written, 0 switches them off); they add to the inputs" causality="parameter" variability="fixed" start="1" initial="exact"/>
     <Float64 name="hub.velocity.x" valueReference="200" description="Velocity of the driven support hub, global x (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)" causality="input" variability="continuous" intermediateUpdate="true" unit="m/s" start="0"/>
     <Float64 name="hub.velocity.y" valueReference="201" description="Velocity of the driven support hub, global y (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)" causality="input" variability="continuous" intermediateUpdate="true" unit="m/s" start="0"/>
     <Float64 name="hub.velocity.z" valueReference="202" description="Velocity of the driven support hub, global z (prescribed: held over a step, or linear with fmi2SetRealInputDerivatives)" causality="input" variability="continuous" intermediateUpdate="true" unit="m/s" start="0"/>

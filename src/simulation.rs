@@ -39,13 +39,16 @@ use crate::math::{rot, Quat, Vec3};
 use crate::model::{BeamModel, SupportKind};
 use crate::newton::{self, NewtonError, NewtonMemory};
 use crate::outputs;
+use crate::profile::Profile;
 pub use crate::scheme::Scheme;
 pub use crate::state::{BeamState, NodeState, PointState, Snapshot};
 use std::sync::Arc;
 use std::time::Instant;
 
+mod control;
 mod errors;
 mod settings;
+pub use control::{local_error, ErrorControl, ERROR_TOLERANCE_RANGE, NEWTON_FRACTION};
 pub use errors::{AdvanceError, StateError, StepError};
 use settings::check_settings;
 pub use settings::{SolverSettings, StepStats, MIN_TOLERANCE};
@@ -84,6 +87,8 @@ pub struct Simulation {
     impulses: Impulses,
     asm: Assembly,
     newton: NewtonMemory,
+    /// The step-size controller's memory and estimates (error control only).
+    control: control::ControlMemory,
 }
 
 /// Steps shorter than this fraction of the last internal step taken only advance the clock
@@ -153,6 +158,7 @@ impl Simulation {
             impulses,
             asm,
             newton,
+            control: control::ControlMemory::default(),
         })
     }
 
@@ -221,7 +227,17 @@ impl Simulation {
     /// (global) at the current time and their rates. Ignored for a node that is not driven.
     pub fn set_drive(&mut self, node: usize, velocity: Vec3, angular_velocity: Vec3, velocity_rate: Vec3, angular_rate: Vec3) {
         let t_set = self.state.time;
-        self.loads.set_drive(node, Drive { velocity, angular_velocity, velocity_rate, angular_rate, t_set });
+        self.loads.set_drive(node, Drive { velocity, angular_velocity, velocity_rate, angular_rate, t_set, profile: None });
+    }
+
+    /// Gives load `id` a scheduled part that adds to its set values (None: none).
+    pub fn set_load_profile(&mut self, id: usize, profile: Option<Arc<Profile>>) {
+        self.loads.set_load_profile(id, profile);
+    }
+
+    /// Gives the drive of a driven node a scheduled part that adds to its set motion.
+    pub fn set_drive_profile(&mut self, node: usize, profile: Option<Arc<Profile>>) {
+        self.loads.set_drive_profile(node, profile);
     }
 
     /// Gives every free or driven node the velocity of a rigid motion, `v = velocity +
@@ -313,6 +329,20 @@ impl Simulation {
         }
         self.last_iterations = 0;
         self.reset_impulses();
+        if let Some(ec) = self.settings.error_control {
+            self.start_call_budget();
+            let r = self.advance_controlled(t0 + duration, max_step, ec, &mut stats);
+            self.last_iterations = stats.iterations;
+            if let Err(error) = r {
+                if self.state.time == t0 {
+                    self.last_iterations = previous_iterations;
+                }
+                return Err(AdvanceError { last_successful_time: self.state.time, error });
+            }
+            self.state.time = t0 + duration;
+            self.mean_reactions();
+            return Ok(stats);
+        }
         // A duration that exceeds a multiple of max_step only by round-off (a host's t_k + H
         // carries the round-off of t_k: 2e-12 of H = 1 ms at t = 8 s) takes that many steps,
         // not one more: a surplus sub-step would change the discretisation mid-run.
@@ -577,7 +607,7 @@ impl Simulation {
             loads: &self.loads.point,
             l0: l_start,
             l1: l_end,
-            tolerance: self.settings.tolerance,
+            tolerance: self.settings.newton_tolerance(),
         };
         let mut controls = self.settings.newton();
         // the call's iteration cap binds when it is below the per-step limit
@@ -765,11 +795,14 @@ impl Simulation {
             return Err(StateError::LoadNode { node: l.node, nodes: self.state.nodes.len() });
         }
         self.state = state.clone();
-        self.loads = loads.clone();
+        self.loads.restore(loads);
         self.initialized = s.initialized;
         self.stepped = s.stepped;
         self.last_step = s.last_step;
         self.last_iterations = s.last_iterations;
+        // the controller restarts from the restored step (its estimates are not in the snapshot)
+        self.control.h_next = s.last_step;
+        self.control.ratio_prev = 1.0;
         Ok(())
     }
 

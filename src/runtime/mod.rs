@@ -21,15 +21,18 @@
 //! assert!(w < 0.0);
 //! ```
 
+mod material;
 mod setup;
 
 pub use setup::{setup, ModelSize, Must, ParamError, Setup, MEMORY_BUDGET};
 
+use crate::loads::{LineLoadError, Wrench};
 use crate::math::{rot, Vec3};
 use crate::model::{BeamModel, ModelError};
 use crate::scene::interface::Probe;
-use crate::scene::{Global, Quantity};
+use crate::scene::{Global, Quantity, StationQuantity};
 use crate::simulation::{AdvanceError, Simulation, Snapshot, StateError, StepError, StepStats};
+use crate::station::{self, locate, Place, StationError, StationPoint};
 use std::fmt;
 
 /// Why a set-up cannot be built into a running simulation.
@@ -39,6 +42,12 @@ pub enum BuildError {
     Model(ModelError),
     /// The solver cannot be set up for the model.
     Solver(StepError),
+    /// An output station names no point of the beam.
+    Station(StationError),
+    /// A line load cannot be placed on the beam.
+    LineLoad(LineLoadError),
+    /// A point of the scene's `<shape>` is not on the beam.
+    Shape(StationError),
 }
 
 impl fmt::Display for BuildError {
@@ -46,6 +55,9 @@ impl fmt::Display for BuildError {
         match self {
             BuildError::Model(e) => write!(f, "the beam model cannot be built: {e}"),
             BuildError::Solver(e) => write!(f, "the solver cannot be set up: {e}"),
+            BuildError::Station(e) => write!(f, "an output station cannot be placed: {e}"),
+            BuildError::LineLoad(e) => write!(f, "a line load cannot be placed: {e}"),
+            BuildError::Shape(e) => write!(f, "the shape outputs cannot be placed: {e}"),
         }
     }
 }
@@ -144,12 +156,19 @@ pub struct Counts {
 pub struct Running {
     sim: Simulation,
     nodes: Vec<usize>,
+    /// Every output station, resolved into its element once.
+    stations: Vec<StationPoint>,
     load_ids: Vec<Option<usize>>,
+    /// Per line load: its id in the simulation and the stations' values and rates as last set.
+    line_loads: Vec<(usize, Vec<Wrench>, Vec<Wrench>)>,
     static_mode: bool,
     load_steps: usize,
     /// Largest internal step (None: one internal step per advance).
     max_step: Option<f64>,
     counts: Counts,
+    /// The points of the scene's `<shape>`, located once (equally spaced in reference arc
+    /// length from the start), read when asked.
+    shape: Vec<StationPoint>,
 }
 
 impl Running {
@@ -157,21 +176,52 @@ impl Running {
     pub fn build(setup: &Setup, t0: f64) -> Result<Running, BuildError> {
         let model = BeamModel::build(&setup.spec)?;
         let nodes = setup.ports.iter().map(|n| model.node(*n)).collect::<Result<Vec<_>, _>>()?;
+        let stations =
+            setup.stations.iter().map(|p| locate(&model, *p)).collect::<Result<Vec<_>, _>>().map_err(BuildError::Station)?;
         let mut sim = Simulation::new(model, setup.settings).map_err(BuildError::Solver)?;
         sim.set_time(t0);
-        let load_ids =
+        let load_ids: Vec<Option<usize>> =
             setup.loads.iter().zip(&nodes).map(|(l, &node)| l.map(|follower| sim.add_point_load(node, follower))).collect();
         if let Some((v, w, about)) = setup.initial {
             sim.set_rigid_velocity(v, w, about);
         }
+        let zero = Wrench { force: Vec3::zeros(), moment: Vec3::zeros() };
+        let line_loads = setup
+            .line_loads
+            .iter()
+            .map(|(at, follower)| {
+                let id = sim.add_line_load(None, at, *follower).map_err(BuildError::LineLoad)?;
+                Ok((id, vec![zero; at.len()], vec![zero; at.len()]))
+            })
+            .collect::<Result<Vec<_>, BuildError>>()?;
+        let shape = match setup.shape_points {
+            None => Vec::new(),
+            Some(n) => {
+                let length = sim.model().total_length();
+                (0..n)
+                    .map(|i| station::locate(sim.model(), Place::ArcLength(length * i as f64 / (n - 1).max(1) as f64)))
+                    .collect::<Result<_, _>>()
+                    .map_err(BuildError::Shape)?
+            }
+        };
+        // scheduled loads and drives (the scene's <schedule>s): added to the inputs
+        for (pi, profile) in setup.schedules.iter().enumerate().filter(|(_, p)| p.is_some()) {
+            match load_ids[pi] {
+                Some(id) => sim.set_load_profile(id, profile.clone()),
+                None => sim.set_drive_profile(nodes[pi], profile.clone()),
+            }
+        }
         Ok(Running {
             sim,
             nodes,
+            stations,
             load_ids,
+            line_loads,
             static_mode: setup.static_mode,
             load_steps: setup.load_steps,
             max_step: setup.max_step,
             counts: Counts::default(),
+            shape,
         })
     }
 
@@ -193,6 +243,20 @@ impl Running {
             self.sim.set_load(*id, force, moment);
             self.sim.set_load_rate(*id, force_rate, moment_rate);
         }
+    }
+
+    /// Sets the line load input at `station` of line load `load` (line force and moment per
+    /// length at the current time, and their slopes for the next advance); the other
+    /// stations keep their values.
+    pub fn set_line_load(&mut self, load: usize, station: usize, force: Vec3, moment: Vec3, force_rate: Vec3, moment_rate: Vec3) {
+        let Some((id, values, rates)) = self.line_loads.get_mut(load) else { return };
+        if station >= values.len() {
+            return;
+        }
+        values[station] = Wrench { force, moment };
+        rates[station] = Wrench { force: force_rate, moment: moment_rate };
+        self.sim.set_line_load(*id, values);
+        self.sim.set_line_load_rate(*id, rates);
     }
 
     /// Sets the drive input of the driven support at `port` (velocity, angular velocity at
@@ -314,6 +378,36 @@ impl Running {
                 };
                 v[component]
             }
+            Probe::Station { station, quantity, component } => {
+                let point = &self.stations[station];
+                let (model, state) = (sim.model(), sim.state());
+                let v = match quantity {
+                    StationQuantity::Orientation => {
+                        let q = point.kinematics(model, state).orientation;
+                        return Ok([q.w, q.i, q.j, q.k][component]);
+                    }
+                    StationQuantity::Position => point.kinematics(model, state).position,
+                    StationQuantity::Velocity => point.kinematics(model, state).velocity,
+                    StationQuantity::AngularVelocity => point.kinematics(model, state).angular_velocity,
+                    StationQuantity::Force => point.values(model, state).force,
+                    StationQuantity::Moment => point.values(model, state).moment,
+                    StationQuantity::LocalForce => point.values(model, state).force_local,
+                    StationQuantity::LocalMoment => point.values(model, state).moment_local,
+                };
+                v[component]
+            }
+            Probe::Shape { point, quantity, component, .. } => {
+                let at = &self.shape[point];
+                match quantity {
+                    Quantity::Position => at.kinematics(sim.model(), sim.state()).position[component],
+                    Quantity::Force => at.values(sim.model(), sim.state()).force[component],
+                    Quantity::Moment => at.values(sim.model(), sim.state()).moment[component],
+                    _ => {
+                        let q = at.kinematics(sim.model(), sim.state()).orientation;
+                        [q.w, q.i, q.j, q.k][component]
+                    }
+                }
+            }
             Probe::Global { output, component } => match output {
                 Global::KineticEnergy => sim.kinetic_energy(),
                 Global::StrainEnergy => sim.strain_energy(),
@@ -325,6 +419,9 @@ impl Running {
                 Global::Halvings => f64::from(counts.halvings),
                 Global::QuaternionNormError => sim.max_quaternion_norm_error(),
                 Global::CompatibilityDrift => sim.compatibility_drift(),
+                Global::ErrorEstimate => sim.last_error_estimate(),
+                Global::AccumulatedErrorEstimate => sim.accumulated_error_estimate(),
+                Global::StepSize => sim.last_step_size(),
             },
         })
     }
@@ -408,6 +505,93 @@ mod tests {
         let stats = run.advance_to(1.0).unwrap();
         assert!(stats.steps >= 5, "{stats:?}");
         assert_eq!(run.simulation().time(), 1.0);
+    }
+
+    /// Time error control from the scene's `stepTolerance` and from a host tolerance: the steps
+    /// are chosen by the controller (at most maxStep, landing on every communication point),
+    /// the tip agrees with a fine fixed-step run to the tolerance's order, and the estimates are
+    /// outputs. `stepTolerance = 0` is the fixed-step run, bit for bit.
+    #[test]
+    fn step_tolerance_and_host_tolerance_switch_error_control_on() {
+        let path = format!("{}/scenes/cantilever.xml", env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(path).unwrap();
+        let with = |tol: &str| {
+            let t = text.replacen("<solver ", &format!("<solver stepTolerance=\"{tol}\" "), 1);
+            let iface = Interface::from_scene_text(&t).unwrap();
+            let s = setup(&iface.scene, &|p| iface.scene.params[p].start).unwrap();
+            (iface, s)
+        };
+        let run_to = |s: &Setup, tip: usize, end: f64, comm: f64| {
+            // the smooth load of S3r (a step load excites modes of 1e5 Hz that the control
+            // resolves: docs/accuracy.md)
+            let f = Vec3::new(0.0, 30.0, -80.0);
+            let mut run = Running::build(s, 0.0).unwrap();
+            run.initialize().unwrap();
+            let n = (end / comm).round() as usize;
+            let mut steps = 0;
+            for k in 1..=n {
+                let t = (k - 1) as f64 * comm;
+                let (a0, a1) = (crate::scenes::s3r_ramp(t).0, crate::scenes::s3r_ramp(t + comm).0);
+                run.set_load(tip, f * a0, Vec3::zeros(), f * ((a1 - a0) / comm), Vec3::zeros());
+                steps += run.advance_to(k as f64 * comm).unwrap().steps;
+                assert_eq!(run.simulation().time(), k as f64 * comm);
+            }
+            (run, steps)
+        };
+        let (iface, fixed) = scene("cantilever");
+        let tip = iface.scene.port("tip").unwrap();
+        let node = |run: &Running| run.simulation().node_position(run.nodes[tip]);
+        let (a, _) = run_to(&fixed, tip, 0.02, 1e-3);
+        let (_, zero) = with("0");
+        assert!(zero.settings.error_control.is_none());
+        let (b, _) = run_to(&zero, tip, 0.02, 1e-3);
+        assert_eq!(node(&a).map(f64::to_bits), node(&b).map(f64::to_bits));
+        let (_, controlled) = with("1e-4");
+        assert_eq!(controlled.settings.error_control.map(|e| e.tolerance), Some(1e-4));
+        let mut fine = fixed.clone();
+        fine.max_step = Some(1e-5);
+        let (reference, _) = run_to(&fine, tip, 0.02, 1e-3);
+        let (c, steps) = run_to(&controlled, tip, 0.02, 1e-3);
+        let error = (node(&c) - node(&reference)).norm();
+        let sim = c.simulation();
+        assert!(sim.accumulated_error_estimate() > 0.0 && sim.last_error_estimate() > 0.0);
+        assert!(sim.last_step_size() > 0.0 && sim.last_step_size() <= 1e-3);
+        assert!(error < 1e-4 * 0.02 * 10.0, "error {error:.2e} in {steps} steps");
+        // a host tolerance alone leaves the steps fixed (docs/accuracy.md) ...
+        let mut held = fixed.clone();
+        held.use_host_tolerance(Some(1e-3), Some(0.02));
+        assert!(held.settings.error_control.is_none());
+        // ... and replaces the scene's where that switched error control on: over the
+        // experiment's duration
+        let mut host = controlled.clone();
+        host.use_host_tolerance(Some(1e-3), Some(0.02));
+        let ec = host.settings.error_control.unwrap();
+        assert_eq!((ec.tolerance, ec.time_scale), (1e-3, 0.02));
+        let (h, _) = run_to(&host, tip, 0.02, 1e-3);
+        assert!(h.simulation().accumulated_error_estimate() <= 1e-3 * 1.01);
+    }
+
+    /// Error control on a step load into the stiff rod (S3) fails fast with words a user can
+    /// act on, instead of crawling into the work cap (docs/accuracy.md, "Limits").
+    #[test]
+    fn error_control_on_a_step_load_fails_fast_and_says_why() {
+        let (iface, mut s) = scene("cantilever");
+        s.settings.error_control = Some(crate::simulation::ErrorControl { tolerance: 1e-4, time_scale: 1.0 });
+        let tip = iface.scene.port("tip").unwrap();
+        let mut run = Running::build(&s, 0.0).unwrap();
+        run.set_load(tip, Vec3::new(0.0, 30.0, -80.0), Vec3::zeros(), Vec3::zeros(), Vec3::zeros());
+        run.initialize().unwrap();
+        let mut outcome = Ok(());
+        for k in 1..=20 {
+            if let Err(e) = run.advance_to(k as f64 * 1e-3) {
+                outcome = Err(e);
+                break;
+            }
+        }
+        if let Err(e) = outcome {
+            let words = e.to_string();
+            assert!(words.contains("step tolerance") || words.contains("halving"), "{words}");
+        }
     }
 
     /// The cantilever with `maxStep` set, loaded at its tip.

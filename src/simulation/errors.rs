@@ -18,6 +18,9 @@ pub enum StepError {
     /// free beam with reduced integration): use `quadrature_points = order + 1`, or start from
     /// a0 = 0 (`consistent_initial_acceleration = false`).
     InitialAcceleration { time: f64, step: f64, source: LinearSolveError },
+    /// Error control: the step's local error estimate stays above the tolerance (by `ratio`,
+    /// docs/theory.md (6.11)) down to the shortest step.
+    ToleranceNotMet { time: f64, step: f64, ratio: f64 },
     /// Halving did not help down to the smallest allowed step.
     StepTooSmall { time: f64, step: f64, last: Box<StepError> },
     /// A static solve: halving the load increment did not help; the increment from load
@@ -86,6 +89,10 @@ impl fmt::Display for StepError {
                 f,
                 "the consistent initial acceleration at t = {time} cannot be computed ({source}); the mass matrix of a free beam with reduced integration is singular: use order + 1 quadrature points or start from zero acceleration"
             ),
+            StepError::ToleranceNotMet { time, step, ratio } => write!(
+                f,
+                "the time error of the step from t = {time} with h = {step:.3e} is {ratio:.3e} times the step tolerance (stepTolerance); loosen the step tolerance or smooth the inputs"
+            ),
             StepError::StepTooSmall { time, step, last } => write!(
                 f,
                 "step from t = {time} failed even after halving down to h = {step:.3e}; last failure: {last}"
@@ -100,7 +107,7 @@ impl fmt::Display for StepError {
             ),
             StepError::WorkLimit { time, step, attempts } => write!(
                 f,
-                "the advance gave up at t = {time} (next step h = {step:.3e}) after {attempts} internal step attempts (work cap; see max_substeps_per_step)"
+                "the step from t = {time} was given up after {attempts} internal step attempts (the most one call may make; the last tried h = {step:.3e}): the internal steps keep failing; take a smaller maxStep or shorter communication steps, or a looser tolerance"
             ),
             StepError::TooManySteps { duration, max_step, steps, limit } => write!(
                 f,

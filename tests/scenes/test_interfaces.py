@@ -2,6 +2,7 @@
 (the scene file packed in resources/, the committed modelDescription/<scene>.xml)."""
 
 import pathlib
+import re
 import shutil
 import subprocess
 import sys
@@ -48,25 +49,27 @@ EXPECTED = {
         + v("root.moment") + ["energy.kinetic", "energy.strain", "solver.iterations"]),
     "right-angle": dict(
         parameters=["leg1.length", "leg2.length"] + v("leg2.rotation") + v("rotation") + SECTION + MASS + ENV
-        + ["leg1.elements", "leg2.elements", "order"] + SOLVER + ["timeLimit", "followerLoad"],
+        + ["leg1.elements", "leg2.elements", "order"] + SOLVER + ["timeLimit", "followerLoad", "elbow.schedule"],
         inputs=v("elbow.force"),
         outputs=v("root.force") + v("root.moment") + v("elbow.position") + v("elbow.velocity") + v("tip.position")
         + v("tip.velocity") + ENERGY + ["solver.iterations", "solver.steps", "solver.quaternionNormError"]),
     "flying-spaghetti": dict(
         parameters=["length"] + v("origin") + v("axis") + SECTION + MASS + ENV
-        + ["elements", "order", "quadraturePoints"] + SOLVER + ["timeLimit", "followerLoad"],
+        + ["elements", "order", "quadraturePoints"] + SOLVER + ["timeLimit", "followerLoad", "endA.schedule"],
         inputs=v("endA.force") + v("endA.moment"),
         outputs=v("endA.position") + v("endA.velocity") + q("endA.orientation") + v("endA.angularVelocity")
         + v("endB.position") + v("endB.velocity") + q("endB.orientation") + ENERGY + MOMENTA
         + ["solver.iterations", "solver.steps", "solver.quaternionNormError"]),
     "bend-45": dict(
         parameters=["radius", "angle"] + v("bend") + v("rotation") + SECTION
-        + ["elements", "order", "tolerance", "maxIterations", "static", "loadSteps", "timeLimit", "followerLoad"],
+        + ["elements", "order", "tolerance", "maxIterations", "static", "loadSteps", "timeLimit", "followerLoad",
+           "tip.schedule"],
         inputs=v("tip.force"),
         outputs=v("root.force") + v("root.moment") + v("tip.position") + q("tip.orientation")
         + ["energy.strain", "solver.iterations", "solver.steps"]),
     "spin-up": dict(
-        parameters=["length"] + v("axis") + SECTION + MASS + ENV + ["elements", "order"] + SOLVER + ["timeLimit"],
+        parameters=["length"] + v("axis") + SECTION + MASS + ENV + ["elements", "order"] + SOLVER
+        + ["timeLimit", "hub.schedule"],
         inputs=v("hub.velocity") + v("hub.angularVelocity"),
         outputs=v("hub.position") + q("hub.orientation") + v("hub.force") + v("hub.moment") + v("tip.position")
         + v("tip.velocity") + q("tip.orientation") + v("tip.relative.position") + v("tip.relative.velocity")
@@ -80,6 +83,27 @@ EXPECTED = {
         + v("endB.velocity") + q("endB.orientation") + ENERGY + MOMENTA
         + ["solver.iterations", "solver.steps", "solver.halvings", "solver.quaternionNormError",
            "solver.compatibilityDrift"]),
+    "nrel5mw-blade": dict(
+        parameters=["blade.length"] + v("origin") + q("frame") + v("gravity") + [f"mu{i}" for i in range(1, 7)]
+        + ["rootSection.at", "span25.at", "span50.at", "span75.at", "blade.elements", "order", "quadraturePoints"]
+        + SOLVER + ["timeLimit", "aero.follower"],
+        inputs=v("root.velocity") + v("root.angularVelocity")
+        + [n for k in range(1, 7) for n in v(f"aero[{k}].force") + v(f"aero[{k}].moment")],
+        outputs=v("root.position") + q("root.orientation") + v("root.force") + v("root.moment") + v("tip.position")
+        + v("tip.velocity") + q("tip.orientation") + v("tip.angularVelocity")
+        + v("rootSection.force") + v("rootSection.moment") + v("rootSection.localForce") + v("rootSection.localMoment")
+        + v("span25.position") + q("span25.orientation") + v("span25.localForce") + v("span25.localMoment")
+        + v("span50.position") + q("span50.orientation") + v("span50.velocity") + v("span50.angularVelocity")
+        + v("span50.localForce") + v("span50.localMoment")
+        + v("span75.position") + q("span75.orientation") + v("span75.localForce") + v("span75.localMoment")
+        + ["energy.kinetic", "energy.strain", "solver.iterations"]),
+    "composite-beam": dict(
+        parameters=["length"] + v("axis") + ["rootSection.at", "elements", "order", "tolerance", "maxIterations", "static",
+                                             "loadSteps", "timeLimit", "followerLoad"],
+        inputs=v("tip.force") + v("tip.moment"),
+        outputs=v("tip.position") + q("tip.orientation") + v("root.force") + v("root.moment")
+        + v("rootSection.force") + v("rootSection.moment") + v("rootSection.localForce") + v("rootSection.localMoment")
+        + ["energy.strain", "solver.iterations"]),
 }
 
 
@@ -127,8 +151,10 @@ def test_variables_are_exactly_the_scenes(scene):
         if var.causality in ("parameter", "input"):
             assert var.start is not None, var.name
     # value-reference blocks
-    blocks = {"independent": range(0, 100), "parameter": range(100, 200), "input": range(200, 300),
-              "output": range(300, 400)}
+    # blocks of 100, or of 1000 for scenes too large for that (scenes/README.md)
+    b = 100 if all(var.valueReference < 400 for var in u.md.modelVariables) else 1000
+    blocks = {"independent": range(0, b), "parameter": range(b, 2 * b), "input": range(2 * b, 3 * b),
+              "output": range(3 * b, 4 * b)}
     for var in u.md.modelVariables:
         assert var.valueReference in blocks[var.causality], var.name
     cs = u.md.coSimulation
@@ -145,7 +171,11 @@ def test_one_source_of_truth(scene):
         assert {"modelDescription.xml", "binaries/linux64/quatbeam.so", "resources/scene.xml",
                 "documentation/index.html"} <= names
         assert z.read("resources/scene.xml").decode() == (ROOT / "scenes" / f"{scene}.xml").read_text()
-        assert z.read("modelDescription.xml").decode() == (ROOT / "modelDescription" / f"{scene}.xml").read_text()
+        # the packed copy adds its generation date (one attribute line); the committed one has none
+        packed = z.read("modelDescription.xml").decode()
+        dated = re.search(r'\n  generationDateAndTime="(\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ)"', packed)
+        assert dated, "generationDateAndTime in ISO 8601 UTC"
+        assert packed.replace(dated.group(0), "", 1) == (ROOT / "modelDescription" / f"{scene}.xml").read_text()
         html = z.read("documentation/index.html").decode()
     for var in scene_fmu(scene).md.modelVariables:
         assert f"<code>{var.name}</code>" in html

@@ -1,11 +1,12 @@
 //! The FMI 3.0 side of `cargo xtask`: `modelDescription/<scene>.fmi3.xml` (written and checked
 //! by `interfaces`) and `target/fmu/<scene>.fmi3.fmu` (packed by `fmu <scene> --fmi3`, and by
-//! `fmu --all` beside every FMI 2.0 FMU). The binary is the same cdylib as FMI 2's: it
-//! exports both APIs (their symbol names differ), so one build serves both.
+//! `fmu --all` beside every FMI 2.0 FMU) with the library's packer (`quatbeam::fmi::pack`). The
+//! binary is the same cdylib as FMI 2's: it exports both APIs (their symbol names differ), so
+//! one build serves both.
 
-use super::{committed, interface_of, io, md, read, write_zip, Compiled, Error, Result};
+use super::{committed, interface_of, io, read, Compiled, Error, Result};
 use quatbeam::fmi::fmi3::model_description::model_description;
-use quatbeam::fmi::MODEL_IDENTIFIER;
+use quatbeam::fmi::pack::{describe_file, write_fmu, FmiVersion};
 use std::path::{Path, PathBuf};
 
 /// The committed FMI 3 model description of a scene.
@@ -45,29 +46,23 @@ pub fn interfaces(scenes: &[PathBuf], check_only: bool, stale: &mut Vec<String>)
     Ok(())
 }
 
-/// Packs the FMI 3.0 FMU of one scene into `<out_dir>/<file_name>.fmi3.fmu`.
-pub fn pack(path: &Path, file_name: &str, binary: &[u8], out_dir: &Path) -> Result<PathBuf> {
-    let (Compiled { text, iface, parsed, .. }, xml) = fmi3_of(path)?;
+/// Packs the FMI 3.0 FMU of the scene file `path` into `out` with the library's packer (start
+/// values checked as the FMU checks them), after the independent checks of `fmi3_of`.
+pub fn pack(path: &Path, out: &Path, binary: &[u8]) -> Result<PathBuf> {
+    let described = describe_file(path, FmiVersion::Fmi3).map_err(|error| Error::Pack { path: path.to_path_buf(), error })?;
+    let (Compiled { iface, .. }, xml) = fmi3_of(path)?;
+    if described.model_description != xml {
+        let errors = vec!["the packer's FMI 3 model description is not the interface's".to_owned()];
+        return Err(Error::Inconsistent { path: path.to_path_buf(), errors });
+    }
     let name = &iface.scene.name;
     let in_repo = path.parent().is_some_and(|d| d.ends_with("scenes"));
     if in_repo && read(&committed_fmi3(name)).ok().as_deref() != Some(xml.as_str()) {
         eprintln!("xtask: warning: {} is stale; run `cargo xtask interfaces`", committed_fmi3(name).display());
     }
-    let documentation = md::html_documentation(&parsed)
-        .replace("FMI 2.0 co-simulation", "FMI 3.0 co-simulation")
-        .replace("GUID <code>", "instantiation token <code>");
-    std::fs::create_dir_all(out_dir).map_err(io("create", out_dir))?;
-    let out = out_dir.join(format!("{file_name}.fmi3.fmu"));
-    let tmp = out_dir.join(format!("{file_name}.fmi3.fmu.partial"));
-    let id = MODEL_IDENTIFIER;
-    let entries: Vec<(String, Vec<u8>)> = vec![
-        ("modelDescription.xml".into(), xml.into_bytes()),
-        // FMI 3 names the platform directory by its tuple
-        (format!("binaries/x86_64-linux/{id}.so"), binary.to_vec()),
-        ("resources/scene.xml".into(), text.into_bytes()),
-        ("documentation/index.html".into(), documentation.into_bytes()),
-    ];
-    write_zip(&tmp, &entries)?;
-    std::fs::rename(&tmp, &out).map_err(|error| Error::Move { from: tmp.clone(), to: out.clone(), error })?;
-    Ok(out)
+    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(io("create", dir))?;
+    }
+    write_fmu(&described, binary, out).map_err(|error| Error::Pack { path: path.to_path_buf(), error })?;
+    Ok(out.to_path_buf())
 }

@@ -8,10 +8,13 @@
 //! new decade. B = 100, or 1000 for scenes too large for that.
 
 use crate::error::SceneError;
+use crate::lineload::LineLoad;
 use crate::outputs::Global;
 use crate::params::{Group, ParamValue, Rule, P};
 use crate::port::{Load, Port, Quantity, Support};
 use crate::scene::Scene;
+use crate::section::SectionForm;
+use crate::station::StationQuantity;
 use crate::units::{UnitDef, UNITS};
 use std::fmt::Write as _;
 
@@ -80,8 +83,13 @@ pub enum Probe {
     Port { port: usize, quantity: Quantity, component: usize },
     /// A quantity at `port` relative to port `to`, in the frame of `to`.
     Relative { port: usize, to: usize, quantity: Quantity, component: usize },
+    /// A quantity at output station `station` (global, or local: its material axes).
+    Station { station: usize, quantity: StationQuantity, component: usize },
     /// A whole-beam or solver output (`component` of a vector).
     Global { output: Global, component: usize },
+    /// Point `point` of the `points` of the scene's `<shape>` (position or orientation,
+    /// global frame).
+    Shape { point: usize, points: usize, quantity: Quantity, component: usize },
 }
 
 /// What a variable is bound to.
@@ -100,6 +108,14 @@ pub enum Role {
     Drive {
         port: usize,
         angular: bool,
+        component: usize,
+    },
+    /// Component of the line force (or line moment) input at station `station` (0-based) of
+    /// line load `load`.
+    LineLoad {
+        load: usize,
+        station: usize,
+        moment: bool,
         component: usize,
     },
     Output(Probe),
@@ -135,9 +151,26 @@ pub struct Interface {
 }
 
 impl Interface {
-    /// Parses a scene file and generates its interface.
+    /// Parses a scene given as text and generates its interface (a scene that refers to a file
+    /// needs [`Interface::from_scene_file`]).
     pub fn from_scene_text(text: &str) -> Result<Interface, SceneError> {
         generate(crate::parse(text)?)
+    }
+
+    /// Reads a scene file and the files it refers to (plain names in its folder: in an FMU,
+    /// `resources/`) and generates its interface.
+    pub fn from_scene_file(path: &std::path::Path) -> Result<Interface, SceneError> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| SceneError::File { file: path.display().to_string(), problem: e.to_string() })?;
+        Interface::from_scene_text_in(&text, path.parent().unwrap_or(std::path::Path::new("")))
+    }
+
+    /// The interface of a scene text whose referenced files (plain names) are in `dir`.
+    pub fn from_scene_text_in(text: &str, dir: &std::path::Path) -> Result<Interface, SceneError> {
+        let read = |p: &std::path::Path| {
+            std::fs::read_to_string(p).map_err(|e| SceneError::File { file: p.display().to_string(), problem: e.to_string() })
+        };
+        generate(crate::parse_with_files(text, &|name: &str| read(&dir.join(name)))?)
     }
 
     /// Index of the variable called `name`.
@@ -209,6 +242,42 @@ fn quantity_unit(q: Quantity) -> (Option<&'static str>, Option<&'static str>) {
     }
 }
 
+fn station_unit(q: StationQuantity) -> (Option<&'static str>, Option<&'static str>) {
+    match q {
+        StationQuantity::Position => (Some("m"), Some("mm")),
+        StationQuantity::Velocity => (Some("m/s"), None),
+        StationQuantity::Orientation => (None, None),
+        StationQuantity::AngularVelocity => (Some("rad/s"), Some("deg/s")),
+        StationQuantity::Force | StationQuantity::LocalForce => (Some("N"), Some("kN")),
+        StationQuantity::Moment | StationQuantity::LocalMoment => (Some("N.m"), Some("kN.m")),
+    }
+}
+
+fn station_description(st: &str, q: StationQuantity, c: usize) -> String {
+    let t = title(st);
+    let comp = ["w", "x", "y", "z"];
+    let inner = "the part of the beam beyond the station on the part before it";
+    match q {
+        StationQuantity::Position => format!("{t} station position, global {}", XYZ[c]),
+        StationQuantity::Velocity => format!("{t} station velocity, global {}", XYZ[c]),
+        StationQuantity::Orientation if c == 0 => {
+            format!("{t} station orientation: unit quaternion (section frame to global), scalar part")
+        }
+        StationQuantity::Orientation => format!("{t} station orientation quaternion, {} part", comp[c]),
+        StationQuantity::AngularVelocity => format!("{t} station angular velocity, global {}", XYZ[c]),
+        StationQuantity::Force => format!("Internal force at station {st} (of {inner}), global {}", XYZ[c]),
+        StationQuantity::Moment => {
+            format!("Internal moment at station {st} (of {inner}, about the station point), global {}", XYZ[c])
+        }
+        StationQuantity::LocalForce => {
+            format!("Internal force at station {st}, along its material axis {} (axis 1: axial force)", c + 1)
+        }
+        StationQuantity::LocalMoment => {
+            format!("Internal moment at station {st}, about its material axis {} (axis 1: torsion)", c + 1)
+        }
+    }
+}
+
 fn port_description(port: &str, q: Quantity, c: usize) -> String {
     let t = title(port);
     let comp = ["w", "x", "y", "z"];
@@ -272,6 +341,17 @@ fn global_description(g: Global, c: usize) -> (String, Option<&'static str>, Opt
             None,
             None,
         ),
+        Global::ErrorEstimate => (
+            "Estimate of the local time error of the last internal step, relative to the beam length (rotations in rad); 0 without time error control (stepTolerance or a host tolerance). An estimate, not a bound".into(),
+            None,
+            None,
+        ),
+        Global::AccumulatedErrorEstimate => (
+            "Sum of the local time error estimates since the start, relative to the beam length: an estimate of the time error of the positions (measured 2 to 40 times above it on the benchmark scenes), not a bound; 0 without time error control".into(),
+            None,
+            None,
+        ),
+        Global::StepSize => ("Length of the last internal time step".into(), Some("s"), None),
     }
 }
 
@@ -316,6 +396,10 @@ fn layout(scene: &Scene, b: u32) -> Option<(Vec<Variable>, Vec<usize>)> {
         if port.support == Some(Support::Driven) {
             drive_inputs(pi, port, &mut c, &mut vars);
         }
+    }
+    for (li, l) in scene.line_loads.iter().enumerate() {
+        c.align();
+        line_inputs(scene, li, l, &mut c, &mut vars);
     }
     if c.next > 3 * b {
         return None;
@@ -398,6 +482,41 @@ fn load_inputs(scene: &Scene, pi: usize, load: &Load, c: &mut Counter, vars: &mu
     }
 }
 
+/// The line force and moment inputs at every station of line load `li`.
+fn line_inputs(scene: &Scene, li: usize, l: &LineLoad, c: &mut Counter, vars: &mut Vec<Variable>) {
+    let follower = l.follower.map(|f| scene.params[f].name.clone());
+    for (k, at) in l.at.iter().enumerate() {
+        for (moment, start, word, unit) in [(false, l.force, "Line force", "N/m"), (true, l.moment, "Line moment", "N.m/m")] {
+            let Some(start) = start else { continue };
+            for (j, axis) in XYZ.iter().enumerate() {
+                let frame = match &follower {
+                    Some(f) => format!("{axis} component (global, or material axis {} there if {f})", j + 1),
+                    None => format!("global {axis} (dead load)"),
+                };
+                vars.push(Variable {
+                    name: format!("{}[{}].{}.{axis}", l.name, k + 1, if moment { "moment" } else { "force" }),
+                    vr: c.take(),
+                    causality: Causality::Input,
+                    variability: Variability::Continuous,
+                    kind: Kind::Real,
+                    start: Some(ParamValue::Real(start[j])),
+                    min: None,
+                    max: None,
+                    unit: Some(unit),
+                    display_unit: None,
+                    description: format!(
+                        "{word} per length of {} at station {} (fraction {} of the beam's length; linear between stations), {frame}",
+                        l.name,
+                        k + 1,
+                        number(*at)
+                    ),
+                    role: Role::LineLoad { load: li, station: k, moment, component: j },
+                });
+            }
+        }
+    }
+}
+
 /// The velocity and angular velocity inputs of the driven support at port `pi`.
 fn drive_inputs(pi: usize, port: &Port, c: &mut Counter, vars: &mut Vec<Variable>) {
     let pn = &port.name;
@@ -458,6 +577,22 @@ fn outputs(scene: &Scene, c: &mut Counter, vars: &mut Vec<Variable>) {
             }
         }
     }
+    for (si, st) in scene.stations.iter().enumerate() {
+        c.align();
+        for &q in &st.outputs {
+            let (unit, display) = station_unit(q);
+            for (k, comp) in q.components().iter().enumerate() {
+                vars.push(real_output(
+                    format!("{}.{}.{comp}", st.name, q.name()),
+                    c.take(),
+                    unit,
+                    display,
+                    station_description(&st.name, q, k),
+                    Probe::Station { station: si, quantity: q, component: k },
+                ));
+            }
+        }
+    }
     let mut group = "";
     for &g in &scene.globals {
         let head = g.name().split('.').next().unwrap_or("");
@@ -475,6 +610,39 @@ fn outputs(scene: &Scene, c: &mut Counter, vars: &mut Vec<Variable>) {
                 v.variability = Variability::Discrete;
             }
             vars.push(v);
+        }
+    }
+    if let Some(shape) = scene.shape {
+        c.align();
+        let resultants: &[Quantity] = if shape.resultants { &[Quantity::Force, Quantity::Moment] } else { &[] };
+        for point in 0..shape.points {
+            let at = crate::interface::number(shape.fraction(point));
+            for &q in [Quantity::Position, Quantity::Orientation].iter().chain(resultants) {
+                let (unit, display) = quantity_unit(q);
+                for (k, comp) in q.components().iter().enumerate() {
+                    let what = match q {
+                        Quantity::Position => format!("position, global {comp}"),
+                        Quantity::Orientation => format!("orientation quaternion (material to global), {comp} part"),
+                        Quantity::Force => {
+                            format!("internal force resultant (the part beyond the point on the part before it), global {comp}")
+                        }
+                        _ => {
+                            format!("internal moment resultant (the part beyond the point on the part before it), global {comp}")
+                        }
+                    };
+                    vars.push(real_output(
+                        format!("shape[{point}].{}.{comp}", q.name()),
+                        c.take(),
+                        unit,
+                        display,
+                        format!(
+                            "Centreline point {point} of {} (at {at} of the arc length from the start): {what}",
+                            shape.points
+                        ),
+                        Probe::Shape { point, points: shape.points, quantity: q, component: k },
+                    ));
+                }
+            }
         }
     }
 }
@@ -513,7 +681,9 @@ impl Interface {
         if !accel {
             return Vec::new();
         }
-        (0..self.variables.len()).filter(|&k| matches!(self.variables[k].role, Role::Load { .. })).collect()
+        (0..self.variables.len())
+            .filter(|&k| matches!(self.variables[k].role, Role::Load { .. } | Role::LineLoad { .. }))
+            .collect()
     }
 
     /// The interface as one text, every datum a front end writes into its model description
@@ -553,6 +723,17 @@ impl Interface {
                 deps.join(" "),
                 v.description
             );
+        }
+        for sec in &s.sections {
+            if let SectionForm::Table(table) = &sec.form {
+                let _ = writeln!(t, "table {:?} {}", sec.name.as_deref().unwrap_or(""), table.canonical_text());
+            }
+        }
+        // the time tables of the ports (scene data that are no variables; absent: no line)
+        for p in &s.ports {
+            for sc in &p.schedules {
+                let _ = writeln!(t, "schedule port={:?} {:?} {:?}", p.name, sc.table, sc.amplitudes);
+            }
         }
         t
     }

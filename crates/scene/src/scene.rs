@@ -3,15 +3,21 @@
 
 use crate::discretisation::{discretisation, Placement, RawDiscretisation};
 use crate::environment::{environment, RawEnvironment};
-use crate::error::{SceneError, R};
+use crate::error::{plain_xml_error, SceneError, R};
 use crate::experiment::{experiment, Experiment};
-use crate::geometry::{check_segment_names, elements, origin_and_frame, segment, segment_shape, Frame, RawGeometry, Segment};
+use crate::geometry::{
+    check_fold_back, check_segment_names, elements, origin_and_frame, segment, segment_shape, Frame, RawGeometry, Segment,
+};
 use crate::initial::{initial, RawInitial};
+use crate::lineload::{line_follower, line_load, LineLoad, RawLineLoad};
 use crate::outputs::{globals, Global};
 use crate::params::{check_unique_params, Builder, Group, Param, P, V3};
 use crate::port::{follower, port, resolve_relative, Port, RawPort};
+use crate::schedule::schedules;
 use crate::section::{section, RawSection, Section};
+use crate::shape::{shape, Centreline, RawShape};
 use crate::solver::{solver, RawSolver, Solver};
+use crate::station::{station, RawStation, Station};
 use serde::Deserialize;
 
 /// `<scene>`: the root, with the experiment times.
@@ -37,7 +43,12 @@ pub struct RawScene {
     pub solver: Option<RawSolver>,
     #[serde(rename = "port", default)]
     pub ports: Vec<RawPort>,
+    #[serde(rename = "lineLoad", default)]
+    pub line_loads: Vec<RawLineLoad>,
+    #[serde(rename = "station", default)]
+    pub stations: Vec<RawStation>,
     pub outputs: Option<String>,
+    pub shape: Option<RawShape>,
 }
 
 /// A checked scene: the entities, each datum a parameter index.
@@ -54,6 +65,8 @@ pub struct Scene {
     pub sections: Vec<Section>,
     pub gravity: Option<V3>,
     pub damping: Option<P>,
+    /// Per strain component damping coefficients mu1..mu6 (quatbeam's order).
+    pub mu: Option<[P; 6]>,
     pub initial_velocity: Option<V3>,
     pub initial_angular_velocity: Option<V3>,
     pub initial_about: Option<V3>,
@@ -62,7 +75,13 @@ pub struct Scene {
     pub quadrature: Option<P>,
     pub solver: Solver,
     pub ports: Vec<Port>,
+    pub line_loads: Vec<LineLoad>,
+    pub stations: Vec<Station>,
     pub globals: Vec<Global>,
+    /// The files the scene refers to (section tables), plain names next to the scene file.
+    pub files: Vec<String>,
+    /// The centreline outputs (`<shape>`), if any.
+    pub shape: Option<Centreline>,
 }
 
 impl Scene {
@@ -76,12 +95,29 @@ impl Scene {
     }
 }
 
-/// Parses and checks a scene file: the entities in the order their parameters are laid out
-/// (geometry, sections, environment, initial motion; then the numerics block: elements,
-/// discretisation, solver, load frames). Errors name the entity, the attribute and the value
-/// at fault.
+/// Parses and checks a scene given as text alone: a scene that refers to a file (a section
+/// table) is refused, since there is no folder to read it from ([`parse_with_files`],
+/// [`crate::interface::Interface::from_scene_file`]).
 pub fn parse(text: &str) -> R<Scene> {
-    let raw: RawScene = quick_xml::de::from_str(text)?;
+    parse_with_files(text, &|f: &str| {
+        Err(SceneError::File {
+            file: f.to_owned(),
+            problem: "the scene was given as text, without the folder its files are in (compile it from its file)".into(),
+        })
+    })
+}
+
+/// Parses and checks a scene file: the entities in the order their parameters are laid out
+/// (geometry, sections, environment, initial motion, stations; then the numerics block:
+/// elements, discretisation, solver, load frames). `read_file` gives the text of a file the
+/// scene refers to by name. Errors name the entity, the attribute and the value at fault, and
+/// the line and column where the file says it.
+pub fn parse_with_files(text: &str, read_file: &dyn Fn(&str) -> R<String>) -> R<Scene> {
+    parse_unlocated(text, read_file).map_err(|e| e.located(text))
+}
+
+fn parse_unlocated(text: &str, read_file: &dyn Fn(&str) -> R<String>) -> R<Scene> {
+    let raw: RawScene = quick_xml::de::from_str(text).map_err(|e| plain_xml_error(text, &e.to_string()))?;
     check_scene_name(&raw.name)?;
     let experiment = experiment(&raw.start_time, &raw.stop_time, &raw.step_size)?;
     let segs = &raw.geometry.segments;
@@ -96,18 +132,44 @@ pub fn parse(text: &str) -> R<Scene> {
     let single_segment = segs.len() == 1 && segs[0].name.is_none();
     let shapes = segs.iter().enumerate().map(|(i, s)| segment_shape(&mut b, s, i, single_segment)).collect::<R<Vec<_>>>()?;
     let (origin, frame) = origin_and_frame(&mut b, &raw.geometry)?;
+    let shapes_and_frames: Vec<Segment> = shapes
+        .iter()
+        .zip(segs)
+        .map(|((shape, pretwist, f), s)| Segment {
+            name: s.name.clone(),
+            shape: shape.clone(),
+            pretwist: *pretwist,
+            frame: f.clone(),
+            elements: 0,
+            section: 0,
+        })
+        .collect();
+    check_fold_back(&b.params, frame.as_ref(), &shapes_and_frames)?;
     let single_section = raw.sections.len() == 1;
     let mut sections = Vec::new();
     for (k, s) in raw.sections.iter().enumerate() {
-        let section = section(&mut b, s, k, single_section, &sections)?;
+        let section = section(&mut b, s, k, single_section, &sections, read_file)?;
         sections.push(section);
     }
     let mut segments =
         segs.iter().zip(shapes).enumerate().map(|(i, (s, shape))| segment(s, i, shape, &sections)).collect::<R<Vec<_>>>()?;
     b.align();
-    let (gravity, damping) = environment(&mut b, raw.environment.as_ref())?;
+    let (gravity, damping, mu) = environment(&mut b, raw.environment.as_ref())?;
     b.align();
     let (initial_velocity, initial_angular_velocity, initial_about) = initial(&mut b, raw.initial.as_ref())?;
+    let mut taken: Vec<String> = raw.ports.iter().map(|p| p.name.clone()).collect();
+    let mut stations = Vec::new();
+    for rs in &raw.stations {
+        let st = station(&mut b, rs, &taken)?;
+        taken.push(st.name.clone());
+        stations.push(st);
+    }
+    let mut line_loads = Vec::new();
+    for rl in &raw.line_loads {
+        let l = line_load(rl, &taken)?;
+        taken.push(l.name.clone());
+        line_loads.push(l);
+    }
 
     // numerics: elements, order, quadrature, solver, load frames
     b.group = Group::Numerics;
@@ -127,7 +189,15 @@ pub fn parse(text: &str) -> R<Scene> {
     for (rp, p) in raw.ports.iter().zip(&mut ports) {
         follower(&mut b, rp, p)?;
     }
+    for (rl, l) in raw.line_loads.iter().zip(&mut line_loads) {
+        line_follower(&mut b, rl, l)?;
+    }
+    // schedule scales: after the load switches
+    for (rp, p) in raw.ports.iter().zip(&mut ports) {
+        (p.schedules, p.schedule_scale) = schedules(&mut b, rp, p.support, p.load.is_some())?;
+    }
     let globals = globals(raw.outputs.as_deref().unwrap_or(""))?;
+    let shape = shape(raw.shape.as_ref())?;
     if ports.is_empty() {
         return Err(SceneError::Needs("<port>"));
     }
@@ -143,6 +213,7 @@ pub fn parse(text: &str) -> R<Scene> {
         sections,
         gravity,
         damping,
+        mu,
         initial_velocity,
         initial_angular_velocity,
         initial_about,
@@ -151,7 +222,11 @@ pub fn parse(text: &str) -> R<Scene> {
         quadrature,
         solver,
         ports,
+        line_loads,
+        stations,
         globals,
+        files: raw.sections.iter().filter_map(|s| s.file.clone()).collect(),
+        shape,
     })
 }
 

@@ -173,7 +173,13 @@ pub unsafe extern "C" fn fmi2Instantiate(
             builds: BuildCache::default(),
             states: States::default(),
         });
-        trace(&inst, || format!("fmi2Instantiate: scene {:?}, resources at {:?}", inst.si.iface.scene.name, inst.resources));
+        trace(&inst, || {
+            let at = match &inst.resources {
+                Some(p) => format!("resources at {}", p.display()),
+                None => "no resources location (the built-in scene)".to_owned(),
+            };
+            format!("fmi2Instantiate: scene {}, {at}", inst.si.iface.scene.name)
+        });
         Box::into_raw(inst).cast()
     });
     result.unwrap_or(null_mut())
@@ -231,11 +237,12 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     call(c, Func::SetupExperiment, |inst| {
         let stop = (stopTimeDefined != 0).then_some(stopTime);
         inst.core.setup_experiment(startTime, stop)?;
+        inst.core.set_host_tolerance((toleranceDefined != 0).then_some(tolerance));
         trace(inst, || {
             let stop = stop.map_or("undefined".to_owned(), |s| s.to_string());
             match toleranceDefined != 0 {
                 true => format!(
-                    "fmi2SetupExperiment: startTime = {startTime}, stopTime = {stop}; the host tolerance {tolerance} is not used: Newton uses the parameter `tolerance`"
+                    "fmi2SetupExperiment: startTime = {startTime}, stopTime = {stop}; the host's relative tolerance {tolerance} sets the step error tolerance if the parameter stepTolerance switches error control on (stepTolerance > 0), else the steps stay fixed at maxStep"
                 ),
                 false => format!("fmi2SetupExperiment: startTime = {startTime}, stopTime = {stop}"),
             }
@@ -330,7 +337,7 @@ fn set_values<T: Copy>(
     let assignments =
         vrs.iter().zip(vals).map(|(&r, &x)| Ok((index(&inst.si, kind, r)?, convert(x)?))).collect::<Outcome<Vec<_>>>()?;
     trace(inst, || {
-        let list: Vec<String> = assignments.iter().map(|(i, v)| format!("{} = {v:?}", inst.si.variables()[*i].name)).collect();
+        let list: Vec<String> = assignments.iter().map(|(i, v)| format!("{} = {v}", inst.si.variables()[*i].name)).collect();
         format!("fmi2Set{}: {}", kind.name(), list.join(", "))
     });
     inst.core.set(assignments)?;
