@@ -13,8 +13,9 @@ model description, that same binary as binaries/linux64/quatbeam.so, the scene f
 resources/scene.xml and documentation/index.html: byte for byte what `cargo xtask fmu` writes.
 
 The binary is the one installed with this package (quatbeam_fmu/binaries/linux64/quatbeam.so,
-inside the wheel); in a development checkout (editable install) it is the checkout's
-target/release/libquatbeam.so; $QUATBEAM_BINARY overrides both.
+inside the wheel); in a development checkout (editable install) it is the binary `cargo xtask
+fmu` builds and packs (target/x86_64-unknown-linux-gnu/dist/libquatbeam.so, the portable build;
+target/dist/libquatbeam.so with --native); $QUATBEAM_BINARY overrides both.
 """
 
 from __future__ import annotations
@@ -39,8 +40,11 @@ def binary_path() -> pathlib.Path:
         return pathlib.Path(os.environ["QUATBEAM_BINARY"])
     if PACKAGED.exists():
         return PACKAGED
-    from . import artefacts  # a development checkout: the cargo build
-    return artefacts.target_dir() / "release" / "libquatbeam.so"
+    from . import artefacts  # a development checkout: the binary cargo xtask fmu built
+    target = artefacts.target_dir()
+    portable = target / "x86_64-unknown-linux-gnu" / "dist" / "libquatbeam.so"
+    native = target / "dist" / "libquatbeam.so"
+    return portable if portable.exists() or not native.exists() else native
 
 
 _LIBS: dict[str, ctypes.CDLL] = {}
@@ -51,7 +55,7 @@ def _library(path: pathlib.Path) -> ctypes.CDLL:
     if key not in _LIBS:
         if not path.exists():
             raise PackError(f"the quatbeam binary {path} is missing: reinstall the quatbeam package, or in a "
-                            "checkout run `cargo build --release`")
+                            "checkout run `cargo xtask fmu`")
         lib = ctypes.CDLL(key)
         lib.quatbeam_describe_scene.argtypes = [ctypes.c_char_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_size_t]
         lib.quatbeam_describe_scene.restype = ctypes.c_ssize_t

@@ -23,4 +23,6 @@ def test_the_checkout_packer_writes_the_bytes_of_cargo_xtask(tmp_path, fmi, flag
                        cwd=tmp_path, capture_output=True, text=True, check=True)
     assert r.stdout.strip() == f"wrote packed/my-rod{suffix}"
     assert (tmp_path / "packed" / f"my-rod{suffix}").read_bytes() == (tmp_path / "xtask" / f"my-rod{suffix}").read_bytes()
-    assert artefacts.target_dir().joinpath("release", "libquatbeam.so").exists()
+    # the checkout's packer used the binary cargo xtask fmu built (the portable one)
+    from quatbeam_fmu.pack import binary_path
+    assert binary_path() == artefacts.target_dir() / "x86_64-unknown-linux-gnu" / "dist" / "libquatbeam.so"
