@@ -103,6 +103,8 @@ def _main(argv, prog) -> int:
     run.add_argument("--skip", type=float, default=0.0, help="reducers see t >= SKIP only")
     run.add_argument("--address", help="scheduler address of a running Dask cluster")
     run.add_argument("--workers", type=int, default=2, help="worker processes of the local cluster")
+    run.add_argument("--stall-timeout", type=float, default=600.0, metavar="S",
+                     help="report the runs still out as Lost when none finishes for S seconds (default 600)")
     run.add_argument("--serial", action="store_true", help="run in this process, no Dask")
     run.add_argument("--out", default="out/study", help="output stem (default out/study)")
     run.add_argument("--plot-x")
@@ -133,6 +135,7 @@ def _main(argv, prog) -> int:
     inputs = {n: parse_signal(v) for n, v in args.input}
     res = run_study(args.fmu, cases, args.output, stop=args.stop, step=args.step, fixed=fixed, skip=args.skip,
                     scheduler="serial" if args.serial else "dask", address=args.address, workers=args.workers,
+                    stall_timeout=args.stall_timeout,
                     progress=not args.no_progress, inputs=inputs, series=args.series)
     plot = None
     if args.plot_x and args.plot_y:

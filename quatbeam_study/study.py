@@ -14,7 +14,8 @@ are scattered to every worker once; each worker extracts them once and reuses on
 thread with fmi2Reset. `scheduler="serial"` runs the same function in this process, in order.
 
 Nothing is retried: failed runs come back as rows with status (Error, Discard, Fatal, Exception,
-or WorkerDied for a worker that crashed), the failing FMI call and the FMU's log, and the other
+or WorkerDied for a worker that crashed, Lost for a run that no worker finished within
+the stall timeout), the failing FMI call and the FMU's log, and the other
 runs go on. The LocalCluster runs with distributed.scheduler.allowed-failures = 0 so a task whose
 worker died is not silently re-run elsewhere; on your own cluster set the same option in the
 scheduler's configuration.
@@ -111,10 +112,13 @@ class StudyResult:
 def run_study(fmu, cases: list[dict], outputs, stop: float, step: float, fixed: dict | None = None,
               skip: float = 0.0, scheduler: str = "dask", address=None, workers: int = 2,
               progress: bool = True, progress_file=None, inputs: dict | None = None,
-              series: bool = False) -> StudyResult:
+              series: bool = False, stall_timeout: float = 600.0) -> StudyResult:
     """Runs every case; returns a StudyResult (rows in case order). `inputs`: time-varying
     inputs of every run {name: (times, values) | function of t}; `series`: keep every run's
-    time series (StudyResult.series, written as <stem>_series.parquet)."""
+    time series (StudyResult.series, written as <stem>_series.parquet). `stall_timeout`
+    (Dask only): when no run finishes for this many seconds, the runs still out are reported
+    as `Lost` rows and the study returns instead of waiting for ever (a hung worker, a
+    cluster with no workers, a scheduler that lost the tasks)."""
     fmu = pathlib.Path(fmu)
     try:
         data = fmu.read_bytes()
@@ -137,7 +141,7 @@ def run_study(fmu, cases: list[dict], outputs, stop: float, step: float, fixed: 
             records.append(run_case(i, case, experiment, key, data, fmu.name))
             bar.update(1)
     elif scheduler == "dask":
-        records, where = _run_dask(cases, experiment, key, data, fmu.name, address, workers, bar)
+        records, where = _run_dask(cases, experiment, key, data, fmu.name, address, workers, bar, stall_timeout)
     else:
         raise ValueError(f"scheduler must be 'dask' or 'serial', not {scheduler!r}")
     bar.close()
@@ -164,9 +168,15 @@ def _units(unpacked, columns) -> dict:
     return units
 
 
-def _run_dask(cases, experiment, key, data, name, address, workers, bar):
+def _failed_record(i, cases, experiment, status, message):
+    return {"run": i, **{k: describe_value(v) for k, v in cases[i].items()}, "status": status, "failed_call": "",
+            "message": message, "log": "", "worker": "", "reused_instance": False, "wall_s": math.nan,
+            **{c: math.nan for c in experiment.outputs}}
+
+
+def _run_dask(cases, experiment, key, data, name, address, workers, bar, stall_timeout):
     import dask
-    from dask.distributed import Client, LocalCluster, as_completed
+    from dask.distributed import Client, LocalCluster, wait
 
     cluster = None
     if address is None:
@@ -188,17 +198,30 @@ def _run_dask(cases, experiment, key, data, name, address, workers, bar):
                    for i, case in enumerate(cases)]
         index = {f.key: i for i, f in enumerate(futures)}
         records = []
-        for fut in as_completed(futures):
-            i = index[fut.key]
-            if fut.status == "finished":
-                records.append(fut.result())
-            else:  # the task itself failed: a worker died (KilledWorker) or the runner raised
-                exc = fut.exception()
-                records.append({"run": i, **{k: describe_value(v) for k, v in cases[i].items()}, "status": "WorkerDied" if "KilledWorker" in type(exc).__name__
-                                else "Exception", "failed_call": "", "message": f"{type(exc).__name__}: {exc}",
-                                "log": "", "worker": "", "reused_instance": False, "wall_s": math.nan,
-                                **{c: math.nan for c in experiment.outputs}})
-            bar.update(1)
+        pending = set(futures)
+        while pending:
+            try:
+                done, pending = wait(pending, timeout=stall_timeout, return_when="FIRST_COMPLETED")
+            except TimeoutError:  # distributed.wait raises on its timeout instead of returning nothing
+                done = set()
+            if not done:  # nothing finished within the stall timeout: report what is out, do not hang
+                for fut in sorted(pending, key=lambda f: index[f.key]):
+                    records.append(_failed_record(
+                        index[fut.key], cases, experiment, "Lost",
+                        f"no result from {where} within {stall_timeout:g} s (a hung worker or a cluster without "
+                        "workers); the run was cancelled"))
+                    fut.cancel()
+                    bar.update(1)
+                break
+            for fut in done:
+                i = index[fut.key]
+                if fut.status == "finished":
+                    records.append(fut.result())
+                else:  # the task itself failed: a worker died (KilledWorker) or the runner raised
+                    exc = fut.exception()
+                    status = "WorkerDied" if "KilledWorker" in type(exc).__name__ else "Exception"
+                    records.append(_failed_record(i, cases, experiment, status, f"{type(exc).__name__}: {exc}"))
+                bar.update(1)
         return records, where
     finally:
         if cluster is not None:

@@ -8,6 +8,7 @@ import math
 import pathlib
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pandas as pd
@@ -184,6 +185,24 @@ def test_time_varying_inputs_with_series_equal_the_master_helper(fmu, tmp_path, 
     same = run_study(fmu, [{"EI2": 100.0}], ["tip.position.z"], stop=0.2, step=0.01, fixed={"elements": 4},
                      inputs={"tip.force.z": ramps[0]}, scheduler="serial", progress=False)
     assert same.table["tip.position.z"][0] == res.table["tip.position.z"][0]
+
+
+def test_a_stalled_cluster_reports_lost_runs_instead_of_hanging(fmu, client):
+    """When no run finishes within the stall timeout the study returns: the runs still out come
+    back as Lost rows that say why (here a timeout far below the time of one run)."""
+    t0 = time.perf_counter()
+    res = run_study(fmu, grid({"EI2": [100.0, 200.0, 300.0]}), ["tip.position.z"], stop=0.2, step=0.01,
+                    fixed={"elements": 4}, address=client, progress=False, stall_timeout=1e-3)
+    assert time.perf_counter() - t0 < 60
+    assert list(res.table["run"]) == [0, 1, 2]
+    lost = res.table[res.table["status"] == "Lost"]
+    assert len(lost) >= 1 and set(res.table["status"]) <= {"OK", "Lost"}
+    assert lost["tip.position.z"].isna().all()
+    assert all("no result from the Dask cluster at" in m and "within 0.001 s" in m for m in lost["message"])
+    # the cluster stays usable: the next study on it runs every case
+    again = run_study(fmu, grid({"EI2": [100.0, 200.0]}), ["tip.position.z"], stop=0.2, step=0.01,
+                      fixed={"elements": 4}, address=client, progress=False)
+    assert (again.table["status"] == "OK").all()
 
 
 def test_plot_axes_carry_units(fmu):
