@@ -16,7 +16,7 @@
 //! the kinks (7.1); each function below cites the equations it implements.
 
 use crate::element::{plain, point_internal, point_residual, point_residual_and_tangent_into, point_update, PointData};
-use crate::linsolve::{LinearSolveError, LinearSolver, LinearSolverKind, SparsityPattern};
+use crate::linsolve::{LinearSolveError, LinearSolver, LinearSolverKind, NodeBlock, SparsityPattern};
 use crate::loads::{LineLoad, Loads, PointLoad, Wrench};
 use crate::math::{exp_map_matrix, lift, lift_m, quat_exp, rot, Dual, Real, Vec3};
 use crate::model::{BeamModel, Element, SupportKind};
@@ -67,6 +67,10 @@ pub fn newton_pattern(model: &BeamModel) -> Result<(SparsityPattern, Vec<Option<
     Ok((SparsityPattern::from_entries(ndof, entries)?, dof))
 }
 
+/// Where the element loop adds the tangent: the solver, the element scatter maps into its
+/// values in CSC order and into its node blocks (`Assembly::map`, `Assembly::bmap`).
+type TangentTarget<'a> = (&'a mut LinearSolver, &'a [Vec<usize>], &'a [Vec<usize>]);
+
 /// Solver storage of one model (no allocation per Newton iteration).
 #[derive(Clone)]
 pub struct Assembly {
@@ -80,6 +84,11 @@ pub struct Assembly {
     /// Per element: value index in the solver of each local (row, col), row-major; usize::MAX
     /// where a row or column is not free.
     map: Vec<Vec<usize>>,
+    /// With the node-block LU: per element, the solver's node block
+    /// ([`LinearSolver::block_slot`]) of each local node pair (a, b), row-major; usize::MAX
+    /// where a node is not free. The tangent is then assembled straight into the blocks.
+    /// Empty for the other solvers.
+    bmap: Vec<Vec<usize>>,
     /// Unknowns (v̄, Ω̄ node frame) of every node.
     pub u: Vec<f64>,
     /// Residual per node dof, and the magnitude of the terms summed into it.
@@ -129,7 +138,24 @@ impl Assembly {
             }
             map.push(m);
         }
-        let solver = LinearSolver::new(pattern, kind)?;
+        let mut solver = LinearSolver::new(pattern, kind)?;
+        // the node-block LU takes the tangent in its blocks (allocated here, once)
+        let mut bmap = Vec::new();
+        if solver.zero_blocks()? {
+            for e in &model.elements {
+                let mut m = vec![usize::MAX; e.nodes.len() * e.nodes.len()];
+                for (la, &a) in e.nodes.iter().enumerate() {
+                    for (lb, &b) in e.nodes.iter().enumerate() {
+                        if let (Some(da), Some(db)) = (dof[a], dof[b]) {
+                            if let Some(k) = solver.block_slot(da / 6, db / 6) {
+                                m[la * e.nodes.len() + lb] = k;
+                            }
+                        }
+                    }
+                }
+                bmap.push(m);
+            }
+        }
         let ne_max = 6 * (model.spec().discretisation.order + 1);
         Ok(Assembly {
             dof,
@@ -137,6 +163,7 @@ impl Assembly {
             solver,
             factored_for: None,
             map,
+            bmap,
             u: vec![0.0; 6 * nn],
             res: vec![0.0; 6 * nn],
             mag: vec![0.0; 6 * nn],
@@ -157,7 +184,34 @@ impl Assembly {
     /// The line loads of a step at every integration point: the stations' values `v0`, `v1` at
     /// the step's ends (one list per load) interpolated to the points and combined with the
     /// weights `(w0, w1)` of the scheme (docs/theory.md (3.8a), (4.9a)).
-    pub fn set_line_loads(&mut self, loads: &[LineLoad], v0: &[Vec<Wrench>], v1: &[Vec<Wrench>], (w0, w1): (f64, f64)) {
+    pub fn set_line_loads(&mut self, loads: &[LineLoad], v0: &[Vec<Wrench>], v1: &[Vec<Wrench>], weights: (f64, f64)) {
+        self.fill_line_loads(loads, weights, |li, k, end| {
+            let v = if end { &v1[li] } else { &v0[li] };
+            (v[k], v.get(k + 1).copied().unwrap_or(v[k]))
+        });
+    }
+
+    /// [`Assembly::set_line_loads`] with the stations' values of `loads` at t0 and t1 (their
+    /// rates from the time they were set), evaluated per point: no allocation, so a step with
+    /// line loads allocates nothing either (tests/no_alloc.rs).
+    pub fn set_line_loads_at(&mut self, loads: &[LineLoad], (t0, t1): (f64, f64), weights: (f64, f64)) {
+        self.fill_line_loads(loads, weights, |li, k, end| {
+            let (l, t) = (&loads[li], if end { t1 } else { t0 });
+            let a = l.station_at(k, t);
+            (a, if k + 1 < l.stations.len() { l.station_at(k + 1, t) } else { a })
+        });
+    }
+
+    /// The line loads at the points from `station(load, k, end)`: the values of stations k and
+    /// k + 1 (k itself past the last) of a load at the start (`end` false) or the end of the
+    /// step.
+    #[inline]
+    fn fill_line_loads(
+        &mut self,
+        loads: &[LineLoad],
+        (w0, w1): (f64, f64),
+        station: impl Fn(usize, usize, bool) -> (Wrench, Wrench),
+    ) {
         if self.line_active {
             self.line.iter_mut().for_each(|x| *x = [Vec3::zeros(); 4]);
         }
@@ -165,13 +219,12 @@ impl Assembly {
         for (li, l) in loads.iter().enumerate() {
             let slot = if l.follower { 2 } else { 0 };
             for &(p, k, t) in &l.points {
-                let at = |v: &[Wrench]| {
-                    let a = v[k];
-                    let b = v.get(k + 1).copied().unwrap_or(a);
+                let at = |end: bool| {
+                    let (a, b) = station(li, k, end);
                     (a.force * (1.0 - t) + b.force * t, a.moment * (1.0 - t) + b.moment * t)
                 };
-                let (f0, m0) = at(&v0[li]);
-                let (f1, m1) = at(&v1[li]);
+                let (f0, m0) = at(false);
+                let (f1, m1) = at(true);
                 self.line[p][slot] += f0 * w0 + f1 * w1;
                 self.line[p][slot + 1] += m0 * w0 + m1 * w1;
                 self.line_active = true;
@@ -251,7 +304,7 @@ impl Assembly {
         model: &BeamModel,
         (re_buf, ke_buf): (&mut [f64], &mut [f64]),
         res: &mut [f64],
-        matrix: Option<(&mut LinearSolver, &[Vec<usize>])>,
+        matrix: Option<TangentTarget>,
         mut element: impl FnMut(usize, &Element, &mut [f64], &mut [f64]),
     ) {
         let tangent = matrix.is_some();
@@ -272,14 +325,34 @@ impl Assembly {
                     res[6 * node + i] += re[6 * a + i];
                 }
             }
-            if let Some((solver, map)) = matrix.as_mut() {
-                let vals = solver.values_mut();
-                for (k, &idx) in map[ei].iter().enumerate() {
-                    if idx != usize::MAX {
-                        vals[idx] += ke[k];
+            if let Some((solver, map, bmap)) = matrix.as_mut() {
+                // into the node blocks (the storage exists since `new`); the values in CSC
+                // order otherwise (they hold the blocks' values then, `values_mut`)
+                let in_blocks = !bmap.is_empty()
+                    && match solver.blocks_mut() {
+                        Ok(Some(blocks)) => {
+                            scatter_blocks(e, ke, &bmap[ei], blocks);
+                            true
+                        }
+                        _ => false,
+                    };
+                if !in_blocks {
+                    let vals = solver.values_mut();
+                    for (k, &idx) in map[ei].iter().enumerate() {
+                        if idx != usize::MAX {
+                            vals[idx] += ke[k];
+                        }
                     }
                 }
             }
+        }
+    }
+
+    /// Zeroes the tangent in the solver: its node blocks where the element loop adds into them
+    /// (`bmap` not empty), else its values in CSC order.
+    fn zero_tangent(solver: &mut LinearSolver, bmap: &[Vec<usize>]) {
+        if bmap.is_empty() || !matches!(solver.zero_blocks(), Ok(true)) {
+            solver.zero_values();
         }
     }
 
@@ -292,17 +365,18 @@ impl Assembly {
         self.res.iter_mut().for_each(|x| *x = 0.0);
         self.mag.iter_mut().for_each(|x| *x = 0.0);
         if tangent {
-            self.solver.zero_values();
+            Self::zero_tangent(&mut self.solver, &self.bmap);
         }
         let hh = kind.step_length(h);
         let (u, pdata, mag) = (&self.u, &self.pdata, &mut self.mag);
-        let matrix = tangent.then_some((&mut self.solver, &self.map[..]));
+        let matrix = tangent.then_some((&mut self.solver, &self.map[..], &self.bmap[..]));
+        // the kernel writes every entry of its Jacobian: one buffer for all points
+        let mut jac_buf = [[0.0f64; 12]; 12];
         Self::element_loop(model, (&mut self.re, &mut self.ke), &mut self.res, matrix, |_, e, re, ke| {
             let np = e.nodes.len();
             let ne = 6 * np;
             // element-frame nodal unknowns
             let ul = element_unknowns(e, u);
-            let mut jac_buf = [[0.0f64; 12]; 12];
             for gp in 0..e.weight.len() {
                 let sh = &e.shape[gp];
                 let dsh = &e.shape_dx[gp];
@@ -416,9 +490,13 @@ impl Assembly {
                         // d/dΩ̄_j of -(force row i) and -(moment row i)
                         for (row, val) in [(i, fr[i].eps[j]), (3 + i, mr[i].eps[j])] {
                             if val != 0.0 {
-                                if let Some(k) = self.solver.pattern().index_of(dof + row, dof + 3 + j) {
-                                    self.solver.values_mut()[k] -= val * theta_scale;
-                                }
+                                add_to_tangent(
+                                    &mut self.solver,
+                                    !self.bmap.is_empty(),
+                                    dof + row,
+                                    dof + 3 + j,
+                                    -val * theta_scale,
+                                );
                             }
                         }
                     }
@@ -505,15 +583,14 @@ impl Assembly {
         loads: &Loads,
         values: &[Wrench],
     ) -> Result<(), LinearSolveError> {
-        let v = loads.line_at(state.time);
-        self.set_line_loads(&loads.line, &v, &v, (0.0, 1.0));
+        self.set_line_loads_at(&loads.line, (state.time, state.time), (0.0, 1.0));
         self.prepare_points(model, state, 1.0);
         self.res.iter_mut().for_each(|x| *x = 0.0);
-        self.solver.zero_values();
+        Self::zero_tangent(&mut self.solver, &self.bmap);
         self.factored_for = None;
         let mut any_mass = false;
         let pdata = &self.pdata;
-        let matrix = Some((&mut self.solver, &self.map[..]));
+        let matrix = Some((&mut self.solver, &self.map[..], &self.bmap[..]));
         Self::element_loop(model, (&mut self.re, &mut self.ke), &mut self.res, matrix, |_, e, re, ke| {
             let np = e.nodes.len();
             let ne = 6 * np;
@@ -640,6 +717,45 @@ fn inertial_blocks(e: &Element, gp: usize, jac: &[[f64; 12]; 12], ke: &mut [f64]
                 for c in 0..3 {
                     ke[(6 * a + i) * ne + 6 * b + 3 + c] += nab * jac[i][6 + c];
                     ke[(6 * a + 3 + i) * ne + 6 * b + c] += nab * jac[6 + i][c];
+                }
+            }
+        }
+    }
+}
+
+/// Adds `val` to the tangent entry (row, col) of the solver if it is in the pattern: in its
+/// node blocks when the tangent is assembled there (`in_blocks`), else in CSC order.
+fn add_to_tangent(solver: &mut LinearSolver, in_blocks: bool, row: usize, col: usize, val: f64) {
+    let Some(k) = solver.pattern().index_of(row, col) else { return };
+    if in_blocks {
+        if let Some(slot) = solver.block_slot(row / 6, col / 6) {
+            if let Ok(Some(blocks)) = solver.blocks_mut() {
+                blocks[slot][(col % 6) * 6 + row % 6] += val;
+                return;
+            }
+        }
+    }
+    solver.values_mut()[k] += val;
+}
+
+/// Adds the element matrix `ke` (row-major, `6 n` square for n nodes) into the solver's node
+/// blocks `slots` of its node pairs (row-major over (a, b); usize::MAX: not free).
+#[inline]
+fn scatter_blocks(e: &Element, ke: &[f64], slots: &[usize], blocks: &mut [NodeBlock]) {
+    let np = e.nodes.len();
+    let ne = 6 * np;
+    for (a, row) in slots.chunks_exact(np).enumerate() {
+        for (b, &slot) in row.iter().enumerate() {
+            if slot == usize::MAX {
+                continue;
+            }
+            // K_ab (rows of ke) into the column-major block
+            let blk = &mut blocks[slot];
+            for r in 0..6 {
+                let start = (6 * a + r) * ne + 6 * b;
+                let Some(row) = ke.get(start..start + 6) else { continue };
+                for (c, &v) in row.iter().enumerate() {
+                    blk[6 * c + r] += v;
                 }
             }
         }

@@ -656,16 +656,18 @@ fn gemm6_sub(c: &mut Block, a: &Block, b: &Block) {
     }
 }
 
-#[inline]
+/// Largest `|b_ij|` of a block (NaN entries ignored, as by the `a > m` comparison), in
+/// six lanes (one per row) so that the compiler keeps them in vector registers.
+#[inline(always)]
 fn amax6(b: &Block) -> f64 {
-    b.iter().fold(0.0f64, |m, v| {
-        let a = v.abs();
-        if a > m {
-            a
-        } else {
-            m
+    let mut lane = [0.0f64; NB];
+    for c in 0..NB {
+        for r in 0..NB {
+            let a = b[c * NB + r].abs();
+            lane[r] = if a > lane[r] { a } else { lane[r] };
         }
-    })
+    }
+    lane.iter().fold(0.0f64, |m, &a| if a > m { a } else { m })
 }
 
 /// Block LU on the 6x6 node blocks of a block-banded matrix: no pivoting
@@ -682,6 +684,12 @@ struct BlockBandedLu {
     w: usize,
     /// block `(I, J)` at `I * w + J + bl - I` (empty in a lazy clone)
     blocks: Vec<Block>,
+    /// the matrix itself in the same block layout when the caller assembles into blocks
+    /// ([`LinearSolver::blocks_mut`]; empty until then): its pattern blocks are the input of
+    /// `factor`, the others stay zero
+    mat: Vec<Block>,
+    /// per band block: a block of the pattern (touched by the matrix)
+    pat: Vec<bool>,
     /// row pivots of diagonal block `I`
     piv: Vec<[u8; NB]>,
     /// CSC values position -> flat position `block * 36 + c * 6 + r`
@@ -707,6 +715,7 @@ impl BlockBandedLu {
         let w = bl + bu + 1;
         let mut map = Vec::with_capacity(pattern.nnz());
         let mut nz = vec![false; nb * w];
+        let mut pat = vec![false; nb * w];
         for j in 0..n {
             let (bj, c) = (j / NB, j % NB);
             for &i in pattern.col_rows(j) {
@@ -714,6 +723,7 @@ impl BlockBandedLu {
                 // bj + bl - bi >= 0 and < w by definition of bl, bu
                 let blk = bi * w + bj + bl - bi;
                 nz[blk] = true;
+                pat[blk] = true;
                 map.push(blk * NB * NB + c * NB + r);
             }
         }
@@ -735,6 +745,8 @@ impl BlockBandedLu {
             bu,
             w,
             blocks: Vec::new(),
+            mat: Vec::new(),
+            pat,
             piv: Vec::new(),
             map,
             nz,
@@ -766,6 +778,8 @@ impl BlockBandedLu {
             bu: self.bu,
             w: self.w,
             blocks: Vec::new(),
+            mat: self.mat.clone(),
+            pat: self.pat.clone(),
             piv: Vec::new(),
             map: self.map.clone(),
             nz: self.nz.clone(),
@@ -779,7 +793,8 @@ impl BlockBandedLu {
         if self.blocks.len() != self.nb * self.w {
             self.allocate()?;
         }
-        if self.factor_blocks(values, col_scale) {
+        self.load_csc(values);
+        if self.factor_blocks(col_scale) {
             self.use_scalar = false;
             Ok(())
         } else {
@@ -789,11 +804,113 @@ impl BlockBandedLu {
         }
     }
 
-    /// The block LU; `false` if a safety check failed (factors unusable).
-    // the negated comparisons are deliberate: a NaN must fail every check
-    #[allow(clippy::neg_cmp_op_on_partial_ord)]
-    fn factor_blocks(&mut self, values: &[f64], col_scale: &[f64]) -> bool {
-        let (nb, bl, bu, w) = (self.nb, self.bl, self.bu, self.w);
+    /// The matrix storage of [`LinearSolver::blocks_mut`], allocated (zero) on first use.
+    fn mat_mut(&mut self) -> Result<&mut [Block], LinearSolveError> {
+        if self.mat.len() != self.nb * self.w {
+            let len = self.nb * self.w;
+            self.mat
+                .try_reserve_exact(len)
+                .map_err(|_| LinearSolveError::Symbolic(format!("cannot allocate block matrix storage ({len} blocks)")))?;
+            self.mat.resize(len, [0.0; NB * NB]);
+        }
+        Ok(&mut self.mat)
+    }
+
+    /// Zeroes the pattern blocks of the block matrix.
+    fn zero_mat(&mut self) -> Result<(), LinearSolveError> {
+        self.mat_mut()?;
+        for (b, _) in self.mat.iter_mut().zip(&self.pat).filter(|(_, &p)| p) {
+            *b = [0.0; NB * NB];
+        }
+        Ok(())
+    }
+
+    /// The block matrix in CSC order (`values`, the pattern's `nnz` entries).
+    fn mat_to_csc(&self, values: &mut [f64]) {
+        let flat = self.mat.as_flattened();
+        for (v, &pos) in values.iter_mut().zip(&self.map) {
+            *v = flat[pos];
+        }
+    }
+
+    /// The CSC values into the block matrix (its pattern blocks zeroed first).
+    fn csc_to_mat(&mut self, values: &[f64]) -> Result<(), LinearSolveError> {
+        self.zero_mat()?;
+        let flat = self.mat.as_flattened_mut();
+        for (&pos, &v) in self.map.iter().zip(values) {
+            flat[pos] = v;
+        }
+        Ok(())
+    }
+
+    /// Column maxima of the block matrix into `col_scale` (docs of [`LinearSolver::factor`]);
+    /// `false` if an entry is not finite.
+    fn mat_col_scale(&self, col_scale: &mut [f64]) -> bool {
+        let (nb, bl, w) = (self.nb, self.bl, self.w);
+        col_scale.fill(0.0);
+        // v * 0 is 0 for a finite v and NaN otherwise: one sum finds any non-finite entry
+        let mut probe = [0.0f64; NB];
+        for bi in 0..nb {
+            for slot in 0..w {
+                let k = bi * w + slot;
+                if !self.pat[k] {
+                    continue;
+                }
+                let bj = bi + slot - bl;
+                let b = &self.mat[k];
+                for (c, col) in b.chunks_exact(NB).enumerate() {
+                    let mut m = [0.0f64; NB];
+                    for ((m, p), v) in m.iter_mut().zip(probe.iter_mut()).zip(col) {
+                        *p += v * 0.0;
+                        *m = v.abs();
+                    }
+                    let m = m.iter().fold(0.0f64, |a, &x| if x > a { x } else { a });
+                    let s = &mut col_scale[NB * bj + c];
+                    *s = if m > *s { m } else { *s };
+                }
+            }
+        }
+        probe.iter().all(|&p| p == 0.0)
+    }
+
+    /// `factor` of the block matrix ([`LinearSolver::blocks_mut`]); `values` and `col_scale`
+    /// are the solver's buffers (the CSC copy is made only for the scalar fallback).
+    fn factor_mat(
+        &mut self,
+        values: &mut [f64],
+        col_scale: &mut [f64],
+        pattern: &SparsityPattern,
+    ) -> Result<(), LinearSolveError> {
+        if self.blocks.len() != self.nb * self.w {
+            self.allocate()?;
+        }
+        if self.mat.len() != self.nb * self.w {
+            self.mat_mut()?;
+        }
+        if !self.mat_col_scale(col_scale) {
+            self.mat_to_csc(values);
+            return Err(first_non_finite(pattern, values));
+        }
+        for ((dst, src), (&z, &p)) in self.blocks.iter_mut().zip(&self.mat).zip(self.nz.iter().zip(&self.pat)) {
+            if p {
+                *dst = *src;
+            } else if z {
+                *dst = [0.0; NB * NB];
+            }
+        }
+        if self.factor_blocks(col_scale) {
+            self.use_scalar = false;
+            Ok(())
+        } else {
+            self.fallbacks += 1;
+            self.use_scalar = true;
+            self.mat_to_csc(values);
+            self.scalar.factor(values, col_scale)
+        }
+    }
+
+    /// Zeroes the structurally nonzero blocks and scatters the CSC values into them.
+    fn load_csc(&mut self, values: &[f64]) {
         let nz = &self.nz[..];
         let blocks = &mut self.blocks[..];
         // only the structurally nonzero blocks: the others were zeroed when allocated and are
@@ -801,12 +918,19 @@ impl BlockBandedLu {
         for (b, _) in blocks.iter_mut().zip(nz).filter(|(_, &z)| z) {
             *b = [0.0; NB * NB];
         }
-        {
-            let flat = blocks.as_flattened_mut();
-            for (&pos, &v) in self.map.iter().zip(values) {
-                flat[pos] = v;
-            }
+        let flat = blocks.as_flattened_mut();
+        for (&pos, &v) in self.map.iter().zip(values) {
+            flat[pos] = v;
         }
+    }
+
+    /// The block LU; `false` if a safety check failed (factors unusable).
+    // the negated comparisons are deliberate: a NaN must fail every check
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    fn factor_blocks(&mut self, col_scale: &[f64]) -> bool {
+        let (nb, bl, bu, w) = (self.nb, self.bl, self.bu, self.w);
+        let nz = &self.nz[..];
+        let blocks = &mut self.blocks[..];
         let a_max = col_scale.iter().fold(0.0f64, |m, &v| m.max(v));
         if !(a_max > 0.0) {
             return false;
@@ -1066,6 +1190,17 @@ impl SparseLuBackend {
 // The solver
 // ---------------------------------------------------------------------------
 
+/// A 6 x 6 node block of [`LinearSolver::blocks_mut`], column-major: entry `(r, c)` at `6 c + r`.
+pub type NodeBlock = [f64; 36];
+
+/// [`LinearSolveError::NonFinite`] of the first non-finite value (CSC order); values all finite
+/// give the error of index 0 (callers have found one).
+fn first_non_finite(pattern: &SparsityPattern, values: &[f64]) -> LinearSolveError {
+    let k = values.iter().position(|v| !v.is_finite()).unwrap_or(0);
+    let col = pattern.col_ptr.partition_point(|&p| p <= k).saturating_sub(1);
+    LinearSolveError::NonFinite { index: k, row: pattern.row_idx.get(k).copied().unwrap_or(0), col }
+}
+
 enum Backend {
     /// boxed: the faer state is much larger than the banded one
     Sparse(Box<SparseLuBackend>),
@@ -1114,6 +1249,9 @@ pub struct LinearSolver {
     state: FactorState,
     /// values possibly modified since the last successful factorisation
     values_dirty: bool,
+    /// the matrix is held in the node blocks of the block LU ([`LinearSolver::blocks_mut`]),
+    /// not in `values`
+    in_blocks: bool,
 }
 
 impl fmt::Debug for LinearSolver {
@@ -1156,6 +1294,7 @@ impl Clone for LinearSolver {
             backend,
             state,
             values_dirty: self.values_dirty,
+            in_blocks: self.in_blocks,
         }
     }
 }
@@ -1182,6 +1321,7 @@ impl LinearSolver {
             backend,
             state: FactorState::Empty,
             values_dirty: true,
+            in_blocks: false,
         })
     }
 
@@ -1201,18 +1341,81 @@ impl LinearSolver {
     /// until `factor` is called again.
     pub fn values_mut(&mut self) -> &mut [f64] {
         self.touch_values();
+        if self.in_blocks {
+            if let Backend::BlockBanded(b) = &self.backend {
+                b.mat_to_csc(&mut self.values);
+            }
+            self.in_blocks = false;
+        }
         &mut self.values
     }
 
-    /// Matrix values (CSC order).
-    pub fn values(&self) -> &[f64] {
-        &self.values
+    /// Matrix values (CSC order), also when they were assembled into node blocks (then
+    /// gathered into a new vector).
+    pub fn values(&self) -> std::borrow::Cow<'_, [f64]> {
+        match &self.backend {
+            Backend::BlockBanded(b) if self.in_blocks => {
+                let mut v = vec![0.0; self.values.len()];
+                b.mat_to_csc(&mut v);
+                std::borrow::Cow::Owned(v)
+            }
+            _ => std::borrow::Cow::Borrowed(&self.values),
+        }
     }
 
     /// Sets all values to zero.
     pub fn zero_values(&mut self) {
         self.touch_values();
+        self.in_blocks = false;
         self.values.fill(0.0);
+    }
+
+    /// [`LinearSolverKind::BlockBanded`] only (`None` for the other kinds): the matrix as 6 x 6
+    /// node blocks, for a caller that assembles block by block instead of through
+    /// [`values_mut`](Self::values_mut). Block `(I, J)` (node-block row and column, 6 dofs
+    /// each) is element [`block_slot`](Self::block_slot)`(I, J)`, column-major (entry `(r, c)`
+    /// at `6 c + r`). Only the blocks of the pattern may be written (the others must stay
+    /// zero); entries of a pattern block outside the pattern must stay zero too. The first
+    /// call after the values were used in CSC order copies them into the blocks; `factor`
+    /// then factorises the blocks (and [`values`](Self::values) gathers them) until the next
+    /// `values_mut` or `zero_values`.
+    ///
+    /// # Errors
+    /// [`LinearSolveError::Symbolic`] if the block storage cannot be allocated (first call).
+    pub fn blocks_mut(&mut self) -> Result<Option<&mut [NodeBlock]>, LinearSolveError> {
+        self.touch_values();
+        let Backend::BlockBanded(b) = &mut self.backend else { return Ok(None) };
+        if !self.in_blocks {
+            b.csc_to_mat(&self.values)?;
+            self.in_blocks = true;
+        }
+        Ok(Some(b.mat_mut()?))
+    }
+
+    /// [`LinearSolverKind::BlockBanded`] only: zeroes the matrix held in node blocks
+    /// ([`blocks_mut`](Self::blocks_mut)) and holds it there from now on; `false` (nothing
+    /// done) for the other kinds.
+    ///
+    /// # Errors
+    /// [`LinearSolveError::Symbolic`] if the block storage cannot be allocated (first call).
+    pub fn zero_blocks(&mut self) -> Result<bool, LinearSolveError> {
+        self.touch_values();
+        let Backend::BlockBanded(b) = &mut self.backend else { return Ok(false) };
+        b.zero_mat()?;
+        self.in_blocks = true;
+        Ok(true)
+    }
+
+    /// [`LinearSolverKind::BlockBanded`] only: the index in [`blocks_mut`](Self::blocks_mut)
+    /// of node block `(I, J)` (rows `6 I..6 I + 6`, columns `6 J..6 J + 6`), if it holds an
+    /// entry of the pattern.
+    pub fn block_slot(&self, bi: usize, bj: usize) -> Option<usize> {
+        let Backend::BlockBanded(b) = &self.backend else { return None };
+        if bi >= b.nb || bj >= b.nb || bj + b.bl < bi || bj > bi + b.bu {
+            return None;
+        }
+        let k = bi * b.w + bj + b.bl - bi;
+        b.pat[k].then_some(k)
     }
 
     fn touch_values(&mut self) {
@@ -1232,6 +1435,14 @@ impl LinearSolver {
     /// there is no usable factorisation until the next successful `factor`.
     pub fn factor(&mut self) -> Result<(), LinearSolveError> {
         self.state = FactorState::Empty;
+        if self.in_blocks {
+            if let Backend::BlockBanded(b) = &mut self.backend {
+                b.factor_mat(&mut self.values, &mut self.col_scale, &self.pattern)?;
+                self.state = FactorState::Factored;
+                self.values_dirty = false;
+                return Ok(());
+            }
+        }
         // column scales + finiteness, one pass
         let col_ptr = &self.pattern.col_ptr;
         for j in 0..self.pattern.n() {
@@ -1246,9 +1457,7 @@ impl LinearSolver {
                 scale = if a > scale { a } else { scale };
             }
             if !finite {
-                let off = col.iter().position(|v| !v.is_finite()).unwrap_or(0);
-                let k = col_ptr[j] + off;
-                return Err(LinearSolveError::NonFinite { index: k, row: self.pattern.row_idx[k], col: j });
+                return Err(first_non_finite(&self.pattern, &self.values));
             }
             self.col_scale[j] = scale;
         }
@@ -1697,7 +1906,7 @@ mod tests {
                             blk.values_mut()[k] += 6.0 * (2 * p + 1) as f64;
                         }
                     }
-                    sca.values_mut().copy_from_slice(blk.values());
+                    sca.values_mut().copy_from_slice(&blk.values());
                     let before = blk.block_fallbacks();
                     check_against_dense(&mut blk, &mut rng);
                     if dominant {
@@ -1736,7 +1945,7 @@ mod tests {
             }
         }
         assert_eq!(blk.block_fallbacks(), 0);
-        sca.values_mut().copy_from_slice(blk.values());
+        sca.values_mut().copy_from_slice(&blk.values());
         check_against_dense(&mut blk, &mut rng);
         assert_eq!(blk.block_fallbacks(), 1);
         assert!(blk.used_block_fallback());
@@ -1781,5 +1990,96 @@ mod tests {
         blk.values_mut()[c0..c1].fill(0.0);
         assert_eq!(blk.factor(), Err(LinearSolveError::Singular { column: col }));
         assert_eq!(blk.block_fallbacks(), 4);
+    }
+
+    /// Copies the CSC values of `src` into the node blocks of `dst` (same pattern).
+    fn fill_blocks_from(dst: &mut LinearSolver, src: &LinearSolver) {
+        let p = src.pattern();
+        assert!(dst.zero_blocks().unwrap());
+        let mut slots = Vec::new();
+        for j in 0..p.n() {
+            for k in p.col_ptr()[j]..p.col_ptr()[j + 1] {
+                let i = p.row_idx()[k];
+                slots.push((i, j, dst.block_slot(i / 6, j / 6).expect("pattern block"), src.values()[k]));
+            }
+        }
+        let blocks = dst.blocks_mut().unwrap().expect("block LU");
+        for (i, j, slot, v) in slots {
+            blocks[slot][(j % 6) * 6 + i % 6] = v;
+        }
+    }
+
+    #[test]
+    fn block_input_matches_csc_input() {
+        let mut rng = SplitMix(0xB1);
+        for &(nodes, p) in &[(1, 0), (5, 1), (16, 2), (12, 3)] {
+            let pattern = SparsityPattern::from_entries(6 * nodes, chain_entries(nodes, p)).unwrap();
+            let n = pattern.n();
+            let mut csc = LinearSolver::new(pattern.clone(), LinearSolverKind::BlockBanded).unwrap();
+            let mut blk = LinearSolver::new(pattern.clone(), LinearSolverKind::BlockBanded).unwrap();
+            fill_random(&mut csc, &mut rng);
+            fill_blocks_from(&mut blk, &csc);
+            assert_eq!(&blk.values()[..], &csc.values()[..], "gathered values");
+            csc.factor().unwrap();
+            blk.factor().unwrap();
+            let b: Vec<f64> = (0..n).map(|_| rng.uniform()).collect();
+            let (mut xc, mut xb) = (b.clone(), b.clone());
+            csc.solve_in_place(&mut xc).unwrap();
+            blk.solve_in_place(&mut xb).unwrap();
+            assert_eq!(xc, xb, "block input = CSC input, bit for bit");
+            // a lazy clone refactors from the blocks alike
+            let mut cl = blk.clone();
+            let mut xl = b.clone();
+            cl.solve_in_place(&mut xl).unwrap();
+            assert_eq!(xl, xb);
+            // back to CSC input: values_mut holds the blocks' values
+            let before = csc.values().to_vec();
+            assert_eq!(blk.values_mut().to_vec(), before);
+            // the other kinds have no blocks
+            let mut sca = LinearSolver::new(pattern.clone(), LinearSolverKind::Banded).unwrap();
+            assert!(!sca.zero_blocks().unwrap());
+            assert!(sca.blocks_mut().unwrap().is_none());
+            assert_eq!(sca.block_slot(0, 0), None);
+        }
+    }
+
+    #[test]
+    fn block_input_errors_and_fallback() {
+        let pattern = SparsityPattern::from_entries(36, chain_entries(6, 1)).unwrap();
+        let mut rng = SplitMix(29);
+        let mut csc = LinearSolver::new(pattern.clone(), LinearSolverKind::BlockBanded).unwrap();
+        let mut blk = LinearSolver::new(pattern.clone(), LinearSolverKind::BlockBanded).unwrap();
+        // singular diagonal block 0: the scalar fallback, bit for bit as with CSC input
+        fill_random(&mut csc, &mut rng);
+        for i in 0..6 {
+            for j in 0..6 {
+                csc.values_mut()[pattern.index_of(i, j).unwrap()] = 0.0;
+            }
+        }
+        fill_blocks_from(&mut blk, &csc);
+        csc.factor().unwrap();
+        blk.factor().unwrap();
+        assert!(blk.used_block_fallback() && csc.used_block_fallback());
+        assert_eq!(blk.block_fallbacks(), 1);
+        let b: Vec<f64> = (0..36).map(|_| rng.uniform()).collect();
+        let (mut xc, mut xb) = (b.clone(), b.clone());
+        csc.solve_in_place(&mut xc).unwrap();
+        blk.solve_in_place(&mut xb).unwrap();
+        assert_eq!(xc, xb);
+        // a non-finite value: the same error (first in CSC order) from either input
+        for (i, j, v) in [(13, 7, f64::NAN), (35, 30, f64::INFINITY), (0, 0, f64::NEG_INFINITY)] {
+            fill_random(&mut csc, &mut rng);
+            let k = pattern.index_of(i, j).unwrap();
+            csc.values_mut()[k] = v;
+            fill_blocks_from(&mut blk, &csc);
+            let e = csc.factor().unwrap_err();
+            assert_eq!(e, LinearSolveError::NonFinite { index: k, row: i, col: j });
+            assert_eq!(blk.factor().unwrap_err(), e);
+            assert!(!blk.is_factored());
+        }
+        // block_slot: outside the band or the matrix
+        assert_eq!(blk.block_slot(0, 2), None);
+        assert_eq!(blk.block_slot(6, 0), None);
+        assert!(blk.block_slot(3, 2).is_some());
     }
 }

@@ -141,11 +141,16 @@ pub struct LineLoad {
 impl LineLoad {
     /// The stations' values (force, moment per length) at time t.
     pub fn at(&self, t: f64) -> Vec<Wrench> {
+        (0..self.stations.len()).map(|k| self.station_at(k, t)).collect()
+    }
+
+    /// The value of station `k` at time t (`at(t)[k]`, without a vector; a step evaluates its
+    /// line loads through this, allocation-free). Panics if `k` is not a station.
+    #[inline]
+    pub fn station_at(&self, k: usize, t: f64) -> Wrench {
         let dt = t - self.t_set;
-        self.stations
-            .iter()
-            .map(|s| Wrench { force: s.force + s.force_rate * dt, moment: s.moment + s.moment_rate * dt })
-            .collect()
+        let s = &self.stations[k];
+        Wrench { force: s.force + s.force_rate * dt, moment: s.moment + s.moment_rate * dt }
     }
 }
 

@@ -577,8 +577,7 @@ impl Simulation {
         let gravity = match loads {
             LoadValues::Timed => {
                 if !self.loads.line.is_empty() {
-                    let (v0, v1) = (self.loads.line_at(t), self.loads.line_at(t + h));
-                    self.asm.set_line_loads(&self.loads.line, &v0, &v1, kind.distributed_weights());
+                    self.asm.set_line_loads_at(&self.loads.line, (t, t + h), kind.distributed_weights());
                 }
                 l_start.clear();
                 l_start.extend(self.loads.point.iter().map(|l| l.at(t)));
@@ -826,8 +825,8 @@ impl Simulation {
     pub fn step_jacobian(&mut self, h: f64, u: &[f64], static_step: bool) -> (Vec<f64>, nalgebra::DMatrix<f64>) {
         let kind = if static_step { Scheme::Static } else { self.settings.scheme };
         let (l0, l1) = (self.loads_at(self.state.time), self.loads_at(self.state.time + h));
-        let (v0, v1) = (self.loads.line_at(self.state.time), self.loads.line_at(self.state.time + h));
-        self.asm.set_line_loads(&self.loads.line, &v0, &v1, kind.distributed_weights());
+        let t = self.state.time;
+        self.asm.set_line_loads_at(&self.loads.line, (t, t + h), kind.distributed_weights());
         self.asm.prepare_points(&self.model, &self.state, 1.0);
         self.asm.u.copy_from_slice(u);
         self.asm.factored_for = None;

@@ -1,8 +1,10 @@
 //! A time step allocates nothing (issue 13): a counting global allocator (test code only)
 //! counts the allocations of `Simulation::advance` over one step after warm-up, for the
-//! default scene (S3, 8 elements of order 2, h = 1 ms, midpoint scheme) and for the
-//! beta-gamma scheme, and the test fails on any.
+//! default scene (S3, 8 elements of order 2, h = 1 ms, midpoint scheme), for the
+//! beta-gamma scheme, and for S3 with dead and follower line loads whose values change in
+//! time, and the test fails on any.
 
+use quatbeam::loads::Wrench;
 use quatbeam::math::Vec3;
 use quatbeam::model::BeamModel;
 use quatbeam::scenes;
@@ -67,8 +69,19 @@ fn s3(scheme: Scheme) -> Simulation {
     sim
 }
 
-fn assert_steps_do_not_allocate(scheme: Scheme) {
+fn assert_steps_do_not_allocate(scheme: Scheme, line_loads: bool) {
     let mut sim = s3(scheme);
+    if line_loads {
+        // a dead line load over the beam and a follower one with three stations, both with
+        // rates (their values at the step's ends are evaluated every step)
+        let w = |f: [f64; 3], m: [f64; 3]| Wrench::new(Vec3::from(f), Vec3::from(m));
+        let dead = sim.add_line_load(None, &[0.0, 1.0], false).expect("dead line load");
+        sim.set_line_load(dead, &[w([0.0, 20.0, -10.0], [0.0, 0.0, 1.0]), w([5.0, 0.0, 0.0], [0.0, 2.0, 0.0])]);
+        sim.set_line_load_rate(dead, &[w([0.0, 100.0, 0.0], [0.0, 0.0, 5.0]); 2]);
+        let follower = sim.add_line_load(None, &[0.0, 0.4, 1.0], true).expect("follower line load");
+        sim.set_line_load(follower, &[w([0.0, 0.0, 10.0], [1.0, 0.0, 0.0]); 3]);
+        sim.set_line_load_rate(follower, &[w([0.0, 50.0, 0.0], [0.0, 0.0, 0.0]); 3]);
+    }
     let h = 1e-3;
     for _ in 0..5 {
         sim.advance(h, h).expect("warm-up step");
@@ -80,16 +93,22 @@ fn assert_steps_do_not_allocate(scheme: Scheme) {
         let n = allocations(|| stats = Some(sim.advance(h, h)));
         let stats = stats.expect("ran").expect("S3 step");
         assert!(stats.iterations > 0 && stats.steps == 1, "{stats:?}");
-        assert_eq!(n, 0, "{scheme:?}: step {k} after warm-up made {n} allocations");
+        assert_eq!(n, 0, "{scheme:?} (line loads: {line_loads}): step {k} after warm-up made {n} allocations");
     }
 }
 
 #[test]
 fn a_midpoint_step_does_not_allocate() {
-    assert_steps_do_not_allocate(Scheme::Midpoint);
+    assert_steps_do_not_allocate(Scheme::Midpoint, false);
 }
 
 #[test]
 fn a_beta_gamma_step_does_not_allocate() {
-    assert_steps_do_not_allocate(Scheme::BetaGamma { beta: 0.5, gamma: 0.5 });
+    assert_steps_do_not_allocate(Scheme::BetaGamma { beta: 0.5, gamma: 0.5 }, false);
+}
+
+#[test]
+fn a_step_with_line_loads_does_not_allocate() {
+    assert_steps_do_not_allocate(Scheme::Midpoint, true);
+    assert_steps_do_not_allocate(Scheme::BetaGamma { beta: 0.5, gamma: 0.5 }, true);
 }
