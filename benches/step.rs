@@ -51,7 +51,7 @@ use quatbeam::math::Vec3;
 use quatbeam::model::BeamModel;
 use quatbeam::scenes;
 use quatbeam::shape::NodePlacement;
-use quatbeam::simulation::{Scheme, Simulation, SolverSettings};
+use quatbeam::simulation::{Scheme, Simulation, SolverSettings, TangentUpdate};
 
 const H: f64 = 1e-3;
 const STEPS: usize = 200;
@@ -69,14 +69,15 @@ struct Case {
     elements: usize,
     order: usize,
     scheme: Scheme,
-    /// `SolverSettings::reuse_tangent` (default false: exact Newton).
+    /// The tangent kept across steps (`TangentUpdate::AcrossSteps`); false: exact Newton.
     reuse_tangent: bool,
 }
 
 fn setup(case: &Case) -> Simulation {
     let model = BeamModel::build(&scenes::s3(case.elements, case.order, NodePlacement::Equispaced)).expect("S3 model");
     let tip = model.last_node();
-    let settings = SolverSettings { scheme: case.scheme, reuse_tangent: case.reuse_tangent, ..SolverSettings::default() };
+    let tangent = if case.reuse_tangent { TangentUpdate::AcrossSteps } else { TangentUpdate::EveryIteration };
+    let settings = SolverSettings { scheme: case.scheme, tangent, ..SolverSettings::default() };
     let mut sim = Simulation::new(model, settings).expect("simulation");
     let id = sim.add_point_load(tip, false);
     sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());

@@ -4,18 +4,19 @@
 //!     cargo bench --bench steps --no-run
 //!     valgrind --tool=callgrind target/release/deps/steps-<hash> <elements> <order> <scheme> <steps> <h> [reuse] [s1|s2|s3]
 //!
-//! `scheme` is `mid` (midpoint, default settings) or `bg` (beta = gamma = 1/2); `reuse` keeps
-//! the factorised tangent (`SolverSettings::reuse_tangent`; any other word: off). The scene is
+//! `scheme` is `mid` (midpoint, default settings) or `bg` (beta = gamma = 1/2); the tangent
+//! update (`SolverSettings::tangent`) is `exact` (every iteration), `step` (modified Newton,
+//! once per step), `reuse` (kept across steps) or any other word for the default. The scene is
 //! S3 (tip force step, the default), S1 (right-angle cantilever, `elements` per leg, elbow force
 //! ramp of `scenes::s1_force`) or S2 (flying spaghetti, the load history `scenes::s2_p`).
 //! Instructions per step = (Ir of `steps` = N) - (Ir of `steps` = 0), divided by N. Prints the
-//! Newton iterations.
+//! Newton iterations and factorisations.
 
 use quatbeam::math::Vec3;
 use quatbeam::model::{BeamModel, NodeRef};
 use quatbeam::scenes;
 use quatbeam::shape::NodePlacement;
-use quatbeam::simulation::{Scheme, Simulation, SolverSettings};
+use quatbeam::simulation::{Scheme, Simulation, SolverSettings, TangentUpdate};
 
 /// The loads of a scene over the step [t, t + h], set before the step.
 enum Load {
@@ -35,7 +36,12 @@ fn main() {
     };
     let steps: usize = arg(3, "200").parse().expect("steps");
     let h: f64 = arg(4, "1e-3").parse().expect("h");
-    let reuse_tangent = arg(5, "") == "reuse";
+    let tangent = match arg(5, "").as_str() {
+        "exact" => TangentUpdate::EveryIteration,
+        "step" => TangentUpdate::PerStep,
+        "reuse" => TangentUpdate::AcrossSteps,
+        _ => TangentUpdate::default(),
+    };
     let scene = arg(6, "s3");
     let spec = match scene.as_str() {
         "s1" => scenes::s1(elements, order, NodePlacement::Equispaced),
@@ -45,7 +51,7 @@ fn main() {
     let model = BeamModel::build(&spec).expect("model");
     let tip = model.last_node();
     let elbow = model.node(NodeRef::SegmentEnd(0));
-    let settings = SolverSettings { scheme, reuse_tangent, ..SolverSettings::default() };
+    let settings = SolverSettings { scheme, tangent, ..SolverSettings::default() };
     let mut sim = Simulation::new(model, settings).expect("simulation");
     let load = match scene.as_str() {
         "s1" => Load::S1(sim.add_point_load(elbow.expect("S1 elbow"), false)),
@@ -57,7 +63,7 @@ fn main() {
         }
     };
     sim.initialize().expect("initial acceleration");
-    let (mut its, mut n) = (0, 0);
+    let (mut its, mut n, mut fac) = (0, 0, 0);
     for k in 0..steps {
         let t = k as f64 * h;
         match load {
@@ -77,7 +83,10 @@ fn main() {
         let s = sim.advance(h, h).expect("step");
         its += s.iterations;
         n += s.steps;
+        fac += s.factorisations;
     }
     let tipz = sim.node_position(tip);
-    println!("{scene} {elements} el. P{order} {scheme:?} h = {h}: {n} steps, {its} iterations, tip = {tipz:?}");
+    println!(
+        "{scene} {elements} el. P{order} {scheme:?} h = {h}: {n} steps, {its} iterations, {fac} factorisations, tip = {tipz:?}"
+    );
 }

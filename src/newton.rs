@@ -25,6 +25,38 @@ const ROUNDOFF_INCREMENT: f64 = 1e-12;
 /// predicts a residual below this multiple of the tolerance.
 const PREDICTED_CONVERGENCE_MARGIN: f64 = 100.0;
 
+/// A kept (not freshly factorised) tangent is refreshed at an iterate whose residual did not
+/// drop below this fraction of the last one (docs/theory.md (6.5c)).
+pub const REFRESH_CONTRACTION: f64 = 0.5;
+
+/// A kept tangent that reduced the unfloored residual to at most this fraction and then no
+/// longer halves it has reached round-off (docs/theory.md (6.5b)).
+const KEPT_ROUNDOFF_CONTRACTION: f64 = 0.25;
+
+/// An iterate reached through a kept tangent counts as converged only when its residual is
+/// below this fraction of the tolerance (docs/theory.md (6.5b)).
+pub const KEPT_TANGENT_TOLERANCE: f64 = 1e-3;
+
+/// When Newton assembles and factorises a fresh tangent (docs/theory.md (6.2), (6.5b)).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum TangentUpdate {
+    /// Exact Newton: a fresh tangent at every iterate.
+    EveryIteration,
+    /// Modified Newton: the tangent of the step's first iterate (the predictor) is kept for the
+    /// step's iterations while the residual contracts by at least [`REFRESH_CONTRACTION`]
+    /// per iteration, and refreshed at the iterate where it does not; an iterate reached with a
+    /// kept tangent is accepted only below a tightened tolerance (6.5b). Each step starts from a
+    /// fresh tangent, so a step depends only on the state it starts from (a restored state
+    /// continues bit for bit).
+    #[default]
+    PerStep,
+    /// As `PerStep`, and the factorisation is also kept from step to step (same scheme and step
+    /// length) while it contracts. The run then depends on the factorisation a step inherits:
+    /// after a restore the next step refactorises, so it continues within the tolerance of the
+    /// original run, not bit for bit.
+    AcrossSteps,
+}
+
 /// The controls of Newton's method (from `SolverSettings`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct NewtonSettings {
@@ -34,8 +66,8 @@ pub struct NewtonSettings {
     pub increment_tolerance: f64,
     /// Iterations before the step counts as failed.
     pub max_iterations: usize,
-    /// Keep the factorised tangent while it contracts (see `SolverSettings::reuse_tangent`).
-    pub reuse_tangent: bool,
+    /// When the tangent is assembled and factorised (see [`TangentUpdate`]).
+    pub tangent: TangentUpdate,
     /// Give up (with [`NewtonError::TimeLimit`]) once this instant has passed, checked before
     /// every iteration.
     pub deadline: Option<Instant>,
@@ -46,6 +78,8 @@ pub struct NewtonSettings {
 pub struct NewtonReport {
     /// Iterations (linear solves) taken.
     pub iterations: usize,
+    /// Tangents factorised (equal to `iterations` for exact Newton).
+    pub factorisations: usize,
 }
 
 /// Why Newton failed.
@@ -76,12 +110,9 @@ impl fmt::Display for NewtonError {
 
 impl std::error::Error for NewtonError {}
 
-/// Newton's memory across steps and its scratch vectors.
+/// Newton's scratch vectors.
 #[derive(Clone, Debug)]
 pub struct NewtonMemory {
-    /// Iterations of the last committed step (tangent reuse policy); set by the caller when it
-    /// commits a step.
-    pub last_step_iterations: usize,
     u_prev: Vec<f64>,
     u_full: Vec<f64>,
 }
@@ -89,7 +120,7 @@ pub struct NewtonMemory {
 impl NewtonMemory {
     /// Scratch for `n` unknowns.
     pub fn new(n: usize) -> Self {
-        NewtonMemory { last_step_iterations: 0, u_prev: vec![0.0; n], u_full: vec![0.0; n] }
+        NewtonMemory { u_prev: vec![0.0; n], u_full: vec![0.0; n] }
     }
 }
 
@@ -106,11 +137,12 @@ pub fn solve(
     let mut err_prev = f64::INFINITY;
     let inc_tol = settings.increment_tolerance;
     let mut inc_err = f64::INFINITY;
-    let reuse = settings.reuse_tangent;
+    let reuse = settings.tangent != TangentUpdate::EveryIteration;
+    let kappa = KEPT_TANGENT_TOLERANCE;
     let step_key = (step.scheme, step.h);
-    // The factorisation in the solver belongs to this kind of step and this h?
-    // a factorisation that made the last step slow (more than 4 iterations) is not reused
-    let mut need_tangent = !(reuse && asm.factored_for == Some(step_key) && memory.last_step_iterations <= 4);
+    let mut factorisations = 0;
+    // Across steps: the factorisation in the solver belongs to this kind of step and this h?
+    let mut need_tangent = !(settings.tangent == TangentUpdate::AcrossSteps && asm.factored_for == Some(step_key));
     // residual errors of the two previous iterates (quadratic convergence model)
     let mut err_prev2 = f64::INFINITY;
     // An iterate that only the round-off floor brings under the tolerance must also show it
@@ -124,17 +156,32 @@ pub fn solve(
     // (exact Newton); a reused tangent converges linearly, so its slow contraction is no sign
     // of round-off
     let mut exact_increment = false;
+    // and of the one before it (whether a kept tangent contracted before the last iterate)
+    let mut unfloored_prev2 = f64::INFINITY;
     let converged =
-        |err: f64, unfloored: f64, err_prev: f64, inc_err: f64, unfloored_prev: f64, iterations: usize, exact: bool| {
+        |err: f64, unfloored: f64, err_prev: f64, inc_err: f64, unfloored_prev: [f64; 2], iterations: usize, exact: bool| {
+            let [unfloored_prev, unfloored_prev2] = unfloored_prev;
             // Converged: residual within tolerance (and the increment, if asked), or Newton has
             // stalled at round-off: the residual no longer halves while the increment is below
             // 1e-12 of the unknowns (stiff sections, EA ~ 1e7, leave residuals of eps EA |Gamma|
             // that a tighter tolerance cannot see through).
             let stalled = inc_err <= ROUNDOFF_INCREMENT && err > 0.5 * err_prev;
-            // (or, after two iterations, the unfloored error no longer halves: a residual made of
-            // round-off alone, e.g. an unloaded curved beam)
-            let at_roundoff = iterations >= 2 && exact && unfloored > 0.5 * unfloored_prev;
-            let residual_ok = err <= tol && (unfloored <= tol || inc_err <= floor_tol || at_roundoff);
+            let residual_ok = if iterations > 0 && !exact {
+                // An iterate from a kept tangent converges linearly: it must pass the tightened
+                // tolerance kappa tol that exact Newton's quadratic step overshoots, or have reached
+                // round-off, where a kept tangent that contracted well (by 4 at least) suddenly no
+                // longer halves the unfloored error (docs/theory.md (6.5b)).
+                let tight = kappa * tol;
+                let at_roundoff = iterations >= 2
+                    && unfloored > 0.5 * unfloored_prev
+                    && unfloored_prev <= KEPT_ROUNDOFF_CONTRACTION * unfloored_prev2;
+                (err <= tight && unfloored <= tight) || (err <= tol && at_roundoff)
+            } else {
+                // (or, after two iterations, the unfloored error no longer halves: a residual made
+                // of round-off alone, e.g. an unloaded curved beam)
+                let at_roundoff = iterations >= 2 && exact && unfloored > 0.5 * unfloored_prev;
+                err <= tol && (unfloored <= tol || inc_err <= floor_tol || at_roundoff)
+            };
             err == 0.0 || (residual_ok && (inc_tol.is_infinite() || inc_err <= inc_tol)) || stalled
         };
     loop {
@@ -151,7 +198,15 @@ pub fn solve(
         if check_first {
             let err = asm.assemble(model, step, false);
             if err.is_finite()
-                && converged(err, asm.unfloored_error, err_prev, inc_err, unfloored_prev, iterations, exact_increment)
+                && converged(
+                    err,
+                    asm.unfloored_error,
+                    err_prev,
+                    inc_err,
+                    [unfloored_prev, unfloored_prev2],
+                    iterations,
+                    exact_increment,
+                )
             {
                 break;
             }
@@ -171,7 +226,8 @@ pub fn solve(
             }
             return Err(NewtonError::NonFinite { iterations });
         }
-        if converged(err, asm.unfloored_error, err_prev, inc_err, unfloored_prev, iterations, exact_increment) {
+        if converged(err, asm.unfloored_error, err_prev, inc_err, [unfloored_prev, unfloored_prev2], iterations, exact_increment)
+        {
             break;
         }
         if iterations >= settings.max_iterations {
@@ -180,8 +236,11 @@ pub fn solve(
         if settings.deadline.is_some_and(|d| Instant::now() >= d) {
             return Err(NewtonError::TimeLimit { iterations });
         }
-        if iterations > 0 && !need_tangent && err > 0.25 * err_prev {
-            // a reused tangent that contracts slowly: refresh it at this iterate
+        if iterations > 0
+            && !need_tangent
+            && kept_tangent_too_slow(err, err_prev, kappa * tol, settings.max_iterations - iterations)
+        {
+            // a kept tangent that contracts slowly: refresh it at this iterate (6.5c)
             need_tangent = true;
             continue;
         }
@@ -193,11 +252,13 @@ pub fn solve(
         }
         err_prev2 = err_prev;
         err_prev = err;
+        unfloored_prev2 = unfloored_prev;
         unfloored_prev = asm.unfloored_error;
         exact_increment = need_tangent;
         if need_tangent {
             asm.solver.factor().map_err(NewtonError::LinearSolve)?;
             asm.factored_for = Some(step_key);
+            factorisations += 1;
         }
         need_tangent = !reuse;
         for (i, d) in asm.dof.iter().enumerate() {
@@ -217,7 +278,21 @@ pub fn solve(
         }
         iterations += 1;
     }
-    Ok(NewtonReport { iterations })
+    Ok(NewtonReport { iterations, factorisations })
+}
+
+/// Whether a kept tangent must be refreshed at an iterate with residual `err` after one with
+/// `err_prev` (docs/theory.md (6.5c)): it contracted by less than [`REFRESH_CONTRACTION`], or at
+/// its contraction it would not reach the tightened tolerance `target` within the `left`
+/// iterations of the step.
+fn kept_tangent_too_slow(err: f64, err_prev: f64, target: f64, left: usize) -> bool {
+    let theta = err / err_prev;
+    if theta.is_nan() || theta > REFRESH_CONTRACTION {
+        return true;
+    }
+    // iterations still needed at this contraction (theta > 0 here: err > 0 is unconverged)
+    let needed = ((target / err).ln() / theta.ln()).ceil();
+    needed > left as f64
 }
 
 /// Largest |ΔU| over the largest |U| of the same kind (velocities, angular velocities), over

@@ -37,6 +37,7 @@ use crate::assembly::{Assembly, StepInputs};
 use crate::loads::{Drive, LineLoad, LineLoadError, Loads, PointLoad, Wrench};
 use crate::math::{rot, Quat, Vec3};
 use crate::model::{BeamModel, SupportKind};
+pub use crate::newton::TangentUpdate;
 use crate::newton::{self, NewtonError, NewtonMemory};
 use crate::outputs;
 use crate::profile::Profile;
@@ -614,6 +615,11 @@ impl Simulation {
         let capped = self.iterations_left < controls.max_iterations;
         controls.max_iterations = controls.max_iterations.min(self.iterations_left);
         controls.deadline = self.deadline;
+        if kind.is_static() {
+            // a static load step is no per-step cost of a run: exact Newton, whose iteration
+            // counts the static results are known by
+            controls.tangent = TangentUpdate::EveryIteration;
+        }
         let iterations_left = &mut self.iterations_left;
         let mut spend = |stats: &mut StepStats, iterations: usize| {
             stats.iterations += iterations;
@@ -641,6 +647,7 @@ impl Simulation {
         })?;
         let iterations = report.iterations;
         spend(stats, iterations);
+        stats.factorisations += report.factorisations;
         // rotation limit
         if !kind.is_static() {
             let rmax = (0..self.state.nodes.len())
@@ -657,7 +664,6 @@ impl Simulation {
             copy_state(&mut self.state, &self.before_commit);
             return Err(StepError::NonFiniteResult { time: t, step: h, what });
         }
-        self.newton.last_step_iterations = iterations;
         Ok(())
     }
 
@@ -803,6 +809,8 @@ impl Simulation {
         // the controller restarts from the restored step (its estimates are not in the snapshot)
         self.control.h_next = s.last_step;
         self.control.ratio_prev = 1.0;
+        // a factorisation kept across steps belongs to the state before the restore
+        self.asm.factored_for = None;
         Ok(())
     }
 

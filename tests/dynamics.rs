@@ -5,7 +5,7 @@ use quatbeam::math::Vec3;
 use quatbeam::model::{BeamModel, NodeRef};
 use quatbeam::scenes;
 use quatbeam::shape::NodePlacement;
-use quatbeam::simulation::{Scheme, Simulation, SolverSettings};
+use quatbeam::simulation::{Scheme, Simulation, SolverSettings, TangentUpdate};
 
 struct S2Run {
     /// (t, total energy, linear momentum, angular momentum)
@@ -206,16 +206,22 @@ fn rigid_rotation_strains_straight_exactly_zero_curved_converging() {
 }
 
 /// Reusing the factorised tangent changes the Newton path, not the converged answer: S1 with
-/// `reuse_tangent` agrees with exact Newton to the tolerance.
+/// the tangent kept across steps agrees with exact Newton to the tolerance.
 #[test]
 fn tangent_reuse_converges_to_the_same_solution() {
     let model = BeamModel::build(&scenes::s1(5, 2, NodePlacement::Equispaced)).unwrap();
     let elbow = model.node(NodeRef::SegmentEnd(0)).unwrap();
     let end = model.last_node();
     let run = |reuse: bool| {
-        let mut sim =
-            Simulation::new(model.clone(), SolverSettings { reuse_tangent: reuse, tolerance: 1e-10, ..Default::default() })
-                .unwrap();
+        let mut sim = Simulation::new(
+            model.clone(),
+            SolverSettings {
+                tangent: if reuse { TangentUpdate::AcrossSteps } else { TangentUpdate::EveryIteration },
+                tolerance: 1e-10,
+                ..Default::default()
+            },
+        )
+        .unwrap();
         let id = sim.add_point_load(elbow, false);
         let h = 0.1;
         let mut its = 0;

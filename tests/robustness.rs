@@ -12,7 +12,7 @@ use quatbeam::math::{rot, Vec3};
 use quatbeam::model::{BeamModel, Discretisation, Geometry, ModelSpec, Section, Segment};
 use quatbeam::scenes;
 use quatbeam::shape::NodePlacement;
-use quatbeam::simulation::{Scheme, Simulation, Snapshot, SolverSettings, StepError};
+use quatbeam::simulation::{Scheme, Simulation, Snapshot, SolverSettings, StepError, TangentUpdate};
 
 fn s3_sim(settings: SolverSettings) -> (Simulation, usize, usize) {
     let model = BeamModel::build(&scenes::s3(4, 3, NodePlacement::GaussLobatto)).unwrap();
@@ -350,8 +350,14 @@ fn round_off_in_the_duration_adds_no_sub_step() {
 #[test]
 fn work_cap_ends_a_hopeless_advance() {
     let cap = 200;
-    let settings =
-        SolverSettings { scheme: Scheme::BetaGamma { beta: 0.5, gamma: 0.5 }, max_substeps_per_step: cap, ..Default::default() };
+    // exact Newton: where the hopeless run fails, and with what angular velocities (how far the
+    // dissipative step below subdivides), depends on the Newton path at round-off
+    let settings = SolverSettings {
+        scheme: Scheme::BetaGamma { beta: 0.5, gamma: 0.5 },
+        max_substeps_per_step: cap,
+        tangent: TangentUpdate::EveryIteration,
+        ..Default::default()
+    };
     let model = BeamModel::build(&scenes::s3(8, 2, NodePlacement::Equispaced)).unwrap();
     let tip = model.last_node();
     let mut sim = Simulation::new(model, settings).unwrap();

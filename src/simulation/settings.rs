@@ -2,7 +2,7 @@
 
 use super::{ErrorControl, StepError, ERROR_TOLERANCE_RANGE};
 use crate::linsolve::LinearSolverKind;
-use crate::newton::NewtonSettings;
+use crate::newton::{NewtonSettings, TangentUpdate};
 use crate::scheme::Scheme;
 use std::time::Duration;
 
@@ -33,14 +33,12 @@ pub struct SolverSettings {
     pub max_rotation_per_step: f64,
     /// Global linear solver.
     pub linear_solver: LinearSolverKind,
-    /// Keep the factorised (exact) tangent across Newton iterations and steps of the same
-    /// length while the residual contracts by at least 4 per iteration and the last step took
-    /// at most 4 iterations; refresh it otherwise. The converged result obeys the same
-    /// tolerance; only the path to it changes: 1.3 to 3 times less CPU per step on S1 and S3,
-    /// but the iterates stop just below the tolerance where full Newton overshoots it
-    /// quadratically (S2 energy drift 9e-8 instead of 5e-13 at tolerance 1e-8), so tighten the
-    /// tolerance with it. Default false: full Newton with a fresh tangent every iteration.
-    pub reuse_tangent: bool,
+    /// When Newton assembles and factorises a fresh tangent: every iteration (exact Newton),
+    /// once per step and again where the residual contracts slowly (modified Newton, the
+    /// default), or kept across steps as well. The converged result obeys the same test; an
+    /// iterate reached with a kept tangent must pass a tolerance 1000 times tighter
+    /// (docs/theory.md (6.5b)), which keeps the accuracy of exact Newton (S2's energy).
+    pub tangent: TangentUpdate,
     /// Start from the consistent initial acceleration `M a0 = F(0) - F_int(0)` (default). With
     /// `false` the run starts from a0 = 0, which makes scheme A first order under loads acting
     /// at t = 0 (kept for cross-checks with codes that do so).
@@ -89,7 +87,7 @@ impl SolverSettings {
             tolerance: self.newton_tolerance(),
             increment_tolerance: self.increment_tolerance,
             max_iterations: self.max_iterations,
-            reuse_tangent: self.reuse_tangent,
+            tangent: self.tangent,
             deadline: None,
         }
     }
@@ -105,7 +103,7 @@ impl Default for SolverSettings {
             max_halvings: 12,
             max_rotation_per_step: 1.0,
             linear_solver: LinearSolverKind::Auto,
-            reuse_tangent: false,
+            tangent: TangentUpdate::default(),
             consistent_initial_acceleration: true,
             max_substeps_per_step: 10_000,
             max_steps_per_call: 100_000,
@@ -123,6 +121,8 @@ pub struct StepStats {
     pub steps: usize,
     /// Newton iterations (linear solves), summed.
     pub iterations: usize,
+    /// Tangents factorised, summed (equal to `iterations` for exact Newton).
+    pub factorisations: usize,
     /// How many step halvings were needed.
     pub halvings: usize,
 }

@@ -1,0 +1,85 @@
+//! The Newton strategy (issue 13, docs/theory.md (6.5b), (6.5c)): modified Newton, which keeps
+//! the factorised tangent of a step's first iterate over its iterations, reaches the accuracy of
+//! exact Newton. The oracle is the energy conservation of scheme B, which holds to the Newton
+//! error: S2's energy after the loads (t >= 5 s) stays as constant as with exact Newton, while
+//! the step factorises fewer tangents. An iterate of a kept tangent accepted at the plain
+//! tolerance (the stop of the earlier `reuse_tangent`) drifts 700 times more (9.4e-8 against
+//! 1.3e-10 at h = 0.1); these tests would fail on it.
+
+use quatbeam::math::Vec3;
+use quatbeam::model::BeamModel;
+use quatbeam::scenes;
+use quatbeam::shape::NodePlacement;
+use quatbeam::simulation::{Simulation, SolverSettings, StepStats, TangentUpdate};
+
+/// S2 as published (2 elements of order 3, 4 Gauss points) to `t_end` at step h: the largest
+/// relative energy change after the loads, and the summed statistics.
+fn s2_energy_drift(tangent: TangentUpdate, h: f64, t_end: f64) -> (f64, StepStats) {
+    let mut spec = scenes::s2(2, 3, NodePlacement::Equispaced, false);
+    spec.discretisation.quadrature_points = Some(4);
+    let model = BeamModel::build(&spec).unwrap();
+    let mut sim = Simulation::new(model, SolverSettings { tangent, ..Default::default() }).unwrap();
+    let id = sim.add_point_load(0, false);
+    let (mut e0, mut drift, mut total) = (None, 0.0f64, StepStats::default());
+    for k in 0..(t_end / h).round() as usize {
+        let t = k as f64 * h;
+        let (p, dp) = scenes::s2_p(t);
+        let (p1, _) = scenes::s2_p(t + h);
+        let rate = if (p1 - p - dp * h).abs() < 1e-9 { dp } else { (p1 - p) / h };
+        sim.set_load(id, Vec3::new(p / 10.0, 0.0, 0.0), Vec3::new(0.0, p, p / 2.0));
+        sim.set_load_rate(id, Vec3::new(rate / 10.0, 0.0, 0.0), Vec3::new(0.0, rate, rate / 2.0));
+        let s = sim.advance(h, h).unwrap();
+        total.steps += s.steps;
+        total.iterations += s.iterations;
+        total.factorisations += s.factorisations;
+        if sim.time() >= 5.0 - 1e-9 {
+            let e = sim.kinetic_energy() + sim.strain_energy();
+            let e0 = *e0.get_or_insert(e);
+            drift = drift.max((e - e0).abs() / e0);
+        }
+    }
+    (drift, total)
+}
+
+/// The default (modified Newton) conserves S2's energy as well as exact Newton, at the
+/// published h = 0.1 and at h = 0.01, and factorises less.
+#[test]
+fn s2_energy_with_modified_newton_is_as_constant_as_with_exact_newton() {
+    assert_eq!(SolverSettings::default().tangent, TangentUpdate::PerStep);
+    for (h, t_end) in [(0.1, 30.0), (0.01, 8.0)] {
+        let (exact, se) = s2_energy_drift(TangentUpdate::EveryIteration, h, t_end);
+        let (modified, sm) = s2_energy_drift(TangentUpdate::PerStep, h, t_end);
+        println!(
+            "S2 h = {h}: energy drift after the loads, exact Newton {exact:.2e} ({} iterations, {} factorisations), \
+             modified {modified:.2e} ({} iterations, {} factorisations)",
+            se.iterations, se.factorisations, sm.iterations, sm.factorisations
+        );
+        assert_eq!(se.factorisations, se.iterations);
+        assert!(sm.factorisations < se.factorisations, "{sm:?} vs {se:?}");
+        assert!(sm.factorisations < sm.iterations, "{sm:?}");
+        // the same level: within a factor 2 of exact Newton's drift, or below 1e-13 (round-off
+        // of ~3000 steps' energies)
+        assert!(modified <= (2.0 * exact).max(1e-13), "modified Newton drift {modified:e}, exact Newton {exact:e}");
+    }
+}
+
+/// S3 (the default scene) along 60 steps: modified Newton lands on exact Newton's tip to the
+/// Newton error, and factorises fewer tangents.
+#[test]
+fn s3_modified_newton_follows_exact_newton() {
+    let run = |tangent| {
+        let model = BeamModel::build(&scenes::s3(8, 2, NodePlacement::Equispaced)).unwrap();
+        let tip = model.last_node();
+        let mut sim = Simulation::new(model, SolverSettings { tangent, ..Default::default() }).unwrap();
+        let id = sim.add_point_load(tip, false);
+        sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
+        let s = sim.advance(0.06, 1e-3).unwrap();
+        (sim.node_position(tip), s)
+    };
+    let (a, sa) = run(TangentUpdate::EveryIteration);
+    let (b, sb) = run(TangentUpdate::PerStep);
+    let d = (a - b).norm() / a.norm();
+    println!("S3 60 steps: exact {sa:?}, modified {sb:?}; tip difference {d:.2e} relative");
+    assert!(d < 1e-10, "{d:e}");
+    assert!(sb.factorisations < sa.factorisations);
+}
