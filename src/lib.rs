@@ -3,6 +3,7 @@ pub mod assembly;
 pub mod bytes;
 pub mod element;
 pub mod fmi;
+pub mod indicator;
 pub mod linsolve;
 pub mod loads;
 pub mod math;
