@@ -1,56 +1,68 @@
-//! Spatial (mesh) error indicator: docs/theory.md section 11, equations (11.1)-(11.6).
+//! Spatial (mesh) error indicator: docs/theory.md section 11, equations (11.1)-(11.7).
 //!
-//! The resultants of the discrete solution, the section law at the integration points
-//! interpolated along each element (8.8), are compared with resultants that are in equilibrium
-//! with everything that acts on the part of the beam between a point and the free end: the point
-//! loads, gravity, line loads and the inertia of the discrete motion (11.1)-(11.2), integrated
-//! from the free end. Their difference, weighed by the section compliance, is an estimate of the
-//! energy of the discretisation error per element (11.3). A node's position error is of the
-//! order of the product of the energy errors of the solution and of the dual problem (a unit
-//! force at the node), which for a smooth problem is the square of the relative energy error
-//! (11.4): this is what makes the estimate converge at the rate 2P of the nodal error of
-//! Lagrange elements of order P rather than at the rate P of the strains (11.5).
+//! The observed output is the position of the beam's free end. Between the support and that
+//! end, the end's position is the sum of the element chords, and every chord of the discrete
+//! solution is, exactly, the Gauss rule of the element's integration points applied to its
+//! tangent `R Gamma`. Its error therefore has two parts:
 //!
-//! Everything here is evaluated on read, from the model, a state and the point and line loads;
-//! nothing is computed per step.
+//! - the error of the tangent at the integration points, which comes from the error of the
+//!   stresses: the resultants of the discrete solution (the section law at the points,
+//!   interpolated, (8.8)) against resultants in equilibrium with everything acting between a
+//!   point and the free end (point loads, gravity, line loads, the inertia of the discrete
+//!   motion), integrated from the free end (11.1)-(11.2); their compliance-weighted difference
+//!   estimates the error energy per element (11.3), and the free end's position error is
+//!   bounded by its norm times the error norm of the dual problems (unit forces at the end),
+//!   whose equilibrium moment is known exactly and whose discrete moment is that moment
+//!   interpolated through the integration points (11.4)-(11.5);
+//! - the quadrature error of the chords themselves, the same tangent field integrated by a
+//!   finer rule (11.6).
+//!
+//! Both converge at the rate 2P of the nodal error of Lagrange elements of order P with
+//! reduced integration (11.7). Everything is evaluated on read, from the model, a state and the
+//! loads; nothing is computed per step.
 
 use crate::loads::{LineLoad, PointLoad, Wrench};
 use crate::math::{quat_exp, quat_log, rot, Mat3, Quat, Vec3};
 use crate::model::{BeamModel, Element};
-use crate::outputs::strain_energy;
 use crate::section::Mat6;
 use crate::shape::{gauss_legendre, lagrange_basis, node_positions};
 use crate::state::BeamState;
 use nalgebra::Vector6;
 use std::fmt;
 
+/// The parts of the indicator of one element (docs/theory.md (11.3)-(11.6)).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ElementEstimate {
+    /// Estimated energy of the discretisation error of the stresses (J), (11.3).
+    pub error_energy: f64,
+    /// Squared error norm of the dual problems' moments, summed over the three unit forces at
+    /// the free end (m/N), (11.4).
+    pub dual_error: f64,
+    /// The quadrature defect of the element's chord (global, m), (11.6).
+    pub chord_defect: Vec3,
+}
+
+impl ElementEstimate {
+    /// The element's own estimate of the free end's position error (m), (11.7).
+    pub fn position_error(&self) -> f64 {
+        (2.0 * self.error_energy * self.dual_error).sqrt() + self.chord_defect.norm()
+    }
+}
+
 /// The indicator of one state: per element and for the whole beam.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SpatialEstimate {
-    /// Estimated energy of the discretisation error per element (J), (11.3); `None` for the
-    /// elements between the first support met from the free end and the other end.
-    pub element_error_energy: Vec<Option<f64>>,
-    /// Their sum over the covered elements (J).
-    pub error_energy: f64,
-    /// Strain energy of the beam (J), (8.4).
-    pub strain_energy: f64,
-    /// Displacement of the free end from its reference position.
-    pub displacement: f64,
-    /// The estimate of the free end's position error relative to the beam length (11.4).
-    pub estimate: f64,
-    /// The node the integration started from (the free end).
+    /// Per element; `None` for the elements beyond the first support met from the free end
+    /// (they do not move the free end relative to that support).
+    pub elements: Vec<Option<ElementEstimate>>,
+    /// The node the estimate is for: the free end the integration started from.
     pub free_end: usize,
-}
-
-impl SpatialEstimate {
-    /// The estimate restricted to one element: its share of the error energy, scaled as the
-    /// beam total (11.4). Zero for an element that is not covered.
-    pub fn element_estimate(&self, element: usize) -> f64 {
-        match self.element_error_energy.get(element).copied().flatten() {
-            Some(e) if self.error_energy > 0.0 => self.estimate * e / self.error_energy,
-            _ => 0.0,
-        }
-    }
+    /// The stress part of the free end's position error (m), (11.5).
+    pub stress_part: f64,
+    /// The chord quadrature part (m): the length of the summed defects (11.6).
+    pub chord_part: f64,
+    /// The estimate of the free end's position error relative to the beam length (11.7).
+    pub estimate: f64,
 }
 
 /// A beam whose mesh error the indicator cannot estimate.
@@ -153,7 +165,8 @@ impl<'a> ElementFields<'a> {
     fn sample(&self, xi: f64) -> Sample {
         let e = self.element;
         let (shape, _) = lagrange_basis(&self.nodes_xi, xi);
-        let (mut r, mut acc, mut om, mut alpha, mut theta) = (Vec3::zeros(), Vec3::zeros(), Vec3::zeros(), Vec3::zeros(), Vec3::zeros());
+        let (mut r, mut acc, mut om, mut alpha, mut theta) =
+            (Vec3::zeros(), Vec3::zeros(), Vec3::zeros(), Vec3::zeros(), Vec3::zeros());
         for (a, &node) in e.nodes.iter().enumerate() {
             let s = shape[a];
             let n = &self.state.nodes[node];
@@ -185,6 +198,39 @@ impl<'a> ElementFields<'a> {
             }
         }
         Sample { r, rot: rq, force, moment }
+    }
+
+    /// The tangent `R Gamma` (global) at `xi`: the interpolated frame (8.7) times the strain
+    /// interpolated through the integration points.
+    fn tangent(&self, xi: f64) -> Vec3 {
+        let (weights, _) = lagrange_basis(&self.points_xi, xi);
+        let gamma: Vec3 =
+            weights.iter().enumerate().map(|(g, w)| self.state.points[self.element.first_point + g].gamma * *w).sum();
+        self.sample(xi).rot * gamma
+    }
+
+    /// The quadrature defect of the element's chord (11.6): the chord of the discrete solution
+    /// is the Gauss rule of its integration points applied to the tangent, exactly; the same
+    /// tangent field integrated by a rule of 2P + 4 points, minus that.
+    fn chord_defect(&self) -> Vec3 {
+        let half = 0.5 * self.element.length;
+        let (wg, hw) = gauss_legendre(2 * self.nodes_xi.len() + 2);
+        let fine: Vec3 = wg.iter().zip(&hw).map(|(x, w)| self.tangent(*x) * (*w * half)).sum();
+        let (_, pw) = gauss_legendre(self.points_xi.len());
+        let coarse: Vec3 = self.points_xi.iter().zip(&pw).map(|(x, w)| self.tangent(*x) * (*w * half)).sum();
+        fine - coarse
+    }
+
+    /// The position interpolated through its values at the integration points, at `xi`.
+    fn points_interpolant(&self, xi: f64) -> Vec3 {
+        let (weights, _) = lagrange_basis(&self.points_xi, xi);
+        let mut r = Vec3::zeros();
+        for (g, w) in weights.iter().enumerate() {
+            let rg: Vec3 =
+                self.element.nodes.iter().enumerate().map(|(a, &n)| self.state.nodes[n].r * self.element.shape[g][a]).sum();
+            r += rg * *w;
+        }
+        r
     }
 
     /// The discrete resultants (global) at `xi`, (8.8).
@@ -255,7 +301,7 @@ fn point_line_loads(model: &BeamModel, state: &BeamState, lines: &[LineLoad], t:
 /// loads and line loads acting at the state's time.
 ///
 /// The equilibrium resultants start from the beam's last node if it is free, else from its
-/// first; elements beyond the first support met are not covered (their error energy is `None`).
+/// first; elements beyond the first support met are not covered (`None`).
 /// Damping stresses are not part of the resultants compared: with damping the estimate also
 /// sees the damping forces (an over-estimate of the order of the damping's share of the stress).
 pub fn spatial_estimate(
@@ -284,7 +330,8 @@ pub fn spatial_estimate(
     let (gx, gw) = gauss_legendre(p + 2);
     let sign = if from_end { 1.0 } else { -1.0 };
     let mut acc = Accumulated { force: Vec3::zeros(), moment: Vec3::zeros() };
-    let mut energies = vec![None; model.elements.len()];
+    let mut elements = vec![None; model.elements.len()];
+    let reference = BeamState::reference(model);
     for &ei in &order {
         let e = &model.elements[ei];
         let np = e.nodes.len();
@@ -303,7 +350,7 @@ pub fn spatial_estimate(
         let half = 0.5 * e.length;
         // samples from the entering end: xi_k = +-(1 - 2k / intervals)
         let xi_at = |k: usize| sign * (1.0 - 2.0 * k as f64 / intervals as f64);
-        let mut energy = 0.0;
+        let (mut energy, mut dual_error) = (0.0, 0.0);
         let mut interior = 1; // next interior node (in the order of integration) not yet passed
         for k in 0..=intervals {
             let xi = xi_at(k);
@@ -333,19 +380,47 @@ pub fn spatial_estimate(
             let (n_h, m_h) = fields.resultants(xi);
             let rt = s.rot.transpose();
             let d = Vector6::from_iterator((rt * (n_eq - n_h)).iter().chain((rt * (m_eq - m_h)).iter()).copied());
-            let density = d.dot(&(compliance[fields.nearest_point(xi)] * d));
-            let simpson = if k == 0 || k == intervals { 1.0 } else if k % 2 == 1 { 4.0 } else { 2.0 };
+            let c_inv = &compliance[fields.nearest_point(xi)];
+            let density = d.dot(&(c_inv * d));
+            // the dual problems: a unit force e_j at the free end; their equilibrium moment
+            // (r_free - r) x e_j against its interpolation through the integration points (11.4)
+            let dr = s.r - fields.points_interpolant(xi);
+            let mut dual = 0.0;
+            for j in 0..3 {
+                let dg = Vector6::from_iterator(Vec3::zeros().iter().chain((rt * dr.cross(&Vec3::ith(j, 1.0))).iter()).copied());
+                dual += dg.dot(&(c_inv * dg));
+            }
+            let simpson = if k == 0 || k == intervals {
+                1.0
+            } else if k % 2 == 1 {
+                4.0
+            } else {
+                2.0
+            };
             energy += simpson * density;
+            dual_error += simpson * dual;
         }
-        // (11.3): 1/2 of the compliance-weighted square, Simpson weights h / 3 in xi times L_e / 2
-        energies[ei] = Some(0.5 * energy * (2.0 / intervals as f64) / 3.0 * half);
+        // Simpson's weights: (2 / intervals) / 3 in xi, times L_e / 2
+        let weight = 2.0 / intervals as f64 / 3.0 * half;
+        elements[ei] = Some(ElementEstimate {
+            error_energy: 0.5 * energy * weight,
+            dual_error: dual_error * weight,
+            // less the defect of the reference configuration (nonzero on curved segments: the
+            // exact reference positions are not the quadrature of their tangent)
+            chord_defect: fields.chord_defect() - ElementFields::new(model, &reference, ei, Vec::new()).chord_defect(),
+        });
     }
-    let error_energy: f64 = energies.iter().flatten().sum();
-    let u = strain_energy(model, state);
-    let displacement = (state.nodes[free_end].r - model.node_x0[free_end]).norm();
-    // (11.4): relative energy error squared times the displacement, over the length
-    let estimate = if error_energy > 0.0 { displacement * error_energy / (u + error_energy) / model.total_length() } else { 0.0 };
-    Ok(SpatialEstimate { element_error_energy: energies, error_energy, strain_energy: u, displacement, estimate, free_end })
+    let (mut energy_sum, mut dual_sum, mut chord) = (0.0, 0.0, Vec3::zeros());
+    for e in elements.iter().flatten() {
+        energy_sum += e.error_energy;
+        dual_sum += e.dual_error;
+        chord += e.chord_defect;
+    }
+    let stress_part = (2.0 * energy_sum * dual_sum).sqrt();
+    let chord_part = chord.norm();
+    // (11.7)
+    let estimate = (stress_part + chord_part) / model.total_length();
+    Ok(SpatialEstimate { elements, free_end, stress_part, chord_part, estimate })
 }
 
 /// The unit quaternion of a rotation matrix (the kink offsets are stored as matrices).

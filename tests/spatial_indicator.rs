@@ -1,5 +1,12 @@
 //! The spatial error indicator (docs/theory.md section 11, docs/accuracy.md "Spatial error
-//! indicator") against the mesh error measured by refinement on S1 and S3r (docs/scenes.md).
+//! indicator") against the mesh error of the free end's position measured by refinement: S3
+//! static (docs/scenes.md, the default scene's rod and load), S1 and S3r dynamic. Meshes:
+//! 1, 2, 4, 8 elements (per leg for S1) of order 2 and 2 elements of orders 1 to 4. The
+//! references are finer meshes whose own error (from their next refinement) is far below every
+//! error measured. The dynamic runs compare meshes at the same time step, and the step is small
+//! enough that halving it changes no measured mesh error by more than a tenth on S1, a quarter
+//! on S3r (asserted; the rod's axial and shear modes are not resolved by any practical step, and
+//! the two meshes' parts of them differ).
 
 use quatbeam::indicator::spatial_estimate;
 use quatbeam::math::Vec3;
@@ -8,8 +15,85 @@ use quatbeam::scenes;
 use quatbeam::shape::NodePlacement;
 use quatbeam::simulation::{Simulation, SolverSettings};
 
-/// A scene of the test: its model for a mesh, the loaded node, the load at time t, the
-/// communication step, the horizon and the internal step.
+const MESHES: [(usize, usize); 7] = [(1, 2), (2, 2), (4, 2), (8, 2), (2, 1), (2, 3), (2, 4)];
+
+/// The mesh, its measured error and the indicator, both relative to the length.
+struct Row {
+    mesh: (usize, usize),
+    error: f64,
+    estimate: f64,
+}
+
+/// Every pair of meshes whose errors differ by more than a factor 3 has its estimates in the
+/// same order, and every estimate is within `[low, high]` times its error. (Closer pairs may
+/// swap: the estimate is accurate to a factor of a few, not better; the strict ranking is
+/// printed.)
+fn check(name: &str, rows: &[Row], low: f64, high: f64) {
+    for r in rows {
+        println!(
+            "{name} {} el. P{}: mesh error {:.3e}, estimate {:.3e}, estimate / error {:.2}",
+            r.mesh.0,
+            r.mesh.1,
+            r.error,
+            r.estimate,
+            r.estimate / r.error
+        );
+    }
+    let mut swapped = Vec::new();
+    for a in rows {
+        for b in rows {
+            if a.error > b.error && a.estimate <= b.estimate {
+                swapped.push((a.mesh, b.mesh));
+                assert!(
+                    a.error < 3.0 * b.error,
+                    "{name}: {:?} has a larger error than {:?} ({:.2e} > {:.2e}) but the smaller estimate ({:.2e} <= {:.2e})",
+                    a.mesh,
+                    b.mesh,
+                    a.error,
+                    b.error,
+                    a.estimate,
+                    b.estimate
+                );
+            }
+        }
+        let ratio = a.estimate / a.error;
+        assert!((low..=high).contains(&ratio), "{name} {:?}: estimate / error {ratio:.3} outside {low}..{high}", a.mesh);
+    }
+    println!("{name}: pairs ranked against their errors (larger error first): {swapped:?}");
+}
+
+/// S3 static under its tip force: the free end and the indicator.
+fn s3_static(elements: usize, order: usize) -> (Vec3, f64) {
+    let model = BeamModel::build(&scenes::s3(elements, order, NodePlacement::Equispaced)).unwrap();
+    let node = model.last_node();
+    let mut sim = Simulation::new(model, SolverSettings { tolerance: 1e-12, ..Default::default() }).unwrap();
+    let id = sim.add_point_load(node, false);
+    sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
+    sim.solve_static(1.0, 10).unwrap();
+    let s = spatial_estimate(sim.model(), sim.state(), sim.loads(), sim.line_loads()).unwrap();
+    assert_eq!(s.free_end, node);
+    (sim.node_position(node), s.estimate)
+}
+
+#[test]
+fn s3_static_indicator_ranks_the_meshes_within_10x() {
+    let (reference, _) = s3_static(32, 4);
+    let (finer, _) = s3_static(64, 4);
+    let own = (reference - finer).norm();
+    let rows: Vec<Row> = MESHES
+        .iter()
+        .map(|&(n, p)| {
+            let (r, estimate) = s3_static(n, p);
+            Row { mesh: (n, p), error: (r - reference).norm(), estimate }
+        })
+        .collect();
+    println!("S3 static: reference 32 el. P4, own error {own:.1e}");
+    assert!(rows.iter().all(|r| own < 0.01 * r.error));
+    check("S3 static", &rows, 0.1, 10.0);
+}
+
+/// A dynamic scene: its model for a mesh, the loaded node, the load at time t, the
+/// communication step and the horizon.
 struct Case {
     name: &'static str,
     spec: fn(usize, usize) -> ModelSpec,
@@ -48,13 +132,12 @@ struct Run {
     length: f64,
 }
 
-fn run(case: &Case, elements: usize, order: usize, h: f64) -> Run {
+fn run(case: &Case, (elements, order): (usize, usize), h: f64) -> Run {
     let model = BeamModel::build(&(case.spec)(elements, order)).unwrap();
     let length = model.total_length();
     let node = model.last_node();
     let loaded = (case.loaded)(&model);
-    let settings = SolverSettings { tolerance: 1e-11, ..Default::default() };
-    let mut sim = Simulation::new(model, settings).unwrap();
+    let mut sim = Simulation::new(model, SolverSettings { tolerance: 1e-11, ..Default::default() }).unwrap();
     let id = sim.add_point_load(loaded, false);
     let n = (case.horizon / case.comm).round() as usize;
     let (mut trace, mut estimate) = (Vec::new(), Vec::new());
@@ -65,60 +148,61 @@ fn run(case: &Case, elements: usize, order: usize, h: f64) -> Run {
         sim.set_load_rate(id, (b - a) / case.comm, Vec3::zeros());
         sim.advance(case.comm, h).unwrap_or_else(|e| panic!("{} at t = {t}: {e}", case.name));
         trace.push(sim.node_position(node));
-        let s = spatial_estimate(sim.model(), sim.state(), sim.loads(), sim.line_loads()).unwrap();
-        estimate.push(s.estimate);
+        estimate.push(spatial_estimate(sim.model(), sim.state(), sim.loads(), sim.line_loads()).unwrap().estimate);
     }
     Run { trace, estimate, length }
 }
 
+/// Max over the communication points of the distance between two runs' free ends, over L.
 fn error(a: &Run, b: &Run) -> f64 {
     a.trace.iter().zip(&b.trace).map(|(x, y)| (x - y).norm()).fold(0.0, f64::max) / a.length
 }
 
-fn peak(r: &Run) -> f64 {
-    r.estimate.iter().copied().fold(0.0, f64::max)
-}
-
-fn study(case: Case, h: f64, reference: (usize, usize), meshes: &[(usize, usize)]) {
-    let fine = run(&case, reference.0, reference.1, h);
-    let finer = run(&case, reference.0 * 2, reference.1, h);
-    println!("{}: reference {reference:?} own error {:.2e}, its estimate {:.2e}", case.name, error(&fine, &finer), peak(&fine));
-    for &(n, p) in meshes {
-        let r = run(&case, n, p, h);
-        let r2 = run(&case, n, p, h / 2.0);
-        let ref2 = run(&case, reference.0, reference.1, h / 2.0);
-        let e = error(&r, &fine);
-        let e2 = error(&r2, &ref2);
-        println!(
-            "{} {n} el. P{p}: mesh error {e:.3e} (at h/2 {e2:.3e}), estimate {:.3e} (at h/2 {:.3e}), ratio {:.2}",
-            case.name,
-            peak(&r),
-            peak(&r2),
-            peak(&r) / e
-        );
-    }
+/// The rows of a dynamic case at step `h`: error = max over time against the reference at the
+/// same step, estimate = max over time of the indicator. Checks the reference's own error and
+/// that halving the step changes the measured errors (of the meshes `time_checked`) by less
+/// than `settled` of them.
+fn dynamic(
+    case: &Case,
+    h: f64,
+    reference: (usize, usize),
+    meshes: &[(usize, usize)],
+    time_checked: &[(usize, usize)],
+    settled: f64,
+) -> Vec<Row> {
+    let fine = run(case, reference, h);
+    let own = error(&fine, &run(case, (reference.0 * 2, reference.1), h));
+    println!("{}: reference {} el. P{} at h = {h}, own error {own:.1e}", case.name, reference.0, reference.1);
+    let fine_half = (!time_checked.is_empty()).then(|| run(case, reference, h / 2.0));
+    meshes
+        .iter()
+        .map(|&mesh| {
+            let r = run(case, mesh, h);
+            let e = error(&r, &fine);
+            assert!(own < 0.1 * e, "{}: the reference's own error {own:.1e} is not far below {e:.2e}", case.name);
+            if time_checked.contains(&mesh) {
+                let e2 = error(&run(case, mesh, h / 2.0), fine_half.as_ref().unwrap());
+                println!("{} {mesh:?}: mesh error {e:.3e} at h, {e2:.3e} at h / 2", case.name);
+                assert!((e2 - e).abs() < settled * e, "{} {mesh:?}: the time step changes the mesh error", case.name);
+            }
+            Row { mesh, error: e, estimate: r.estimate.iter().copied().fold(0.0, f64::max) }
+        })
+        .collect()
 }
 
 #[test]
-fn s1_indicator_against_the_measured_mesh_error() {
-    study(s1(), 0.02, (8, 4), &[(1, 2), (2, 2), (4, 2), (8, 2), (2, 1), (2, 3), (2, 4)]);
+fn s1_indicator_ranks_the_meshes_within_10x() {
+    let rows = dynamic(&s1(), 0.01, (8, 4), &MESHES, &MESHES, 0.1);
+    check("S1", &rows, 0.1, 10.0);
 }
 
 #[test]
-fn s3r_indicator_against_the_measured_mesh_error() {
-    study(s3r(), 2e-4, (8, 4), &[(1, 2), (2, 2), (4, 2), (8, 2), (2, 1), (2, 3), (2, 4)]);
-}
-
-#[test]
-fn explore_static() {
-    for (n, p) in [(1, 2), (2, 2), (4, 2), (8, 2), (1, 1), (2, 1), (4, 1), (8, 1), (2, 3), (2, 4), (1, 3), (1, 4), (32, 4)] {
-        let model = BeamModel::build(&scenes::s3(n, p, NodePlacement::Equispaced)).unwrap();
-        let node = model.last_node();
-        let mut sim = Simulation::new(model, SolverSettings { tolerance: 1e-12, ..Default::default() }).unwrap();
-        let id = sim.add_point_load(node, false);
-        sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
-        sim.solve_static(1.0, 10).unwrap();
-        let s = spatial_estimate(sim.model(), sim.state(), sim.loads(), sim.line_loads()).unwrap();
-        println!("static {n} {p}: tip {:?} est {:.3e} E {:.3e} U {:.3e} D {:.3e}", sim.node_position(node), s.estimate, s.error_energy, s.strain_energy, s.displacement);
-    }
+fn s3r_indicator_ranks_the_meshes_but_underestimates_the_phase_error() {
+    // without 2 el. P4: its mesh error (about 1e-6) is not separable from the step's (it
+    // changes by 60 % from h = 2e-4 to 1e-4 and by 40 % again to 5e-5)
+    let rows = dynamic(&s3r(), 1e-4, (8, 4), &MESHES[..6], &[(8, 2), (2, 3)], 0.25);
+    // measured 0.07 to 0.11: the dynamic mesh error of S3r is the phase error of the bending
+    // modes whose frequencies the mesh misplaces, up to 66 times the static error of the same
+    // mesh, which an estimate of the instantaneous configuration does not see (docs/accuracy.md)
+    check("S3r", &rows, 0.05, 10.0);
 }

@@ -26,6 +26,7 @@ mod setup;
 
 pub use setup::{setup, ModelSize, Must, ParamError, Setup, MEMORY_BUDGET};
 
+use crate::indicator::spatial_estimate;
 use crate::loads::{LineLoadError, Wrench};
 use crate::math::{rot, Vec3};
 use crate::model::{BeamModel, ModelError};
@@ -422,6 +423,10 @@ impl Running {
                 Global::ErrorEstimate => sim.last_error_estimate(),
                 Global::AccumulatedErrorEstimate => sim.accumulated_error_estimate(),
                 Global::StepSize => sim.last_step_size(),
+                // the scene compiler refuses it on a beam without a free end
+                Global::SpatialErrorEstimate => {
+                    spatial_estimate(sim.model(), sim.state(), sim.loads(), sim.line_loads()).map_or(0.0, |s| s.estimate)
+                }
             },
         })
     }
@@ -505,6 +510,38 @@ mod tests {
         let stats = run.advance_to(1.0).unwrap();
         assert!(stats.steps >= 5, "{stats:?}");
         assert_eq!(run.simulation().time(), 1.0);
+    }
+
+    /// `solver.spatialErrorEstimate` of a scene's `<outputs>` is the indicator of the running
+    /// state (docs/theory.md (11.7)): round-off unloaded, and smaller on the finer mesh under the
+    /// static tip force.
+    #[test]
+    fn spatial_error_estimate_is_read_from_the_state() {
+        let path = format!("{}/scenes/bend-45.xml", env!("CARGO_MANIFEST_DIR"));
+        let text =
+            std::fs::read_to_string(path).unwrap().replacen("<outputs>energy", "<outputs>solver.spatialErrorEstimate energy", 1);
+        let iface = Interface::from_scene_text(&text).unwrap();
+        let probe = iface.variables.iter().find(|v| v.name == "solver.spatialErrorEstimate").unwrap().role.clone();
+        let estimate = |elements: i32| {
+            let s = setup(&iface.scene, &|p| {
+                if iface.scene.params[p].name.ends_with("elements") {
+                    crate::scene::ParamValue::Integer(elements)
+                } else {
+                    iface.scene.params[p].start
+                }
+            })
+            .unwrap();
+            let mut run = Running::build(&s, 0.0).unwrap();
+            run.initialize().unwrap();
+            let crate::scene::interface::Role::Output(probe) = probe.clone() else { panic!("{probe:?}") };
+            let before = run.read(probe).unwrap();
+            run.advance_to(1.0).unwrap();
+            (before, run.read(probe).unwrap())
+        };
+        let (zero, coarse) = estimate(2);
+        let (_, fine) = estimate(8);
+        assert!(zero < 1e-14, "unloaded: {zero:.1e}, round-off");
+        assert!(coarse > 0.0 && fine < coarse, "{coarse:.2e} {fine:.2e}");
     }
 
     /// Time error control from the scene's `stepTolerance` and from a host tolerance: the steps

@@ -107,6 +107,8 @@ pub enum Violation {
     UnknownOutput { token: String, known: Vec<&'static str> },
     /// An output listed twice.
     OutputTwice(String),
+    /// `solver.spatialErrorEstimate` on a beam supported at both ends.
+    SpatialEstimateNeedsFreeEnd,
     /// A second `<outputs>` in the global frame.
     SecondGlobalOutputs,
     /// A second `<outputs relativeTo=...>`.
@@ -288,6 +290,9 @@ impl fmt::Display for Violation {
             Violation::EmptyLoad => f.write_str("<load> needs force and/or moment (their start values)"),
             Violation::UnknownOutput { token, known } => write!(f, "unknown output {token:?} (one of {})", known.join(", ")),
             Violation::OutputTwice(t) => write!(f, "output {t} listed twice"),
+            Violation::SpatialEstimateNeedsFreeEnd => f.write_str(
+                "solver.spatialErrorEstimate needs a free beam end (it estimates the error of that end's position); both ends are supported"
+            ),
             Violation::SecondGlobalOutputs => f.write_str("one <outputs> in the global frame only"),
             Violation::SecondRelativeOutputs => f.write_str("one <outputs relativeTo=...> only"),
             Violation::NotRelative(q) => {

@@ -2,6 +2,7 @@
 //! solver's counters and drifts.
 
 use crate::error::{Entity, SceneError, Violation, R};
+use crate::port::{At, Port};
 
 /// An output about the whole beam or the solver.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -19,6 +20,7 @@ pub enum Global {
     ErrorEstimate,
     AccumulatedErrorEstimate,
     StepSize,
+    SpatialErrorEstimate,
 }
 
 impl Global {
@@ -36,6 +38,7 @@ impl Global {
         ("solver.errorEstimate", Global::ErrorEstimate),
         ("solver.accumulatedErrorEstimate", Global::AccumulatedErrorEstimate),
         ("solver.stepSize", Global::StepSize),
+        ("solver.spatialErrorEstimate", Global::SpatialErrorEstimate),
     ];
     pub fn name(self) -> &'static str {
         Global::ALL.iter().find(|(_, g)| *g == self).map(|(n, _)| *n).unwrap_or("?")
@@ -64,4 +67,33 @@ pub(crate) fn globals(text: &str) -> R<Vec<Global>> {
         globals.push(g);
     }
     Ok(globals)
+}
+
+/// `solver.spatialErrorEstimate` integrates equilibrium from a free end of the beam: refused
+/// when both ends are supported.
+pub(crate) fn check_free_end(globals: &[Global], ports: &[Port]) -> R<()> {
+    let supported = |at: At| ports.iter().any(|p| p.at == at && p.support.is_some());
+    if globals.contains(&Global::SpatialErrorEstimate) && supported(At::Start) && supported(At::End) {
+        return Err(SceneError::rule(Entity::Outputs, Violation::SpatialEstimateNeedsFreeEnd));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::parse;
+
+    #[test]
+    fn spatial_estimate_needs_a_free_end() {
+        let base = include_str!("../../../scenes/cantilever.xml")
+            .replace("energy.kinetic", "energy.kinetic solver.spatialErrorEstimate");
+        if let Err(e) = parse(&base) {
+            panic!("{e}");
+        }
+        let both = base
+            .replace("<load force=\"0 0 0\" moment=\"0 0 0\" follower=\"false\"/>", "")
+            .replace("at=\"end\">", "at=\"end\" support=\"clamped\">");
+        let err = parse(&both).expect_err("both ends clamped");
+        assert!(err.to_string().contains("solver.spatialErrorEstimate needs a free beam end"), "{err}");
+    }
 }

@@ -10,7 +10,7 @@ use crate::geometry::{
 };
 use crate::initial::{initial, RawInitial};
 use crate::lineload::{line_follower, line_load, LineLoad, RawLineLoad};
-use crate::outputs::{globals, Global};
+use crate::outputs::{check_free_end, globals, Global};
 use crate::params::{check_unique_params, Builder, Group, Param, P, V3};
 use crate::port::{follower, port, resolve_relative, Port, RawPort};
 use crate::schedule::schedules;
@@ -197,6 +197,7 @@ fn parse_unlocated(text: &str, read_file: &dyn Fn(&str) -> R<String>) -> R<Scene
         (p.schedules, p.schedule_scale) = schedules(&mut b, rp, p.support, p.load.is_some())?;
     }
     let globals = globals(raw.outputs.as_deref().unwrap_or(""))?;
+    check_free_end(&globals, &ports)?;
     let shape = shape(raw.shape.as_ref())?;
     if ports.is_empty() {
         return Err(SceneError::Needs("<port>"));
