@@ -8,7 +8,7 @@
 //! on S3r (asserted; the rod's axial and shear modes are not resolved by any practical step, and
 //! the two meshes' parts of them differ).
 
-use quatbeam::indicator::spatial_estimate;
+use quatbeam::indicator::{spatial_estimate, SpatialEstimate};
 use quatbeam::math::Vec3;
 use quatbeam::model::{BeamModel, ModelSpec, NodeRef};
 use quatbeam::scenes;
@@ -62,29 +62,46 @@ fn check(name: &str, rows: &[Row], low: f64, high: f64) {
     println!("{name}: pairs ranked against their errors (larger error first): {swapped:?}");
 }
 
-/// S3 static under its tip force: the free end and the indicator.
-fn s3_static(elements: usize, order: usize) -> (Vec3, f64) {
+/// S3 static under `scale` times its tip force: the free end and the indicator.
+fn s3_static(elements: usize, order: usize, scale: f64) -> (Vec3, SpatialEstimate) {
     let model = BeamModel::build(&scenes::s3(elements, order, NodePlacement::Equispaced)).unwrap();
     let node = model.last_node();
     let mut sim = Simulation::new(model, SolverSettings { tolerance: 1e-12, ..Default::default() }).unwrap();
     let id = sim.add_point_load(node, false);
-    sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
+    sim.set_load(id, Vec3::from(scenes::S3_FORCE) * scale, Vec3::zeros());
     sim.solve_static(1.0, 10).unwrap();
     let s = spatial_estimate(sim.model(), sim.state(), sim.loads(), sim.line_loads()).unwrap();
     assert_eq!(s.free_end, node);
-    (sim.node_position(node), s.estimate)
+    (sim.node_position(node), s)
+}
+
+/// Where the stresses are exact, the chord part (11.6) is the whole mesh error: S3 static at a
+/// tenth of its force (nearly linear: reduced integration reproduces the linear moment), order 2.
+#[test]
+fn s3_static_chord_part_is_the_error_where_the_stresses_are_exact() {
+    let (reference, _) = s3_static(32, 4, 0.1);
+    for n in [1, 2, 4, 8] {
+        let (r, s) = s3_static(n, 2, 0.1);
+        let e = (r - reference).norm();
+        println!(
+            "S3 static x 0.1, {n} el. P2: error {e:.3e}, chord part {:.3}, stress part {:.1e} of it",
+            s.chord_part / e,
+            s.stress_part / e
+        );
+        assert!((s.chord_part / e - 1.0).abs() < 0.02 && s.stress_part < 0.01 * e);
+    }
 }
 
 #[test]
 fn s3_static_indicator_ranks_the_meshes_within_10x() {
-    let (reference, _) = s3_static(32, 4);
-    let (finer, _) = s3_static(64, 4);
+    let (reference, _) = s3_static(32, 4, 1.0);
+    let (finer, _) = s3_static(64, 4, 1.0);
     let own = (reference - finer).norm();
     let rows: Vec<Row> = MESHES
         .iter()
         .map(|&(n, p)| {
-            let (r, estimate) = s3_static(n, p);
-            Row { mesh: (n, p), error: (r - reference).norm(), estimate }
+            let (r, s) = s3_static(n, p, 1.0);
+            Row { mesh: (n, p), error: (r - reference).norm(), estimate: s.estimate }
         })
         .collect();
     println!("S3 static: reference 32 el. P4, own error {own:.1e}");

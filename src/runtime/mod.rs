@@ -521,7 +521,7 @@ mod tests {
         let text =
             std::fs::read_to_string(path).unwrap().replacen("<outputs>energy", "<outputs>solver.spatialErrorEstimate energy", 1);
         let iface = Interface::from_scene_text(&text).unwrap();
-        let probe = iface.variables.iter().find(|v| v.name == "solver.spatialErrorEstimate").unwrap().role.clone();
+        let probe = iface.variables.iter().find(|v| v.name == "solver.spatialErrorEstimate").unwrap().role;
         let estimate = |elements: i32| {
             let s = setup(&iface.scene, &|p| {
                 if iface.scene.params[p].name.ends_with("elements") {
@@ -533,7 +533,7 @@ mod tests {
             .unwrap();
             let mut run = Running::build(&s, 0.0).unwrap();
             run.initialize().unwrap();
-            let crate::scene::interface::Role::Output(probe) = probe.clone() else { panic!("{probe:?}") };
+            let crate::scene::interface::Role::Output(probe) = probe else { panic!("{probe:?}") };
             let before = run.read(probe).unwrap();
             run.advance_to(1.0).unwrap();
             (before, run.read(probe).unwrap())
