@@ -9,6 +9,7 @@
 //! the two meshes' parts of them differ).
 
 use quatbeam::indicator::{spatial_estimate, SpatialEstimate};
+use quatbeam::loads::Wrench;
 use quatbeam::math::Vec3;
 use quatbeam::model::{BeamModel, ModelSpec, NodeRef};
 use quatbeam::scenes;
@@ -107,6 +108,36 @@ fn s3_static_indicator_ranks_the_meshes_within_10x() {
     println!("S3 static: reference 32 el. P4, own error {own:.1e}");
     assert!(rows.iter().all(|r| own < 0.01 * r.error));
     check("S3 static", &rows, 0.1, 10.0);
+}
+
+/// S3 static under a uniform line load (global, 100 N/m along -z and 25 N/m along y) instead
+/// of the tip force: the line loads' part of (11.1). Orders 2 and 3 within 10x, order 2 ranked
+/// over 1 to 8 elements (across orders it is not: 2 el. P3 is under, 8 el. P2 over, errors 11x
+/// apart); order 1 is over-estimated (measured 68x to 274x; docs/accuracy.md), never under.
+#[test]
+fn s3_static_line_load_indicator_ranks_the_meshes_within_10x() {
+    let solve = |elements: usize, order: usize| {
+        let model = BeamModel::build(&scenes::s3(elements, order, NodePlacement::Equispaced)).unwrap();
+        let node = model.last_node();
+        let mut sim = Simulation::new(model, SolverSettings { tolerance: 1e-12, ..Default::default() }).unwrap();
+        let id = sim.add_line_load(None, &[0.0, 1.0], false).unwrap();
+        let q = Wrench::new(Vec3::new(0.0, 25.0, -100.0), Vec3::zeros());
+        sim.set_line_load(id, &[q, q]);
+        sim.solve_static(1.0, 10).unwrap();
+        let s = spatial_estimate(sim.model(), sim.state(), sim.loads(), sim.line_loads()).unwrap();
+        (sim.node_position(node), s.estimate)
+    };
+    let (reference, _) = solve(32, 4);
+    let row = |&(n, p): &(usize, usize)| {
+        let (r, estimate) = solve(n, p);
+        Row { mesh: (n, p), error: (r - reference).norm(), estimate }
+    };
+    let rows: Vec<Row> = [(1, 2), (2, 2), (4, 2), (8, 2)].iter().map(row).collect();
+    check("S3 static, line load", &rows, 0.1, 10.0);
+    let p3 = row(&(2, 3));
+    assert!((0.1..=10.0).contains(&(p3.estimate / p3.error)), "2 el. P3: {:.2e} for {:.2e}", p3.estimate, p3.error);
+    let order1: Vec<Row> = [(1, 1), (2, 1), (4, 1), (8, 1)].iter().map(row).collect();
+    check("S3 static, line load, order 1", &order1, 10.0, 1000.0);
 }
 
 /// A dynamic scene: its model for a mesh, the loaded node, the load at time t, the
