@@ -353,7 +353,7 @@ fn global_description(g: Global, c: usize) -> (String, Option<&'static str>, Opt
         ),
         Global::StepSize => ("Length of the last internal time step".into(), Some("s"), None),
         Global::SpatialErrorEstimate => (
-            "Estimate of the mesh (spatial discretisation) error of the free end's position, relative to the beam length, for the current state: stress and chord parts from the element interpolation. An estimate, not a bound: within 2x of the measured mesh error on static and slowly varying loads, up to 10x under it where vibration modes accumulate phase error (docs/accuracy.md)".into(),
+            "Estimate of the mesh (spatial discretisation) error of the free end's position, relative to the beam length, for the current state: stress and chord parts from the element interpolation. An estimate, not a bound: measured within 10x of the mesh error under point loads, up to 14x under it where vibration modes accumulate phase error, far over it for order-1 elements under distributed loads (docs/accuracy.md)".into(),
             None,
             None,
         ),
