@@ -76,10 +76,9 @@ pub enum IndicatorError {
 impl fmt::Display for IndicatorError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            IndicatorError::NoFreeEnd => write!(
-                f,
-                "the spatial error estimate needs a free beam end (both ends are supported); remove it from the outputs"
-            ),
+            IndicatorError::NoFreeEnd => {
+                f.write_str("the spatial error estimate integrates equilibrium from a free beam end, and both ends are supported")
+            }
         }
     }
 }
