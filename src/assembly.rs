@@ -318,8 +318,11 @@ impl Assembly {
                 ke.iter_mut().for_each(|x| *x = 0.0);
             }
             element(ei, e, re, ke);
-            // kinks: rotational rows and columns back to node frames
-            to_node_frames(e, re, tangent.then_some(&mut *ke));
+            // kinks: rotational rows and columns back to node frames (elements without kinks
+            // skip the call and its set-up)
+            if e.offsets.iter().any(Option::is_some) {
+                to_node_frames(e, re, tangent.then_some(&mut *ke));
+            }
             for (a, &node) in e.nodes.iter().enumerate() {
                 for i in 0..6 {
                     res[6 * node + i] += re[6 * a + i];
