@@ -48,7 +48,7 @@ use std::time::Instant;
 mod control;
 mod errors;
 mod settings;
-pub use control::{local_error, ErrorControl, ERROR_TOLERANCE_RANGE, NEWTON_FRACTION};
+pub use control::{local_error, rotation_weights, ErrorControl, ERROR_TOLERANCE_RANGE, NEWTON_FRACTION};
 pub use errors::{AdvanceError, StateError, StepError};
 use settings::check_settings;
 pub use settings::{SolverSettings, StepStats, MIN_TOLERANCE};

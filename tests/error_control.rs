@@ -100,6 +100,7 @@ struct Run {
     accumulated: f64,
     iterations: usize,
     steps: usize,
+    rejected: usize,
     energy_drift: f64,
 }
 
@@ -129,7 +130,7 @@ fn run(case: &Case, settings: SolverSettings, max_step: f64, quiet_after: f64) -
             energy_drift = energy_drift.max((e - e0).abs() / e0.abs());
         }
     }
-    Run { trace, accumulated: sim.accumulated_error_estimate(), iterations, steps, energy_drift }
+    Run { trace, accumulated: sim.accumulated_error_estimate(), iterations, steps, rejected: sim.rejected_steps(), energy_drift }
 }
 
 fn error(a: &[Vec3], b: &[Vec3], length: f64) -> f64 {
@@ -197,17 +198,18 @@ fn proportionality(case: Case, h_ref: f64, tols: &[f64]) {
             case.name
         );
     }
-    // the estimate is conservative: never under the measured error by more than 2, over it by
-    // at most 100 (the sum of the local estimates does not see the cancellation of phase errors
-    // between modes and half-periods; docs/accuracy.md reports the factors)
+    // the estimate is honest: within 10x of the measured error either way (docs/accuracy.md
+    // reports the factors)
     for (e, acc) in &errs {
-        assert!(acc / e < 100.0 && acc / e > 0.5, "{}: accumulated estimate {acc:.2e} against the error {e:.2e}", case.name);
+        assert!(acc / e < 10.0 && acc / e > 0.1, "{}: accumulated estimate {acc:.2e} against the error {e:.2e}", case.name);
     }
 }
 
 #[test]
 fn s1_tolerance_proportionality_and_honest_estimate() {
-    proportionality(s1(), 5e-4, &[1e-2, 1e-3, 1e-4, 1e-5]);
+    // at 1e-3 the steps are the maximum step (the communication step) throughout; below 1e-6
+    // the control starts resolving the axial and shear modes (docs/accuracy.md)
+    proportionality(s1(), 5e-4, &[1e-3, 1e-4, 1e-5, 1e-6]);
 }
 
 #[test]
@@ -222,7 +224,8 @@ fn s3r_tolerance_proportionality_and_honest_estimate() {
 
 #[test]
 fn s6_tolerance_proportionality_and_honest_estimate() {
-    proportionality(s6(), 5e-4, &[1e-2, 1e-3, 1e-4, 1e-5]);
+    // above 1e-4 the steps are mostly the maximum step (the communication step)
+    proportionality(s6(), 2.5e-4, &[1e-4, 1e-5, 1e-6, 1e-7]);
 }
 
 /// S2 under error control keeps the energy constant once the loads are off (t >= 5) to the
@@ -247,14 +250,16 @@ fn controlled_steps_land_on_communication_points_within_max_step() {
     let elbow = sim.model().node(NodeRef::SegmentEnd(0)).unwrap();
     sim.add_point_load(elbow, false);
     let (comm, max_step) = (0.07, 0.05);
+    let mut steps = 0;
     for k in 0..40 {
         let t = k as f64 * comm;
         (case.inputs)(&mut sim, t, comm);
         let before = sim.time();
-        sim.advance(comm, max_step).unwrap();
+        steps += sim.advance(comm, max_step).unwrap().steps;
         assert_eq!(sim.time(), before + comm);
         assert!(sim.last_step_size() <= max_step && sim.last_step_size() > 0.0);
-        assert!(sim.last_error_estimate() <= 1e-3 * sim.last_step_size());
+        // (6.11): no accepted step above twice the tolerance times the mean step
+        assert!(sim.last_error_estimate() <= 2.0 * 1e-3 * sim.time() / steps as f64);
     }
 }
 
@@ -275,8 +280,8 @@ fn cost_ratio(case: &Case, h_ref: f64, tol: f64) -> f64 {
             let at_equal = f.iterations as f64 * (ef / ea).sqrt();
             let ratio = a.iterations as f64 / at_equal;
             println!(
-                "{} tol {tol:.0e}: controlled error {ea:.2e} in {} iterations ({} steps); fixed h = {h:.2e} error {ef:.2e} in {} iterations ({at_equal:.0} at equal error): ratio {ratio:.2}",
-                case.name, a.iterations, a.steps, f.iterations
+                "{} tol {tol:.0e}: controlled error {ea:.2e} in {} iterations ({} steps, {} rejected); fixed h = {h:.2e} error {ef:.2e} in {} iterations ({at_equal:.0} at equal error): ratio {ratio:.2}",
+                case.name, a.iterations, a.steps, a.rejected, f.iterations
             );
             return ratio;
         }
@@ -285,17 +290,16 @@ fn cost_ratio(case: &Case, h_ref: f64, tol: f64) -> f64 {
 }
 
 /// The cost against the best fixed step at equal error, measured on S1, S2, S3r and S6
-/// (docs/accuracy.md). The target, 1.3 times, is not met everywhere: S1 and S2 stay
-/// within 2 times (asserted); S3r and S6, whose axial modes the control resolves once they are
-/// excited, are reported, not bounded.
+/// (docs/accuracy.md): at most 1.3 times, at two tolerances where the control is active (S1 and
+/// S6 take the maximum step throughout at 1e-3).
 #[test]
 fn cost_at_equal_error_against_the_best_fixed_step() {
-    for (case, h_ref) in [(s1(), 5e-4), (s2(), 5e-4), (s3r(), 1e-5), (s6(), 5e-4)] {
-        for tol in [1e-3, 1e-4] {
+    for (case, h_ref, tols) in
+        [(s1(), 5e-4, [1e-4, 1e-5]), (s2(), 5e-4, [1e-3, 1e-4]), (s3r(), 1e-5, [1e-3, 1e-4]), (s6(), 5e-4, [1e-4, 1e-5])]
+    {
+        for tol in tols {
             let r = cost_ratio(&case, h_ref, tol);
-            if matches!(case.name, "S1" | "S2") {
-                assert!(r <= 2.0, "{} at tol {tol:.0e}: {r:.2} times the fixed-step cost", case.name);
-            }
+            assert!(r <= 1.3, "{} at tol {tol:.0e}: {r:.2} times the fixed-step cost", case.name);
         }
     }
 }

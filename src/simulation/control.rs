@@ -6,23 +6,28 @@
 //! positions and frames, `h^3/12` times the third derivative (6.8). The third derivative comes
 //! from the change of acceleration across the step (6.9): scheme A stores the acceleration at
 //! the step's end, scheme B the mean over the last step (the acceleration at its middle to second
-//! order). The error of a step, relative (6.10), is the largest over the nodes of the position
-//! error over the beam's length and the rotation error over one radian. The controller keeps the
-//! error per unit step below the tolerance (6.11), so that the sum over a run, the accumulated
-//! estimate, stays below `tolerance x elapsed / time_scale`, and the global error is
-//! proportional to the tolerance. It changes h only between steps: what a step conserves (the
-//! energy of scheme B) it still conserves.
+//! order). The error of a step (6.10) is the largest over the nodes of the root mean square error
+//! of the positions of the section's material points, over the beam's length: the position
+//! error and the rotation error weighted by the section's `J / rhoA` (a frame error that moves
+//! little material, as in the shear modes of a thin rod, weighs little). The controller
+//! equidistributes the error over the steps (6.11): each step may make the tolerance times the
+//! mean step so far, so that the accumulated estimate stays near `tolerance x elapsed /
+//! time_scale`, the global error is proportional to the tolerance, and the steps are where the
+//! error per step is the same, the cheapest distribution for a given sum. It changes h only
+//! between steps: what a step conserves (the energy of scheme B) it still conserves.
 
 use super::{copy_state, LoadValues, Simulation, StepError, StepStats, NEGLIGIBLE_ON_CLOCK};
-use crate::math::Vec3;
+use crate::math::Mat3;
+use crate::model::BeamModel;
 use crate::state::BeamState;
 
 /// Error control of the internal steps: on with a relative tolerance.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ErrorControl {
-    /// Relative local error per unit step (docs/theory.md (6.11)): the largest local position
-    /// error over the beam's length (rotation error in radians) of a step of length h is kept
-    /// below `tolerance x h / time_scale`. Accepted in 1e-12 to 0.1.
+    /// Relative local error per mean step (docs/theory.md (6.10), (6.11)): the local error of a
+    /// step (the material points' positions over the beam's length) is kept near `tolerance x
+    /// h_mean / time_scale`, with `h_mean` the mean step since the start, so that the accumulated
+    /// estimate over a time t is about `tolerance x t / time_scale`. Accepted in 1e-12 to 0.1.
     pub tolerance: f64,
     /// The time over which the tolerance is the accumulated error (s); default 1 s.
     pub time_scale: f64,
@@ -46,12 +51,15 @@ pub const ERROR_TOLERANCE_RANGE: (f64, f64) = (1e-12, 0.1);
 /// Newton's residual tolerance as a fraction of the step tolerance at most.
 pub const NEWTON_FRACTION: f64 = 1e-3;
 /// Controller constants (docs/theory.md (6.12)): safety factor, exponents of the PI law for an
-/// error per unit step of order 2, and the limits of one change of h.
+/// error ratio of order 3 in h, and the limits of one change of h.
 const SAFETY: f64 = 0.9;
-const ORDER: f64 = 2.0;
+const ORDER: f64 = 3.0;
 const BETA2: f64 = 0.4 / ORDER / 5.0;
 const BETA1: f64 = 1.0 / ORDER - 0.75 * BETA2;
 const GROW_MAX: f64 = 2.0;
+/// The error ratio above which a step is rejected and retried (docs/theory.md (6.11)): the
+/// controller aims at `SAFETY`; a step up to twice its share is kept and the next one shortened.
+const REJECT: f64 = 2.0;
 const SHRINK_MIN: f64 = 0.2;
 /// The shortest step the controller proposes, as a fraction of the maximum step: below it the
 /// advance fails at once ([`StepError::ToleranceNotMet`], or the last Newton failure) instead
@@ -73,15 +81,54 @@ pub(super) struct ControlMemory {
     pub accumulated: f64,
     /// Steps rejected for their error since the start.
     pub rejected: usize,
+    /// Accepted steps since the start and the time they cover (the mean step of (6.11)).
+    pub accepted: usize,
+    pub elapsed: f64,
     /// The state at the start of the running attempt.
     pub saved: Option<BeamState>,
+    /// The rotation weights of the model ([`rotation_weights`]; empty until the first step).
+    pub weights: Vec<Mat3>,
+}
+
+/// The weights of the rotation errors per node (docs/theory.md (6.10)): `J / rhoA` of the
+/// sections around the node in the node's frame, the mean over the integration points of the
+/// elements that share it, so that `e_r^2 + e_theta . W e_theta` is the mean square error of the
+/// positions of the section's material points. A section without mass weighs rotations by its
+/// element's length squared.
+pub fn rotation_weights(model: &BeamModel) -> Vec<Mat3> {
+    let mut sum = vec![(Mat3::zeros(), 0.0); model.node_count()];
+    for (ei, e) in model.elements.iter().enumerate() {
+        for (g, &w) in e.weight.iter().enumerate() {
+            let s = model.point_section(e.first_point + g);
+            let (j, rho_a) = (s.inertia_matrix(), s.rho_a());
+            let per_mass = if rho_a > 0.0 { j / rho_a } else { Mat3::identity() * (e.length * e.length) };
+            for (a, &n) in e.nodes.iter().enumerate() {
+                let m = match model.element_offset(ei, a) {
+                    Some(c) => c * per_mass * c.transpose(),
+                    None => per_mass,
+                };
+                sum[n].0 += m * w;
+                sum[n].1 += w;
+            }
+        }
+    }
+    sum.into_iter().map(|(m, w)| if w > 0.0 { m / w } else { Mat3::zeros() }).collect()
 }
 
 /// The relative local error estimate (docs/theory.md (6.8)-(6.10)) of the step of length `h`
 /// from `before` to `after`. `prev_step` is the step that ended at `before` (0 when `before` holds
 /// a point acceleration: the start of the run, or scheme A), `mean_acc` whether the scheme stores
-/// the mean acceleration of the last step (scheme B), `length` the beam's length.
-pub fn local_error(before: &BeamState, after: &BeamState, h: f64, prev_step: f64, mean_acc: bool, length: f64) -> f64 {
+/// the mean acceleration of the last step (scheme B), `length` the beam's length, `weights` the
+/// rotation weights per node ([`rotation_weights`]).
+pub fn local_error(
+    before: &BeamState,
+    after: &BeamState,
+    h: f64,
+    prev_step: f64,
+    mean_acc: bool,
+    length: f64,
+    weights: &[Mat3],
+) -> f64 {
     // (6.9): the time between the two acceleration samples
     let dt = if mean_acc {
         if prev_step > 0.0 {
@@ -93,13 +140,17 @@ pub fn local_error(before: &BeamState, after: &BeamState, h: f64, prev_step: f64
         h
     };
     let c = h * h * h / (12.0 * dt);
-    let rel = |a0: &Vec3, a1: &Vec3, scale: f64| c * (a1 - a0).norm() / scale;
-    before
+    let worst = before
         .nodes
         .iter()
         .zip(&after.nodes)
-        .map(|(n0, n1)| rel(&n0.a, &n1.a, length).max(rel(&n0.alpha, &n1.alpha, 1.0)))
-        .fold(0.0, f64::max)
+        .zip(weights)
+        .map(|((n0, n1), w)| {
+            let (da, dalpha) = (n1.a - n0.a, n1.alpha - n0.alpha);
+            da.norm_squared() + dalpha.dot(&(w * dalpha)).max(0.0)
+        })
+        .fold(0.0, f64::max);
+    c * worst.sqrt() / length
 }
 
 /// The PI step-size factor (docs/theory.md (6.12)) after an accepted step of error ratio `r`
@@ -147,6 +198,9 @@ impl Simulation {
         self.attempts_left = self.settings.max_steps_per_call;
         let kind = self.settings.scheme;
         let length = self.model.total_length();
+        if self.control.weights.is_empty() {
+            self.control.weights = rotation_weights(&self.model);
+        }
         let mut saved = self.control.saved.take().unwrap_or_else(|| self.state.clone());
         if self.control.ratio_prev <= 0.0 {
             self.control.ratio_prev = 1.0;
@@ -192,10 +246,13 @@ impl Simulation {
                 }
                 Ok(()) => {
                     let prev = if self.stepped && kind.stores_mean_acceleration() { self.last_step } else { 0.0 };
-                    let est = local_error(&saved, &self.state, h, prev, kind.stores_mean_acceleration(), length);
-                    let r = est * ec.time_scale / (h * ec.tolerance);
+                    let est =
+                        local_error(&saved, &self.state, h, prev, kind.stores_mean_acceleration(), length, &self.control.weights);
+                    // (6.11): the error per mean step, the mean over the accepted steps and this one
+                    let mean_step = (self.control.elapsed + h) / (self.control.accepted + 1) as f64;
+                    let r = est * ec.time_scale / (mean_step * ec.tolerance);
                     last_ratio = r;
-                    if r > 1.0 {
+                    if r > REJECT {
                         copy_state(&mut self.state, &saved);
                         self.control.rejected += 1;
                         self.control.h_next = h * rejected_factor(r);
@@ -208,6 +265,8 @@ impl Simulation {
                     self.add_impulses(h);
                     self.control.last_estimate = est;
                     self.control.accumulated += est;
+                    self.control.accepted += 1;
+                    self.control.elapsed += h;
                     let next = h * accepted_factor(r, self.control.ratio_prev);
                     // a step shortened (to land, by the rotation limit) keeps the proposal it was cut from
                     self.control.h_next = if h < proposal { next.max(proposal) } else { next };
