@@ -803,6 +803,7 @@ impl Simulation {
         // the controller restarts from the restored step (its estimates are not in the snapshot)
         self.control.h_next = s.last_step;
         self.control.ratio_prev = 1.0;
+        self.control.history.clear();
         Ok(())
     }
 

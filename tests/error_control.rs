@@ -93,6 +93,44 @@ fn s6() -> Case {
     }
 }
 
+/// S3q: the steel rod of S3 released, a co-simulation with changing time scales: the tip load of
+/// S3 brought on slowly (a half cosine over 0.8 s), held to 1 s, and released in 2 ms (a half
+/// cosine), as a partner would set it at communication steps of 1 ms; then free vibration to 1.2 s.
+/// Representative of a beam that a partner loads quasi-statically and lets go (a cable that
+/// snaps, a contact that opens, a gripper that lets go): for 1 s nothing needs steps below the
+/// communication step, after the release the rod rings in its bending modes (7 Hz and up) and
+/// needs steps ten times shorter; a fixed step pays the fine steps over the whole run.
+fn s3q() -> Case {
+    Case {
+        name: "S3q",
+        model: || BeamModel::build(&scenes::s3(2, 2, NodePlacement::Equispaced)).unwrap(),
+        inputs: |sim, t, h| {
+            let (a, da) = linear(s3q_load, t, h);
+            let f = Vec3::from(scenes::S3_FORCE);
+            sim.set_load(0, f * a, Vec3::zeros());
+            sim.set_load_rate(0, f * da, Vec3::zeros());
+        },
+        node: |m| m.last_node(),
+        comm: 1e-3,
+        horizon: 1.2,
+    }
+}
+
+/// The load factor of S3q at time t.
+fn s3q_load(t: f64) -> f64 {
+    use std::f64::consts::PI;
+    let (ramp, hold, release) = (0.8, 1.0, 2e-3);
+    if t < ramp {
+        0.5 * (1.0 - (PI * t / ramp).cos())
+    } else if t < hold {
+        1.0
+    } else if t < hold + release {
+        0.5 * (1.0 + (PI * (t - hold) / release).cos())
+    } else {
+        0.0
+    }
+}
+
 /// One run: the observed node's position at every communication point, the accumulated
 /// estimate, the Newton iterations, and the largest change of the energy after `quiet_after`.
 struct Run {
@@ -266,15 +304,14 @@ fn controlled_steps_land_on_communication_points_within_max_step() {
 /// Cost at equal error, in Newton iterations (each a tangent assembly and factorisation, the
 /// bulk of a step's work; deterministic, unlike timings): the controlled run at a tolerance
 /// against the cheapest fixed step (h = H / 2^k) that is at least as accurate.
-fn cost_ratio(case: &Case, h_ref: f64, tol: f64) -> f64 {
+fn cost_ratio(case: &Case, reference: &[Vec3], tol: f64) -> f64 {
     let length = (case.model)().total_length();
-    let (reference, _) = reference(case, h_ref);
     let a = run(case, controlled(tol), case.comm, f64::INFINITY);
-    let ea = error(&a.trace, &reference, length);
+    let ea = error(&a.trace, reference, length);
     let mut h = case.comm;
     loop {
         let f = run(case, fixed(), h, f64::INFINITY);
-        let ef = error(&f.trace, &reference, length);
+        let ef = error(&f.trace, reference, length);
         if ef <= ea {
             // the fixed run's cost at the controlled run's error, from error ~ h^2 and cost ~ 1/h
             let at_equal = f.iterations as f64 * (ef / ea).sqrt();
@@ -297,9 +334,28 @@ fn cost_at_equal_error_against_the_best_fixed_step() {
     for (case, h_ref, tols) in
         [(s1(), 5e-4, [1e-4, 1e-5]), (s2(), 5e-4, [1e-3, 1e-4]), (s3r(), 1e-5, [1e-3, 1e-4]), (s6(), 5e-4, [1e-4, 1e-5])]
     {
+        let (reference, _) = reference(&case, h_ref);
         for tol in tols {
-            let r = cost_ratio(&case, h_ref, tol);
+            let r = cost_ratio(&case, &reference, tol);
             assert!(r <= 1.3, "{} at tol {tol:.0e}: {r:.2} times the fixed-step cost", case.name);
         }
+    }
+}
+
+/// On the released rod (S3q, changing time scales) error control is cheaper than every fixed
+/// step at equal error, and its estimate is honest (docs/accuracy.md).
+#[test]
+fn released_rod_error_control_is_cheaper_than_any_fixed_step() {
+    let case = s3q();
+    let (reference, own) = reference(&case, 1e-5);
+    for tol in [1e-3, 1e-4] {
+        let r = run(&case, controlled(tol), case.comm, f64::INFINITY);
+        let e = error(&r.trace, &reference, 1.0);
+        assert!(own < 0.1 * e, "the reference error {own:.2e} is not far below {e:.2e}");
+        let honest = r.accumulated / e;
+        println!("S3q tol {tol:.0e}: error {e:.3e}, accumulated estimate / error {honest:.2}");
+        assert!(honest > 0.1 && honest < 10.0, "S3q at tol {tol:.0e}: estimate / error {honest:.2}");
+        let ratio = cost_ratio(&case, &reference, tol);
+        assert!(ratio < 1.0, "S3q at tol {tol:.0e}: {ratio:.2} times the cost of the best fixed step");
     }
 }

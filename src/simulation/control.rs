@@ -17,7 +17,7 @@
 //! between steps: what a step conserves (the energy of scheme B) it still conserves.
 
 use super::{copy_state, LoadValues, Simulation, StepError, StepStats, NEGLIGIBLE_ON_CLOCK};
-use crate::math::Mat3;
+use crate::math::{Mat3, Vec3};
 use crate::model::BeamModel;
 use crate::state::BeamState;
 
@@ -88,6 +88,70 @@ pub(super) struct ControlMemory {
     pub saved: Option<BeamState>,
     /// The rotation weights of the model ([`rotation_weights`]; empty until the first step).
     pub weights: Vec<Mat3>,
+    /// The mean velocities of the last two accepted steps (6.9b).
+    pub history: MeanHistory,
+}
+
+/// The mean velocities `(v̄, Ω̄)` per node of the last two accepted steps and their lengths,
+/// newest first, for the jerk of (6.9b).
+#[derive(Clone, Debug, Default)]
+pub(super) struct MeanHistory {
+    /// Per node: v̄ and Ω̄ of the last step, then of the one before.
+    means: Vec<[Vec3; 4]>,
+    /// The lengths of the last step and of the one before.
+    steps: [f64; 2],
+    /// How many of the two are there (0 after a restore or at the start).
+    count: usize,
+}
+
+impl MeanHistory {
+    /// Forgets the steps (after the state was replaced).
+    pub fn clear(&mut self) {
+        self.count = 0;
+    }
+
+    /// Records the accepted step of length `h` from `before` to `after`.
+    fn push(&mut self, before: &BeamState, after: &BeamState, h: f64) {
+        self.means.resize(before.nodes.len(), [Vec3::zeros(); 4]);
+        for (m, (n0, n1)) in self.means.iter_mut().zip(before.nodes.iter().zip(&after.nodes)) {
+            *m = [(n0.v + n1.v) * 0.5, (n0.omega + n1.omega) * 0.5, m[0], m[1]];
+        }
+        self.steps = [h, self.steps[0]];
+        self.count = (self.count + 1).min(2);
+    }
+}
+
+/// The relative local error estimate (6.8), (6.9b), (6.10) of the step of length `h` from
+/// `before` to `after` from the mean velocities of this step and the last two: the second
+/// divided difference of the position increments, which stays bounded by a mode's amplitude
+/// where the step does not resolve it (a mode alternating from step to step has mean velocities
+/// of the size of its amplitude over h, not of its velocity). None without two steps before.
+fn mean_velocity_error(
+    before: &BeamState,
+    after: &BeamState,
+    h: f64,
+    history: &MeanHistory,
+    length: f64,
+    weights: &[Mat3],
+) -> Option<f64> {
+    if history.count < 2 {
+        return None;
+    }
+    let [h1, h2] = history.steps;
+    let (g_new, g_old, span) = (0.5 * (h + h1), 0.5 * (h1 + h2), 0.5 * h + h1 + 0.5 * h2);
+    let jerk = |x0: Vec3, x1: Vec3, x2: Vec3| ((x0 - x1) / g_new - (x1 - x2) / g_old) * (2.0 / span);
+    let worst = before
+        .nodes
+        .iter()
+        .zip(&after.nodes)
+        .zip(history.means.iter().zip(weights))
+        .map(|((n0, n1), (m, w))| {
+            let dr = jerk((n0.v + n1.v) * 0.5, m[0], m[2]);
+            let dtheta = jerk((n0.omega + n1.omega) * 0.5, m[1], m[3]);
+            dr.norm_squared() + dtheta.dot(&(w * dtheta)).max(0.0)
+        })
+        .fold(0.0, f64::max);
+    Some(h * h * h / 12.0 * worst.sqrt() / length)
 }
 
 /// The weights of the rotation errors per node (docs/theory.md (6.10)): `J / rhoA` of the
@@ -246,8 +310,10 @@ impl Simulation {
                 }
                 Ok(()) => {
                     let prev = if self.stepped && kind.stores_mean_acceleration() { self.last_step } else { 0.0 };
-                    let est =
-                        local_error(&saved, &self.state, h, prev, kind.stores_mean_acceleration(), length, &self.control.weights);
+                    let weights = &self.control.weights;
+                    let est = mean_velocity_error(&saved, &self.state, h, &self.control.history, length, weights).unwrap_or_else(
+                        || local_error(&saved, &self.state, h, prev, kind.stores_mean_acceleration(), length, weights),
+                    );
                     // (6.11): the error per mean step, the mean over the accepted steps and this one
                     let mean_step = (self.control.elapsed + h) / (self.control.accepted + 1) as f64;
                     let r = est * ec.time_scale / (mean_step * ec.tolerance);
@@ -266,6 +332,7 @@ impl Simulation {
                     self.control.last_estimate = est;
                     self.control.accumulated += est;
                     self.control.accepted += 1;
+                    self.control.history.push(&saved, &self.state, h);
                     self.control.elapsed += h;
                     let next = h * accepted_factor(r, self.control.ratio_prev);
                     // a step shortened (to land, by the rotation limit) keeps the proposal it was cut from
