@@ -4,8 +4,10 @@
 //!
 //! Both schemes are second order with the local error of the trapezoidal rule in the node
 //! positions and frames, `h^3/12` times the third derivative (6.8). The third derivative comes
-//! from the change of acceleration across the step (6.9): scheme A stores the acceleration at
-//! the step's end, scheme B the mean over the last step (the acceleration at its middle to second
+//! from the mean velocities of this step and the last two (6.9b), which stay bounded by a mode's
+//! amplitude where the step does not resolve it; for the first two steps (and after a restore)
+//! from the change of acceleration across the step (6.9): scheme A stores the acceleration at the
+//! step's end, scheme B the mean over the last step (the acceleration at its middle to second
 //! order). The error of a step (6.10) is the largest over the nodes of the root mean square error
 //! of the positions of the section's material points, over the beam's length: the position
 //! error and the rotation error weighted by the section's `J / rhoA` (a frame error that moves
