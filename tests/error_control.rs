@@ -137,6 +137,7 @@ struct Run {
     trace: Vec<Vec3>,
     accumulated: f64,
     iterations: usize,
+    factorisations: usize,
     steps: usize,
     rejected: usize,
     energy_drift: f64,
@@ -152,7 +153,7 @@ fn run(case: &Case, settings: SolverSettings, max_step: f64, quiet_after: f64) -
         sim.add_point_load(target, false);
     }
     let n = (case.horizon / case.comm).round() as usize;
-    let (mut trace, mut iterations, mut steps) = (Vec::new(), 0, 0);
+    let (mut trace, mut iterations, mut factorisations, mut steps) = (Vec::new(), 0, 0, 0);
     let mut energy: Option<f64> = None;
     let mut energy_drift: f64 = 0.0;
     for k in 0..n {
@@ -160,6 +161,7 @@ fn run(case: &Case, settings: SolverSettings, max_step: f64, quiet_after: f64) -
         (case.inputs)(&mut sim, t, case.comm);
         let stats = sim.advance(case.comm, max_step).unwrap_or_else(|e| panic!("{} at t = {t}: {e}", case.name));
         iterations += stats.iterations;
+        factorisations += stats.factorisations;
         steps += stats.steps;
         trace.push(sim.node_position(node));
         if sim.time() >= quiet_after - 1e-9 {
@@ -168,7 +170,15 @@ fn run(case: &Case, settings: SolverSettings, max_step: f64, quiet_after: f64) -
             energy_drift = energy_drift.max((e - e0).abs() / e0.abs());
         }
     }
-    Run { trace, accumulated: sim.accumulated_error_estimate(), iterations, steps, rejected: sim.rejected_steps(), energy_drift }
+    Run {
+        trace,
+        accumulated: sim.accumulated_error_estimate(),
+        iterations,
+        factorisations,
+        steps,
+        rejected: sim.rejected_steps(),
+        energy_drift,
+    }
 }
 
 fn error(a: &[Vec3], b: &[Vec3], length: f64) -> f64 {
@@ -301,27 +311,50 @@ fn controlled_steps_land_on_communication_points_within_max_step() {
     }
 }
 
-/// Cost at equal error, in Newton iterations (each a tangent assembly and factorisation, the
-/// bulk of a step's work; deterministic, unlike timings): the controlled run at a tolerance
-/// against the cheapest fixed step (h = H / 2^k) that is at least as accurate.
+/// An iteration on a kept tangent (a residual assembly and a solve) against one with a new tangent
+/// (tangent assembly, factorisation and solve): 44 k against 368 k instructions on S3
+/// (docs/benchmarks.md, "What one assembly costs").
+const KEPT_ITERATION_COST: f64 = 44.0 / 368.0;
+
+/// The work of a run in units of a Newton iteration with a new tangent: its factorisations, and
+/// its other iterations at [`KEPT_ITERATION_COST`].
+fn work(r: &Run) -> f64 {
+    r.factorisations as f64 + (r.iterations - r.factorisations) as f64 * KEPT_ITERATION_COST
+}
+
+/// Cost at equal error, deterministic (unlike timings): the controlled run at a tolerance against
+/// fixed steps h = H / 2^k, the fixed cost at the controlled run's error interpolated (log-log)
+/// between the last fixed run less accurate and the first at least as accurate (or, when already
+/// H is as accurate, scaled from it by error ~ h^2 and cost ~ 1/h). Returns the ratio of the works
+/// ([`work`]); prints those of the iterations and of the factorisations too.
 fn cost_ratio(case: &Case, reference: &[Vec3], tol: f64) -> f64 {
     let length = (case.model)().total_length();
     let a = run(case, controlled(tol), case.comm, f64::INFINITY);
     let ea = error(&a.trace, reference, length);
     let mut h = case.comm;
+    let mut coarser: Option<(f64, Run)> = None;
     loop {
         let f = run(case, fixed(), h, f64::INFINITY);
         let ef = error(&f.trace, reference, length);
         if ef <= ea {
-            // the fixed run's cost at the controlled run's error, from error ~ h^2 and cost ~ 1/h
-            let at_equal = f.iterations as f64 * (ef / ea).sqrt();
-            let ratio = a.iterations as f64 / at_equal;
+            // the fixed cost at error ea of each measure, from the runs at h (and 2h)
+            let at_equal = |cost: &dyn Fn(&Run) -> f64| match &coarser {
+                Some((ec, c)) => {
+                    let s = (ea / ef).ln() / (ec / ef).ln();
+                    (cost(&f).ln() + s * (cost(c).ln() - cost(&f).ln())).exp()
+                }
+                None => cost(&f) * (ef / ea).sqrt(),
+            };
+            let ratio = work(&a) / at_equal(&work);
+            let iterations = a.iterations as f64 / at_equal(&|r: &Run| r.iterations as f64);
+            let factorisations = a.factorisations as f64 / at_equal(&|r: &Run| r.factorisations as f64);
             println!(
-                "{} tol {tol:.0e}: controlled error {ea:.2e} in {} iterations ({} steps, {} rejected); fixed h = {h:.2e} error {ef:.2e} in {} iterations ({at_equal:.0} at equal error): ratio {ratio:.2}",
-                case.name, a.iterations, a.steps, a.rejected, f.iterations
+                "{} tol {tol:.0e}: controlled error {ea:.2e} in {} iterations, {} factorisations ({} steps, {} rejected); fixed h = {h:.2e} error {ef:.2e} in {} iterations, {} factorisations: ratio at equal error {ratio:.2} (work), {iterations:.2} (iterations), {factorisations:.2} (factorisations)",
+                case.name, a.iterations, a.factorisations, a.steps, a.rejected, f.iterations, f.factorisations
             );
             return ratio;
         }
+        coarser = Some((ef, f));
         h /= 2.0;
     }
 }
