@@ -141,11 +141,14 @@ struct Run {
     steps: usize,
     rejected: usize,
     energy_drift: f64,
+    /// CPU time of the run (s): printed for the report, never asserted.
+    cpu: f64,
 }
 
 fn run(case: &Case, settings: SolverSettings, max_step: f64, quiet_after: f64) -> Run {
     let model = (case.model)();
     let node = (case.node)(&model);
+    let start = std::time::Instant::now();
     let mut sim = Simulation::new(model, settings).unwrap();
     if case.name != "S6" {
         let target = if case.name == "S1" { sim.model().node(NodeRef::SegmentEnd(0)).unwrap() } else { sim.model().last_node() };
@@ -178,6 +181,7 @@ fn run(case: &Case, settings: SolverSettings, max_step: f64, quiet_after: f64) -
         steps,
         rejected: sim.rejected_steps(),
         energy_drift,
+        cpu: start.elapsed().as_secs_f64(),
     }
 }
 
@@ -348,8 +352,9 @@ fn cost_ratio(case: &Case, reference: &[Vec3], tol: f64) -> f64 {
             let ratio = work(&a) / at_equal(&work);
             let iterations = a.iterations as f64 / at_equal(&|r: &Run| r.iterations as f64);
             let factorisations = a.factorisations as f64 / at_equal(&|r: &Run| r.factorisations as f64);
+            let cpu = a.cpu / at_equal(&|r: &Run| r.cpu);
             println!(
-                "{} tol {tol:.0e}: controlled error {ea:.2e} in {} iterations, {} factorisations ({} steps, {} rejected); fixed h = {h:.2e} error {ef:.2e} in {} iterations, {} factorisations: ratio at equal error {ratio:.2} (work), {iterations:.2} (iterations), {factorisations:.2} (factorisations)",
+                "{} tol {tol:.0e}: controlled error {ea:.2e} in {} iterations, {} factorisations ({} steps, {} rejected); fixed h = {h:.2e} error {ef:.2e} in {} iterations, {} factorisations: ratio at equal error {ratio:.2} (work), {iterations:.2} (iterations), {factorisations:.2} (factorisations), {cpu:.2} (CPU of this run, noisy)",
                 case.name, a.iterations, a.factorisations, a.steps, a.rejected, f.iterations, f.factorisations
             );
             return ratio;
