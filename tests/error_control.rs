@@ -495,3 +495,55 @@ fn estimate_split_at_fixed_steps() {
         }
     }
 }
+
+/// Report command (docs/accuracy.md, "Measured"): the CPU at equal error against the bracketing
+/// fixed steps, as in [`cost_ratio`], each run repeated and its CPU time averaged (timings are
+/// noisy: printed, never asserted). `cargo test --release --test error_control cpu -- --ignored
+/// --nocapture`
+#[test]
+#[ignore = "a report command: timings, about 1 min"]
+fn cpu_at_equal_error_against_the_best_fixed_step() {
+    let repeats = 20;
+    let mean_cpu = |case: &Case, settings: SolverSettings, h: f64| {
+        (0..repeats).map(|_| run(case, settings, h, f64::INFINITY).cpu).sum::<f64>() / repeats as f64
+    };
+    let cases = [
+        (s1(), 5e-4, [1e-4, 1e-5]),
+        (s2(), 5e-4, [1e-3, 1e-4]),
+        (s3r(), 1e-5, [1e-3, 1e-4]),
+        (s6(), 5e-4, [1e-4, 1e-5]),
+        (s3q(), 1e-5, [1e-3, 1e-4]),
+    ];
+    for (case, h_ref, tols) in cases {
+        let (reference, _) = reference(&case, h_ref);
+        let length = (case.model)().total_length();
+        for tol in tols {
+            let ea = error(&run(&case, controlled(tol), case.comm, f64::INFINITY).trace, &reference, length);
+            let (mut h, mut coarser) = (case.comm, None);
+            let (ef, fine_h) = loop {
+                let ef = error(&run(&case, fixed(), h, f64::INFINITY).trace, &reference, length);
+                if ef <= ea {
+                    break (ef, h);
+                }
+                coarser = Some(ef);
+                h /= 2.0;
+            };
+            let (ca, cf) = (mean_cpu(&case, controlled(tol), case.comm), mean_cpu(&case, fixed(), fine_h));
+            let at_equal = match coarser {
+                Some(ec) => {
+                    let cc = mean_cpu(&case, fixed(), 2.0 * fine_h);
+                    (cf.ln() + (ea / ef).ln() / (ec / ef).ln() * (cc.ln() - cf.ln())).exp()
+                }
+                None => cf * (ef / ea).sqrt(),
+            };
+            println!(
+                "{} tol {tol:.0e}: controlled {:.2} ms, fixed h = {fine_h:.2e} {:.2} ms, fixed at equal error {:.2} ms: CPU ratio {:.2}",
+                case.name,
+                ca * 1e3,
+                cf * 1e3,
+                at_equal * 1e3,
+                ca / at_equal
+            );
+        }
+    }
+}
