@@ -547,3 +547,43 @@ fn cpu_at_equal_error_against_the_best_fixed_step() {
         }
     }
 }
+
+/// The constant of (6.8) on the linear oscillator (docs/theory.md 6.1): the axial mode of one
+/// element of order 1 with one integration point, clamped, its tip started at axial velocity v0:
+/// x(t) = (v0 / w) sin(w t), w = 2 sqrt(EA / rhoA) / L (tip mass rhoA L / 4, stiffness EA / L).
+/// The midpoint map advances the phase by 2 atan(w h / 2) per step, so the global error after n
+/// steps is A n (w h - 2 atan(w h / 2)) at the crests, and the local estimates (6.9) sum to 2 / pi
+/// of it (the mean of |sin|).
+#[test]
+fn linear_oscillator_estimate_constant() {
+    let mut spec = scenes::s3(1, 1, NodePlacement::Equispaced);
+    spec.discretisation.quadrature_points = Some(1);
+    let model = BeamModel::build(&spec).unwrap();
+    let (tip, length, weights) = (model.last_node(), model.total_length(), rotation_weights(&model));
+    let sec = scenes::S3_SECTION;
+    let w = 2.0 * (sec.ea / sec.rho_a).sqrt() / length;
+    let (v0, h) = (1.0, 0.05 / w);
+    let amplitude = v0 / w;
+    let mut sim = Simulation::new(model, SolverSettings { tolerance: 1e-13, ..Default::default() }).unwrap();
+    sim.set_rigid_velocity(Vec3::new(v0, 0.0, 0.0), Vec3::zeros(), Vec3::zeros());
+    let steps = (2.0 * std::f64::consts::PI / (w * h) * 5.0).round() as usize;
+    let (mut sum, mut worst, mut prev) = (0.0, 0.0f64, 0.0);
+    for n in 1..=steps {
+        let before = sim.state().clone();
+        sim.advance(h, h).unwrap();
+        sum += local_error(&before, sim.state(), h, prev, true, length, &weights);
+        prev = h;
+        let x = sim.node_position(tip).x - length;
+        worst = worst.max((x - amplitude * (w * h * n as f64).sin()).abs() / length);
+    }
+    let phase = steps as f64 * (w * h - 2.0 * (0.5 * w * h).atan());
+    let predicted = amplitude * phase / length;
+    println!(
+        "linear oscillator, w h = 0.05, {steps} steps: global error {worst:.4e}, A x phase error {predicted:.4e} (ratio {:.4}); sum of local estimates / global error {:.4} (2/pi = {:.4})",
+        worst / predicted,
+        sum / worst,
+        2.0 / std::f64::consts::PI
+    );
+    assert!((worst / predicted - 1.0).abs() < 0.02, "global error {worst:.3e} against {predicted:.3e}");
+    assert!((sum / worst - 2.0 / std::f64::consts::PI).abs() < 0.03, "sum of estimates / error {:.4}", sum / worst);
+}
