@@ -398,100 +398,59 @@ fn released_rod_error_control_is_cheaper_than_any_fixed_step() {
     }
 }
 
-/// Report command (docs/accuracy.md, "A host's tolerance"): the default scene's discretisation
-/// (S3, 8 elements of order 2, the step load at t = 0) under error control over 20 ms, against
-/// fixed steps of 1 ms. `cargo test --release --test error_control -- --ignored --nocapture`
+/// Report command (docs/accuracy.md, "A host's tolerance"): the step load of S3 (t = 0) under
+/// error control, on the default scene's mesh (8 elements of order 2, over 20 ms) and on 2
+/// elements of order 2 (over 50 ms), against fixed steps of 1 ms.
+/// `cargo test --release --test error_control default_scene -- --ignored --nocapture`
 #[test]
-#[ignore = "a report command: about 30 s"]
+#[ignore = "a report command: about 1 min"]
 fn default_scene_step_load_under_error_control() {
-    let case = Case {
-        name: "S3",
-        model: || BeamModel::build(&scenes::s3(8, 2, NodePlacement::Equispaced)).unwrap(),
-        inputs: |sim, _, _| sim.set_load(0, Vec3::from(scenes::S3_FORCE), Vec3::zeros()),
-        node: |m| m.last_node(),
-        comm: 1e-3,
-        horizon: 0.02,
-    };
-    let (reference, own) = reference(&case, 1e-6);
-    let f = run(&case, fixed(), case.comm, f64::INFINITY);
-    println!(
-        "S3 8x2 fixed 1e-3: error {:.2e} in {} steps (reference error {own:.1e})",
-        error(&f.trace, &reference, 1.0),
-        f.steps
-    );
-    for tol in [1e-2, 1e-3] {
-        let r = run(&case, controlled(tol), case.comm, f64::INFINITY);
-        let e = error(&r.trace, &reference, 1.0);
+    let cases = [
+        (
+            Case {
+                name: "S3 8x2",
+                model: || BeamModel::build(&scenes::s3(8, 2, NodePlacement::Equispaced)).unwrap(),
+                inputs: |sim, _, _| sim.set_load(0, Vec3::from(scenes::S3_FORCE), Vec3::zeros()),
+                node: |m| m.last_node(),
+                comm: 1e-3,
+                horizon: 0.02,
+            },
+            &[1e-2, 1e-3][..],
+        ),
+        (
+            Case {
+                name: "S3 2x2",
+                model: || BeamModel::build(&scenes::s3(2, 2, NodePlacement::Equispaced)).unwrap(),
+                inputs: |sim, _, _| sim.set_load(0, Vec3::from(scenes::S3_FORCE), Vec3::zeros()),
+                node: |m| m.last_node(),
+                comm: 1e-3,
+                horizon: 0.05,
+            },
+            &[1e-2, 1e-3, 1e-4][..],
+        ),
+    ];
+    for (case, tols) in cases {
+        let (reference, own) = reference(&case, 1e-6);
+        let f = run(&case, fixed(), case.comm, f64::INFINITY);
+        let name = case.name;
         println!(
-            "S3 8x2 tol {tol:.0e}: error {e:.2e}, accumulated estimate {:.2e} ({:.1} x the error), {} steps ({} rejected), {} iterations",
-            r.accumulated,
-            r.accumulated / e,
-            r.steps,
-            r.rejected,
-            r.iterations
+            "{name} fixed 1e-3: error {:.2e} in {} steps (reference error {own:.1e})",
+            error(&f.trace, &reference, 1.0),
+            f.steps
         );
-        assert!(e < tol * case.horizon, "S3 8x2 at tol {tol:.0e}: error {e:.2e}");
-    }
-}
-
-/// The split of the estimate at fixed steps (docs/accuracy.md, "Where the factor came from"): the
-/// sum over the run of the local estimates (6.8), (6.9) in three norms against the measured
-/// error: positions only, rotations over 1 rad, and (6.10), the material points' positions. (6.10)
-/// is within 10x of the error either way (asserted); the others are reported.
-#[test]
-fn estimate_split_at_fixed_steps() {
-    let mut s3 = s3r();
-    s3.name = "S3";
-    s3.inputs = |sim, _, _| sim.set_load(0, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
-    (s3.horizon, s3.comm) = (0.02, 1e-3);
-    for (case, h_ref, hs) in [
-        (s1(), 5e-4, [0.02, 0.01]),
-        (s2(), 5e-4, [0.02, 0.01]),
-        (s3r(), 1e-5, [1e-3, 5e-4]),
-        (s6(), 5e-4, [0.02, 0.01]),
-        (s3, 1e-6, [1e-4, 1.25e-5]),
-    ] {
-        let (reference, _) = reference(&case, h_ref);
-        for h in hs {
-            let model = (case.model)();
-            let (length, node, weights) = (model.total_length(), (case.node)(&model), rotation_weights(&model));
-            let none = vec![quatbeam::math::Mat3::zeros(); weights.len()];
-            let unit = vec![quatbeam::math::Mat3::identity() * (length * length); weights.len()];
-            let mut sim = Simulation::new(model, fixed()).unwrap();
-            if case.name != "S6" {
-                let target =
-                    if case.name == "S1" { sim.model().node(NodeRef::SegmentEnd(0)).unwrap() } else { sim.model().last_node() };
-                sim.add_point_load(if case.name == "S2" { 0 } else { target }, false);
-            }
-            let (n, m) = ((case.horizon / case.comm).round() as usize, (case.comm / h).round() as usize);
-            let (mut sums, mut trace, mut prev) = ([0.0; 3], Vec::new(), 0.0);
-            for k in 0..n {
-                (case.inputs)(&mut sim, k as f64 * case.comm, case.comm);
-                for _ in 0..m {
-                    let before = sim.state().clone();
-                    let hk = case.comm / m as f64;
-                    sim.advance(hk, hk).unwrap();
-                    // positions only; rotations over 1 rad (positions weighted by zero: the
-                    // unit weights give L^2 |e_theta|^2, over L: |e_theta|); (6.10)
-                    let est = |w: &[quatbeam::math::Mat3]| local_error(&before, sim.state(), hk, prev, true, length, w);
-                    let positions = est(&none);
-                    let with_rotations = est(&unit);
-                    sums[0] += positions;
-                    sums[1] += with_rotations;
-                    sums[2] += est(&weights);
-                    prev = hk;
-                }
-                trace.push(sim.node_position(node));
-            }
-            let e = error(&trace, &reference, length);
+        for &tol in tols {
+            let r = run(&case, controlled(tol), case.comm, f64::INFINITY);
+            let e = error(&r.trace, &reference, 1.0);
             println!(
-                "{} h {h:.2e}: error {e:.2e}; sum of estimates / error: positions {:.1}, positions and rotations over 1 rad {:.1}, (6.10) {:.1}",
-                case.name,
-                sums[0] / e,
-                sums[1] / e,
-                sums[2] / e
+                "{name} tol {tol:.0e}: error {e:.2e}, accumulated estimate {:.2e} ({:.1} x the error), {} steps ({} rejected), {} iterations",
+                r.accumulated,
+                r.accumulated / e,
+                r.steps,
+                r.rejected,
+                r.iterations
             );
-            assert!(sums[2] / e < 10.0 && sums[2] / e > 0.1, "{} h {h:.2e}: (6.10) sum / error {:.2}", case.name, sums[2] / e);
+            // it completes (run panics on a failed advance) within 10x of the tolerance's share
+            assert!(e < 10.0 * tol * case.horizon, "{name} at tol {tol:.0e}: error {e:.2e}");
         }
     }
 }

@@ -224,8 +224,9 @@ impl Setup {
     /// [`ERROR_TOLERANCE_RANGE`]), over the experiment's duration if it is known (the
     /// accumulated estimate is then the tolerance at its end), else per second
     /// (docs/accuracy.md). Replaces the scene's `stepTolerance` when that switched error
-    /// control on (> 0): a host's tolerance alone does not, since the estimate does not yet
-    /// handle a step load into a stiff beam (docs/accuracy.md, "Limits").
+    /// control on (> 0): a host's tolerance alone does not, since on a step load into a fine
+    /// mesh of a stiff beam (the default scene) the control resolves modes that fixed steps
+    /// ignore, at 95 to 2400 times the steps (docs/accuracy.md, "A host's tolerance").
     pub fn use_host_tolerance(&mut self, tolerance: Option<f64>, duration: Option<f64>) {
         if self.settings.error_control.is_none() {
             return;
