@@ -455,6 +455,68 @@ fn default_scene_step_load_under_error_control() {
     }
 }
 
+/// The split of the estimate at fixed steps (docs/accuracy.md, "Where the factor came from"): the
+/// sum over the run of the local estimates (6.8), (6.9) in three norms against the measured
+/// error: positions only, rotations over 1 rad, and (6.10), the material points' positions. (6.10)
+/// is within 10x of the error either way (asserted); the others are reported.
+#[test]
+fn estimate_split_at_fixed_steps() {
+    let mut s3 = s3r();
+    s3.name = "S3";
+    s3.inputs = |sim, _, _| sim.set_load(0, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
+    (s3.horizon, s3.comm) = (0.02, 1e-3);
+    for (case, h_ref, hs) in [
+        (s1(), 5e-4, [0.02, 0.01]),
+        (s2(), 5e-4, [0.02, 0.01]),
+        (s3r(), 1e-5, [1e-3, 5e-4]),
+        (s6(), 5e-4, [0.02, 0.01]),
+        (s3, 1e-6, [1e-4, 1.25e-5]),
+    ] {
+        let (reference, _) = reference(&case, h_ref);
+        for h in hs {
+            let model = (case.model)();
+            let (length, node, weights) = (model.total_length(), (case.node)(&model), rotation_weights(&model));
+            let none = vec![quatbeam::math::Mat3::zeros(); weights.len()];
+            let unit = vec![quatbeam::math::Mat3::identity() * (length * length); weights.len()];
+            let mut sim = Simulation::new(model, fixed()).unwrap();
+            if case.name != "S6" {
+                let target =
+                    if case.name == "S1" { sim.model().node(NodeRef::SegmentEnd(0)).unwrap() } else { sim.model().last_node() };
+                sim.add_point_load(if case.name == "S2" { 0 } else { target }, false);
+            }
+            let (n, m) = ((case.horizon / case.comm).round() as usize, (case.comm / h).round() as usize);
+            let (mut sums, mut trace, mut prev) = ([0.0; 3], Vec::new(), 0.0);
+            for k in 0..n {
+                (case.inputs)(&mut sim, k as f64 * case.comm, case.comm);
+                for _ in 0..m {
+                    let before = sim.state().clone();
+                    let hk = case.comm / m as f64;
+                    sim.advance(hk, hk).unwrap();
+                    // positions only; rotations over 1 rad (positions weighted by zero: the
+                    // unit weights give L^2 |e_theta|^2, over L: |e_theta|); (6.10)
+                    let est = |w: &[quatbeam::math::Mat3]| local_error(&before, sim.state(), hk, prev, true, length, w);
+                    let positions = est(&none);
+                    let with_rotations = est(&unit);
+                    sums[0] += positions;
+                    sums[1] += with_rotations;
+                    sums[2] += est(&weights);
+                    prev = hk;
+                }
+                trace.push(sim.node_position(node));
+            }
+            let e = error(&trace, &reference, length);
+            println!(
+                "{} h {h:.2e}: error {e:.2e}; sum of estimates / error: positions {:.1}, positions and rotations over 1 rad {:.1}, (6.10) {:.1}",
+                case.name,
+                sums[0] / e,
+                sums[1] / e,
+                sums[2] / e
+            );
+            assert!(sums[2] / e < 10.0 && sums[2] / e > 0.1, "{} h {h:.2e}: (6.10) sum / error {:.2}", case.name, sums[2] / e);
+        }
+    }
+}
+
 /// Report command (docs/accuracy.md, "Measured"): the CPU at equal error against the bracketing
 /// fixed steps, as in [`cost_ratio`], each run repeated and its CPU time averaged (timings are
 /// noisy: printed, never asserted). `cargo test --release --test error_control cpu -- --ignored
