@@ -608,10 +608,12 @@ mod tests {
         assert!(h.simulation().accumulated_error_estimate() <= 1e-3 * 1.01);
     }
 
-    /// Error control on a step load into the stiff rod (S3) fails fast with words a user can
-    /// act on, instead of crawling into the work cap (docs/accuracy.md, "Limits").
+    /// Error control on a step load into the stiff rod (S3, tolerance 1e-4 on the default mesh,
+    /// where the estimate resolves fast modes: docs/accuracy.md, "Limits") either completes the
+    /// 20 communication steps or stops with words a user can act on; it never ends in an
+    /// unexplained error.
     #[test]
-    fn error_control_on_a_step_load_fails_fast_and_says_why() {
+    fn error_control_on_a_step_load_completes_or_says_why() {
         let (iface, mut s) = scene("cantilever");
         s.settings.error_control = Some(crate::simulation::ErrorControl { tolerance: 1e-4, time_scale: 1.0 });
         let tip = iface.scene.port("tip").unwrap();
