@@ -69,6 +69,9 @@ pub enum ParamError {
     Massless { section: Option<String> },
     /// The model's estimated memory ([`ModelSize::bytes`]) exceeds [`MEMORY_BUDGET`].
     TooLarge(ModelSize),
+    /// `accuracy` asks for an error no row of the scene's accuracy table meets (the levels
+    /// the table offers, loosest first, as text).
+    AccuracyNotOffered { requested: f64, levels: String },
 }
 
 /// Most memory (bytes) a scene's model may need by [`ModelSize::bytes`]: 512 MiB.
@@ -179,6 +182,11 @@ impl fmt::Display for ParamError {
                     s.max_elements()
                 )
             }
+            ParamError::AccuracyNotOffered { requested, levels } => write!(
+                f,
+                "parameter accuracy = {} is not offered: the scene's accuracy table (measured by cargo xtask tune) has the levels {levels}; request one of them or a looser error, tune the scene for it, or set accuracy = 0 and choose elements, order and maxStep yourself",
+                value_text(*requested)
+            ),
         }
     }
 }
@@ -345,7 +353,17 @@ pub fn setup(scene: &Scene, value: &dyn Fn(P) -> ParamValue) -> Result<Setup, Pa
         }
     }
     let sv = &scene.solver;
-    let spec = model_spec(&r)?;
+    let mut spec = model_spec(&r)?;
+    let mut settings = settings(&r, scheme)?;
+    let mut max_step = sv.max_step.map(|p| r.real(p)).transpose()?;
+    if let Some(row) = accuracy_row(&r)? {
+        for (segment, &n) in spec.geometry.segments.iter_mut().zip(&row.elements) {
+            segment.elements = n as usize;
+        }
+        spec.discretisation.order = row.order as usize;
+        max_step = Some(row.max_step);
+        settings.error_control = (row.step_tolerance > 0.0).then(|| ErrorControl::new(row.step_tolerance));
+    }
     let size = ModelSize::of(&spec);
     if size.bytes() > MEMORY_BUDGET {
         return Err(ParamError::TooLarge(size));
@@ -353,8 +371,8 @@ pub fn setup(scene: &Scene, value: &dyn Fn(P) -> ParamValue) -> Result<Setup, Pa
     let stations = output_stations(&r, &spec)?;
     Ok(Setup {
         spec,
-        settings: settings(&r, scheme)?,
-        max_step: sv.max_step.map(|p| r.real(p)).transpose()?,
+        settings,
+        max_step,
         static_mode,
         load_steps: sv.load_steps.map(|p| r.int(p)).transpose()?.unwrap_or(1),
         ports: scene.ports.iter().map(|p| node(p.at)).collect(),
@@ -369,6 +387,21 @@ pub fn setup(scene: &Scene, value: &dyn Fn(P) -> ParamValue) -> Result<Setup, Pa
         shape_points: scene.shape.map(|s| s.points),
         schedules: schedules(&r)?,
     })
+}
+
+/// The row of the scene's accuracy table that the parameter `accuracy` selects: None for 0
+/// (or a scene without a table), else the cheapest row whose level is at most the request
+/// (docs/tuning.md); a request no row meets is refused.
+fn accuracy_row<'a>(r: &Reader<'a>) -> Result<Option<&'a crate::scene::Level>, ParamError> {
+    let Some(table) = &r.scene.accuracy else { return Ok(None) };
+    let requested = r.real(table.param)?;
+    if requested == 0.0 {
+        return Ok(None);
+    }
+    match table.select(requested) {
+        Some(row) => Ok(Some(row)),
+        None => Err(ParamError::AccuracyNotOffered { requested, levels: table.levels_text() }),
+    }
 }
 
 /// Every output station as an arc length along the reference line: a fraction of the whole

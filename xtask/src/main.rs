@@ -21,6 +21,10 @@
 //!   the animation out/default_scene.gif (`python -m quatbeam_fmu.animate`) + the toolkit wheel
 //! - `test`            venv + all FMUs + `cargo test --release --workspace` + `pytest tests -q`
 //! - `stability`       venv + all FMUs + the full-horizon stability suite → docs/stability.md
+//! - `tune SCENE --error E[,E..] [--horizon T] [--input NAME=VALUE ..] [--point PORT] [--dry-run]`
+//!   a convergence study of the scene at its nominal parameters (in-process, the scene
+//!   runtime), the cheapest discretisation per error level written into the scene file's
+//!   `<accuracy>` table (`tune.rs`, docs/tuning.md)
 //!
 //! Each command does its own set-up on a fresh clone: the only prerequisites are the Rust
 //! toolchain and Python 3.11 with pip (network: crates.io and PyPI).
@@ -28,6 +32,7 @@
 mod build;
 mod fmi3;
 mod md;
+mod tune;
 mod wheel;
 
 use quatbeam::fmi::fmi2::model_description::model_description;
@@ -92,13 +97,15 @@ enum Error {
     },
     /// The tools directory cannot go on PATH (a ':' in its path).
     ToolsPath,
+    /// A convergence study that cannot be made or cannot meet a level (xtask/src/tune.rs).
+    Tune(tune::TuneError),
 }
 
 impl std::fmt::Display for Error {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Error::Usage => f.write_str(
-                "usage: cargo xtask <fmu [--native] [SCENE | PATH.xml | --all] [--fmi3] [--out PATH] | interfaces [--check] | guid | demo | test | stability [--quick] | venv | wheel [--install]>",
+                "usage: cargo xtask <fmu [--native] [SCENE | PATH.xml | --all] [--fmi3] [--out PATH] | interfaces [--check] | guid | demo | test | stability [--quick] | venv | wheel [--install] | tune SCENE --error E[,E..] [--horizon T] [--input NAME=VALUE ..] [--point PORT] [--dry-run]>",
             ),
             Error::Io { what, path, error } => write!(f, "cannot {what} {}: {error}", path.display()),
             Error::Start { shown, error } => write!(f, "cannot start {shown}: {error}"),
@@ -115,6 +122,7 @@ impl std::fmt::Display for Error {
             Error::NoWheel { dir, tag } => write!(f, "pip wheel wrote no quatbeam wheel for the platform {tag} into {}", dir.display()),
             Error::Binary { path, problem } => write!(f, "the built library {} {problem}", path.display()),
             Error::ToolsPath => write!(f, "the tools directory {} cannot be put on PATH", target_dir().join("tools").display()),
+            Error::Tune(e) => write!(f, "tune: {e}"),
         }
     }
 }
@@ -140,6 +148,7 @@ fn main() -> ExitCode {
         Some("test") => test(),
         Some("stability") => stability(&rest),
         Some("venv") => venv().map(|p| println!("python: {}", p.display())),
+        Some("tune") => tune::tune_command(&rest),
         _ => Err(Error::Usage),
     };
     match result {

@@ -29,6 +29,10 @@ pub enum Entity {
     Port(String),
     /// The scene's whole-beam `<outputs>`.
     Outputs,
+    /// The accuracy table, `<accuracy>`.
+    Accuracy,
+    /// A row of the accuracy table, by its 1-based position.
+    AccuracyLevel(usize),
 }
 
 impl fmt::Display for Entity {
@@ -45,6 +49,8 @@ impl fmt::Display for Entity {
             Entity::LineLoad(s) => write!(f, "line load {s}"),
             Entity::Port(p) => write!(f, "port {p}"),
             Entity::Outputs => f.write_str("<outputs>"),
+            Entity::Accuracy => f.write_str("<accuracy>"),
+            Entity::AccuracyLevel(k) => write!(f, "<accuracy> row {k}"),
         }
     }
 }
@@ -173,6 +179,8 @@ pub enum Violation {
     StationAt(String),
     /// A line load's stations are not increasing fractions from 0 to 1.
     LineLoadStations(String),
+    /// The accuracy table (crates/scene/src/accuracy.rs).
+    Accuracy(crate::accuracy::AccuracyProblem),
 }
 
 /// What is wrong with one row (station) of a section table.
@@ -351,6 +359,7 @@ impl fmt::Display for Violation {
             Violation::LineLoadStations(a) => {
                 write!(f, "at = {a:?} must list at least two increasing fractions of the beam's length from 0 to 1")
             }
+            Violation::Accuracy(p) => write!(f, "{p}"),
         }
     }
 }
@@ -710,6 +719,8 @@ pub(crate) fn place(text: &str, e: &SceneError) -> Option<(usize, usize)> {
                 Entity::Outputs => {
                     tags.iter().position(|t| t.name == "outputs" && t.parent.is_some_and(|p| tags[p].name == "scene"))
                 }
+                Entity::Accuracy => first("accuracy"),
+                Entity::AccuracyLevel(k) => (0..tags.len()).filter(|&i| tags[i].name == "level").nth(k.checked_sub(1)?),
             }?;
             let attribute = match rule {
                 Violation::Missing(_) => None,
@@ -724,6 +735,7 @@ pub(crate) fn place(text: &str, e: &SceneError) -> Option<(usize, usize)> {
                 Violation::ScheduleTimesOrder(..) | Violation::ScheduleLengths { .. } => Some("times"),
                 Violation::ScheduleDuration(_) => Some("duration"),
                 Violation::ScheduleRamp(_) => Some("ramp"),
+                Violation::Accuracy(p) => p.attribute(),
                 _ => None,
             };
             attribute.and_then(|a| within(root, a)).unwrap_or(tags[root].at)

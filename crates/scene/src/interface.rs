@@ -735,6 +735,10 @@ impl Interface {
                 let _ = writeln!(t, "schedule port={:?} {:?} {:?}", p.name, sc.table, sc.amplitudes);
             }
         }
+        // the accuracy table's rows (what the parameter accuracy selects; absent: no line)
+        if let Some(a) = &s.accuracy {
+            let _ = writeln!(t, "accuracy point={:?} {}", a.point, a.canonical_text());
+        }
         t
     }
 }

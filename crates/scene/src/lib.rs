@@ -12,7 +12,8 @@
 //! every datum text), its checked type and the function checking one into the other:
 //! `scene` (`<scene>` and [`parse`]), `geometry` (`<geometry>`, `<segment>`), `section`,
 //! `environment`, `initial`, `discretisation`, `solver`, `port` (`<port>`, `<load>`,
-//! `<drive>`, its `<outputs>`), `schedule` (a port's `<schedule>` time tables), `outputs` (the scene's `<outputs>`), `experiment`; under
+//! `<drive>`, its `<outputs>`), `schedule` (a port's `<schedule>` time tables), `outputs` (the scene's `<outputs>`), `experiment`,
+//! `accuracy` (the tuner's table, `<accuracy>`, and the parameter `accuracy`); under
 //! them `params` (the [`Param`]s and their builder), `error`, `units`; over them `interface`.
 //!
 //! Where to add: a new datum of an entity (an attribute of its element) goes into that
@@ -33,6 +34,7 @@
 //! named `leg1` it is `leg1.field`; vectors add `.x|.y|.z` (quaternions `.w|.x|.y|.z`).
 //! A datum the file leaves out is a built-in default and no parameter.
 
+mod accuracy;
 mod discretisation;
 mod environment;
 mod error;
@@ -53,6 +55,7 @@ mod station;
 mod table;
 mod units;
 
+pub use accuracy::{table_xml, write_table, Accuracy, AccuracyProblem, Level};
 pub use discretisation::Placement;
 pub use error::{Entity, RowProblem, SceneError, ValueProblem, Violation};
 pub use experiment::Experiment;
@@ -73,6 +76,7 @@ pub use units::{UnitDef, UNITS};
 /// The scene file as written: one serde type per element (`deny_unknown_fields`, so a typo is
 /// an error naming the attribute). Every datum is kept as text; [`parse`] reads it.
 pub mod raw {
+    pub use crate::accuracy::{RawAccuracy, RawLevel};
     pub use crate::discretisation::RawDiscretisation;
     pub use crate::environment::RawEnvironment;
     pub use crate::geometry::{RawGeometry, RawSegment};

@@ -1,6 +1,7 @@
 //! The scene, `<scene>`: its name, description and entities; [`parse`] reads a scene file and
 //! calls each entity's parser in value-reference order.
 
+use crate::accuracy::{accuracy, Accuracy, RawAccuracy};
 use crate::discretisation::{discretisation, Placement, RawDiscretisation};
 use crate::environment::{environment, RawEnvironment};
 use crate::error::{plain_xml_error, SceneError, R};
@@ -49,6 +50,7 @@ pub struct RawScene {
     pub stations: Vec<RawStation>,
     pub outputs: Option<String>,
     pub shape: Option<RawShape>,
+    pub accuracy: Option<RawAccuracy>,
 }
 
 /// A checked scene: the entities, each datum a parameter index.
@@ -82,6 +84,8 @@ pub struct Scene {
     pub files: Vec<String>,
     /// The centreline outputs (`<shape>`), if any.
     pub shape: Option<Centreline>,
+    /// The tuner's accuracy table and its parameter `accuracy`, if the file has one.
+    pub accuracy: Option<Accuracy>,
 }
 
 impl Scene {
@@ -196,6 +200,9 @@ fn parse_unlocated(text: &str, read_file: &dyn Fn(&str) -> R<String>) -> R<Scene
     for (rp, p) in raw.ports.iter().zip(&mut ports) {
         (p.schedules, p.schedule_scale) = schedules(&mut b, rp, p.support, p.load.is_some())?;
     }
+    // the accuracy parameter: last, so that a table leaves every other value reference as it was
+    let port_names: Vec<String> = ports.iter().map(|p| p.name.clone()).collect();
+    let accuracy = accuracy(&mut b, raw.accuracy.as_ref(), segs.len(), &port_names)?;
     let globals = globals(raw.outputs.as_deref().unwrap_or(""))?;
     let shape = shape(raw.shape.as_ref())?;
     if ports.is_empty() {
@@ -227,6 +234,7 @@ fn parse_unlocated(text: &str, read_file: &dyn Fn(&str) -> R<String>) -> R<Scene
         globals,
         files: raw.sections.iter().filter_map(|s| s.file.clone()).collect(),
         shape,
+        accuracy,
     })
 }
 
