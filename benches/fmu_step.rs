@@ -55,6 +55,8 @@ use quatbeam::shape::NodePlacement;
 use quatbeam::simulation::Simulation;
 
 const H: f64 = 1e-3;
+/// Elements of the harness's runs (set on both sides: the default scene has 4 since issue 12).
+const ELEMENTS: i32 = 8;
 
 /// Calls of the host logger (must stay 0 during the timed runs: logging is off).
 static LOG_CALLS: AtomicUsize = AtomicUsize::new(0);
@@ -86,6 +88,9 @@ fn ok(s: fmi2Status, what: &str) {
 
 /// The interface of the default scene as a host sees it (value references from the table).
 struct Refs {
+    /// `elements`: the harness runs 8 elements of order 2 (the default scene's discretisation
+    /// before issue 12 re-tuned it to 4), so that its numbers stay comparable.
+    elements: fmi2ValueReference,
     inputs: Vec<fmi2ValueReference>,
     outputs: Vec<fmi2ValueReference>,
     iterations: fmi2ValueReference,
@@ -115,7 +120,7 @@ fn refs() -> Refs {
     let ints: Vec<_> = vars.iter().filter(|v| v.causality == Causality::Output && v.kind == Kind::Integer).collect();
     assert_eq!(ints.len(), 1, "the default scene has one Integer output");
     assert_eq!(ints[0].name, "solver.iterations");
-    Refs { inputs, outputs, iterations: ints[0].vr, input_values }
+    Refs { elements: vr("elements"), inputs, outputs, iterations: ints[0].vr, input_values }
 }
 
 /// An initialised FMU instance (the default scene, inputs = the S3 step load from t = 0).
@@ -134,6 +139,7 @@ impl Fmu {
         assert!(!c.is_null());
         unsafe {
             ok(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), "setup");
+            ok(fmi2SetInteger(c, &r.elements, 1, &ELEMENTS), "elements");
             ok(fmi2EnterInitializationMode(c), "enter");
             ok(fmi2SetReal(c, r.inputs.as_ptr(), r.inputs.len(), r.input_values.as_ptr()), "inputs");
             ok(fmi2ExitInitializationMode(c), "exit");
@@ -175,8 +181,16 @@ fn library() -> Lib {
     let iface = Interface::from_scene_text(include_str!("../scenes/cantilever.xml")).expect("scene");
     assert_eq!(iface.guid, guid(), "scenes/cantilever.xml is the built-in default scene");
     let scene = &iface.scene;
-    let setup = quatbeam::runtime::setup(scene, &|p| scene.params[p].start).expect("setup");
-    // the scene is S3 with 8 elements of order 2 and the library's default Newton settings
+    let elements = scene.param("elements").expect("elements");
+    let setup = quatbeam::runtime::setup(scene, &|p| {
+        if p == elements {
+            quatbeam::scene::ParamValue::Integer(ELEMENTS)
+        } else {
+            scene.params[p].start
+        }
+    })
+    .expect("setup");
+    // the scene is S3, here with 8 elements of order 2, and the library's default Newton settings
     assert_eq!(setup.spec, scenes::s3(8, 2, NodePlacement::Equispaced), "the default scene is S3, 8 el. P2");
     assert_eq!(setup.settings.tolerance, 1e-8);
     assert_eq!(setup.settings.max_iterations, 25);
@@ -538,7 +552,7 @@ fn main() {
     let row = |name: &str, v: &[f64], note: &str| println!("| {name} | {:.2} | {:.0} % | {note} |", m(v), 100.0 * spread(v));
     let its_per_step = out.iterations as f64 / steps as f64;
     println!(
-        "default scene (scenes/cantilever.xml = S3, 8 el. P2, midpoint, maxStep = 1 ms), tip force step F = {S3_FORCE:?} N, \
+        "default scene (scenes/cantilever.xml = S3) with elements = 8 (P2, midpoint, maxStep = 1 ms), tip force step F = {S3_FORCE:?} N, \
          h = 1 ms: {rounds} rounds (+1 warm-up) of {steps} communication steps from t = 0; medians over rounds, times in us; \
          Newton iterations per step {its_per_step:.2} in both (checked step by step), outputs bitwise equal\n"
     );

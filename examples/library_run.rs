@@ -2,7 +2,7 @@
 //! compare against.
 //!
 //! ```text
-//! cargo run --release --example library_run -- SCHEDULE.csv OUT.csv [--elements 8] [--order 2]
+//! cargo run --release --example library_run -- SCHEDULE.csv OUT.csv [--elements 4] [--order 2]
 //!     [--scheme 0|1] [--beta 0.5] [--gamma 0.5] [--max-step 1e-3] [--tolerance 1e-8]
 //!     [--max-iterations 25] [--static] [--follower]
 //! ```
@@ -39,7 +39,7 @@ fn parse() -> Result<Options, String> {
     let mut o = Options {
         schedule: String::new(),
         out: String::new(),
-        elements: 8,
+        elements: 4,
         order: 2,
         scheme: Scheme::Midpoint,
         max_step: 1e-3,

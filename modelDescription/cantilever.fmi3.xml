@@ -8,7 +8,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="quatbeam.cantilever"
-  instantiationToken="{3c3517c3-cf62-0cdc-c7cd-b3b05d0f37de}"
+  instantiationToken="{61648b5d-328a-15fb-2af3-06fd6797d86c}"
   description="Geometrically exact 3D beam (velocity-based quaternion formulation): a straight cantilever clamped at its root and loaded at its free tip. Default parameters: the S3 steel rod, d = 10 mm, L = 1 m."
   author="quatbeam developers"
   version="0.2.0"
@@ -79,7 +79,7 @@
     <Float64 name="gravity.y" valueReference="121" description="Gravitational acceleration, global y" causality="parameter" variability="fixed" unit="m/s2" start="0" initial="exact"/>
     <Float64 name="gravity.z" valueReference="122" description="Gravitational acceleration, global z" causality="parameter" variability="fixed" unit="m/s2" start="0" initial="exact"/>
     <Float64 name="damping" valueReference="123" description="Stiffness-proportional (Kelvin-Voigt) damping time constant; 0 for none (&gt;= 0)" causality="parameter" variability="fixed" unit="s" displayUnit="ms" min="0" start="0" initial="exact"/>
-    <Int32 name="elements" valueReference="150" description="Number of finite elements, from 1 to 10000 (the whole model is also bounded by its memory, docs/reliability.md)" causality="parameter" variability="fixed" min="1" max="10000" start="8" initial="exact"/>
+    <Int32 name="elements" valueReference="150" description="Number of finite elements, from 1 to 10000 (the whole model is also bounded by its memory, docs/reliability.md)" causality="parameter" variability="fixed" min="1" max="10000" start="4" initial="exact"/>
     <Int32 name="order" valueReference="151" description="Lagrange order of every element, from 1 to 6 (order + 1 nodes per element, reduced integration)" causality="parameter" variability="fixed" min="1" max="6" start="2" initial="exact"/>
     <Int32 name="scheme" valueReference="152" description="Time scheme: 0 = energy-conserving midpoint, 1 = beta-gamma (Newmark-type, uses beta and gamma)" causality="parameter" variability="fixed" min="0" max="1" start="0" initial="exact"/>
     <Float64 name="beta" valueReference="153" description="beta of the beta-gamma scheme (used when scheme = 1; in (0, 1])" causality="parameter" variability="fixed" max="1" start="0.5" initial="exact"/>
@@ -90,6 +90,7 @@
     <Boolean name="static" valueReference="158" description="true: every fmi3DoStep solves static equilibrium under the inputs at its end (no inertia); false: dynamics" causality="parameter" variability="fixed" start="false" initial="exact"/>
     <Float64 name="timeLimit" valueReference="159" description="Wall-clock limit of one fmi3DoStep (at least 0.001 s): a step still unfinished then answers fmi2Discard with the state of its last completed internal step" causality="parameter" variability="fixed" unit="s" min="1e-3" start="10" initial="exact"/>
     <Boolean name="followerLoad" valueReference="160" description="true: the tip force and moment inputs are given in the tip material frame and turn with it; false: global frame (dead load)" causality="parameter" variability="fixed" start="false" initial="exact"/>
+    <Float64 name="accuracy" valueReference="170" description="Requested error (the tip position over the beam's length, over 1 s, at the nominal parameters and inputs; docs/tuning.md): the cheapest discretisation of the scene's accuracy table whose level is at most it replaces elements, order, maxStep and stepTolerance; 0 = use them as given. Levels: 0.01, 1e-3" causality="parameter" variability="fixed" min="0" max="1" start="0" initial="exact"/>
     <Float64 name="tip.force.x" valueReference="200" description="Force at the tip, x component (global, or tip material axis 1 if followerLoad)" causality="input" variability="continuous" intermediateUpdate="true" unit="N" displayUnit="kN" start="0"/>
     <Float64 name="tip.force.y" valueReference="201" description="Force at the tip, y component (global, or tip material axis 2 if followerLoad)" causality="input" variability="continuous" intermediateUpdate="true" unit="N" displayUnit="kN" start="0"/>
     <Float64 name="tip.force.z" valueReference="202" description="Force at the tip, z component (global, or tip material axis 3 if followerLoad)" causality="input" variability="continuous" intermediateUpdate="true" unit="N" displayUnit="kN" start="0"/>

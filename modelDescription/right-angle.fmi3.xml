@@ -8,7 +8,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="quatbeam.right-angle"
-  instantiationToken="{46a64405-cb32-32d1-9c06-d0d0e738069d}"
+  instantiationToken="{9dc1e42f-21de-ac75-42bb-41660c4f86c2}"
   description="S1, the right-angle cantilever (Simo and Vu-Quoc 1988): two legs of length 10 meeting rigidly at an elbow, clamped at the root, with a force input at the elbow; positions at the elbow and the free end, energies."
   author="quatbeam developers"
   version="0.2.0"
@@ -95,6 +95,7 @@
     <Float64 name="timeLimit" valueReference="159" description="Wall-clock limit of one fmi3DoStep (at least 0.001 s): a step still unfinished then answers fmi2Discard with the state of its last completed internal step" causality="parameter" variability="fixed" unit="s" min="1e-3" start="10" initial="exact"/>
     <Boolean name="followerLoad" valueReference="160" description="true: the elbow force inputs are given in the elbow material frame and turn with it; false: global frame (dead load)" causality="parameter" variability="fixed" start="false" initial="exact"/>
     <Float64 name="elbow.schedule" valueReference="161" description="Factor on the scheduled loads or drive of port elbow (the &lt;schedule&gt; tables of the scene file; 1 as written, 0 switches them off); they add to the inputs" causality="parameter" variability="fixed" start="1" initial="exact"/>
+    <Float64 name="accuracy" valueReference="170" description="Requested error (the tip position over the beam's length, over 30 s, at the nominal parameters and inputs; docs/tuning.md): the cheapest discretisation of the scene's accuracy table whose level is at most it replaces elements, order, maxStep and stepTolerance; 0 = use them as given. Levels: 0.01, 1e-3" causality="parameter" variability="fixed" min="0" max="1" start="0" initial="exact"/>
     <Float64 name="elbow.force.x" valueReference="200" description="Force at the elbow, x component (global, or elbow material axis 1 if followerLoad)" causality="input" variability="continuous" intermediateUpdate="true" unit="N" displayUnit="kN" start="0"/>
     <Float64 name="elbow.force.y" valueReference="201" description="Force at the elbow, y component (global, or elbow material axis 2 if followerLoad)" causality="input" variability="continuous" intermediateUpdate="true" unit="N" displayUnit="kN" start="0"/>
     <Float64 name="elbow.force.z" valueReference="202" description="Force at the elbow, z component (global, or elbow material axis 3 if followerLoad)" causality="input" variability="continuous" intermediateUpdate="true" unit="N" displayUnit="kN" start="0"/>

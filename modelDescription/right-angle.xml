@@ -8,7 +8,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="quatbeam.right-angle"
-  guid="{46a64405-cb32-32d1-9c06-d0d0e738069d}"
+  guid="{9dc1e42f-21de-ac75-42bb-41660c4f86c2}"
   description="S1, the right-angle cantilever (Simo and Vu-Quoc 1988): two legs of length 10 meeting rigidly at an elbow, clamped at the root, with a force input at the elbow; positions at the elbow and the free end, energies."
   author="quatbeam developers"
   version="0.2.0"
@@ -93,38 +93,38 @@
     <!-- 33 --><ScalarVariable name="timeLimit" valueReference="159" causality="parameter" variability="fixed" initial="exact" description="Wall-clock limit of one fmi2DoStep (at least 0.001 s): a step still unfinished then answers fmi2Discard with the state of its last completed internal step"><Real unit="s" start="10" min="1e-3"/></ScalarVariable>
     <!-- 34 --><ScalarVariable name="followerLoad" valueReference="160" causality="parameter" variability="fixed" initial="exact" description="true: the elbow force inputs are given in the elbow material frame and turn with it; false: global frame (dead load)"><Boolean start="false"/></ScalarVariable>
     <!-- 35 --><ScalarVariable name="elbow.schedule" valueReference="161" causality="parameter" variability="fixed" initial="exact" description="Factor on the scheduled loads or drive of port elbow (the &lt;schedule&gt; tables of the scene file; 1 as written, 0 switches them off); they add to the inputs"><Real start="1"/></ScalarVariable>
-    <!-- 36 --><ScalarVariable name="elbow.force.x" valueReference="200" causality="input" variability="continuous" description="Force at the elbow, x component (global, or elbow material axis 1 if followerLoad)"><Real unit="N" displayUnit="kN" start="0"/></ScalarVariable>
-    <!-- 37 --><ScalarVariable name="elbow.force.y" valueReference="201" causality="input" variability="continuous" description="Force at the elbow, y component (global, or elbow material axis 2 if followerLoad)"><Real unit="N" displayUnit="kN" start="0"/></ScalarVariable>
-    <!-- 38 --><ScalarVariable name="elbow.force.z" valueReference="202" causality="input" variability="continuous" description="Force at the elbow, z component (global, or elbow material axis 3 if followerLoad)"><Real unit="N" displayUnit="kN" start="0"/></ScalarVariable>
-    <!-- 39 --><ScalarVariable name="root.force.x" valueReference="300" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its root support, global x"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 40 --><ScalarVariable name="root.force.y" valueReference="301" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its root support, global y"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 41 --><ScalarVariable name="root.force.z" valueReference="302" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its root support, global z"><Real unit="N" displayUnit="kN"/></ScalarVariable>
-    <!-- 42 --><ScalarVariable name="root.moment.x" valueReference="303" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its root support, about the root point, global x"><Real unit="N.m"/></ScalarVariable>
-    <!-- 43 --><ScalarVariable name="root.moment.y" valueReference="304" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its root support, about the root point, global y"><Real unit="N.m"/></ScalarVariable>
-    <!-- 44 --><ScalarVariable name="root.moment.z" valueReference="305" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its root support, about the root point, global z"><Real unit="N.m"/></ScalarVariable>
-    <!-- 45 --><ScalarVariable name="elbow.position.x" valueReference="310" causality="output" variability="continuous" initial="calculated" description="Elbow position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 46 --><ScalarVariable name="elbow.position.y" valueReference="311" causality="output" variability="continuous" initial="calculated" description="Elbow position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 47 --><ScalarVariable name="elbow.position.z" valueReference="312" causality="output" variability="continuous" initial="calculated" description="Elbow position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 48 --><ScalarVariable name="elbow.velocity.x" valueReference="313" causality="output" variability="continuous" initial="calculated" description="Elbow velocity, global x"><Real unit="m/s"/></ScalarVariable>
-    <!-- 49 --><ScalarVariable name="elbow.velocity.y" valueReference="314" causality="output" variability="continuous" initial="calculated" description="Elbow velocity, global y"><Real unit="m/s"/></ScalarVariable>
-    <!-- 50 --><ScalarVariable name="elbow.velocity.z" valueReference="315" causality="output" variability="continuous" initial="calculated" description="Elbow velocity, global z"><Real unit="m/s"/></ScalarVariable>
-    <!-- 51 --><ScalarVariable name="tip.position.x" valueReference="320" causality="output" variability="continuous" initial="calculated" description="Tip position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 52 --><ScalarVariable name="tip.position.y" valueReference="321" causality="output" variability="continuous" initial="calculated" description="Tip position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 53 --><ScalarVariable name="tip.position.z" valueReference="322" causality="output" variability="continuous" initial="calculated" description="Tip position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
-    <!-- 54 --><ScalarVariable name="tip.velocity.x" valueReference="323" causality="output" variability="continuous" initial="calculated" description="Tip velocity, global x"><Real unit="m/s"/></ScalarVariable>
-    <!-- 55 --><ScalarVariable name="tip.velocity.y" valueReference="324" causality="output" variability="continuous" initial="calculated" description="Tip velocity, global y"><Real unit="m/s"/></ScalarVariable>
-    <!-- 56 --><ScalarVariable name="tip.velocity.z" valueReference="325" causality="output" variability="continuous" initial="calculated" description="Tip velocity, global z"><Real unit="m/s"/></ScalarVariable>
-    <!-- 57 --><ScalarVariable name="energy.kinetic" valueReference="330" causality="output" variability="continuous" initial="calculated" description="Kinetic energy of the whole beam"><Real unit="J"/></ScalarVariable>
-    <!-- 58 --><ScalarVariable name="energy.strain" valueReference="331" causality="output" variability="continuous" initial="calculated" description="Elastic strain energy of the whole beam"><Real unit="J"/></ScalarVariable>
-    <!-- 59 --><ScalarVariable name="energy.total" valueReference="332" causality="output" variability="continuous" initial="calculated" description="Kinetic plus strain energy of the whole beam (work of the loads not included)"><Real unit="J"/></ScalarVariable>
-    <!-- 60 --><ScalarVariable name="solver.iterations" valueReference="340" causality="output" variability="discrete" initial="calculated" description="Newton iterations of the last fmi2DoStep, summed over its internal steps (0 after initialisation)"><Integer/></ScalarVariable>
-    <!-- 61 --><ScalarVariable name="solver.steps" valueReference="341" causality="output" variability="discrete" initial="calculated" description="Internal time steps (static: load increments) of the last fmi2DoStep, after subdivision and halving (0 after initialisation)"><Integer/></ScalarVariable>
-    <!-- 62 --><ScalarVariable name="solver.quaternionNormError" valueReference="342" causality="output" variability="continuous" initial="calculated" description="Largest | |q| - 1 | over every stored quaternion, nodes and integration points (a diagnostic: round-off level)"><Real/></ScalarVariable>
+    <!-- 36 --><ScalarVariable name="accuracy" valueReference="170" causality="parameter" variability="fixed" initial="exact" description="Requested error (the tip position over the beam's length, over 30 s, at the nominal parameters and inputs; docs/tuning.md): the cheapest discretisation of the scene's accuracy table whose level is at most it replaces elements, order, maxStep and stepTolerance; 0 = use them as given. Levels: 0.01, 1e-3"><Real start="0" min="0" max="1"/></ScalarVariable>
+    <!-- 37 --><ScalarVariable name="elbow.force.x" valueReference="200" causality="input" variability="continuous" description="Force at the elbow, x component (global, or elbow material axis 1 if followerLoad)"><Real unit="N" displayUnit="kN" start="0"/></ScalarVariable>
+    <!-- 38 --><ScalarVariable name="elbow.force.y" valueReference="201" causality="input" variability="continuous" description="Force at the elbow, y component (global, or elbow material axis 2 if followerLoad)"><Real unit="N" displayUnit="kN" start="0"/></ScalarVariable>
+    <!-- 39 --><ScalarVariable name="elbow.force.z" valueReference="202" causality="input" variability="continuous" description="Force at the elbow, z component (global, or elbow material axis 3 if followerLoad)"><Real unit="N" displayUnit="kN" start="0"/></ScalarVariable>
+    <!-- 40 --><ScalarVariable name="root.force.x" valueReference="300" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its root support, global x"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 41 --><ScalarVariable name="root.force.y" valueReference="301" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its root support, global y"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 42 --><ScalarVariable name="root.force.z" valueReference="302" causality="output" variability="continuous" initial="calculated" description="Force the beam exerts on its root support, global z"><Real unit="N" displayUnit="kN"/></ScalarVariable>
+    <!-- 43 --><ScalarVariable name="root.moment.x" valueReference="303" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its root support, about the root point, global x"><Real unit="N.m"/></ScalarVariable>
+    <!-- 44 --><ScalarVariable name="root.moment.y" valueReference="304" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its root support, about the root point, global y"><Real unit="N.m"/></ScalarVariable>
+    <!-- 45 --><ScalarVariable name="root.moment.z" valueReference="305" causality="output" variability="continuous" initial="calculated" description="Moment the beam exerts on its root support, about the root point, global z"><Real unit="N.m"/></ScalarVariable>
+    <!-- 46 --><ScalarVariable name="elbow.position.x" valueReference="310" causality="output" variability="continuous" initial="calculated" description="Elbow position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 47 --><ScalarVariable name="elbow.position.y" valueReference="311" causality="output" variability="continuous" initial="calculated" description="Elbow position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 48 --><ScalarVariable name="elbow.position.z" valueReference="312" causality="output" variability="continuous" initial="calculated" description="Elbow position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 49 --><ScalarVariable name="elbow.velocity.x" valueReference="313" causality="output" variability="continuous" initial="calculated" description="Elbow velocity, global x"><Real unit="m/s"/></ScalarVariable>
+    <!-- 50 --><ScalarVariable name="elbow.velocity.y" valueReference="314" causality="output" variability="continuous" initial="calculated" description="Elbow velocity, global y"><Real unit="m/s"/></ScalarVariable>
+    <!-- 51 --><ScalarVariable name="elbow.velocity.z" valueReference="315" causality="output" variability="continuous" initial="calculated" description="Elbow velocity, global z"><Real unit="m/s"/></ScalarVariable>
+    <!-- 52 --><ScalarVariable name="tip.position.x" valueReference="320" causality="output" variability="continuous" initial="calculated" description="Tip position, global x"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 53 --><ScalarVariable name="tip.position.y" valueReference="321" causality="output" variability="continuous" initial="calculated" description="Tip position, global y"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 54 --><ScalarVariable name="tip.position.z" valueReference="322" causality="output" variability="continuous" initial="calculated" description="Tip position, global z"><Real unit="m" displayUnit="mm"/></ScalarVariable>
+    <!-- 55 --><ScalarVariable name="tip.velocity.x" valueReference="323" causality="output" variability="continuous" initial="calculated" description="Tip velocity, global x"><Real unit="m/s"/></ScalarVariable>
+    <!-- 56 --><ScalarVariable name="tip.velocity.y" valueReference="324" causality="output" variability="continuous" initial="calculated" description="Tip velocity, global y"><Real unit="m/s"/></ScalarVariable>
+    <!-- 57 --><ScalarVariable name="tip.velocity.z" valueReference="325" causality="output" variability="continuous" initial="calculated" description="Tip velocity, global z"><Real unit="m/s"/></ScalarVariable>
+    <!-- 58 --><ScalarVariable name="energy.kinetic" valueReference="330" causality="output" variability="continuous" initial="calculated" description="Kinetic energy of the whole beam"><Real unit="J"/></ScalarVariable>
+    <!-- 59 --><ScalarVariable name="energy.strain" valueReference="331" causality="output" variability="continuous" initial="calculated" description="Elastic strain energy of the whole beam"><Real unit="J"/></ScalarVariable>
+    <!-- 60 --><ScalarVariable name="energy.total" valueReference="332" causality="output" variability="continuous" initial="calculated" description="Kinetic plus strain energy of the whole beam (work of the loads not included)"><Real unit="J"/></ScalarVariable>
+    <!-- 61 --><ScalarVariable name="solver.iterations" valueReference="340" causality="output" variability="discrete" initial="calculated" description="Newton iterations of the last fmi2DoStep, summed over its internal steps (0 after initialisation)"><Integer/></ScalarVariable>
+    <!-- 62 --><ScalarVariable name="solver.steps" valueReference="341" causality="output" variability="discrete" initial="calculated" description="Internal time steps (static: load increments) of the last fmi2DoStep, after subdivision and halving (0 after initialisation)"><Integer/></ScalarVariable>
+    <!-- 63 --><ScalarVariable name="solver.quaternionNormError" valueReference="342" causality="output" variability="continuous" initial="calculated" description="Largest | |q| - 1 | over every stored quaternion, nodes and integration points (a diagnostic: round-off level)"><Real/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
     <Outputs>
-      <Unknown index="39" dependencies=""/>
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
       <Unknown index="42" dependencies=""/>
@@ -148,10 +148,10 @@
       <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <!-- the consistent initial acceleration M a0 = F(t0) - Fint(t0) depends on the load inputs set in initialization mode; every other output at t0 does not -->
-      <Unknown index="39" dependencies=""/>
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
       <Unknown index="42" dependencies=""/>
@@ -175,6 +175,7 @@
       <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

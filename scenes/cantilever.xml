@@ -8,7 +8,7 @@
        description="Geometrically exact 3D beam (velocity-based quaternion formulation): a straight cantilever clamped at its root and loaded at its free tip. Default parameters: the S3 steel rod, d = 10 mm, L = 1 m."
        startTime="0" stopTime="1" stepSize="0.001">
   <geometry axis="1 0 0">
-    <segment length="1" elements="8"/>
+    <segment length="1" elements="4"/>
   </geometry>
   <section EA="1.649336e7" GA2="5.6204e6" GA3="5.6204e6" GJ="79.2943" EI2="103.0835" EI3="103.0835"
            rhoA="0.616538" rhoJ1="7.70672e-6" rhoJ2="3.85336e-6" rhoJ3="3.85336e-6"/>
@@ -23,4 +23,9 @@
     <outputs>force moment</outputs>
   </port>
   <outputs>energy.kinetic energy.strain solver.iterations</outputs>
+  <accuracy horizon="1" point="tip" inputs="tip.force.y=30 tip.force.z=-80"
+            reference="cargo xtask tune at 7f5c69c: 8 el x order 4, h = 3.90625e-6, estimated error 9.8e-5; CPU of this machine at that commit">
+    <level error="0.01" elements="4" order="2" maxStep="1e-3" stepTolerance="0" measuredError="4.707e-3" work="1355508" cpu="0.1190"/>
+    <level error="1e-3" elements="4" order="3" maxStep="1.25e-4" stepTolerance="0" measuredError="7.252e-4" work="10569240" cpu="0.6319"/>
+  </accuracy>
 </scene>

@@ -289,7 +289,7 @@ fn state_machine_and_pointers() {
     refused(&host, "fmi3GetInt32: ", &format!("unknown value reference {}: no Int32 variable has it", vr("EA")));
     let mut elements = 0;
     assert_eq!(unsafe { fmi3GetInt32(c, &vr("elements"), 1, &mut elements, 1) }, OK);
-    assert_eq!(elements, 8);
+    assert_eq!(elements, 4);
     let mut follower = 7u8;
     assert_eq!(unsafe { fmi3GetBoolean(c, &vr("followerLoad"), 1, &mut follower, 1) }, OK);
     assert_eq!(follower, fmi3False);
@@ -954,6 +954,8 @@ fn shape_scene(tag: &str) -> (std::path::PathBuf, quatbeam::scene::interface::In
     let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/cantilever.xml"))
         .unwrap()
         .replace("<scene name=\"cantilever\"", "<scene name=\"shape-test\"")
+        // 8 elements of order 2, as the tests of this scene were written for (the default has 4 since issue 12)
+        .replace("<segment length=\"1\" elements=\"4\"/>", "<segment length=\"1\" elements=\"8\"/>")
         .replace("static=\"false\"", "static=\"true\" loadSteps=\"10\"")
         .replace("</scene>", "  <shape points=\"7\" resultants=\"true\"/>\n</scene>");
     let dir = std::env::temp_dir().join(format!("quatbeam-fmi3-shape-{tag}-{}", std::process::id()));

@@ -821,9 +821,11 @@ mod tests {
     #[test]
     fn a_model_beyond_the_memory_budget_is_refused_with_its_estimate() {
         let segs: String = (0..60).map(|i| format!(r#"<segment name="s{i}" length="1" elements="10000"/>"#)).collect();
-        let text = std::fs::read_to_string(root().join("scenes/cantilever.xml"))
-            .unwrap()
-            .replace(r#"<segment length="1" elements="8"/>"#, &segs);
+        let text = std::fs::read_to_string(root().join("scenes/cantilever.xml")).unwrap();
+        // without the accuracy table (its rows have one element count, for one segment)
+        let table = text.find("  <accuracy").unwrap()..text.find("</accuracy>\n").unwrap() + "</accuracy>\n".len();
+        let text =
+            format!("{}{}", &text[..table.start], &text[table.end..]).replace(r#"<segment length="1" elements="4"/>"#, &segs);
         let iface = Interface::from_scene_text(&text).unwrap();
         let t = std::time::Instant::now();
         let e = setup(&iface.scene, &|p| iface.scene.params[p].start).unwrap_err();

@@ -41,7 +41,7 @@ def test_interface_names_units_and_blocks(md):
     params = ["length", "axis.x", "axis.y", "axis.z", "EA", "GA2", "GA3", "GJ", "EI2", "EI3", "rhoA",
               "rhoJ1", "rhoJ2", "rhoJ3", "gravity.x", "gravity.y", "gravity.z", "damping", "elements",
               "order", "scheme", "beta", "gamma", "maxStep", "tolerance", "maxIterations", "static",
-              "timeLimit", "followerLoad"]
+              "timeLimit", "followerLoad", "accuracy"]
     outputs = [f"tip.{q}.{c}" for q in ["position", "velocity", "acceleration"] for c in "xyz"]
     outputs += [f"tip.orientation.{c}" for c in "wxyz"] + [f"tip.angularVelocity.{c}" for c in "xyz"]
     outputs += [f"root.{q}.{c}" for q in ["force", "moment"] for c in "xyz"]
@@ -56,7 +56,8 @@ def test_interface_names_units_and_blocks(md):
         assert v.description, v.name
         if v.causality in blocks:
             assert v.valueReference in blocks[v.causality], v.name
-    assert by["elements"].type == "Integer" and by["elements"].start == "8"
+    assert by["elements"].type == "Integer" and by["elements"].start == "4"
+    assert by["accuracy"].type == "Real" and by["accuracy"].start == "0"
     assert by["static"].type == "Boolean" and by["solver.iterations"].type == "Integer"
     assert by["length"].unit == "m" and by["EI2"].unit == "N.m2" and by["tip.force.x"].unit == "N"
     # only maxStep is tunable: the others define the model or the solver set up at initialisation

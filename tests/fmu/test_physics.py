@@ -61,7 +61,7 @@ def test_static_tip_load_matches_timoshenko(new):
 
 
 def test_refined_mesh_agrees_to_discretisation_error(new):
-    """16 elements of order 3 against the default 8 of order 2, S3 step load over 0.1 s."""
+    """16 elements of order 3 against 8 of order 2, S3 step load over 0.1 s."""
     def run(parameters=None):
         inst = new().start(parameters, inputs=dict(zip(INPUTS[:3], S3_FORCE)))
         tips = []
@@ -70,7 +70,7 @@ def test_refined_mesh_agrees_to_discretisation_error(new):
             tips.append(inst.get_real(["tip.position.x", "tip.position.y", "tip.position.z"]))
         return np.array(tips)
 
-    coarse = run()
+    coarse = run({"elements": 8, "order": 2})
     fine = run({"elements": 16, "order": 3})
     diff = np.max(np.linalg.norm(coarse - fine, axis=1)) / 1.0  # relative to L = 1 m
     motion = np.max(np.linalg.norm(coarse - [1.0, 0.0, 0.0], axis=1))

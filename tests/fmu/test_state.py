@@ -62,16 +62,16 @@ def test_two_instances_stepped_alternately_equal_their_solo_runs(new):
 
 def test_reset_then_rerun_is_bit_identical(new):
     inst = new()
-    inst.start({"elements": 4}, inputs=FORCE)
+    inst.start({"elements": 8}, inputs=FORCE)
     first = steps(inst, 0.0, 30)
     inst.fmu.terminate()
     inst.fmu.reset()
-    # reset restores every start value: elements is back to 8, so set the same as before
-    inst.start({"elements": 4}, inputs=FORCE)
+    # reset restores every start value: elements is back to 4, so set the same as before
+    inst.start({"elements": 8}, inputs=FORCE)
     np.testing.assert_array_equal(steps(inst, 0.0, 30), first)
     inst.fmu.reset()
     inst.start(inputs=FORCE)
-    assert inst.fmu.getInteger([inst.vr["elements"]]) == [8]
+    assert inst.fmu.getInteger([inst.vr["elements"]]) == [4]
 
 
 def test_outputs_are_valid_right_after_initialisation(new):

@@ -11,26 +11,29 @@
 //!    (1 to 4) x fixed steps H/2^k (k = 0..7), and error-controlled steps (`stepTolerance` 1e-3,
 //!    1e-4, 1e-5 with maxStep = H); a branch stops when it meets the tightest level, when
 //!    halving the step no longer reduces its error by a fifth (the mesh error dominates), or
-//!    when it costs more work than the cheapest run already meeting the tightest level.
+//!    when it costs more work than the cheapest run already meeting the tightest level (a run
+//!    is stopped once it passes that work; an error-controlled run also once it passes four
+//!    times the work of the branch's finest fixed step).
 //! 3. Each run's error: max over the communication points of |r(t) - r_ref(t)| / L, r the
 //!    position of the observed port (`--point`, default the scene's table's or the port `tip`),
 //!    L the beam's length. Its cost: the work measure [`work`] (deterministic); CPU (this
 //!    thread's) is recorded for information.
 //! 4. Per level E: the least-work run whose error is at most [`MARGIN`] x (E - the reference's
-//!    estimated error); the levels are written into the scene file's `<accuracy>` table in
+//!    estimated error) and whose next refinement in time, where the study made it, meets E too
+//!    (an error that grows as the step is refined is a cancellation, not convergence); the levels are written into the scene file's `<accuracy>` table in
 //!    place (every other byte kept), unless `--dry-run`.
 
 use crate::{io, read, scene_path, Error, Result};
 use quatbeam::math::Vec3;
 use quatbeam::runtime::{setup, ModelSize, Running, Setup};
 use quatbeam::scene::interface::{number, Interface, Probe};
-use quatbeam::scene::{table_xml, write_table, Level, Quantity, Scene, Support};
+use quatbeam::scene::{table_xml, write_table, Level, ParamValue, Quantity, Scene, Support};
 use quatbeam::simulation::ErrorControl;
 use std::fmt::Write as _;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// A run meets level E if its error is at most MARGIN x (E - the reference's estimated error).
-pub const MARGIN: f64 = 0.8;
+pub const MARGIN: f64 = 0.9;
 /// Element counts per segment, orders, step halvings and step tolerances of the study.
 const ELEMENTS: [usize; 5] = [1, 2, 4, 8, 16];
 const ORDERS: [usize; 4] = [1, 2, 3, 4];
@@ -99,6 +102,8 @@ pub struct Study {
     port_inputs: Vec<(Vec3, Vec3)>,
     /// The beam's length.
     pub length: f64,
+    /// Parameters set away from their start values (`--set`).
+    overrides: Vec<(usize, ParamValue)>,
 }
 
 /// Why a study cannot be made.
@@ -207,11 +212,36 @@ impl Study {
         }
         let nominal = setup(sc, &|p| sc.params[p].start).map_err(|e| TuneError::Setup(e.to_string()))?;
         let length = nominal.spec.geometry.segments.iter().map(|s| s.length).sum();
-        Ok(Study { iface, horizon, step, point, port_inputs, length })
+        Ok(Study { iface, horizon, step, point, port_inputs, length, overrides: Vec::new() })
     }
 
     pub fn scene(&self) -> &Scene {
         &self.iface.scene
+    }
+
+    /// The study with parameters set away from their start values (name, value; an Integer
+    /// parameter takes a whole number), the beam's length as they make it.
+    pub fn with_parameters(mut self, set: &[(String, f64)]) -> std::result::Result<Study, TuneError> {
+        for (name, x) in set {
+            let p = self
+                .scene()
+                .param(name)
+                .ok_or_else(|| TuneError::Argument(format!("--set {name}: the scene has no such parameter")))?;
+            let v = match self.scene().params[p].start {
+                ParamValue::Integer(_) => ParamValue::Integer(*x as i32),
+                ParamValue::Boolean(_) => ParamValue::Boolean(*x != 0.0),
+                ParamValue::Real(_) => ParamValue::Real(*x),
+            };
+            self.overrides.push((p, v));
+        }
+        let nominal = self.setup_of(&Discretisation {
+            elements: vec![1; self.scene().segments.len()],
+            order: 1,
+            max_step: 1.0,
+            step_tolerance: 0.0,
+        })?;
+        self.length = nominal.spec.geometry.segments.iter().map(|s| s.length).sum();
+        Ok(self)
     }
 
     /// The nominal set-up with the discretisation `d` (accuracy 0: the table is not used).
@@ -219,9 +249,9 @@ impl Study {
         let sc = self.scene();
         let mut s = setup(sc, &|p| {
             if Some(p) == sc.accuracy.as_ref().map(|a| a.param) {
-                quatbeam::scene::ParamValue::Real(0.0)
+                ParamValue::Real(0.0)
             } else {
-                sc.params[p].start
+                self.overrides.iter().find(|(q, _)| *q == p).map_or(sc.params[p].start, |(_, v)| *v)
             }
         })
         .map_err(|e| TuneError::Setup(e.to_string()))?;
@@ -243,6 +273,12 @@ impl Study {
     /// As [`Study::run`] with communication step `step` (the work of a run of the report whose
     /// step exceeds the scene's communication step).
     pub fn run_on(&self, d: &Discretisation, step: f64) -> std::result::Result<Run, TuneError> {
+        self.run_limited(d, step, f64::INFINITY)
+    }
+
+    /// As [`Study::run_on`], stopped (as a failure) once its work passes `limit`: a candidate
+    /// that costs more than a known solution need not finish.
+    pub fn run_limited(&self, d: &Discretisation, step: f64, limit: f64) -> std::result::Result<Run, TuneError> {
         let s = self.setup_of(d)?;
         let size = ModelSize::of(&s.spec);
         let t0 = self.scene().experiment.start.unwrap_or(0.0);
@@ -278,6 +314,10 @@ impl Study {
                     failure = Some(format!("at t = {}: {e}", number(t)));
                     break;
                 }
+                if work(iterations, &size) > limit {
+                    failure = Some(format!("stopped at t = {}: its work passed {limit:.3e}", number(t)));
+                    break;
+                }
                 trace.push(position(&run));
             }
         }
@@ -298,6 +338,58 @@ impl Study {
         } else {
             f64::INFINITY
         }
+    }
+
+    /// Where the reference of this study for `e_min` is kept between runs of the tuner
+    /// (target/tune/, named by the scene, a hash of its interface, inputs, parameters set,
+    /// horizon and level, and the library version).
+    fn cache_file(&self, e_min: f64) -> Option<PathBuf> {
+        use std::hash::{Hash, Hasher};
+        let mut h = std::collections::hash_map::DefaultHasher::new();
+        self.iface.canonical_text().hash(&mut h);
+        for (a, b) in &self.port_inputs {
+            for x in a.iter().chain(b.iter()) {
+                x.to_bits().hash(&mut h);
+            }
+        }
+        for (p, v) in &self.overrides {
+            (p, format!("{v:?}")).hash(&mut h);
+        }
+        (self.horizon.to_bits(), self.step.to_bits(), self.point, e_min.to_bits(), quatbeam::scene::VERSION).hash(&mut h);
+        Some(crate::target_dir().join("tune").join(format!("{}-{:016x}.reference", self.scene().name, h.finish())))
+    }
+
+    fn read_cached(&self, path: &Path) -> Option<Reference> {
+        let text = std::fs::read_to_string(path).ok()?;
+        let mut lines = text.lines();
+        let head: Vec<f64> = lines.next()?.split(' ').map(|x| x.parse().ok()).collect::<Option<_>>()?;
+        let [order, max_step, estimate, mesh_part, step_part] = head[..5] else { return None };
+        let elements: Vec<usize> = head[5..].iter().map(|&n| n as usize).collect();
+        let trace: Vec<[f64; 3]> = lines
+            .map(|l| {
+                let v: Vec<f64> = l.split(' ').map(|x| x.parse().ok()).collect::<Option<_>>()?;
+                (v.len() == 3).then(|| [v[0], v[1], v[2]])
+            })
+            .collect::<Option<_>>()?;
+        let discretisation = Discretisation { elements, order: order as usize, max_step, step_tolerance: 0.0 };
+        let run = Run { discretisation, trace, iterations: 0, steps: 0, work: 0.0, cpu: None, failure: None };
+        Some(Reference { run, estimate, mesh_part, step_part })
+    }
+
+    fn write_cached(&self, path: &Path, r: &Reference) {
+        let d = &r.run.discretisation;
+        let mut t = format!("{} {:e} {:e} {:e} {:e}", d.order, d.max_step, r.estimate, r.mesh_part, r.step_part);
+        for n in &d.elements {
+            let _ = write!(t, " {n}");
+        }
+        for p in &r.run.trace {
+            let _ = write!(t, "\n{:e} {:e} {:e}", p[0], p[1], p[2]);
+        }
+        // a cache: a failure to write it only costs the next study its reference
+        if let Some(dir) = path.parent() {
+            let _ = std::fs::create_dir_all(dir);
+        }
+        let _ = std::fs::write(path, t);
     }
 
     fn uniform(&self, m: usize, order: usize, max_step: f64, step_tolerance: f64) -> Discretisation {
@@ -324,6 +416,22 @@ fn difference(study: &Study, a: &Run, b: &Run) -> std::result::Result<f64, TuneE
 
 /// The reference by refinement (module docs, step 1) for the tightest level `e_min`.
 pub fn reference(study: &Study, e_min: f64, log: &mut dyn FnMut(&str)) -> std::result::Result<Reference, TuneError> {
+    let cache = study.cache_file(e_min);
+    if let Some(r) = cache.as_deref().and_then(|c| study.read_cached(c)) {
+        log(&format!(
+            "  the reference of an earlier study, {}",
+            cache.as_deref().map(|c| c.display().to_string()).unwrap_or_default()
+        ));
+        return Ok(r);
+    }
+    let r = refine(study, e_min, log)?;
+    if let Some(c) = &cache {
+        study.write_cached(c, &r);
+    }
+    Ok(r)
+}
+
+fn refine(study: &Study, e_min: f64, log: &mut dyn FnMut(&str)) -> std::result::Result<Reference, TuneError> {
     let order = 4;
     let h0 = study.step / 8.0;
     let mut m = 4;
@@ -388,9 +496,11 @@ pub fn candidates(
     for (m, p) in branches {
         let mut previous = f64::INFINITY;
         let mut best = f64::INFINITY;
+        let mut finest_work = 0.0;
         for k in 0..=HALVINGS {
             let d = study.uniform(m, p, study.step / 2f64.powi(k as i32), 0.0);
-            let run = study.run(&d)?;
+            let run = study.run_limited(&d, study.step, bound(&out))?;
+            finest_work = run.work;
             let error = study.error(&run, &reference.run.trace);
             let work = run.work;
             log(&format!(
@@ -408,8 +518,9 @@ pub fn candidates(
         // error-controlled steps where the mesh can meet the loosest level
         if best <= loosest {
             for &tol in &STEP_TOLERANCES {
+                // error control costing more than four times the finest fixed step tried is not pursued
                 let d = study.uniform(m, p, study.step, tol);
-                let run = study.run(&d)?;
+                let run = study.run_limited(&d, study.step, bound(&out).min(4.0 * finest_work))?;
                 let error = study.error(&run, &reference.run.trace);
                 let work = run.work;
                 log(&format!(
@@ -427,6 +538,23 @@ pub fn candidates(
     Ok(out)
 }
 
+/// Whether the next refinement in time of `m` (its step halved, or its step tolerance divided
+/// by 10, on the same mesh) also meets `level`, where the study made it: an error that grows
+/// when the step is refined was a cancellation of errors at this step, not a converged result.
+fn refined_holds(runs: &[Measured], m: &Measured, level: f64) -> bool {
+    let d = &m.run.discretisation;
+    let refined = |r: &Discretisation| {
+        r.elements == d.elements
+            && r.order == d.order
+            && if d.step_tolerance > 0.0 {
+                r.max_step == d.max_step && (r.step_tolerance - d.step_tolerance / 10.0).abs() < 1e-3 * r.step_tolerance
+            } else {
+                r.step_tolerance == 0.0 && r.max_step == d.max_step / 2.0
+            }
+    };
+    runs.iter().filter(|r| refined(&r.run.discretisation)).all(|r| r.error <= level)
+}
+
 /// The least-work run meeting each level (module docs, step 4), loosest level first.
 pub fn choose(reference: &Reference, runs: &[Measured], levels: &[f64]) -> std::result::Result<Vec<Level>, TuneError> {
     let mut sorted = levels.to_vec();
@@ -437,7 +565,7 @@ pub fn choose(reference: &Reference, runs: &[Measured], levels: &[f64]) -> std::
             if reference.estimate > level / 10.0 {
                 return Err(TuneError::Uncertified { level, estimate: reference.estimate });
             }
-            let ok = runs.iter().filter(|m| m.error <= MARGIN * (level - reference.estimate));
+            let ok = runs.iter().filter(|m| m.error <= MARGIN * (level - reference.estimate) && refined_holds(runs, m, level));
             match ok.min_by(|a, b| a.run.work.total_cmp(&b.run.work)) {
                 Some(m) => {
                     let d = &m.run.discretisation;
@@ -481,6 +609,9 @@ struct Args {
     inputs: Vec<(String, f64)>,
     point: Option<String>,
     dry_run: bool,
+    /// `--check`: measure the table's rows against a new reference (with `--set`), write nothing.
+    check: bool,
+    set: Vec<(String, f64)>,
 }
 
 fn parse_args(args: &[&str]) -> std::result::Result<Args, TuneError> {
@@ -488,8 +619,16 @@ fn parse_args(args: &[&str]) -> std::result::Result<Args, TuneError> {
         TuneError::Argument(format!("tune: cannot read {a:?} (usage: cargo xtask tune SCENE --error 1e-2[,1e-3] [--horizon T] [--input port.force.z=-80 ..] [--point PORT] [--dry-run])"))
     };
     let mut it = args.iter().copied();
-    let mut parsed =
-        Args { scene: String::new(), levels: Vec::new(), horizon: None, inputs: Vec::new(), point: None, dry_run: false };
+    let mut parsed = Args {
+        scene: String::new(),
+        levels: Vec::new(),
+        horizon: None,
+        inputs: Vec::new(),
+        point: None,
+        dry_run: false,
+        check: false,
+        set: Vec::new(),
+    };
     while let Some(a) = it.next() {
         let mut value = |flag: &str| -> std::result::Result<String, TuneError> {
             match a.strip_prefix(&format!("{flag}=")) {
@@ -499,6 +638,12 @@ fn parse_args(args: &[&str]) -> std::result::Result<Args, TuneError> {
         };
         if a == "--dry-run" {
             parsed.dry_run = true;
+        } else if a == "--check" {
+            parsed.check = true;
+        } else if a.starts_with("--set") {
+            let v = value("--set")?;
+            let (n, x) = v.split_once('=').ok_or_else(|| bad(&v))?;
+            parsed.set.push((n.to_owned(), x.parse().map_err(|_| bad(&v))?));
         } else if a.starts_with("--error") {
             let v = value("--error")?;
             for t in v.split(',') {
@@ -523,10 +668,46 @@ fn parse_args(args: &[&str]) -> std::result::Result<Args, TuneError> {
             return Err(bad(a));
         }
     }
-    if parsed.scene.is_empty() || parsed.levels.is_empty() {
+    if parsed.scene.is_empty() || (parsed.levels.is_empty() && !parsed.check) {
         return Err(bad(&args.join(" ")));
     }
     Ok(parsed)
+}
+
+/// `--check`: the rows of the scene's table against a new reference made for the tightest of
+/// `levels` (default: the table's), for the parameters as `--set` (how far a row carries).
+fn check(study: &Study, levels: &[f64]) -> Result<()> {
+    let table = study
+        .scene()
+        .accuracy
+        .clone()
+        .ok_or_else(|| Error::Tune(TuneError::Argument("--check: the scene has no accuracy table".into())))?;
+    let e_min = if levels.is_empty() {
+        table.levels.iter().map(|l| l.error).fold(1.0, f64::min)
+    } else {
+        levels.iter().copied().fold(1.0, f64::min)
+    };
+    let mut log = |s: &str| eprintln!("{s}");
+    let reference = reference(study, e_min, &mut log).map_err(Error::Tune)?;
+    println!(
+        "reference {}: estimated error {:.2e}; parameters {:?}",
+        reference.run.discretisation,
+        reference.estimate,
+        study.overrides.iter().map(|(p, v)| (study.scene().params[*p].name.clone(), *v)).collect::<Vec<_>>()
+    );
+    for l in &table.levels {
+        let d = Discretisation {
+            elements: l.elements.iter().map(|&n| n as usize).collect(),
+            order: l.order as usize,
+            max_step: l.max_step,
+            step_tolerance: l.step_tolerance,
+        };
+        let run = study.run(&d).map_err(Error::Tune)?;
+        let e = study.error(&run, &reference.run.trace);
+        let verdict = if e <= l.error { "meets" } else { "misses" };
+        println!("row {} ({d}): error {e:.3e} ({:.2} x the level): {verdict} it", number(l.error), e / l.error);
+    }
+    Ok(())
 }
 
 /// `cargo xtask tune`.
@@ -541,7 +722,11 @@ pub fn tune_command(args: &[&str]) -> Result<()> {
     } else {
         a.inputs.clone()
     };
-    let study = Study::new(&path, &inputs, a.point.as_deref(), a.horizon).map_err(Error::Tune)?;
+    let study =
+        Study::new(&path, &inputs, a.point.as_deref(), a.horizon).and_then(|s| s.with_parameters(&a.set)).map_err(Error::Tune)?;
+    if a.check {
+        return check(&study, &a.levels);
+    }
     let mut log = |s: &str| eprintln!("{s}");
     let e_min = a.levels.iter().copied().fold(f64::INFINITY, f64::min);
     let point = study.scene().ports[study.point].name.clone();
@@ -617,11 +802,11 @@ pub fn tune_command(args: &[&str]) -> Result<()> {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
+mod tests_support {
+    use std::path::PathBuf;
 
     /// A reference trace of the report (tests/data/reference_*_tip.csv: t, x, y, z).
-    fn report_reference(name: &str) -> Vec<[f64; 3]> {
+    pub fn report_reference(name: &str) -> Vec<[f64; 3]> {
         let path = crate::root().join("tests/data").join(name);
         let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         text.lines()
@@ -633,14 +818,25 @@ mod tests {
             .collect()
     }
 
-    fn scene(name: &str) -> PathBuf {
+    pub fn scene(name: &str) -> PathBuf {
         crate::root().join("scenes").join(format!("{name}.xml"))
     }
+}
 
-    /// The cheapest run of the report's Pareto front (docs/performance.md, "Pareto fronts",
-    /// quatbeam) at each level: elements per segment, order, step.
-    const S3_FRONT: [(f64, usize, usize, f64); 2] = [(1e-2, 4, 2, 1e-3), (1e-3, 4, 3, 1.25e-4)];
-    const S1_FRONT: [(f64, usize, usize, f64); 2] = [(1e-2, 2, 2, 0.2), (1e-3, 4, 2, 0.05)];
+#[cfg(test)]
+mod tests {
+    use super::tests_support::*;
+    use super::*;
+
+    /// The cheapest runs of the report's Pareto front (docs/performance.md, "Pareto fronts",
+    /// quatbeam) at each level, cheapest first: elements per segment, order, step. The test
+    /// compares with the first whose step is at most the scene's communication step: S1's
+    /// cheapest at 1e-2 steps 0.2 s and samples its 0.1 s outputs by Hermite interpolation, which
+    /// an FMU with 0.1 s communication steps cannot do (docs/tuning.md); the next is the front's
+    /// 1 el/leg x order 4 at 0.1 s.
+    type Front = [(f64, &'static [(usize, usize, f64)]); 2];
+    const S3_FRONT: Front = [(1e-2, &[(4, 2, 1e-3)]), (1e-3, &[(4, 3, 1.25e-4)])];
+    const S1_FRONT: Front = [(1e-2, &[(2, 2, 0.2), (1, 4, 0.1)]), (1e-3, &[(4, 2, 0.05)])];
 
     /// Issue 12, the tuner's must-show: for S3 (= the default scene, `cantilever.xml` with the
     /// S3 tip force) and S1 (`right-angle.xml`) at 1e-2 and 1e-3, the recorded row meets the
@@ -658,7 +854,12 @@ mod tests {
             let study = Study::new(&path, &table.inputs, Some(&table.point), Some(table.horizon)).unwrap();
             let reference = report_reference(reference);
             assert_eq!(reference.len(), (table.horizon / study.step).round() as usize + 1, "{file}: the report's output grid");
-            for &(level, m, p, h) in front {
+            for &(level, runs) in front.iter() {
+                for &(m, p, h) in runs.iter().filter(|r| r.2 > study.step * (1.0 + 1e-12)) {
+                    let w = study.run_on(&study.uniform(m, p, h, 0.0), h).unwrap().work;
+                    println!("{file} at {level:e}: the front's {m} el x order {p} at h = {h} steps longer than the communication step (work {w:.3e}): not comparable");
+                }
+                let &(m, p, h) = runs.iter().find(|r| r.2 <= study.step * (1.0 + 1e-12)).unwrap();
                 let row = table.select(level).unwrap_or_else(|| panic!("{file}: a row for {level}"));
                 let d = Discretisation {
                     elements: row.elements.iter().map(|&n| n as usize).collect(),
@@ -743,12 +944,58 @@ mod tests {
             error,
         };
         let r = Reference { run: run(64, 1e9, 0.0).run, estimate: 1e-4, mesh_part: 0.0, step_part: 1e-4 };
-        // 0.8 x (1e-2 - 1e-4) = 7.92e-3: 7.9e-3 meets, 8e-3 does not
-        let runs = [run(1, 1.0, 8e-3), run(2, 2.0, 7.9e-3), run(4, 3.0, 5e-4), run(8, 4.0, 1e-4)];
+        // 0.9 x (1e-2 - 1e-4) = 8.91e-3: 8.9e-3 meets, 9e-3 does not
+        let runs = [run(1, 1.0, 9e-3), run(2, 2.0, 8.9e-3), run(4, 3.0, 5e-4), run(8, 4.0, 1e-4)];
         let chosen = choose(&r, &runs, &[1e-3, 1e-2]).unwrap();
         assert_eq!(chosen.iter().map(|l| (l.error, l.elements[0])).collect::<Vec<_>>(), vec![(1e-2, 2), (1e-3, 4)]);
         assert!(matches!(choose(&r, &runs, &[1e-4]), Err(TuneError::Uncertified { .. })));
         let r = Reference { estimate: 1e-6, ..r };
         assert!(matches!(choose(&r, &runs, &[1e-4]), Err(TuneError::NotMet { .. })));
+    }
+}
+
+#[cfg(test)]
+mod default_scene {
+    use super::tests_support::*;
+    use super::*;
+
+    /// The default scene before (8 el x order 2 at 1 ms, the start values until issue 12) and
+    /// after its re-tuning (its start values now), over its 1 s horizon at 1 ms communication
+    /// steps with the S3 tip force: the error against the report's reference and the work, and
+    /// the CPU per communication step of the runtime (for README; the FMI layer adds about 1 us,
+    /// docs/performance.md). `cargo test --release -p xtask default_scene -- --nocapture`.
+    #[test]
+    fn the_default_scene_before_and_after_retuning() {
+        let inputs = [("tip.force.y".to_owned(), 30.0), ("tip.force.z".to_owned(), -80.0)];
+        let study = Study::new(&scene("cantilever"), &inputs, None, None).unwrap();
+        let reference = report_reference("reference_s3_tip.csv");
+        let sc = study.scene();
+        let start = |name: &str| match sc.params[sc.param(name).unwrap()].start {
+            ParamValue::Integer(n) => n as f64,
+            ParamValue::Real(x) => x,
+            ParamValue::Boolean(_) => unreachable!(),
+        };
+        let now = Discretisation {
+            elements: vec![start("elements") as usize],
+            order: start("order") as usize,
+            max_step: start("maxStep"),
+            step_tolerance: 0.0,
+        };
+        let before = Discretisation { elements: vec![8], order: 2, max_step: 1e-3, step_tolerance: 0.0 };
+        let mut measured = Vec::new();
+        for d in [&before, &now] {
+            // CPU: the median of three runs (for information only; nothing is asserted on it)
+            let runs: Vec<Run> = (0..3).map(|_| study.run(d).unwrap()).collect();
+            let mut cpu: Vec<f64> = runs.iter().filter_map(|r| r.cpu).collect();
+            cpu.sort_by(f64::total_cmp);
+            let e = study.error(&runs[0], &reference);
+            let per_step = cpu.get(cpu.len() / 2).map(|c| c / (reference.len() - 1) as f64 * 1e6).unwrap_or(f64::NAN);
+            println!("default scene, {d}: error {e:.3e} over 1 s, work {:.3e}, CPU {per_step:.1} us per 1 ms step", runs[0].work);
+            measured.push((e, runs[0].work));
+        }
+        let (before, after) = (measured[0], measured[1]);
+        assert!(before.0 > 1e-2, "the old default missed 1e-2 (the issue: 1.4e-2): {:.3e}", before.0);
+        assert!(after.0 <= 1e-2, "the default meets 1e-2 of the length over its horizon: {:.3e}", after.0);
+        assert!(after.1 < before.1, "and costs less work");
     }
 }

@@ -261,7 +261,7 @@ pub(crate) fn accuracy(b: &mut Builder, raw: Option<&RawAccuracy>, segments: usi
         None => return Err(rule(at, AccuracyProblem::Missing("horizon"))),
     };
     let point = raw.point.clone().ok_or_else(|| rule(at.clone(), AccuracyProblem::Missing("point")))?;
-    if !ports.iter().any(|p| *p == point) {
+    if !ports.contains(&point) {
         return Err(rule(at, AccuracyProblem::UnknownPoint(point)));
     }
     let inputs = raw
@@ -359,8 +359,13 @@ pub fn table_xml(horizon: f64, point: &str, inputs: &[(String, f64)], reference:
 mod tests {
     use crate::{parse, Entity, SceneError, Violation};
 
+    /// The default scene without its own accuracy table.
     fn cantilever() -> String {
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/cantilever.xml")).unwrap()
+        let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenes/cantilever.xml")).unwrap();
+        match (text.find("  <accuracy"), text.find("</accuracy>\n")) {
+            (Some(a), Some(b)) => format!("{}{}", &text[..a], &text[b + "</accuracy>\n".len()..]),
+            _ => text,
+        }
     }
 
     const TABLE: &str = r#"<accuracy horizon="1" point="tip" inputs="tip.force.y=30 tip.force.z=-80" reference="r">
