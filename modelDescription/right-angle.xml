@@ -8,7 +8,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="quatbeam.right-angle"
-  guid="{9dc1e42f-21de-ac75-42bb-41660c4f86c2}"
+  guid="{cf8fb2fd-5f97-c35f-75c7-7ae54695eef5}"
   description="S1, the right-angle cantilever (Simo and Vu-Quoc 1988): two legs of length 10 meeting rigidly at an elbow, clamped at the root, with a force input at the elbow; positions at the elbow and the free end, energies."
   author="quatbeam developers"
   version="0.2.0"

@@ -44,13 +44,19 @@ const STEP_TOLERANCES: [f64; 3] = [1e-3, 1e-4, 1e-5];
 /// calibrated on CPU per Newton iteration (docs/tuning.md).
 pub const NODE_WEIGHT: f64 = 36.0;
 
-/// The work of a run: Newton iterations x (assembled integration points x (order + 1)^2 +
-/// [`NODE_WEIGHT`] x nodes). Each iteration assembles the tangent point by point (an element
-/// tangent of (order + 1)^2 node blocks per point) and factorises and solves the block system
-/// (linear in the nodes at a fixed order). Calibrated against CPU in docs/tuning.md.
-pub fn work(iterations: u64, size: &ModelSize) -> f64 {
-    let per_iteration = (size.points * (size.order + 1) * (size.order + 1)) as f64 + NODE_WEIGHT * size.nodes as f64;
-    iterations as f64 * per_iteration
+/// Cost of a Newton iteration with a kept tangent (residual and solve only) over one with a
+/// fresh tangent (assembly and factorisation as well), calibrated on CPU (docs/tuning.md).
+pub const KEPT_TANGENT_WEIGHT: f64 = 0.2;
+
+/// The work of a run (docs/tuning.md, (T3)): (factorisations + [`KEPT_TANGENT_WEIGHT`] x the
+/// iterations with a kept tangent) x (assembled integration points x (order + 1)^2 +
+/// [`NODE_WEIGHT`] x nodes). A fresh tangent is assembled point by point (an element tangent of
+/// (order + 1)^2 node blocks per point) and the block system factorised and solved (linear in
+/// the nodes at a fixed order).
+pub fn work(iterations: u64, factorisations: u64, size: &ModelSize) -> f64 {
+    let per_tangent = (size.points * (size.order + 1) * (size.order + 1)) as f64 + NODE_WEIGHT * size.nodes as f64;
+    let factorisations = factorisations.min(iterations);
+    (factorisations as f64 + KEPT_TANGENT_WEIGHT * (iterations - factorisations) as f64) * per_tangent
 }
 
 /// One discretisation of the study.
@@ -82,6 +88,8 @@ pub struct Run {
     /// The observed point's position at every communication point from the start.
     pub trace: Vec<[f64; 3]>,
     pub iterations: u64,
+    /// Tangents factorised (a failed advance counts its iterations).
+    pub factorisations: u64,
     pub steps: u64,
     pub work: f64,
     /// CPU seconds of this thread (None where the system does not say).
@@ -298,10 +306,11 @@ impl Study {
         };
         let n = (self.horizon / step * (1.0 - 1e-12)).ceil() as usize;
         let mut trace = Vec::with_capacity(n + 1);
-        let (mut iterations, mut steps) = (0u64, 0u64);
+        let (mut iterations, mut factorisations, mut steps) = (0u64, 0u64, 0u64);
         let cpu0 = thread_cpu();
         let mut failure = run.initialize().err().map(|e| format!("initialisation: {e}"));
         iterations += run.simulation().last_iterations() as u64;
+        factorisations += run.simulation().last_iterations() as u64;
         trace.push(position(&run));
         if failure.is_none() {
             for k in 1..=n {
@@ -310,11 +319,12 @@ impl Study {
                 let c = run.counts();
                 iterations += c.iterations.max(0) as u64;
                 steps += c.steps.max(0) as u64;
+                factorisations += result.as_ref().map_or(c.iterations.max(0) as u64, |s| s.factorisations as u64);
                 if let Err(e) = result {
                     failure = Some(format!("at t = {}: {e}", number(t)));
                     break;
                 }
-                if work(iterations, &size) > limit {
+                if work(iterations, factorisations, &size) > limit {
                     failure = Some(format!("stopped at t = {}: its work passed {limit:.3e}", number(t)));
                     break;
                 }
@@ -322,7 +332,8 @@ impl Study {
             }
         }
         let cpu = cpu0.zip(thread_cpu()).map(|(a, b)| b - a);
-        Ok(Run { discretisation: d.clone(), trace, iterations, steps, work: work(iterations, &size), cpu, failure })
+        let work = work(iterations, factorisations, &size);
+        Ok(Run { discretisation: d.clone(), trace, iterations, factorisations, steps, work, cpu, failure })
     }
 
     /// The error of `run` against `reference`: max over the communication points of the
@@ -346,7 +357,10 @@ impl Study {
     fn cache_file(&self, e_min: f64) -> Option<PathBuf> {
         use std::hash::{Hash, Hasher};
         let mut h = std::collections::hash_map::DefaultHasher::new();
-        self.iface.canonical_text().hash(&mut h);
+        // the physics only: the set-up with a fixed discretisation (not the table or the start values of the numerics)
+        let fixed =
+            Discretisation { elements: vec![1; self.scene().segments.len()], order: 1, max_step: 1.0, step_tolerance: 0.0 };
+        format!("{:?}", self.setup_of(&fixed).ok()?).hash(&mut h);
         for (a, b) in &self.port_inputs {
             for x in a.iter().chain(b.iter()) {
                 x.to_bits().hash(&mut h);
@@ -372,7 +386,7 @@ impl Study {
             })
             .collect::<Option<_>>()?;
         let discretisation = Discretisation { elements, order: order as usize, max_step, step_tolerance: 0.0 };
-        let run = Run { discretisation, trace, iterations: 0, steps: 0, work: 0.0, cpu: None, failure: None };
+        let run = Run { discretisation, trace, iterations: 0, factorisations: 0, steps: 0, work: 0.0, cpu: None, failure: None };
         Some(Reference { run, estimate, mesh_part, step_part })
     }
 
@@ -748,8 +762,8 @@ pub fn tune_command(args: &[&str]) -> Result<()> {
     let runs = candidates(&study, &reference, &a.levels, &mut log).map_err(Error::Tune)?;
     let levels = choose(&reference, &runs, &a.levels).map_err(Error::Tune)?;
     let mut report = String::new();
-    let _ = writeln!(report, "| run | error | steps | Newton iterations | work | CPU (s) | CPU / work (ns) |");
-    let _ = writeln!(report, "|---|---|---|---|---|---|---|");
+    let _ = writeln!(report, "| run | error | steps | Newton iterations | factorisations | work | CPU (s) | CPU / work (ns) |");
+    let _ = writeln!(report, "|---|---|---|---|---|---|---|---|");
     let mut by_work: Vec<&Measured> = runs.iter().filter(|m| m.error.is_finite()).collect();
     by_work.sort_by(|a, b| a.run.work.total_cmp(&b.run.work));
     for m in by_work {
@@ -758,8 +772,8 @@ pub fn tune_command(args: &[&str]) -> Result<()> {
         let r = &m.run;
         let _ = writeln!(
             report,
-            "| {} | {:.3e} | {} | {} | {:.3e} | {cpu} | {ratio} |",
-            r.discretisation, m.error, r.steps, r.iterations, r.work
+            "| {} | {:.3e} | {} | {} | {} | {:.3e} | {cpu} | {ratio} |",
+            r.discretisation, m.error, r.steps, r.iterations, r.factorisations, r.work
         );
     }
     println!("{report}");
@@ -936,6 +950,7 @@ mod tests {
                 discretisation: Discretisation { elements: vec![m], order: 2, max_step: 1e-3, step_tolerance: 0.0 },
                 trace: Vec::new(),
                 iterations: 1,
+                factorisations: 1,
                 steps: 1,
                 work,
                 cpu: None,
