@@ -115,17 +115,58 @@ impl std::error::Error for NewtonError {}
 pub struct NewtonMemory {
     u_prev: Vec<f64>,
     u_full: Vec<f64>,
+    /// The start of the step (the predictor), for the exact-Newton retry of a modified Newton
+    /// that failed.
+    u_start: Vec<f64>,
+    /// Tangents factorised by the running solve (both attempts).
+    factorisations: usize,
 }
 
 impl NewtonMemory {
     /// Scratch for `n` unknowns.
     pub fn new(n: usize) -> Self {
-        NewtonMemory { u_prev: vec![0.0; n], u_full: vec![0.0; n] }
+        NewtonMemory { u_prev: vec![0.0; n], u_full: vec![0.0; n], u_start: vec![0.0; n], factorisations: 0 }
     }
 }
 
 /// Solves the step `step` from the unknowns in `asm.u`.
+///
+/// A modified Newton (a kept tangent, [`TangentUpdate`]) that fails to converge or meets a
+/// non-finite residual is retried once from the same start with exact Newton, so that a step
+/// is cut (halved by the caller) only where exact Newton fails too (docs/theory.md (6.5d)); the
+/// report then counts the iterations and factorisations of both.
 pub fn solve(
+    model: &BeamModel,
+    step: &StepInputs,
+    settings: &NewtonSettings,
+    asm: &mut Assembly,
+    memory: &mut NewtonMemory,
+) -> Result<NewtonReport, NewtonError> {
+    memory.factorisations = 0;
+    if settings.tangent == TangentUpdate::EveryIteration {
+        return solve_with(model, step, settings, asm, memory);
+    }
+    memory.u_start.copy_from_slice(&asm.u);
+    match solve_with(model, step, settings, asm, memory) {
+        Err(NewtonError::NoConvergence { iterations: first, .. } | NewtonError::NonFinite { iterations: first }) => {
+            asm.u.copy_from_slice(&memory.u_start);
+            let exact = NewtonSettings { tangent: TangentUpdate::EveryIteration, ..*settings };
+            let add = |n: usize| n + first;
+            match solve_with(model, step, &exact, asm, memory) {
+                Ok(r) => Ok(NewtonReport { iterations: add(r.iterations), factorisations: r.factorisations }),
+                Err(NewtonError::NoConvergence { iterations, residual }) => {
+                    Err(NewtonError::NoConvergence { iterations: add(iterations), residual })
+                }
+                Err(NewtonError::NonFinite { iterations }) => Err(NewtonError::NonFinite { iterations: add(iterations) }),
+                Err(NewtonError::TimeLimit { iterations }) => Err(NewtonError::TimeLimit { iterations: add(iterations) }),
+                Err(e) => Err(e),
+            }
+        }
+        other => other,
+    }
+}
+
+fn solve_with(
     model: &BeamModel,
     step: &StepInputs,
     settings: &NewtonSettings,
@@ -140,7 +181,6 @@ pub fn solve(
     let reuse = settings.tangent != TangentUpdate::EveryIteration;
     let kappa = KEPT_TANGENT_TOLERANCE;
     let step_key = (step.scheme, step.h);
-    let mut factorisations = 0;
     // Across steps: the factorisation in the solver belongs to this kind of step and this h?
     let mut need_tangent = !(settings.tangent == TangentUpdate::AcrossSteps && asm.factored_for == Some(step_key));
     // residual errors of the two previous iterates (quadratic convergence model)
@@ -258,7 +298,7 @@ pub fn solve(
         if need_tangent {
             asm.solver.factor().map_err(NewtonError::LinearSolve)?;
             asm.factored_for = Some(step_key);
-            factorisations += 1;
+            memory.factorisations += 1;
         }
         need_tangent = !reuse;
         for (i, d) in asm.dof.iter().enumerate() {
@@ -278,7 +318,7 @@ pub fn solve(
         }
         iterations += 1;
     }
-    Ok(NewtonReport { iterations, factorisations })
+    Ok(NewtonReport { iterations, factorisations: memory.factorisations })
 }
 
 /// Whether a kept tangent must be refreshed at an iterate with residual `err` after one with

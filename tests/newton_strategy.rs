@@ -83,3 +83,25 @@ fn s3_modified_newton_follows_exact_newton() {
     assert!(d < 1e-10, "{d:e}");
     assert!(sb.factorisations < sa.factorisations);
 }
+
+/// A tight iteration limit (4 per step, where S3 needs 3.4 on average with exact Newton): the
+/// modified default cuts no more steps than exact Newton (its refresh rule (6.5c) and the exact
+/// retry (6.5d)), and lands on the same tip to the Newton error.
+#[test]
+fn tight_iteration_limit_cuts_no_more_steps_than_exact_newton() {
+    let run = |tangent| {
+        let model = BeamModel::build(&scenes::s3(8, 2, NodePlacement::Equispaced)).unwrap();
+        let tip = model.last_node();
+        let settings = SolverSettings { tangent, max_iterations: 4, ..Default::default() };
+        let mut sim = Simulation::new(model, settings).unwrap();
+        let id = sim.add_point_load(tip, false);
+        sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
+        let s = sim.advance(0.03, 1e-3).unwrap();
+        (sim.node_position(tip), s)
+    };
+    let (a, sa) = run(TangentUpdate::EveryIteration);
+    let (b, sb) = run(TangentUpdate::PerStep);
+    println!("S3 30 steps, at most 4 iterations: exact {sa:?}, modified {sb:?}");
+    assert!(sb.halvings <= sa.halvings, "{sb:?} vs {sa:?}");
+    assert!((a - b).norm() / a.norm() < 1e-9);
+}

@@ -12,7 +12,7 @@ use quatbeam::math::{rot, Vec3};
 use quatbeam::model::{BeamModel, Discretisation, Geometry, ModelSpec, Section, Segment};
 use quatbeam::scenes;
 use quatbeam::shape::NodePlacement;
-use quatbeam::simulation::{Scheme, Simulation, Snapshot, SolverSettings, StepError, TangentUpdate};
+use quatbeam::simulation::{Scheme, Simulation, Snapshot, SolverSettings, StepError};
 
 fn s3_sim(settings: SolverSettings) -> (Simulation, usize, usize) {
     let model = BeamModel::build(&scenes::s3(4, 3, NodePlacement::GaussLobatto)).unwrap();
@@ -350,14 +350,8 @@ fn round_off_in_the_duration_adds_no_sub_step() {
 #[test]
 fn work_cap_ends_a_hopeless_advance() {
     let cap = 200;
-    // exact Newton: where the hopeless run fails, and with what angular velocities (how far the
-    // dissipative step below subdivides), depends on the Newton path at round-off
-    let settings = SolverSettings {
-        scheme: Scheme::BetaGamma { beta: 0.5, gamma: 0.5 },
-        max_substeps_per_step: cap,
-        tangent: TangentUpdate::EveryIteration,
-        ..Default::default()
-    };
+    let settings =
+        SolverSettings { scheme: Scheme::BetaGamma { beta: 0.5, gamma: 0.5 }, max_substeps_per_step: cap, ..Default::default() };
     let model = BeamModel::build(&scenes::s3(8, 2, NodePlacement::Equispaced)).unwrap();
     let tip = model.last_node();
     let mut sim = Simulation::new(model, settings).unwrap();
@@ -393,9 +387,15 @@ fn work_cap_ends_a_hopeless_advance() {
     // roll back and continue with a dissipative scheme
     sim.restore(&before).unwrap();
     assert_eq!(sim.snapshot(), before);
-    let mut damped =
-        Simulation::new(sim.model().clone(), SolverSettings { scheme: Scheme::BetaGamma { beta: 0.6, gamma: 0.6 }, ..settings })
-            .unwrap();
+    // (with the default work cap: the state where the hopeless run failed spins so fast that the
+    // rotation limit (6.7) cuts the 2 ms step into some 200 parts, 204 to 233 depending on the
+    // path at round-off that led there, about the cap of the hopeless run)
+    let damped_settings = SolverSettings {
+        scheme: Scheme::BetaGamma { beta: 0.6, gamma: 0.6 },
+        max_substeps_per_step: SolverSettings::default().max_substeps_per_step,
+        ..settings
+    };
+    let mut damped = Simulation::new(sim.model().clone(), damped_settings).unwrap();
     let id = damped.add_point_load(tip, false);
     damped.restore(&before).unwrap();
     damped.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());

@@ -121,7 +121,8 @@ pub struct StepStats {
     pub steps: usize,
     /// Newton iterations (linear solves), summed.
     pub iterations: usize,
-    /// Tangents factorised, summed (equal to `iterations` for exact Newton).
+    /// Tangents factorised in the converged steps, summed (for exact Newton equal to
+    /// `iterations` when no step failed; failed attempts count their iterations only).
     pub factorisations: usize,
     /// How many step halvings were needed.
     pub halvings: usize,
