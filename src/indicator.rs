@@ -27,6 +27,7 @@ use crate::model::{BeamModel, Element};
 use crate::section::Mat6;
 use crate::shape::{gauss_legendre, lagrange_basis, node_positions};
 use crate::state::BeamState;
+use crate::station::node_frame;
 use nalgebra::Vector6;
 use std::fmt;
 
@@ -117,13 +118,7 @@ impl<'a> ElementFields<'a> {
     fn new(model: &'a BeamModel, state: &'a BeamState, index: usize, line: Vec<(Vec3, Vec3)>) -> Self {
         let element = &model.elements[index];
         let disc = model.spec().discretisation;
-        let frame = |a: usize| {
-            let q = state.nodes[element.nodes[a]].q;
-            match &element.offsets[a] {
-                Some(c) => q * quat_from_matrix(c),
-                None => q,
-            }
-        };
+        let frame = |a: usize| node_frame(element, state, a);
         let q_ref = frame(0);
         let theta = (0..element.nodes.len()).map(|a| quat_log(&(q_ref.conjugate() * frame(a)))).collect();
         let resultants = (0..element.weight.len())
@@ -420,11 +415,4 @@ pub fn spatial_estimate(
     // (11.7)
     let estimate = (stress_part + chord_part) / model.total_length();
     Ok(SpatialEstimate { elements, free_end, stress_part, chord_part, estimate })
-}
-
-/// The unit quaternion of a rotation matrix (the kink offsets are stored as matrices).
-fn quat_from_matrix(c: &Mat3) -> Quat {
-    let r = nalgebra::Rotation3::from_matrix_unchecked(*c);
-    let u = nalgebra::UnitQuaternion::from_rotation_matrix(&r);
-    *u.quaternion()
 }

@@ -150,13 +150,7 @@ impl StationPoint {
     /// Position, orientation, velocity and angular velocity at the station (8.8).
     pub fn kinematics(&self, model: &BeamModel, state: &BeamState) -> StationKinematics {
         let e = &model.elements[self.element];
-        let frame = |a: usize| {
-            let q = state.nodes[e.nodes[a]].q;
-            match &e.offsets[a] {
-                Some(c) => q * quat_from_matrix(c),
-                None => q,
-            }
-        };
+        let frame = |a: usize| node_frame(e, state, a);
         let q_ref = frame(0);
         let (mut r, mut v, mut om, mut theta) = (Vec3::zeros(), Vec3::zeros(), Vec3::zeros(), Vec3::zeros());
         for (a, &node) in e.nodes.iter().enumerate() {
@@ -194,6 +188,16 @@ impl StationPoint {
 /// The values at a place (resolves it every call; resolve once with [`locate`] to read often).
 pub fn station(model: &BeamModel, state: &BeamState, place: Place) -> Result<StationValues, StationError> {
     Ok(locate(model, place)?.values(model, state))
+}
+
+/// The frame of element `e`'s node `a` as the element sees it: the node's orientation, times
+/// the node's kink offset on this element's side if it has one.
+pub(crate) fn node_frame(e: &crate::model::Element, state: &BeamState, a: usize) -> Quat {
+    let q = state.nodes[e.nodes[a]].q;
+    match &e.offsets[a] {
+        Some(c) => q * quat_from_matrix(c),
+        None => q,
+    }
 }
 
 /// The unit quaternion of a rotation matrix (the kink offsets are stored as matrices).
