@@ -46,9 +46,11 @@ fn a_tube_by_material_and_shape_gives_timoshenkos_deflection() {
     let start = cantilever.find("<section ").unwrap();
     let end = start + cantilever[start..].find("/>").unwrap() + 2;
     let tube = r#"<section E="2.1e11" nu="0.3" rho="7850" shape="tube" diameter="0.05" thickness="0.01"/>"#;
+    let segment = r#"<segment length="1" elements="4"/>"#;
+    assert!(cantilever.contains(segment), "the default scene's segment changed: update this test");
     let text = format!("{}{tube}{}", &cantilever[..start], &cantilever[end..])
         .replace(r#"static="false""#, r#"static="true" loadSteps="1""#)
-        .replace(r#"<segment length="1" elements="8"/>"#, r#"<segment length="0.5" elements="4"/>"#);
+        .replace(segment, r#"<segment length="0.5" elements="4"/>"#);
     let iface = Interface::from_scene_text(&text).unwrap();
     let (e, nu, l, f): (f64, f64, f64, f64) = (2.1e11, 0.3, 0.5, 10.0);
     for d in [0.05, 0.08] {
@@ -214,8 +216,14 @@ fn the_blade_gravity_step_against_beamdyn_at_half_a_second() {
 /// the tip gives q L / 2 and q L^2 / 3.
 #[test]
 fn line_load_inputs_reach_the_beam() {
-    let text =
-        std::fs::read_to_string(scene_path("cantilever")).unwrap().replace(r#"static="false""#, r#"static="true""#).replace(
+    // 8 elements of order 2, the mesh these tolerances were set on (the default scene has 4 since issue 12)
+    let segment = r#"<segment length="1" elements="4"/>"#;
+    let cantilever = std::fs::read_to_string(scene_path("cantilever")).unwrap();
+    assert!(cantilever.contains(segment), "the default scene's segment changed: update this test");
+    let text = cantilever
+        .replace(segment, r#"<segment length="1" elements="8"/>"#)
+        .replace(r#"static="false""#, r#"static="true""#)
+        .replace(
             "  <outputs>energy",
             "  <lineLoad name=\"q\" at=\"0 1\" force=\"0 0 0\" follower=\"false\"/>\n  <outputs>energy",
         );
