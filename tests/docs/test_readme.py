@@ -35,9 +35,10 @@ def test_readme_library_snippet_is_the_example_and_runs(doc_block, beam_fmu):
     artefacts.cargo("build", "--release", "--quiet", "--example", "readme")
     x, y, z = (float(v) for v in subprocess.run([str(exe)], check=True, capture_output=True, text=True)
                .stdout.replace("│", " ").replace("┌", " ").replace("┐", " ").replace("└", " ").replace("┘", " ").split())
-    # the default scene is the same model (S3, 8 elements of order 2, maxStep 1 ms): its FMU ends there too
+    # the default scene at 8 elements of order 2 (its start value is 4 since the re-tuning) is the same
+    # model (S3, maxStep 1 ms): its FMU ends there too
     from quatbeam_fmu.master import simulate
     r = simulate(beam_fmu, 1.0, 1e-3, inputs={"tip.force.y": 30.0, "tip.force.z": -80.0},
-                 outputs=["tip.position.x", "tip.position.y", "tip.position.z"])
+                 outputs=["tip.position.x", "tip.position.y", "tip.position.z"], start_values={"elements": 8})
     for value, name in zip((x, y, z), ("x", "y", "z")):
         assert abs(value - r[f"tip.position.{name}"][-1]) < 1e-12, name

@@ -35,7 +35,7 @@ MOMENTA = v("momentum.linear") + v("momentum.angular")
 EXPECTED = {
     "cantilever": dict(
         parameters=["length"] + v("axis") + SECTION + MASS + ENV + ["elements", "order"] + SOLVER
-        + ["static", "timeLimit", "followerLoad"],
+        + ["static", "timeLimit", "followerLoad", "accuracy"],
         inputs=v("tip.force") + v("tip.moment"),
         outputs=v("tip.position") + v("tip.velocity") + v("tip.acceleration") + q("tip.orientation")
         + v("tip.angularVelocity") + v("root.force") + v("root.moment")
@@ -49,7 +49,7 @@ EXPECTED = {
         + v("root.moment") + ["energy.kinetic", "energy.strain", "solver.iterations"]),
     "right-angle": dict(
         parameters=["leg1.length", "leg2.length"] + v("leg2.rotation") + v("rotation") + SECTION + MASS + ENV
-        + ["leg1.elements", "leg2.elements", "order"] + SOLVER + ["timeLimit", "followerLoad", "elbow.schedule"],
+        + ["leg1.elements", "leg2.elements", "order"] + SOLVER + ["timeLimit", "followerLoad", "elbow.schedule", "accuracy"],
         inputs=v("elbow.force"),
         outputs=v("root.force") + v("root.moment") + v("elbow.position") + v("elbow.velocity") + v("tip.position")
         + v("tip.velocity") + ENERGY + ["solver.iterations", "solver.steps", "solver.quaternionNormError"]),

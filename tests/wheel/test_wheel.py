@@ -96,7 +96,7 @@ def test_the_wheel_packs_the_bytes_of_cargo_xtask_fmu(user, tmp_path):
 
 @pytest.mark.parametrize("edit, name", [('<segment length="0.5"', '<segment length="0"'),
                                         ('EA="1.649336e7"', 'EA="-1"'),
-                                        ('order="2"', 'order="7"'),
+                                        ('<discretisation order="2"', '<discretisation order="7"'),
                                         ('tolerance="1e-8"', 'tolerance="2"')])
 def test_values_the_fmu_refuses_are_refused_when_packing_with_its_message(user, edit, name):
     (user["home"] / "bad.xml").write_text(SCENE.replace(edit, name))
@@ -105,7 +105,7 @@ def test_values_the_fmu_refuses_are_refused_when_packing_with_its_message(user, 
     assert len(r.stderr.strip().splitlines()) == 1 and "Traceback" not in r.stderr, r.stderr
     # the FMU's own message for the same value, set as a start value of the good FMU
     attr, value = name.split("=")
-    attr = {"<segment length": "length"}.get(attr, attr)
+    attr = {"<segment length": "length", "<discretisation order": "order"}.get(attr, attr)
     value = value.strip('"')
     code = ("from fmpy import simulate_fmu\nimport sys\n"
             "msgs = []\n"
