@@ -8,6 +8,14 @@
 //! `--rounds N`, `--steps N` change the sizes. Every number is a median over interleaved
 //! rounds (+1 warm-up round), with the spread (max - min) / median over the rounds.
 //!
+//! Discretisation: by default the issue-13 set-up, 8 elements of order 2 with one internal step
+//! of 1 ms per communication step, whatever the scene's start values are (the parameters
+//! `elements`, `order`, `maxStep` are set before initialisation, in the FMU by fmi2SetInteger /
+//! fmi2SetReal and in the library through the same parameter values; `accuracy` and
+//! `stepTolerance`, where the scene has them, are set to 0: fixed steps). `--as-shipped` keeps
+//! every start value instead: the default FMU as a user gets it (one communication step may then
+//! hold several internal steps).
+//!
 //! Per round, from the state after fmi2ExitInitializationMode (a fresh instance; a clone of the
 //! initialised `Simulation`), `STEPS` communication steps of h = 1 ms:
 //! * **FMU tight loop**: fmi2SetReal of the 6 inputs + fmi2DoStep + fmi2GetReal of the 24 Real
@@ -50,6 +58,7 @@ use quatbeam::math::Vec3;
 use quatbeam::model::{BeamModel, NodeRef};
 use quatbeam::scene::interface::Interface;
 use quatbeam::scene::interface::{Causality, Kind, Variable};
+use quatbeam::scene::ParamValue;
 use quatbeam::scenes::{self, S3_FORCE};
 use quatbeam::shape::NodePlacement;
 use quatbeam::simulation::Simulation;
@@ -90,6 +99,30 @@ struct Refs {
     outputs: Vec<fmi2ValueReference>,
     iterations: fmi2ValueReference,
     input_values: Vec<f64>,
+    /// Parameters set before initialisation (empty: the scene's start values).
+    params: Vec<(String, fmi2ValueReference, ParamValue)>,
+}
+
+/// The parameter values of the issue-13 set-up (8 el. P2, 1 ms, fixed steps): the required ones
+/// and those set only where the scene declares them.
+fn todays_discretisation(vars: &[Variable]) -> Vec<(String, fmi2ValueReference, ParamValue)> {
+    let required = [("elements", ParamValue::Integer(8)), ("order", ParamValue::Integer(2)), ("maxStep", ParamValue::Real(H))];
+    let mut out = Vec::new();
+    for (name, value) in required {
+        let v = vars.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("the default scene has no parameter {name}"));
+        out.push((name.to_owned(), v.vr, value));
+    }
+    for name in ["accuracy", "stepTolerance"] {
+        if let Some(v) = vars.iter().find(|v| v.name == name && v.causality == Causality::Parameter) {
+            let zero = match v.kind {
+                Kind::Integer => ParamValue::Integer(0),
+                Kind::Real => ParamValue::Real(0.0),
+                k => panic!("parameter {name} of kind {k:?}"),
+            };
+            out.push((name.to_owned(), v.vr, zero));
+        }
+    }
+    out
 }
 
 /// The variables of the built-in default scene.
@@ -102,8 +135,9 @@ fn guid() -> String {
     SceneInterface::default_scene().expect("the built-in scene").guid().to_owned()
 }
 
-fn refs() -> Refs {
+fn refs(as_shipped: bool) -> Refs {
     let vars = variables();
+    let params = if as_shipped { Vec::new() } else { todays_discretisation(&vars) };
     let vr = |name: &str| vars.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("{name}")).vr;
     let inputs: Vec<_> = ["tip.force.x", "tip.force.y", "tip.force.z", "tip.moment.x", "tip.moment.y", "tip.moment.z"]
         .iter()
@@ -115,7 +149,7 @@ fn refs() -> Refs {
     let ints: Vec<_> = vars.iter().filter(|v| v.causality == Causality::Output && v.kind == Kind::Integer).collect();
     assert_eq!(ints.len(), 1, "the default scene has one Integer output");
     assert_eq!(ints[0].name, "solver.iterations");
-    Refs { inputs, outputs, iterations: ints[0].vr, input_values }
+    Refs { inputs, outputs, iterations: ints[0].vr, input_values, params }
 }
 
 /// An initialised FMU instance (the default scene, inputs = the S3 step load from t = 0).
@@ -133,6 +167,13 @@ impl Fmu {
         let c = unsafe { fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &*callbacks, 0, 0) };
         assert!(!c.is_null());
         unsafe {
+            for (name, vr, value) in &r.params {
+                match *value {
+                    ParamValue::Integer(i) => ok(fmi2SetInteger(c, vr, 1, &i), name),
+                    ParamValue::Real(x) => ok(fmi2SetReal(c, vr, 1, &x), name),
+                    ParamValue::Boolean(_) => unreachable!("no Boolean parameter is set"),
+                }
+            }
             ok(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), "setup");
             ok(fmi2EnterInitializationMode(c), "enter");
             ok(fmi2SetReal(c, r.inputs.as_ptr(), r.inputs.len(), r.input_values.as_ptr()), "inputs");
@@ -169,20 +210,37 @@ struct Lib {
     root: usize,
     load: usize,
     max_step: f64,
+    /// The discretisation, in words (for the printed table and the JSON record).
+    spec: String,
 }
 
-fn library() -> Lib {
+fn library(r: &Refs) -> Lib {
     let iface = Interface::from_scene_text(include_str!("../scenes/cantilever.xml")).expect("scene");
     assert_eq!(iface.guid, guid(), "scenes/cantilever.xml is the built-in default scene");
     let scene = &iface.scene;
-    let setup = quatbeam::runtime::setup(scene, &|p| scene.params[p].start).expect("setup");
-    // the scene is S3 with 8 elements of order 2 and the library's default Newton settings
-    assert_eq!(setup.spec, scenes::s3(8, 2, NodePlacement::Equispaced), "the default scene is S3, 8 el. P2");
-    assert_eq!(setup.settings.tolerance, 1e-8);
-    assert_eq!(setup.settings.max_iterations, 25);
-    let max_step = setup.max_step.expect("the scene has a maxStep");
-    assert_eq!(max_step, H, "one internal step per communication step");
+    let value = |p: usize| {
+        let name = &scene.params[p].name;
+        r.params.iter().find(|(n, _, _)| n == name).map_or(scene.params[p].start, |(_, _, v)| *v)
+    };
+    let setup = quatbeam::runtime::setup(scene, &value).expect("setup");
+    if !r.params.is_empty() {
+        // the issue-13 set-up: S3 with 8 elements of order 2, one internal step per
+        // communication step, fixed steps and the library's default Newton settings
+        assert_eq!(setup.spec, scenes::s3(8, 2, NodePlacement::Equispaced), "the default scene is S3, 8 el. P2");
+        assert_eq!(setup.settings.tolerance, 1e-8);
+        assert_eq!(setup.settings.max_iterations, 25);
+        assert!(setup.settings.error_control.is_none(), "fixed steps");
+        assert_eq!(setup.max_step, Some(H), "one internal step per communication step");
+    }
+    // None: one internal step per communication step
+    let max_step = setup.max_step.unwrap_or(H);
     assert!(!setup.static_mode);
+    let d = &setup.spec.discretisation;
+    let elements: usize = setup.spec.geometry.segments.iter().map(|s| s.elements).sum();
+    let mut spec = format!("{elements} el. P{}, maxStep = {max_step} s", d.order);
+    if let Some(ec) = setup.settings.error_control {
+        spec += &format!(", stepTolerance = {}", ec.tolerance);
+    }
     let model = BeamModel::build(&setup.spec).expect("model");
     let tip = model.node(NodeRef::End).expect("tip");
     let root = model.node(NodeRef::Start).expect("root");
@@ -191,7 +249,7 @@ fn library() -> Lib {
     let load = sim.add_point_load(tip, false);
     sim.set_load(load, Vec3::from(S3_FORCE), Vec3::zeros());
     sim.initialize().expect("initial acceleration");
-    Lib { sim, tip, root, load, max_step }
+    Lib { sim, tip, root, load, max_step, spec }
 }
 
 /// The 24 Real outputs in the FMU's order, through the library's accessors.
@@ -524,9 +582,25 @@ fn main() {
     let rounds: usize = arg(&args, "--rounds").map_or(25, |s| s.parse().expect("--rounds N"));
     let steps: usize = arg(&args, "--steps").map_or(200, |s| s.parse().expect("--steps N"));
     let json = arg(&args, "--json");
-    let r = refs();
+    let as_shipped = args.iter().any(|a| a == "--as-shipped");
+    let r = refs(as_shipped);
     assert_eq!(r.outputs.len(), 24);
-    let base = library();
+    let base = library(&r);
+    // internal steps and factorisations per communication step, from one untimed library run
+    // (full Newton: one factorisation per iteration)
+    let (internal_steps, factorizations) = {
+        let mut l = base.clone();
+        let mut o = vec![0.0; 24];
+        let (mut n, mut f) = (0usize, 0usize);
+        for k in 0..steps {
+            lib_inputs(&mut l);
+            let st = l.sim.advance(duration(&l, k), l.max_step).expect("S3 step");
+            lib_reads(&l, &mut o);
+            n += st.steps;
+            f += st.iterations;
+        }
+        (n as f64 / steps as f64, f as f64 / steps as f64)
+    };
     let mut out = Rounds::default();
     for k in 0..=rounds {
         round(&r, &base, steps, k % 2 == 0, &mut out, k > 0);
@@ -538,9 +612,12 @@ fn main() {
     let row = |name: &str, v: &[f64], note: &str| println!("| {name} | {:.2} | {:.0} % | {note} |", m(v), 100.0 * spread(v));
     let its_per_step = out.iterations as f64 / steps as f64;
     println!(
-        "default scene (scenes/cantilever.xml = S3, 8 el. P2, midpoint, maxStep = 1 ms), tip force step F = {S3_FORCE:?} N, \
+        "default scene (scenes/cantilever.xml = S3, {}{}, midpoint), tip force step F = {S3_FORCE:?} N, \
          h = 1 ms: {rounds} rounds (+1 warm-up) of {steps} communication steps from t = 0; medians over rounds, times in us; \
-         Newton iterations per step {its_per_step:.2} in both (checked step by step), outputs bitwise equal\n"
+         Newton iterations per step {its_per_step:.2} in both (checked step by step), internal steps per step \
+         {internal_steps:.2}, factorisations per step {factorizations:.2}; outputs bitwise equal\n",
+        base.spec,
+        if as_shipped { ", the scene's start values" } else { ", set before initialisation" }
     );
     println!("| per communication step | median [us] | spread | what |");
     println!("|---|---|---|---|");
@@ -649,7 +726,8 @@ fn main() {
             ("micro_lib_loop_negligible", stat(&out.m_lib_loop_eps)),
         ];
         let mut s = format!(
-            "{{\"rounds\": {rounds}, \"steps\": {steps}, \"h\": {H}, \"iterations_per_step\": {its_per_step}, \"state_bytes\": {}, \"outputs_real\": {}, \"inputs\": {}",
+            "{{\"rounds\": {rounds}, \"steps\": {steps}, \"h\": {H}, \"iterations_per_step\": {its_per_step}, \"internal_steps_per_step\": {internal_steps}, \"factorizations_per_step\": {factorizations}, \"discretisation\": \"{}\", \"as_shipped\": {as_shipped}, \"state_bytes\": {}, \"outputs_real\": {}, \"inputs\": {}",
+            base.spec,
             out.state_bytes,
             r.outputs.len(),
             r.inputs.len()

@@ -4,8 +4,12 @@
 //! ```text
 //! cargo run --release --example sweep -- [OPTIONS] [CELL ...]  > runs.jsonl
 //! CELL   scene=s3,el=8,order=2,h=1e-3[,scheme=mid|bg:BETA:GAMMA][,placement=equi|gl]
-//!        [,tol=1e-8][,t_end=1][,repeats=5][,qp=N][,inertia=zz|simo]
+//!        [,tol=1e-8][,t_end=1][,repeats=5][,qp=N][,inertia=zz|simo][,step_tol=1e-4]
 //! ```
+//! `step_tol`: error-controlled internal steps (`SolverSettings::error_control`, the FMU's
+//! `stepTolerance`) with `h` as the largest step; the run advances one output interval per call
+//! (the loads linear over it, as a host gives them) and records the accumulated estimate and
+//! the rejected steps.
 //! `qp`: Gauss points per element (default: the library's rule, reduced integration with
 //! `order` points); `inertia` (S2 only): rhoJ = diag(10,10,10) of Zupan & Zupan (`zz`, default)
 //! or diag(20,10,10) of Simo & Vu-Quoc (`simo`).
@@ -42,7 +46,7 @@ use quatbeam::math::Vec3;
 use quatbeam::model::{BeamModel, NodeRef};
 use quatbeam::scenes;
 use quatbeam::shape::NodePlacement;
-use quatbeam::simulation::{Scheme, Simulation, SolverSettings};
+use quatbeam::simulation::{ErrorControl, Scheme, Simulation, SolverSettings};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::io::{Read, Write};
@@ -224,6 +228,8 @@ struct Cell {
     quadrature_points: Option<usize>,
     /// S2: Simo & Vu-Quoc's rhoJ = diag(20, 10, 10) instead of Zupan & Zupan's diag(10, 10, 10).
     simo_inertia: bool,
+    /// Error-controlled steps with this tolerance (`h` the largest step); None: fixed steps h.
+    step_tol: Option<f64>,
 }
 
 fn cell_from_map(m: &BTreeMap<String, Val>, defaults: &Defaults) -> Result<Cell, String> {
@@ -260,6 +266,7 @@ fn cell_from_map(m: &BTreeMap<String, Val>, defaults: &Defaults) -> Result<Cell,
         Some(p) => return Err(format!("placement must be equi or gl, got {p}")),
     };
     let tolerance = num("tol")?.unwrap_or(SolverSettings::default().tolerance);
+    let step_tol = num("step_tol")?;
     let t_end = defaults.t_end.or(num("t_end")?).unwrap_or(scene.default_t_end());
     let repeats = num("repeats")?.map(|x| x as usize).unwrap_or(defaults.repeats).max(1);
     if elements == 0 || !(1..=6).contains(&order) || h.is_nan() || h <= 0.0 || t_end.is_nan() || t_end <= 0.0 {
@@ -289,6 +296,7 @@ fn cell_from_map(m: &BTreeMap<String, Val>, defaults: &Defaults) -> Result<Cell,
         tag,
         quadrature_points,
         simo_inertia,
+        step_tol,
     })
 }
 
@@ -362,7 +370,12 @@ fn prepare(c: &Cell) -> Result<Prepared, String> {
     };
     // free nodes times 6 (the root is clamped; S2 is completely free)
     let ndof = 6 * (model.node_count() - if c.scene == Scene::S2 { 0 } else { 1 });
-    let settings = SolverSettings { scheme: c.scheme, tolerance: c.tolerance, ..Default::default() };
+    let settings = SolverSettings {
+        scheme: c.scheme,
+        tolerance: c.tolerance,
+        error_control: c.step_tol.map(ErrorControl::new),
+        ..Default::default()
+    };
     let mut sim = Simulation::new(model, settings).map_err(|e| e.to_string())?;
     let load = sim.add_point_load(load_node, false);
     Ok(Prepared { sim, load, nodes, ndof, total_length })
@@ -391,6 +404,9 @@ struct RunResult {
     iterations: usize,
     halvings: usize,
     max_iterations_per_step: usize,
+    /// error control: the accumulated estimate at the end and the rejected steps
+    accumulated_estimate: f64,
+    rejected: usize,
     /// per recorded node: positions at the output times (up to the failure)
     traj: Vec<Vec<[f64; 3]>>,
     /// S2: (t, kinetic + strain energy) at the output times that are step states, or at every
@@ -412,10 +428,12 @@ fn run_once(c: &Cell, p: &Prepared) -> RunResult {
     let mut sim = p.sim.clone();
     let dt_out = c.scene.output_dt();
     let n_out = (c.t_end / dt_out).round() as usize;
-    let ratio = dt_out / c.h;
-    // internal steps per output interval, if h divides it
+    // one call of `advance` per step h (fixed steps), or per output interval with error control
+    let call = if c.step_tol.is_some() { dt_out } else { c.h };
+    let ratio = dt_out / call;
+    // calls per output interval, if the call divides it
     let per_out = if (ratio - ratio.round()).abs() < 1e-9 && ratio.round() >= 1.0 { Some(ratio.round() as usize) } else { None };
-    let n_steps = (c.t_end / c.h * (1.0 - 1e-12)).ceil() as usize;
+    let n_steps = (c.t_end / call * (1.0 - 1e-12)).ceil() as usize;
     let mut traj: Vec<Vec<[f64; 3]>> = vec![Vec::with_capacity(n_out + 1); p.nodes.len()];
     let mut prev: Vec<(Vec3, Vec3)> = Vec::new();
     let mut next_out = 1usize;
@@ -447,14 +465,14 @@ fn run_once(c: &Cell, p: &Prepared) -> RunResult {
     } else {
         let mut t = 0.0;
         for s in 0..n_steps {
-            let t1 = if s + 1 == n_steps { c.t_end } else { (s + 1) as f64 * c.h };
+            let t1 = if s + 1 == n_steps { c.t_end } else { (s + 1) as f64 * call };
             let h = t1 - t;
             if c.scene != Scene::S3 {
                 let ((fa, ma), (fb, mb)) = (load_at(c.scene, t), load_at(c.scene, t1));
                 sim.set_load(p.load, fa, ma);
                 sim.set_load_rate(p.load, (fb - fa) / h, (mb - ma) / h);
             }
-            match sim.advance(h, h) {
+            match sim.advance(h, if c.step_tol.is_some() { c.h } else { h }) {
                 Ok(st) => {
                     steps += st.steps;
                     iterations += st.iterations;
@@ -507,7 +525,20 @@ fn run_once(c: &Cell, p: &Prepared) -> RunResult {
     }
     let cpu = thread_cpu_seconds() - t_start - excluded;
     let ok = failure.is_none();
-    RunResult { cpu, ok, failure, fail_time, steps, iterations, halvings, max_iterations_per_step: max_it, traj, energy }
+    RunResult {
+        cpu,
+        ok,
+        failure,
+        fail_time,
+        steps,
+        iterations,
+        halvings,
+        max_iterations_per_step: max_it,
+        accumulated_estimate: sim.accumulated_error_estimate(),
+        rejected: sim.rejected_steps(),
+        traj,
+        energy,
+    }
 }
 
 fn json_str(s: &str) -> String {
@@ -566,6 +597,9 @@ fn run_cell(c: &Cell, d: &Defaults) -> String {
     if c.scene == Scene::S2 {
         let _ = write!(o, ",\"inertia\":\"{}\"", if c.simo_inertia { "simo" } else { "zz" });
     }
+    if let Some(tol) = c.step_tol {
+        let _ = write!(o, ",\"step_tol\":{}", json_num(tol));
+    }
     let p = match prepare(c) {
         Ok(p) => p,
         Err(e) => {
@@ -602,6 +636,9 @@ fn run_cell(c: &Cell, d: &Defaults) -> String {
         p.ndof,
         json_num(p.total_length)
     );
+    if c.step_tol.is_some() {
+        let _ = write!(o, ",\"accumulated_estimate\":{},\"rejected\":{}", json_num(r.accumulated_estimate), r.rejected);
+    }
     let names: &[&str] = match c.scene {
         Scene::S1 => &["tip", "elbow"],
         Scene::S2 => &["end_a", "end_b"],

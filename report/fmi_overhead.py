@@ -18,6 +18,14 @@ Micro timings at a fixed state: the set and get calls alone through fmpy and thr
 the whole host step with a negligible step (h = 1e-13 s, which the library skips: the interface
 cost without the physics), against the harness's same loop.
 
+Discretisation: by default the issue-13 set-up whatever the scene's start values are: 8 elements of
+order 2, maxStep = 1 ms, fixed steps (the parameters elements, order, maxStep, and accuracy and
+stepTolerance where the FMU has them, set before initialisation, in the harness the same);
+--as-shipped-too also measures the FMU with its start values (the default FMU as a user gets it),
+the harness run with --as-shipped. --baseline-bin / --baseline-fmu: the harness binary and the FMU
+of an earlier version, run alternating with the current ones (the same rounds), for a
+before/after ratio in one run.
+
 fmpy's own overhead per step = fmpy loop - the Rust harness's FMU loop (same machine, the
 harness runs alternating with chunks of the Python rounds; noisy, as the physics dominates both), and precisely the
 same difference of the negligible-step loops; fmpy's wrappers alone = fmpy - ctypes (same
@@ -48,6 +56,9 @@ CHUNKS = 5
 FORCE = (0.0, 30.0, -80.0)
 INPUTS = ["tip.force.x", "tip.force.y", "tip.force.z", "tip.moment.x", "tip.moment.y", "tip.moment.z"]
 INPUT_VALUES = [FORCE[0], FORCE[1], FORCE[2], 0.0, 0.0, 0.0]
+# the issue-13 set-up (benches/fmu_step.rs `todays_discretisation`): set where the FMU has them
+TODAYS = dict(elements=8, order=2, maxStep=H)
+TODAYS_OFF = dict(accuracy=0, stepTolerance=0.0)
 
 
 def median(v):
@@ -83,8 +94,8 @@ def capture(cmd):
         return ""
 
 
-def run_rust(json_path, rounds, steps):
-    cmd = ["cargo", "bench", "--bench", "fmu_step", "--", "--json", json_path, "--rounds", str(rounds), "--steps", str(steps)]
+def run_rust(json_path, rounds, steps, extra=()):
+    cmd = ["cargo", "bench", "--bench", "fmu_step", "--", "--json", json_path, "--rounds", str(rounds), "--steps", str(steps), *extra]
     print("+ " + " ".join(cmd), flush=True)
     r = subprocess.run(cmd, cwd=ROOT)
     if r.returncode != 0:
@@ -97,8 +108,10 @@ class Host:
     """One instance of the FMU (the harness's Slave over fmpy's FMU2Slave), plus raw ctypes
     handles on the same loaded library."""
 
-    def __init__(self, fmu_path):
-        self.inst = Slave(fmu_path, "overhead")
+    def __init__(self, fmu_path, as_shipped=False, name="overhead"):
+        self.inst = Slave(fmu_path, name)
+        # parameters set after each fmi2Reset, before the set-up (empty: the start values)
+        self.params = {} if as_shipped else dict(TODAYS, **{k: v for k, v in TODAYS_OFF.items() if k in self.inst.vars})
         self.md = self.inst.md
         self.unzipdir = self.inst.unpacked.unzipdir
         self.vr_in = self.inst.refs(INPUTS)
@@ -121,6 +134,8 @@ class Host:
     def start(self):
         s = self.slave
         s.reset()
+        if self.params:
+            self.inst.set(self.params)
         s.setupExperiment(startTime=0.0)
         s.enterInitializationMode()
         s.setReal(self.vr_in, INPUT_VALUES)
@@ -226,6 +241,11 @@ def main():
                     help="a benches/fmu_step.rs binary built from an earlier version, run alternating with the current "
                          "harness, for a before/after table")
     ap.add_argument("--baseline-label", default="baseline", help="what the baseline is (commit, description)")
+    ap.add_argument("--baseline-fmu", default=None, metavar="PATH",
+                    help="the packaged default FMU of an earlier version: its ctypes and fmpy loops run interleaved with the "
+                         "current FMU's, for a before/after table")
+    ap.add_argument("--as-shipped-too", action="store_true",
+                    help="also measure the FMU with its start values (harness --as-shipped, ctypes, fmpy)")
     args = ap.parse_args()
     rounds = 5 if args.quick else args.rounds
     steps = args.steps
@@ -256,6 +276,15 @@ def main():
 
     import fmpy
     host = Host(args.fmu)
+    # further hosts in the same process, interleaved round by round: the earlier version's FMU
+    # (issue-13 set-up) and the current FMU with its start values
+    extra = {}
+    if args.baseline_fmu:
+        extra["baseline"] = Host(args.baseline_fmu, name="baseline")
+    if args.as_shipped_too:
+        extra["shipped"] = Host(args.fmu, as_shipped=True, name="shipped")
+    xr = {k: dict(fmpy=[], ctypes=[], its=None) for k in extra}
+    shipped_runs = []
     r = dict(fmpy=[], ctypes=[], simulate=[], fmpy_set=[], fmpy_get=[], ctypes_set=[], ctypes_get=[],
              fmpy_loop_negligible=[], ctypes_loop_negligible=[])
     its = {}
@@ -269,6 +298,11 @@ def main():
             subprocess.run(cmd, cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
             with open(path) as f:
                 baseline_runs.append(json.load(f))
+        if args.as_shipped_too:
+            rec, cmd = run_rust(os.path.splitext(args.out)[0] + f"_shipped_{chunk}.json", n, steps, ["--as-shipped"])
+            shipped_runs.append(rec)
+            if chunk == 0:
+                commands.append(f"# and in every chunk, the FMU with its start values: {cmd}")
         if not args.rust_json:
             rec, cmd = run_rust(rust_json.format(chunk), n, steps)
             rust.append(rec)
@@ -284,12 +318,23 @@ def main():
             assert res["fmpy"][1] == res["ctypes"][1], "Newton iterations differ between the fmpy and ctypes runs"
             assert res["fmpy"][2] == res["ctypes"][2], "outputs differ between the fmpy and ctypes runs"
             its = res["fmpy"][1]
+            xres = {}
+            for key, h in extra.items():
+                for name in order:
+                    xres.setdefault(key, {})[name] = h.run_fmpy(steps) if name == "fmpy" else h.run_ctypes(steps)
+                xa = xres[key]
+                assert xa["fmpy"][1] == xa["ctypes"][1], f"{key}: Newton iterations differ between the fmpy and ctypes runs"
+                assert xa["fmpy"][2] == xa["ctypes"][2], f"{key}: outputs differ between the fmpy and ctypes runs"
+                xr[key]["its"] = xa["fmpy"][1]
             m = host.micro()
             sim = host.run_simulate(steps)
             if warm_up:
                 continue
             r["fmpy"].append(res["fmpy"][0])
             r["ctypes"].append(res["ctypes"][0])
+            for key, xa in xres.items():
+                xr[key]["fmpy"].append(xa["fmpy"][0])
+                xr[key]["ctypes"].append(xa["ctypes"][0])
             r["simulate"].append(sim)
             for key, v in m.items():
                 r[key].append(v)
@@ -297,6 +342,8 @@ def main():
                   f"simulate_fmu {sim * 1e6:.1f} us per step", flush=True)
         done += n
     host.inst.free()
+    for h in extra.values():
+        h.inst.free()
 
     pooled = pool(rust)
     # the harness's FMU loop: the median over the rounds of both harness runs
@@ -338,9 +385,21 @@ def main():
         fmpy_overhead_negligible_us=(median(r["fmpy_loop_negligible"]) - median(rust_loop_eps)) * 1e6,
         ctypes_overhead_negligible_us=(median(r["ctypes_loop_negligible"]) - median(rust_loop_eps)) * 1e6,
     )
+    for key, x in xr.items():
+        record[f"{key}_hosts"] = dict(fmpy_loop=stat(x["fmpy"]), ctypes_loop=stat(x["ctypes"]), iterations_per_step=x["its"] / steps)
+    if "baseline" in xr:
+        record["baseline_hosts"]["fmu"] = os.path.relpath(os.path.abspath(args.baseline_fmu), ROOT)
+    if shipped_runs:
+        record["shipped"] = dict(rust=pool(shipped_runs))
+        if xr["shipped"]["its"] != shipped_runs[0]["iterations_per_step"] * steps:
+            raise SystemExit(f"the shipped FMU in fmpy took {xr['shipped']['its']} Newton iterations, "
+                             f"the harness {shipped_runs[0]['iterations_per_step'] * steps}")
     if baseline_runs:
         record["baseline"] = dict(label=args.baseline_label, rust=pool(baseline_runs), interleaved=True,
-                                  binary=os.path.relpath(args.baseline_bin, ROOT))
+                                  binary=os.path.relpath(os.path.abspath(args.baseline_bin), ROOT))
+        if "baseline" in xr and abs(xr["baseline"]["its"] - baseline_runs[0]["iterations_per_step"] * steps) > 0.5:
+            raise SystemExit(f"the baseline FMU in fmpy took {xr['baseline']['its']} Newton iterations, "
+                             f"its harness {baseline_runs[0]['iterations_per_step'] * steps}")
     elif args.baseline:
         with open(args.baseline) as f:
             record["baseline"] = dict(label=args.baseline_label, rust=json.load(f), interleaved=False)

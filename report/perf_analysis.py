@@ -134,7 +134,7 @@ def s2_parts(rec, ref):
 
 
 def same_family(a, b):
-    return all(a.get(k) == b.get(k) for k in ("scene", "code", "elements", "order", "scheme", "placement", "t_end", "tol"))
+    return all(a.get(k) == b.get(k) for k in ("scene", "code", "elements", "order", "scheme", "placement", "t_end", "tol", "step_tol"))
 
 
 def extremum(ts, u, lo, hi, sign):
@@ -268,11 +268,41 @@ def scene_analysis(recs, scene):
         if scene == "s2":
             r["e_end_b"] = err(r, ref, "end_b") if ref is not None and r is not ref else None
             r["e_10"] = err(r, ref, "end_a", S2_SECOND_HORIZON) if ref is not None and r is not ref else None
-    by_code = {c: [r for r in runs if r["code"] == c and r is not ref] for c in CODES}
+    # the error-controlled runs and the default FMU's run are shown apart (docs: the targets
+    # section), not in the fixed-step fronts; the base version's runs (code quatbeam_base) too
+    apart = ("adaptive", "default-fmu", "timeref")
+    by_code = {c: [r for r in runs if r["code"] == c and r is not ref and r.get("tag") not in apart] for c in CODES}
+    adaptive = [r for r in runs if r["code"] == "quatbeam" and r.get("tag") == "adaptive"]
+    timeref = [r for r in runs if r["code"] == "quatbeam" and r.get("tag") == "timeref" and r["ok"]]
+    time_errors(adaptive, timeref, key_of(scene))
+    base = [r for r in runs if r["code"] == "quatbeam_base"]
+    default_fmu = [r for r in runs if r["code"] == "quatbeam" and r.get("tag") == "default-fmu"]
     study, est_step = step_study(recs, ref) if ref else ([], None)
     mesh_run, est_mesh = mesh_check(recs, ref) if ref else (None, None)
     u_ref = (est_step or 0.0) + (est_mesh or 0.0) if ref else None
-    return dict(ref=ref, by_code=by_code, study=study, est_step=est_step, mesh_run=mesh_run, est_mesh=est_mesh, u_ref=u_ref)
+    return dict(ref=ref, by_code=by_code, study=study, est_step=est_step, mesh_run=mesh_run, est_mesh=est_mesh, u_ref=u_ref,
+                adaptive=adaptive, base=base, default_fmu=default_fmu[-1] if default_fmu else None)
+
+
+def time_errors(adaptive, timeref, key):
+    """The time error of every error-controlled run: against the Richardson extrapolation
+    y_h + (y_h - y_2h) / 3 of the two fixed-step runs of its mesh (tag `timeref`, second order);
+    sets `e_time` on the runs and `e_time_ref` (|y_h - y_2h| / 3, the fine run's own estimated
+    error, a bound on the extrapolation's) ."""
+    mesh = lambda r: (r["elements"], r["order"], r.get("qp"), r.get("scheme", "mid"), r["t_end"])
+    for r in adaptive:
+        pair = sorted([x for x in timeref if mesh(x) == mesh(r)], key=lambda x: x["h"])
+        r["e_time"] = r["e_time_ref"] = None
+        if len(pair) < 2 or not r["ok"] or abs(pair[1]["h"] / pair[0]["h"] - 2) > 1e-9:
+            continue
+        a, b, y = (np.asarray(x[key], float) for x in (pair[0], pair[1], r))
+        if a.shape != b.shape or a.shape != y.shape:
+            continue
+        extra = a + (a - b) / 3.0
+        L = r["total_length"]
+        r["e_time"] = float(np.max(np.linalg.norm(y - extra, axis=1)) / L)
+        r["e_time_ref"] = float(np.max(np.linalg.norm(a - b, axis=1)) / L / 3.0)
+        r["time_ref_h"] = pair[0]["h"]
 
 
 def s2_horizon(ref):

@@ -15,7 +15,10 @@ from quatbeam_report.perf_analysis import (CODES, LEVELS, PUBLISHED_S1, PUBLISHE
                                            extremum, fmi_layer, fmi_rust, pareto, s2_energy, s2_horizon, s2_time_runs,
                                            sweep_build)
 
-CODE_NAMES = {"quatbeam": "quatbeam", "exudyn": "Exudyn 1.13.6", "pyelastica": "PyElastica 1.0.0"}
+CODE_NAMES = {"quatbeam": "quatbeam", "exudyn": "Exudyn 1.13.6", "pyelastica": "PyElastica 1.0.0",
+              "quatbeam_base": "quatbeam, base version"}
+# the order of the codes in the tables of all runs
+CODE_ORDER = ("quatbeam", "quatbeam_base", "exudyn", "pyelastica")
 SCENE_NAMES = {"s3": "S3 steel rod, step load", "s3r": "S3r steel rod, smooth ramp", "s1": "S1 right-angle cantilever",
                "s2": "S2 flying spaghetti"}
 
@@ -29,6 +32,7 @@ class Output:
     img: str
     images: dict
     quick: bool = False
+    targets: bool = False
 
 
 # ---------------------------------------------------------------------------------------------
@@ -61,7 +65,7 @@ def fh(h):
 
 
 def cell_name(r):
-    if r["code"] == "quatbeam":
+    if r["code"].startswith("quatbeam"):
         s = f"{r['elements']}{' el/leg' if r['scene'] == 's1' else ' el'} × order {r['order']}, h = {fh(r['h'])}"
         if r.get("scheme", "mid") != "mid":
             s += f", {r['scheme']}"
@@ -71,6 +75,8 @@ def cell_name(r):
             s += f", {r['qp']} GP"
         if r.get("tol") and abs(r["tol"] - 1e-8) > 1e-20:
             s += f", tol {r['tol']:g}"
+        if r.get("step_tol"):
+            s = s.replace(f"h = {fh(r['h'])}", f"h ≤ {fh(r['h'])}") + f", stepTolerance {r['step_tol']:g}"
         return s
     s = f"{r['elements']}{' el/leg' if r['scene'] == 's1' else ' el'}, h = {fh(r['h'])}"
     if r.get("adaptive"):
@@ -140,11 +146,12 @@ def fmi_goal(rec):
         return ["FMU cost per 1 ms step ≤ 20 µs", "not measured by this report", "pending"]
     tot = fmi_rust(rec)["fmu_lockstep"]["median_us"]
     layer = fmi_layer(rec)["median_us"]
+    lib = fmi_rust(rec)["lib_lockstep"]["median_us"]
     return ["FMU cost per 1 ms step ≤ 20 µs (50× faster than real time)",
             f"{us(tot)} per doStep ({1000 / tot:.1f}× faster than real time); of it the FMI layer {us(layer, 2)}, "
             f"the library's physics the rest; fmpy adds {us(rec['fmpy_overhead_negligible_us'])}",
-            f"**not met** (the library's physics alone costs {fmi_rust(rec)['lib_lockstep']['median_us'] / 20:.0f}× the target; "
-            f"the FMI layer's own part is far below it)"]
+            "met" if tot <= 20 else (f"**not met** (the library's physics alone costs {lib / 20:.1f}× the target; "
+                                     f"the FMI layer's own part is far below it)")]
 
 
 def fmi_summary(rec):
@@ -154,22 +161,25 @@ def fmi_summary(rec):
     tight = rec["rust_fmu_tight"]
     its = rec["iterations_per_step"]
     L = ["## FMI overhead\n"]
-    L.append(f"The default scene (`scenes/cantilever.xml` = S3 with 8 elements of order 2, midpoint, maxStep = 1 ms, "
-             f"Newton tolerance 1e-8) under the S3 tip force step F = (0, 30, −80) N, communication step 1 ms, "
+    L.append(f"The default scene (`scenes/cantilever.xml` = S3, with 8 elements of order 2, midpoint, maxStep = 1 ms, "
+             f"Newton tolerance 1e-8, set before initialisation whatever its start values are) under the S3 tip force step F = (0, 30, −80) N, communication step 1 ms, "
              f"{rec['steps']} steps from t = 0 per round, {rec['rounds']} interleaved rounds (+1 warm-up) per "
              f"measurement; medians over rounds, spread = (max − min) / median. Measured {rec['started']} to "
              f"{rec['finished']}, commit {rec['git']}, {rec['rustc']}, Python {rec['python']}, fmpy {rec['fmpy']}; "
              f"load average {', '.join(f'{x:.2f}' for x in rec['load_start'])} at the start, "
              f"{', '.join(f'{x:.2f}' for x in rec['load_end'])} at the end (1, 5, 15 min; 2 cores shared with other work, "
              f"so absolute times move with the load; the differences and the negligible-step numbers much less).\n")
-    L.append(f"**The 20 µs target is not met, and cannot be by the FMI layer**: the median doStep costs {us(tot['median_us'])} "
+    verdict = ("**The 20 µs target is met**" if tot["median_us"] <= 20 else
+               "**The 20 µs target is not met, and cannot be by the FMI layer**")
+    L.append(f"{verdict}: the median doStep costs {us(tot['median_us'])} "
              f"through the exported functions ({1000 / tot['median_us']:.1f}× faster than real time, not 50×; the tight loop's "
              f"mean per round, preemptions of the shared machine included, is {us(tight['median_us'])}), and the "
              f"library alone needs {us(lib['median_us'])} for the identical work: {its:.2f} Newton iterations per step, "
              f"each an assembly of residual and tangent plus a banded LU (docs/benchmarks.md). The FMI layer's own part is "
              f"**{us(fmi_layer(rec)['median_us'], 2)} per step** in place and "
-             f"**{us(r['micro_fmi_layer']['median_us'], 2)}** with warm caches (micro), well under 20 µs; meeting the target "
-             f"needs a library step about {lib['median_us'] / 20:.0f}× cheaper. fmpy adds "
+             f"**{us(r['micro_fmi_layer']['median_us'], 2)}** with warm caches (micro), well under 20 µs"
+             + (f"; meeting the target needs a library step about {lib['median_us'] / 20:.1f}× cheaper" if lib["median_us"] > 20 else "")
+             + ". fmpy adds "
              f"{us(rec['fmpy_overhead_negligible_us'])} per step on top (below).\n")
     return L
 
@@ -281,7 +291,7 @@ def fmi_states(rec):
 
 
 def fmi_baseline(rec):
-    """The FMI layer before and after its per-step clean-up (if the record has a baseline)."""
+    """The harness numbers before and after (if the record has a baseline)."""
     r = fmi_rust(rec)
     L = []
     b = rec.get("baseline")
@@ -295,25 +305,17 @@ def fmi_baseline(rec):
                 ("(GetReal + GetInteger − reads) in place, lockstep", "get_diff"),
                 ("checkpoint: GetFMUstate + SerializedFMUstateSize + SerializeFMUstate", "micro_checkpoint"),
                 ("fmi2DeSerializeFMUstate", "micro_deserialize"),
-                ("FMU, median step (lockstep, with the physics)", "fmu_lockstep")]
+                ("FMU, median step (lockstep, with the physics)", "fmu_lockstep"),
+                ("library, median step (lockstep, the same work)", "lib_lockstep")]
         rows = [[name, us(br[k]["median_us"], 2), us(r[k]["median_us"], 2)] for name, k in keys if k in br and k in r]
-        L.append(f"### The FMI layer before and after its per-step clean-up\n")
+        L.append("### Before and after: the base version's harness in the same run\n")
         how = (f"run alternating with the current harness, the same rounds, pooled the same way (binary "
                f"`{b.get('binary', '?')}`)" if b.get("interleaved") else "measured separately, not interleaved with this run")
-        L.append(f"Baseline: {b['label']}; {how}. Changed in `src/fmi/`: "
-                 "fmi2DoStep no longer runs the whole parameter set-up to read maxStep nor formats its `logSolver` summary "
-                 "when that category is off; inputs are applied from a per-port table made at instantiation (no "
-                 "allocation, no scan of all variables); value references are looked up in a dense per-type table "
-                 "instead of a hashed map; an FMU state keeps its encoding between fmi2SerializedFMUstateSize and "
-                 "fmi2SerializeFMUstate; fmi2DeSerializeFMUstate restores into a clone of the last simulation built for "
-                 "the same parameters instead of building the model again.\n")
+        L.append(f"Baseline: {b['label']}; {how}. The baseline binary is the harness of this commit built against the base "
+                 "version's library (`report/build_base.sh COMMIT`: a detached worktree of COMMIT with this commit's "
+                 "`benches/fmu_step.rs` and `examples/sweep.rs`, built there).\n")
         L.append(table(["", "before", "after"], rows))
         L.append("")
-        L.append("The baseline binary is the harness of this commit built against the old layer: `git checkout 21f087b -- "
-                 "src/fmi && cargo bench --bench fmu_step --no-run`, the executable it names copied to "
-                 "`target/perf/bin/fmu_step_baseline`, then `git checkout HEAD -- src/fmi`; `report/fmi_overhead.py "
-                 "--baseline-bin target/perf/bin/fmu_step_baseline --baseline-label TEXT` runs it in every chunk next to "
-                 "the current harness.\n")
     return L
 
 
@@ -800,7 +802,7 @@ def all_runs(p, out):
     L.append("## All runs\n")
     for scene in scenes:
         arows = []
-        for r in sorted([r for r in recs if r["scene"] == scene], key=lambda r: (CODES.index(r["code"]), r.get("order", 1), r["elements"], -r["h"], r.get("scheme", ""), r.get("qp") or 0, r.get("tol") or 0)):
+        for r in sorted([r for r in recs if r["scene"] == scene], key=lambda r: (CODE_ORDER.index(r["code"]), r.get("order", 1), r["elements"], -r["h"], r.get("scheme", ""), r.get("qp") or 0, r.get("tol") or 0, -(r.get("step_tol") or 0))):
             row = [CODE_NAMES[r["code"]], cell_name(r), r.get("tag", "") or "", "ok" if r["ok"] else "FAILED", fe(r.get("e")),
                    fe(r.get("e_elbow")) if scene == "s1" else "", ft(r.get("cpu_s")), len(r.get("cpu_all") or []),
                    r.get("steps", "–"), r.get("newton") if r.get("newton") is not None else "–"]
@@ -824,20 +826,26 @@ def reproduce(p, out):
     """The commands of the run, the machine and the stages' provenance."""
     L, recs, meta = [], p.recs, p.meta
     L.append("## Reproduce\n")
+    base = meta.get("base")
     L.append("From a fresh clone (Rust toolchain, python3.11; about "
-             + ("a few minutes" if out.quick else "half an hour of CPU") + "):\n")
-    L.append("```sh\nbash report/run.sh" + (" --quick" if out.quick else "") + "\n```\n")
+             + ("a few minutes" if out.quick else "ten minutes of CPU" if out.targets else "half an hour of CPU") + "):\n")
+    mode = " --quick" if out.quick else " --targets" if out.targets else ""
+    if base:
+        L.append("```sh\nbash report/build_base.sh 4ed6e1b    # the base version's sweep, harness and FMU into target/base/4ed6e1b\n"
+                 f"bash report/run.sh{mode} --base {base['dir']}\n```\n")
+    else:
+        L.append(f"```sh\nbash report/run.sh{mode}\n```\n")
     L.append("`report/run.sh` creates `.venv-report` (python3.11 -m venv), installs `report/requirements.txt` "
              "(exudyn 1.13.6, pyelastica 1.0.0, numpy, matplotlib, fmpy 0.3.32), builds `examples/sweep.rs` in release and runs "
              "`report/run.py`, which writes the cell lists and runs, one after the other:\n")
     steps = meta.get("steps", {})
     if steps:
         L.append("```sh\ncargo build --release --example sweep")
-        for k in ("quatbeam_s3", "quatbeam_s3r", "quatbeam_s1", "quatbeam_s2", "exudyn", "elastica", "fmi"):
+        for k in ("quatbeam_s3", "quatbeam_s3r", "quatbeam_s1", "quatbeam_s2", "quatbeam_base", "exudyn", "elastica", "fmi"):
             if k in steps:
                 L.append(f"{steps[k]['command']}    # {steps[k]['wall_s']:.0f} s wall")
         L.append(f".venv-report/bin/python report/make_report.py --runs {os.path.relpath(out.runs, ROOT)} --doc {os.path.relpath(out.doc, ROOT)} --img {os.path.relpath(out.img, ROOT)}"
-                 + (" --quick" if out.quick else ""))
+                 + (" --quick" if out.quick else "") + (" --targets" if out.targets else ""))
         L.append("```\n")
     L.append("One quatbeam scene, the other records kept: `.venv-report/bin/python report/run.py --only quatbeam --scenes s2`; "
              "`--report-only` remakes this page from the records in `target/perf/`. "
@@ -890,9 +898,19 @@ def not_covered(p, out):
 SECTIONS = (headline, goals, method, references, plots, fronts, failures, cost, fmi, reading, all_runs, reproduce, not_covered)
 
 
-def render(p, out) -> str:
-    """docs/performance.md from the analysis `p`."""
+def targets_title(p, out):
+    """Title of the page of a --targets run."""
+    meta = p.meta
+    return ["# Performance: the targets of issues 13 and 12 (a `--targets` run)\n",
+            "Generated by `report/make_report.py --targets` from the run records of `report/run.py --targets`, measured at "
+            f"{meta.get('git', '?')} from {meta.get('started', '?')} to {meta.get('finished', '?')}; every number below comes "
+            "from that run (commands in [Reproduce](#reproduce)). The whole work-precision report is docs/performance.md "
+            "(`bash report/run.sh`).\n"]
+
+
+def render(p, out, sections=SECTIONS) -> str:
+    """docs/performance.md from the analysis `p` (the sections in order)."""
     lines = []
-    for section in SECTIONS:
+    for section in sections:
         lines.extend(section(p, out))
     return "\n".join(lines)

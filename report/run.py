@@ -1,18 +1,27 @@
 """The work-precision report from a fresh clone: quatbeam sweeps, peer runs, tables and plots.
 
-    bash report/run.sh [--quick] [options]          (creates .venv-report, then runs this)
-    .venv-report/bin/python report/run.py [--quick] [--only quatbeam,exudyn,elastica,bench,fmi] [--report-only]
+    bash report/run.sh [--quick | --targets] [options]          (creates .venv-report, then runs this)
+    .venv-report/bin/python report/run.py [--quick | --targets] [--only quatbeam,exudyn,elastica,bench,fmi] [--report-only]
 
 Full run: raw records in target/perf/*.jsonl (+ fmi_overhead.json), docs/performance.md and docs/img/perf_*.png.
 --scenes s2 (with --only quatbeam): run only these quatbeam sweeps; the other records in the
 output folder are kept, and the report is remade from all of them.
 --quick: a reduced sweep on a short horizon (S3/S3r to 0.05 s, S1 to t = 3, S2 to t = 6) with cheaper
 references, written to target/perf-quick/ (its performance.md and img/ included); minutes.
+--targets: the speed and accuracy targets of issues 13 and 12 in one short run (target/perf-targets/,
+its performance.md and img/ included; about 10 min): the references as in the full run, the quatbeam
+grids restricted to what finds the Pareto fronts near 1e-2, 1e-3 (S3) and 1e-2 to 1e-4 (S1), the
+error-controlled runs (S1, S2, S3r, S3) with the fixed-step grids they are compared with, the
+default FMU's discretisation, Exudyn's cells near its fronts (no PyElastica), and the FMU per-step
+cost; with --base, the base version's sweep on the same S3 and S1 grids and its FMU, alternating.
+--base DIR: binaries of an earlier version (DIR/sweep, DIR/fmu_step, DIR/quatbeam.fmu, DIR/label.txt),
+made by report/build_base.sh COMMIT.
 """
 
 import argparse
 import datetime
 import json
+import math
 import os
 import platform
 import hashlib
@@ -21,6 +30,7 @@ import shutil
 import subprocess
 import sys
 import time
+import xml.etree.ElementTree as ET
 
 from quatbeam_report import common
 
@@ -60,7 +70,7 @@ def quatbeam_cells(quick):
               dict(scene="s2", el=2, order=4, h=0.0125, tol=1e-10, tag="refcheck-mesh")]
         c += grid("s2", [(2, [2], [0.1]), (3, [2], [0.1, 0.05])])
         c.append(dict(scene="s2", el=2, order=3, h=0.1, qp=4, tag="published"))
-        return c
+        return c + adaptive_cells(True)
     # --- S3, step load. The step excites bending modes far above the first, so the time
     # error of every scheme converges slowly (pre-asymptotic, about first order in h for the
     # maximum over 1 s): the reference needs a very small step; the study of its accuracy is
@@ -127,7 +137,115 @@ def quatbeam_cells(quick):
     c += grid("s2", [(3, [2], [0.1, 0.05])], scheme="bg:0.5:0.5", qp=4)
     c += grid("s2", [(3, [2], [0.1])], scheme="bg:0.6:0.6", qp=4)
     c += grid("s2", [(3, [2], [0.1, 0.05]), (4, [4], [0.05, 0.025])], tol=1e-6)
+    return c + adaptive_fixed_cells(c) + adaptive_cells(False) + [default_fmu_cell()]
+
+
+# error-controlled runs (issue 12): per scene the meshes (elements, order, Gauss points or None for
+# the library's reduced rule) and the step tolerances; the largest step is the output interval (the
+# runs advance one output interval per call, as an FMU host with communication steps at the output
+# times). S2 with full integration: with the reduced rule a free beam's mass matrix is singular and
+# the error control fails at the first step (docs/accuracy.md). S3 (a step load into the stiff rod)
+# is not in the list: there the estimate resolves the axial modes (docs/accuracy.md), hundreds of
+# thousands of steps per second.
+ADAPTIVE = {
+    "s1": ([(4, 2, None), (2, 4, None)], [1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6]),
+    "s2": ([(2, 4, 5), (4, 4, 5)], [1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6]),
+    "s3r": ([(2, 2, None), (1, 4, None)], [1e-1, 3e-2, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5]),
+}
+# the fixed steps the error-controlled runs are compared with (per scene, on their meshes)
+ADAPTIVE_FIXED_STEPS = {
+    "s1": [0.25, 0.2, 0.1, 0.05, 0.025, 0.0125],
+    "s2": [0.1, 0.05, 0.025, 0.0125, 6.25e-3, 3.125e-3, 1.5625e-3],
+    "s3r": [8e-3, 4e-3, 2e-3, 1e-3, 5e-4, 2.5e-4, 1.25e-4],
+}
+
+
+# the time reference of each error-controlled mesh: fixed steps h and 2h on the same mesh (Newton
+# tolerance 1e-10), Richardson-extrapolated by the analysis: the time error alone of the adaptive
+# runs (tolerance proportionality and the estimate's honesty concern the time error; the error
+# against the converged reference adds the mesh's)
+TIME_REFERENCE_STEP = {"s1": 1e-3, "s2": 1e-3, "s3r": 1.25e-5}
+
+
+def with_qp(cell, qp):
+    return dict(cell, qp=qp) if qp else cell
+
+
+def adaptive_cells(quick):
+    c = []
+    for scene, (meshes, tols) in ADAPTIVE.items():
+        if quick:
+            meshes, tols = meshes[:1], tols[2:7:2]
+        for el, order, qp in meshes:
+            for tol in tols:
+                c.append(with_qp(dict(scene=scene, el=el, order=order, h=common.output_dt(scene), step_tol=tol, tag="adaptive"), qp))
+            for k in (1, 2):
+                h = TIME_REFERENCE_STEP[scene] * k * (8 if quick else 1)
+                c.append(with_qp(dict(scene=scene, el=el, order=order, h=h, tol=1e-10, tag="timeref"), qp))
     return c
+
+
+def adaptive_fixed_cells(have=()):
+    """The fixed-step cells on the error-controlled runs' meshes, less those in `have`."""
+    key = lambda x: (x["scene"], x["el"], x["order"], x["h"], x.get("qp"), x.get("scheme", "mid"), x.get("tol"))
+    seen = {key(x) for x in have}
+    c = []
+    for scene, (meshes, _) in ADAPTIVE.items():
+        for el, order, qp in meshes:
+            for h in ADAPTIVE_FIXED_STEPS[scene]:
+                x = with_qp(dict(scene=scene, el=el, order=order, h=h, scheme="mid", tag="sweep"), qp)
+                if key(x) not in seen:
+                    seen.add(key(x))
+                    c.append(x)
+    return c
+
+
+def default_fmu_cell():
+    """The default FMU's discretisation (scenes/cantilever.xml: S3) as a sweep cell tagged
+    `default-fmu`: its elements, order and maxStep, and its stepTolerance if it has one; the FMU
+    lands on every 1 ms communication point, so a maxStep above 1 ms steps at 1 ms (and one that
+    does not divide it at 1 ms / ceil(1 ms / maxStep))."""
+    root = ET.parse(os.path.join(ROOT, "scenes", "cantilever.xml")).getroot()
+    elements = sum(int(seg.get("elements")) for seg in root.find("geometry").findall("segment"))
+    order = int(root.find("discretisation").get("order"))
+    solver = root.find("solver")
+    comm = float(root.get("stepSize"))
+    max_step = float(solver.get("maxStep") or comm)
+    h = comm / math.ceil(comm / max_step * (1 - 1e-12))
+    cell = dict(scene="s3", el=elements, order=order, h=h, tag="default-fmu")
+    tol = float(solver.get("stepTolerance") or 0.0)
+    if tol > 0:
+        cell["step_tol"] = tol
+        cell["h"] = comm
+    return cell
+
+
+def targets_quatbeam_cells():
+    """The --targets run: the references as in the full run, the grids near the targets' levels."""
+    full = quatbeam_cells(False)
+    c = [x for x in full if x["tag"] != "sweep" and x["tag"] not in ("published",)]
+    # S3 near 1e-2 and 1e-3 (the full run's fronts: 2-8 el. P2 at 4e-3 to 2.5e-4, P3 and P4 below)
+    c += grid("s3", [
+        (2, [2, 4, 8], [4e-3, 2e-3, 1e-3, 5e-4, 2.5e-4]),
+        (3, [2, 4], [2e-3, 1e-3, 5e-4, 2.5e-4, 1.25e-4]),
+        (4, [1, 2, 4], [2e-3, 1e-3, 5e-4, 2.5e-4, 1.25e-4, 6.25e-5]),
+    ])
+    # S1 near 1e-2 to 1e-4
+    c += grid("s1", [
+        (2, [2, 4, 8], [0.25, 0.2, 0.1, 0.05, 0.025]),
+        (3, [1, 2, 4], [0.2, 0.1, 0.05, 0.025]),
+        (4, [1, 2, 4], [0.1, 0.05, 0.025, 0.0125]),
+    ])
+    # the fixed steps of the meshes the adaptive runs use, for the cost at equal error
+    return c + adaptive_fixed_cells(c)
+
+
+def targets_exudyn_cells():
+    """Exudyn near its fronts (the full run's): S3 at 1e-2 (16 el, 1 ms) with the cheaper runs that
+    miss it and its most accurate run (64 el, 0.25 ms); S1 at 1e-2 and 1e-3 likewise."""
+    s3 = [(8, 1e-3), (8, 2e-3), (16, 1e-3), (32, 1e-3), (32, 5e-4), (64, 2.5e-4)]
+    s1 = [(8, 0.25), (16, 0.25), (16, 0.1), (16, 0.05), (32, 0.05), (32, 0.025)]
+    return [dict(scene="s3", el=el, h=h) for el, h in s3] + [dict(scene="s1", el=el, h=h) for el, h in s1]
 
 
 def exudyn_cells(quick):
@@ -222,7 +340,11 @@ def run_peer(key, script, cells, out, t_end, log, args, env=None):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="reduced sweep on a short horizon (smoke test)")
-    ap.add_argument("--only", default="quatbeam,exudyn,elastica,bench,fmi",
+    ap.add_argument("--targets", action="store_true", help="the targets of issues 13 and 12 in one short run (target/perf-targets)")
+    ap.add_argument("--base", default=None, metavar="DIR",
+                    help="binaries of an earlier version (report/build_base.sh): its sweep on the S3 and S1 grids and its "
+                         "FMU per step, alternating with the current ones")
+    ap.add_argument("--only", default=None,
                     help="which codes to run (comma list; bench = cargo bench --bench step, the split per "
                          "Newton iteration; fmi = the FMI overhead, report/fmi_overhead.py)")
     ap.add_argument("--report-only", action="store_true", help="remake the report from the existing records")
@@ -235,10 +357,24 @@ def main():
                     help="before each timed stage wait (up to --max-wait s) until the 1-minute load average is below LOAD")
     ap.add_argument("--max-wait", type=float, default=900.0)
     args = ap.parse_args()
+    if args.quick and args.targets:
+        raise SystemExit("--quick and --targets are two different runs: choose one")
+    if args.only is None:
+        args.only = "quatbeam,exudyn,fmi" if args.targets else "quatbeam,exudyn,elastica,bench,fmi"
+    base = None
+    if args.base:
+        base = os.path.abspath(args.base)
+        missing = [f for f in ("sweep", "fmu_step", "quatbeam.fmu") if not os.path.exists(os.path.join(base, f))]
+        if missing:
+            raise SystemExit(f"--base {args.base}: {', '.join(missing)} missing (report/build_base.sh COMMIT makes them)")
+        label_path = os.path.join(base, "label.txt")
+        base_label = open(label_path).read().strip() if os.path.exists(label_path) else os.path.basename(base)
 
-    out = args.out_dir or os.path.join(ROOT, "target", "perf-quick" if args.quick else "perf")
-    doc = args.doc or (os.path.join(out, "performance.md") if args.quick else os.path.join(ROOT, "docs", "performance.md"))
-    img = args.img or (os.path.join(out, "img") if args.quick else os.path.join(ROOT, "docs", "img"))
+    sub = "perf-quick" if args.quick else "perf-targets" if args.targets else "perf"
+    out = args.out_dir or os.path.join(ROOT, "target", sub)
+    separate = args.quick or args.targets
+    doc = args.doc or (os.path.join(out, "performance.md") if separate else os.path.join(ROOT, "docs", "performance.md"))
+    img = args.img or (os.path.join(out, "img") if separate else os.path.join(ROOT, "docs", "img"))
     os.makedirs(out, exist_ok=True)
     py = sys.executable
     quick = ["--quick"] if args.quick else []
@@ -250,6 +386,8 @@ def main():
         meta = dict(
             started=datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
             quick=args.quick,
+            targets=args.targets,
+            base=dict(dir=os.path.relpath(base, ROOT), label=base_label) if base else None,
             load_start=os.getloadavg(),
             machine=common.machine_info(),
             platform=platform.platform(),
@@ -274,7 +412,7 @@ def main():
             sweep = os.path.join(out, "bin", "sweep")
             shutil.copy2(built, sweep)
             meta["quatbeam_build"] = dict(git=meta["git"], src_sha256=src_hash(), built=datetime.datetime.now().astimezone().isoformat(timespec="seconds"))
-            cells = quatbeam_cells(args.quick)
+            cells = targets_quatbeam_cells() if args.targets else quatbeam_cells(args.quick)
             run_scenes = [s for s in args.scenes.split(",") if s]
             unknown = set(run_scenes) - set(SCENES)
             if unknown:
@@ -295,8 +433,36 @@ def main():
                 meta["steps"][f"quatbeam_{scene}"] = dict(command=f"{os.path.relpath(sweep, ROOT)} < {os.path.relpath(path, ROOT)} > {os.path.relpath(res, ROOT)}",
                                                           wall_s=time.time() - t0, build=meta["quatbeam_build"],
                                                           started=datetime.datetime.fromtimestamp(t0).astimezone().isoformat(timespec="seconds"))
+            if base:
+                # the base version's sweep on the S3 and S1 grids (the fixed-step cells), its
+                # records marked code = quatbeam_base (the analysis keeps them out of the fronts)
+                bcells = [c for c in cells if c["scene"] in ("s3", "s1") and c["tag"] == "sweep" and c["scene"] in run_scenes]
+                path = os.path.join(out, "cells_quatbeam_base.jsonl")
+                with open(path, "w") as f:
+                    for cell in bcells:
+                        if cell["scene"] in t_end:
+                            cell = dict(cell, t_end=t_end[cell["scene"]])
+                        f.write(json.dumps(dict(cell, tag="base")) + "\n")
+                res = os.path.join(out, "quatbeam_base.jsonl")
+                raw = res + ".raw"
+                wait_quiet(args.wait_quiet, args.max_wait)
+                t0 = time.time()
+                with open(path) as fin, open(raw, "w") as fout:
+                    sh([os.path.join(base, "sweep")], log, stdin=fin, stdout=fout)
+                with open(raw) as fin, open(res, "w") as fout:
+                    for line in fin:
+                        if line.strip():
+                            rec = json.loads(line)
+                            rec["code"] = "quatbeam_base"
+                            fout.write(json.dumps(rec, separators=(",", ":")) + "\n")
+                os.remove(raw)
+                meta["steps"]["quatbeam_base"] = dict(command=f"{os.path.relpath(os.path.join(base, 'sweep'), ROOT)} < {os.path.relpath(path, ROOT)} "
+                                                      f"(records marked code = quatbeam_base) > {os.path.relpath(res, ROOT)}",
+                                                      wall_s=time.time() - t0, label=base_label,
+                                                      started=datetime.datetime.fromtimestamp(t0).astimezone().isoformat(timespec="seconds"))
         if "exudyn" in only:
-            meta["steps"]["exudyn"] = run_peer("exudyn", "peers_exudyn.py", exudyn_cells(args.quick), out, t_end, log, args)
+            cells = targets_exudyn_cells() if args.targets else exudyn_cells(args.quick)
+            meta["steps"]["exudyn"] = run_peer("exudyn", "peers_exudyn.py", cells, out, t_end, log, args)
         if "elastica" in only:
             env = dict(os.environ, NUMBA_NUM_THREADS="1", OMP_NUM_THREADS="1")
             meta["steps"]["elastica"] = run_peer("elastica", "peers_elastica.py", elastica_cells(args.quick), out, t_end, log, args,
@@ -314,13 +480,20 @@ def main():
             res = os.path.join(out, "fmi_overhead.json")
             wait_quiet(args.wait_quiet, args.max_wait)
             t0 = time.time()
-            sh([py, os.path.join(HERE, "fmi_overhead.py"), "--out", res] + quick, log)  # after wait_quiet above
+            extra = ["--as-shipped-too"]
+            if base:
+                extra += ["--baseline-bin", os.path.join(base, "fmu_step"), "--baseline-fmu", os.path.join(base, "quatbeam.fmu"),
+                          "--baseline-label", base_label]
+            sh([py, os.path.join(HERE, "fmi_overhead.py"), "--out", res] + quick + extra, log)  # after wait_quiet above
             meta["steps"]["fmi"] = dict(command=f".venv-report/bin/python report/fmi_overhead.py --out {os.path.relpath(res, ROOT)}"
-                                        + (" --quick" if args.quick else ""), wall_s=time.time() - t0)
+                                        + (" --quick" if args.quick else "") + " " + " ".join(
+                                            os.path.relpath(x, ROOT) if x.startswith("/") else shlex.quote(x) for x in extra),
+                                        wall_s=time.time() - t0)
         meta["finished"] = datetime.datetime.now().astimezone().isoformat(timespec="seconds")
         meta["load_end"] = os.getloadavg()
         old = {}
-        partial = only != {"quatbeam", "exudyn", "elastica", "bench", "fmi"} or set(args.scenes.split(",")) != set(SCENES)
+        everything = {"quatbeam", "exudyn", "fmi"} if args.targets else {"quatbeam", "exudyn", "elastica", "bench", "fmi"}
+        partial = not everything <= only or set(args.scenes.split(",")) != set(SCENES)
         if os.path.exists(meta_path) and partial:
             with open(meta_path) as f:
                 old = json.load(f)
@@ -338,7 +511,8 @@ def main():
             meta["load_start"] = old.get("load_start", meta["load_start"])
         with open(meta_path, "w") as f:
             json.dump(meta, f, indent=1)
-    sh([py, os.path.join(HERE, "make_report.py"), "--runs", out, "--doc", doc, "--img", img] + quick, log)
+    sh([py, os.path.join(HERE, "make_report.py"), "--runs", out, "--doc", doc, "--img", img] + quick
+       + (["--targets"] if args.targets else []), log)
 
 
 if __name__ == "__main__":
