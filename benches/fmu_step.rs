@@ -14,7 +14,9 @@
 //! fmi2SetReal and in the library through the same parameter values; `accuracy` and
 //! `stepTolerance`, where the scene has them, are set to 0: fixed steps). `--as-shipped` keeps
 //! every start value instead: the default FMU as a user gets it (one communication step may then
-//! hold several internal steps).
+//! hold several internal steps). `--discretisation` prints the start values' discretisation as
+//! one JSON line (elements, order, maxStep, stepTolerance: what `report/run.py` sweeps as the
+//! default FMU's cell) and exits.
 //!
 //! Per round, from the state after fmi2ExitInitializationMode (a fresh instance; a clone of the
 //! initialised `Simulation`), `STEPS` communication steps of h = 1 ms:
@@ -212,6 +214,8 @@ struct Lib {
     max_step: f64,
     /// The discretisation, in words (for the printed table and the JSON record).
     spec: String,
+    /// The same as a JSON object (`--discretisation`).
+    json: String,
 }
 
 fn library(r: &Refs) -> Lib {
@@ -241,6 +245,11 @@ fn library(r: &Refs) -> Lib {
     if let Some(ec) = setup.settings.error_control {
         spec += &format!(", stepTolerance = {}", ec.tolerance);
     }
+    let json = format!(
+        "{{\"elements\": {elements}, \"order\": {}, \"max_step\": {max_step:e}, \"step_tolerance\": {:e}}}",
+        d.order,
+        setup.settings.error_control.map_or(0.0, |ec| ec.tolerance)
+    );
     let model = BeamModel::build(&setup.spec).expect("model");
     let tip = model.node(NodeRef::End).expect("tip");
     let root = model.node(NodeRef::Start).expect("root");
@@ -249,7 +258,7 @@ fn library(r: &Refs) -> Lib {
     let load = sim.add_point_load(tip, false);
     sim.set_load(load, Vec3::from(S3_FORCE), Vec3::zeros());
     sim.initialize().expect("initial acceleration");
-    Lib { sim, tip, root, load, max_step, spec }
+    Lib { sim, tip, root, load, max_step, spec, json }
 }
 
 /// The 24 Real outputs in the FMU's order, through the library's accessors.
@@ -337,6 +346,9 @@ fn batches(samples: usize, seconds: f64, mut f: impl FnMut()) -> Vec<f64> {
 struct Rounds {
     fmu: Vec<f64>,
     lib: Vec<f64>,
+    /// the same tight loops, this thread's CPU time
+    fmu_cpu: Vec<f64>,
+    lib_cpu: Vec<f64>,
     /// lockstep, per round: median over the round's steps
     ls_fmu: Vec<f64>,
     ls_lib: Vec<f64>,
@@ -369,30 +381,45 @@ struct Rounds {
     iterations: usize,
 }
 
-fn tight_fmu(r: &Refs, steps: usize) -> (f64, usize) {
+/// CPU seconds of this thread (`CLOCK_THREAD_CPUTIME_ID`): a tight loop's time without the
+/// preemptions of the shared machine.
+fn thread_cpu_seconds() -> f64 {
+    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    // SAFETY: clock_gettime writes into the timespec we own.
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    assert_eq!(rc, 0, "clock_gettime(CLOCK_THREAD_CPUTIME_ID) failed");
+    ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
+}
+
+/// A tight loop's mean seconds per step: (wall, this thread's CPU), and the iterations.
+fn tight_fmu(r: &Refs, steps: usize) -> ((f64, f64), usize) {
     let f = Fmu::new(r);
     let mut out = vec![0.0; r.outputs.len()];
     let mut its = 0usize;
+    let c0 = thread_cpu_seconds();
     let t0 = Instant::now();
     for k in 0..steps {
         its += fmu_step(&f, r, k as f64 * H, &mut out) as usize;
     }
     let dt = t0.elapsed().as_secs_f64();
+    let dc = thread_cpu_seconds() - c0;
     black_box(&out);
-    (dt / steps as f64, its)
+    ((dt / steps as f64, dc / steps as f64), its)
 }
 
-fn tight_lib(base: &Lib, steps: usize) -> (f64, usize) {
+fn tight_lib(base: &Lib, steps: usize) -> ((f64, f64), usize) {
     let mut l = base.clone();
     let mut out = vec![0.0; 24];
     let mut its = 0usize;
+    let c0 = thread_cpu_seconds();
     let t0 = Instant::now();
     for k in 0..steps {
         its += lib_step(&mut l, k, &mut out);
     }
     let dt = t0.elapsed().as_secs_f64();
+    let dc = thread_cpu_seconds() - c0;
     black_box(&out);
-    (dt / steps as f64, its)
+    ((dt / steps as f64, dc / steps as f64), its)
 }
 
 /// Lockstep run: per step [set, dostep, get] for the FMU and [inputs, advance, reads] for the
@@ -554,8 +581,10 @@ fn round(r: &Refs, base: &Lib, steps: usize, order: bool, out: &mut Rounds, keep
     let tot = |v: &[[f64; 3]]| v.iter().map(|x| x[0] + x[1] + x[2]).collect::<Vec<_>>();
     let diff = |a: Vec<f64>, b: Vec<f64>| a.iter().zip(&b).map(|(x, y)| x - y).collect::<Vec<_>>();
     if keep {
-        out.fmu.push(fmu);
-        out.lib.push(lib);
+        out.fmu.push(fmu.0);
+        out.lib.push(lib.0);
+        out.fmu_cpu.push(fmu.1);
+        out.lib_cpu.push(lib.1);
         out.iterations = itf;
         out.ls_fmu.push(median(&tot(&tf)));
         out.ls_lib.push(median(&tot(&tl)));
@@ -583,7 +612,12 @@ fn main() {
     let steps: usize = arg(&args, "--steps").map_or(200, |s| s.parse().expect("--steps N"));
     let json = arg(&args, "--json");
     let as_shipped = args.iter().any(|a| a == "--as-shipped");
-    let r = refs(as_shipped);
+    let r = refs(as_shipped || args.iter().any(|a| a == "--discretisation"));
+    if args.iter().any(|a| a == "--discretisation") {
+        let l = library(&r);
+        println!("{}", l.json);
+        return;
+    }
     assert_eq!(r.outputs.len(), 24);
     let base = library(&r);
     // internal steps and factorisations per communication step, from one untimed library run
@@ -623,6 +657,8 @@ fn main() {
     println!("|---|---|---|---|");
     row("FMU, tight loop", &out.fmu, "fmi2SetReal (6) + fmi2DoStep + fmi2GetReal (24) + fmi2GetInteger (1)");
     row("library, tight loop", &out.lib, "set_load + set_load_rate + advance + the same 25 outputs read");
+    row("FMU, tight loop, thread CPU time", &out.fmu_cpu, "the same loop, CLOCK_THREAD_CPUTIME_ID (no preemption)");
+    row("library, tight loop, thread CPU time", &out.lib_cpu, "");
     let tight_diff: Vec<f64> = out.fmu.iter().zip(&out.lib).map(|(a, b)| a - b).collect();
     row("FMU - library, tight loops", &tight_diff, "per round; noisy: the difference of two ~equal numbers");
     row("FMU, lockstep", &out.ls_fmu, "same, every call timed, alternating with the library step by step");
@@ -694,6 +730,8 @@ fn main() {
         let fields = [
             ("fmu_tight", stat(&out.fmu)),
             ("lib_tight", stat(&out.lib)),
+            ("fmu_tight_cpu", stat(&out.fmu_cpu)),
+            ("lib_tight_cpu", stat(&out.lib_cpu)),
             ("diff_tight", stat(&tight_diff)),
             ("fmu_lockstep", stat(&out.ls_fmu)),
             ("lib_lockstep", stat(&out.ls_lib)),

@@ -4,12 +4,13 @@
 //! ```text
 //! cargo run --release --example sweep -- [OPTIONS] [CELL ...]  > runs.jsonl
 //! CELL   scene=s3,el=8,order=2,h=1e-3[,scheme=mid|bg:BETA:GAMMA][,placement=equi|gl]
-//!        [,tol=1e-8][,t_end=1][,repeats=5][,qp=N][,inertia=zz|simo][,step_tol=1e-4]
+//!        [,tol=1e-8][,t_end=1][,repeats=5][,qp=N][,inertia=zz|simo][,step_tol=1e-4][,host_inputs=1]
 //! ```
 //! `step_tol`: error-controlled internal steps (`SolverSettings::error_control`, the FMU's
 //! `stepTolerance`) with `h` as the largest step; the run advances one output interval per call
 //! (the loads linear over it, as a host gives them) and records the accumulated estimate and
-//! the rejected steps.
+//! the rejected steps. `host_inputs=1`: fixed steps h, but the loads linear over each output
+//! interval as with `step_tol` (the time reference of error-controlled runs on the same inputs).
 //! `qp`: Gauss points per element (default: the library's rule, reduced integration with
 //! `order` points); `inertia` (S2 only): rhoJ = diag(10,10,10) of Zupan & Zupan (`zz`, default)
 //! or diag(20,10,10) of Simo & Vu-Quoc (`simo`).
@@ -230,6 +231,8 @@ struct Cell {
     simo_inertia: bool,
     /// Error-controlled steps with this tolerance (`h` the largest step); None: fixed steps h.
     step_tol: Option<f64>,
+    /// The loads linear over each output interval (always so with `step_tol`), not over each step.
+    host_inputs: bool,
 }
 
 fn cell_from_map(m: &BTreeMap<String, Val>, defaults: &Defaults) -> Result<Cell, String> {
@@ -267,6 +270,7 @@ fn cell_from_map(m: &BTreeMap<String, Val>, defaults: &Defaults) -> Result<Cell,
     };
     let tolerance = num("tol")?.unwrap_or(SolverSettings::default().tolerance);
     let step_tol = num("step_tol")?;
+    let host_inputs = step_tol.is_some() || num("host_inputs")?.is_some_and(|x| x != 0.0);
     let t_end = defaults.t_end.or(num("t_end")?).unwrap_or(scene.default_t_end());
     let repeats = num("repeats")?.map(|x| x as usize).unwrap_or(defaults.repeats).max(1);
     if elements == 0 || !(1..=6).contains(&order) || h.is_nan() || h <= 0.0 || t_end.is_nan() || t_end <= 0.0 {
@@ -297,6 +301,7 @@ fn cell_from_map(m: &BTreeMap<String, Val>, defaults: &Defaults) -> Result<Cell,
         quadrature_points,
         simo_inertia,
         step_tol,
+        host_inputs,
     })
 }
 
@@ -429,7 +434,8 @@ fn run_once(c: &Cell, p: &Prepared) -> RunResult {
     let dt_out = c.scene.output_dt();
     let n_out = (c.t_end / dt_out).round() as usize;
     // one call of `advance` per step h (fixed steps), or per output interval with error control
-    let call = if c.step_tol.is_some() { dt_out } else { c.h };
+    // or host inputs (the loads linear over it)
+    let call = if c.host_inputs { dt_out } else { c.h };
     let ratio = dt_out / call;
     // calls per output interval, if the call divides it
     let per_out = if (ratio - ratio.round()).abs() < 1e-9 && ratio.round() >= 1.0 { Some(ratio.round() as usize) } else { None };
@@ -472,7 +478,7 @@ fn run_once(c: &Cell, p: &Prepared) -> RunResult {
                 sim.set_load(p.load, fa, ma);
                 sim.set_load_rate(p.load, (fb - fa) / h, (mb - ma) / h);
             }
-            match sim.advance(h, if c.step_tol.is_some() { c.h } else { h }) {
+            match sim.advance(h, if c.host_inputs { c.h } else { h }) {
                 Ok(st) => {
                     steps += st.steps;
                     iterations += st.iterations;
@@ -599,6 +605,8 @@ fn run_cell(c: &Cell, d: &Defaults) -> String {
     }
     if let Some(tol) = c.step_tol {
         let _ = write!(o, ",\"step_tol\":{}", json_num(tol));
+    } else if c.host_inputs {
+        o.push_str(",\"host_inputs\":true");
     }
     let p = match prepare(c) {
         Ok(p) => p,

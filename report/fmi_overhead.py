@@ -145,6 +145,7 @@ class Host:
         self.start()
         s, vr_in, vr_out, vr_int = self.slave, self.vr_in, self.vr_out, self.vr_int
         its = 0
+        c0 = time.thread_time()
         t0 = time.perf_counter()
         for k in range(steps):
             s.setReal(vr_in, INPUT_VALUES)
@@ -152,6 +153,7 @@ class Host:
             y = s.getReal(vr_out)
             its += s.getInteger(vr_int)[0]
         dt = time.perf_counter() - t0
+        self.cpu = (time.thread_time() - c0) / steps
         return dt / steps, its, y
 
     def run_ctypes(self, steps):
@@ -159,12 +161,14 @@ class Host:
         c, SetReal, DoStep, GetReal, GetInteger = self.c, self.SetReal, self.DoStep, self.GetReal, self.GetInteger
         vi, xi, vo, xo, vn, xn = self.a_vr_in, self.a_in, self.a_vr_out, self.a_out, self.a_vr_int, self.a_int
         its = 0
+        c0 = time.thread_time()
         t0 = time.perf_counter()
         for k in range(steps):
             if SetReal(c, vi, 6, xi) or DoStep(c, k * H, H, 1) or GetReal(c, vo, 24, xo) or GetInteger(c, vn, 1, xn):
                 raise RuntimeError(f"a call failed at step {k}")
             its += xn[0]
         dt = time.perf_counter() - t0
+        self.cpu = (time.thread_time() - c0) / steps
         return dt / steps, its, list(xo)
 
     def run_simulate(self, steps):
@@ -283,9 +287,9 @@ def main():
         extra["baseline"] = Host(args.baseline_fmu, name="baseline")
     if args.as_shipped_too:
         extra["shipped"] = Host(args.fmu, as_shipped=True, name="shipped")
-    xr = {k: dict(fmpy=[], ctypes=[], its=None) for k in extra}
+    xr = {k: dict(fmpy=[], ctypes=[], fmpy_cpu=[], ctypes_cpu=[], its=None) for k in extra}
     shipped_runs = []
-    r = dict(fmpy=[], ctypes=[], simulate=[], fmpy_set=[], fmpy_get=[], ctypes_set=[], ctypes_get=[],
+    r = dict(fmpy=[], ctypes=[], fmpy_cpu=[], ctypes_cpu=[], simulate=[], fmpy_set=[], fmpy_get=[], ctypes_set=[], ctypes_get=[],
              fmpy_loop_negligible=[], ctypes_loop_negligible=[])
     its = {}
     done = 0
@@ -299,10 +303,12 @@ def main():
             with open(path) as f:
                 baseline_runs.append(json.load(f))
         if args.as_shipped_too:
-            rec, cmd = run_rust(os.path.splitext(args.out)[0] + f"_shipped_{chunk}.json", n, steps, ["--as-shipped"])
+            path = os.path.splitext(args.out)[0] + f"_shipped_{chunk}.json"
+            rec, cmd = run_rust(path, n, steps, ["--as-shipped"])
             shipped_runs.append(rec)
             if chunk == 0:
-                commands.append(f"# and in every chunk, the FMU with its start values: {cmd}")
+                commands.append("# and in every chunk, the FMU with its start values: "
+                                + cmd.replace(path, os.path.relpath(path.replace(f"_{chunk}.json", "_K.json"), ROOT)))
         if not args.rust_json:
             rec, cmd = run_rust(rust_json.format(chunk), n, steps)
             rust.append(rec)
@@ -313,8 +319,10 @@ def main():
             warm_up = chunk == 0 and k == 0
             order = ("fmpy", "ctypes") if (done + k) % 2 == 0 else ("ctypes", "fmpy")
             res = {}
+            cpu = {}
             for name in order:
                 res[name] = host.run_fmpy(steps) if name == "fmpy" else host.run_ctypes(steps)
+                cpu[name] = host.cpu
             assert res["fmpy"][1] == res["ctypes"][1], "Newton iterations differ between the fmpy and ctypes runs"
             assert res["fmpy"][2] == res["ctypes"][2], "outputs differ between the fmpy and ctypes runs"
             its = res["fmpy"][1]
@@ -322,6 +330,7 @@ def main():
             for key, h in extra.items():
                 for name in order:
                     xres.setdefault(key, {})[name] = h.run_fmpy(steps) if name == "fmpy" else h.run_ctypes(steps)
+                    xres[key][name + "_cpu"] = h.cpu
                 xa = xres[key]
                 assert xa["fmpy"][1] == xa["ctypes"][1], f"{key}: Newton iterations differ between the fmpy and ctypes runs"
                 assert xa["fmpy"][2] == xa["ctypes"][2], f"{key}: outputs differ between the fmpy and ctypes runs"
@@ -332,9 +341,12 @@ def main():
                 continue
             r["fmpy"].append(res["fmpy"][0])
             r["ctypes"].append(res["ctypes"][0])
+            r["fmpy_cpu"].append(cpu["fmpy"])
+            r["ctypes_cpu"].append(cpu["ctypes"])
             for key, xa in xres.items():
-                xr[key]["fmpy"].append(xa["fmpy"][0])
-                xr[key]["ctypes"].append(xa["ctypes"][0])
+                for name in ("fmpy", "ctypes"):
+                    xr[key][name].append(xa[name][0])
+                    xr[key][name + "_cpu"].append(xa[name + "_cpu"])
             r["simulate"].append(sim)
             for key, v in m.items():
                 r[key].append(v)
@@ -374,6 +386,9 @@ def main():
         rust_lib_tight=stat(rust_lib),
         fmpy_loop=stat(r["fmpy"]),
         ctypes_loop=stat(r["ctypes"]),
+        # the same loops, this thread's CPU time (the machine's preemptions left out)
+        fmpy_loop_cpu=stat(r["fmpy_cpu"]),
+        ctypes_loop_cpu=stat(r["ctypes_cpu"]),
         simulate_fmu=stat(r["simulate"]),
         fmpy_minus_rust_us=(fm - rf) * 1e6,
         ctypes_minus_rust_us=(ct - rf) * 1e6,
@@ -386,7 +401,8 @@ def main():
         ctypes_overhead_negligible_us=(median(r["ctypes_loop_negligible"]) - median(rust_loop_eps)) * 1e6,
     )
     for key, x in xr.items():
-        record[f"{key}_hosts"] = dict(fmpy_loop=stat(x["fmpy"]), ctypes_loop=stat(x["ctypes"]), iterations_per_step=x["its"] / steps)
+        record[f"{key}_hosts"] = dict(fmpy_loop=stat(x["fmpy"]), ctypes_loop=stat(x["ctypes"]), fmpy_loop_cpu=stat(x["fmpy_cpu"]),
+                                      ctypes_loop_cpu=stat(x["ctypes_cpu"]), iterations_per_step=x["its"] / steps)
     if "baseline" in xr:
         record["baseline_hosts"]["fmu"] = os.path.relpath(os.path.abspath(args.baseline_fmu), ROOT)
     if shipped_runs:

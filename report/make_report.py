@@ -5,7 +5,9 @@ docs/performance.md with tables and docs/img/perf_*.png work-precision plots.
     python report/make_report.py --runs target/perf --doc docs/performance.md --img docs/img [--quick | --targets]
 
 --targets: the page of a `report/run.py --targets` run (the targets of issues 13 and 12, the references,
-the FMU per step, every run), not the whole work-precision report.
+the FMU per step, every run), not the whole work-precision report; if --doc already holds a whole
+report (from `bash report/run.sh`), that part is kept below the new one, marked with the commit and
+date it was measured at (a --targets run does not re-measure it).
 
 Three steps: perf_analysis.analyse (records -> numbers), perf_plots.plot (one figure per scene),
 perf_sections.render (one renderer per section of the document).
@@ -13,8 +15,38 @@ perf_sections.render (one renderer per section of the document).
 
 import argparse
 import os
+import re
 
 from quatbeam_report import perf_analysis, perf_plots, perf_sections, perf_targets
+
+
+MARKER = "<!-- the whole work-precision report (bash report/run.sh), kept by --targets runs -->"
+FULL_TITLE = "# Performance: speed against error, side by side with peer codes"
+
+
+def kept_full_report(doc, meta):
+    """The whole-report part of an existing `doc` (after MARKER, or the whole file if it is a
+    whole report), with a note of when it was measured; "" if there is none."""
+    if not os.path.exists(doc):
+        return ""
+    with open(doc) as f:
+        old = f.read()
+    if MARKER in old:
+        part = old.split(MARKER, 1)[1].lstrip("\n")
+        part = part.split("\n", 1)[1] if part.startswith("> ") else part  # the previous note
+    elif old.startswith(FULL_TITLE):
+        part = old
+    else:
+        return ""
+    machine = part.split("### Machine", 1)[-1]
+    m = re.search(r"^\| quatbeam commit[^|]*\| ([^|]+) \|", machine, re.M)
+    r = re.search(r"^\| run \| ([^|]+) \|", machine, re.M)
+    when = f"at {m.group(1).strip()}" if m else "at an earlier commit"
+    when += f" ({r.group(1).strip()})" if r else ""
+    part = part.replace(FULL_TITLE, "# The whole work-precision report: speed against error, side by side with peer codes", 1)
+    note = (f"> Measured {when} by `bash report/run.sh`; not re-measured by the `--targets` run above "
+            f"({meta.get('git', '?')}, {meta.get('started', '?')}). Where the two differ, the run above is the current code.\n")
+    return f"\n\n{MARKER}\n\n{note}\n{part}"
 
 
 def main():
@@ -31,7 +63,8 @@ def main():
     os.makedirs(args.img, exist_ok=True)
     doc_dir = os.path.dirname(os.path.abspath(args.doc))
     images = {}
-    for scene in p.scenes:
+    # (a --targets page has no whole-report plots: it keeps those of the whole report's run)
+    for scene in [] if args.targets else p.scenes:
         a = p.scene[scene]
         img = os.path.join(args.img, f"perf_{scene}.png")
         perf_plots.plot(scene, a["by_code"], a["u_ref"], img,
@@ -55,9 +88,12 @@ def main():
     else:
         s = list(perf_sections.SECTIONS)
         sections = s[:s.index(perf_sections.goals) + 1] + [targets] + s[s.index(perf_sections.goals) + 1:]
+    text = perf_sections.render(p, out, sections)
+    if args.targets:
+        text += kept_full_report(args.doc, p.meta)
     with open(args.doc, "w") as f:
-        f.write(perf_sections.render(p, out, sections))
-    print(f"wrote {args.doc} and {len(p.scenes)} plots in {args.img}")
+        f.write(text)
+    print(f"wrote {args.doc} and {len(images) + len(adaptive)} plots in {args.img}")
 
 
 if __name__ == "__main__":

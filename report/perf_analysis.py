@@ -134,7 +134,7 @@ def s2_parts(rec, ref):
 
 
 def same_family(a, b):
-    return all(a.get(k) == b.get(k) for k in ("scene", "code", "elements", "order", "scheme", "placement", "t_end", "tol", "step_tol"))
+    return all(a.get(k) == b.get(k) for k in ("scene", "code", "elements", "order", "scheme", "placement", "t_end", "tol", "step_tol", "host_inputs"))
 
 
 def extremum(ts, u, lo, hi, sign):

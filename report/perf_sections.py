@@ -38,6 +38,9 @@ class Output:
 # ---------------------------------------------------------------------------------------------
 # Formatting
 
+# the marker tests/docs/test_docs.py reads on the line before a code block the docs test does not run
+NOT_RUN = "<!-- docs-test: not run: {} -->"
+
 
 def fe(x, digits=2):
     if x is None or (isinstance(x, float) and not math.isfinite(x)):
@@ -323,7 +326,8 @@ def fmi_reproduce(rec):
     """The commands behind the record."""
     L = []
     L.append("Reproduce:\n")
-    L.append("```sh\n" + "\n".join(rec.get("commands", [])) + "\ncargo bench --bench fmu_step    # the harness alone, tables on stdout\n```\n")
+    L.append(NOT_RUN.format("the FMI overhead stage of the report, minutes") + "\n```sh\n" + "\n".join(rec.get("commands", []))
+             + "\ncargo bench --bench fmu_step    # the harness alone, tables on stdout\n```\n")
     return L
 
 
@@ -831,16 +835,16 @@ def reproduce(p, out):
              + ("a few minutes" if out.quick else "ten minutes of CPU" if out.targets else "half an hour of CPU") + "):\n")
     mode = " --quick" if out.quick else " --targets" if out.targets else ""
     if base:
-        L.append("```sh\nbash report/build_base.sh 4ed6e1b    # the base version's sweep, harness and FMU into target/base/4ed6e1b\n"
+        L.append(NOT_RUN.format("the report's run with the base version, minutes") + "\n```sh\nbash report/build_base.sh 4ed6e1b    # the base version's sweep, harness and FMU into target/base/4ed6e1b\n"
                  f"bash report/run.sh{mode} --base {base['dir']}\n```\n")
     else:
-        L.append(f"```sh\nbash report/run.sh{mode}\n```\n")
+        L.append(NOT_RUN.format("the report's run, minutes") + f"\n```sh\nbash report/run.sh{mode}\n```\n")
     L.append("`report/run.sh` creates `.venv-report` (python3.11 -m venv), installs `report/requirements.txt` "
              "(exudyn 1.13.6, pyelastica 1.0.0, numpy, matplotlib, fmpy 0.3.32), builds `examples/sweep.rs` in release and runs "
              "`report/run.py`, which writes the cell lists and runs, one after the other:\n")
     steps = meta.get("steps", {})
     if steps:
-        L.append("```sh\ncargo build --release --example sweep")
+        L.append(NOT_RUN.format("the report's stages by hand, minutes each") + "\n```sh\ncargo build --release --example sweep")
         for k in ("quatbeam_s3", "quatbeam_s3r", "quatbeam_s1", "quatbeam_s2", "quatbeam_base", "exudyn", "elastica", "fmi"):
             if k in steps:
                 L.append(f"{steps[k]['command']}    # {steps[k]['wall_s']:.0f} s wall")

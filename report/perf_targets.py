@@ -177,6 +177,12 @@ def fmu_per_step(p):
     return L
 
 
+def capped(r):
+    """An error-controlled run whose every step was the largest allowed (the output interval): its
+    error does not depend on the tolerance."""
+    return r.get("rejected", 0) == 0 and r["steps"] <= round(r["t_end"] / r["h"]) + 1
+
+
 def _fit(tols, errs):
     x, y = np.log(tols), np.log(errs)
     slope, icpt = np.polyfit(x, y, 1)
@@ -218,7 +224,7 @@ def adaptive_section(p, out, images):
              "least-squares slope of log(time error) over log(tolerance), fitted on the runs whose time error is above 3× "
              "the time reference's own; time error = against the Richardson extrapolation of two fixed-step runs (h, 2h, "
              "Newton tolerance 1e-10) on the same mesh, so that the mesh error, which no step control can see, is left out; "
-             "C tol^slope the fitted line. Cost = CPU of the adaptive run / CPU of the cheapest "
+             "C tol^slope the fitted line; ‡: every step was the largest allowed (the tolerance did not act: left out of the fit). Cost = CPU of the adaptive run / CPU of the cheapest "
              "fixed-step run (same mesh; any mesh of the grid) with e at most the adaptive run's.\n")
     summary = []
     for scene in scenes:
@@ -232,7 +238,7 @@ def adaptive_section(p, out, images):
                 r, f, g = x["run"], x["fixed_same"], x["fixed_any"]
                 et = r.get("e_time")
                 fac = r["accumulated_estimate"] / et if et and r.get("accumulated_estimate") is not None else None
-                t.append([f"{r['step_tol']:g}", fe(r["e"]) + _flag(a, r["e"] or 1), fe(et), fe(r.get("accumulated_estimate")),
+                t.append([f"{r['step_tol']:g}" + (" ‡" if capped(r) else ""), fe(r["e"]) + _flag(a, r["e"] or 1), fe(et), fe(r.get("accumulated_estimate")),
                           f"{fac:.2f}" if fac else "–", ft(r["cpu_s"]), r["steps"], r.get("rejected", "–"), _its(r),
                           (f"{r['cpu_s'] / f['cpu_s']:.2f} (h = {f['h']:g})" if f else "no fixed step reaches it"),
                           (f"{r['cpu_s'] / g['cpu_s']:.2f} ({cell_name(g)})" if g else "–")])
@@ -244,7 +250,8 @@ def adaptive_section(p, out, images):
                             "rejected", "its / step", "cost vs fixed, same mesh", "cost vs fixed, any mesh"], t))
             L.append("")
             floor = 3 * tr["e_time_ref"] if tr else None
-            ok = [x["run"] for x in rows if x["run"].get("e_time") and floor is not None and x["run"]["e_time"] > floor]
+            ok = [x["run"] for x in rows if x["run"].get("e_time") and floor is not None and x["run"]["e_time"] > floor
+                  and not capped(x["run"])]
             if len(ok) >= 3:
                 tols, errs = [r["step_tol"] for r in ok], [r["e_time"] for r in ok]
                 slope, c = _fit(tols, errs)
@@ -259,7 +266,7 @@ def adaptive_section(p, out, images):
                                 "yes" if mono else "**no**", f"{lin_within:.1f}",
                                 f"{min(facs):.2f} to {max(facs):.2f}" if facs else "–"])
                 L.append(f"Time error: fitted slope {slope:.2f} over {decades:.1f} decades of tolerance ({len(ok)} runs above 3× the "
-                         f"time reference's error), monotone: {'yes' if mono else 'no'}; largest distance from the fitted line "
+                         f"time reference's error, ‡ runs left out), monotone: {'yes' if mono else 'no'}; largest distance from the fitted line "
                          f"{within:.1f}×, from C tol (slope 1, C = {lin_c:.2g}) {lin_within:.1f}×; estimate / time error "
                          f"{min(facs):.2f} to {max(facs):.2f}.\n")
             else:

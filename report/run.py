@@ -30,7 +30,6 @@ import shutil
 import subprocess
 import sys
 import time
-import xml.etree.ElementTree as ET
 
 from quatbeam_report import common
 
@@ -137,7 +136,7 @@ def quatbeam_cells(quick):
     c += grid("s2", [(3, [2], [0.1, 0.05])], scheme="bg:0.5:0.5", qp=4)
     c += grid("s2", [(3, [2], [0.1])], scheme="bg:0.6:0.6", qp=4)
     c += grid("s2", [(3, [2], [0.1, 0.05]), (4, [4], [0.05, 0.025])], tol=1e-6)
-    return c + adaptive_fixed_cells(c) + adaptive_cells(False) + [default_fmu_cell()]
+    return c + adaptive_fixed_cells(c) + adaptive_cells(False)
 
 
 # error-controlled runs (issue 12): per scene the meshes (elements, order, Gauss points or None for
@@ -150,8 +149,10 @@ def quatbeam_cells(quick):
 ADAPTIVE = {
     "s1": ([(4, 2, None), (2, 4, None)], [1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6]),
     "s2": ([(2, 4, 5), (4, 4, 5)], [1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6]),
-    "s3r": ([(2, 2, None), (1, 4, None)], [1e-1, 3e-2, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5]),
+    "s3r": ([(1, 4, None), (2, 4, None)], [1e-1, 3e-2, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5]),
 }
+# the output interval of examples/sweep.rs: the largest step of the error-controlled runs
+OUTPUT_DT = {"s1": 0.1, "s2": 0.1, "s3r": 1e-3, "s3": 1e-3}
 # the fixed steps the error-controlled runs are compared with (per scene, on their meshes)
 ADAPTIVE_FIXED_STEPS = {
     "s1": [0.25, 0.2, 0.1, 0.05, 0.025, 0.0125],
@@ -161,10 +162,10 @@ ADAPTIVE_FIXED_STEPS = {
 
 
 # the time reference of each error-controlled mesh: fixed steps h and 2h on the same mesh (Newton
-# tolerance 1e-10), Richardson-extrapolated by the analysis: the time error alone of the adaptive
+# tolerance 1e-10) with the same inputs (linear over each output interval), Richardson-extrapolated by the analysis: the time error alone of the adaptive
 # runs (tolerance proportionality and the estimate's honesty concern the time error; the error
 # against the converged reference adds the mesh's)
-TIME_REFERENCE_STEP = {"s1": 1e-3, "s2": 1e-3, "s3r": 1.25e-5}
+TIME_REFERENCE_STEP = {"s1": 1e-3, "s2": 5e-4, "s3r": 1.25e-5}
 
 
 def with_qp(cell, qp):
@@ -178,10 +179,10 @@ def adaptive_cells(quick):
             meshes, tols = meshes[:1], tols[2:7:2]
         for el, order, qp in meshes:
             for tol in tols:
-                c.append(with_qp(dict(scene=scene, el=el, order=order, h=common.output_dt(scene), step_tol=tol, tag="adaptive"), qp))
+                c.append(with_qp(dict(scene=scene, el=el, order=order, h=OUTPUT_DT[scene], step_tol=tol, tag="adaptive"), qp))
             for k in (1, 2):
                 h = TIME_REFERENCE_STEP[scene] * k * (8 if quick else 1)
-                c.append(with_qp(dict(scene=scene, el=el, order=order, h=h, tol=1e-10, tag="timeref"), qp))
+                c.append(with_qp(dict(scene=scene, el=el, order=order, h=h, tol=1e-10, host_inputs=1, tag="timeref"), qp))
     return c
 
 
@@ -200,23 +201,19 @@ def adaptive_fixed_cells(have=()):
     return c
 
 
-def default_fmu_cell():
-    """The default FMU's discretisation (scenes/cantilever.xml: S3) as a sweep cell tagged
-    `default-fmu`: its elements, order and maxStep, and its stepTolerance if it has one; the FMU
-    lands on every 1 ms communication point, so a maxStep above 1 ms steps at 1 ms (and one that
-    does not divide it at 1 ms / ceil(1 ms / maxStep))."""
-    root = ET.parse(os.path.join(ROOT, "scenes", "cantilever.xml")).getroot()
-    elements = sum(int(seg.get("elements")) for seg in root.find("geometry").findall("segment"))
-    order = int(root.find("discretisation").get("order"))
-    solver = root.find("solver")
-    comm = float(root.get("stepSize"))
-    max_step = float(solver.get("maxStep") or comm)
-    h = comm / math.ceil(comm / max_step * (1 - 1e-12))
-    cell = dict(scene="s3", el=elements, order=order, h=h, tag="default-fmu")
-    tol = float(solver.get("stepTolerance") or 0.0)
-    if tol > 0:
-        cell["step_tol"] = tol
-        cell["h"] = comm
+def default_fmu_cell(log):
+    """The default FMU's discretisation (the built-in scene, scenes/cantilever.xml: S3, at its start
+    values, its accuracy table applied: `cargo bench --bench fmu_step -- --discretisation`) as a
+    sweep cell tagged `default-fmu`; the FMU lands on every 1 ms communication point, so a maxStep
+    above 1 ms steps at 1 ms (one that does not divide it at 1 ms / ceil(1 ms / maxStep)); with a
+    step tolerance the cell is error-controlled with the communication step as its largest step."""
+    r = sh(["cargo", "bench", "--bench", "fmu_step", "--", "--discretisation"], log, capture_output=True, text=True)
+    d = json.loads(r.stdout.strip().splitlines()[-1])
+    comm = 1e-3
+    h = comm / math.ceil(comm / min(d["max_step"], comm) * (1 - 1e-12))
+    cell = dict(scene="s3", el=d["elements"], order=d["order"], h=h, tag="default-fmu")
+    if d["step_tolerance"] > 0:
+        cell.update(step_tol=d["step_tolerance"], h=min(d["max_step"], comm))
     return cell
 
 
@@ -364,7 +361,8 @@ def main():
     base = None
     if args.base:
         base = os.path.abspath(args.base)
-        missing = [f for f in ("sweep", "fmu_step", "quatbeam.fmu") if not os.path.exists(os.path.join(base, f))]
+        need = (["sweep"] if "quatbeam" in args.only.split(",") else []) + (["fmu_step", "quatbeam.fmu"] if "fmi" in args.only.split(",") else [])
+        missing = [f for f in need if not os.path.exists(os.path.join(base, f))]
         if missing:
             raise SystemExit(f"--base {args.base}: {', '.join(missing)} missing (report/build_base.sh COMMIT makes them)")
         label_path = os.path.join(base, "label.txt")
@@ -413,6 +411,8 @@ def main():
             shutil.copy2(built, sweep)
             meta["quatbeam_build"] = dict(git=meta["git"], src_sha256=src_hash(), built=datetime.datetime.now().astimezone().isoformat(timespec="seconds"))
             cells = targets_quatbeam_cells() if args.targets else quatbeam_cells(args.quick)
+            if not args.quick:
+                cells.append(default_fmu_cell(log))
             run_scenes = [s for s in args.scenes.split(",") if s]
             unknown = set(run_scenes) - set(SCENES)
             if unknown:
