@@ -136,6 +136,15 @@ def _host_row(name, new, base, target=None):
     return [name, us(base) if base else "–", us(new), f"{ratio:.2f}×" if ratio else "–", tgt]
 
 
+def loop_us(x, key):
+    """The mean CPU per step of a loop of a harness or host record (thread CPU time), else its
+    wall-clock number; None without the record."""
+    if x is None:
+        return None
+    k = key + "_cpu" if key + "_cpu" in x else key
+    return x[k]["median_us"] if k in x else None
+
+
 def fmu_per_step(p):
     """Issue 13: the default scene's cost per 1 ms doStep at 8 el. P2, 1 ms, before and after."""
     rec = p.fmi
@@ -147,32 +156,40 @@ def fmu_per_step(p):
     b = rec.get("baseline")
     br = b["rust"] if b else None
     bh = rec.get("baseline_hosts")
+
+    cpu = loop_us
     rows = [
-        _host_row("library alone (`Simulation::advance` + inputs + the 25 outputs read), lockstep median", r["lib_lockstep"]["median_us"],
-                  br["lib_lockstep"]["median_us"] if br else None, LIB_TARGET_US),
-        _host_row("FMU through the C API (`benches/fmu_step.rs`), lockstep median", r["fmu_lockstep"]["median_us"],
+        _host_row("library alone (`Simulation::advance` + inputs + the 25 outputs read), tight loop", cpu(r, "lib_tight"),
+                  cpu(br, "lib_tight"), LIB_TARGET_US),
+        _host_row("FMU through the C API (`benches/fmu_step.rs`), tight loop", cpu(r, "fmu_tight"), cpu(br, "fmu_tight")),
+        _host_row("FMU through ctypes (`report/fmi_overhead.py`)", cpu(rec, "ctypes_loop"), cpu(bh, "ctypes_loop"), CTYPES_TARGET_US),
+        _host_row("FMU through fmpy `FMU2Slave`", cpu(rec, "fmpy_loop"), cpu(bh, "fmpy_loop")),
+        _host_row("library alone, lockstep median step (wall clock)", r["lib_lockstep"]["median_us"],
+                  br["lib_lockstep"]["median_us"] if br else None),
+        _host_row("FMU through the C API, lockstep median step (wall clock)", r["fmu_lockstep"]["median_us"],
                   br["fmu_lockstep"]["median_us"] if br else None),
-        _host_row("FMU through ctypes (`report/fmi_overhead.py`), mean per round", rec["ctypes_loop"]["median_us"],
-                  bh["ctypes_loop"]["median_us"] if bh else None, CTYPES_TARGET_US),
-        _host_row("FMU through fmpy `FMU2Slave`, mean per round", rec["fmpy_loop"]["median_us"],
-                  bh["fmpy_loop"]["median_us"] if bh else None),
     ]
     fac = lambda x: f"{x['factorizations_per_step']:.2f}" if x and x.get("factorizations_per_step") is not None else "–"
     rows.append(["Newton iterations per step", f"{br['iterations_per_step']:.2f}" if br else "–", f"{r['iterations_per_step']:.2f}", "", ""])
     rows.append(["factorisations per step", fac(br), fac(r), "", ""])
     label = b["label"] if b else "not measured (no --base)"
+    timing = ("the mean per step of a round in this thread's CPU time (`CLOCK_THREAD_CPUTIME_ID`, Python's "
+              "`time.thread_time`), which leaves out the preemptions of the shared machine"
+              if "lib_tight_cpu" in r else "the mean per step of a round in wall-clock time")
     L.append(f"Before = {label}; after = this run's build ({rec['git']}). Both in the same run, alternating chunk by chunk "
-             f"({rec['rounds']} rounds of {rec['steps']} steps each, medians over rounds). Today's report: {TODAYS_FMU_US} µs per "
-             f"doStep through the C API, {TODAYS_CTYPES_US:.0f} µs through ctypes (issue 13).\n")
+             f"({rec['rounds']} rounds of {rec['steps']} steps each, medians over rounds); the loops: {timing}; the lockstep rows: "
+             f"the median step, every call timed by the wall clock. Today's report: {TODAYS_FMU_US} µs per doStep through the "
+             f"C API, {TODAYS_CTYPES_US:.0f} µs through ctypes (issue 13), at a lower load.\n")
     L.append(table(["per 1 ms communication step", "before", "after", "before / after", "target"], rows))
     L.append("")
     sh = rec.get("shipped")
     if sh:
-        s, shh = sh["rust"], rec.get("shipped_hosts", {})
-        L.append(f"The default FMU **as shipped** (its start values: {s.get('discretisation', '?')}): library "
-                 f"{us(s['lib_lockstep']['median_us'])}, C API {us(s['fmu_lockstep']['median_us'])}, ctypes "
-                 f"{us(shh['ctypes_loop']['median_us']) if shh else '–'}, fmpy {us(shh['fmpy_loop']['median_us']) if shh else '–'} per "
-                 f"1 ms doStep; {s['iterations_per_step']:.2f} Newton iterations, "
+        s, shh = sh["rust"], rec.get("shipped_hosts")
+        f = lambda x: us(x) if x is not None else "–"
+        L.append(f"The default FMU **as shipped** (its start values: {s.get('discretisation', '?')}), the same loops: library "
+                 f"{f(cpu(s, 'lib_tight'))}, C API {f(cpu(s, 'fmu_tight'))}, ctypes {f(cpu(shh, 'ctypes_loop'))}, fmpy "
+                 f"{f(cpu(shh, 'fmpy_loop'))} per 1 ms doStep; {s['iterations_per_step']:.2f} Newton iterations, "
+                 f"{s.get('factorizations_per_step', float('nan')):.2f} factorisations and "
                  f"{s.get('internal_steps_per_step', float('nan')):.2f} internal steps per doStep.\n")
     return L
 
@@ -290,8 +307,8 @@ def default_fmu(p):
     before = before[-1] if before else None
     after = a["default_fmu"]
     rec = p.fmi
-    per_before = rec["rust_pooled"]["fmu_lockstep"]["median_us"] if rec else None
-    per_after = rec["shipped"]["rust"]["fmu_lockstep"]["median_us"] if rec and rec.get("shipped") else None
+    per_before = loop_us(rec["rust_pooled"], "fmu_tight") if rec else None
+    per_after = loop_us(rec["shipped"]["rust"], "fmu_tight") if rec and rec.get("shipped") else None
     rows = [["before: 8 el. P2, maxStep = 1 ms", fe(before["e"]) if before else "not run", ft(before["cpu_s"]) if before else "–",
              us(per_before) if per_before else "–"]]
     if after:
