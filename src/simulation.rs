@@ -37,6 +37,7 @@ use crate::assembly::{Assembly, StepInputs};
 use crate::loads::{Drive, LineLoad, LineLoadError, Loads, PointLoad, Wrench};
 use crate::math::{rot, Quat, Vec3};
 use crate::model::{BeamModel, SupportKind};
+pub use crate::newton::TangentUpdate;
 use crate::newton::{self, NewtonError, NewtonMemory};
 use crate::outputs;
 use crate::profile::Profile;
@@ -577,8 +578,7 @@ impl Simulation {
         let gravity = match loads {
             LoadValues::Timed => {
                 if !self.loads.line.is_empty() {
-                    let (v0, v1) = (self.loads.line_at(t), self.loads.line_at(t + h));
-                    self.asm.set_line_loads(&self.loads.line, &v0, &v1, kind.distributed_weights());
+                    self.asm.set_line_loads_at(&self.loads.line, (t, t + h), kind.distributed_weights());
                 }
                 l_start.clear();
                 l_start.extend(self.loads.point.iter().map(|l| l.at(t)));
@@ -614,6 +614,11 @@ impl Simulation {
         let capped = self.iterations_left < controls.max_iterations;
         controls.max_iterations = controls.max_iterations.min(self.iterations_left);
         controls.deadline = self.deadline;
+        if kind.is_static() {
+            // a static load step is no per-step cost of a run: exact Newton, whose iteration
+            // counts the static results are known by
+            controls.tangent = TangentUpdate::EveryIteration;
+        }
         let iterations_left = &mut self.iterations_left;
         let mut spend = |stats: &mut StepStats, iterations: usize| {
             stats.iterations += iterations;
@@ -641,6 +646,7 @@ impl Simulation {
         })?;
         let iterations = report.iterations;
         spend(stats, iterations);
+        stats.factorisations += report.factorisations;
         // rotation limit
         if !kind.is_static() {
             let rmax = (0..self.state.nodes.len())
@@ -657,7 +663,6 @@ impl Simulation {
             copy_state(&mut self.state, &self.before_commit);
             return Err(StepError::NonFiniteResult { time: t, step: h, what });
         }
-        self.newton.last_step_iterations = iterations;
         Ok(())
     }
 
@@ -803,6 +808,8 @@ impl Simulation {
         // the controller restarts from the restored step (its estimates are not in the snapshot)
         self.control.h_next = s.last_step;
         self.control.ratio_prev = 1.0;
+        // a factorisation kept across steps belongs to the state before the restore
+        self.asm.factored_for = None;
         Ok(())
     }
 
@@ -826,8 +833,8 @@ impl Simulation {
     pub fn step_jacobian(&mut self, h: f64, u: &[f64], static_step: bool) -> (Vec<f64>, nalgebra::DMatrix<f64>) {
         let kind = if static_step { Scheme::Static } else { self.settings.scheme };
         let (l0, l1) = (self.loads_at(self.state.time), self.loads_at(self.state.time + h));
-        let (v0, v1) = (self.loads.line_at(self.state.time), self.loads.line_at(self.state.time + h));
-        self.asm.set_line_loads(&self.loads.line, &v0, &v1, kind.distributed_weights());
+        let t = self.state.time;
+        self.asm.set_line_loads_at(&self.loads.line, (t, t + h), kind.distributed_weights());
         self.asm.prepare_points(&self.model, &self.state, 1.0);
         self.asm.u.copy_from_slice(u);
         self.asm.factored_for = None;
