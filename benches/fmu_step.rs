@@ -621,7 +621,6 @@ fn main() {
     assert_eq!(r.outputs.len(), 24);
     let base = library(&r);
     // internal steps and factorisations per communication step, from one untimed library run
-    // (full Newton: one factorisation per iteration)
     let (internal_steps, factorizations) = {
         let mut l = base.clone();
         let mut o = vec![0.0; 24];
@@ -631,7 +630,7 @@ fn main() {
             let st = l.sim.advance(duration(&l, k), l.max_step).expect("S3 step");
             lib_reads(&l, &mut o);
             n += st.steps;
-            f += st.iterations;
+            f += st.factorisations;
         }
         (n as f64 / steps as f64, f as f64 / steps as f64)
     };

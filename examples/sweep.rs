@@ -26,7 +26,7 @@
 //! Every cell writes one JSON line: the cell, `ok`, the failure message if any, `cpu_s` (the
 //! median CPU time of the timed repeats: this thread's CPU clock, `CLOCK_THREAD_CPUTIME_ID`,
 //! around `initialize` and the stepping loop; model build and solver set-up excluded), all
-//! repeat times, internal steps, Newton iterations, step halvings, the number of unknowns, and
+//! repeat times, internal steps, Newton iterations, tangent factorisations, step halvings, the number of unknowns, and
 //! the trajectories at the fixed output times: S3/S3r the tip (last node) every 1e-3 s from 0
 //! to `t_end` (default 1 s); S1 the free end (last node) and the elbow every 0.1 from 0 to
 //! `t_end` (default 30); S2 end A (node 0, where the loads act) and end B (last node) every 0.1
@@ -407,6 +407,7 @@ struct RunResult {
     fail_time: Option<f64>,
     steps: usize,
     iterations: usize,
+    factorisations: usize,
     halvings: usize,
     max_iterations_per_step: usize,
     /// error control: the accumulated estimate at the end and the rejected steps
@@ -443,7 +444,7 @@ fn run_once(c: &Cell, p: &Prepared) -> RunResult {
     let mut traj: Vec<Vec<[f64; 3]>> = vec![Vec::with_capacity(n_out + 1); p.nodes.len()];
     let mut prev: Vec<(Vec3, Vec3)> = Vec::new();
     let mut next_out = 1usize;
-    let (mut steps, mut iterations, mut halvings, mut max_it) = (0, 0, 0, 0);
+    let (mut steps, mut iterations, mut factorisations, mut halvings, mut max_it) = (0, 0, 0, 0, 0);
     let mut failure = None;
     let mut fail_time = None;
     let with_energy = c.scene == Scene::S2;
@@ -482,6 +483,7 @@ fn run_once(c: &Cell, p: &Prepared) -> RunResult {
                 Ok(st) => {
                     steps += st.steps;
                     iterations += st.iterations;
+                    factorisations += st.factorisations;
                     halvings += st.halvings;
                     max_it = max_it.max(st.iterations / st.steps.max(1));
                 }
@@ -538,6 +540,7 @@ fn run_once(c: &Cell, p: &Prepared) -> RunResult {
         fail_time,
         steps,
         iterations,
+        factorisations,
         halvings,
         max_iterations_per_step: max_it,
         accumulated_estimate: sim.accumulated_error_estimate(),
@@ -630,7 +633,7 @@ fn run_cell(c: &Cell, d: &Defaults) -> String {
     let r = first;
     let _ = write!(
         o,
-        ",\"load1\":{},\"ok\":{},\"failure\":{},\"fail_time\":{},\"cpu_s\":{},\"cpu_all\":[{}],\"steps\":{},\"newton\":{},\"halvings\":{},\"max_newton_per_step\":{},\"dofs\":{},\"total_length\":{}",
+        ",\"load1\":{},\"ok\":{},\"failure\":{},\"fail_time\":{},\"cpu_s\":{},\"cpu_all\":[{}],\"steps\":{},\"newton\":{},\"factorisations\":{},\"halvings\":{},\"max_newton_per_step\":{},\"dofs\":{},\"total_length\":{}",
         json_num(load1()),
         r.ok,
         r.failure.as_deref().map(json_str).unwrap_or("null".into()),
@@ -639,6 +642,7 @@ fn run_cell(c: &Cell, d: &Defaults) -> String {
         times.iter().map(|x| json_num(*x)).collect::<Vec<_>>().join(","),
         r.steps,
         r.iterations,
+        r.factorisations,
         r.halvings,
         r.max_iterations_per_step,
         p.ndof,

@@ -59,7 +59,11 @@ def _run(r, key="e"):
 
 
 def _its(r):
-    return f"{r['newton'] / max(r['steps'], 1):.2f}" if r and r.get("steps") else "–"
+    """Newton iterations per step (and factorisations per step, where the record has them)."""
+    if not r or not r.get("steps"):
+        return "–"
+    s = f"{r['newton'] / r['steps']:.2f}"
+    return s + (f" ({r['factorisations'] / r['steps']:.2f})" if r.get("factorisations") is not None else "")
 
 
 def speed_vs_exudyn(p):
@@ -90,7 +94,7 @@ def speed_vs_exudyn(p):
             else:
                 status = ("met" if ratio_v >= need else "**not met**") + f" (≥ {need})"
         rows.append([SCENE_NAMES[scene].split(" ")[0], lvl(lv), _run(q) + _flag(a, lv), _its(q), xs, ratio, status])
-    L.append(table(["scene", "level", "quatbeam cheapest", "its / step", "Exudyn 1.13.6 cheapest", "ratio", "target"], rows))
+    L.append(table(["scene", "level", "quatbeam cheapest", "its (factorisations) / step", "Exudyn 1.13.6 cheapest", "ratio", "target"], rows))
     L.append("\n† below three times the estimated error of the reference (not certified by it).\n")
     return L
 
@@ -117,7 +121,7 @@ def speed_vs_today(p):
                      f"**{vs_today:.2f}×**" if vs_today else "–",
                      (_run(b) + f", {_its(b)} its / step") if b else ("not run" if not a["base"] else "not reached"),
                      f"{vs_base:.2f}×" if vs_base else "–", status])
-    L.append(table(["scene", "level", "quatbeam cheapest (this run)", "its / step", "today's report (docs/performance.md at 4ed6e1b)",
+    L.append(table(["scene", "level", "quatbeam cheapest (this run)", "its (factorisations) / step", "today's report (docs/performance.md at 4ed6e1b)",
                     "speed-up vs today's report", f"base version in this run ({base_label})" if base_label else "base version in this run",
                     "speed-up vs base, same run", "target"], rows))
     L.append("")
