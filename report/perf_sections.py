@@ -851,6 +851,11 @@ def reproduce(p, out):
         L.append(f".venv-report/bin/python report/make_report.py --runs {os.path.relpath(out.runs, ROOT)} --doc {os.path.relpath(out.doc, ROOT)} --img {os.path.relpath(out.img, ROOT)}"
                  + (" --quick" if out.quick else "") + (" --targets" if out.targets else ""))
         L.append("```\n")
+    kept = [(k, st["references_kept"]) for k, st in steps.items() if st.get("references_kept")]
+    if kept:
+        L.append("References kept (`--keep-references`: not run again): " + "; ".join(
+            f"{k.replace('quatbeam_', '').upper()}: {x['runs']} runs of the stage started {x.get('started', '?')}, sweep built "
+            f"{(x.get('build') or {}).get('built', '?')} from {(x.get('build') or {}).get('git', '?')}" for k, x in kept) + ".\n")
     L.append("One quatbeam scene, the other records kept: `.venv-report/bin/python report/run.py --only quatbeam --scenes s2`; "
              "`--report-only` remakes this page from the records in `target/perf/`. "
              "A single cell: `cargo run --release --example sweep -- scene=s3,el=4,order=4,h=5e-4` (JSON line on stdout; "

@@ -353,6 +353,9 @@ def main():
     ap.add_argument("--wait-quiet", type=float, default=0.0, metavar="LOAD",
                     help="before each timed stage wait (up to --max-wait s) until the 1-minute load average is below LOAD")
     ap.add_argument("--max-wait", type=float, default=900.0)
+    ap.add_argument("--keep-references", action="store_true",
+                    help="keep the reference runs (tags reference, refcheck-*) of the earlier run in the output folder instead of "
+                         "running them again (their run and build are recorded in meta.json; the page says so)")
     args = ap.parse_args()
     if args.quick and args.targets:
         raise SystemExit("--quick and --targets are two different runs: choose one")
@@ -426,13 +429,33 @@ def main():
                                 cell = dict(cell, t_end=t_end[scene])
                             f.write(json.dumps(cell) + "\n")
                 res = os.path.join(out, f"quatbeam_{scene}.jsonl")
+                kept = []
+                if args.keep_references:
+                    # the reference family of the earlier run of this folder, not run again
+                    if os.path.exists(res):
+                        with open(res) as f:
+                            kept = [line for line in f if line.strip() and json.loads(line).get("tag", "").startswith(("reference", "refcheck"))]
+                    if kept:
+                        with open(path) as f:
+                            rest = [line for line in f if not json.loads(line).get("tag", "").startswith(("reference", "refcheck"))]
+                        with open(path, "w") as f:
+                            f.writelines(rest)
                 wait_quiet(args.wait_quiet, args.max_wait)
                 t0 = time.time()
-                with open(path) as fin, open(res, "w") as fout:
+                with open(path) as fin, open(res + ".new", "w") as fout:
                     sh([sweep, "--tag", "sweep"], log, stdin=fin, stdout=fout)
-                meta["steps"][f"quatbeam_{scene}"] = dict(command=f"{os.path.relpath(sweep, ROOT)} < {os.path.relpath(path, ROOT)} > {os.path.relpath(res, ROOT)}",
-                                                          wall_s=time.time() - t0, build=meta["quatbeam_build"],
-                                                          started=datetime.datetime.fromtimestamp(t0).astimezone().isoformat(timespec="seconds"))
+                with open(res + ".new") as fin, open(res, "w") as fout:
+                    fout.writelines(kept)
+                    fout.write(fin.read())
+                os.remove(res + ".new")
+                step = dict(command=f"{os.path.relpath(sweep, ROOT)} < {os.path.relpath(path, ROOT)} > {os.path.relpath(res, ROOT)}",
+                            wall_s=time.time() - t0, build=meta["quatbeam_build"],
+                            started=datetime.datetime.fromtimestamp(t0).astimezone().isoformat(timespec="seconds"))
+                if kept:
+                    old_meta = json.load(open(meta_path)) if os.path.exists(meta_path) else {}
+                    old_step = old_meta.get("steps", {}).get(f"quatbeam_{scene}", {})
+                    step["references_kept"] = dict(runs=len(kept), started=old_step.get("started"), build=old_step.get("build"))
+                meta["steps"][f"quatbeam_{scene}"] = step
             if base:
                 # the base version's sweep on the S3 and S1 grids (the fixed-step cells), its
                 # records marked code = quatbeam_base (the analysis keeps them out of the fronts)
