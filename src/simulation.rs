@@ -49,7 +49,7 @@ use std::time::Instant;
 mod control;
 mod errors;
 mod settings;
-pub use control::{local_error, ErrorControl, ERROR_TOLERANCE_RANGE, NEWTON_FRACTION};
+pub use control::{local_error, rotation_weights, ErrorControl, ERROR_TOLERANCE_RANGE, NEWTON_FRACTION};
 pub use errors::{AdvanceError, StateError, StepError};
 use settings::check_settings;
 pub use settings::{SolverSettings, StepStats, MIN_TOLERANCE};
@@ -808,6 +808,7 @@ impl Simulation {
         // the controller restarts from the restored step (its estimates are not in the snapshot)
         self.control.h_next = s.last_step;
         self.control.ratio_prev = 1.0;
+        self.control.history.clear();
         // a factorisation kept across steps belongs to the state before the restore
         self.asm.factored_for = None;
         Ok(())
