@@ -144,12 +144,13 @@ def quatbeam_cells(quick):
 # runs advance one output interval per call, as an FMU host with communication steps at the output
 # times). S2 with full integration: with the reduced rule a free beam's mass matrix is singular and
 # the error control fails at the first step (docs/accuracy.md). S3 (a step load into the stiff rod)
-# is not in the list: there the estimate resolves the axial modes (docs/accuracy.md), hundreds of
-# thousands of steps per second.
+# on coarse meshes only: on finer ones the estimate resolves the modes the step load excites
+# (docs/accuracy.md, "A host's tolerance"), hundreds of thousands of steps per second.
 ADAPTIVE = {
     "s1": ([(4, 2, None), (2, 4, None)], [1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6]),
     "s2": ([(2, 4, 5), (4, 4, 5)], [1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6]),
     "s3r": ([(1, 4, None), (2, 4, None)], [1e-1, 3e-2, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5]),
+    "s3": ([(2, 2, None), (1, 4, None)], [1e-2, 3e-3, 1e-3, 3e-4, 1e-4]),
 }
 # the output interval of examples/sweep.rs: the largest step of the error-controlled runs
 OUTPUT_DT = {"s1": 0.1, "s2": 0.1, "s3r": 1e-3, "s3": 1e-3}
@@ -158,6 +159,7 @@ ADAPTIVE_FIXED_STEPS = {
     "s1": [0.25, 0.2, 0.1, 0.05, 0.025, 0.0125],
     "s2": [0.1, 0.05, 0.025, 0.0125, 6.25e-3, 3.125e-3, 1.5625e-3],
     "s3r": [8e-3, 4e-3, 2e-3, 1e-3, 5e-4, 2.5e-4, 1.25e-4],
+    "s3": [4e-3, 2e-3, 1e-3, 5e-4, 2.5e-4, 1.25e-4],
 }
 
 
@@ -165,7 +167,7 @@ ADAPTIVE_FIXED_STEPS = {
 # tolerance 1e-10) with the same inputs (linear over each output interval), Richardson-extrapolated by the analysis: the time error alone of the adaptive
 # runs (tolerance proportionality and the estimate's honesty concern the time error; the error
 # against the converged reference adds the mesh's)
-TIME_REFERENCE_STEP = {"s1": 1e-3, "s2": 5e-4, "s3r": 1.25e-5}
+TIME_REFERENCE_STEP = {"s1": 1e-3, "s2": 5e-4, "s3r": 1.25e-5, "s3": 1.25e-5}
 
 
 def with_qp(cell, qp):
