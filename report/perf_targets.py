@@ -103,7 +103,7 @@ def speed_vs_today(p):
     """Issue 13: quatbeam's cheapest run per level now, against today's report and (--base) the base
     version's sweep on the same grid in this run."""
     L = ["### Against today's report and the base version\n"]
-    base_label = (p.meta.get("base") or {}).get("label")
+    base_label = (p.meta.get("base") or {}).get("label") or p.meta.get("steps", {}).get("quatbeam_base", {}).get("label")
     rows = []
     for (scene, lv), (t_cpu, t_run) in TODAYS_REPORT.items():
         a = p.scene.get(scene)

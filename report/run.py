@@ -333,7 +333,7 @@ def run_peer(key, script, cells, out, t_end, log, args, env=None):
     with open(path) as fin:
         sh([sys.executable, os.path.join(HERE, script), "--out", res], log, stdin=fin, env=env)
     return dict(command=f".venv-report/bin/python report/{script} --out {os.path.relpath(res, ROOT)} < {os.path.relpath(path, ROOT)}",
-                wall_s=time.time() - t0)
+                wall_s=time.time() - t0, started=datetime.datetime.fromtimestamp(t0).astimezone().isoformat(timespec="seconds"))
 
 
 def main():
@@ -513,7 +513,8 @@ def main():
             meta["steps"]["fmi"] = dict(command=f".venv-report/bin/python report/fmi_overhead.py --out {os.path.relpath(res, ROOT)}"
                                         + (" --quick" if args.quick else "") + " " + " ".join(
                                             os.path.relpath(x, ROOT) if x.startswith("/") else shlex.quote(x) for x in extra),
-                                        wall_s=time.time() - t0)
+                                        wall_s=time.time() - t0,
+                                        started=datetime.datetime.fromtimestamp(t0).astimezone().isoformat(timespec="seconds"))
         meta["finished"] = datetime.datetime.now().astimezone().isoformat(timespec="seconds")
         meta["load_end"] = os.getloadavg()
         old = {}
@@ -533,6 +534,8 @@ def main():
             meta["partial_runs"] = old.get("partial_runs", []) + [dict(only=sorted(only), scenes=args.scenes, started=meta["started"],
                                                                        finished=meta["finished"], load_start=meta["load_start"], load_end=meta["load_end"])]
             meta["started"] = min(x for x in (old.get("started"), meta["started"]) if x)
+            if not meta.get("base"):
+                meta["base"] = old.get("base")
             meta["load_start"] = old.get("load_start", meta["load_start"])
         with open(meta_path, "w") as f:
             json.dump(meta, f, indent=1)
