@@ -18,6 +18,14 @@ Micro timings at a fixed state: the set and get calls alone through fmpy and thr
 the whole host step with a negligible step (h = 1e-13 s, which the library skips: the interface
 cost without the physics), against the harness's same loop.
 
+Discretisation: by default the issue-13 set-up whatever the scene's start values are: 8 elements of
+order 2, maxStep = 1 ms, fixed steps (the parameters elements, order, maxStep, and accuracy and
+stepTolerance where the FMU has them, set before initialisation, in the harness the same);
+--as-shipped-too also measures the FMU with its start values (the default FMU as a user gets it),
+the harness run with --as-shipped. --baseline-bin / --baseline-fmu: the harness binary and the FMU
+of an earlier version, run alternating with the current ones (the same rounds), for a
+before/after ratio in one run.
+
 fmpy's own overhead per step = fmpy loop - the Rust harness's FMU loop (same machine, the
 harness runs alternating with chunks of the Python rounds; noisy, as the physics dominates both), and precisely the
 same difference of the negligible-step loops; fmpy's wrappers alone = fmpy - ctypes (same
@@ -48,6 +56,9 @@ CHUNKS = 5
 FORCE = (0.0, 30.0, -80.0)
 INPUTS = ["tip.force.x", "tip.force.y", "tip.force.z", "tip.moment.x", "tip.moment.y", "tip.moment.z"]
 INPUT_VALUES = [FORCE[0], FORCE[1], FORCE[2], 0.0, 0.0, 0.0]
+# the issue-13 set-up (benches/fmu_step.rs `todays_discretisation`): set where the FMU has them
+TODAYS = dict(elements=8, order=2, maxStep=H)
+TODAYS_OFF = dict(accuracy=0, stepTolerance=0.0)
 
 
 def median(v):
@@ -83,8 +94,8 @@ def capture(cmd):
         return ""
 
 
-def run_rust(json_path, rounds, steps):
-    cmd = ["cargo", "bench", "--bench", "fmu_step", "--", "--json", json_path, "--rounds", str(rounds), "--steps", str(steps)]
+def run_rust(json_path, rounds, steps, extra=()):
+    cmd = ["cargo", "bench", "--bench", "fmu_step", "--", "--json", json_path, "--rounds", str(rounds), "--steps", str(steps), *extra]
     print("+ " + " ".join(cmd), flush=True)
     r = subprocess.run(cmd, cwd=ROOT)
     if r.returncode != 0:
@@ -97,8 +108,10 @@ class Host:
     """One instance of the FMU (the harness's Slave over fmpy's FMU2Slave), plus raw ctypes
     handles on the same loaded library."""
 
-    def __init__(self, fmu_path):
-        self.inst = Slave(fmu_path, "overhead")
+    def __init__(self, fmu_path, as_shipped=False, name="overhead"):
+        self.inst = Slave(fmu_path, name)
+        # parameters set after each fmi2Reset, before the set-up (empty: the start values)
+        self.params = {} if as_shipped else dict(TODAYS, **{k: v for k, v in TODAYS_OFF.items() if k in self.inst.vars})
         self.md = self.inst.md
         self.unzipdir = self.inst.unpacked.unzipdir
         self.vr_in = self.inst.refs(INPUTS)
@@ -121,6 +134,8 @@ class Host:
     def start(self):
         s = self.slave
         s.reset()
+        if self.params:
+            self.inst.set(self.params)
         s.setupExperiment(startTime=0.0)
         s.enterInitializationMode()
         s.setReal(self.vr_in, INPUT_VALUES)
@@ -130,6 +145,7 @@ class Host:
         self.start()
         s, vr_in, vr_out, vr_int = self.slave, self.vr_in, self.vr_out, self.vr_int
         its = 0
+        c0 = time.thread_time()
         t0 = time.perf_counter()
         for k in range(steps):
             s.setReal(vr_in, INPUT_VALUES)
@@ -137,6 +153,7 @@ class Host:
             y = s.getReal(vr_out)
             its += s.getInteger(vr_int)[0]
         dt = time.perf_counter() - t0
+        self.cpu = (time.thread_time() - c0) / steps
         return dt / steps, its, y
 
     def run_ctypes(self, steps):
@@ -144,12 +161,14 @@ class Host:
         c, SetReal, DoStep, GetReal, GetInteger = self.c, self.SetReal, self.DoStep, self.GetReal, self.GetInteger
         vi, xi, vo, xo, vn, xn = self.a_vr_in, self.a_in, self.a_vr_out, self.a_out, self.a_vr_int, self.a_int
         its = 0
+        c0 = time.thread_time()
         t0 = time.perf_counter()
         for k in range(steps):
             if SetReal(c, vi, 6, xi) or DoStep(c, k * H, H, 1) or GetReal(c, vo, 24, xo) or GetInteger(c, vn, 1, xn):
                 raise RuntimeError(f"a call failed at step {k}")
             its += xn[0]
         dt = time.perf_counter() - t0
+        self.cpu = (time.thread_time() - c0) / steps
         return dt / steps, its, list(xo)
 
     def run_simulate(self, steps):
@@ -226,6 +245,11 @@ def main():
                     help="a benches/fmu_step.rs binary built from an earlier version, run alternating with the current "
                          "harness, for a before/after table")
     ap.add_argument("--baseline-label", default="baseline", help="what the baseline is (commit, description)")
+    ap.add_argument("--baseline-fmu", default=None, metavar="PATH",
+                    help="the packaged default FMU of an earlier version: its ctypes and fmpy loops run interleaved with the "
+                         "current FMU's, for a before/after table")
+    ap.add_argument("--as-shipped-too", action="store_true",
+                    help="also measure the FMU with its start values (harness --as-shipped, ctypes, fmpy)")
     args = ap.parse_args()
     rounds = 5 if args.quick else args.rounds
     steps = args.steps
@@ -256,7 +280,16 @@ def main():
 
     import fmpy
     host = Host(args.fmu)
-    r = dict(fmpy=[], ctypes=[], simulate=[], fmpy_set=[], fmpy_get=[], ctypes_set=[], ctypes_get=[],
+    # further hosts in the same process, interleaved round by round: the earlier version's FMU
+    # (issue-13 set-up) and the current FMU with its start values
+    extra = {}
+    if args.baseline_fmu:
+        extra["baseline"] = Host(args.baseline_fmu, name="baseline")
+    if args.as_shipped_too:
+        extra["shipped"] = Host(args.fmu, as_shipped=True, name="shipped")
+    xr = {k: dict(fmpy=[], ctypes=[], fmpy_cpu=[], ctypes_cpu=[], its=None) for k in extra}
+    shipped_runs = []
+    r = dict(fmpy=[], ctypes=[], fmpy_cpu=[], ctypes_cpu=[], simulate=[], fmpy_set=[], fmpy_get=[], ctypes_set=[], ctypes_get=[],
              fmpy_loop_negligible=[], ctypes_loop_negligible=[])
     its = {}
     done = 0
@@ -269,6 +302,13 @@ def main():
             subprocess.run(cmd, cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
             with open(path) as f:
                 baseline_runs.append(json.load(f))
+        if args.as_shipped_too:
+            path = os.path.splitext(args.out)[0] + f"_shipped_{chunk}.json"
+            rec, cmd = run_rust(path, n, steps, ["--as-shipped"])
+            shipped_runs.append(rec)
+            if chunk == 0:
+                commands.append("# and in every chunk, the FMU with its start values: "
+                                + cmd.replace(path, os.path.relpath(path.replace(f"_{chunk}.json", "_K.json"), ROOT)))
         if not args.rust_json:
             rec, cmd = run_rust(rust_json.format(chunk), n, steps)
             rust.append(rec)
@@ -279,17 +319,34 @@ def main():
             warm_up = chunk == 0 and k == 0
             order = ("fmpy", "ctypes") if (done + k) % 2 == 0 else ("ctypes", "fmpy")
             res = {}
+            cpu = {}
             for name in order:
                 res[name] = host.run_fmpy(steps) if name == "fmpy" else host.run_ctypes(steps)
+                cpu[name] = host.cpu
             assert res["fmpy"][1] == res["ctypes"][1], "Newton iterations differ between the fmpy and ctypes runs"
             assert res["fmpy"][2] == res["ctypes"][2], "outputs differ between the fmpy and ctypes runs"
             its = res["fmpy"][1]
+            xres = {}
+            for key, h in extra.items():
+                for name in order:
+                    xres.setdefault(key, {})[name] = h.run_fmpy(steps) if name == "fmpy" else h.run_ctypes(steps)
+                    xres[key][name + "_cpu"] = h.cpu
+                xa = xres[key]
+                assert xa["fmpy"][1] == xa["ctypes"][1], f"{key}: Newton iterations differ between the fmpy and ctypes runs"
+                assert xa["fmpy"][2] == xa["ctypes"][2], f"{key}: outputs differ between the fmpy and ctypes runs"
+                xr[key]["its"] = xa["fmpy"][1]
             m = host.micro()
             sim = host.run_simulate(steps)
             if warm_up:
                 continue
             r["fmpy"].append(res["fmpy"][0])
             r["ctypes"].append(res["ctypes"][0])
+            r["fmpy_cpu"].append(cpu["fmpy"])
+            r["ctypes_cpu"].append(cpu["ctypes"])
+            for key, xa in xres.items():
+                for name in ("fmpy", "ctypes"):
+                    xr[key][name].append(xa[name][0])
+                    xr[key][name + "_cpu"].append(xa[name + "_cpu"])
             r["simulate"].append(sim)
             for key, v in m.items():
                 r[key].append(v)
@@ -297,6 +354,8 @@ def main():
                   f"simulate_fmu {sim * 1e6:.1f} us per step", flush=True)
         done += n
     host.inst.free()
+    for h in extra.values():
+        h.inst.free()
 
     pooled = pool(rust)
     # the harness's FMU loop: the median over the rounds of both harness runs
@@ -327,6 +386,9 @@ def main():
         rust_lib_tight=stat(rust_lib),
         fmpy_loop=stat(r["fmpy"]),
         ctypes_loop=stat(r["ctypes"]),
+        # the same loops, this thread's CPU time (the machine's preemptions left out)
+        fmpy_loop_cpu=stat(r["fmpy_cpu"]),
+        ctypes_loop_cpu=stat(r["ctypes_cpu"]),
         simulate_fmu=stat(r["simulate"]),
         fmpy_minus_rust_us=(fm - rf) * 1e6,
         ctypes_minus_rust_us=(ct - rf) * 1e6,
@@ -338,9 +400,22 @@ def main():
         fmpy_overhead_negligible_us=(median(r["fmpy_loop_negligible"]) - median(rust_loop_eps)) * 1e6,
         ctypes_overhead_negligible_us=(median(r["ctypes_loop_negligible"]) - median(rust_loop_eps)) * 1e6,
     )
+    for key, x in xr.items():
+        record[f"{key}_hosts"] = dict(fmpy_loop=stat(x["fmpy"]), ctypes_loop=stat(x["ctypes"]), fmpy_loop_cpu=stat(x["fmpy_cpu"]),
+                                      ctypes_loop_cpu=stat(x["ctypes_cpu"]), iterations_per_step=x["its"] / steps)
+    if "baseline" in xr:
+        record["baseline_hosts"]["fmu"] = os.path.relpath(os.path.abspath(args.baseline_fmu), ROOT)
+    if shipped_runs:
+        record["shipped"] = dict(rust=pool(shipped_runs))
+        if xr["shipped"]["its"] != shipped_runs[0]["iterations_per_step"] * steps:
+            raise SystemExit(f"the shipped FMU in fmpy took {xr['shipped']['its']} Newton iterations, "
+                             f"the harness {shipped_runs[0]['iterations_per_step'] * steps}")
     if baseline_runs:
         record["baseline"] = dict(label=args.baseline_label, rust=pool(baseline_runs), interleaved=True,
-                                  binary=os.path.relpath(args.baseline_bin, ROOT))
+                                  binary=os.path.relpath(os.path.abspath(args.baseline_bin), ROOT))
+        if "baseline" in xr and abs(xr["baseline"]["its"] - baseline_runs[0]["iterations_per_step"] * steps) > 0.5:
+            raise SystemExit(f"the baseline FMU in fmpy took {xr['baseline']['its']} Newton iterations, "
+                             f"its harness {baseline_runs[0]['iterations_per_step'] * steps}")
     elif args.baseline:
         with open(args.baseline) as f:
             record["baseline"] = dict(label=args.baseline_label, rust=json.load(f), interleaved=False)
