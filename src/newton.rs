@@ -296,12 +296,7 @@ fn solve_with(
         unfloored_prev = asm.unfloored_error;
         exact_increment = need_tangent;
         if need_tangent {
-            asm.solver.factor().map_err(|e| match iterations {
-                // the tangent at the predictor: a constraint or section problem, said as such
-                0 => NewtonError::LinearSolve(e),
-                // singular at an iterate Newton moved to: the iterates diverged (a load or step too large)
-                _ => NewtonError::NoConvergence { iterations, residual: err_prev },
-            })?;
+            asm.solver.factor().map_err(NewtonError::LinearSolve)?;
             asm.factored_for = Some(step_key);
             memory.factorisations += 1;
         }

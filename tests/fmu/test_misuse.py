@@ -256,7 +256,9 @@ def test_failed_step_discards_and_rolls_back(new):
     assert inst.raw("DoStep", D(3e-3), D(1e-3), 1) == "Discard"
     status, category, message = inst.log[-1]
     assert (status, category) == ("Discard", "logStatusDiscard")
-    assert "the step from t = 0.003 to t = 0.004 failed" in message and "Newton did not converge" in message
+    # the last failure of the halvings: Newton's iterates diverge, or their tangent turns singular
+    assert "the step from t = 0.003 to t = 0.004 failed" in message
+    assert "Newton did not converge" in message or "tangent matrix is singular" in message, message
     terminated = ctypes.c_int()
     assert inst.raw("GetBooleanStatus", 3, ctypes.byref(terminated)) == "OK" and terminated.value == 1
     last = ctypes.c_double()
