@@ -38,13 +38,22 @@ def plot(scene, runs_by_code, u_ref, path, title):
         ax.axhline(lv, color="0.6", lw=0.7, ls=":")
     if u_ref:
         ax.axhspan(1e-12, 3 * u_ref, color="0.85", alpha=0.6, lw=0, label="below 3 x estimated reference error")
+    es = [r["e"] for rs in runs_by_code.values() for r in rs if r["e"]]
+    ylabel = "error: max over outputs |r_A - r_A,ref| / L" if scene == "s2" else "error: max over outputs |r_tip - r_ref| / L"
+    finish(fig, ax, es, ylabel, title, path)
+
+
+def finish(fig, ax, es, ylabel, title, path):
+    """The common end of an error-against-CPU figure: log axes, the error range `es` with
+    margins, labels, grid, the legend outside, written to `path` and closed."""
+    import matplotlib.pyplot as plt
+
     ax.set_xscale("log")
     ax.set_yscale("log")
-    es = [r["e"] for rs in runs_by_code.values() for r in rs if r["e"]]
     if es:
         ax.set_ylim(max(min(es) / 3, 1e-9), min(max(es) * 3, 10))
     ax.set_xlabel("CPU time of the solve, one thread [s]")
-    ax.set_ylabel("error: max over outputs |r_A - r_A,ref| / L" if scene == "s2" else "error: max over outputs |r_tip - r_ref| / L")
+    ax.set_ylabel(ylabel)
     ax.set_title(title, fontsize=10)
     ax.grid(True, which="major", alpha=0.3)
     ax.legend(fontsize=7.5, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)

@@ -12,6 +12,7 @@ import math
 import numpy as np
 
 from quatbeam_report.perf_analysis import LEVELS, cheapest, pareto
+from quatbeam_report.perf_plots import finish
 from quatbeam_report.perf_sections import SCENE_NAMES, cell_name, fe, ft, lvl, table, us
 
 # docs/performance.md at main 4ed6e1b (measured at a038665, `bash report/run.sh`, 2026-12-14): the
@@ -367,16 +368,5 @@ def plot_adaptive(scene, a, path, title):
         ax.axhline(lv, color="0.6", lw=0.7, ls=":")
     if a["u_ref"]:
         ax.axhspan(1e-12, 3 * a["u_ref"], color="0.85", alpha=0.6, lw=0, label="below 3 x estimated reference error")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
     es = [r["e"] for r in fixed + [x["run"] for _, rows in adaptive_rows(a) for x in rows] if r["e"]]
-    if es:
-        ax.set_ylim(max(min(es) / 3, 1e-9), min(max(es) * 3, 10))
-    ax.set_xlabel("CPU time of the solve, one thread [s]")
-    ax.set_ylabel("error / L (as the headline)")
-    ax.set_title(title, fontsize=10)
-    ax.grid(True, which="major", alpha=0.3)
-    ax.legend(fontsize=7.5, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    finish(fig, ax, es, "error / L (as the headline)", title, path)
