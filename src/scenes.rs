@@ -144,6 +144,18 @@ pub fn s2_p(t: f64) -> (f64, f64) {
     }
 }
 
+/// The S2 end-A load over the step [t, t + h] as a host sets it: force, moment and their rates
+/// (slopes). The history is piecewise linear with breaks at multiples of 2.5: the rate is
+/// p'(t) inside a piece and the secant across a break, exact for h dividing 2.5.
+pub fn s2_load_over(t: f64, h: f64) -> [Vec3; 4] {
+    let (p, dp) = s2_p(t);
+    let (p1, _) = s2_p(t + h);
+    let rate = if (p1 - p - dp * h).abs() < 1e-9 { dp } else { (p1 - p) / h };
+    let force = |p: f64| Vec3::new(p / 10.0, 0.0, 0.0);
+    let moment = |p: f64| Vec3::new(0.0, p, p / 2.0);
+    [force(p), moment(p), force(rate), moment(rate)]
+}
+
 /// S4 roll-up: L = 10 along +x, clamped at x = 0; the tip moment is k 2 pi EI / L about +z.
 pub fn s4(elements: usize, order: usize, placement: NodePlacement) -> ModelSpec {
     let section = Section { ea: 1e6, ga2: 1e6, ga3: 1e6, gj: 100.0, ei2: 100.0, ei3: 100.0, rho_a: 0.0, rho_j: [0.0; 3] };

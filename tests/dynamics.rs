@@ -24,12 +24,9 @@ fn run_s2(scheme: Scheme, h: f64, t_end: f64) -> S2Run {
     let steps = (t_end / h).round() as usize;
     for k in 0..steps {
         let t = k as f64 * h;
-        let (p, dp) = scenes::s2_p(t);
-        // the history is piecewise linear with breaks at multiples of 2.5: exact for h | 2.5
-        let (p1, _) = scenes::s2_p(t + h);
-        let rate = if (p1 - p - dp * h).abs() < 1e-9 { dp } else { (p1 - p) / h };
-        sim.set_load(id, Vec3::new(p / 10.0, 0.0, 0.0), Vec3::new(0.0, p, p / 2.0));
-        sim.set_load_rate(id, Vec3::new(rate / 10.0, 0.0, 0.0), Vec3::new(0.0, rate, rate / 2.0));
+        let [force, moment, force_rate, moment_rate] = scenes::s2_load_over(t, h);
+        sim.set_load(id, force, moment);
+        sim.set_load_rate(id, force_rate, moment_rate);
         sim.advance(h, h).unwrap_or_else(|e| panic!("S2 step at t = {t}: {e}"));
         history.push((sim.time(), sim.kinetic_energy() + sim.strain_energy(), sim.linear_momentum(), sim.angular_momentum()));
     }

@@ -23,11 +23,9 @@ fn s2_energy_drift(tangent: TangentUpdate, h: f64, t_end: f64) -> (f64, StepStat
     let (mut e0, mut drift, mut total) = (None, 0.0f64, StepStats::default());
     for k in 0..(t_end / h).round() as usize {
         let t = k as f64 * h;
-        let (p, dp) = scenes::s2_p(t);
-        let (p1, _) = scenes::s2_p(t + h);
-        let rate = if (p1 - p - dp * h).abs() < 1e-9 { dp } else { (p1 - p) / h };
-        sim.set_load(id, Vec3::new(p / 10.0, 0.0, 0.0), Vec3::new(0.0, p, p / 2.0));
-        sim.set_load_rate(id, Vec3::new(rate / 10.0, 0.0, 0.0), Vec3::new(0.0, rate, rate / 2.0));
+        let [force, moment, force_rate, moment_rate] = scenes::s2_load_over(t, h);
+        sim.set_load(id, force, moment);
+        sim.set_load_rate(id, force_rate, moment_rate);
         let s = sim.advance(h, h).unwrap();
         total.steps += s.steps;
         total.iterations += s.iterations;
