@@ -212,12 +212,31 @@ fn residual<T: Real, const GENERAL: bool>(
 /// `alpha`, `beta` functions of `s = psi.psi` with slopes `alpha_s`, `beta_s`) at a fixed `v`:
 /// `(W v) 2 alpha_s psi^T + (W^2 v) 2 beta_s psi^T - alpha [v]x - beta ([W v]x + W [v]x)`,
 /// docs/theory.md (1.6).
+///
+/// Evaluated without 3x3 products: `[W v]x + W [v]x = 2 v psi^T - psi v^T - (psi.v) I` (from
+/// `[a x b]x = b a^T - a b^T` and `[a]x [b]x = b a^T - (a.b) I`), so the Jacobian is
+/// `p psi^T + beta psi v^T + beta (psi.v) I - alpha [v]x` with
+/// `p = 2 alpha_s W v + 2 beta_s W^2 v - 2 beta v`.
 #[inline]
-fn op_dpsi(psi: &Vec3, w: &Mat3, (alpha, alpha_s): (f64, f64), (beta, beta_s): (f64, f64), v: &Vec3) -> Mat3 {
+fn op_dpsi(psi: &Vec3, (alpha, alpha_s): (f64, f64), (beta, beta_s): (f64, f64), v: &Vec3) -> Mat3 {
     let wv = psi.cross(v);
     let w2v = psi.cross(&wv);
-    let sv = skew(v);
-    wv * (psi.transpose() * (2.0 * alpha_s)) + w2v * (psi.transpose() * (2.0 * beta_s)) - sv * alpha - (skew(&wv) + w * sv) * beta
+    let p = wv * (2.0 * alpha_s) + w2v * (2.0 * beta_s) - v * (2.0 * beta);
+    let q = psi * beta;
+    let d = beta * psi.dot(v);
+    let (av0, av1, av2) = (alpha * v[0], alpha * v[1], alpha * v[2]);
+    let e = |i: usize, j: usize| p[i] * psi[j] + q[i] * v[j];
+    Mat3::new(
+        e(0, 0) + d,
+        e(0, 1) + av2,
+        e(0, 2) - av1,
+        e(1, 0) - av2,
+        e(1, 1) + d,
+        e(1, 2) + av0,
+        e(2, 0) + av1,
+        e(2, 1) - av0,
+        e(2, 2) + d,
+    )
 }
 
 /// Hand-derived Jacobian of the midpoint kernel (docs/theory.md section 7.3, eqs. (7.9)-(7.20))
@@ -260,26 +279,26 @@ fn midpoint_tangent<const GENERAL: bool>(
     let q = rt_n * dvb;
     let rt_dvb = lam_t * q;
     let drt_p = lam_t * rt_n;
-    let drt_w = op_dpsi(&psi, &w, op_lam_t, (b, b_s), &q) * hh;
+    let drt_w = op_dpsi(&psi, op_lam_t, (b, b_s), &q) * hh;
     // gh = Lambda^T g0 + h/2 rt_dvb
     let g0 = rt_n * d.dr_n;
     let gh = lam_t * g0 + rt_dvb * hh;
     let dgh_p = drt_p * hh;
-    let dgh_w = op_dpsi(&psi, &w, op_lam_t, (b, b_s), &g0) * hh + drt_w * hh;
+    let dgh_w = op_dpsi(&psi, op_lam_t, (b, b_s), &g0) * hh + drt_w * hh;
     // kh = Lambda^T K^n + J_r psi'
     let dpsi = dob * hh;
     let kh = lam_t * d.kappa_n + jr * dpsi;
     let dkh_k = jr * hh;
-    let dkh_w = (op_dpsi(&psi, &w, op_lam_t, (b, b_s), &d.kappa_n) + op_dpsi(&psi, &w, op_jr, (c, c_s), &dpsi)) * hh;
+    let dkh_w = (op_dpsi(&psi, op_lam_t, (b, b_s), &d.kappa_n) + op_dpsi(&psi, op_jr, (c, c_s), &dpsi)) * hh;
     let gamma1 = d.gamma_n + (sm * rt_dvb + gh.cross(ob) * a) * h;
     let kappa1 = d.kappa_n + (bm * dob + kh.cross(ob) * a) * h;
     let sw = skew(ob);
     // Gamma^{n+1}, K^{n+1}
     let dg1_p = (sm * drt_p - sw * dgh_p * a) * h;
     let dg1_w =
-        (sm * drt_w + op_dpsi(&psi, &w, op_s, (b, b_s), &rt_dvb) * hh + gh.cross(ob) * ga - sw * dgh_w * a + skew(&gh) * a) * h;
+        (sm * drt_w + op_dpsi(&psi, op_s, (b, b_s), &rt_dvb) * hh + gh.cross(ob) * ga - sw * dgh_w * a + skew(&gh) * a) * h;
     let dk1_k = (bm - sw * dkh_k * a) * h;
-    let dk1_w = (op_dpsi(&psi, &w, op_b, (c, c_s), dob) * hh + kh.cross(ob) * ga - sw * dkh_w * a + skew(&kh) * a) * h;
+    let dk1_w = (op_dpsi(&psi, op_b, (c, c_s), dob) * hh + kh.cross(ob) * ga - sw * dkh_w * a + skew(&kh) * a) * h;
     // stress resultants
     let fac = if d.eta > 0.0 { 0.5 + d.eta / h } else { 0.5 };
     let mut eg = (gamma1 + d.gamma_n) * 0.5 - d.gamma0;
@@ -314,8 +333,7 @@ fn midpoint_tangent<const GENERAL: bool>(
     let hr = d.rot_n * h;
     let lam_s = lam * sm;
     let df1_p = hr * (lam_s * dn_p);
-    let df1_w =
-        hr * (lam_s * dn_w + lam * op_dpsi(&psi, &w, op_s, (b, b_s), &n) * hh + op_dpsi(&psi, &w, op_lam, (b, b_s), &y) * hh);
+    let df1_w = hr * (lam_s * dn_w + lam * op_dpsi(&psi, op_s, (b, b_s), &n) * hh + op_dpsi(&psi, op_lam, (b, b_s), &y) * hh);
     // f2 = 2 J_c (Ω̄ - Ω^n) + h Ω̄ x J_c Ω̄ + h a (n x gh + m x kh)
     let jm = s.inertia_cm_matrix();
     let jo = s.inertia_cm_times(ob);
@@ -329,7 +347,7 @@ fn midpoint_tangent<const GENERAL: bool>(
         + (sw * jm - skew(&jo)) * h;
     // f3 = h B m
     let df3_k = bm * dm_k * h;
-    let df3_w = (bm * dm_w + op_dpsi(&psi, &w, op_b, (c, c_s), &m) * hh) * h;
+    let df3_w = (bm * dm_w + op_dpsi(&psi, op_b, (c, c_s), &m) * hh) * h;
     let mut blocks = [[df1_p, df1_w, Mat3::zeros()], [df2_p, df2_w, df2_k], [Mat3::zeros(), df3_w, df3_k]];
     if let Some((dn_k, dm_p)) = cross {
         blocks[0][2] = hr * (lam_s * dn_k);
@@ -347,15 +365,15 @@ fn midpoint_tangent<const GENERAL: bool>(
         let lz = lam * z;
         let r1 = d.rot_n * lam * lam;
         let dy = d.rot_n * (lam * lz) - d.rot_n * d.omega_n.cross(&cv);
-        let ddw_w = d.rot_n * (op_dpsi(&psi, &w, op_lam, (b, b_s), &lz) + lam * op_dpsi(&psi, &w, op_lam, (b, b_s), &z)) * hh
-            - r1 * sc * 2.0;
+        let ddw_w =
+            d.rot_n * (op_dpsi(&psi, op_lam, (b, b_s), &lz) + lam * op_dpsi(&psi, op_lam, (b, b_s), &z)) * hh - r1 * sc * 2.0;
         let dw = (vb - d.v_n) * 2.0 + dy;
         let g = rt_n * dw;
         let e = lam_t * g;
         let de_v = lam_t * rt_n * 2.0;
-        let de_w = lam_t * rt_n * ddw_w + op_dpsi(&psi, &w, op_lam_t, (b, b_s), &g) * hh;
+        let de_w = lam_t * rt_n * ddw_w + op_dpsi(&psi, op_lam_t, (b, b_s), &g) * hh;
         let dse_v = sm * de_v;
-        let dse_w = sm * de_w + op_dpsi(&psi, &w, op_s, (b, b_s), &e) * hh;
+        let dse_w = sm * de_w + op_dpsi(&psi, op_s, (b, b_s), &e) * hh;
         let p = (ob - d.omega_n).cross(&cv);
         let sp = skew(&p);
         let k2 = 0.5 * h * rho;
@@ -363,14 +381,14 @@ fn midpoint_tangent<const GENERAL: bool>(
         let gl = lam_t * gn;
         let df2_v = sc * dse_v * rho + sp * de_v * (k2 * a);
         let df2x_w = sc * dse_w * rho + (p.cross(&e) * ga + (skew(&e) * sc + sp * de_w) * a) * k2
-            - sc * (gl * ga + op_dpsi(&psi, &w, op_lam_t, (b, b_s), &gn) * (hh * a)) * (h * rho);
+            - sc * (gl * ga + op_dpsi(&psi, op_lam_t, (b, b_s), &gn) * (hh * a)) * (h * rho);
         blocks[1][1] += df2x_w;
         (ddw_w * rho, df2_v)
     });
     if GENERAL && d.line_loaded {
         // line loads (4.9a), their tangent (7.21a)
-        let f0w = -(d.rot_n * op_dpsi(&psi, &w, op_lam, (b, b_s), &d.nf_ext)) * (h * hh);
-        blocks[1][1] -= op_dpsi(&psi, &w, op_lam_t, (b, b_s), &(rt_n * d.m_ext)) * (h * hh);
+        let f0w = -(d.rot_n * op_dpsi(&psi, op_lam, (b, b_s), &d.nf_ext)) * (h * hh);
+        blocks[1][1] -= op_dpsi(&psi, op_lam_t, (b, b_s), &(rt_n * d.m_ext)) * (h * hh);
         *inertial = Some(match inertial.take() {
             Some((a0, c0)) => (a0 + f0w, c0),
             None => (f0w, Mat3::zeros()),
@@ -421,9 +439,9 @@ fn update_tangent<const GENERAL: bool>(
     let gamma = lam_t * rdr;
     let kappa = lam_t * d.kappa_n + jr * dth;
     let dg_p = lam_t * rt_n * h;
-    let dg_w = op_dpsi(&theta, &w, (-a, -a_s), (b, b_s), &rdr) * h;
+    let dg_w = op_dpsi(&theta, (-a, -a_s), (b, b_s), &rdr) * h;
     let dk_k = jr * h;
-    let dk_w = (op_dpsi(&theta, &w, (-a, -a_s), (b, b_s), &d.kappa_n) + op_dpsi(&theta, &w, (-b, -b_s), (c, c_s), &dth)) * h;
+    let dk_w = (op_dpsi(&theta, (-a, -a_s), (b, b_s), &d.kappa_n) + op_dpsi(&theta, (-b, -b_s), (c, c_s), &dth)) * h;
     let damped = d.eta > 0.0 && kind != Scheme::Static;
     let fac = if damped { 1.0 + d.eta / h } else { 1.0 };
     let mut eg = gamma - d.gamma0;
@@ -452,7 +470,7 @@ fn update_tangent<const GENERAL: bool>(
     });
     // f1 = R_n Lambda n
     let df1_p = d.rot_n * lam * dn_p;
-    let df1_w = d.rot_n * (lam * dn_w + op_dpsi(&theta, &w, (a, a_s), (b, b_s), &n) * h);
+    let df1_w = d.rot_n * (lam * dn_w + op_dpsi(&theta, (a, a_s), (b, b_s), &n) * h);
     // f2 = n x Gamma + m x K (+ J alpha + om x J om)
     let (sg, sk, sn, sm) = (skew(&gamma), skew(&kappa), skew(&n), skew(&m));
     let df2_p = sn * dg_p - sg * dn_p;
@@ -473,20 +491,20 @@ fn update_tangent<const GENERAL: bool>(
             let acc = d.a_n * ((gm - 1.0) / gm) - d.v_n * bg + vb * bg;
             let y = alpha.cross(&cv) + om.cross(&om.cross(&cv));
             let dy_w = -sc * bg + (Mat3::identity() * om.dot(&cv) + om * cv.transpose() - cv * om.transpose() * 2.0) / beta;
-            let df0_w = d.rot_n * (op_dpsi(&theta, &w, (a, a_s), (b, b_s), &y) * h + lam * dy_w) * rho;
+            let df0_w = d.rot_n * (op_dpsi(&theta, (a, a_s), (b, b_s), &y) * h + lam * dy_w) * rho;
             let uu = rt_n * (acc - d.gravity);
-            df2_w += sc * op_dpsi(&theta, &w, op_lam_t.0, op_lam_t.1, &uu) * (h * rho);
+            df2_w += sc * op_dpsi(&theta, op_lam_t.0, op_lam_t.1, &uu) * (h * rho);
             *inertial = Some((df0_w, sc * lam_t * rt_n * (bg * rho)));
         }
     } else if let Some(cv) = s.offset().filter(|_| GENERAL) {
         // static: the moment of gravity at the centre of mass (3.7a)
         let uu = rt_n * d.gravity;
-        df2_w -= skew(&cv) * op_dpsi(&theta, &w, op_lam_t.0, op_lam_t.1, &uu) * (h * s.rho_a());
+        df2_w -= skew(&cv) * op_dpsi(&theta, op_lam_t.0, op_lam_t.1, &uu) * (h * s.rho_a());
     }
     if GENERAL && d.line_loaded {
         // line loads (3.8a), their tangent (7.21a)
-        let f0w = -(d.rot_n * op_dpsi(&theta, &w, (a, a_s), (b, b_s), &d.nf_ext)) * h;
-        df2_w -= op_dpsi(&theta, &w, op_lam_t.0, op_lam_t.1, &(rt_n * d.m_ext)) * h;
+        let f0w = -(d.rot_n * op_dpsi(&theta, (a, a_s), (b, b_s), &d.nf_ext)) * h;
+        df2_w -= op_dpsi(&theta, op_lam_t.0, op_lam_t.1, &(rt_n * d.m_ext)) * h;
         *inertial = Some(match inertial.take() {
             Some((a0, c0)) => (a0 + f0w, c0),
             None => (f0w, Mat3::zeros()),
