@@ -246,7 +246,10 @@ fn op_dpsi(psi: &Vec3, (alpha, alpha_s): (f64, f64), (beta, beta_s): (f64, f64),
 /// the dual-number Jacobian in the tests.
 ///
 /// `GENERAL = false` is the plain section (diagonal stiffness, uniform damping, centre of mass
-/// on the reference line), whose instance has none of the coupled terms' code.
+/// on the reference line), whose instance has none of the coupled terms' code. It also
+/// returns the residual vectors (4.8) from the same intermediate quantities (one pass: no
+/// second evaluation of the rotation operators by [`point_residual`]); the general instance
+/// returns `None` there (its coupled terms are in [`point_residual`] only).
 #[inline(always)]
 fn midpoint_tangent<const GENERAL: bool>(
     d: &PointData,
@@ -254,7 +257,7 @@ fn midpoint_tangent<const GENERAL: bool>(
     h: f64,
     u: &[Vec3; 4],
     inertial: &mut Option<(Mat3, Mat3)>,
-) -> [[Mat3; 3]; 3] {
+) -> ([[Mat3; 3]; 3], Option<[Vec3; 4]>) {
     let [vb, dvb, ob, dob] = u;
     let hh = 0.5 * h;
     let psi = ob * hh;
@@ -348,6 +351,16 @@ fn midpoint_tangent<const GENERAL: bool>(
     // f3 = h B m
     let df3_k = bm * dm_k * h;
     let df3_w = (bm * dm_w + op_dpsi(&psi, op_b, (c, c_s), &m) * hh) * h;
+    // the plain section's residual (4.8): f0 = 2 rhoA (v̄ - v^n) - h n_ext, f1 = h R_n Lambda S n,
+    // f2 as above, f3 = h B m
+    let forces = (!GENERAL).then(|| {
+        [
+            (vb - d.v_n) * (2.0 * s.rho_a()) - d.n_ext * h,
+            hr * (lam * y),
+            jm * (ob - d.omega_n) * 2.0 + ob.cross(&jo) * h + (n.cross(&gh) + m.cross(&kh)) * ha,
+            bm * m * h,
+        ]
+    });
     let mut blocks = [[df1_p, df1_w, Mat3::zeros()], [df2_p, df2_w, df2_k], [Mat3::zeros(), df3_w, df3_k]];
     if let Some((dn_k, dm_p)) = cross {
         blocks[0][2] = hr * (lam_s * dn_k);
@@ -394,7 +407,7 @@ fn midpoint_tangent<const GENERAL: bool>(
             None => (f0w, Mat3::zeros()),
         });
     }
-    blocks
+    (blocks, forces)
 }
 
 /// The per-strain damping stress `D (Gamma^{n+1} - Gamma^n, K^{n+1} - K^n) / h` in `f64`.
@@ -553,11 +566,10 @@ pub fn point_residual_and_tangent_into(
     if kind != Scheme::Midpoint {
         return update_residual_and_tangent(d, s, kind, h, u, jac);
     }
-    let f = point_residual::<f64>(d, s, kind, h, u);
-    let blocks = midpoint_tangent::<false>(d, s, h, u, &mut None);
+    let (blocks, f) = midpoint_tangent::<false>(d, s, h, u, &mut None);
     let dv = kind.inertia_diagonal(s.rho_a(), h);
     tangent_from_blocks(&blocks, dv, &None, jac);
-    f
+    f.unwrap_or_else(|| point_residual::<f64>(d, s, kind, h, u))
 }
 
 /// [`point_residual_and_tangent_into`] of a coupled section, an offset centre of mass or
@@ -574,7 +586,7 @@ fn general_residual_and_tangent(
     let f = point_residual::<f64>(d, s, kind, h, u);
     let mut inertial = None;
     let blocks = if kind == Scheme::Midpoint {
-        midpoint_tangent::<true>(d, s, h, u, &mut inertial)
+        midpoint_tangent::<true>(d, s, h, u, &mut inertial).0
     } else {
         update_tangent::<true>(d, s, kind, h, u, &mut inertial)
     };
