@@ -346,9 +346,23 @@ fn round_off_in_the_duration_adds_no_sub_step() {
 /// load at h = 2e-3 fails after a while, and without a cap its subdivision and halving run on
 /// for millions of internal steps. With the cap the call ends with `WorkLimit` after at most
 /// `max_substeps_per_step` attempts, the state is the last completed internal step (finite,
-/// at the reported time), and the simulation can still be rolled back and used.
+/// at the reported time), and the simulation can still be rolled back and used: a dissipative
+/// scheme continues from the state before the failed call.
+///
+/// The trapezoidal run is chaotic: a change at round-off anywhere in the kernels moves the time
+/// of its failure (0.71 to 0.72 s for the load scaled by 1 + k 1e-15, k = 0..11) and the work
+/// the dissipative step needs from there (94 to 233 attempts, the rotation limit (6.7) cutting
+/// the 2 ms step). So the claim is checked for the load and for the load changed at round-off,
+/// and the dissipative continuation has the default cap, some 40 times what it needs.
 #[test]
 fn work_cap_ends_a_hopeless_advance() {
+    for scale in [1.0, 1.0 + 4e-15] {
+        hopeless_advance_then_damped(Vec3::from(scenes::S3_FORCE) * scale);
+    }
+}
+
+/// [`work_cap_ends_a_hopeless_advance`] for the tip force `force`.
+fn hopeless_advance_then_damped(force: Vec3) {
     let cap = 200;
     let settings =
         SolverSettings { scheme: Scheme::BetaGamma { beta: 0.5, gamma: 0.5 }, max_substeps_per_step: cap, ..Default::default() };
@@ -356,7 +370,7 @@ fn work_cap_ends_a_hopeless_advance() {
     let tip = model.last_node();
     let mut sim = Simulation::new(model, settings).unwrap();
     let id = sim.add_point_load(tip, false);
-    sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
+    sim.set_load(id, force, Vec3::zeros());
     let h = 2e-3;
     let mut outcome = None;
     for k in 0..1000 {
@@ -370,7 +384,7 @@ fn work_cap_ends_a_hopeless_advance() {
         }
     }
     let Some((k, before, e)) = outcome else {
-        panic!("the trapezoidal S3 run at h = 2e-3 did not fail within 2 s of simulated time")
+        panic!("the trapezoidal S3 run at h = 2e-3 did not fail within 2 s of simulated time (force {force:?})")
     };
     match &e.error {
         StepError::WorkLimit { attempts, time, .. } => {
@@ -384,12 +398,9 @@ fn work_cap_ends_a_hopeless_advance() {
     assert!(msg.contains("take a smaller maxStep or shorter communication steps") && !msg.contains('_'), "{msg}");
     assert_eq!(e.last_successful_time, sim.time());
     assert!(finite_state(&sim.snapshot()));
-    // roll back and continue with a dissipative scheme
+    // roll back and continue with a dissipative scheme, with the default work cap
     sim.restore(&before).unwrap();
     assert_eq!(sim.snapshot(), before);
-    // (with the default work cap: the state where the hopeless run failed spins so fast that the
-    // rotation limit (6.7) cuts the 2 ms step into some 200 parts, 204 to 233 depending on the
-    // path at round-off that led there, about the cap of the hopeless run)
     let damped_settings = SolverSettings {
         scheme: Scheme::BetaGamma { beta: 0.6, gamma: 0.6 },
         max_substeps_per_step: SolverSettings::default().max_substeps_per_step,
@@ -398,7 +409,7 @@ fn work_cap_ends_a_hopeless_advance() {
     let mut damped = Simulation::new(sim.model().clone(), damped_settings).unwrap();
     let id = damped.add_point_load(tip, false);
     damped.restore(&before).unwrap();
-    damped.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
+    damped.set_load(id, force, Vec3::zeros());
     damped.advance(h, h).expect("a dissipative step from the same state");
 }
 
