@@ -216,7 +216,7 @@ fn residual<T: Real, const GENERAL: bool>(
 /// Evaluated without 3x3 products: `[W v]x + W [v]x = 2 v psi^T - psi v^T - (psi.v) I` (from
 /// `[a x b]x = b a^T - a b^T` and `[a]x [b]x = b a^T - (a.b) I`), so the Jacobian is
 /// `p psi^T + beta psi v^T + beta (psi.v) I - alpha [v]x` with
-/// `p = 2 alpha_s W v + 2 beta_s W^2 v - 2 beta v`.
+/// `p = 2 alpha_s W v + 2 beta_s W^2 v - 2 beta v` (docs/theory.md (1.6a)).
 #[inline]
 fn op_dpsi(psi: &Vec3, (alpha, alpha_s): (f64, f64), (beta, beta_s): (f64, f64), v: &Vec3) -> Mat3 {
     let wv = psi.cross(v);
