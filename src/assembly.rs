@@ -15,14 +15,15 @@
 //! docs/theory.md: the point inputs (2.5), the element residual (2.6), the element tangent and
 //! the kinks (7.1); each function below cites the equations it implements.
 
-use crate::element::{plain, point_internal, point_residual, point_residual_and_tangent_into, point_update, PointData};
+use crate::element::{
+    plain, point_internal, point_load_term, point_residual, point_residual_and_tangent_into, point_update, PointData,
+};
 use crate::linsolve::{LinearSolveError, LinearSolver, LinearSolverKind, NodeBlock, SparsityPattern};
 use crate::loads::{LineLoad, Loads, PointLoad, Wrench};
-use crate::math::{exp_map_matrix, lift, lift_m, quat_exp, rot, Dual, Real, Vec3};
+use crate::math::{quat_exp, rot, Vec3};
 use crate::model::{BeamModel, Element, SupportKind};
 use crate::scheme::Scheme;
 use crate::state::{BeamState, NodeState, PointState};
-use nalgebra::Vector3;
 
 /// What one step assembles besides the unknowns: its scheme and length, the nodes at t_n (the
 /// frames of the point loads), the point loads with their values at the step's ends, and the
@@ -469,37 +470,32 @@ impl Assembly {
             let theta_scale = frac * hh;
             // R(q_n Λ(θ))^T m  (dead moment) or R(q_n Λ(θ)) f (follower force), θ = s Ω̄
             let rn = rot(&qn);
-            let mut th: Vector3<Dual<3>> = Vector3::zeros();
+            let theta = ob * theta_scale;
+            let (term, jac) = point_load_term(&rn, &theta, load.follower, if load.follower { &fs } else { &ms }, tangent);
+            let (fr, mr) = if load.follower { (term, ms) } else { (fs, term) };
             for i in 0..3 {
-                th[i] = Dual::variable(ob[i] * theta_scale, i);
+                self.res[6 * node + i] -= fr[i];
+                self.res[6 * node + 3 + i] -= mr[i];
             }
-            let lam = exp_map_matrix(&th);
-            let (fr, mr) = if load.follower {
-                let r = lift_m::<Dual<3>>(&rn) * lam;
-                (r * lift::<Dual<3>>(&fs), lift::<Dual<3>>(&ms))
-            } else {
-                let rt = lam.transpose() * lift_m::<Dual<3>>(&rn.transpose());
-                (lift::<Dual<3>>(&fs), rt * lift::<Dual<3>>(&ms))
-            };
-            for i in 0..3 {
-                self.res[6 * node + i] -= fr[i].re();
-                self.res[6 * node + 3 + i] -= mr[i].re();
-            }
-            self.mag[6 * node] += Vec3::new(fr[0].re(), fr[1].re(), fr[2].re()).norm();
-            self.mag[6 * node + 3] += Vec3::new(mr[0].re(), mr[1].re(), mr[2].re()).norm();
-            if tangent {
-                for i in 0..3 {
-                    for j in 0..3 {
-                        // d/dΩ̄_j of -(force row i) and -(moment row i)
-                        for (row, val) in [(i, fr[i].eps[j]), (3 + i, mr[i].eps[j])] {
-                            if val != 0.0 {
-                                add_to_tangent(
-                                    &mut self.solver,
-                                    !self.bmap.is_empty(),
-                                    dof + row,
-                                    dof + 3 + j,
-                                    -val * theta_scale,
-                                );
+            self.mag[6 * node] += fr.norm();
+            self.mag[6 * node + 3] += mr.norm();
+            if let Some(jac) = jac {
+                // d/dΩ̄ of -(the force rows) or -(the moment rows): into the node's diagonal block
+                let row0 = if load.follower { 0 } else { 3 };
+                let slot = if self.bmap.is_empty() { None } else { self.solver.block_slot(dof / 6, dof / 6) };
+                match (slot, self.solver.blocks_mut()) {
+                    (Some(slot), Ok(Some(blocks))) => {
+                        let blk = &mut blocks[slot];
+                        for j in 0..3 {
+                            for i in 0..3 {
+                                blk[(3 + j) * 6 + row0 + i] += -jac[(i, j)] * theta_scale;
+                            }
+                        }
+                    }
+                    _ => {
+                        for j in 0..3 {
+                            for i in 0..3 {
+                                add_to_tangent(&mut self.solver, false, dof + row0 + i, dof + 3 + j, -jac[(i, j)] * theta_scale);
                             }
                         }
                     }

@@ -218,7 +218,7 @@ fn residual<T: Real, const GENERAL: bool>(
 /// `p psi^T + beta psi v^T + beta (psi.v) I - alpha [v]x` with
 /// `p = 2 alpha_s W v + 2 beta_s W^2 v - 2 beta v` (docs/theory.md (1.6a)).
 #[inline]
-fn op_dpsi(psi: &Vec3, (alpha, alpha_s): (f64, f64), (beta, beta_s): (f64, f64), v: &Vec3) -> Mat3 {
+pub(crate) fn op_dpsi(psi: &Vec3, (alpha, alpha_s): (f64, f64), (beta, beta_s): (f64, f64), v: &Vec3) -> Mat3 {
     let wv = psi.cross(v);
     let w2v = psi.cross(&wv);
     let p = wv * (2.0 * alpha_s) + w2v * (2.0 * beta_s) - v * (2.0 * beta);
@@ -237,6 +237,29 @@ fn op_dpsi(psi: &Vec3, (alpha, alpha_s): (f64, f64), (beta, beta_s): (f64, f64),
         e(2, 1) - av0,
         e(2, 2) + d,
     )
+}
+
+/// The frame-dependent term of a point load at a node turned by `theta` within the step
+/// (docs/theory.md (3.8), (4.9)): a follower force `R_n Lambda(theta) f` or a dead moment
+/// `Lambda(theta)^T R_n^T m` (the other part of the load does not depend on the unknowns), and,
+/// if `tangent`, its derivative in `theta`: `R_n D_Lambda(theta; f)` or `D_{Lambda^T}(theta;
+/// R_n^T m)` ((1.6), (7.21)). Vector operators and (1.6a): no 3x3 products.
+#[inline]
+pub fn point_load_term(rn: &Mat3, theta: &Vec3, follower: bool, v: &Vec3, tangent: bool) -> (Vec3, Option<Mat3>) {
+    let (ca, cb, _) = rot_coefficients(Dual::<1>::variable(theta.dot(theta), 0));
+    let (a, a_s, b, b_s) = (ca.re, ca.eps[0], cb.re, cb.eps[0]);
+    if follower {
+        let w1 = theta.cross(v);
+        let w2 = theta.cross(&w1);
+        let term = rn * (v + w1 * a + w2 * b);
+        (term, tangent.then(|| rn * op_dpsi(theta, (a, a_s), (b, b_s), v)))
+    } else {
+        let x = rn.transpose() * v;
+        let w1 = theta.cross(&x);
+        let w2 = theta.cross(&w1);
+        let term = x - w1 * a + w2 * b;
+        (term, tangent.then(|| op_dpsi(theta, (-a, -a_s), (b, b_s), &x)))
+    }
 }
 
 /// Hand-derived Jacobian of the midpoint kernel (docs/theory.md section 7.3, eqs. (7.9)-(7.20))

@@ -432,12 +432,6 @@ pub fn lift<T: Real>(v: &Vec3) -> Vector3<T> {
     Vector3::new(T::c(v.x), T::c(v.y), T::c(v.z))
 }
 
-/// Converts a real 3x3 matrix into one of the kernel scalar type.
-#[inline]
-pub fn lift_m<T: Real>(m: &Mat3) -> Matrix3<T> {
-    m.map(T::c)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
