@@ -296,17 +296,23 @@ impl Assembly {
         self.roundoff = (8.0 * f64::EPSILON * ft, 8.0 * f64::EPSILON * fr);
     }
 
-    /// The element loop: for every element, `element(index, element, re, ke)` adds its
-    /// integration points to the zeroed element residual `re` (and to the element matrix `ke`,
-    /// zeroed only if `matrix`); the loop turns rotational rows (and columns) to the node
-    /// frames at kinks, adds `re` to `res` and, if `matrix`, `ke` to the solver's values.
+    /// The element loop: for every element, `element(index, element, re, ke, direct)` adds its
+    /// integration points to the zeroed element residual `re` and, if `matrix`, fills the
+    /// element matrix `ke` (zeroed first only if `zero_ke`: else the closure writes every entry).
+    /// The loop turns rotational rows (and columns) to the node frames at kinks, adds `re` to
+    /// `res` and, if `matrix`, `ke` to the solver. For an element without kinks, when the
+    /// tangent is assembled in the node blocks, `direct` holds the element's block slots and the
+    /// blocks: the closure may add its last point's contribution straight into them (the sum
+    /// `ke + last point` added to a block, the same operations as filling `ke` and scattering
+    /// it) and returns `true` when it did, so that `ke` is not scattered.
     #[inline(always)]
     fn element_loop(
         model: &BeamModel,
         (re_buf, ke_buf): (&mut [f64], &mut [f64]),
         res: &mut [f64],
         matrix: Option<TangentTarget>,
-        mut element: impl FnMut(usize, &Element, &mut [f64], &mut [f64]),
+        zero_ke: bool,
+        mut element: impl FnMut(usize, &Element, &mut [f64], &mut [f64], Option<(&[usize], &mut [NodeBlock])>) -> bool,
     ) {
         let tangent = matrix.is_some();
         let mut matrix = matrix;
@@ -315,13 +321,21 @@ impl Assembly {
             let re = &mut re_buf[..ne];
             let ke = &mut ke_buf[..ne * ne];
             re.iter_mut().for_each(|x| *x = 0.0);
-            if tangent {
+            if tangent && zero_ke {
                 ke.iter_mut().for_each(|x| *x = 0.0);
             }
-            element(ei, e, re, ke);
+            let kinked = e.offsets.iter().any(Option::is_some);
+            let direct = match matrix.as_mut() {
+                Some((solver, _, bmap)) if !kinked && !bmap.is_empty() => match solver.blocks_mut() {
+                    Ok(Some(blocks)) => Some((&bmap[ei][..], blocks)),
+                    _ => None,
+                },
+                _ => None,
+            };
+            let done = element(ei, e, re, ke, direct);
             // kinks: rotational rows and columns back to node frames (elements without kinks
             // skip the call and its set-up)
-            if e.offsets.iter().any(Option::is_some) {
+            if kinked {
                 to_node_frames(e, re, tangent.then_some(&mut *ke));
             }
             for (a, &node) in e.nodes.iter().enumerate() {
@@ -329,7 +343,7 @@ impl Assembly {
                     res[6 * node + i] += re[6 * a + i];
                 }
             }
-            if let Some((solver, map, bmap)) = matrix.as_mut() {
+            if let Some((solver, map, bmap)) = matrix.as_mut().filter(|_| !done) {
                 // into the node blocks (the storage exists since `new`); the values in CSC
                 // order otherwise (they hold the blocks' values then, `values_mut`)
                 let in_blocks = !bmap.is_empty()
@@ -376,12 +390,13 @@ impl Assembly {
         let matrix = tangent.then_some((&mut self.solver, &self.map[..], &self.bmap[..]));
         // the kernel writes every entry of its Jacobian: one buffer for all points
         let mut jac_buf = [[0.0f64; 12]; 12];
-        Self::element_loop(model, (&mut self.re, &mut self.ke), &mut self.res, matrix, |_, e, re, ke| {
+        Self::element_loop(model, (&mut self.re, &mut self.ke), &mut self.res, matrix, false, |_, e, re, ke, mut direct| {
             let np = e.nodes.len();
-            let ne = 6 * np;
+            let ngp = e.weight.len();
             // element-frame nodal unknowns
             let ul = element_unknowns(e, u);
-            for gp in 0..e.weight.len() {
+            let mut done = false;
+            for gp in 0..ngp {
                 let sh = &e.shape[gp];
                 let dsh = &e.shape_dx[gp];
                 let u = local_inputs(e, gp, &ul);
@@ -406,50 +421,26 @@ impl Assembly {
                     mag[nd + 3] += (f[2] * na).norm() + (f[3] * da).norm();
                 }
                 if tangent {
-                    let jac = &jac_buf;
-                    // K_ab = G_a^T D G_b with G = [[N,0],[N',0],[0,N],[0,N']] (3x3 blocks),
-                    // through E_a = G_a^T D (6 x 12), then K_ab = E_a G_b. The kernel Jacobian
-                    // has zero blocks (point_residual_and_tangent): f0 depends on v̄ only, as
-                    // dv I, and f1..f3 not on v̄. So the translational rows of E_a are
-                    // [na dv I | N_a' D_1j] and the rotational ones [0 | N_a D_2j + N_a' D_3j]
-                    // (j = v̄', Ω̄, Ω̄'); only their nonzero parts are formed and multiplied
-                    // (the same products as the full form, so the same values).
-                    let dv = jac[0][0];
-                    for a in 0..np {
-                        let (na, da) = (sh[a] * wt, dsh[a] * wt);
-                        let nadv = na * dv;
-                        let mut ta = [[0.0f64; 9]; 3];
-                        let mut ra = [[0.0f64; 9]; 3];
-                        for i in 0..3 {
-                            for c in 0..9 {
-                                ta[i][c] = da * jac[3 + i][3 + c];
-                                ra[i][c] = na * jac[6 + i][3 + c] + da * jac[9 + i][3 + c];
-                            }
+                    let plain_point = plain(d, sec);
+                    // the first point writes ke, the others add to it; the last one of an
+                    // element without kinks adds ke plus its part straight into the blocks
+                    let target = match direct.as_mut() {
+                        Some((slots, blocks)) if gp + 1 == ngp && plain_point => {
+                            done = true;
+                            TangentWrite::Blocks { first: gp == 0, slots, blocks }
                         }
-                        for b in 0..np {
-                            let (nb, db) = (sh[b], dsh[b]);
-                            for i in 0..3 {
-                                // columns: v̄ (u blocks 0, 1) then Ω̄ (u blocks 2, 3)
-                                let k = &mut ke[(6 * a + i) * ne + 6 * b..(6 * a + i) * ne + 6 * b + 6];
-                                for c in 0..3 {
-                                    k[c] += nb * if c == i { nadv } else { 0.0 } + db * ta[i][c];
-                                    k[3 + c] += nb * ta[i][3 + c] + db * ta[i][6 + c];
-                                }
-                                let k = &mut ke[(6 * a + 3 + i) * ne + 6 * b..(6 * a + 3 + i) * ne + 6 * b + 6];
-                                for c in 0..3 {
-                                    k[c] += db * ra[i][c];
-                                    k[3 + c] += nb * ra[i][3 + c] + db * ra[i][6 + c];
-                                }
-                            }
-                        }
-                    }
-                    if !plain(d, sec) {
+                        _ if gp == 0 => TangentWrite::Set,
+                        _ => TangentWrite::Add,
+                    };
+                    point_tangent(e, gp, &jac_buf, ke, target);
+                    if !plain_point {
                         // an offset centre of mass couples f0 to Ω̄ and f2 to v̄ (7.20a), a
                         // follower line force f0 to Ω̄ (7.21a)
-                        inertial_blocks(e, gp, jac, ke);
+                        inertial_blocks(e, gp, &jac_buf, ke);
                     }
                 }
             }
+            done
         });
         self.point_loads(step, tangent);
         self.residual_error(model, kind, h, step.tolerance)
@@ -590,7 +581,7 @@ impl Assembly {
         let mut any_mass = false;
         let pdata = &self.pdata;
         let matrix = Some((&mut self.solver, &self.map[..], &self.bmap[..]));
-        Self::element_loop(model, (&mut self.re, &mut self.ke), &mut self.res, matrix, |_, e, re, ke| {
+        Self::element_loop(model, (&mut self.re, &mut self.ke), &mut self.res, matrix, true, |_, e, re, ke, _| {
             let np = e.nodes.len();
             let ne = 6 * np;
             for gp in 0..e.weight.len() {
@@ -630,6 +621,7 @@ impl Assembly {
                     }
                 }
             }
+            false
         });
         for (li, l) in loads.point.iter().enumerate() {
             let Wrench { force: f, moment: m } = values[li];
@@ -699,6 +691,88 @@ impl Assembly {
             }
         }
         jac
+    }
+}
+
+/// Where [`point_tangent`] puts a point's part of the element matrix: into `ke` (`Set` for the
+/// first point of an element, `Add` for the others), or, for the last point, `ke` (unless it
+/// is also the `first`) plus its part added into the node blocks `slots` of `blocks`.
+enum TangentWrite<'a> {
+    Set,
+    Add,
+    Blocks { first: bool, slots: &'a [usize], blocks: &'a mut [NodeBlock] },
+}
+
+/// Integration point `gp`'s part of the element matrix from the kernel Jacobian `jac`:
+/// `K_ab = w G_a^T D G_b` (docs/theory.md (7.1)) with `G = [[N,0],[N',0],[0,N],[0,N']]` (3x3
+/// blocks), through `E_a = G_a^T D` (6 x 12), then `K_ab = E_a G_b`. The kernel Jacobian has
+/// zero blocks (7.2): f0 depends on v̄ only, as dv I, and f1..f3 not on v̄. So the
+/// translational rows of E_a are `[na dv I | N_a' D_1j]` and the rotational ones
+/// `[0 | N_a D_2j + N_a' D_3j]` (j = v̄', Ω̄, Ω̄'); only their nonzero parts are formed and
+/// multiplied (the same products as the full form, so the same values). Written into `target`.
+#[inline(always)]
+fn point_tangent(e: &Element, gp: usize, jac: &[[f64; 12]; 12], ke: &mut [f64], target: TangentWrite) {
+    let np = e.nodes.len();
+    let ne = 6 * np;
+    let (sh, dsh, wt) = (&e.shape[gp], &e.shape_dx[gp], e.weight[gp]);
+    let dv = jac[0][0];
+    let set = matches!(target, TangentWrite::Set);
+    let mut blocks_target = match target {
+        TangentWrite::Blocks { first, slots, blocks } => Some((first, slots, blocks)),
+        _ => None,
+    };
+    for a in 0..np {
+        let (na, da) = (sh[a] * wt, dsh[a] * wt);
+        let nadv = na * dv;
+        let mut ta = [[0.0f64; 9]; 3];
+        let mut ra = [[0.0f64; 9]; 3];
+        for i in 0..3 {
+            for c in 0..9 {
+                ta[i][c] = da * jac[3 + i][3 + c];
+                ra[i][c] = na * jac[6 + i][3 + c] + da * jac[9 + i][3 + c];
+            }
+        }
+        for b in 0..np {
+            let (nb, db) = (sh[b], dsh[b]);
+            // the 6 x 6 part of K_ab, row-major: columns v̄ (u blocks 0, 1) then Ω̄ (2, 3)
+            let mut kab = [[0.0f64; 6]; 6];
+            for i in 0..3 {
+                for c in 0..3 {
+                    kab[i][c] = nb * if c == i { nadv } else { 0.0 } + db * ta[i][c];
+                    kab[i][3 + c] = nb * ta[i][3 + c] + db * ta[i][6 + c];
+                    kab[3 + i][c] = db * ra[i][c];
+                    kab[3 + i][3 + c] = nb * ra[i][3 + c] + db * ra[i][6 + c];
+                }
+            }
+            match blocks_target.as_mut() {
+                Some((first, slots, blocks)) => {
+                    let slot = slots[a * np + b];
+                    if slot == usize::MAX {
+                        continue;
+                    }
+                    // column-major node block: entry (r, c) at 6 c + r
+                    let blk = &mut blocks[slot];
+                    for (r, row) in kab.iter().enumerate() {
+                        let start = (6 * a + r) * ne + 6 * b;
+                        for (c, &v) in row.iter().enumerate() {
+                            blk[6 * c + r] += if *first { v } else { ke[start + c] + v };
+                        }
+                    }
+                }
+                None => {
+                    for (r, row) in kab.iter().enumerate() {
+                        let k = &mut ke[(6 * a + r) * ne + 6 * b..(6 * a + r) * ne + 6 * b + 6];
+                        for (kc, &v) in k.iter_mut().zip(row) {
+                            if set {
+                                *kc = v;
+                            } else {
+                                *kc += v;
+                            }
+                        }
+                    }
+                }
+            }
+        }
     }
 }
 
