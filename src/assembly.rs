@@ -338,9 +338,9 @@ impl Assembly {
             if kinked {
                 to_node_frames(e, re, tangent.then_some(&mut *ke));
             }
-            for (a, &node) in e.nodes.iter().enumerate() {
-                for i in 0..6 {
-                    res[6 * node + i] += re[6 * a + i];
+            for (&node, r) in e.nodes.iter().zip(re.chunks_exact(6)) {
+                for (x, &y) in res[6 * node..6 * node + 6].iter_mut().zip(r) {
+                    *x += y;
                 }
             }
             if let Some((solver, map, bmap)) = matrix.as_mut().filter(|_| !done) {
@@ -393,13 +393,14 @@ impl Assembly {
         Self::element_loop(model, (&mut self.re, &mut self.ke), &mut self.res, matrix, false, |_, e, re, ke, mut direct| {
             let np = e.nodes.len();
             let ngp = e.weight.len();
-            // element-frame nodal unknowns
-            let ul = element_unknowns(e, u);
+            // element-frame nodal unknowns (through the kink offsets; the nodes' own without)
+            let kinked = e.offsets.iter().any(Option::is_some);
+            let ul = if kinked { element_unknowns(e, u) } else { [[Vec3::zeros(); 2]; 7] };
             let mut done = false;
             for gp in 0..ngp {
                 let sh = &e.shape[gp];
                 let dsh = &e.shape_dx[gp];
-                let u = local_inputs(e, gp, &ul);
+                let u = if kinked { local_inputs(e, gp, &ul) } else { node_inputs(e, gp, u) };
                 let d = &pdata[e.first_point + gp];
                 let sec = &model.sections[d.section];
                 let wt = e.weight[gp];
@@ -753,9 +754,15 @@ fn point_tangent(e: &Element, gp: usize, jac: &[[f64; 12]; 12], ke: &mut [f64], 
                     // column-major node block: entry (r, c) at 6 c + r
                     let blk = &mut blocks[slot];
                     for (r, row) in kab.iter().enumerate() {
-                        let start = (6 * a + r) * ne + 6 * b;
-                        for (c, &v) in row.iter().enumerate() {
-                            blk[6 * c + r] += if *first { v } else { ke[start + c] + v };
+                        if *first {
+                            for (c, &v) in row.iter().enumerate() {
+                                blk[6 * c + r] += v;
+                            }
+                        } else {
+                            let start = (6 * a + r) * ne + 6 * b;
+                            for ((c, &v), &k) in row.iter().enumerate().zip(&ke[start..start + 6]) {
+                                blk[6 * c + r] += k + v;
+                            }
                         }
                     }
                 }
@@ -859,6 +866,23 @@ pub fn local_inputs(e: &Element, gp: usize, ul: &[[Vec3; 2]; 7]) -> [Vec3; 4] {
         u[3] += ob * ds;
     }
     u
+}
+
+/// [`local_inputs`] of an element without kinks, from the nodes' unknowns `u` directly (the
+/// same sums in the same order).
+#[inline]
+fn node_inputs(e: &Element, gp: usize, u: &[f64]) -> [Vec3; 4] {
+    let mut w = [Vec3::zeros(); 4];
+    for ((&node, &s), &ds) in e.nodes.iter().zip(&e.shape[gp]).zip(&e.shape_dx[gp]) {
+        let x = &u[6 * node..6 * node + 6];
+        let vb = Vec3::new(x[0], x[1], x[2]);
+        let ob = Vec3::new(x[3], x[4], x[5]);
+        w[0] += vb * s;
+        w[1] += vb * ds;
+        w[2] += ob * s;
+        w[3] += ob * ds;
+    }
+    w
 }
 
 /// Rotational residual rows (and tangent rows and columns) of kinked element nodes from the
