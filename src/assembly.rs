@@ -433,7 +433,7 @@ impl Assembly {
                         _ if gp == 0 => TangentWrite::Set,
                         _ => TangentWrite::Add,
                     };
-                    point_tangent(e, gp, &jac_buf, ke, target);
+                    point_tangent(e, gp, &jac_buf, plain_point, ke, target);
                     if !plain_point {
                         // an offset centre of mass couples f0 to Ω̄ and f2 to v̄ (7.20a), a
                         // follower line force f0 to Ω̄ (7.21a)
@@ -710,9 +710,10 @@ enum TangentWrite<'a> {
 /// zero blocks (7.2): f0 depends on v̄ only, as dv I, and f1..f3 not on v̄. So the
 /// translational rows of E_a are `[na dv I | N_a' D_1j]` and the rotational ones
 /// `[0 | N_a D_2j + N_a' D_3j]` (j = v̄', Ω̄, Ω̄'); only their nonzero parts are formed and
-/// multiplied (the same products as the full form, so the same values). Written into `target`.
+/// multiplied (the same products as the full form, so the same values); at a `plain` point also
+/// without the zero blocks d f1 / d Ω̄' and d f3 / d v̄'. Written into `target`.
 #[inline(always)]
-fn point_tangent(e: &Element, gp: usize, jac: &[[f64; 12]; 12], ke: &mut [f64], target: TangentWrite) {
+fn point_tangent(e: &Element, gp: usize, jac: &[[f64; 12]; 12], plain: bool, ke: &mut [f64], target: TangentWrite) {
     let np = e.nodes.len();
     let ne = 6 * np;
     let (sh, dsh, wt) = (&e.shape[gp], &e.shape_dx[gp], e.weight[gp]);
@@ -728,9 +729,23 @@ fn point_tangent(e: &Element, gp: usize, jac: &[[f64; 12]; 12], ke: &mut [f64], 
         let mut ta = [[0.0f64; 9]; 3];
         let mut ra = [[0.0f64; 9]; 3];
         for i in 0..3 {
-            for c in 0..9 {
-                ta[i][c] = da * jac[3 + i][3 + c];
-                ra[i][c] = na * jac[6 + i][3 + c] + da * jac[9 + i][3 + c];
+            if plain {
+                // the plain kernel's d f1 / d Ω̄' and d f3 / d v̄' are zero (7.2): their terms
+                // are left out (exact zeros, the same values)
+                for c in 0..6 {
+                    ta[i][c] = da * jac[3 + i][3 + c];
+                }
+                for c in 0..3 {
+                    ra[i][c] = na * jac[6 + i][3 + c];
+                }
+                for c in 3..9 {
+                    ra[i][c] = na * jac[6 + i][3 + c] + da * jac[9 + i][3 + c];
+                }
+            } else {
+                for c in 0..9 {
+                    ta[i][c] = da * jac[3 + i][3 + c];
+                    ra[i][c] = na * jac[6 + i][3 + c] + da * jac[9 + i][3 + c];
+                }
             }
         }
         for b in 0..np {
@@ -739,8 +754,8 @@ fn point_tangent(e: &Element, gp: usize, jac: &[[f64; 12]; 12], ke: &mut [f64], 
             let mut kab = [[0.0f64; 6]; 6];
             for i in 0..3 {
                 for c in 0..3 {
-                    kab[i][c] = nb * if c == i { nadv } else { 0.0 } + db * ta[i][c];
-                    kab[i][3 + c] = nb * ta[i][3 + c] + db * ta[i][6 + c];
+                    kab[i][c] = if c == i { nb * nadv + db * ta[i][c] } else { db * ta[i][c] };
+                    kab[i][3 + c] = if plain { nb * ta[i][3 + c] } else { nb * ta[i][3 + c] + db * ta[i][6 + c] };
                     kab[3 + i][c] = db * ra[i][c];
                     kab[3 + i][3 + c] = nb * ra[i][3 + c] + db * ra[i][6 + c];
                 }

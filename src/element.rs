@@ -344,10 +344,10 @@ fn midpoint_tangent<const GENERAL: bool>(
         _ => s.stress_tangent(fac),
     };
     let (cn, cm) = (t.nn, t.mm);
-    let dn_p = cn * dg1_p;
-    let mut dn_w = cn * dg1_w;
-    let dm_k = cm * dk1_k;
-    let mut dm_w = cm * dk1_w;
+    let dn_p = tangent_times::<GENERAL>(&cn, &dg1_p);
+    let mut dn_w = tangent_times::<GENERAL>(&cn, &dg1_w);
+    let dm_k = tangent_times::<GENERAL>(&cm, &dk1_k);
+    let mut dm_w = tangent_times::<GENERAL>(&cm, &dk1_w);
     // coupled sections: dN/dK and dM/dGamma (dN/dΩ̄', dM/dv̄')
     let cross = t.coupling.filter(|_| GENERAL).map(|(nm, mn)| {
         dn_w += nm * dk1_w;
@@ -433,6 +433,18 @@ fn midpoint_tangent<const GENERAL: bool>(
     (blocks, forces)
 }
 
+/// `c m` for a block `c` of the section tangent: on the plain path (`GENERAL = false`) `c` is
+/// diagonal and the product a row scaling, the same values as the full product (whose other
+/// terms are exact zeros).
+#[inline(always)]
+fn tangent_times<const GENERAL: bool>(c: &Mat3, m: &Mat3) -> Mat3 {
+    if GENERAL {
+        c * m
+    } else {
+        Mat3::from_fn(|i, j| c[(i, i)] * m[(i, j)])
+    }
+}
+
 /// The per-strain damping stress `D (Gamma^{n+1} - Gamma^n, K^{n+1} - K^n) / h` in `f64`.
 #[inline]
 fn six_rates(dmat: &crate::section::Mat6, g1: &Vec3, g0: &Vec3, k1: &Vec3, k0: &Vec3, h: f64) -> (Vec3, Vec3) {
@@ -497,8 +509,8 @@ fn update_tangent<const GENERAL: bool>(
         _ => s.stress_tangent(fac),
     };
     let (cn, cm) = (t.nn, t.mm);
-    let (dn_p, mut dn_w) = (cn * dg_p, cn * dg_w);
-    let (dm_k, mut dm_w) = (cm * dk_k, cm * dk_w);
+    let (dn_p, mut dn_w) = (tangent_times::<GENERAL>(&cn, &dg_p), tangent_times::<GENERAL>(&cn, &dg_w));
+    let (dm_k, mut dm_w) = (tangent_times::<GENERAL>(&cm, &dk_k), tangent_times::<GENERAL>(&cm, &dk_w));
     let cross = t.coupling.filter(|_| GENERAL).map(|(nm, mn)| {
         dn_w += nm * dk_w;
         dm_w += mn * dg_w;
