@@ -575,20 +575,29 @@ fn block_structure(pattern: &SparsityPattern) -> Option<(usize, usize, bool)> {
     Some((bl, bu, full))
 }
 
+// The 6x6 kernels below run their triangular loops over the full 0..6 range with the
+// triangle as a condition (`if r > c`): the trip counts are then constants, so the compiler
+// unrolls the loops completely, folds the conditions and keeps the lanes in registers, with
+// no loop counters or bounds checks left. Each entry sees the same operations in the same
+// order as in the plain triangular loops, so the factors are bit for bit those of LAPACK's
+// unblocked order (`dgetf2`, `dtrsm`, `dgemm` on 6x6 blocks).
+
 /// LU with partial pivoting of a 6x6 block in place (`L` unit lower, `U`
 /// upper, LAPACK `ipiv` convention: row `c` was swapped with `piv[c] >= c`).
 /// Returns the smallest `|u_cc|`, or `None` at a zero / non-finite pivot.
-#[inline]
+#[inline(always)]
 fn lu6(d: &mut Block, piv: &mut [u8; NB]) -> Option<f64> {
     let mut min_piv = f64::INFINITY;
     for c in 0..NB {
         let mut p = c;
         let mut best = d[c * NB + c].abs();
-        for r in c + 1..NB {
-            let v = d[c * NB + r].abs();
-            if v > best {
-                best = v;
-                p = r;
+        for r in 0..NB {
+            if r > c {
+                let v = d[c * NB + r].abs();
+                if v > best {
+                    best = v;
+                    p = r;
+                }
             }
         }
         piv[c] = p as u8;
@@ -603,13 +612,19 @@ fn lu6(d: &mut Block, piv: &mut [u8; NB]) -> Option<f64> {
         }
         min_piv = min_piv.min(pivot.abs());
         let inv = 1.0 / pivot;
-        for r in c + 1..NB {
-            d[c * NB + r] *= inv;
+        for r in 0..NB {
+            if r > c {
+                d[c * NB + r] *= inv;
+            }
         }
-        for cc in c + 1..NB {
-            let u = d[cc * NB + c];
-            for r in c + 1..NB {
-                d[cc * NB + r] -= d[c * NB + r] * u;
+        for cc in 0..NB {
+            if cc > c {
+                let u = d[cc * NB + c];
+                for r in 0..NB {
+                    if r > c {
+                        d[cc * NB + r] -= d[c * NB + r] * u;
+                    }
+                }
             }
         }
     }
@@ -618,33 +633,100 @@ fn lu6(d: &mut Block, piv: &mut [u8; NB]) -> Option<f64> {
 
 /// `x <- L^{-1} P x` for one 6-vector, with the unit lower factor and row
 /// pivots of a factorised diagonal block.
-#[inline]
-fn lower_solve6(lu: &Block, piv: &[u8; NB], x: &mut [f64]) {
+#[inline(always)]
+fn lower_solve6(lu: &Block, piv: &[u8; NB], x: &mut [f64; NB]) {
     for (c, &p) in piv.iter().enumerate() {
         x.swap(c, p as usize);
     }
     for m in 0..NB {
         let xm = x[m];
-        for r in m + 1..NB {
-            x[r] -= lu[m * NB + r] * xm;
+        for r in 0..NB {
+            if r > m {
+                x[r] -= lu[m * NB + r] * xm;
+            }
+        }
+    }
+}
+
+/// `b <- L^{-1} P b` for the six columns of a block at once (`U_kj = L_k^{-1} P_k A_kj` of
+/// the block LU): the block is transposed into rows so that one step of the substitution is
+/// a 6-lane update of a whole row; per entry the same operations in the same order as
+/// [`lower_solve6`] on each column.
+#[inline(always)]
+fn lower_solve6_block(lu: &Block, piv: &[u8; NB], b: &mut Block) {
+    let mut x = [[0.0f64; NB]; NB];
+    for c in 0..NB {
+        for r in 0..NB {
+            x[r][c] = b[c * NB + r];
+        }
+    }
+    for (c, &p) in piv.iter().enumerate() {
+        x.swap(c, p as usize);
+    }
+    for m in 0..NB {
+        let xm = x[m];
+        for r in 0..NB {
+            if r > m {
+                let l = lu[m * NB + r];
+                for c in 0..NB {
+                    x[r][c] -= l * xm[c];
+                }
+            }
+        }
+    }
+    for c in 0..NB {
+        for r in 0..NB {
+            b[c * NB + r] = x[r][c];
+        }
+    }
+}
+
+/// `l <- l U^{-1}` for a block `l` (`L_ik = A_ik U_k^{-1}` of the block LU), with the upper
+/// factor of a factorised diagonal block, column by column (each column a 6-lane update).
+#[inline(always)]
+fn upper_solve6_right(u: &Block, l: &mut Block) {
+    for c in 0..NB {
+        for m in 0..NB {
+            if m < c {
+                let umc = u[c * NB + m];
+                for r in 0..NB {
+                    l[c * NB + r] -= l[m * NB + r] * umc;
+                }
+            }
+        }
+        let inv = 1.0 / u[c * NB + c];
+        for r in 0..NB {
+            l[c * NB + r] *= inv;
         }
     }
 }
 
 /// `x <- U^{-1} x` for one 6-vector.
-#[inline]
-fn upper_solve6(lu: &Block, x: &mut [f64]) {
+#[inline(always)]
+fn upper_solve6(lu: &Block, x: &mut [f64; NB]) {
     for m in (0..NB).rev() {
         let xm = x[m] / lu[m * NB + m];
         x[m] = xm;
-        for r in 0..m {
-            x[r] -= lu[m * NB + r] * xm;
+        for r in 0..NB {
+            if r < m {
+                x[r] -= lu[m * NB + r] * xm;
+            }
+        }
+    }
+}
+
+/// `x -= a y` for a 6x6 block `a` and 6-vectors (the off-diagonal blocks of the substitutions).
+#[inline(always)]
+fn gemv6_sub(x: &mut [f64; NB], a: &Block, y: &[f64; NB]) {
+    for m in 0..NB {
+        for r in 0..NB {
+            x[r] -= a[m * NB + r] * y[m];
         }
     }
 }
 
 /// `c -= a * b` for 6x6 column-major blocks.
-#[inline]
+#[inline(always)]
 fn gemm6_sub(c: &mut Block, a: &Block, b: &Block) {
     for j in 0..NB {
         for m in 0..NB {
@@ -964,9 +1046,7 @@ impl BlockBandedLu {
                     continue;
                 }
                 let b = &mut blocks[k * w + j + bl - k];
-                for c in 0..NB {
-                    lower_solve6(&diag, &piv, &mut b[c * NB..(c + 1) * NB]);
-                }
+                lower_solve6_block(&diag, &piv, b);
                 u_max = u_max.max(amax6(b));
             }
             if iend == k {
@@ -980,18 +1060,7 @@ impl BlockBandedLu {
                 let row = &mut bottom[(i - k - 1) * w..(i - k) * w];
                 // L_ik = A_ik U_k^{-1}, column by column
                 let lik = &mut row[k + bl - i];
-                for c in 0..NB {
-                    for m in 0..c {
-                        let u = diag[c * NB + m];
-                        for r in 0..NB {
-                            lik[c * NB + r] -= lik[m * NB + r] * u;
-                        }
-                    }
-                    let inv = 1.0 / diag[c * NB + c];
-                    for r in 0..NB {
-                        lik[c * NB + r] *= inv;
-                    }
-                }
+                upper_solve6_right(&diag, lik);
                 l_max = l_max.max(amax6(lik));
                 let lik = *lik;
                 for j in k + 1..=jend {
@@ -1014,45 +1083,33 @@ impl BlockBandedLu {
         }
         let (nb, bl, bu, w) = (self.nb, self.bl, self.bu, self.w);
         let blocks = &self.blocks[..];
+        let nz = &self.nz[..];
+        let (xs, _) = b.as_chunks_mut::<NB>();
         // forward: y_k = L_k^{-1} P_k (b_k - sum_{i<k} L_ki y_i)
         for k in 0..nb {
-            let (done, rest) = b.split_at_mut(NB * k);
-            let mut r = [0.0; NB];
-            r.copy_from_slice(&rest[..NB]);
+            let (done, rest) = xs.split_at_mut(k);
+            let mut r = rest[0];
             for i in k.saturating_sub(bl)..k {
-                if !self.nz[k * w + i + bl - k] {
-                    continue;
-                }
-                let l = &blocks[k * w + i + bl - k];
-                let y = &done[NB * i..NB * i + NB];
-                for m in 0..NB {
-                    for rr in 0..NB {
-                        r[rr] -= l[m * NB + rr] * y[m];
-                    }
+                let slot = k * w + i + bl - k;
+                if nz[slot] {
+                    gemv6_sub(&mut r, &blocks[slot], &done[i]);
                 }
             }
             lower_solve6(&blocks[k * w + bl], &self.piv[k], &mut r);
-            rest[..NB].copy_from_slice(&r);
+            rest[0] = r;
         }
         // backward: x_k = U_k^{-1} (y_k - sum_{j>k} U_kj x_j)
         for k in (0..nb).rev() {
-            let (head, tail) = b.split_at_mut(NB * (k + 1));
-            let mut r = [0.0; NB];
-            r.copy_from_slice(&head[NB * k..]);
+            let (head, tail) = xs.split_at_mut(k + 1);
+            let mut r = head[k];
             for j in k + 1..=(k + bu).min(nb - 1) {
-                if !self.nz[k * w + j + bl - k] {
-                    continue;
-                }
-                let u = &blocks[k * w + j + bl - k];
-                let x = &tail[NB * (j - k - 1)..NB * (j - k)];
-                for m in 0..NB {
-                    for rr in 0..NB {
-                        r[rr] -= u[m * NB + rr] * x[m];
-                    }
+                let slot = k * w + j + bl - k;
+                if nz[slot] {
+                    gemv6_sub(&mut r, &blocks[slot], &tail[j - k - 1]);
                 }
             }
             upper_solve6(&blocks[k * w + bl], &mut r);
-            head[NB * k..].copy_from_slice(&r);
+            head[k] = r;
         }
     }
 }
