@@ -575,77 +575,6 @@ fn block_structure(pattern: &SparsityPattern) -> Option<(usize, usize, bool)> {
     Some((bl, bu, full))
 }
 
-/// The multiply-subtract `acc - a b` of the block LU's inner loops.
-trait MulSub {
-    fn mul_sub(acc: f64, a: f64, b: f64) -> f64;
-}
-
-/// `acc - a b` rounded twice (the product, then the difference): the portable kernels.
-struct TwoRoundings;
-
-impl MulSub for TwoRoundings {
-    #[inline(always)]
-    fn mul_sub(acc: f64, a: f64, b: f64) -> f64 {
-        acc - a * b
-    }
-}
-
-/// `acc - a b` rounded once (fused multiply-add): the AVX2 + FMA kernels. Only inside
-/// code compiled with the `fma` target feature (else `mul_add` is a slow library call).
-struct Fused;
-
-impl MulSub for Fused {
-    #[inline(always)]
-    fn mul_sub(acc: f64, a: f64, b: f64) -> f64 {
-        (-a).mul_add(b, acc)
-    }
-}
-
-/// The kernels of the node-block LU, chosen once per solver from the CPU it runs on
-/// (`LinearSolver::block_kernels`).
-#[derive(Clone, Copy, Debug)]
-enum Kernels {
-    /// baseline x86-64 (SSE2) or any other target
-    Portable,
-    /// compiled for AVX2 and FMA (x86-64-v3) through `pulp`'s runtime dispatch: the token
-    /// proves that the CPU has the features, and `V3::vectorize` runs the kernels compiled
-    /// with them (the one `unsafe` call is inside `pulp`)
-    #[cfg(target_arch = "x86_64")]
-    Avx2Fma(pulp::x86::V3),
-}
-
-impl Kernels {
-    /// The fastest kernels this CPU runs.
-    fn detect() -> Self {
-        #[cfg(target_arch = "x86_64")]
-        if let Some(v3) = pulp::x86::V3::try_new() {
-            return Self::Avx2Fma(v3);
-        }
-        Self::Portable
-    }
-
-    fn public(self) -> BlockKernels {
-        match self {
-            Self::Portable => BlockKernels::Portable,
-            #[cfg(target_arch = "x86_64")]
-            Self::Avx2Fma(_) => BlockKernels::Avx2Fma,
-        }
-    }
-}
-
-/// Which kernels the node-block LU ([`LinearSolverKind::BlockBanded`]) runs
-/// ([`LinearSolver::block_kernels`]).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum BlockKernels {
-    /// The kernels compiled for the baseline of the target (SSE2 on x86-64): the products
-    /// and differences rounded one by one.
-    Portable,
-    /// The kernels compiled for AVX2 and FMA, chosen at run time where the CPU has both
-    /// (x86-64-v3): each `acc - a b` of the inner loops is one fused multiply-add (rounded
-    /// once), so the factors and solutions differ from the portable ones at round-off level.
-    Avx2Fma,
-}
-
 // The 6x6 kernels below run their triangular loops over the full 0..6 range with the
 // triangle as a condition (`if r > c`): the trip counts are then constants, so the compiler
 // unrolls the loops completely, folds the conditions and keeps the lanes in registers, with
@@ -657,7 +586,7 @@ pub enum BlockKernels {
 /// upper, LAPACK `ipiv` convention: row `c` was swapped with `piv[c] >= c`).
 /// Returns the smallest `|u_cc|`, or `None` at a zero / non-finite pivot.
 #[inline(always)]
-fn lu6<M: MulSub>(d: &mut Block, piv: &mut [u8; NB]) -> Option<f64> {
+fn lu6(d: &mut Block, piv: &mut [u8; NB]) -> Option<f64> {
     let mut min_piv = f64::INFINITY;
     for c in 0..NB {
         let mut p = c;
@@ -693,7 +622,7 @@ fn lu6<M: MulSub>(d: &mut Block, piv: &mut [u8; NB]) -> Option<f64> {
                 let u = d[cc * NB + c];
                 for r in 0..NB {
                     if r > c {
-                        d[cc * NB + r] = M::mul_sub(d[cc * NB + r], d[c * NB + r], u);
+                        d[cc * NB + r] -= d[c * NB + r] * u;
                     }
                 }
             }
@@ -705,7 +634,7 @@ fn lu6<M: MulSub>(d: &mut Block, piv: &mut [u8; NB]) -> Option<f64> {
 /// `x <- L^{-1} P x` for one 6-vector, with the unit lower factor and row
 /// pivots of a factorised diagonal block.
 #[inline(always)]
-fn lower_solve6<M: MulSub>(lu: &Block, piv: &[u8; NB], x: &mut [f64; NB]) {
+fn lower_solve6(lu: &Block, piv: &[u8; NB], x: &mut [f64; NB]) {
     for (c, &p) in piv.iter().enumerate() {
         x.swap(c, p as usize);
     }
@@ -713,7 +642,7 @@ fn lower_solve6<M: MulSub>(lu: &Block, piv: &[u8; NB], x: &mut [f64; NB]) {
         let xm = x[m];
         for r in 0..NB {
             if r > m {
-                x[r] = M::mul_sub(x[r], lu[m * NB + r], xm);
+                x[r] -= lu[m * NB + r] * xm;
             }
         }
     }
@@ -724,7 +653,7 @@ fn lower_solve6<M: MulSub>(lu: &Block, piv: &[u8; NB], x: &mut [f64; NB]) {
 /// a 6-lane update of a whole row; per entry the same operations in the same order as
 /// [`lower_solve6`] on each column.
 #[inline(always)]
-fn lower_solve6_block<M: MulSub>(lu: &Block, piv: &[u8; NB], b: &mut Block) {
+fn lower_solve6_block(lu: &Block, piv: &[u8; NB], b: &mut Block) {
     let mut x = [[0.0f64; NB]; NB];
     for c in 0..NB {
         for r in 0..NB {
@@ -740,7 +669,7 @@ fn lower_solve6_block<M: MulSub>(lu: &Block, piv: &[u8; NB], b: &mut Block) {
             if r > m {
                 let l = lu[m * NB + r];
                 for c in 0..NB {
-                    x[r][c] = M::mul_sub(x[r][c], l, xm[c]);
+                    x[r][c] -= l * xm[c];
                 }
             }
         }
@@ -755,13 +684,13 @@ fn lower_solve6_block<M: MulSub>(lu: &Block, piv: &[u8; NB], b: &mut Block) {
 /// `l <- l U^{-1}` for a block `l` (`L_ik = A_ik U_k^{-1}` of the block LU), with the upper
 /// factor of a factorised diagonal block, column by column (each column a 6-lane update).
 #[inline(always)]
-fn upper_solve6_right<M: MulSub>(u: &Block, l: &mut Block) {
+fn upper_solve6_right(u: &Block, l: &mut Block) {
     for c in 0..NB {
         for m in 0..NB {
             if m < c {
                 let umc = u[c * NB + m];
                 for r in 0..NB {
-                    l[c * NB + r] = M::mul_sub(l[c * NB + r], l[m * NB + r], umc);
+                    l[c * NB + r] -= l[m * NB + r] * umc;
                 }
             }
         }
@@ -774,13 +703,13 @@ fn upper_solve6_right<M: MulSub>(u: &Block, l: &mut Block) {
 
 /// `x <- U^{-1} x` for one 6-vector.
 #[inline(always)]
-fn upper_solve6<M: MulSub>(lu: &Block, x: &mut [f64; NB]) {
+fn upper_solve6(lu: &Block, x: &mut [f64; NB]) {
     for m in (0..NB).rev() {
         let xm = x[m] / lu[m * NB + m];
         x[m] = xm;
         for r in 0..NB {
             if r < m {
-                x[r] = M::mul_sub(x[r], lu[m * NB + r], xm);
+                x[r] -= lu[m * NB + r] * xm;
             }
         }
     }
@@ -788,22 +717,22 @@ fn upper_solve6<M: MulSub>(lu: &Block, x: &mut [f64; NB]) {
 
 /// `x -= a y` for a 6x6 block `a` and 6-vectors (the off-diagonal blocks of the substitutions).
 #[inline(always)]
-fn gemv6_sub<M: MulSub>(x: &mut [f64; NB], a: &Block, y: &[f64; NB]) {
+fn gemv6_sub(x: &mut [f64; NB], a: &Block, y: &[f64; NB]) {
     for m in 0..NB {
         for r in 0..NB {
-            x[r] = M::mul_sub(x[r], a[m * NB + r], y[m]);
+            x[r] -= a[m * NB + r] * y[m];
         }
     }
 }
 
 /// `c -= a * b` for 6x6 column-major blocks.
 #[inline(always)]
-fn gemm6_sub<M: MulSub>(c: &mut Block, a: &Block, b: &Block) {
+fn gemm6_sub(c: &mut Block, a: &Block, b: &Block) {
     for j in 0..NB {
         for m in 0..NB {
             let bmj = b[j * NB + m];
             for r in 0..NB {
-                c[j * NB + r] = M::mul_sub(c[j * NB + r], a[m * NB + r], bmj);
+                c[j * NB + r] -= a[m * NB + r] * bmj;
             }
         }
     }
@@ -856,8 +785,6 @@ struct BlockBandedLu {
     use_scalar: bool,
     /// number of `factor` calls that fell back to `scalar`
     fallbacks: u64,
-    /// the kernels of `factor_blocks` and `solve`
-    kernels: Kernels,
 }
 
 impl BlockBandedLu {
@@ -908,7 +835,6 @@ impl BlockBandedLu {
             scalar: BandedLu::new(pattern)?,
             use_scalar: false,
             fallbacks: 0,
-            kernels: Kernels::detect(),
         };
         this.allocate()?;
         Ok(this)
@@ -942,7 +868,6 @@ impl BlockBandedLu {
             scalar: self.scalar.clone_structure(),
             use_scalar: false,
             fallbacks: self.fallbacks,
-            kernels: self.kernels,
         }
     }
 
@@ -1082,19 +1007,9 @@ impl BlockBandedLu {
     }
 
     /// The block LU; `false` if a safety check failed (factors unusable).
-    fn factor_blocks(&mut self, col_scale: &[f64]) -> bool {
-        match self.kernels {
-            Kernels::Portable => self.factor_blocks_with::<TwoRoundings>(col_scale),
-            #[cfg(target_arch = "x86_64")]
-            Kernels::Avx2Fma(v3) => v3.vectorize(|| self.factor_blocks_with::<Fused>(col_scale)),
-        }
-    }
-
-    /// The block LU with the multiply-subtract `M` (inlined into the caller's target features).
     // the negated comparisons are deliberate: a NaN must fail every check
     #[allow(clippy::neg_cmp_op_on_partial_ord)]
-    #[inline(always)]
-    fn factor_blocks_with<M: MulSub>(&mut self, col_scale: &[f64]) -> bool {
+    fn factor_blocks(&mut self, col_scale: &[f64]) -> bool {
         let (nb, bl, bu, w) = (self.nb, self.bl, self.bu, self.w);
         let nz = &self.nz[..];
         let blocks = &mut self.blocks[..];
@@ -1108,7 +1023,7 @@ impl BlockBandedLu {
         for k in 0..nb {
             let dk = k * w + bl;
             let d_max = amax6(&blocks[dk]);
-            let Some(min_piv) = lu6::<M>(&mut blocks[dk], &mut self.piv[k]) else {
+            let Some(min_piv) = lu6(&mut blocks[dk], &mut self.piv[k]) else {
                 return false;
             };
             if !(min_piv > BLOCK_PIVOT_RTOL * d_max) {
@@ -1131,7 +1046,7 @@ impl BlockBandedLu {
                     continue;
                 }
                 let b = &mut blocks[k * w + j + bl - k];
-                lower_solve6_block::<M>(&diag, &piv, b);
+                lower_solve6_block(&diag, &piv, b);
                 u_max = u_max.max(amax6(b));
             }
             if iend == k {
@@ -1145,12 +1060,12 @@ impl BlockBandedLu {
                 let row = &mut bottom[(i - k - 1) * w..(i - k) * w];
                 // L_ik = A_ik U_k^{-1}, column by column
                 let lik = &mut row[k + bl - i];
-                upper_solve6_right::<M>(&diag, lik);
+                upper_solve6_right(&diag, lik);
                 l_max = l_max.max(amax6(lik));
                 let lik = *lik;
                 for j in k + 1..=jend {
                     if nz[k * w + j + bl - k] {
-                        gemm6_sub::<M>(&mut row[j + bl - i], &lik, &top[k * w + j + bl - k]);
+                        gemm6_sub(&mut row[j + bl - i], &lik, &top[k * w + j + bl - k]);
                     }
                 }
             }
@@ -1166,16 +1081,6 @@ impl BlockBandedLu {
             self.scalar.solve(b);
             return;
         }
-        match self.kernels {
-            Kernels::Portable => self.solve_blocks_with::<TwoRoundings>(b),
-            #[cfg(target_arch = "x86_64")]
-            Kernels::Avx2Fma(v3) => v3.vectorize(|| self.solve_blocks_with::<Fused>(b)),
-        }
-    }
-
-    /// The block substitutions with the multiply-subtract `M`.
-    #[inline(always)]
-    fn solve_blocks_with<M: MulSub>(&self, b: &mut [f64]) {
         let (nb, bl, bu, w) = (self.nb, self.bl, self.bu, self.w);
         let blocks = &self.blocks[..];
         let nz = &self.nz[..];
@@ -1187,10 +1092,10 @@ impl BlockBandedLu {
             for i in k.saturating_sub(bl)..k {
                 let slot = k * w + i + bl - k;
                 if nz[slot] {
-                    gemv6_sub::<M>(&mut r, &blocks[slot], &done[i]);
+                    gemv6_sub(&mut r, &blocks[slot], &done[i]);
                 }
             }
-            lower_solve6::<M>(&blocks[k * w + bl], &self.piv[k], &mut r);
+            lower_solve6(&blocks[k * w + bl], &self.piv[k], &mut r);
             rest[0] = r;
         }
         // backward: x_k = U_k^{-1} (y_k - sum_{j>k} U_kj x_j)
@@ -1200,10 +1105,10 @@ impl BlockBandedLu {
             for j in k + 1..=(k + bu).min(nb - 1) {
                 let slot = k * w + j + bl - k;
                 if nz[slot] {
-                    gemv6_sub::<M>(&mut r, &blocks[slot], &tail[j - k - 1]);
+                    gemv6_sub(&mut r, &blocks[slot], &tail[j - k - 1]);
                 }
             }
-            upper_solve6::<M>(&blocks[k * w + bl], &mut r);
+            upper_solve6(&blocks[k * w + bl], &mut r);
             head[k] = r;
         }
     }
@@ -1672,26 +1577,6 @@ impl LinearSolver {
         }
     }
 
-    /// [`LinearSolverKind::BlockBanded`] only (`None` for the other kinds): the kernels of the
-    /// node-block LU, chosen in [`new`](Self::new) from the CPU (AVX2 and FMA where it has
-    /// both, else the portable ones).
-    pub fn block_kernels(&self) -> Option<BlockKernels> {
-        match &self.backend {
-            Backend::BlockBanded(b) => Some(b.kernels.public()),
-            _ => None,
-        }
-    }
-
-    /// [`LinearSolverKind::BlockBanded`] only (nothing for the other kinds): runs the
-    /// portable kernels from the next `factor` on, as on a CPU without AVX2 and FMA (to
-    /// compare the two paths on one host). Drops the current factorisation.
-    pub fn use_portable_kernels(&mut self) {
-        if let Backend::BlockBanded(b) = &mut self.backend {
-            b.kernels = Kernels::Portable;
-            self.state = FactorState::Empty;
-        }
-    }
-
     /// Whether a factorisation is available (possibly pending, for a lazy clone).
     pub fn is_factored(&self) -> bool {
         self.state != FactorState::Empty
@@ -2098,45 +1983,6 @@ mod tests {
                 }
             }
         }
-    }
-
-    #[test]
-    fn block_kernels_both_paths() {
-        let mut rng = SplitMix(0xF3A);
-        let pattern = SparsityPattern::from_entries(6 * 17, chain_entries(17, 2)).unwrap();
-        let n = pattern.n();
-        let mut cpu = LinearSolver::new(pattern.clone(), LinearSolverKind::BlockBanded).unwrap();
-        #[cfg(target_arch = "x86_64")]
-        let expected = if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
-            BlockKernels::Avx2Fma
-        } else {
-            BlockKernels::Portable
-        };
-        #[cfg(not(target_arch = "x86_64"))]
-        let expected = BlockKernels::Portable;
-        assert_eq!(cpu.block_kernels(), Some(expected));
-        assert_eq!(LinearSolver::new(pattern.clone(), LinearSolverKind::Banded).unwrap().block_kernels(), None);
-        let mut portable = cpu.clone();
-        portable.use_portable_kernels();
-        assert_eq!(portable.block_kernels(), Some(BlockKernels::Portable));
-        // a clone keeps the kernels of its source
-        assert_eq!(portable.clone().block_kernels(), Some(BlockKernels::Portable));
-        for _ in 0..4 {
-            fill_random(&mut cpu, &mut rng);
-            portable.values_mut().copy_from_slice(&cpu.values());
-            check_against_dense(&mut cpu, &mut rng);
-            check_against_dense(&mut portable, &mut rng);
-            let b: Vec<f64> = (0..n).map(|_| rng.uniform()).collect();
-            let (rc, xc) = rel_residual(&mut cpu, &b);
-            let (rp, xp) = rel_residual(&mut portable, &b);
-            assert!(rc <= 1e-14 && rp <= 1e-14, "residuals {rc:e} {rp:e}");
-            let xm = xp.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            let d = xc.iter().zip(&xp).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
-            assert!(d <= 1e-10 * xm, "CPU-dispatched vs portable kernels {d:e} (|x| {xm:e})");
-        }
-        // switching the kernels drops the factorisation
-        portable.use_portable_kernels();
-        assert_eq!(portable.solve_in_place(&mut vec![0.0; n]), Err(LinearSolveError::NotFactored));
     }
 
     #[test]

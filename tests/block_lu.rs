@@ -5,12 +5,9 @@
 //! Oracle: the dense LU of the same matrix (nalgebra, partial pivoting) and the residual of the
 //! solve, `||A x - b||_inf <= 1e-12 ||A||_inf ||x||_inf`. The tangents are well conditioned
 //! enough here (no fallback expected); the fallback itself is tested in `src/linsolve.rs`.
-//! The node-block LU runs twice: with the kernels chosen for this CPU (AVX2 + FMA where it has
-//! them) and forced to the portable kernels (`LinearSolver::use_portable_kernels`), so that both
-//! paths meet the same bounds in one run, whatever the host.
 
 use nalgebra::{DMatrix, DVector};
-use quatbeam::linsolve::{BlockKernels, LinearSolver, LinearSolverKind, SparsityPattern};
+use quatbeam::linsolve::{LinearSolver, LinearSolverKind, SparsityPattern};
 use quatbeam::math::Vec3;
 use quatbeam::model::{BeamModel, NodeRef};
 use quatbeam::scenes;
@@ -76,32 +73,25 @@ fn check_state(sim: &mut Simulation, h: f64, solvers: &mut [LinearSolver], dof: 
     }
     let scale = x_ref.amax();
     let diff = |x: &[f64]| x.iter().zip(x_ref.iter()).fold(0.0f64, |m, (p, q)| m.max((p - q).abs())) / scale;
-    let (d_block, d_band, d_portable) = (diff(&xs[0]), diff(&xs[1]), diff(&xs[3]));
+    let (d_block, d_band) = (diff(&xs[0]), diff(&xs[1]));
     // forward error bound of a backward-stable solve: ~ n eps kappa (both solutions carry one)
     let ainv = a.clone().try_inverse().expect("inverse");
     let kappa = anorm * ainv.row_iter().map(|r| r.iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max);
     let tol = 2.0 * n as f64 * f64::EPSILON * kappa;
     println!(
-        "{what}: n {n}, kappa_inf {kappa:.2e}, |x_block - x_dense| {d_block:.2e} (portable kernels {d_portable:.2e}), |x_banded - x_dense| {d_band:.2e} (relative), bound {tol:.1e}"
+        "{what}: n {n}, kappa_inf {kappa:.2e}, |x_block - x_dense| {d_block:.2e}, |x_banded - x_dense| {d_band:.2e} (relative), bound {tol:.1e}"
     );
     assert!(d_block <= tol, "{what}: block solution off by {d_block:e} > {tol:e}");
-    assert!(d_portable <= tol, "{what}: portable block solution off by {d_portable:e} > {tol:e}");
-    // the two kernel paths: each carries a backward-stable error, so they agree to twice the bound
-    let d_paths = xs[0].iter().zip(&xs[3]).fold(0.0f64, |m, (p, q)| m.max((p - q).abs())) / scale;
-    assert!(d_paths <= 2.0 * tol, "{what}: CPU-dispatched and portable block solutions differ by {d_paths:e}");
     d_block
 }
 
 fn run_scene(mut sim: Simulation, h: f64, steps: usize, every: usize, name: &str, mut load: impl FnMut(&mut Simulation, f64)) {
     let (pattern, dof) = newton_pattern(sim.model());
     assert_eq!(LinearSolverKind::Auto.resolve(&pattern), LinearSolverKind::BlockBanded, "{name}");
-    let mut solvers: Vec<LinearSolver> =
-        [LinearSolverKind::BlockBanded, LinearSolverKind::Banded, LinearSolverKind::SparseLu, LinearSolverKind::BlockBanded]
-            .into_iter()
-            .map(|k| LinearSolver::new(pattern.clone(), k).expect("solver"))
-            .collect();
-    solvers[3].use_portable_kernels();
-    assert_eq!(solvers[3].block_kernels(), Some(BlockKernels::Portable));
+    let mut solvers: Vec<LinearSolver> = [LinearSolverKind::BlockBanded, LinearSolverKind::Banded, LinearSolverKind::SparseLu]
+        .into_iter()
+        .map(|k| LinearSolver::new(pattern.clone(), k).expect("solver"))
+        .collect();
     let mut t = 0.0;
     for k in 0..steps {
         if k % every == 0 {
@@ -112,7 +102,6 @@ fn run_scene(mut sim: Simulation, h: f64, steps: usize, every: usize, name: &str
         t += h;
     }
     assert_eq!(solvers[0].block_fallbacks(), 0, "{name}: block LU fell back on a real tangent");
-    assert_eq!(solvers[3].block_fallbacks(), 0, "{name}: portable block LU fell back on a real tangent");
 }
 
 #[test]
