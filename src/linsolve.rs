@@ -1089,10 +1089,11 @@ impl BlockBandedLu {
         for k in 0..nb {
             let (done, rest) = xs.split_at_mut(k);
             let mut r = rest[0];
-            for i in k.saturating_sub(bl)..k {
-                let slot = k * w + i + bl - k;
+            // i = k - d from k - min(bl, k) up to k - 1 (ascending, as the sum is written)
+            for d in (1..=bl.min(k)).rev() {
+                let slot = k * w + bl - d;
                 if nz[slot] {
-                    gemv6_sub(&mut r, &blocks[slot], &done[i]);
+                    gemv6_sub(&mut r, &blocks[slot], &done[k - d]);
                 }
             }
             lower_solve6(&blocks[k * w + bl], &self.piv[k], &mut r);
