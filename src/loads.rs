@@ -285,9 +285,11 @@ impl Loads {
     /// rates are kept. Missing values are left, extra ones ignored; an unknown id is ignored.
     pub fn set_line_load(&mut self, id: usize, values: &[Wrench], t: f64) {
         if let Some(l) = self.line.get_mut(id) {
-            let now = l.at(t);
-            for (k, s) in l.stations.iter_mut().enumerate() {
-                let w = values.get(k).copied().unwrap_or(now[k]);
+            // station by station (no vector of the values at t: a host sets its inputs every
+            // communication step, allocation-free); station k's value at t reads only station k
+            for k in 0..l.stations.len() {
+                let w = values.get(k).copied().unwrap_or_else(|| l.station_at(k, t));
+                let s = &mut l.stations[k];
                 s.force = w.force;
                 s.moment = w.moment;
             }
@@ -298,10 +300,11 @@ impl Loads {
     /// Sets the time derivatives of the station values of line load `id` from time t on.
     pub fn set_line_load_rate(&mut self, id: usize, rates: &[Wrench], t: f64) {
         if let Some(l) = self.line.get_mut(id) {
-            let now = l.at(t);
-            for (k, s) in l.stations.iter_mut().enumerate() {
-                s.force = now[k].force;
-                s.moment = now[k].moment;
+            for k in 0..l.stations.len() {
+                let now = l.station_at(k, t);
+                let s = &mut l.stations[k];
+                s.force = now.force;
+                s.moment = now.moment;
                 if let Some(r) = rates.get(k) {
                     s.force_rate = r.force;
                     s.moment_rate = r.moment;

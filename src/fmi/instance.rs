@@ -435,28 +435,39 @@ impl Core {
     }
 
     /// Sets several variables atomically: every value is checked first, nothing is changed
-    /// if one is refused.
-    pub fn set(&mut self, assignments: Vec<(usize, Value)>) -> Outcome<()> {
-        for (i, value) in &assignments {
-            self.settable(*i)?;
+    /// if one is refused. `assignments` is walked twice (checked, then made), so that a
+    /// host's set of inputs needs no buffer: no allocation in a communication step (issue 13).
+    /// Its items carry the front end's errors (a value reference it could not resolve).
+    pub fn set<I, E>(&mut self, assignments: I) -> Result<(), E>
+    where
+        I: Iterator<Item = Result<(usize, Value), E>> + Clone,
+        E: From<InstanceError>,
+    {
+        let mut parameters = false;
+        for a in assignments.clone() {
+            let (i, value) = a?;
+            self.settable(i)?;
             if let Value::Real(x) = value {
                 if !x.is_finite() {
-                    return Err(InstanceError::NotFinite { var: *i, value: *x });
+                    return Err(InstanceError::NotFinite { var: i, value: x }.into());
                 }
             }
+            parameters |= self.si.variables()[i].causality == Causality::Parameter;
         }
         let step_mode = self.phase == Phase::StepComplete;
         let mut retuned = None;
-        if step_mode && assignments.iter().any(|(i, _)| self.si.variables()[*i].causality == Causality::Parameter) {
+        if step_mode && parameters {
             // A tunable parameter takes effect at the next step: check it now, as there is
             // no later validation point.
             let mut candidate = self.values.clone();
-            for (i, v) in &assignments {
-                candidate[*i] = v.clone();
+            for a in assignments.clone() {
+                let (i, v) = a?;
+                candidate[i] = v;
             }
-            retuned = Some(self.si.setup(&candidate)?);
+            retuned = Some(self.si.setup(&candidate).map_err(InstanceError::from)?);
         }
-        for (i, value) in assignments {
+        for a in assignments {
+            let (i, value) = a?;
             match self.si.variables()[i].causality {
                 Causality::Input => self.inputs_stale = true,
                 _ if !step_mode => self.model_stale = true,
@@ -470,20 +481,27 @@ impl Core {
         Ok(())
     }
 
-    /// Order-1 slopes of Real inputs for the next communication step.
-    pub fn set_slopes(&mut self, slopes: Vec<(usize, i32, f64)>) -> Outcome<()> {
-        for (i, order, d) in &slopes {
-            if self.si.variables()[*i].causality != Causality::Input {
-                return Err(InstanceError::NotAnInput(*i));
+    /// Order-1 slopes of Real inputs for the next communication step (atomically, walked
+    /// twice as in [`Core::set`]).
+    pub fn set_slopes<I, E>(&mut self, slopes: I) -> Result<(), E>
+    where
+        I: Iterator<Item = Result<(usize, i32, f64), E>> + Clone,
+        E: From<InstanceError>,
+    {
+        for s in slopes.clone() {
+            let (i, order, d) = s?;
+            if self.si.variables()[i].causality != Causality::Input {
+                return Err(InstanceError::NotAnInput(i).into());
             }
-            if *order != 1 {
-                return Err(InstanceError::DerivativeOrder { var: *i, order: *order });
+            if order != 1 {
+                return Err(InstanceError::DerivativeOrder { var: i, order }.into());
             }
             if !d.is_finite() {
-                return Err(InstanceError::DerivativeNotFinite { var: *i, value: *d });
+                return Err(InstanceError::DerivativeNotFinite { var: i, value: d }.into());
             }
         }
-        for (i, _, d) in slopes {
+        for s in slopes {
+            let (i, _, d) = s?;
             self.slopes[i] = d;
             self.inputs_stale = true;
         }
@@ -532,6 +550,14 @@ impl Core {
 }
 
 #[cfg(test)]
+impl Core {
+    /// One variable set (the tests' shorthand of [`Core::set`]).
+    pub(crate) fn set_one(&mut self, i: usize, value: Value) -> Outcome<()> {
+        self.set(std::iter::once((i, value)).map(Ok))
+    }
+}
+
+#[cfg(test)]
 mod tests {
     use super::*;
 
@@ -541,7 +567,7 @@ mod tests {
         core.setup_experiment(0.0, None).unwrap();
         core.enter_initialization();
         let fz = si.iface.index_of("tip.force.z").unwrap();
-        core.set(vec![(fz, Value::Real(-80.0))]).unwrap();
+        core.set_one(fz, Value::Real(-80.0)).unwrap();
         core.exit_initialization().unwrap();
         core
     }
@@ -555,10 +581,10 @@ mod tests {
         core.do_step(0.0, 1e-3).unwrap();
         assert_eq!(steps(&core), 1, "maxStep = 1e-3: one internal step");
         let ms = core.si.iface.index_of("maxStep").unwrap();
-        core.set(vec![(ms, Value::Real(2.5e-4))]).unwrap();
+        core.set_one(ms, Value::Real(2.5e-4)).unwrap();
         core.do_step(1e-3, 1e-3).unwrap();
         assert_eq!(steps(&core), 4, "maxStep = 2.5e-4: four internal steps");
-        let e = core.set(vec![(ms, Value::Real(-1.0))]).unwrap_err();
+        let e = core.set_one(ms, Value::Real(-1.0)).unwrap_err();
         assert!(matches!(e, InstanceError::Param(ParamError::NotAllowed { .. })), "{e:?}");
         assert_eq!(core.values[ms], Value::Real(2.5e-4));
         core.do_step(2e-3, 1e-3).unwrap();
@@ -570,7 +596,7 @@ mod tests {
     fn a_failed_step_is_a_discard() {
         let mut core = started();
         let fz = core.si.iface.index_of("tip.force.z").unwrap();
-        core.set(vec![(fz, Value::Real(-1e14))]).unwrap();
+        core.set_one(fz, Value::Real(-1e14)).unwrap();
         let e = core.do_step(0.0, 1e-3).unwrap_err();
         assert_eq!(e.severity(), Severity::Discard);
         assert!(matches!(e, InstanceError::StepFailed { last_successful_time, .. } if last_successful_time == core.time));
@@ -601,7 +627,7 @@ mod tests {
         stiff.setup_experiment(0.0, None).unwrap();
         stiff.enter_initialization();
         let ea = core.si.iface.index_of("EA").unwrap();
-        stiff.set(vec![(ea, Value::Real(2e6))]).unwrap();
+        stiff.set_one(ea, Value::Real(2e6)).unwrap();
         stiff.exit_initialization().unwrap();
         core.restore(&stiff.save(), &mut builds).unwrap();
         let sim = core.running.as_ref().unwrap().simulation();

@@ -387,7 +387,7 @@ mod tests {
         core.setup_experiment(0.0, None).unwrap();
         core.enter_initialization();
         let fz = si.iface.index_of("tip.force.z").unwrap();
-        core.set(vec![(fz, Value::Real(-80.0))]).unwrap();
+        core.set_one(fz, Value::Real(-80.0)).unwrap();
         core.exit_initialization().unwrap();
         for k in 0..3 {
             core.do_step(k as f64 * 1e-3, 1e-3).unwrap();
@@ -415,7 +415,7 @@ mod tests {
         let mut other = Core::new(si.clone());
         other.setup_experiment(0.0, None).unwrap();
         other.enter_initialization();
-        other.set(vec![(ea, Value::Real(2e7))]).unwrap();
+        other.set_one(ea, Value::Real(2e7)).unwrap();
         other.exit_initialization().unwrap();
         let decoded = restore(&decode(&encode(&other.save()).unwrap(), &si, &mut cache).unwrap(), &mut cache);
         assert_eq!(decoded.values[ea], Value::Real(2e7));

@@ -334,10 +334,12 @@ fn set_values<T: Copy>(
     // SAFETY: arrays of nvr elements per the contract, checked for NULL.
     let vrs = unsafe { slice(vr, nvr, "vr") }?;
     let vals = unsafe { slice(value, nvr, "value") }?;
-    let assignments =
-        vrs.iter().zip(vals).map(|(&r, &x)| Ok((index(&inst.si, kind, r)?, convert(x)?))).collect::<Outcome<Vec<_>>>()?;
+    // walked by Core::set (checked, then made): no buffer of the assignments
+    let si = std::sync::Arc::clone(&inst.si);
+    let assignments = vrs.iter().zip(vals).map(|(&r, &x)| -> Outcome<_> { Ok((index(&si, kind, r)?, convert(x)?)) });
     trace(inst, || {
-        let list: Vec<String> = assignments.iter().map(|(i, v)| format!("{} = {v}", inst.si.variables()[*i].name)).collect();
+        let list: Vec<String> =
+            assignments.clone().filter_map(Result::ok).map(|(i, v)| format!("{} = {v}", si.variables()[i].name)).collect();
         format!("fmi2Set{}: {}", kind.name(), list.join(", "))
     });
     inst.core.set(assignments)?;
@@ -616,13 +618,10 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
         let vrs = unsafe { slice(vr, nvr, "vr") }?;
         let orders = unsafe { slice(order, nvr, "order") }?;
         let values = unsafe { slice(value, nvr, "value") }?;
-        let slopes = vrs
-            .iter()
-            .zip(orders)
-            .zip(values)
-            .map(|((&r, &o), &d)| Ok((index(&inst.si, Kind::Real, r)?, o, d)))
-            .collect::<Outcome<Vec<_>>>()?;
-        inst.core.set_slopes(slopes)?;
+        let si = std::sync::Arc::clone(&inst.si);
+        inst.core.set_slopes(
+            vrs.iter().zip(orders).zip(values).map(|((&r, &o), &d)| -> Outcome<_> { Ok((index(&si, Kind::Real, r)?, o, d)) }),
+        )?;
         Ok(fmi2Status::fmi2OK)
     })
 }

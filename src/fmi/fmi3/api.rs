@@ -512,18 +512,17 @@ fn set_values<T: Copy>(
     // SAFETY: arrays of nvr elements per the contract, checked for NULL.
     let vrs = unsafe { slice(vr, nvr, "valueReferences") }?;
     let vals = unsafe { slice(value, nvr, "values") }?;
-    let assignments = vrs
-        .iter()
-        .zip(vals)
-        .map(|(&r, &x)| {
-            // the settable variables are scalars (arrays are outputs: refused as such)
-            let i = settable_target(&inst.layout, &inst.si, kind, r)?;
-            intermediate_check(inst, i, true)?;
-            Ok((i, convert(x)?))
-        })
-        .collect::<Outcome<Vec<_>>>()?;
+    // the settable variables are scalars (arrays are outputs: refused as such)
+    for &r in vrs {
+        intermediate_check(inst, settable_target(&inst.layout, &inst.si, kind, r)?, true)?;
+    }
+    // walked by Core::set (checked, then made): no buffer of the assignments
+    let (layout, si) = (std::sync::Arc::clone(&inst.layout), std::sync::Arc::clone(&inst.si));
+    let assignments =
+        vrs.iter().zip(vals).map(|(&r, &x)| -> Outcome<_> { Ok((settable_target(&layout, &si, kind, r)?, convert(x)?)) });
     trace(inst, || {
-        let list: Vec<String> = assignments.iter().map(|(i, v)| format!("{} = {v:?}", inst.si.variables()[*i].name)).collect();
+        let list: Vec<String> =
+            assignments.clone().filter_map(Result::ok).map(|(i, v)| format!("{} = {v:?}", si.variables()[i].name)).collect();
         format!("fmi3Set{}: {}", type_name(kind), list.join(", "))
     });
     inst.core.set(assignments)?;
