@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # The work-precision report from a fresh clone (issue 6):
 #   bash report/run.sh [--quick | --targets] [--base DIR] [--only quatbeam,exudyn,elastica,bench,fmi] [--report-only]
+#   bash report/run.sh --split [--base DIR ...]   the split per step and per Newton iteration from callgrind
+#     (report/callgrind_split.py: S1, S2, S3 of this checkout and of base versions, tables into docs/benchmarks.md;
+#      needs valgrind and python3, no virtual environment)
 # Creates .venv-report (python3.11 -m venv) with report/requirements.txt and this checkout's Python packages
 # (pip install -e ., pyproject.toml), then runs report/run.py:
 # builds examples/sweep.rs in release, runs the quatbeam sweeps and the peers (Exudyn, PyElastica)
@@ -11,6 +14,10 @@
 #  --base DIR: an earlier version's binaries from report/build_base.sh COMMIT, measured in the same run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+if [ "${1:-}" = "--split" ]; then
+  shift
+  exec python3 report/callgrind_split.py "$@"
+fi
 PY=${PYTHON:-python3.11}
 if [ ! -x .venv-report/bin/python ]; then
   "$PY" -m venv .venv-report
