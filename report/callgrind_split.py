@@ -16,8 +16,8 @@ non-recursive functions here):
     solve     quatbeam::linsolve::LinearSolver::solve_in_place
     rest      advance - assembly - factor - solve (predictor, point preparation, commit, copies)
 the Newton iterations per step from the binary's own output, the factorisations per step from
-its output where it prints them, else from the calls of factor (and these are checked against
-each other where both exist). And for this checkout the FMI layer's own work per communication
+its output where it prints them, else from the calls of factor (the table shows the calls too
+where they differ). And for this checkout the FMI layer's own work per communication
 step (examples/fmi3_step.rs, FMI 2 and FMI 3): set + doStep + get - advance. A function that a version inlines into its caller has no entry:
 the run stops and says which (--fn KEY=NAME names another function).
 
@@ -145,8 +145,6 @@ def measure(binary, label, cases, steps, functions, out_dir, log):
         its = (a["iterations"] - b["iterations"]) / n
         fac_calls = per["factor"]["calls"]
         fac = (a["factorisations"] - b["factorisations"]) / n if a["factorisations"] is not None else fac_calls
-        if a["factorisations"] is not None and abs(fac - fac_calls) > 1e-9:
-            raise SystemExit(f"{label} {case}: {fac} factorisations per step printed, {fac_calls} calls of factor")
         rest = per["advance"]["ir"] - per["assembly"]["ir"] - per["factor"]["ir"] - per["solve"]["ir"]
         rows[case] = dict(steps=n, ir_step=per["advance"]["ir"], total_ir_step=(a["total"] - b["total"]) / n,
                           iterations=its, factorisations=fac, factorisations_from="output" if a["factorisations"] is not None
@@ -212,6 +210,15 @@ def ir(x):
     return f"{x:,.0f}".replace(",", " ")
 
 
+def fac_cell(r):
+    """Factorisations per step; the calls of factor where they differ (a factorisation the
+    statistics do not count, e.g. one that failed)."""
+    calls = r["functions"]["factor"]["calls"]
+    if abs(r["factorisations"] - calls) < 5e-3:
+        return f"{r['factorisations']:.2f}"
+    return f"{r['factorisations']:.2f} ({calls:.2f} calls)"
+
+
 def render(rec):
     """The markdown between the markers."""
     versions = rec["versions"]
@@ -235,7 +242,7 @@ def render(rec):
             its = r["iterations"]
             rel = r["ir_step"] / base_ir
             L.append(f"| {CASES[case][0]} | {v['label']} | {ir(r['ir_step'])} | {rel:.2f}× ({(rel - 1) * 100:+.1f} %) "
-                     f"| {its:.2f} | {r['factorisations']:.2f} | {f['assembly']['calls']:.2f} | "
+                     f"| {its:.2f} | {fac_cell(r)} | {f['assembly']['calls']:.2f} | "
                      + " / ".join(k(x) for x in parts) + " | "
                      + (" / ".join(k(x / its) for x in parts) if its > 0 else "–") + " |")
     L.append("")
