@@ -120,13 +120,170 @@ pub struct NewtonMemory {
     u_start: Vec<f64>,
     /// Tangents factorised by the running solve (both attempts).
     factorisations: usize,
+    /// The history of the kept-tangent iteration (docs/theory.md (6.2b)).
+    anderson: Anderson,
 }
 
 impl NewtonMemory {
     /// Scratch for `n` unknowns.
     pub fn new(n: usize) -> Self {
-        NewtonMemory { u_prev: vec![0.0; n], u_full: vec![0.0; n], u_start: vec![0.0; n], factorisations: 0 }
+        NewtonMemory {
+            u_prev: vec![0.0; n],
+            u_full: vec![0.0; n],
+            u_start: vec![0.0; n],
+            factorisations: 0,
+            anderson: Anderson::new(n),
+        }
     }
+}
+
+/// Iterates of the kept-tangent iteration kept for its acceleration (docs/theory.md (6.2b)).
+pub const ANDERSON_DEPTH: usize = 2;
+
+/// Anderson acceleration (type II, Walker & Ni 2011) of the fixed-point map
+/// U -> U - K(U_j)^{-1} R(U) of a kept tangent (docs/theory.md (6.2b)): differences of the
+/// last iterates and of their increments, over the unknowns of all nodes (zero at supports).
+#[derive(Clone, Debug)]
+struct Anderson {
+    /// U_k - U_{k-1} and f_k - f_{k-1} of the last [`ANDERSON_DEPTH`] iterates, a ring.
+    du: Vec<Vec<f64>>,
+    df: Vec<Vec<f64>>,
+    /// Columns filled, and the one to overwrite next.
+    len: usize,
+    next: usize,
+    /// The last iterate and its increment f = -K^{-1} R, if it belongs to the current tangent.
+    u_last: Vec<f64>,
+    f_last: Vec<f64>,
+    has_last: bool,
+    /// The increment of the current iterate.
+    f: Vec<f64>,
+}
+
+impl Anderson {
+    fn new(n: usize) -> Self {
+        Anderson {
+            du: vec![vec![0.0; n]; ANDERSON_DEPTH],
+            df: vec![vec![0.0; n]; ANDERSON_DEPTH],
+            len: 0,
+            next: 0,
+            u_last: vec![0.0; n],
+            f_last: vec![0.0; n],
+            has_last: false,
+            f: vec![0.0; n],
+        }
+    }
+
+    /// Forgets the history (a new tangent, a new step).
+    fn reset(&mut self) {
+        self.len = 0;
+        self.next = 0;
+        self.has_last = false;
+    }
+
+    /// Replaces the increment in `rhs` (over the free dofs `dof` of the nodes, solved with the
+    /// tangent at or before the iterate `u`, 6 per node, to be subtracted from it) by the
+    /// accelerated one (6.2b); `fresh`: the tangent was factorised at this iterate, which starts
+    /// a new history.
+    fn accelerate(&mut self, dof: &[Option<usize>], u: &[f64], rhs: &mut [f64], fresh: bool) {
+        let depth = ANDERSON_DEPTH;
+        if fresh {
+            self.reset();
+        }
+        self.f.iter_mut().for_each(|x| *x = 0.0);
+        for (i, d) in dof.iter().enumerate() {
+            if let Some(d) = d {
+                for k in 0..6 {
+                    self.f[6 * i + k] = -rhs[d + k];
+                }
+            }
+        }
+        if self.has_last {
+            let c = self.next;
+            for (du, (x, x_last)) in self.du[c].iter_mut().zip(u.iter().zip(&self.u_last)) {
+                *du = x - x_last;
+            }
+            for (df, (f, f_last)) in self.df[c].iter_mut().zip(self.f.iter().zip(&self.f_last)) {
+                *df = f - f_last;
+            }
+            self.next = (c + 1) % depth;
+            self.len = (self.len + 1).min(depth);
+        }
+        self.u_last.copy_from_slice(u);
+        self.f_last.copy_from_slice(&self.f);
+        self.has_last = true;
+        if self.len == 0 {
+            return;
+        }
+        // weights: velocities and angular velocities each relative to their largest |U|
+        let mut uu = [0.0f64; 2];
+        for (i, d) in dof.iter().enumerate() {
+            if d.is_some() {
+                for (k, m) in uu.iter_mut().enumerate() {
+                    *m = m.max(Vec3::from_row_slice(&u[6 * i + 3 * k..6 * i + 3 * k + 3]).norm());
+                }
+            }
+        }
+        let w = uu.map(|m| if m > 0.0 { 1.0 / (m * m) } else { 1.0 });
+        let dot = |a: &[f64], b: &[f64]| {
+            let mut s = 0.0;
+            for (j, (x, y)) in a.iter().zip(b).enumerate() {
+                s += w[(j % 6) / 3] * x * y;
+            }
+            s
+        };
+        // least squares min |f - dF gamma| (weighted) by the normal equations
+        let m = self.len;
+        let mut g = [[0.0f64; ANDERSON_DEPTH + 1]; ANDERSON_DEPTH];
+        for (a, row) in g.iter_mut().enumerate().take(m) {
+            for (b, entry) in row.iter_mut().enumerate().take(m) {
+                *entry = dot(&self.df[a], &self.df[b]);
+            }
+            row[ANDERSON_DEPTH] = dot(&self.df[a], &self.f);
+        }
+        let Some(gamma) = solve_small(&mut g, m) else { return };
+        for (i, d) in dof.iter().enumerate() {
+            if let Some(d) = d {
+                for k in 0..6 {
+                    let j = 6 * i + k;
+                    let mut s = self.f[j];
+                    for (c, gc) in gamma.iter().enumerate().take(m) {
+                        s -= gc * (self.du[c][j] + self.df[c][j]);
+                    }
+                    rhs[d + k] = -s;
+                }
+            }
+        }
+    }
+}
+
+/// Solves the symmetric positive semi-definite `m x m` system in `g` (right-hand side in the
+/// last column) by Gaussian elimination; None when a pivot falls below 1e-12 of its diagonal
+/// (dependent differences: then the step is not accelerated).
+fn solve_small(g: &mut [[f64; ANDERSON_DEPTH + 1]; ANDERSON_DEPTH], m: usize) -> Option<[f64; ANDERSON_DEPTH]> {
+    let b = ANDERSON_DEPTH;
+    let diag: [f64; ANDERSON_DEPTH] = std::array::from_fn(|k| g[k][k]);
+    for c in 0..m {
+        let pivot_row = g[c];
+        let pivot = pivot_row[c];
+        if pivot.is_nan() || pivot <= 1e-12 * diag[c] {
+            return None;
+        }
+        for row in g.iter_mut().take(m).skip(c + 1) {
+            let f = row[c] / pivot;
+            for (x, p) in row.iter_mut().zip(&pivot_row).skip(c) {
+                *x -= f * p;
+            }
+        }
+    }
+    let mut x = [0.0; ANDERSON_DEPTH];
+    for c in (0..m).rev() {
+        let mut s = g[c][b];
+        for k in c + 1..m {
+            s -= g[c][k] * x[k];
+        }
+        x[c] = s / g[c][c];
+    }
+    x.iter().all(|v| v.is_finite()).then_some(x)
 }
 
 /// Solves the step `step` from the unknowns in `asm.u`.
@@ -175,6 +332,7 @@ fn solve_with(
 ) -> Result<NewtonReport, NewtonError> {
     let tol = settings.tolerance;
     let mut iterations = 0;
+    memory.anderson.reset();
     let mut err_prev = f64::INFINITY;
     let inc_tol = settings.increment_tolerance;
     let mut inc_err = f64::INFINITY;
@@ -198,32 +356,39 @@ fn solve_with(
     let mut exact_increment = false;
     // and of the one before it (whether a kept tangent contracted before the last iterate)
     let mut unfloored_prev2 = f64::INFINITY;
-    let converged =
-        |err: f64, unfloored: f64, err_prev: f64, inc_err: f64, unfloored_prev: [f64; 2], iterations: usize, exact: bool| {
-            let [unfloored_prev, unfloored_prev2] = unfloored_prev;
-            // Converged: residual within tolerance (and the increment, if asked), or Newton has
-            // stalled at round-off: the residual no longer halves while the increment is below
-            // 1e-12 of the unknowns (stiff sections, EA ~ 1e7, leave residuals of eps EA |Gamma|
-            // that a tighter tolerance cannot see through).
-            let stalled = inc_err <= ROUNDOFF_INCREMENT && err > 0.5 * err_prev;
-            let residual_ok = if iterations > 0 && !exact {
-                // An iterate from a kept tangent converges linearly: it must pass the tightened
-                // tolerance kappa tol that exact Newton's quadratic step overshoots, or have reached
-                // round-off, where a kept tangent that contracted well (by 4 at least) suddenly no
-                // longer halves the unfloored error (docs/theory.md (6.5b)).
-                let tight = kappa * tol;
-                let at_roundoff = iterations >= 2
-                    && unfloored > 0.5 * unfloored_prev
-                    && unfloored_prev <= KEPT_ROUNDOFF_CONTRACTION * unfloored_prev2;
-                (err <= tight && unfloored <= tight) || (err <= tol && at_roundoff)
-            } else {
-                // (or, after two iterations, the unfloored error no longer halves: a residual made
-                // of round-off alone, e.g. an unloaded curved beam)
-                let at_roundoff = iterations >= 2 && exact && unfloored > 0.5 * unfloored_prev;
-                err <= tol && (unfloored <= tol || inc_err <= floor_tol || at_roundoff)
-            };
-            err == 0.0 || (residual_ok && (inc_tol.is_infinite() || inc_err <= inc_tol)) || stalled
+    let converged = |err: f64,
+                     unfloored: f64,
+                     err_prev: f64,
+                     inc_err: f64,
+                     unfloored_prev: [f64; 2],
+                     iterations: usize,
+                     exact: bool,
+                     within_roundoff: bool| {
+        let [unfloored_prev, unfloored_prev2] = unfloored_prev;
+        // Converged: residual within tolerance (and the increment, if asked), or Newton has
+        // stalled at round-off: the residual no longer halves while the increment is below
+        // 1e-12 of the unknowns (stiff sections, EA ~ 1e7, leave residuals of eps EA |Gamma|
+        // that a tighter tolerance cannot see through).
+        let stalled = inc_err <= ROUNDOFF_INCREMENT && err > 0.5 * err_prev;
+        let residual_ok = if iterations > 0 && !exact {
+            // An iterate from a kept tangent converges linearly: it must pass the tightened
+            // tolerance kappa tol that exact Newton's quadratic step overshoots, or have reached
+            // round-off, where a kept tangent that contracted well (by 4 at least) suddenly no
+            // longer halves the unfloored error, or pass tol unfloored with a residual within
+            // the round-off level of (6.4) (docs/theory.md (6.5b)).
+            let tight = kappa * tol;
+            let at_roundoff = iterations >= 2
+                && unfloored > 0.5 * unfloored_prev
+                && unfloored_prev <= KEPT_ROUNDOFF_CONTRACTION * unfloored_prev2;
+            (err <= tight && unfloored <= tight) || (err <= tol && at_roundoff) || (unfloored <= tol && within_roundoff)
+        } else {
+            // (or, after two iterations, the unfloored error no longer halves: a residual made
+            // of round-off alone, e.g. an unloaded curved beam)
+            let at_roundoff = iterations >= 2 && exact && unfloored > 0.5 * unfloored_prev;
+            err <= tol && (unfloored <= tol || inc_err <= floor_tol || at_roundoff)
         };
+        err == 0.0 || (residual_ok && (inc_tol.is_infinite() || inc_err <= inc_tol)) || stalled
+    };
     loop {
         // An exact-Newton iterate that the quadratic model e_k = C e_{k-1}^2 (C from the last
         // two residuals) expects to be converged is first checked by a residual-only
@@ -246,6 +411,7 @@ fn solve_with(
                     [unfloored_prev, unfloored_prev2],
                     iterations,
                     exact_increment,
+                    false,
                 )
             {
                 break;
@@ -266,8 +432,17 @@ fn solve_with(
             }
             return Err(NewtonError::NonFinite { iterations });
         }
-        if converged(err, asm.unfloored_error, err_prev, inc_err, [unfloored_prev, unfloored_prev2], iterations, exact_increment)
-        {
+        let within_roundoff = reuse && residual_within_roundoff(asm, step);
+        if converged(
+            err,
+            asm.unfloored_error,
+            err_prev,
+            inc_err,
+            [unfloored_prev, unfloored_prev2],
+            iterations,
+            exact_increment,
+            within_roundoff,
+        ) {
             break;
         }
         if iterations >= settings.max_iterations {
@@ -307,6 +482,9 @@ fn solve_with(
             }
         }
         asm.solver.solve_in_place(&mut asm.rhs).map_err(NewtonError::LinearSolve)?;
+        if reuse {
+            memory.anderson.accelerate(&asm.dof, &asm.u, &mut asm.rhs, exact_increment);
+        }
         memory.u_prev.copy_from_slice(&asm.u);
         inc_err = relative_increment(asm);
         for (i, d) in asm.dof.iter().enumerate() {
@@ -333,6 +511,21 @@ fn kept_tangent_too_slow(err: f64, err_prev: f64, target: f64, left: usize) -> b
     // iterations still needed at this contraction (theta > 0 here: err > 0 is unconverged)
     let needed = ((target / err).ln() / theta.ln()).ceil();
     needed > left as f64
+}
+
+/// Whether the force and the moment residual of every free node lie within their round-off
+/// levels `rho_t phi_h`, `rho_r phi_h` of docs/theory.md (6.4), the third clause of (6.5b).
+fn residual_within_roundoff(asm: &Assembly, step: &StepInputs) -> bool {
+    let (mut rt, mut rr) = (0.0f64, 0.0f64);
+    for (i, d) in asm.dof.iter().enumerate() {
+        if d.is_some() {
+            rt = rt.max(Vec3::from_row_slice(&asm.res[6 * i..6 * i + 3]).norm());
+            rr = rr.max(Vec3::from_row_slice(&asm.res[6 * i + 3..6 * i + 6]).norm());
+        }
+    }
+    let fh = step.scheme.residual_scale(step.h);
+    let (rho_t, rho_r) = asm.roundoff();
+    rt <= rho_t * fh && rr <= rho_r * fh
 }
 
 /// Largest |ΔU| over the largest |U| of the same kind (velocities, angular velocities), over
@@ -366,4 +559,63 @@ fn backtrack(model: &BeamModel, step: &StepInputs, asm: &mut Assembly, memory: &
         }
     }
     None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Iterations of x <- x - M^{-1} (A x - b), M the diagonal of A (a kept, inexact tangent),
+    /// with and without Anderson acceleration, until |x - x*| <= 1e-12 |x*| (2 nodes, 12
+    /// unknowns, A diagonally dominant and unsymmetric: the plain iteration contracts linearly).
+    fn jacobi_iterations(accelerated: bool) -> usize {
+        let n = 12;
+        let a = |i: usize, j: usize| {
+            if i == j {
+                4.0 + 0.25 * i as f64
+            } else {
+                let skew = if i < j { 1.5 } else { 0.5 };
+                0.6 * skew / (1.0 + i.abs_diff(j) as f64)
+            }
+        };
+        let x_star: Vec<f64> = (0..n).map(|i| 1.0 + 0.1 * i as f64 * if i % 2 == 0 { 1.0 } else { -1.0 }).collect();
+        let b: Vec<f64> = (0..n).map(|i| (0..n).map(|j| a(i, j) * x_star[j]).sum()).collect();
+        let dof = [Some(0), Some(6)];
+        let (mut x, mut rhs) = (vec![0.0; n], vec![0.0; n]);
+        let mut anderson = Anderson::new(n);
+        for k in 1..=200 {
+            for i in 0..n {
+                let r: f64 = (0..n).map(|j| a(i, j) * x[j]).sum::<f64>() - b[i];
+                rhs[i] = r / a(i, i);
+            }
+            if accelerated {
+                anderson.accelerate(&dof, &x, &mut rhs, k == 1);
+            }
+            for i in 0..n {
+                x[i] -= rhs[i];
+            }
+            let err = (0..n).map(|i| (x[i] - x_star[i]).abs()).fold(0.0, f64::max);
+            if err <= 1e-12 {
+                return k;
+            }
+        }
+        panic!("no convergence (accelerated: {accelerated})");
+    }
+
+    #[test]
+    fn anderson_acceleration_speeds_up_a_linearly_converging_iteration() {
+        let (plain, accelerated) = (jacobi_iterations(false), jacobi_iterations(true));
+        println!("Jacobi iteration to 1e-12: {plain} iterations plain, {accelerated} with Anderson acceleration");
+        assert!(3 * accelerated <= 2 * plain, "{accelerated} vs {plain}");
+    }
+
+    #[test]
+    fn dependent_differences_are_not_used() {
+        // two equal columns: the Gram matrix is singular
+        let mut g = [[1.0, 1.0, 0.5], [1.0, 1.0, 0.5]];
+        assert!(solve_small(&mut g, 2).is_none());
+        let mut g = [[2.0, 1.0, 3.0], [1.0, 2.0, 3.0]];
+        let x = solve_small(&mut g, 2).unwrap();
+        assert!((x[0] - 1.0).abs() < 1e-15 && (x[1] - 1.0).abs() < 1e-15, "{x:?}");
+    }
 }

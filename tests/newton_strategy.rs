@@ -103,3 +103,69 @@ fn tight_iteration_limit_cuts_no_more_steps_than_exact_newton() {
     assert!(sb.halvings <= sa.halvings, "{sb:?} vs {sa:?}");
     assert!((a - b).norm() / a.norm() < 1e-9);
 }
+
+/// The largest difference of the velocities (of the angular velocities) of `a` and `b`, 6 per
+/// node, over the largest velocity (angular velocity) of `b`: the increment measure of
+/// docs/theory.md (6.4).
+fn relative_difference(a: &[f64], b: &[f64]) -> f64 {
+    let (mut d, mut m) = ([0.0f64; 2], [0.0f64; 2]);
+    for i in 0..a.len() / 6 {
+        for k in 0..2 {
+            let r = 6 * i + 3 * k..6 * i + 3 * k + 3;
+            let (x, y) = (Vec3::from_row_slice(&a[r.clone()]), Vec3::from_row_slice(&b[r]));
+            d[k] = d[k].max((x - y).norm());
+            m[k] = m[k].max(y.norm());
+        }
+    }
+    (0..2).map(|k| if d[k] == 0.0 { 0.0 } else { d[k] / m[k] }).fold(0.0, f64::max)
+}
+
+/// Every step of S3 (the default scene, 8 elements of order 2, h = 1 ms, the first 40 steps
+/// after the load step, where the beam rings hardest) solved from the same state by the
+/// default modified Newton, by exact Newton at the default tolerance and by exact Newton at
+/// tolerance 1e-13 (the reference: converged to round-off). The step's unknowns (the mean
+/// velocities, (6.1a)) of the modified Newton lie as close to the reference as exact
+/// Newton's: its stops (the round-off level (6.5b), Anderson acceleration (6.2b)) accept no
+/// iterate with a Newton error above round-off.
+#[test]
+fn s3_modified_newton_steps_are_as_converged_as_exact_newton_steps() {
+    let h = 1e-3;
+    let sim = |tangent, tolerance| {
+        let model = BeamModel::build(&scenes::s3(8, 2, NodePlacement::Equispaced)).unwrap();
+        let tip = model.last_node();
+        let mut sim = Simulation::new(model, SolverSettings { tangent, tolerance, ..Default::default() }).unwrap();
+        let id = sim.add_point_load(tip, false);
+        sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
+        sim
+    };
+    let default_tol = SolverSettings::default().tolerance;
+    let mut reference = sim(TangentUpdate::EveryIteration, 1e-13);
+    let mut runs = [sim(TangentUpdate::EveryIteration, default_tol), sim(TangentUpdate::PerStep, default_tol)];
+    let mut worst = [0.0f64; 2];
+    let mut stats = [StepStats::default(); 2];
+    for _ in 0..40 {
+        let start = reference.snapshot();
+        for (k, run) in runs.iter_mut().enumerate() {
+            run.restore(&start).unwrap();
+            let s = run.advance(h, h).unwrap();
+            stats[k].steps += s.steps;
+            stats[k].iterations += s.iterations;
+            stats[k].factorisations += s.factorisations;
+        }
+        reference.advance(h, h).unwrap();
+        let u_ref = reference.step_predictor(h);
+        for (k, run) in runs.iter().enumerate() {
+            worst[k] = worst[k].max(relative_difference(&run.step_predictor(h), &u_ref));
+        }
+    }
+    let [exact, modified] = worst;
+    println!(
+        "S3 40 steps from the reference states: largest Newton error of the step's unknowns, exact Newton {exact:.2e} \
+         ({:?}), modified {modified:.2e} ({:?})",
+        stats[0], stats[1]
+    );
+    assert!(stats[1].factorisations < stats[0].factorisations);
+    // the same level: within a factor 2 of exact Newton's or below 1e-12 (round-off of the
+    // unknowns of the steel rod, whose residual round-off is ~1e-11 relative)
+    assert!(modified <= (2.0 * exact).max(1e-12), "modified {modified:e}, exact {exact:e}");
+}
