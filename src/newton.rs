@@ -8,7 +8,8 @@
 //!
 //! docs/theory.md section 6: the update (6.2), the convergence test (6.5) on the residual
 //! measure (6.3)-(6.4) that the assembly returns and on the relative increment, back-tracking
-//! (6.6), and the reuse of the tangent.
+//! (6.6), the reuse of the tangent (6.2a), (6.5b)-(6.5d) and the Anderson acceleration of the
+//! kept-tangent iteration (6.2b).
 
 use crate::assembly::{Assembly, StepInputs};
 use crate::linsolve::LinearSolveError;
@@ -44,8 +45,9 @@ pub enum TangentUpdate {
     EveryIteration,
     /// Modified Newton: the tangent of the step's first iterate (the predictor) is kept for the
     /// step's iterations while the residual contracts by at least [`REFRESH_CONTRACTION`]
-    /// per iteration, and refreshed at the iterate where it does not; an iterate reached with a
-    /// kept tangent is accepted only below a tightened tolerance (6.5b). Each step starts from a
+    /// per iteration, and refreshed at the iterate where it does not; the iterations of a kept
+    /// tangent are accelerated (6.2b), and an iterate they reach is accepted only below a
+    /// tightened tolerance or within the residual's round-off (6.5b). Each step starts from a
     /// fresh tangent, so a step depends only on the state it starts from (a restored state
     /// continues bit for bit).
     #[default]

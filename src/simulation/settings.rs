@@ -36,8 +36,9 @@ pub struct SolverSettings {
     /// When Newton assembles and factorises a fresh tangent: every iteration (exact Newton),
     /// once per step and again where the residual contracts slowly (modified Newton, the
     /// default), or kept across steps as well. The converged result obeys the same test; an
-    /// iterate reached with a kept tangent must pass a tolerance 1000 times tighter
-    /// (docs/theory.md (6.5b)), which keeps the accuracy of exact Newton (S2's energy).
+    /// iterate reached with a kept tangent must pass a tolerance 1000 times tighter or lie
+    /// within the residual's round-off (docs/theory.md (6.5b)), which keeps the accuracy of exact
+    /// Newton (S2's energy); the kept-tangent iteration is accelerated (Anderson, (6.2b)).
     pub tangent: TangentUpdate,
     /// Start from the consistent initial acceleration `M a0 = F(0) - F_int(0)` (default). With
     /// `false` the run starts from a0 = 0, which makes scheme A first order under loads acting
