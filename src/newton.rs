@@ -227,31 +227,33 @@ impl Anderson {
         }
         let w = uu.map(|m| if m > 0.0 { 1.0 / (m * m) } else { 1.0 });
         let dot = |a: &[f64], b: &[f64]| {
-            let mut s = 0.0;
-            for (j, (x, y)) in a.iter().zip(b).enumerate() {
-                s += w[(j % 6) / 3] * x * y;
+            let mut s = [0.0f64; 2];
+            for (k, (x, y)) in a.chunks_exact(3).zip(b.chunks_exact(3)).enumerate() {
+                s[k & 1] += x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
             }
-            s
+            w[0] * s[0] + w[1] * s[1]
         };
         // least squares min |f - dF gamma| (weighted) by the normal equations
         let m = self.len;
         let mut g = [[0.0f64; ANDERSON_DEPTH + 1]; ANDERSON_DEPTH];
-        for (a, row) in g.iter_mut().enumerate().take(m) {
-            for (b, entry) in row.iter_mut().enumerate().take(m) {
-                *entry = dot(&self.df[a], &self.df[b]);
-            }
-            row[ANDERSON_DEPTH] = dot(&self.df[a], &self.f);
+        for (a, b) in (0..m).flat_map(|a| (a..m).map(move |b| (a, b))) {
+            let v = dot(&self.df[a], &self.df[b]);
+            g[a][b] = v;
+            g[b][a] = v;
+        }
+        for (row, df) in g.iter_mut().zip(&self.df).take(m) {
+            row[ANDERSON_DEPTH] = dot(df, &self.f);
         }
         let Some(gamma) = solve_small(&mut g, m) else { return };
+        for ((gc, du), df) in gamma.iter().zip(&self.du).zip(&self.df).take(m) {
+            for ((s, x), y) in self.f.iter_mut().zip(du).zip(df) {
+                *s -= gc * (x + y);
+            }
+        }
         for (i, d) in dof.iter().enumerate() {
             if let Some(d) = d {
                 for k in 0..6 {
-                    let j = 6 * i + k;
-                    let mut s = self.f[j];
-                    for (c, gc) in gamma.iter().enumerate().take(m) {
-                        s -= gc * (self.du[c][j] + self.df[c][j]);
-                    }
-                    rhs[d + k] = -s;
+                    rhs[d + k] = -self.f[6 * i + k];
                 }
             }
         }
