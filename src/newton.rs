@@ -436,7 +436,9 @@ fn solve_with(
             }
             return Err(NewtonError::NonFinite { iterations });
         }
-        let within_roundoff = reuse && residual_within_roundoff(asm, step);
+        // (only asked of a kept-tangent iterate that passes tol unfloored, (6.5b))
+        let within_roundoff =
+            reuse && iterations > 0 && !exact_increment && asm.unfloored_error <= tol && residual_within_roundoff(asm, step);
         if converged(
             err,
             asm.unfloored_error,
