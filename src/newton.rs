@@ -142,6 +142,11 @@ impl NewtonMemory {
 /// Iterates of the kept-tangent iteration kept for its acceleration (docs/theory.md (6.2b)).
 pub const ANDERSON_DEPTH: usize = 2;
 
+/// A kept-tangent iterate whose residual fell below this fraction of the last one is not
+/// accelerated, and the history restarts (docs/theory.md (6.2b)): the next plain iterate is
+/// converged or nearly so, and the acceleration would cost more than it saves.
+pub const ANDERSON_MIN_CONTRACTION: f64 = 1e-4;
+
 /// Anderson acceleration (type II, Walker & Ni 2011) of the fixed-point map
 /// U -> U - K(U_j)^{-1} R(U) of a kept tangent (docs/theory.md (6.2b)): differences of the
 /// last iterates and of their increments, over the unknowns of all nodes (zero at supports).
@@ -489,7 +494,13 @@ fn solve_with(
         }
         asm.solver.solve_in_place(&mut asm.rhs).map_err(NewtonError::LinearSolve)?;
         if reuse {
-            memory.anderson.accelerate(&asm.dof, &asm.u, &mut asm.rhs, exact_increment);
+            // accelerated unless the residual just fell to 1e-4 of the last one or less: at such
+            // a contraction the next plain iterate converges anyway (6.2b)
+            if exact_increment || err_prev > ANDERSON_MIN_CONTRACTION * err_prev2 {
+                memory.anderson.accelerate(&asm.dof, &asm.u, &mut asm.rhs, exact_increment);
+            } else {
+                memory.anderson.reset();
+            }
         }
         memory.u_prev.copy_from_slice(&asm.u);
         inc_err = relative_increment(asm);
