@@ -1527,6 +1527,40 @@ impl LinearSolver {
 }
 
 // ---------------------------------------------------------------------------
+// The matrix out and back in, for a factorisation kept across steps (snapshots)
+// ---------------------------------------------------------------------------
+
+impl LinearSolver {
+    /// The matrix values in the CSC order of the pattern into `out` (`nnz` entries), also when
+    /// they were assembled into node blocks; allocates nothing.
+    ///
+    /// # Panics
+    /// If `out.len()` is not the pattern's `nnz`.
+    pub fn copy_values_into(&self, out: &mut [f64]) {
+        match &self.backend {
+            Backend::BlockBanded(b) if self.in_blocks => b.mat_to_csc(out),
+            _ => out.copy_from_slice(&self.values),
+        }
+    }
+
+    /// Sets the matrix to `values` (CSC order, `nnz` entries) and factorises it the way a
+    /// matrix assembled by the caller is factorised (a block solver in its node blocks), so
+    /// that the factors are those of every other factorisation of the same values, bit for bit.
+    ///
+    /// # Errors
+    /// Those of [`factor`](Self::factor); [`LinearSolveError::DimensionMismatch`] if
+    /// `values.len()` is not `nnz`.
+    pub fn refactor_from(&mut self, values: &[f64]) -> Result<(), LinearSolveError> {
+        if values.len() != self.pattern.nnz() {
+            return Err(LinearSolveError::DimensionMismatch { expected: self.pattern.nnz(), found: values.len() });
+        }
+        self.values_mut().copy_from_slice(values);
+        self.blocks_mut()?;
+        self.factor()
+    }
+}
+
+// ---------------------------------------------------------------------------
 // Tests
 // ---------------------------------------------------------------------------
 

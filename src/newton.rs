@@ -14,6 +14,7 @@ use crate::assembly::{Assembly, StepInputs};
 use crate::linsolve::LinearSolveError;
 use crate::math::Vec3;
 use crate::model::BeamModel;
+use crate::scheme::Scheme;
 use std::fmt;
 use std::time::Instant;
 
@@ -37,6 +38,17 @@ const KEPT_ROUNDOFF_CONTRACTION: f64 = 0.25;
 /// below this fraction of the tolerance (docs/theory.md (6.5b)).
 pub const KEPT_TANGENT_TOLERANCE: f64 = 1e-3;
 
+/// A factorisation kept from an earlier step serves a step of the same scheme whose length is
+/// within this relative change of the one it was made for (docs/theory.md (6.5e)).
+pub const ACROSS_STEP_RATIO: f64 = 0.2;
+
+/// ... and whose kept-tangent increments contracted by at most this in the last step (6.5e).
+pub const ACROSS_CONTRACTION: f64 = 0.3;
+
+/// An iterate of a step that started from an inherited factorisation counts as converged (the
+/// tightened clause of (6.5b)) only below this fraction of the tolerance (docs/theory.md (6.5e)).
+pub const KEPT_ACROSS_TOLERANCE: f64 = 1e-5;
+
 /// When Newton assembles and factorises a fresh tangent (docs/theory.md (6.2), (6.5b)).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum TangentUpdate {
@@ -46,14 +58,18 @@ pub enum TangentUpdate {
     /// step's iterations while the residual contracts by at least [`REFRESH_CONTRACTION`]
     /// per iteration, and refreshed at the iterate where it does not; an iterate reached with a
     /// kept tangent is accepted only below a tightened tolerance (6.5b). Each step starts from a
-    /// fresh tangent, so a step depends only on the state it starts from (a restored state
-    /// continues bit for bit).
+    /// fresh tangent. The default: [`AcrossSteps`](Self::AcrossSteps) factorises less, but its
+    /// iteration counts are not yet objective (`tests/objectivity.rs`, see that variant).
     #[default]
     PerStep,
-    /// As `PerStep`, and the factorisation is also kept from step to step (same scheme and step
-    /// length) while it contracts. The run then depends on the factorisation a step inherits:
-    /// after a restore the next step refactorises, so it continues within the tolerance of the
-    /// original run, not bit for bit.
+    /// As `PerStep`, and the factorisation is also kept from step to step (6.5e): a step of the
+    /// same scheme, of a length within [`ACROSS_STEP_RATIO`] of the one it was made for, after
+    /// a step whose kept increments contracted by at most [`ACROSS_CONTRACTION`], starts from
+    /// it (its first iterate a residual-only one) and is accepted below
+    /// [`KEPT_ACROSS_TOLERANCE`] of the tolerance (which keeps S2's energy at exact Newton's
+    /// level; at that depth the acceptance of an iterate meets the residual's round-off, so the
+    /// iteration counts of a rotated problem can differ by one). The snapshot carries the kept
+    /// factorisation, so a restored state continues bit for bit.
     AcrossSteps,
 }
 
@@ -120,12 +136,15 @@ pub struct NewtonMemory {
     u_start: Vec<f64>,
     /// Tangents factorised by the running solve (both attempts).
     factorisations: usize,
+    /// The largest contraction e_k / e_(k-1) of a kept-tangent increment in the last solve
+    /// (0 without one): whether the next step may inherit the factorisation (6.5e).
+    pub contraction: f64,
 }
 
 impl NewtonMemory {
     /// Scratch for `n` unknowns.
     pub fn new(n: usize) -> Self {
-        NewtonMemory { u_prev: vec![0.0; n], u_full: vec![0.0; n], u_start: vec![0.0; n], factorisations: 0 }
+        NewtonMemory { u_prev: vec![0.0; n], u_full: vec![0.0; n], u_start: vec![0.0; n], factorisations: 0, contraction: 0.0 }
     }
 }
 
@@ -181,8 +200,11 @@ fn solve_with(
     let reuse = settings.tangent != TangentUpdate::EveryIteration;
     let kappa = KEPT_TANGENT_TOLERANCE;
     let step_key = (step.scheme, step.h);
-    // Across steps: the factorisation in the solver belongs to this kind of step and this h?
-    let mut need_tangent = !(settings.tangent == TangentUpdate::AcrossSteps && asm.factored_for == Some(step_key));
+    // Across steps: the factorisation in the solver serves this step (6.5e)?
+    let mut need_tangent =
+        !(settings.tangent == TangentUpdate::AcrossSteps && inherits(asm.factored_for, step_key, memory.contraction));
+    let mut contraction = 0.0f64;
+    let kappa = if need_tangent { kappa } else { KEPT_ACROSS_TOLERANCE };
     // residual errors of the two previous iterates (quadratic convergence model)
     let mut err_prev2 = f64::INFINITY;
     // An iterate that only the round-off floor brings under the tolerance must also show it
@@ -276,6 +298,9 @@ fn solve_with(
         if settings.deadline.is_some_and(|d| Instant::now() >= d) {
             return Err(NewtonError::TimeLimit { iterations });
         }
+        if iterations > 0 && !need_tangent && !exact_increment {
+            contraction = contraction.max(err / err_prev);
+        }
         if iterations > 0
             && !need_tangent
             && kept_tangent_too_slow(err, err_prev, kappa * tol, settings.max_iterations - iterations)
@@ -318,7 +343,15 @@ fn solve_with(
         }
         iterations += 1;
     }
+    memory.contraction = contraction;
     Ok(NewtonReport { iterations, factorisations: memory.factorisations })
+}
+
+/// Whether a step `(scheme, h)` starts from the factorisation kept from an earlier one, made
+/// for `factored` and whose kept increments contracted by at most `contraction` in the last
+/// step (docs/theory.md (6.5e)).
+fn inherits(factored: Option<(Scheme, f64)>, (scheme, h): (Scheme, f64), contraction: f64) -> bool {
+    factored.is_some_and(|(s, hf)| s == scheme && (h / hf - 1.0).abs() <= ACROSS_STEP_RATIO) && contraction <= ACROSS_CONTRACTION
 }
 
 /// Whether a kept tangent must be refreshed at an iterate with residual `err` after one with

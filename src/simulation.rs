@@ -42,7 +42,7 @@ use crate::newton::{self, NewtonError, NewtonMemory};
 use crate::outputs;
 use crate::profile::Profile;
 pub use crate::scheme::Scheme;
-pub use crate::state::{BeamState, NodeState, PointState, Snapshot};
+pub use crate::state::{BeamState, KeptTangent, NodeState, PointState, Snapshot};
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -90,6 +90,21 @@ pub struct Simulation {
     newton: NewtonMemory,
     /// The step-size controller's memory and estimates (error control only).
     control: control::ControlMemory,
+    /// The factorisation the next step may inherit as of the last committed step.
+    kept: Kept,
+}
+
+/// The tangent kept across steps (`TangentUpdate::AcrossSteps`) as of the last committed step:
+/// what a snapshot carries and what the solver is set back to when a step fails (a failed step
+/// may have factorised others). docs/theory.md (6.5e).
+#[derive(Clone, Debug)]
+struct Kept {
+    /// Scheme and step length of the kept factorisation (`None`: the next step refactorises).
+    key: Option<(Scheme, f64)>,
+    /// Newton's contraction memory after that step ([`NewtonMemory::contraction`]).
+    contraction: f64,
+    /// Its matrix in CSC order (`nnz` entries; empty unless the run keeps tangents).
+    values: Vec<f64>,
 }
 
 /// Steps shorter than this fraction of the last internal step taken only advance the clock
@@ -142,6 +157,8 @@ impl Simulation {
         let asm = Assembly::new(&model, settings.linear_solver).map_err(linerr)?;
         let impulses = Impulses { impulse: vec![Wrench::zero(); model.support.len()], time: 0.0, steps: 0 };
         let newton = NewtonMemory::new(6 * nn);
+        let across = settings.tangent == TangentUpdate::AcrossSteps;
+        let kept = Kept { key: None, contraction: 0.0, values: vec![0.0; if across { asm.solver.pattern().nnz() } else { 0 }] };
         Ok(Simulation {
             before_commit: BeamState::reference(&model),
             iterations_left: usize::MAX,
@@ -160,6 +177,7 @@ impl Simulation {
             asm,
             newton,
             control: control::ControlMemory::default(),
+            kept,
         })
     }
 
@@ -264,6 +282,8 @@ impl Simulation {
             return Ok(());
         }
         if self.settings.consistent_initial_acceleration {
+            // the mass matrix replaces any kept tangent in the solver
+            self.kept.key = None;
             let before: Vec<(Vec3, Vec3)> = self.state.nodes.iter().map(|n| (n.a, n.alpha)).collect();
             match self.compute_initial_acceleration() {
                 // loads that overflow double precision give no acceleration a host can read:
@@ -568,8 +588,51 @@ impl Simulation {
     }
 
     /// One step of scheme `kind` from the current state; commits the new state on success and
-    /// leaves it unchanged on failure.
+    /// leaves it unchanged on failure, the kept tangent included (docs/theory.md (6.5e)).
     fn step_once(&mut self, kind: Scheme, h: f64, loads: &LoadValues, stats: &mut StepStats) -> Result<(), StepError> {
+        let factorisations = stats.factorisations;
+        let r = self.solve_step(kind, h, loads, stats);
+        if self.settings.tangent == TangentUpdate::AcrossSteps {
+            if r.is_ok() {
+                self.keep_tangent(stats.factorisations > factorisations);
+            } else {
+                self.reload_tangent();
+            }
+        }
+        r
+    }
+
+    /// After a committed step: the solver's factorisation becomes the kept one if it is of the
+    /// run's scheme (`refactored`: the step factorised, so its matrix is copied), else none.
+    fn keep_tangent(&mut self, refactored: bool) {
+        match self.asm.factored_for {
+            Some(key) if key.0 == self.settings.scheme => {
+                if refactored || self.kept.key != Some(key) {
+                    self.asm.solver.copy_values_into(&mut self.kept.values);
+                    self.kept.key = Some(key);
+                }
+            }
+            _ => self.kept.key = None,
+        }
+        self.kept.contraction = self.newton.contraction;
+    }
+
+    /// Sets the solver back to the kept factorisation (after a failed step, a restore or a
+    /// test hook that used the solver): the same factors, bit for bit.
+    fn reload_tangent(&mut self) {
+        self.asm.factored_for = None;
+        if let Some(key) = self.kept.key {
+            if self.asm.solver.refactor_from(&self.kept.values).is_ok() {
+                self.asm.factored_for = Some(key);
+            } else {
+                // (a matrix that factorised once factorises again: only a forged one fails)
+                self.kept.key = None;
+            }
+        }
+        self.newton.contraction = self.kept.contraction;
+    }
+
+    fn solve_step(&mut self, kind: Scheme, h: f64, loads: &LoadValues, stats: &mut StepStats) -> Result<(), StepError> {
         let t = self.state.time;
         // the point loads at the step's ends, into buffers kept across steps (a step allocates
         // nothing; tests/no_alloc.rs)
@@ -752,8 +815,12 @@ impl Simulation {
         &self.state
     }
 
-    /// Everything that changes in time.
+    /// Everything that changes in time, with the factorised tangent the next step may inherit
+    /// (`TangentUpdate::AcrossSteps`; docs/theory.md (6.5e)).
     pub fn snapshot(&self) -> Snapshot {
+        let kept = &self.kept;
+        let tangent =
+            kept.key.map(|(scheme, h)| KeptTangent { scheme, h, contraction: kept.contraction, values: kept.values.clone() });
         Snapshot {
             state: self.state.clone(),
             loads: self.loads.clone(),
@@ -761,6 +828,7 @@ impl Simulation {
             stepped: self.stepped,
             last_step: self.last_step,
             last_iterations: self.last_iterations,
+            tangent,
         }
     }
 
@@ -799,6 +867,10 @@ impl Simulation {
         if let Some(l) = loads.point.iter().find(|l| l.node >= self.state.nodes.len()) {
             return Err(StateError::LoadNode { node: l.node, nodes: self.state.nodes.len() });
         }
+        let across = self.settings.tangent == TangentUpdate::AcrossSteps;
+        if let Some(t) = s.tangent.as_ref().filter(|_| across) {
+            check("tangent entries", t.values.len(), self.kept.values.len())?;
+        }
         self.state = state.clone();
         self.loads.restore(loads);
         self.initialized = s.initialized;
@@ -809,8 +881,16 @@ impl Simulation {
         self.control.h_next = s.last_step;
         self.control.ratio_prev = 1.0;
         self.control.history.clear();
-        // a factorisation kept across steps belongs to the state before the restore
-        self.asm.factored_for = None;
+        // the factorisation kept across steps is the snapshot's, factorised again (a run that
+        // does not keep tangents ignores it); without one the next step refactorises
+        self.kept.key = None;
+        self.kept.contraction = 0.0;
+        if let Some(t) = s.tangent.as_ref().filter(|_| across) {
+            self.kept.values.copy_from_slice(&t.values);
+            self.kept.key = Some((t.scheme, t.h));
+            self.kept.contraction = t.contraction;
+        }
+        self.reload_tangent();
         Ok(())
     }
 
@@ -849,7 +929,10 @@ impl Simulation {
             tolerance: self.settings.tolerance,
         };
         self.asm.assemble(&self.model, &step, true);
-        (self.asm.res.clone(), self.asm.dense_tangent())
+        let out = (self.asm.res.clone(), self.asm.dense_tangent());
+        // the next step finds the kept factorisation as it was
+        self.reload_tangent();
+        out
     }
 }
 

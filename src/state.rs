@@ -3,8 +3,9 @@
 //! [`BeamState`] is what one step changes: the clock, the nodes, the integration points (whose
 //! strains are integrated in time, never recomputed: docs/theory.md section 2, "Stored state")
 //! and the support reactions of the last step. A failed step is rolled back by restoring a saved
-//! `BeamState`. [`Snapshot`] adds the loads and the solver history: enough to continue a run bit
-//! for bit; `Simulation::snapshot` and `Simulation::restore` take and put it.
+//! `BeamState`. [`Snapshot`] adds the loads and the solver history, including the tangent that
+//! Newton keeps across steps ([`KeptTangent`]): enough to continue a run bit for bit;
+//! `Simulation::snapshot` and `Simulation::restore` take and put it.
 //!
 //! Both encode to bytes for checkpoints ([`BeamState::encode`], [`Snapshot::encode`]) in the
 //! framed, checksummed format of [`crate::bytes`] (every `f64` by its bits: a decoded state
@@ -14,6 +15,7 @@ use crate::bytes::{frame, unframe, Kind, Reader, Writer, R};
 use crate::loads::{Drive, LineLoad, LineStation, Loads, PointLoad, Wrench};
 use crate::math::{Quat, Vec3};
 use crate::model::BeamModel;
+use crate::scheme::Scheme;
 
 /// Kinematic state of a node.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -66,12 +68,30 @@ pub struct Snapshot {
     /// Length of the last internal dynamic step.
     pub last_step: f64,
     pub last_iterations: usize,
+    /// The factorised tangent Newton keeps for the next step (`TangentUpdate::AcrossSteps`), if
+    /// any: the next step depends on it, so a restore refactorises it (docs/theory.md (6.5e)).
+    pub tangent: Option<KeptTangent>,
+}
+
+/// The tangent a Newton solve left factorised for the steps that follow, as the data that
+/// rebuilds its factors exactly: the assembled matrix (the factorisation is a deterministic
+/// function of it) and what the next step's start condition reads.
+#[derive(Clone, Debug, PartialEq)]
+pub struct KeptTangent {
+    /// Scheme and step length of the step it was assembled for.
+    pub scheme: Scheme,
+    pub h: f64,
+    /// The largest contraction of a kept-tangent increment in the last step (docs/theory.md (6.5e)).
+    pub contraction: f64,
+    /// The matrix in the column-compressed order of the solver's pattern.
+    pub values: Vec<f64>,
 }
 
 pub use crate::bytes::DecodeError;
 
-/// Format of both encodings below (bump on any change of their layout).
-pub const FORMAT: u32 = 2;
+/// Format of both encodings below (bump on any change of their layout). Format 3 added the kept
+/// tangent ([`KeptTangent`]); format 2 did not carry it.
+pub const FORMAT: u32 = 3;
 const BEAM: Kind = Kind { magic: b"QBBEAM\0\0", format: FORMAT, name: "beam state" };
 const SNAPSHOT: Kind = Kind { magic: b"QBSNAP\0\0", format: FORMAT, name: "snapshot" };
 
@@ -160,11 +180,28 @@ impl Snapshot {
             stepped,
             last_step,
             last_iterations,
+            tangent,
         } = self;
         w.bool(*initialized);
         w.bool(*stepped);
         w.f64(*last_step);
         w.len(*last_iterations);
+        w.bool(tangent.is_some());
+        if let Some(KeptTangent { scheme, h, contraction, values }) = tangent {
+            match scheme {
+                Scheme::Midpoint => w.u8(0),
+                Scheme::BetaGamma { beta, gamma } => {
+                    w.u8(1);
+                    w.f64(*beta);
+                    w.f64(*gamma);
+                }
+                Scheme::Static => w.u8(2),
+            }
+            w.f64(*h);
+            w.f64(*contraction);
+            w.len(values.len());
+            values.iter().for_each(|v| w.f64(*v));
+        }
         state.write(w);
         w.len(point.len());
         for PointLoad { node, follower, force, moment, force_rate, moment_rate, t_set, .. } in point {
@@ -211,6 +248,24 @@ impl Snapshot {
         let stepped = r.bool()?;
         let last_step = r.f64()?;
         let last_iterations = r.index()?;
+        let tangent = if r.bool()? {
+            let at = r.offset();
+            let scheme = match r.u8()? {
+                0 => Scheme::Midpoint,
+                1 => Scheme::BetaGamma { beta: r.f64()?, gamma: r.f64()? },
+                2 => Scheme::Static,
+                _ => return Err(DecodeError::Invalid { what: "time scheme", offset: at }),
+            };
+            let (h, contraction) = (r.f64()?, r.f64()?);
+            let n = r.len(8)?;
+            let mut values = Vec::with_capacity(n);
+            for _ in 0..n {
+                values.push(r.f64()?);
+            }
+            Some(KeptTangent { scheme, h, contraction, values })
+        } else {
+            None
+        };
         let state = BeamState::read(r)?;
         let n = r.len(8 + 1 + 13 * 8)?;
         let mut point = Vec::with_capacity(n);
@@ -282,6 +337,7 @@ impl Snapshot {
             stepped,
             last_step,
             last_iterations,
+            tangent,
         })
     }
 
@@ -313,6 +369,8 @@ pub enum InvalidState {
     Shape { what: &'static str, index: usize },
     /// The length of the last internal step is negative or not finite.
     LastStep(f64),
+    /// The step length of the kept tangent is not positive or not finite.
+    TangentStep(f64),
 }
 
 impl std::fmt::Display for InvalidState {
@@ -326,6 +384,7 @@ impl std::fmt::Display for InvalidState {
             }
             InvalidState::Shape { what, index } => write!(f, "its {what} do not fit this model (at entry {index})"),
             InvalidState::LastStep(h) => write!(f, "the last internal step {h} is not a step length"),
+            InvalidState::TangentStep(h) => write!(f, "the step {h} of the kept Newton tangent is not a step length"),
         }
     }
 }
@@ -435,6 +494,19 @@ impl Snapshot {
         if !(l.static_gravity == 0.0 || l.static_gravity == 1.0) {
             return Err(InvalidState::Shape { what: "static gravity", index: 0 });
         }
+        if let Some(t) = &self.tangent {
+            // (its number of entries is the model's: `Simulation::restore` checks it)
+            let scheme = match t.scheme {
+                Scheme::BetaGamma { beta, gamma } => vec![beta, gamma],
+                _ => vec![],
+            };
+            finite("kept tangent", 0, &scheme)?;
+            finite("kept tangent", 0, &[t.contraction])?;
+            finite("kept tangent", 0, &t.values)?;
+            if !(t.h.is_finite() && t.h > 0.0) {
+                return Err(InvalidState::TangentStep(t.h));
+            }
+        }
         Ok(())
     }
 }
@@ -476,7 +548,13 @@ mod tests {
             },
         );
         loads.static_start[0] = Wrench::new(v(8.0), v(8.5));
-        Snapshot { state, loads, initialized: true, stepped: false, last_step: 1e-3, last_iterations: 17 }
+        let tangent = Some(KeptTangent {
+            scheme: Scheme::BetaGamma { beta: 0.6, gamma: 0.55 },
+            h: 1e-3,
+            contraction: 0.03,
+            values: vec![1.5, -0.0, f64::MIN_POSITIVE, -2e300],
+        });
+        Snapshot { state, loads, initialized: true, stepped: false, last_step: 1e-3, last_iterations: 17, tangent }
     }
 
     fn bits(s: &Snapshot) -> Vec<u64> {

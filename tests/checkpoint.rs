@@ -1,20 +1,27 @@
 //! Checkpoints through the library API: a snapshot encoded to bytes, decoded and restored into
-//! a fresh simulation of the same model continues bit for bit; bytes of another model or
-//! damaged bytes are refused with a typed error.
+//! a fresh simulation of the same model continues bit for bit, also where Newton keeps its
+//! factorised tangent across steps (`TangentUpdate::AcrossSteps`: the snapshot carries it,
+//! docs/theory.md (6.5e)); bytes of another model, of an older format or damaged bytes are refused with a typed
+//! error.
 
+use quatbeam::linsolve::LinearSolverKind;
 use quatbeam::math::Vec3;
 use quatbeam::model::{BeamModel, NodeRef};
 use quatbeam::scenes;
 use quatbeam::shape::NodePlacement;
-use quatbeam::simulation::{Scheme, Simulation, SolverSettings, StateError};
-use quatbeam::state::{BeamState, DecodeError, Snapshot};
+use quatbeam::simulation::{Scheme, Simulation, SolverSettings, StateError, StepStats, TangentUpdate};
+use quatbeam::state::{BeamState, DecodeError, Snapshot, FORMAT};
 
 fn s1(scheme: Scheme) -> (Simulation, usize) {
+    s1_with(SolverSettings { scheme, ..Default::default() })
+}
+
+fn s1_with(settings: SolverSettings) -> (Simulation, usize) {
     let mut spec = scenes::s1(2, 2, NodePlacement::Equispaced);
     spec.gravity = [0.0, 0.0, -1.0];
     let model = BeamModel::build(&spec).unwrap();
     let elbow = model.node(NodeRef::SegmentEnd(0)).unwrap();
-    let mut sim = Simulation::new(model, SolverSettings { scheme, ..Default::default() }).unwrap();
+    let mut sim = Simulation::new(model, settings).unwrap();
     let id = sim.add_point_load(elbow, true);
     sim.set_load(id, Vec3::new(0.0, 0.0, 20.0), Vec3::new(1.0, 0.0, 0.0));
     sim.set_load_rate(id, Vec3::new(0.0, 5.0, -10.0), Vec3::zeros());
@@ -29,11 +36,18 @@ fn bytes(s: &Snapshot) -> Vec<u8> {
 
 #[test]
 fn encoded_snapshot_continues_bit_for_bit() {
-    for scheme in [Scheme::Midpoint, Scheme::BetaGamma { beta: 0.6, gamma: 0.55 }] {
-        let (mut sim, _) = s1(scheme);
+    for (scheme, tangent) in [
+        (Scheme::Midpoint, TangentUpdate::PerStep),
+        (Scheme::BetaGamma { beta: 0.6, gamma: 0.55 }, TangentUpdate::PerStep),
+        (Scheme::Midpoint, TangentUpdate::AcrossSteps),
+        (Scheme::BetaGamma { beta: 0.6, gamma: 0.55 }, TangentUpdate::AcrossSteps),
+    ] {
+        let settings = SolverSettings { scheme, tangent, ..Default::default() };
+        let (mut sim, _) = s1_with(settings);
         sim.advance(1.0, 0.25).unwrap();
+        assert_eq!(sim.snapshot().tangent.is_some(), tangent == TangentUpdate::AcrossSteps);
         let saved = bytes(&sim.snapshot());
-        let (mut other, _) = s1(scheme);
+        let (mut other, _) = s1_with(settings);
         other.restore(&Snapshot::decode(&saved).unwrap()).unwrap();
         assert_eq!(bytes(&other.snapshot()), saved);
         for _ in 0..4 {
@@ -64,4 +78,131 @@ fn foreign_or_damaged_checkpoints_are_refused() {
     let err = s3.restore(&Snapshot::decode(&saved).unwrap()).unwrap_err();
     assert!(matches!(err, StateError::Count { what: "nodes", .. }), "{err:?}");
     println!("{err}");
+}
+
+/// S3, the default scene (8 elements of order 2, h = 1 ms), and S1 (h = 10 ms, where most steps
+/// inherit the factorisation), with every linear solver: a restored run continues bit for bit,
+/// through steps that inherit the factorisation from before the snapshot. The same snapshot
+/// without its kept tangent continues only within the Newton tolerance (the next step
+/// refactorises): what the snapshot's tangent is there for.
+#[test]
+fn restored_runs_inherit_the_kept_factorisation_bit_for_bit() {
+    let s3 = |kind| {
+        let model = BeamModel::build(&scenes::s3(8, 2, NodePlacement::Equispaced)).unwrap();
+        let tip = model.last_node();
+        let mut sim = Simulation::new(
+            model,
+            SolverSettings { linear_solver: kind, tangent: TangentUpdate::AcrossSteps, ..Default::default() },
+        )
+        .unwrap();
+        let id = sim.add_point_load(tip, false);
+        sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
+        (sim, tip)
+    };
+    // S1 (4 elements of order 2 per leg) under a constant elbow force
+    let s1 = |kind| {
+        let model = BeamModel::build(&scenes::s1(4, 2, NodePlacement::Equispaced)).unwrap();
+        let (tip, elbow) = (model.last_node(), model.node(NodeRef::SegmentEnd(0)).unwrap());
+        let mut sim = Simulation::new(
+            model,
+            SolverSettings { linear_solver: kind, tangent: TangentUpdate::AcrossSteps, ..Default::default() },
+        )
+        .unwrap();
+        let id = sim.add_point_load(elbow, false);
+        sim.set_load(id, Vec3::new(0.0, 0.0, 20.0), Vec3::zeros());
+        (sim, tip)
+    };
+    for (scene, h, build) in [("S3", 1e-3, &s3 as &dyn Fn(LinearSolverKind) -> (Simulation, usize)), ("S1", 1e-2, &s1)] {
+        for kind in [LinearSolverKind::Auto, LinearSolverKind::Banded, LinearSolverKind::SparseLu] {
+            let (mut sim, tip) = build(kind);
+            // (S1: the 12th step's kept increments contracted well, so the 13th inherits)
+            sim.advance(12.0 * h, h).unwrap();
+            let snapshot = sim.snapshot();
+            assert!(snapshot.tangent.is_some(), "{scene} {kind:?}: no kept tangent");
+            let saved = bytes(&snapshot);
+            let (mut restored, _) = build(kind);
+            restored.restore(&Snapshot::decode(&saved).unwrap()).unwrap();
+            let (mut dropped, _) = build(kind);
+            dropped.restore(&Snapshot { tangent: None, ..snapshot.clone() }).unwrap();
+            let (mut total, mut total_dropped) = (StepStats::default(), StepStats::default());
+            for k in 0..20 {
+                let s = sim.advance(h, h).unwrap();
+                if scene == "S1" && k == 0 {
+                    assert_eq!(s.factorisations, 0, "{kind:?}: the first step did not inherit the factorisation");
+                }
+                assert_eq!(restored.advance(h, h).unwrap(), s, "{scene} {kind:?}");
+                assert_eq!(bytes(&restored.snapshot()), bytes(&sim.snapshot()), "{scene} {kind:?}");
+                total.steps += s.steps;
+                total.factorisations += s.factorisations;
+                total.iterations += s.iterations;
+                total_dropped.factorisations += dropped.advance(h, h).unwrap().factorisations;
+            }
+            let (a, b) = (sim.node_position(tip), dropped.node_position(tip));
+            let off = (a - b).norm() / a.norm();
+            println!("{scene} {kind:?}: {total:?}; without the kept tangent {total_dropped:?}, tip {off:.2e} relative off");
+            if scene == "S1" {
+                // steps inherited the factorisation: fewer factorisations than steps
+                assert!(total.factorisations < total.steps, "{scene} {kind:?}: {total:?}");
+                assert_ne!(bytes(&dropped.snapshot()), bytes(&sim.snapshot()), "{kind:?}: the kept tangent made no difference");
+            }
+            assert!(off < 1e-9, "{scene} {kind:?}: {off:e}");
+        }
+    }
+}
+
+/// A failed step (here: a load step that Newton does not reach, with no halving allowed) leaves
+/// the kept factorisation as it was, though Newton factorised others while it tried: the run
+/// then continues bit for bit like a restore of the state before the failure.
+#[test]
+fn a_failed_step_keeps_the_kept_factorisation() {
+    let model = BeamModel::build(&scenes::s3(8, 2, NodePlacement::Equispaced)).unwrap();
+    let tip = model.last_node();
+    let settings = SolverSettings { max_halvings: 0, tangent: TangentUpdate::AcrossSteps, ..Default::default() };
+    let mut sim = Simulation::new(model, settings).unwrap();
+    let id = sim.add_point_load(tip, false);
+    sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
+    sim.advance(0.01, 1e-3).unwrap();
+    let before = sim.snapshot();
+    assert!(before.tangent.is_some());
+    let mut other = sim.clone();
+    other.restore(&before).unwrap();
+    // a force step far beyond S3's: Newton does not reach it
+    sim.set_load(id, Vec3::new(0.0, 3e7, -8e7), Vec3::zeros());
+    let err = sim.advance(1e-3, 1e-3).unwrap_err();
+    println!("{err}");
+    let after = sim.snapshot();
+    assert_eq!(after.state, before.state);
+    assert_eq!(after.last_iterations, before.last_iterations);
+    assert_eq!(after.tangent, before.tangent, "the failed step changed the kept tangent");
+    sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
+    other.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
+    for _ in 0..5 {
+        assert_eq!(sim.advance(1e-3, 1e-3).unwrap(), other.advance(1e-3, 1e-3).unwrap());
+        assert_eq!(bytes(&sim.snapshot()), bytes(&other.snapshot()));
+    }
+}
+
+/// The kept tangent is in the snapshot only where the run keeps tangents across steps: exact
+/// Newton and the per-step modified Newton make snapshots without it, as before.
+#[test]
+fn only_runs_that_keep_tangents_carry_one() {
+    for (tangent, carried) in
+        [(TangentUpdate::AcrossSteps, true), (TangentUpdate::PerStep, false), (TangentUpdate::EveryIteration, false)]
+    {
+        let (mut sim, _) = s1_with(SolverSettings { tangent, ..Default::default() });
+        sim.advance(0.5, 0.25).unwrap();
+        assert_eq!(sim.snapshot().tangent.is_some(), carried, "{tangent:?}");
+    }
+}
+
+/// A checkpoint of an earlier format (2: without the kept tangent) is refused by its format
+/// number, before anything of it is read.
+#[test]
+fn checkpoints_of_an_earlier_format_are_refused() {
+    let (mut sim, _) = s1(Scheme::Midpoint);
+    sim.advance(0.5, 0.25).unwrap();
+    let mut old = bytes(&sim.snapshot());
+    old[8..12].copy_from_slice(&2u32.to_le_bytes());
+    assert_eq!(Snapshot::decode(&old), Err(DecodeError::Format { found: 2, supported: FORMAT }));
+    println!("{}", Snapshot::decode(&old).unwrap_err());
 }

@@ -39,25 +39,27 @@ fn s2_energy_drift(tangent: TangentUpdate, h: f64, t_end: f64) -> (f64, StepStat
     (drift, total)
 }
 
-/// The default (modified Newton) conserves S2's energy as well as exact Newton, at the
-/// published h = 0.1 and at h = 0.01, and factorises less.
+/// Modified Newton, per step (the default) and across steps, conserves S2's energy as well as
+/// exact Newton, at the published h = 0.1 and at h = 0.01, and factorises less.
 #[test]
 fn s2_energy_with_modified_newton_is_as_constant_as_with_exact_newton() {
     assert_eq!(SolverSettings::default().tangent, TangentUpdate::PerStep);
     for (h, t_end) in [(0.1, 30.0), (0.01, 8.0)] {
         let (exact, se) = s2_energy_drift(TangentUpdate::EveryIteration, h, t_end);
-        let (modified, sm) = s2_energy_drift(TangentUpdate::PerStep, h, t_end);
-        println!(
-            "S2 h = {h}: energy drift after the loads, exact Newton {exact:.2e} ({} iterations, {} factorisations), \
-             modified {modified:.2e} ({} iterations, {} factorisations)",
-            se.iterations, se.factorisations, sm.iterations, sm.factorisations
-        );
         assert_eq!(se.factorisations, se.iterations);
-        assert!(sm.factorisations < se.factorisations, "{sm:?} vs {se:?}");
-        assert!(sm.factorisations < sm.iterations, "{sm:?}");
-        // the same level: within a factor 2 of exact Newton's drift, or below 1e-13 (round-off
-        // of ~3000 steps' energies)
-        assert!(modified <= (2.0 * exact).max(1e-13), "modified Newton drift {modified:e}, exact Newton {exact:e}");
+        for tangent in [TangentUpdate::PerStep, TangentUpdate::AcrossSteps] {
+            let (modified, sm) = s2_energy_drift(tangent, h, t_end);
+            println!(
+                "S2 h = {h}: energy drift after the loads, exact Newton {exact:.2e} ({} iterations, {} factorisations), \
+                 {tangent:?} {modified:.2e} ({} iterations, {} factorisations)",
+                se.iterations, se.factorisations, sm.iterations, sm.factorisations
+            );
+            assert!(sm.factorisations < se.factorisations, "{sm:?} vs {se:?}");
+            assert!(sm.factorisations < sm.iterations, "{sm:?}");
+            // the same level: within a factor 2 of exact Newton's drift, or below 1e-13 (round-off
+            // of ~3000 steps' energies)
+            assert!(modified <= (2.0 * exact).max(1e-13), "{tangent:?} drift {modified:e}, exact Newton {exact:e}");
+        }
     }
 }
 

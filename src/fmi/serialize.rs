@@ -90,6 +90,15 @@ pub enum DecodeError {
 impl fmt::Display for DecodeError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
+            DecodeError::Bytes(bytes::DecodeError::Format { found, supported }) => {
+                let by = if found < supported { "an earlier" } else { "a later" };
+                write!(
+                    f,
+                    "the state was saved by {by} version of this FMU (state format {found}; this version reads format \
+                     {supported} only): restore it with the version that saved it, or run to that point again and save \
+                     the state with this version"
+                )
+            }
             DecodeError::Bytes(e) => e.fmt(f),
             DecodeError::Guid { found, expected } => {
                 write!(f, "the state belongs to another interface (guid {found}, this FMU is {expected})")
@@ -147,8 +156,9 @@ impl From<InvalidState> for DecodeError {
     }
 }
 
-/// Format 3: the snapshot in the core's encoding (format 2 wrote its own copy of it).
-const FMU_STATE: bytes::Kind = bytes::Kind { magic: b"QBFMUST\0", format: 3, name: "FMU state" };
+/// Format 4: the snapshot carries the tangent Newton keeps across steps (format 3 did not; format
+/// 2 wrote its own copy of the snapshot).
+const FMU_STATE: bytes::Kind = bytes::Kind { magic: b"QBFMUST\0", format: 4, name: "FMU state" };
 
 type R<T> = Result<T, DecodeError>;
 

@@ -18,7 +18,7 @@
 //! error per step is the same, the cheapest distribution for a given sum. It changes h only
 //! between steps: what a step conserves (the energy of scheme B) it still conserves.
 
-use super::{copy_state, LoadValues, Simulation, StepError, StepStats, NEGLIGIBLE_ON_CLOCK};
+use super::{copy_state, LoadValues, Simulation, StepError, StepStats, TangentUpdate, NEGLIGIBLE_ON_CLOCK};
 use crate::math::{Mat3, Vec3};
 use crate::model::BeamModel;
 use crate::state::BeamState;
@@ -67,6 +67,12 @@ const SHRINK_MIN: f64 = 0.2;
 /// advance fails at once ([`StepError::ToleranceNotMet`], or the last Newton failure) instead
 /// of crawling into the work cap (a step load exciting modes of 1e5 Hz: docs/accuracy.md).
 const MIN_STEP_FRACTION: f64 = 1e-4;
+/// With the factorisation kept across steps, a proposed growth of the step up to this factor is
+/// not taken: the step stays, and so does the factorisation made for its length (docs/theory.md
+/// (6.12a); Hairer & Wanner's RADAU5 keeps its LU decomposition by the same rule, with 1.2: its
+/// QUOT1 = 1, QUOT2 = 1.2). Measured on `tests/error_control.rs` (cost at equal error): 1.2 leaves S1 at 1e-5
+/// 1.34 times the fixed-step work, 1.5 1.24.
+const KEPT_GROWTH_MAX: f64 = 1.5;
 /// Shrink factor of a step whose Newton failed.
 const FAILED_SHRINK: f64 = 0.25;
 
@@ -336,7 +342,11 @@ impl Simulation {
                     self.control.accepted += 1;
                     self.control.history.push(&saved, &self.state, h);
                     self.control.elapsed += h;
-                    let next = h * accepted_factor(r, self.control.ratio_prev);
+                    let mut next = h * accepted_factor(r, self.control.ratio_prev);
+                    if self.settings.tangent == TangentUpdate::AcrossSteps && (1.0..=KEPT_GROWTH_MAX).contains(&(next / h)) {
+                        // a growth this small is not worth the factorisation it costs (6.12a)
+                        next = h;
+                    }
                     // a step shortened (to land, by the rotation limit) keeps the proposal it was cut from
                     self.control.h_next = if h < proposal { next.max(proposal) } else { next };
                     last_failure = None;

@@ -35,9 +35,10 @@ pub struct SolverSettings {
     pub linear_solver: LinearSolverKind,
     /// When Newton assembles and factorises a fresh tangent: every iteration (exact Newton),
     /// once per step and again where the residual contracts slowly (modified Newton, the
-    /// default), or kept across steps as well. The converged result obeys the same test; an
-    /// iterate reached with a kept tangent must pass a tolerance 1000 times tighter
-    /// (docs/theory.md (6.5b)), which keeps the accuracy of exact Newton (S2's energy).
+    /// default), or kept across steps as well while it contracts (docs/theory.md (6.5e)). The
+    /// converged result obeys the same test; an iterate reached with a kept tangent must pass a
+    /// tolerance 1000 times tighter (1e5 in a step that inherited its factorisation;
+    /// docs/theory.md (6.5b)), which keeps the accuracy of exact Newton (S2's energy).
     pub tangent: TangentUpdate,
     /// Start from the consistent initial acceleration `M a0 = F(0) - F_int(0)` (default). With
     /// `false` the run starts from a0 = 0, which makes scheme A first order under loads acting
