@@ -353,3 +353,27 @@ fn echoed_input_is_truncated() {
     assert!(msg.contains("20971520 characters"), "{msg}");
     unsafe { fmi2FreeInstance(c) };
 }
+
+/// A state of the earlier format 3 (before the snapshot carried the kept Newton tangent) is
+/// refused by its format number, with a message that says what to do.
+#[test]
+fn a_state_of_an_earlier_format_is_refused_with_a_message() {
+    let _serial = serial();
+    let host = Host::new();
+    let c = host.instantiate(&guid(), None);
+    start(c, -80.0);
+    assert_eq!(step(c, 0.0), fmi2Status::fmi2OK);
+    let s = get_state(c);
+    let mut old = serialize(c, s);
+    old[8..12].copy_from_slice(&3u32.to_le_bytes());
+    let (status, state) = deserialize(c, &old);
+    assert_eq!(status, fmi2Status::fmi2Error);
+    assert!(state.is_null());
+    let msg = host.last();
+    println!("{msg}");
+    for words in ["earlier version", "format 3", "save", "with this version"] {
+        assert!(msg.contains(words), "{words:?} not in {msg:?}");
+    }
+    assert_eq!(free_state(c, s), fmi2Status::fmi2OK);
+    unsafe { fmi2FreeInstance(c) };
+}
