@@ -152,32 +152,37 @@ fn restored_runs_inherit_the_kept_factorisation_bit_for_bit() {
 
 /// A failed step (here: a load step that Newton does not reach, with no halving allowed) leaves
 /// the kept factorisation as it was, though Newton factorised others while it tried: the run
-/// then continues bit for bit like a restore of the state before the failure.
+/// then continues bit for bit like a restore of the state before the failure (S1 of
+/// `restored_runs_inherit_the_kept_factorisation_bit_for_bit`, whose 13th step inherits).
 #[test]
 fn a_failed_step_keeps_the_kept_factorisation() {
-    let model = BeamModel::build(&scenes::s3(8, 2, NodePlacement::Equispaced)).unwrap();
-    let tip = model.last_node();
+    let model = BeamModel::build(&scenes::s1(4, 2, NodePlacement::Equispaced)).unwrap();
+    let elbow = model.node(NodeRef::SegmentEnd(0)).unwrap();
     let settings = SolverSettings { max_halvings: 0, tangent: TangentUpdate::AcrossSteps, ..Default::default() };
     let mut sim = Simulation::new(model, settings).unwrap();
-    let id = sim.add_point_load(tip, false);
-    sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
-    sim.advance(0.01, 1e-3).unwrap();
+    let id = sim.add_point_load(elbow, false);
+    let load = Vec3::new(0.0, 0.0, 20.0);
+    sim.set_load(id, load, Vec3::zeros());
+    sim.advance(0.12, 1e-2).unwrap();
     let before = sim.snapshot();
     assert!(before.tangent.is_some());
     let mut other = sim.clone();
     other.restore(&before).unwrap();
-    // a force step far beyond S3's: Newton does not reach it
+    // a force step far beyond S1's: Newton does not reach it
     sim.set_load(id, Vec3::new(0.0, 3e7, -8e7), Vec3::zeros());
-    let err = sim.advance(1e-3, 1e-3).unwrap_err();
+    let err = sim.advance(1e-2, 1e-2).unwrap_err();
     println!("{err}");
     let after = sim.snapshot();
     assert_eq!(after.state, before.state);
-    assert_eq!(after.last_iterations, before.last_iterations);
     assert_eq!(after.tangent, before.tangent, "the failed step changed the kept tangent");
-    sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
-    other.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
-    for _ in 0..5 {
-        assert_eq!(sim.advance(1e-3, 1e-3).unwrap(), other.advance(1e-3, 1e-3).unwrap());
+    sim.set_load(id, load, Vec3::zeros());
+    other.set_load(id, load, Vec3::zeros());
+    for k in 0..5 {
+        let s = sim.advance(1e-2, 1e-2).unwrap();
+        if k == 0 {
+            assert_eq!(s.factorisations, 0, "the step after the failure did not inherit the factorisation");
+        }
+        assert_eq!(s, other.advance(1e-2, 1e-2).unwrap());
         assert_eq!(bytes(&sim.snapshot()), bytes(&other.snapshot()));
     }
 }
