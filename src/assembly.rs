@@ -496,12 +496,6 @@ impl Assembly {
         }
     }
 
-    /// The round-off level of the residual's forces and moments (`rho_t`, `rho_r` of
-    /// docs/theory.md (6.4)), for the step from the state last prepared.
-    pub fn roundoff(&self) -> (f64, f64) {
-        self.roundoff
-    }
-
     /// Relative error over free dofs, scaled separately for forces and moments: docs/theory.md
     /// (6.3)-(6.4).
     fn residual_error(&mut self, model: &BeamModel, kind: Scheme, h: f64, tol: f64) -> f64 {

@@ -59,7 +59,7 @@ pub enum TangentUpdate {
     /// step's iterations while the residual contracts by at least [`REFRESH_CONTRACTION`]
     /// per iteration, and refreshed at the iterate where it does not; the iterations of a kept
     /// tangent are accelerated (6.2b), and an iterate they reach is accepted only below a
-    /// tightened tolerance or within the residual's round-off (6.5b). Each step starts from a
+    /// tightened tolerance (6.5b). Each step starts from a
     /// fresh tangent, so a step depends only on the state it starts from (a restored state
     /// continues bit for bit). [`AcrossSteps`](Self::AcrossSteps) factorises less, but it is not
     /// the default: its iteration counts are not objective at the last iterate (see that variant).
@@ -389,39 +389,34 @@ fn solve_with(
     let mut exact_increment = false;
     // and of the one before it (whether a kept tangent contracted before the last iterate)
     let mut unfloored_prev2 = f64::INFINITY;
-    let converged = |err: f64,
-                     unfloored: f64,
-                     err_prev: f64,
-                     inc_err: f64,
-                     unfloored_prev: [f64; 2],
-                     iterations: usize,
-                     exact: bool,
-                     within_roundoff: bool| {
-        let [unfloored_prev, unfloored_prev2] = unfloored_prev;
-        // Converged: residual within tolerance (and the increment, if asked), or Newton has
-        // stalled at round-off: the residual no longer halves while the increment is below
-        // 1e-12 of the unknowns (stiff sections, EA ~ 1e7, leave residuals of eps EA |Gamma|
-        // that a tighter tolerance cannot see through).
-        let stalled = inc_err <= ROUNDOFF_INCREMENT && err > 0.5 * err_prev;
-        let residual_ok = if iterations > 0 && !exact {
-            // An iterate from a kept tangent converges linearly: it must pass the tightened
-            // tolerance kappa tol that exact Newton's quadratic step overshoots, or have reached
-            // round-off, where a kept tangent that contracted well (by 4 at least) suddenly no
-            // longer halves the unfloored error, or pass tol unfloored with a residual within
-            // the round-off level of (6.4) (docs/theory.md (6.5b)).
-            let tight = kappa * tol;
-            let at_roundoff = iterations >= 2
-                && unfloored > 0.5 * unfloored_prev
-                && unfloored_prev <= KEPT_ROUNDOFF_CONTRACTION * unfloored_prev2;
-            (err <= tight && unfloored <= tight) || (err <= tol && at_roundoff) || (unfloored <= tol && within_roundoff)
-        } else {
-            // (or, after two iterations, the unfloored error no longer halves: a residual made
-            // of round-off alone, e.g. an unloaded curved beam)
-            let at_roundoff = iterations >= 2 && exact && unfloored > 0.5 * unfloored_prev;
-            err <= tol && (unfloored <= tol || inc_err <= floor_tol || at_roundoff)
+    let converged =
+        |err: f64, unfloored: f64, err_prev: f64, inc_err: f64, unfloored_prev: [f64; 2], iterations: usize, exact: bool| {
+            let [unfloored_prev, unfloored_prev2] = unfloored_prev;
+            // Converged: residual within tolerance (and the increment, if asked), or Newton has
+            // stalled at round-off: the residual no longer halves while the increment is below
+            // 1e-12 of the unknowns (stiff sections, EA ~ 1e7, leave residuals of eps EA |Gamma|
+            // that a tighter tolerance cannot see through).
+            let stalled = inc_err <= ROUNDOFF_INCREMENT && err > 0.5 * err_prev;
+            let residual_ok = if iterations > 0 && !exact {
+                // An iterate from a kept tangent converges linearly: it must pass the tightened
+                // tolerance kappa tol that exact Newton's quadratic step overshoots, or have reached
+                // round-off, where a kept tangent that contracted well (by 4 at least) suddenly no
+                // longer halves the unfloored error (docs/theory.md (6.5b)). A residual within the
+                // round-off level of (6.4) is not enough: it left the accepted unknowns up to 7e-10
+                // from the root, where two runs that differ at round-off part by 2e-12 (6.5b).
+                let tight = kappa * tol;
+                let at_roundoff = iterations >= 2
+                    && unfloored > 0.5 * unfloored_prev
+                    && unfloored_prev <= KEPT_ROUNDOFF_CONTRACTION * unfloored_prev2;
+                (err <= tight && unfloored <= tight) || (err <= tol && at_roundoff)
+            } else {
+                // (or, after two iterations, the unfloored error no longer halves: a residual made
+                // of round-off alone, e.g. an unloaded curved beam)
+                let at_roundoff = iterations >= 2 && exact && unfloored > 0.5 * unfloored_prev;
+                err <= tol && (unfloored <= tol || inc_err <= floor_tol || at_roundoff)
+            };
+            err == 0.0 || (residual_ok && (inc_tol.is_infinite() || inc_err <= inc_tol)) || stalled
         };
-        err == 0.0 || (residual_ok && (inc_tol.is_infinite() || inc_err <= inc_tol)) || stalled
-    };
     loop {
         // An exact-Newton iterate that the quadratic model e_k = C e_{k-1}^2 (C from the last
         // two residuals) expects to be converged is first checked by a residual-only
@@ -444,7 +439,6 @@ fn solve_with(
                     [unfloored_prev, unfloored_prev2],
                     iterations,
                     exact_increment,
-                    false,
                 )
             {
                 break;
@@ -465,19 +459,8 @@ fn solve_with(
             }
             return Err(NewtonError::NonFinite { iterations });
         }
-        // (only asked of a kept-tangent iterate that passes tol unfloored, (6.5b))
-        let within_roundoff =
-            reuse && iterations > 0 && !exact_increment && asm.unfloored_error <= tol && residual_within_roundoff(asm, step);
-        if converged(
-            err,
-            asm.unfloored_error,
-            err_prev,
-            inc_err,
-            [unfloored_prev, unfloored_prev2],
-            iterations,
-            exact_increment,
-            within_roundoff,
-        ) {
+        if converged(err, asm.unfloored_error, err_prev, inc_err, [unfloored_prev, unfloored_prev2], iterations, exact_increment)
+        {
             break;
         }
         if iterations >= settings.max_iterations {
@@ -563,21 +546,6 @@ fn kept_tangent_too_slow(err: f64, err_prev: f64, target: f64, left: usize) -> b
     // iterations still needed at this contraction (theta > 0 here: err > 0 is unconverged)
     let needed = ((target / err).ln() / theta.ln()).ceil();
     needed > left as f64
-}
-
-/// Whether the force and the moment residual of every free node lie within their round-off
-/// levels `rho_t phi_h`, `rho_r phi_h` of docs/theory.md (6.4), the third clause of (6.5b).
-fn residual_within_roundoff(asm: &Assembly, step: &StepInputs) -> bool {
-    let (mut rt, mut rr) = (0.0f64, 0.0f64);
-    for (i, d) in asm.dof.iter().enumerate() {
-        if d.is_some() {
-            rt = rt.max(Vec3::from_row_slice(&asm.res[6 * i..6 * i + 3]).norm());
-            rr = rr.max(Vec3::from_row_slice(&asm.res[6 * i + 3..6 * i + 6]).norm());
-        }
-    }
-    let fh = step.scheme.residual_scale(step.h);
-    let (rho_t, rho_r) = asm.roundoff();
-    rt <= rho_t * fh && rr <= rho_r * fh
 }
 
 /// Largest |ΔU| over the largest |U| of the same kind (velocities, angular velocities), over

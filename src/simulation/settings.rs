@@ -37,8 +37,8 @@ pub struct SolverSettings {
     /// once per step and again where the residual contracts slowly (modified Newton, the
     /// default), or kept across steps as well while it contracts (docs/theory.md (6.5e)). The
     /// converged result obeys the same test; an iterate reached with a kept tangent must pass a
-    /// tolerance 1000 times tighter (1e5 in a step that inherited its factorisation) or lie
-    /// within the residual's round-off (docs/theory.md (6.5b)), which keeps the accuracy of exact
+    /// tolerance 1000 times tighter (1e5 in a step that inherited its factorisation;
+    /// docs/theory.md (6.5b)), which keeps the accuracy of exact
     /// Newton (S2's energy); the kept-tangent iteration is accelerated (Anderson, (6.2b)).
     pub tangent: TangentUpdate,
     /// Start from the consistent initial acceleration `M a0 = F(0) - F_int(0)` (default). With
