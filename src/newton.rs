@@ -8,8 +8,7 @@
 //!
 //! docs/theory.md section 6: the update (6.2), the convergence test (6.5) on the residual
 //! measure (6.3)-(6.4) that the assembly returns and on the relative increment, back-tracking
-//! (6.6), the reuse of the tangent (6.2a), (6.5b)-(6.5d) and the Anderson acceleration of the
-//! kept-tangent iteration (6.2b).
+//! (6.6), and the reuse of the tangent.
 
 use crate::assembly::{Assembly, StepInputs};
 use crate::linsolve::LinearSolveError;
@@ -57,12 +56,10 @@ pub enum TangentUpdate {
     EveryIteration,
     /// Modified Newton: the tangent of the step's first iterate (the predictor) is kept for the
     /// step's iterations while the residual contracts by at least [`REFRESH_CONTRACTION`]
-    /// per iteration, and refreshed at the iterate where it does not; the iterations of a kept
-    /// tangent are accelerated (6.2b), and an iterate they reach is accepted only below a
-    /// tightened tolerance (6.5b). Each step starts from a
-    /// fresh tangent, so a step depends only on the state it starts from (a restored state
-    /// continues bit for bit). [`AcrossSteps`](Self::AcrossSteps) factorises less, but it is not
-    /// the default: its iteration counts are not objective at the last iterate (see that variant).
+    /// per iteration, and refreshed at the iterate where it does not; an iterate reached with a
+    /// kept tangent is accepted only below a tightened tolerance (6.5b). Each step starts from a
+    /// fresh tangent. The default: [`AcrossSteps`](Self::AcrossSteps) factorises less, but its
+    /// iteration counts are not yet objective (`tests/objectivity.rs`, see that variant).
     #[default]
     PerStep,
     /// As `PerStep`, and the factorisation is also kept from step to step (6.5e): a step of the
@@ -139,8 +136,6 @@ pub struct NewtonMemory {
     u_start: Vec<f64>,
     /// Tangents factorised by the running solve (both attempts).
     factorisations: usize,
-    /// The history of the kept-tangent iteration (docs/theory.md (6.2b)).
-    anderson: Anderson,
     /// The largest contraction e_k / e_(k-1) of a kept-tangent increment in the last solve
     /// (0 without one): whether the next step may inherit the factorisation (6.5e).
     pub contraction: f64,
@@ -149,171 +144,8 @@ pub struct NewtonMemory {
 impl NewtonMemory {
     /// Scratch for `n` unknowns.
     pub fn new(n: usize) -> Self {
-        NewtonMemory {
-            u_prev: vec![0.0; n],
-            u_full: vec![0.0; n],
-            u_start: vec![0.0; n],
-            factorisations: 0,
-            anderson: Anderson::new(n),
-            contraction: 0.0,
-        }
+        NewtonMemory { u_prev: vec![0.0; n], u_full: vec![0.0; n], u_start: vec![0.0; n], factorisations: 0, contraction: 0.0 }
     }
-}
-
-/// Iterates of the kept-tangent iteration kept for its acceleration (docs/theory.md (6.2b)).
-pub const ANDERSON_DEPTH: usize = 2;
-
-/// A kept-tangent iterate whose residual fell below this fraction of the last one is not
-/// accelerated, and the history restarts (docs/theory.md (6.2b)): the next plain iterate is
-/// converged or nearly so, and the acceleration would cost more than it saves.
-pub const ANDERSON_MIN_CONTRACTION: f64 = 1e-4;
-
-/// Anderson acceleration (type II, Walker & Ni 2011) of the fixed-point map
-/// U -> U - K(U_j)^{-1} R(U) of a kept tangent (docs/theory.md (6.2b)): differences of the
-/// last iterates and of their increments, over the unknowns of all nodes (zero at supports).
-#[derive(Clone, Debug)]
-struct Anderson {
-    /// U_k - U_{k-1} and f_k - f_{k-1} of the last [`ANDERSON_DEPTH`] iterates, a ring.
-    du: Vec<Vec<f64>>,
-    df: Vec<Vec<f64>>,
-    /// Columns filled, and the one to overwrite next.
-    len: usize,
-    next: usize,
-    /// The last iterate and its increment f = -K^{-1} R, if it belongs to the current tangent.
-    u_last: Vec<f64>,
-    f_last: Vec<f64>,
-    has_last: bool,
-    /// The increment of the current iterate.
-    f: Vec<f64>,
-}
-
-impl Anderson {
-    fn new(n: usize) -> Self {
-        Anderson {
-            du: vec![vec![0.0; n]; ANDERSON_DEPTH],
-            df: vec![vec![0.0; n]; ANDERSON_DEPTH],
-            len: 0,
-            next: 0,
-            u_last: vec![0.0; n],
-            f_last: vec![0.0; n],
-            has_last: false,
-            f: vec![0.0; n],
-        }
-    }
-
-    /// Forgets the history (a new tangent, a new step).
-    fn reset(&mut self) {
-        self.len = 0;
-        self.next = 0;
-        self.has_last = false;
-    }
-
-    /// Replaces the increment in `rhs` (over the free dofs `dof` of the nodes, solved with the
-    /// tangent at or before the iterate `u`, 6 per node, to be subtracted from it) by the
-    /// accelerated one (6.2b); `fresh`: the tangent was factorised at this iterate, which starts
-    /// a new history.
-    fn accelerate(&mut self, dof: &[Option<usize>], u: &[f64], rhs: &mut [f64], fresh: bool) {
-        let depth = ANDERSON_DEPTH;
-        if fresh {
-            self.reset();
-        }
-        self.f.iter_mut().for_each(|x| *x = 0.0);
-        for (i, d) in dof.iter().enumerate() {
-            if let Some(d) = d {
-                for k in 0..6 {
-                    self.f[6 * i + k] = -rhs[d + k];
-                }
-            }
-        }
-        if self.has_last {
-            let c = self.next;
-            for (du, (x, x_last)) in self.du[c].iter_mut().zip(u.iter().zip(&self.u_last)) {
-                *du = x - x_last;
-            }
-            for (df, (f, f_last)) in self.df[c].iter_mut().zip(self.f.iter().zip(&self.f_last)) {
-                *df = f - f_last;
-            }
-            self.next = (c + 1) % depth;
-            self.len = (self.len + 1).min(depth);
-        }
-        self.u_last.copy_from_slice(u);
-        self.f_last.copy_from_slice(&self.f);
-        self.has_last = true;
-        if self.len == 0 {
-            return;
-        }
-        // weights: velocities and angular velocities each relative to their largest |U|
-        let mut uu = [0.0f64; 2];
-        for (i, d) in dof.iter().enumerate() {
-            if d.is_some() {
-                for (k, m) in uu.iter_mut().enumerate() {
-                    *m = m.max(Vec3::from_row_slice(&u[6 * i + 3 * k..6 * i + 3 * k + 3]).norm());
-                }
-            }
-        }
-        let w = uu.map(|m| if m > 0.0 { 1.0 / (m * m) } else { 1.0 });
-        let dot = |a: &[f64], b: &[f64]| {
-            let mut s = [0.0f64; 2];
-            for (k, (x, y)) in a.chunks_exact(3).zip(b.chunks_exact(3)).enumerate() {
-                s[k & 1] += x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
-            }
-            w[0] * s[0] + w[1] * s[1]
-        };
-        // least squares min |f - dF gamma| (weighted) by the normal equations
-        let m = self.len;
-        let mut g = [[0.0f64; ANDERSON_DEPTH + 1]; ANDERSON_DEPTH];
-        for (a, b) in (0..m).flat_map(|a| (a..m).map(move |b| (a, b))) {
-            let v = dot(&self.df[a], &self.df[b]);
-            g[a][b] = v;
-            g[b][a] = v;
-        }
-        for (row, df) in g.iter_mut().zip(&self.df).take(m) {
-            row[ANDERSON_DEPTH] = dot(df, &self.f);
-        }
-        let Some(gamma) = solve_small(&mut g, m) else { return };
-        for ((gc, du), df) in gamma.iter().zip(&self.du).zip(&self.df).take(m) {
-            for ((s, x), y) in self.f.iter_mut().zip(du).zip(df) {
-                *s -= gc * (x + y);
-            }
-        }
-        for (i, d) in dof.iter().enumerate() {
-            if let Some(d) = d {
-                for k in 0..6 {
-                    rhs[d + k] = -self.f[6 * i + k];
-                }
-            }
-        }
-    }
-}
-
-/// Solves the symmetric positive semi-definite `m x m` system in `g` (right-hand side in the
-/// last column) by Gaussian elimination; None when a pivot falls below 1e-12 of its diagonal
-/// (dependent differences: then the step is not accelerated).
-fn solve_small(g: &mut [[f64; ANDERSON_DEPTH + 1]; ANDERSON_DEPTH], m: usize) -> Option<[f64; ANDERSON_DEPTH]> {
-    let b = ANDERSON_DEPTH;
-    let diag: [f64; ANDERSON_DEPTH] = std::array::from_fn(|k| g[k][k]);
-    for c in 0..m {
-        let pivot_row = g[c];
-        let pivot = pivot_row[c];
-        if pivot.is_nan() || pivot <= 1e-12 * diag[c] {
-            return None;
-        }
-        for row in g.iter_mut().take(m).skip(c + 1) {
-            let f = row[c] / pivot;
-            for (x, p) in row.iter_mut().zip(&pivot_row).skip(c) {
-                *x -= f * p;
-            }
-        }
-    }
-    let mut x = [0.0; ANDERSON_DEPTH];
-    for c in (0..m).rev() {
-        let mut s = g[c][b];
-        for k in c + 1..m {
-            s -= g[c][k] * x[k];
-        }
-        x[c] = s / g[c][c];
-    }
-    x.iter().all(|v| v.is_finite()).then_some(x)
 }
 
 /// Solves the step `step` from the unknowns in `asm.u`.
@@ -362,7 +194,6 @@ fn solve_with(
 ) -> Result<NewtonReport, NewtonError> {
     let tol = settings.tolerance;
     let mut iterations = 0;
-    memory.anderson.reset();
     let mut err_prev = f64::INFINITY;
     let inc_tol = settings.increment_tolerance;
     let mut inc_err = f64::INFINITY;
@@ -401,9 +232,7 @@ fn solve_with(
                 // An iterate from a kept tangent converges linearly: it must pass the tightened
                 // tolerance kappa tol that exact Newton's quadratic step overshoots, or have reached
                 // round-off, where a kept tangent that contracted well (by 4 at least) suddenly no
-                // longer halves the unfloored error (docs/theory.md (6.5b)). A residual within the
-                // round-off level of (6.4) is not enough: it left the accepted unknowns up to 7e-10
-                // from the root, where two runs that differ at round-off part by 2e-12 (6.5b).
+                // longer halves the unfloored error (docs/theory.md (6.5b)).
                 let tight = kappa * tol;
                 let at_roundoff = iterations >= 2
                     && unfloored > 0.5 * unfloored_prev
@@ -503,15 +332,6 @@ fn solve_with(
             }
         }
         asm.solver.solve_in_place(&mut asm.rhs).map_err(NewtonError::LinearSolve)?;
-        if reuse {
-            // accelerated unless the residual just fell to 1e-4 of the last one or less: at such
-            // a contraction the next plain iterate converges anyway (6.2b)
-            if exact_increment || err_prev > ANDERSON_MIN_CONTRACTION * err_prev2 {
-                memory.anderson.accelerate(&asm.dof, &asm.u, &mut asm.rhs, exact_increment);
-            } else {
-                memory.anderson.reset();
-            }
-        }
         memory.u_prev.copy_from_slice(&asm.u);
         inc_err = relative_increment(asm);
         for (i, d) in asm.dof.iter().enumerate() {
@@ -579,63 +399,4 @@ fn backtrack(model: &BeamModel, step: &StepInputs, asm: &mut Assembly, memory: &
         }
     }
     None
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Iterations of x <- x - M^{-1} (A x - b), M the diagonal of A (a kept, inexact tangent),
-    /// with and without Anderson acceleration, until |x - x*| <= 1e-12 |x*| (2 nodes, 12
-    /// unknowns, A diagonally dominant and unsymmetric: the plain iteration contracts linearly).
-    fn jacobi_iterations(accelerated: bool) -> usize {
-        let n = 12;
-        let a = |i: usize, j: usize| {
-            if i == j {
-                4.0 + 0.25 * i as f64
-            } else {
-                let skew = if i < j { 1.5 } else { 0.5 };
-                0.6 * skew / (1.0 + i.abs_diff(j) as f64)
-            }
-        };
-        let x_star: Vec<f64> = (0..n).map(|i| 1.0 + 0.1 * i as f64 * if i % 2 == 0 { 1.0 } else { -1.0 }).collect();
-        let b: Vec<f64> = (0..n).map(|i| (0..n).map(|j| a(i, j) * x_star[j]).sum()).collect();
-        let dof = [Some(0), Some(6)];
-        let (mut x, mut rhs) = (vec![0.0; n], vec![0.0; n]);
-        let mut anderson = Anderson::new(n);
-        for k in 1..=200 {
-            for i in 0..n {
-                let r: f64 = (0..n).map(|j| a(i, j) * x[j]).sum::<f64>() - b[i];
-                rhs[i] = r / a(i, i);
-            }
-            if accelerated {
-                anderson.accelerate(&dof, &x, &mut rhs, k == 1);
-            }
-            for i in 0..n {
-                x[i] -= rhs[i];
-            }
-            let err = (0..n).map(|i| (x[i] - x_star[i]).abs()).fold(0.0, f64::max);
-            if err <= 1e-12 {
-                return k;
-            }
-        }
-        panic!("no convergence (accelerated: {accelerated})");
-    }
-
-    #[test]
-    fn anderson_acceleration_speeds_up_a_linearly_converging_iteration() {
-        let (plain, accelerated) = (jacobi_iterations(false), jacobi_iterations(true));
-        println!("Jacobi iteration to 1e-12: {plain} iterations plain, {accelerated} with Anderson acceleration");
-        assert!(3 * accelerated <= 2 * plain, "{accelerated} vs {plain}");
-    }
-
-    #[test]
-    fn dependent_differences_are_not_used() {
-        // two equal columns: the Gram matrix is singular
-        let mut g = [[1.0, 1.0, 0.5], [1.0, 1.0, 0.5]];
-        assert!(solve_small(&mut g, 2).is_none());
-        let mut g = [[2.0, 1.0, 3.0], [1.0, 2.0, 3.0]];
-        let x = solve_small(&mut g, 2).unwrap();
-        assert!((x[0] - 1.0).abs() < 1e-15 && (x[1] - 1.0).abs() < 1e-15, "{x:?}");
-    }
 }

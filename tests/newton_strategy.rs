@@ -127,7 +127,7 @@ fn relative_difference(a: &[f64], b: &[f64]) -> f64 {
 /// default modified Newton, by exact Newton at the default tolerance and by exact Newton at
 /// tolerance 1e-13 (the reference: converged to round-off). The step's unknowns (the mean
 /// velocities, (6.1a)) of the modified Newton lie as close to the reference as exact
-/// Newton's: its stops (the round-off level (6.5b), Anderson acceleration (6.2b)) accept no
+/// Newton's: its stops (the tightened tolerance and the round-off clause of (6.5b)) accept no
 /// iterate with a Newton error above round-off.
 #[test]
 fn s3_modified_newton_steps_are_as_converged_as_exact_newton_steps() {

@@ -38,8 +38,7 @@ pub struct SolverSettings {
     /// default), or kept across steps as well while it contracts (docs/theory.md (6.5e)). The
     /// converged result obeys the same test; an iterate reached with a kept tangent must pass a
     /// tolerance 1000 times tighter (1e5 in a step that inherited its factorisation;
-    /// docs/theory.md (6.5b)), which keeps the accuracy of exact
-    /// Newton (S2's energy); the kept-tangent iteration is accelerated (Anderson, (6.2b)).
+    /// docs/theory.md (6.5b)), which keeps the accuracy of exact Newton (S2's energy).
     pub tangent: TangentUpdate,
     /// Start from the consistent initial acceleration `M a0 = F(0) - F_int(0)` (default). With
     /// `false` the run starts from a0 = 0, which makes scheme A first order under loads acting
