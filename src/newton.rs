@@ -58,8 +58,9 @@ pub enum TangentUpdate {
     /// step's iterations while the residual contracts by at least [`REFRESH_CONTRACTION`]
     /// per iteration, and refreshed at the iterate where it does not; an iterate reached with a
     /// kept tangent is accepted only below a tightened tolerance (6.5b). Each step starts from a
-    /// fresh tangent. The default: [`AcrossSteps`](Self::AcrossSteps) factorises less, but its
-    /// iteration counts are not yet objective (`tests/objectivity.rs`, see that variant).
+    /// fresh tangent, so a step depends only on the state it starts from. This is the default;
+    /// [`AcrossSteps`](Self::AcrossSteps) factorises less, but its iteration counts are not
+    /// objective (`tests/objectivity.rs`, see that variant).
     #[default]
     PerStep,
     /// As `PerStep`, and the factorisation is also kept from step to step (6.5e): a step of the
@@ -198,13 +199,12 @@ fn solve_with(
     let inc_tol = settings.increment_tolerance;
     let mut inc_err = f64::INFINITY;
     let reuse = settings.tangent != TangentUpdate::EveryIteration;
-    let kappa = KEPT_TANGENT_TOLERANCE;
     let step_key = (step.scheme, step.h);
     // Across steps: the factorisation in the solver serves this step (6.5e)?
     let mut need_tangent =
         !(settings.tangent == TangentUpdate::AcrossSteps && inherits(asm.factored_for, step_key, memory.contraction));
     let mut contraction = 0.0f64;
-    let kappa = if need_tangent { kappa } else { KEPT_ACROSS_TOLERANCE };
+    let kappa = if need_tangent { KEPT_TANGENT_TOLERANCE } else { KEPT_ACROSS_TOLERANCE };
     // residual errors of the two previous iterates (quadratic convergence model)
     let mut err_prev2 = f64::INFINITY;
     // An iterate that only the round-off floor brings under the tolerance must also show it
