@@ -200,6 +200,7 @@ fn solve_with(
     let mut inc_err = f64::INFINITY;
     let reuse = settings.tangent != TangentUpdate::EveryIteration;
     let step_key = (step.scheme, step.h);
+    let free = free_range(&asm.dof, asm.ndof);
     // Across steps: the factorisation in the solver serves this step (6.5e)?
     let mut need_tangent =
         !(settings.tangent == TangentUpdate::AcrossSteps && inherits(asm.factored_for, step_key, memory.contraction));
@@ -326,21 +327,26 @@ fn solve_with(
             memory.factorisations += 1;
         }
         need_tangent = !reuse;
-        for (i, d) in asm.dof.iter().enumerate() {
-            if let Some(d) = d {
-                asm.rhs[*d..*d + 6].copy_from_slice(&asm.res[6 * i..6 * i + 6]);
+        // the increment: solved in place in the residual where the free nodes' entries are
+        // the solver's unknowns in order (the residual is not read again before the next
+        // assembly), else gathered into `rhs`
+        let x = match free {
+            Some((a, b)) => {
+                asm.solver.solve_in_place(&mut asm.res[a..b]).map_err(NewtonError::LinearSolve)?;
+                &asm.res[a..b]
             }
-        }
-        asm.solver.solve_in_place(&mut asm.rhs).map_err(NewtonError::LinearSolve)?;
-        memory.u_prev.copy_from_slice(&asm.u);
-        inc_err = relative_increment(asm);
-        for (i, d) in asm.dof.iter().enumerate() {
-            if let Some(d) = d {
-                for k in 0..6 {
-                    asm.u[6 * i + k] -= asm.rhs[d + k];
+            None => {
+                for (i, d) in asm.dof.iter().enumerate() {
+                    if let Some(d) = d {
+                        asm.rhs[*d..*d + 6].copy_from_slice(&asm.res[6 * i..6 * i + 6]);
+                    }
                 }
+                asm.solver.solve_in_place(&mut asm.rhs).map_err(NewtonError::LinearSolve)?;
+                &asm.rhs[..]
             }
-        }
+        };
+        memory.u_prev.copy_from_slice(&asm.u);
+        inc_err = apply_increment(&asm.dof, x, &mut asm.u);
         iterations += 1;
     }
     memory.contraction = contraction;
@@ -368,15 +374,31 @@ fn kept_tangent_too_slow(err: f64, err_prev: f64, target: f64, left: usize) -> b
     needed > left as f64
 }
 
-/// Largest |ΔU| over the largest |U| of the same kind (velocities, angular velocities), over
-/// the free nodes; the increment is in `asm.rhs`.
-fn relative_increment(asm: &Assembly) -> f64 {
+/// The range `(start, end)` of the per-node vectors ([`Assembly::res`]) that holds the
+/// `ndof` free dofs in the solver's order, if there is one (the free nodes consecutive).
+fn free_range(dof: &[Option<usize>], ndof: usize) -> Option<(usize, usize)> {
+    let first = dof.iter().position(Option::is_some)?;
+    let consecutive = dof.iter().enumerate().all(|(i, d)| match d {
+        Some(d) => *d + 6 * first == 6 * i,
+        None => 6 * i < 6 * first || 6 * i >= 6 * first + ndof,
+    });
+    consecutive.then_some((6 * first, 6 * first + ndof))
+}
+
+/// `U -= ΔU` over the free nodes (`x[d..d + 6]` the increment of the node with first dof
+/// `d`); returns the increment measure: the largest |ΔU| over the largest |U| (before the
+/// update) of the same kind (velocities, angular velocities).
+fn apply_increment(dof: &[Option<usize>], x: &[f64], u: &mut [f64]) -> f64 {
     let (mut du, mut uu) = ([0.0f64; 2], [0.0f64; 2]);
-    for (i, d) in asm.dof.iter().enumerate() {
-        if let Some(d) = d {
-            for k in 0..2 {
-                du[k] = du[k].max(Vec3::from_row_slice(&asm.rhs[d + 3 * k..d + 3 * k + 3]).norm());
-                uu[k] = uu[k].max(Vec3::from_row_slice(&asm.u[6 * i + 3 * k..6 * i + 3 * k + 3]).norm());
+    for (d, u) in dof.iter().zip(u.chunks_exact_mut(6)) {
+        let Some(d) = *d else { continue };
+        let x: &[f64; 6] = x[d..d + 6].try_into().expect("six dofs per node");
+        for k in 0..2 {
+            let (a, b) = (3 * k, 3 * k + 3);
+            du[k] = du[k].max(Vec3::new(x[a], x[a + 1], x[a + 2]).norm());
+            uu[k] = uu[k].max(Vec3::new(u[a], u[a + 1], u[a + 2]).norm());
+            for (u, x) in u[a..b].iter_mut().zip(&x[a..b]) {
+                *u -= x;
             }
         }
     }
