@@ -587,48 +587,62 @@ fn block_structure(pattern: &SparsityPattern) -> Option<(usize, usize, bool)> {
 /// Returns the smallest `|u_cc|`, or `None` at a zero / non-finite pivot.
 #[inline(always)]
 fn lu6(d: &mut Block, piv: &mut [u8; NB]) -> Option<f64> {
+    // one column at a time with the column as a constant (the loop over the columns is not
+    // unrolled otherwise, and then neither are the loops whose range depends on it)
     let mut min_piv = f64::INFINITY;
-    for c in 0..NB {
-        let mut p = c;
-        let mut best = d[c * NB + c].abs();
-        for r in 0..NB {
-            if r > c {
-                let v = d[c * NB + r].abs();
-                if v > best {
-                    best = v;
-                    p = r;
-                }
+    lu6_column::<0>(d, piv, &mut min_piv)?;
+    lu6_column::<1>(d, piv, &mut min_piv)?;
+    lu6_column::<2>(d, piv, &mut min_piv)?;
+    lu6_column::<3>(d, piv, &mut min_piv)?;
+    lu6_column::<4>(d, piv, &mut min_piv)?;
+    lu6_column::<5>(d, piv, &mut min_piv)?;
+    Some(min_piv)
+}
+
+/// Column `C` of [`lu6`]: the pivot search and row swap, the multipliers and the update of
+/// the columns right of it; `None` at a zero / non-finite pivot.
+#[inline(always)]
+fn lu6_column<const C: usize>(d: &mut Block, piv: &mut [u8; NB], min_piv: &mut f64) -> Option<()> {
+    let c = C;
+    let mut p = c;
+    let mut best = d[c * NB + c].abs();
+    for r in 0..NB {
+        if r > c {
+            let v = d[c * NB + r].abs();
+            if v > best {
+                best = v;
+                p = r;
             }
         }
-        piv[c] = p as u8;
-        if p != c {
-            for cc in 0..NB {
-                d.swap(cc * NB + c, cc * NB + p);
-            }
-        }
-        let pivot = d[c * NB + c];
-        if !(pivot.is_finite() && pivot != 0.0) {
-            return None;
-        }
-        min_piv = min_piv.min(pivot.abs());
-        let inv = 1.0 / pivot;
-        for r in 0..NB {
-            if r > c {
-                d[c * NB + r] *= inv;
-            }
-        }
+    }
+    piv[c] = p as u8;
+    if p != c {
         for cc in 0..NB {
-            if cc > c {
-                let u = d[cc * NB + c];
-                for r in 0..NB {
-                    if r > c {
-                        d[cc * NB + r] -= d[c * NB + r] * u;
-                    }
+            d.swap(cc * NB + c, cc * NB + p);
+        }
+    }
+    let pivot = d[c * NB + c];
+    if !(pivot.is_finite() && pivot != 0.0) {
+        return None;
+    }
+    *min_piv = min_piv.min(pivot.abs());
+    let inv = 1.0 / pivot;
+    for r in 0..NB {
+        if r > c {
+            d[c * NB + r] *= inv;
+        }
+    }
+    for cc in 0..NB {
+        if cc > c {
+            let u = d[cc * NB + c];
+            for r in 0..NB {
+                if r > c {
+                    d[cc * NB + r] -= d[c * NB + r] * u;
                 }
             }
         }
     }
-    Some(min_piv)
+    Some(())
 }
 
 /// `x <- L^{-1} P x` for one 6-vector, with the unit lower factor and row
@@ -636,7 +650,9 @@ fn lu6(d: &mut Block, piv: &mut [u8; NB]) -> Option<f64> {
 #[inline(always)]
 fn lower_solve6(lu: &Block, piv: &[u8; NB], x: &mut [f64; NB]) {
     for (c, &p) in piv.iter().enumerate() {
-        x.swap(c, p as usize);
+        if p as usize != c {
+            x.swap(c, p as usize);
+        }
     }
     for m in 0..NB {
         let xm = x[m];
@@ -654,14 +670,11 @@ fn lower_solve6(lu: &Block, piv: &[u8; NB], x: &mut [f64; NB]) {
 /// [`lower_solve6`] on each column.
 #[inline(always)]
 fn lower_solve6_block(lu: &Block, piv: &[u8; NB], b: &mut Block) {
-    let mut x = [[0.0f64; NB]; NB];
-    for c in 0..NB {
-        for r in 0..NB {
-            x[r][c] = b[c * NB + r];
-        }
-    }
+    let mut x: [[f64; NB]; NB] = std::array::from_fn(|r| std::array::from_fn(|c| b[c * NB + r]));
     for (c, &p) in piv.iter().enumerate() {
-        x.swap(c, p as usize);
+        if p as usize != c {
+            x.swap(c, p as usize);
+        }
     }
     for m in 0..NB {
         let xm = x[m];
@@ -742,14 +755,28 @@ fn gemm6_sub(c: &mut Block, a: &Block, b: &Block) {
 /// six lanes (one per row) so that the compiler keeps them in vector registers.
 #[inline(always)]
 fn amax6(b: &Block) -> f64 {
-    let mut lane = [0.0f64; NB];
+    // lanes of row pairs (the compiler keeps each pair in one vector register); a maximum is
+    // exact, so the order in which the lanes are combined does not matter
+    let mut lane = [[0.0f64; 2]; NB / 2];
     for c in 0..NB {
-        for r in 0..NB {
-            let a = b[c * NB + r].abs();
-            lane[r] = if a > lane[r] { a } else { lane[r] };
+        for (p, l) in lane.iter_mut().enumerate() {
+            for (j, l) in l.iter_mut().enumerate() {
+                let a = b[c * NB + 2 * p + j].abs();
+                *l = if a > *l { a } else { *l };
+            }
         }
     }
-    lane.iter().fold(0.0f64, |m, &a| if a > m { a } else { m })
+    let mut m = lane[0];
+    for l in &lane[1..] {
+        for j in 0..2 {
+            m[j] = if l[j] > m[j] { l[j] } else { m[j] };
+        }
+    }
+    if m[1] > m[0] {
+        m[1]
+    } else {
+        m[0]
+    }
 }
 
 /// Longest run of node blocks that [`BlockBandedLu::zero_mat`] zeroes at once: 6 blocks are
