@@ -804,9 +804,6 @@ struct BlockBandedLu {
     mat: Vec<Block>,
     /// per band block: a block of the pattern (touched by the matrix)
     pat: Vec<bool>,
-    /// the pattern blocks as runs `start..end` of consecutive band blocks (at most
-    /// [`ZERO_RUN_MAX`] each), zeroed one run at a time
-    pat_runs: Vec<std::ops::Range<usize>>,
     /// row pivots of diagonal block `I`
     piv: Vec<[u8; NB]>,
     /// CSC values position -> flat position `block * 36 + c * 6 + r`
@@ -856,13 +853,6 @@ impl BlockBandedLu {
                 }
             }
         }
-        let mut pat_runs: Vec<std::ops::Range<usize>> = Vec::new();
-        for (k, _) in pat.iter().enumerate().filter(|(_, &p)| p) {
-            match pat_runs.last_mut() {
-                Some(r) if r.end == k && r.len() < ZERO_RUN_MAX => r.end += 1,
-                _ => pat_runs.push(k..k + 1),
-            }
-        }
         let mut this = Self {
             nb,
             bl,
@@ -871,7 +861,6 @@ impl BlockBandedLu {
             blocks: Vec::new(),
             mat: Vec::new(),
             pat,
-            pat_runs,
             piv: Vec::new(),
             map,
             nz,
@@ -905,7 +894,6 @@ impl BlockBandedLu {
             blocks: Vec::new(),
             mat: self.mat.clone(),
             pat: self.pat.clone(),
-            pat_runs: self.pat_runs.clone(),
             piv: Vec::new(),
             map: self.map.clone(),
             nz: self.nz.clone(),
@@ -945,8 +933,19 @@ impl BlockBandedLu {
     /// Zeroes the pattern blocks of the block matrix.
     fn zero_mat(&mut self) -> Result<(), LinearSolveError> {
         self.mat_mut()?;
-        for r in &self.pat_runs {
-            self.mat[r.clone()].fill([0.0; NB * NB]);
+        // one run of consecutive pattern blocks at a time (one `memset` each)
+        let n = self.pat.len();
+        let mut k = 0;
+        while k < n {
+            if !self.pat[k] {
+                k += 1;
+                continue;
+            }
+            let start = k;
+            while k < n && self.pat[k] && k - start < ZERO_RUN_MAX {
+                k += 1;
+            }
+            self.mat[start..k].fill([0.0; NB * NB]);
         }
         Ok(())
     }
