@@ -422,3 +422,30 @@ fn backtrack(model: &BeamModel, step: &StepInputs, asm: &mut Assembly, memory: &
     }
     None
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn free_range_only_for_consecutive_free_nodes() {
+        // a clamped root, a clamped tip, both: the free dofs are one range of the node vectors
+        assert_eq!(free_range(&[None, Some(0), Some(6)], 12), Some((6, 18)));
+        assert_eq!(free_range(&[Some(0), Some(6), None], 12), Some((0, 12)));
+        assert_eq!(free_range(&[None, Some(0), Some(6), None], 12), Some((6, 18)));
+        // a support between free nodes, no free node
+        assert_eq!(free_range(&[Some(0), None, Some(6)], 12), None);
+        assert_eq!(free_range(&[None, None], 0), None);
+    }
+
+    #[test]
+    fn increment_measured_before_the_update() {
+        // node 0 supported; node 1: |v| = 5, |ΔU_v| = 1; node 2: |Ω| = 2, |ΔU_Ω| = 1
+        let dof = [None, Some(0), Some(6)];
+        let mut u = vec![9.0, 9.0, 9.0, 9.0, 9.0, 9.0, 3.0, 4.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.0, 0.0];
+        let x = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+        let inc = apply_increment(&dof, &x, &mut u);
+        assert_eq!(inc, 0.5);
+        assert_eq!(u, [9.0, 9.0, 9.0, 9.0, 9.0, 9.0, 2.0, 4.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.0, -1.0]);
+    }
+}
