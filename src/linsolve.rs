@@ -664,52 +664,62 @@ fn lower_solve6(lu: &Block, piv: &[u8; NB], x: &mut [f64; NB]) {
     }
 }
 
-/// `b <- L^{-1} P b` for the six columns of a block at once (`U_kj = L_k^{-1} P_k A_kj` of
-/// the block LU): the block is transposed into rows so that one step of the substitution is
-/// a 6-lane update of a whole row; per entry the same operations in the same order as
+/// `b <- L^{-1} P b` for the six columns of a block (`U_kj = L_k^{-1} P_k A_kj` of the block
+/// LU), two columns at a time: one step of the substitution is a 2-lane update of a row of the
+/// pair (six vector registers per pair); per entry the same operations in the same order as
 /// [`lower_solve6`] on each column.
 #[inline(always)]
 fn lower_solve6_block(lu: &Block, piv: &[u8; NB], b: &mut Block) {
-    let mut x: [[f64; NB]; NB] = std::array::from_fn(|r| std::array::from_fn(|c| b[c * NB + r]));
-    for (c, &p) in piv.iter().enumerate() {
-        if p as usize != c {
-            x.swap(c, p as usize);
+    for c in (0..NB).step_by(2) {
+        let mut x: [[f64; 2]; NB] = std::array::from_fn(|r| [b[c * NB + r], b[(c + 1) * NB + r]]);
+        for (k, &p) in piv.iter().enumerate() {
+            if p as usize != k {
+                x.swap(k, p as usize);
+            }
         }
-    }
-    for m in 0..NB {
-        let xm = x[m];
-        for r in 0..NB {
-            if r > m {
-                let l = lu[m * NB + r];
-                for c in 0..NB {
-                    x[r][c] -= l * xm[c];
+        for m in 0..NB {
+            let xm = x[m];
+            for r in 0..NB {
+                if r > m {
+                    let l = lu[m * NB + r];
+                    for j in 0..2 {
+                        x[r][j] -= l * xm[j];
+                    }
                 }
             }
         }
-    }
-    for c in 0..NB {
-        for r in 0..NB {
-            b[c * NB + r] = x[r][c];
+        for (r, x) in x.iter().enumerate() {
+            b[c * NB + r] = x[0];
+            b[(c + 1) * NB + r] = x[1];
         }
     }
 }
 
 /// `l <- l U^{-1}` for a block `l` (`L_ik = A_ik U_k^{-1}` of the block LU), with the upper
-/// factor of a factorised diagonal block, column by column (each column a 6-lane update).
+/// factor of a factorised diagonal block, column by column, two rows at a time (a row pair of
+/// all six columns is six vector registers); per entry the same operations in the same order.
 #[inline(always)]
 fn upper_solve6_right(u: &Block, l: &mut Block) {
-    for c in 0..NB {
-        for m in 0..NB {
-            if m < c {
-                let umc = u[c * NB + m];
-                for r in 0..NB {
-                    l[c * NB + r] -= l[m * NB + r] * umc;
+    let inv: [f64; NB] = std::array::from_fn(|c| 1.0 / u[c * NB + c]);
+    for r in (0..NB).step_by(2) {
+        let mut x: [[f64; 2]; NB] = std::array::from_fn(|c| [l[c * NB + r], l[c * NB + r + 1]]);
+        for c in 0..NB {
+            for m in 0..NB {
+                if m < c {
+                    let umc = u[c * NB + m];
+                    let xm = x[m];
+                    for j in 0..2 {
+                        x[c][j] -= xm[j] * umc;
+                    }
                 }
             }
+            for j in 0..2 {
+                x[c][j] *= inv[c];
+            }
         }
-        let inv = 1.0 / u[c * NB + c];
-        for r in 0..NB {
-            l[c * NB + r] *= inv;
+        for (c, x) in x.iter().enumerate() {
+            l[c * NB + r] = x[0];
+            l[c * NB + r + 1] = x[1];
         }
     }
 }
