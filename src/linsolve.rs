@@ -713,8 +713,8 @@ fn upper_solve6_right(u: &Block, l: &mut Block) {
                     }
                 }
             }
-            for j in 0..2 {
-                x[c][j] *= inv[c];
+            for v in &mut x[c] {
+                *v *= inv[c];
             }
         }
         for (c, x) in x.iter().enumerate() {

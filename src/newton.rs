@@ -3,6 +3,9 @@
 //!
 //! [`solve`] starts from the unknowns in [`Assembly::u`] (the scheme's predictor) and leaves the
 //! converged unknowns there, with their residual in [`Assembly::res`]; the caller commits them.
+//! Within an iteration `Assembly::res` may hold the increment: where the free nodes are
+//! consecutive, the increment is solved in place in their entries (no gather into
+//! [`Assembly::rhs`]); the next assembly overwrites it, and `solve` returns only after one.
 //! Everything it needs comes in as arguments: the model, the step's inputs, the settings and
 //! the solver storage.
 //!
