@@ -789,11 +789,6 @@ fn amax6(b: &Block) -> f64 {
     }
 }
 
-/// Longest run of node blocks that [`BlockBandedLu::zero_mat`] zeroes at once: 6 blocks are
-/// 1728 bytes, below the size from which the C library's `memset` switches to `rep stosb`
-/// (2048 bytes), which instruction counts (callgrind) would count per byte.
-const ZERO_RUN_MAX: usize = 6;
-
 /// Block LU on the 6x6 node blocks of a block-banded matrix: no pivoting
 /// between blocks (so no fill outside the block band), partial pivoting inside
 /// each diagonal block. Checked per call (pivots of the diagonal blocks,
@@ -943,19 +938,8 @@ impl BlockBandedLu {
     /// Zeroes the pattern blocks of the block matrix.
     fn zero_mat(&mut self) -> Result<(), LinearSolveError> {
         self.mat_mut()?;
-        // one run of consecutive pattern blocks at a time (one `memset` each)
-        let n = self.pat.len();
-        let mut k = 0;
-        while k < n {
-            if !self.pat[k] {
-                k += 1;
-                continue;
-            }
-            let start = k;
-            while k < n && self.pat[k] && k - start < ZERO_RUN_MAX {
-                k += 1;
-            }
-            self.mat[start..k].fill([0.0; NB * NB]);
+        for (b, _) in self.mat.iter_mut().zip(&self.pat).filter(|(_, &p)| p) {
+            *b = [0.0; NB * NB];
         }
         Ok(())
     }
