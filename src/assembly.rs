@@ -16,7 +16,7 @@
 //! the kinks (7.1); each function below cites the equations it implements.
 
 use crate::element::{
-    plain, point_internal, point_load_term, point_residual, point_residual_and_tangent_into, point_update, PointData,
+    plain, point_internal, point_load_term, point_residual, point_residual_and_blocks, point_update, PointData, PointTangent,
 };
 use crate::linsolve::{LinearSolveError, LinearSolver, LinearSolverKind, NodeBlock, SparsityPattern};
 use crate::loads::{LineLoad, Loads, PointLoad, Wrench};
@@ -388,15 +388,14 @@ impl Assembly {
         let hh = kind.step_length(h);
         let (u, pdata, mag) = (&self.u, &self.pdata, &mut self.mag);
         let matrix = tangent.then_some((&mut self.solver, &self.map[..], &self.bmap[..]));
-        // the kernel writes every entry of its Jacobian: one buffer for all points
-        let mut jac_buf = [[0.0f64; 12]; 12];
+        // the kernel writes its Jacobian's blocks: one buffer for all points
+        let mut ptan = PointTangent::default();
         Self::element_loop(model, (&mut self.re, &mut self.ke), &mut self.res, matrix, false, |_, e, re, ke, mut direct| {
             let np = e.nodes.len();
             let ngp = e.weight.len();
             // element-frame nodal unknowns (through the kink offsets; the nodes' own without)
             let kinked = e.offsets.iter().any(Option::is_some);
             let ul = if kinked { element_unknowns(e, u) } else { [[Vec3::zeros(); 2]; 7] };
-            let mut done = false;
             for gp in 0..ngp {
                 let sh = &e.shape[gp];
                 let dsh = &e.shape_dx[gp];
@@ -405,7 +404,7 @@ impl Assembly {
                 let sec = &model.sections[d.section];
                 let wt = e.weight[gp];
                 let f = if tangent {
-                    point_residual_and_tangent_into(d, sec, kind, hh, &u, &mut jac_buf)
+                    point_residual_and_blocks(d, sec, kind, hh, &u, &mut ptan)
                 } else {
                     point_residual::<f64>(d, sec, kind, hh, &u)
                 };
@@ -422,26 +421,33 @@ impl Assembly {
                     mag[nd + 3] += (f[2] * na).norm() + (f[3] * da).norm();
                 }
                 if tangent {
-                    let plain_point = plain(d, sec);
-                    // the first point writes ke, the others add to it; the last one of an
-                    // element without kinks adds ke plus its part straight into the blocks
+                    // the first point sets the element matrix, the others add to it: in node
+                    // blocks when the element adds into the solver's blocks (`direct`), the
+                    // last point then adding its part and the sum straight into them; else
+                    // row-major for the element loop's scatter
+                    let (first, last) = (gp == 0, gp + 1 == ngp);
                     let target = match direct.as_mut() {
-                        Some((slots, blocks)) if gp + 1 == ngp && plain_point => {
-                            done = true;
-                            TangentWrite::Blocks { first: gp == 0, slots, blocks }
-                        }
-                        _ if gp == 0 => TangentWrite::Set,
-                        _ => TangentWrite::Add,
+                        Some((slots, blocks)) => ElementTarget::Blocks { slots, blocks: last.then_some(&mut **blocks) },
+                        None => ElementTarget::RowMajor,
                     };
-                    point_tangent(e, gp, &jac_buf, plain_point, ke, target);
-                    if !plain_point {
+                    if plain(d, sec) {
+                        point_tangent::<true>(e, gp, &ptan, first, ke, target);
+                    } else {
                         // an offset centre of mass couples f0 to Ω̄ and f2 to v̄ (7.20a), a
-                        // follower line force f0 to Ω̄ (7.21a)
-                        inertial_blocks(e, gp, &jac_buf, ke);
+                        // follower line force f0 to Ω̄ (7.21a): added before the blocks are
+                        let deferred = match target {
+                            ElementTarget::Blocks { slots, .. } => ElementTarget::Blocks { slots, blocks: None },
+                            ElementTarget::RowMajor => ElementTarget::RowMajor,
+                        };
+                        point_tangent::<false>(e, gp, &ptan, first, ke, deferred);
+                        inertial_blocks(e, gp, &ptan, direct.is_some(), ke);
+                        if let (true, Some((slots, blocks))) = (last, direct.as_mut()) {
+                            add_blocks(np, ke, slots, blocks);
+                        }
                     }
                 }
             }
-            done
+            tangent && direct.is_some()
         });
         self.point_loads(step, tangent);
         self.residual_error(model, kind, h, step.tolerance)
@@ -695,100 +701,112 @@ impl Assembly {
     }
 }
 
-/// Where [`point_tangent`] puts a point's part of the element matrix: into `ke` (`Set` for the
-/// first point of an element, `Add` for the others), or, for the last point, `ke` (unless it
-/// is also the `first`) plus its part added into the node blocks `slots` of `blocks`.
-enum TangentWrite<'a> {
-    Set,
-    Add,
-    Blocks { first: bool, slots: &'a [usize], blocks: &'a mut [NodeBlock] },
+/// Where [`point_tangent`] puts a point's part of the element matrix `ke`: `RowMajor` (6 n
+/// square, for the element loop's scatter), or `Blocks`: `ke` holds the n x n node blocks of
+/// the element (pair (a, b) at `a n + b`, column-major like the solver's, entry (r, c) at
+/// `6 c + r`), only of the pairs with a solver block (`slots`, usize::MAX: not free); with
+/// `blocks`, the point's part plus `ke` is added into the solver's blocks instead (the last
+/// point: the same sums as adding it to `ke` and scattering).
+enum ElementTarget<'a> {
+    RowMajor,
+    Blocks { slots: &'a [usize], blocks: Option<&'a mut [NodeBlock]> },
 }
 
-/// Integration point `gp`'s part of the element matrix from the kernel Jacobian `jac`:
+/// Integration point `gp`'s part of the element matrix from the kernel Jacobian's blocks `t`:
 /// `K_ab = w G_a^T D G_b` (docs/theory.md (7.1)) with `G = [[N,0],[N',0],[0,N],[0,N']]` (3x3
-/// blocks), through `E_a = G_a^T D` (6 x 12), then `K_ab = E_a G_b`. The kernel Jacobian has
-/// zero blocks (7.2): f0 depends on v̄ only, as dv I, and f1..f3 not on v̄. So the
-/// translational rows of E_a are `[na dv I | N_a' D_1j]` and the rotational ones
-/// `[0 | N_a D_2j + N_a' D_3j]` (j = v̄', Ω̄, Ω̄'); only their nonzero parts are formed and
-/// multiplied (the same products as the full form, so the same values); at a `plain` point also
-/// without the zero blocks d f1 / d Ω̄' and d f3 / d v̄'. Written into `target`.
+/// blocks), through `E_a = G_a^T D` (6 x 12), then `K_ab = E_a G_b`. Of the kernel Jacobian only
+/// the nonzero blocks (7.2) enter ([`PointTangent`]): the translational rows of E_a are
+/// `[na dv I | N_a' D_1j]` and the rotational ones `[0 | N_a D_2j + N_a' D_3j]` (j = v̄', Ω̄, Ω̄'),
+/// at a `PLAIN` point also without `D_13` and `D_31`. Column c of K_ab (v̄ part, c < 3) is
+/// `N_b' X_c` (plus `N_b na dv` on the diagonal), column 3 + c (Ω̄ part) `N_b Y_c + N_b' Z_c`,
+/// with `X, Y, Z` the columns of E_a over v̄', Ω̄, Ω̄' (the same products and sums as the full
+/// form, so the same values). The first point (`first`) sets `ke`, the others add to it.
 #[inline(always)]
-fn point_tangent(e: &Element, gp: usize, jac: &[[f64; 12]; 12], plain: bool, ke: &mut [f64], target: TangentWrite) {
+fn point_tangent<const PLAIN: bool>(
+    e: &Element,
+    gp: usize,
+    t: &PointTangent,
+    first: bool,
+    ke: &mut [f64],
+    target: ElementTarget,
+) {
     let np = e.nodes.len();
     let ne = 6 * np;
     let (sh, dsh, wt) = (&e.shape[gp], &e.shape_dx[gp], e.weight[gp]);
-    let dv = jac[0][0];
-    let set = matches!(target, TangentWrite::Set);
-    let mut blocks_target = match target {
-        TangentWrite::Blocks { first, slots, blocks } => Some((first, slots, blocks)),
-        _ => None,
+    let [[b00, b01, b02], [b10, b11, b12], [b20, b21, b22]] = &t.blocks;
+    let (slots, mut blocks) = match target {
+        ElementTarget::Blocks { slots, blocks } => (Some(slots), blocks),
+        ElementTarget::RowMajor => (None, None),
     };
     for a in 0..np {
         let (na, da) = (sh[a] * wt, dsh[a] * wt);
-        let nadv = na * dv;
-        let mut ta = [[0.0f64; 9]; 3];
-        let mut ra = [[0.0f64; 9]; 3];
-        for i in 0..3 {
-            if plain {
-                // the plain kernel's d f1 / d Ω̄' and d f3 / d v̄' are zero (7.2): their terms
-                // are left out (exact zeros, the same values)
-                for c in 0..6 {
-                    ta[i][c] = da * jac[3 + i][3 + c];
-                }
-                for c in 0..3 {
-                    ra[i][c] = na * jac[6 + i][3 + c];
-                }
-                for c in 3..9 {
-                    ra[i][c] = na * jac[6 + i][3 + c] + da * jac[9 + i][3 + c];
-                }
-            } else {
-                for c in 0..9 {
-                    ta[i][c] = da * jac[3 + i][3 + c];
-                    ra[i][c] = na * jac[6 + i][3 + c] + da * jac[9 + i][3 + c];
-                }
+        let nadv = na * t.dv;
+        // columns of E_a: x over v̄', y over Ω̄, z over Ω̄' (rows: 3 translational, 3 rotational)
+        let mut x = [[0.0f64; 6]; 3];
+        let mut y = [[0.0f64; 6]; 3];
+        let mut z = [[0.0f64; 6]; 3];
+        for c in 0..3 {
+            for r in 0..3 {
+                x[c][r] = da * b00[(r, c)];
+                x[c][3 + r] = if PLAIN { na * b10[(r, c)] } else { na * b10[(r, c)] + da * b20[(r, c)] };
+                y[c][r] = da * b01[(r, c)];
+                y[c][3 + r] = na * b11[(r, c)] + da * b21[(r, c)];
+                z[c][r] = if PLAIN { 0.0 } else { da * b02[(r, c)] };
+                z[c][3 + r] = na * b12[(r, c)] + da * b22[(r, c)];
             }
         }
         for b in 0..np {
+            let slot = slots.map(|s| s[a * np + b]);
+            if slot == Some(usize::MAX) {
+                continue;
+            }
             let (nb, db) = (sh[b], dsh[b]);
-            // the 6 x 6 part of K_ab, row-major: columns v̄ (u blocks 0, 1) then Ω̄ (2, 3)
-            let mut kab = [[0.0f64; 6]; 6];
-            for i in 0..3 {
-                for c in 0..3 {
-                    kab[i][c] = if c == i { nb * nadv + db * ta[i][c] } else { db * ta[i][c] };
-                    kab[i][3 + c] = if plain { nb * ta[i][3 + c] } else { nb * ta[i][3 + c] + db * ta[i][6 + c] };
-                    kab[3 + i][c] = db * ra[i][c];
-                    kab[3 + i][3 + c] = nb * ra[i][3 + c] + db * ra[i][6 + c];
+            // K_ab column-major
+            let mut kab = [0.0f64; 36];
+            for c in 0..3 {
+                for r in 0..6 {
+                    kab[6 * c + r] = db * x[c][r];
+                }
+                kab[7 * c] += nb * nadv;
+                for r in 0..3 {
+                    kab[6 * (3 + c) + r] = if PLAIN { nb * y[c][r] } else { nb * y[c][r] + db * z[c][r] };
+                }
+                for r in 3..6 {
+                    kab[6 * (3 + c) + r] = nb * y[c][r] + db * z[c][r];
                 }
             }
-            match blocks_target.as_mut() {
-                Some((first, slots, blocks)) => {
-                    let slot = slots[a * np + b];
-                    if slot == usize::MAX {
-                        continue;
-                    }
-                    // column-major node block: entry (r, c) at 6 c + r
+            match (slot, blocks.as_deref_mut()) {
+                (Some(slot), Some(blocks)) => {
                     let blk = &mut blocks[slot];
-                    for (r, row) in kab.iter().enumerate() {
-                        if *first {
-                            for (c, &v) in row.iter().enumerate() {
-                                blk[6 * c + r] += v;
-                            }
-                        } else {
-                            let start = (6 * a + r) * ne + 6 * b;
-                            for ((c, &v), &k) in row.iter().enumerate().zip(&ke[start..start + 6]) {
-                                blk[6 * c + r] += k + v;
-                            }
+                    if first {
+                        for (bv, v) in blk.iter_mut().zip(&kab) {
+                            *bv += v;
+                        }
+                    } else {
+                        let k = &ke[36 * (a * np + b)..36 * (a * np + b) + 36];
+                        for ((bv, v), k) in blk.iter_mut().zip(&kab).zip(k) {
+                            *bv += k + v;
                         }
                     }
                 }
-                None => {
-                    for (r, row) in kab.iter().enumerate() {
-                        let k = &mut ke[(6 * a + r) * ne + 6 * b..(6 * a + r) * ne + 6 * b + 6];
-                        for (kc, &v) in k.iter_mut().zip(row) {
-                            if set {
-                                *kc = v;
+                (Some(_), None) => {
+                    let k = &mut ke[36 * (a * np + b)..36 * (a * np + b) + 36];
+                    if first {
+                        k.copy_from_slice(&kab);
+                    } else {
+                        for (kv, v) in k.iter_mut().zip(&kab) {
+                            *kv += v;
+                        }
+                    }
+                }
+                (None, _) => {
+                    for r in 0..6 {
+                        let row = &mut ke[(6 * a + r) * ne + 6 * b..(6 * a + r) * ne + 6 * b + 6];
+                        for (c, kv) in row.iter_mut().enumerate() {
+                            if first {
+                                *kv = kab[6 * c + r];
                             } else {
-                                *kc += v;
+                                *kv += kab[6 * c + r];
                             }
                         }
                     }
@@ -798,10 +816,24 @@ fn point_tangent(e: &Element, gp: usize, jac: &[[f64; 12]; 12], plain: bool, ke:
     }
 }
 
+/// The element's node blocks `ke` (the layout of [`ElementTarget::Blocks`]) added into the
+/// solver's blocks `slots` of `blocks`.
+fn add_blocks(np: usize, ke: &[f64], slots: &[usize], blocks: &mut [NodeBlock]) {
+    for (ab, &slot) in slots.iter().enumerate().take(np * np) {
+        if slot != usize::MAX {
+            for (bv, k) in blocks[slot].iter_mut().zip(&ke[36 * ab..36 * ab + 36]) {
+                *bv += k;
+            }
+        }
+    }
+}
+
 /// The kernel blocks `d f0 / d Ω̄` and `d f2 / d v̄` of integration point `gp` (an offset centre of
-/// mass) added to the element matrix: `K_ab += w I_a I_b [[0, D_0Ω], [D_2v, 0]]`.
+/// mass, a follower line force) added to the element matrix `ke` (node blocks if `in_blocks`, the
+/// layout of [`ElementTarget::Blocks`], else row-major): `K_ab += w I_a I_b [[0, D_0Ω], [D_2v, 0]]`.
 #[inline(never)]
-fn inertial_blocks(e: &Element, gp: usize, jac: &[[f64; 12]; 12], ke: &mut [f64]) {
+fn inertial_blocks(e: &Element, gp: usize, t: &PointTangent, in_blocks: bool, ke: &mut [f64]) {
+    let Some((f0w, f2v)) = &t.inertial else { return };
     let np = e.nodes.len();
     let ne = 6 * np;
     let (sh, wt) = (&e.shape[gp], e.weight[gp]);
@@ -810,8 +842,14 @@ fn inertial_blocks(e: &Element, gp: usize, jac: &[[f64; 12]; 12], ke: &mut [f64]
             let nab = sh[a] * wt * sh[b];
             for i in 0..3 {
                 for c in 0..3 {
-                    ke[(6 * a + i) * ne + 6 * b + 3 + c] += nab * jac[i][6 + c];
-                    ke[(6 * a + 3 + i) * ne + 6 * b + c] += nab * jac[6 + i][c];
+                    // (row, col) of K_ab: (i, 3 + c) and (3 + i, c)
+                    let (k0, k1) = if in_blocks {
+                        (36 * (a * np + b) + 6 * (3 + c) + i, 36 * (a * np + b) + 6 * c + 3 + i)
+                    } else {
+                        ((6 * a + i) * ne + 6 * b + 3 + c, (6 * a + 3 + i) * ne + 6 * b + c)
+                    };
+                    ke[k0] += nab * f0w[(i, c)];
+                    ke[k1] += nab * f2v[(i, c)];
                 }
             }
         }

@@ -569,6 +569,26 @@ fn update_tangent<const GENERAL: bool>(
     blocks
 }
 
+/// The kernel Jacobian of one integration point in the blocks the assembly adds from
+/// (docs/theory.md (7.1), (7.2)): `d f0 / d v̄ = dv I`, the 3x3 blocks `blocks[i][j] =
+/// d f_{i+1} / d u_{j+1}` of f1..f3 over `(v̄', Ω̄, Ω̄')`, and the inertial couplings
+/// `(d f0 / d Ω̄, d f2 / d v̄)` of an offset centre of mass or a follower line force where they
+/// are nonzero. Every other block of the 12 x 12 Jacobian is zero (f0 depends on v̄ and, through
+/// `inertial`, on Ω̄ only; f1..f3 not on v̄ but through `inertial`), and at a [`plain`] point
+/// so are `blocks[0][2]` (d f1 / d Ω̄') and `blocks[2][0]` (d f3 / d v̄').
+#[derive(Clone, Copy, Debug)]
+pub struct PointTangent {
+    pub dv: f64,
+    pub blocks: [[Mat3; 3]; 3],
+    pub inertial: Option<(Mat3, Mat3)>,
+}
+
+impl Default for PointTangent {
+    fn default() -> Self {
+        PointTangent { dv: 0.0, blocks: [[Mat3::zeros(); 3]; 3], inertial: None }
+    }
+}
+
 /// Residual vectors and their Jacobian `jac[i][j] = d f_i / d u_j` (12 x 12, f and u
 /// flattened as four 3-vectors). The Jacobian is derived by hand (`midpoint_tangent`,
 /// `update_tangent`); [`point_residual_and_tangent_dual`] is the dual-number oracle.
@@ -579,35 +599,38 @@ pub fn point_residual_and_tangent(
     h: f64,
     u: &[Vec3; 4],
 ) -> ([Vec3; 4], [[f64; 12]; 12]) {
+    let mut t = PointTangent::default();
+    let f = point_residual_and_blocks(d, s, kind, h, u, &mut t);
     let mut jac = [[0.0; 12]; 12];
-    let f = point_residual_and_tangent_into(d, s, kind, h, u, &mut jac);
+    tangent_from_blocks(&t.blocks, t.dv, &t.inertial, &mut jac);
     (f, jac)
 }
 
-/// [`point_residual_and_tangent`] writing the Jacobian into `jac` (every entry), the form the
-/// assembly calls (no copy of the 12 x 12 array per point).
+/// Residual vectors and the kernel Jacobian in blocks ([`PointTangent`], written into `t`):
+/// the form the assembly calls (no 12 x 12 array per point).
 #[inline]
-pub fn point_residual_and_tangent_into(
+pub fn point_residual_and_blocks(
     d: &PointData,
     s: &CrossSection,
     kind: Scheme,
     h: f64,
     u: &[Vec3; 4],
-    jac: &mut [[f64; 12]; 12],
+    t: &mut PointTangent,
 ) -> [Vec3; 4] {
     if !plain(d, s) {
-        return general_residual_and_tangent(d, s, kind, h, u, jac);
+        return general_residual_and_tangent(d, s, kind, h, u, t);
     }
     if kind != Scheme::Midpoint {
-        return update_residual_and_tangent(d, s, kind, h, u, jac);
+        return update_residual_and_tangent(d, s, kind, h, u, t);
     }
     let (blocks, f) = midpoint_tangent::<false>(d, s, h, u, &mut None);
-    let dv = kind.inertia_diagonal(s.rho_a(), h);
-    tangent_from_blocks(&blocks, dv, &None, jac);
+    t.dv = kind.inertia_diagonal(s.rho_a(), h);
+    t.blocks = blocks;
+    t.inertial = None;
     f.unwrap_or_else(|| point_residual::<f64>(d, s, kind, h, u))
 }
 
-/// [`point_residual_and_tangent_into`] of a coupled section, an offset centre of mass or
+/// [`point_residual_and_blocks`] of a coupled section, an offset centre of mass or
 /// per-strain damping, all schemes (out of line: the plain section's path stays as before).
 #[inline(never)]
 fn general_residual_and_tangent(
@@ -616,21 +639,21 @@ fn general_residual_and_tangent(
     kind: Scheme,
     h: f64,
     u: &[Vec3; 4],
-    jac: &mut [[f64; 12]; 12],
+    t: &mut PointTangent,
 ) -> [Vec3; 4] {
     let f = point_residual::<f64>(d, s, kind, h, u);
     let mut inertial = None;
-    let blocks = if kind == Scheme::Midpoint {
+    t.blocks = if kind == Scheme::Midpoint {
         midpoint_tangent::<true>(d, s, h, u, &mut inertial).0
     } else {
         update_tangent::<true>(d, s, kind, h, u, &mut inertial)
     };
-    let dv = kind.inertia_diagonal(s.rho_a(), h);
-    tangent_from_blocks(&blocks, dv, &inertial, jac);
+    t.dv = kind.inertia_diagonal(s.rho_a(), h);
+    t.inertial = inertial;
     f
 }
 
-/// [`point_residual_and_tangent_into`] of scheme A and the static step (kept out of line: the
+/// [`point_residual_and_blocks`] of scheme A and the static step (kept out of line: the
 /// default midpoint path measured 4 % slower per step when both were inlined together).
 #[inline(never)]
 fn update_residual_and_tangent(
@@ -639,12 +662,12 @@ fn update_residual_and_tangent(
     kind: Scheme,
     h: f64,
     u: &[Vec3; 4],
-    jac: &mut [[f64; 12]; 12],
+    t: &mut PointTangent,
 ) -> [Vec3; 4] {
     let f = point_residual::<f64>(d, s, kind, h, u);
-    let blocks = update_tangent::<false>(d, s, kind, h, u, &mut None);
-    let dv = kind.inertia_diagonal(s.rho_a(), h);
-    tangent_from_blocks(&blocks, dv, &None, jac);
+    t.blocks = update_tangent::<false>(d, s, kind, h, u, &mut None);
+    t.dv = kind.inertia_diagonal(s.rho_a(), h);
+    t.inertial = None;
     f
 }
 
