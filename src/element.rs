@@ -12,8 +12,8 @@
 //! cross-section ([`CrossSection`]: stress, constitutive tangent, inertia) as arguments.
 
 use crate::math::{
-    exp_map_matrix, lift, mat_vec, quat_exp, right_tangent, rot, rot_coefficients, skew, vscale, Dual, Mat3, Quat, Real, RotOps,
-    Vec3,
+    exp_map_matrix, lift, mat_vec, mul3, quat_exp, right_tangent, rot, rot_coefficients, skew, skew_times, vscale, Dual, Mat3,
+    Quat, Real, RotOps, Vec3,
 };
 use crate::scheme::Scheme;
 use crate::section::CrossSection;
@@ -290,7 +290,7 @@ fn midpoint_tangent<const GENERAL: bool>(
     let (b, b_s) = (cb.re, cb.eps[0]);
     let (c, c_s) = (cc.re, cc.eps[0]);
     let w = skew(&psi);
-    let w2 = w * w;
+    let w2 = skew_times(&psi, &w);
     let i3 = Mat3::identity();
     let lam_t = i3 - w * a + w2 * b;
     let lam = i3 + w * a + w2 * b;
@@ -304,7 +304,7 @@ fn midpoint_tangent<const GENERAL: bool>(
     // rt_dvb = Lambda^T R_n^T v̄'
     let q = rt_n * dvb;
     let rt_dvb = lam_t * q;
-    let drt_p = lam_t * rt_n;
+    let drt_p = mul3(&lam_t, &rt_n);
     let drt_w = op_dpsi(&psi, op_lam_t, (b, b_s), &q) * hh;
     // gh = Lambda^T g0 + h/2 rt_dvb
     let g0 = rt_n * d.dr_n;
@@ -318,13 +318,14 @@ fn midpoint_tangent<const GENERAL: bool>(
     let dkh_w = (op_dpsi(&psi, op_lam_t, (b, b_s), &d.kappa_n) + op_dpsi(&psi, op_jr, (c, c_s), &dpsi)) * hh;
     let gamma1 = d.gamma_n + (sm * rt_dvb + gh.cross(ob) * a) * h;
     let kappa1 = d.kappa_n + (bm * dob + kh.cross(ob) * a) * h;
-    let sw = skew(ob);
     // Gamma^{n+1}, K^{n+1}
-    let dg1_p = (sm * drt_p - sw * dgh_p * a) * h;
-    let dg1_w =
-        (sm * drt_w + op_dpsi(&psi, op_s, (b, b_s), &rt_dvb) * hh + gh.cross(ob) * ga - sw * dgh_w * a + skew(&gh) * a) * h;
-    let dk1_k = (bm - sw * dkh_k * a) * h;
-    let dk1_w = (op_dpsi(&psi, op_b, (c, c_s), dob) * hh + kh.cross(ob) * ga - sw * dkh_w * a + skew(&kh) * a) * h;
+    let dg1_p = (mul3(&sm, &drt_p) - skew_times(ob, &dgh_p) * a) * h;
+    let dg1_w = (mul3(&sm, &drt_w) + op_dpsi(&psi, op_s, (b, b_s), &rt_dvb) * hh + gh.cross(ob) * ga
+        - skew_times(ob, &dgh_w) * a
+        + skew(&(gh * a)))
+        * h;
+    let dk1_k = (bm - skew_times(ob, &dkh_k) * a) * h;
+    let dk1_w = (op_dpsi(&psi, op_b, (c, c_s), dob) * hh + kh.cross(ob) * ga - skew_times(ob, &dkh_w) * a + skew(&(kh * a))) * h;
     // stress resultants
     let fac = if d.eta > 0.0 { 0.5 + d.eta / h } else { 0.5 };
     let mut eg = (gamma1 + d.gamma_n) * 0.5 - d.gamma0;
@@ -357,23 +358,25 @@ fn midpoint_tangent<const GENERAL: bool>(
     // f1 = h R_n Lambda S n
     let y = sm * n;
     let hr = d.rot_n * h;
-    let lam_s = lam * sm;
-    let df1_p = hr * (lam_s * dn_p);
-    let df1_w = hr * (lam_s * dn_w + lam * op_dpsi(&psi, op_s, (b, b_s), &n) * hh + op_dpsi(&psi, op_lam, (b, b_s), &y) * hh);
+    let lam_s = mul3(&lam, &sm);
+    let df1_p = mul3(&hr, &mul3(&lam_s, &dn_p));
+    let df1_w = mul3(
+        &hr,
+        &(mul3(&lam_s, &dn_w) + mul3(&lam, &op_dpsi(&psi, op_s, (b, b_s), &n)) * hh + op_dpsi(&psi, op_lam, (b, b_s), &y) * hh),
+    );
     // f2 = 2 J_c (Ω̄ - Ω^n) + h Ω̄ x J_c Ω̄ + h a (n x gh + m x kh)
     let jm = s.inertia_cm_matrix();
     let jo = s.inertia_cm_times(ob);
-    let (sgh, skh, sn, sm_) = (skew(&gh), skew(&kh), skew(&n), skew(&m));
     let ha = h * a;
-    let mut df2_p = (sn * dgh_p - sgh * dn_p) * ha;
-    let mut df2_k = (sm_ * dkh_k - skh * dm_k) * ha;
-    let df2_w = (sn * dgh_w - sgh * dn_w + sm_ * dkh_w - skh * dm_w) * ha
+    let mut df2_p = (skew_times(&n, &dgh_p) - skew_times(&gh, &dn_p)) * ha;
+    let mut df2_k = (skew_times(&m, &dkh_k) - skew_times(&kh, &dm_k)) * ha;
+    let df2_w = (skew_times(&n, &dgh_w) - skew_times(&gh, &dn_w) + skew_times(&m, &dkh_w) - skew_times(&kh, &dm_w)) * ha
         + (n.cross(&gh) + m.cross(&kh)) * ga * h
         + jm * 2.0
-        + (sw * jm - skew(&jo)) * h;
+        + (skew_times(ob, &jm) - skew(&jo)) * h;
     // f3 = h B m
-    let df3_k = bm * dm_k * h;
-    let df3_w = (bm * dm_w + op_dpsi(&psi, op_b, (c, c_s), &m) * hh) * h;
+    let df3_k = mul3(&bm, &dm_k) * h;
+    let df3_w = (mul3(&bm, &dm_w) + op_dpsi(&psi, op_b, (c, c_s), &m) * hh) * h;
     // the plain section's residual (4.8): f0 = 2 rhoA (v̄ - v^n) - h n_ext, f1 = h R_n Lambda S n,
     // f2 as above, f3 = h B m
     let forces = (!GENERAL).then(|| {
@@ -387,8 +390,8 @@ fn midpoint_tangent<const GENERAL: bool>(
     let mut blocks = [[df1_p, df1_w, Mat3::zeros()], [df2_p, df2_w, df2_k], [Mat3::zeros(), df3_w, df3_k]];
     if let Some((dn_k, dm_p)) = cross {
         blocks[0][2] = hr * (lam_s * dn_k);
-        df2_p -= skh * dm_p * ha;
-        df2_k -= sgh * dn_k * ha;
+        df2_p -= skew_times(&kh, &dm_p) * ha;
+        df2_k -= skew_times(&gh, &dn_k) * ha;
         blocks[1][0] = df2_p;
         blocks[1][2] = df2_k;
         blocks[2][0] = bm * dm_p * h;

@@ -288,6 +288,23 @@ pub fn skew<T: Real>(v: &Vector3<T>) -> Matrix3<T> {
     Matrix3::new(z, -v.z, v.y, v.z, z, -v.x, -v.y, v.x, z)
 }
 
+/// `[v]x m` as the cross products of `v` with the columns of `m`: the same values as
+/// `skew(v) * m` (each entry of the product is a sum of two products and an exact zero), at a
+/// third fewer operations (docs/theory.md (1.6b)).
+#[inline(always)]
+pub fn skew_times(v: &Vec3, m: &Mat3) -> Mat3 {
+    let (c0, c1, c2) =
+        (v.cross(&m.column(0).into_owned()), v.cross(&m.column(1).into_owned()), v.cross(&m.column(2).into_owned()));
+    Mat3::from_columns(&[c0, c1, c2])
+}
+
+/// `a b` of two 3x3 matrices, written out: entry (i, j) is `(a_i0 b_0j + a_i1 b_1j) + a_i2 b_2j`,
+/// the sums in the order of nalgebra's product (the same values), without its loops.
+#[inline(always)]
+pub fn mul3(a: &Mat3, b: &Mat3) -> Mat3 {
+    Mat3::from_fn(|i, j| a[(i, 0)] * b[(0, j)] + a[(i, 1)] * b[(1, j)] + a[(i, 2)] * b[(2, j)])
+}
+
 /// Rotation matrix `Lambda(theta)` of a rotation vector (Rodrigues).
 #[inline]
 pub fn exp_map_matrix<T: Real>(theta: &Vector3<T>) -> Matrix3<T> {
