@@ -16,7 +16,8 @@
 //! the kinks (7.1); each function below cites the equations it implements.
 
 use crate::element::{
-    plain, point_internal, point_load_term, point_residual, point_residual_and_blocks, point_update, PointData, PointTangent,
+    pair_residual_and_blocks, pairable, plain, point_internal, point_load_term, point_residual, point_residual_and_blocks,
+    point_update, PointData, PointTangent,
 };
 use crate::linsolve::{LinearSolveError, LinearSolver, LinearSolverKind, NodeBlock, SparsityPattern};
 use crate::loads::{LineLoad, Loads, PointLoad, Wrench};
@@ -112,6 +113,10 @@ pub struct Assembly {
     /// Element-local residual and tangent.
     re: Vec<f64>,
     ke: Vec<f64>,
+    /// Per integration point of an element in a tangent assembly: its local inputs, residual
+    /// vectors and kernel Jacobian (the kernels run before the point loop, two points at a time
+    /// where they pair).
+    tan: Vec<([Vec3; 4], [Vec3; 4], PointTangent)>,
 }
 
 impl Assembly {
@@ -158,6 +163,7 @@ impl Assembly {
             }
         }
         let ne_max = 6 * (model.spec().discretisation.order + 1);
+        let ngp_max = model.elements.iter().map(|e| e.weight.len()).max().unwrap_or(0);
         Ok(Assembly {
             dof,
             ndof,
@@ -176,6 +182,7 @@ impl Assembly {
             unfloored_error: f64::INFINITY,
             re: vec![0.0; ne_max],
             ke: vec![0.0; ne_max * ne_max],
+            tan: vec![([Vec3::zeros(); 4], [Vec3::zeros(); 4], PointTangent::default()); ngp_max],
         })
     }
 
@@ -388,14 +395,42 @@ impl Assembly {
         let hh = kind.step_length(h);
         let (u, pdata, mag) = (&self.u, &self.pdata, &mut self.mag);
         let matrix = tangent.then_some((&mut self.solver, &self.map[..], &self.bmap[..]));
-        // the kernel writes its Jacobian's blocks: one buffer for all points
-        let mut ptan = PointTangent::default();
+        let tan = &mut self.tan;
         Self::element_loop(model, (&mut self.re, &mut self.ke), &mut self.res, matrix, false, |_, e, re, ke, mut direct| {
             let np = e.nodes.len();
             let ngp = e.weight.len();
             // element-frame nodal unknowns (through the kink offsets; the nodes' own without)
             let kinked = e.offsets.iter().any(Option::is_some);
             let ul = if kinked { element_unknowns(e, u) } else { [[Vec3::zeros(); 2]; 7] };
+            if tangent {
+                // the kernels of the element's points first, two at a time where they pair
+                // (the lanes of `F2`: the same values as one at a time)
+                for (gp, x) in tan[..ngp].iter_mut().enumerate() {
+                    x.0 = if kinked { local_inputs(e, gp, &ul) } else { node_inputs(e, gp, u) };
+                }
+                let point = |g: usize| {
+                    let d = &pdata[e.first_point + g];
+                    (d, &model.sections[d.section])
+                };
+                let mut gp = 0;
+                while gp < ngp {
+                    let (d0, s0) = point(gp);
+                    if gp + 1 < ngp {
+                        let (d1, s1) = point(gp + 1);
+                        let (x, y) = tan.split_at_mut(gp + 1);
+                        let (t0, t1) = (&mut x[gp], &mut y[0]);
+                        if pairable(kind, (d0, s0, &t0.0), (d1, s1, &t1.0)) {
+                            let [f0, f1] = pair_residual_and_blocks((d0, s0, &t0.0), (d1, s1, &t1.0), hh, [&mut t0.2, &mut t1.2]);
+                            (t0.1, t1.1) = (f0, f1);
+                            gp += 2;
+                            continue;
+                        }
+                    }
+                    let t0 = &mut tan[gp];
+                    t0.1 = point_residual_and_blocks(d0, s0, kind, hh, &t0.0, &mut t0.2);
+                    gp += 1;
+                }
+            }
             for gp in 0..ngp {
                 let sh = &e.shape[gp];
                 let dsh = &e.shape_dx[gp];
@@ -403,11 +438,7 @@ impl Assembly {
                 let d = &pdata[e.first_point + gp];
                 let sec = &model.sections[d.section];
                 let wt = e.weight[gp];
-                let f = if tangent {
-                    point_residual_and_blocks(d, sec, kind, hh, &u, &mut ptan)
-                } else {
-                    point_residual::<f64>(d, sec, kind, hh, &u)
-                };
+                let f = if tangent { tan[gp].1 } else { point_residual::<f64>(d, sec, kind, hh, &u) };
                 for a in 0..np {
                     let (na, da) = (sh[a] * wt, dsh[a] * wt);
                     for i in 0..3 {
@@ -431,7 +462,7 @@ impl Assembly {
                         None => ElementTarget::RowMajor,
                     };
                     if plain(d, sec) {
-                        point_tangent::<true>(e, gp, &ptan, first, ke, target);
+                        point_tangent::<true>(e, gp, &tan[gp].2, first, ke, target);
                     } else {
                         // an offset centre of mass couples f0 to Ω̄ and f2 to v̄ (7.20a), a
                         // follower line force f0 to Ω̄ (7.21a): added before the blocks are
@@ -439,8 +470,8 @@ impl Assembly {
                             ElementTarget::Blocks { slots, .. } => ElementTarget::Blocks { slots, blocks: None },
                             ElementTarget::RowMajor => ElementTarget::RowMajor,
                         };
-                        point_tangent::<false>(e, gp, &ptan, first, ke, deferred);
-                        inertial_blocks(e, gp, &ptan, direct.is_some(), ke);
+                        point_tangent::<false>(e, gp, &tan[gp].2, first, ke, deferred);
+                        inertial_blocks(e, gp, &tan[gp].2, direct.is_some(), ke);
                         if let (true, Some((slots, blocks))) = (last, direct.as_mut()) {
                             add_blocks(np, ke, slots, blocks);
                         }

@@ -12,12 +12,12 @@
 //! cross-section ([`CrossSection`]: stress, constitutive tangent, inertia) as arguments.
 
 use crate::math::{
-    exp_map_matrix, lift, mat_vec, mul3, quat_exp, right_tangent, rot, rot_coefficients, skew, skew_times, vscale, Dual, Mat3,
-    Quat, Real, RotOps, Vec3,
+    exp_map_matrix, lift, mat_vec, mul3, quat_exp, right_tangent, rot, rot_coefficients, skew, skew_lanes, skew_times, vscale,
+    Dual, Lane, Mat3, Quat, Real, RotOps, Vec3, F2,
 };
 use crate::scheme::Scheme;
-use crate::section::CrossSection;
-use nalgebra::Vector3;
+use crate::section::{CrossSection, Inertia, Stiffness};
+use nalgebra::{Matrix3, Vector3};
 
 /// Everything an integration point needs from the converged state at t_n and the model.
 #[derive(Clone, Copy, Debug)]
@@ -268,19 +268,17 @@ pub fn point_load_term(rn: &Mat3, theta: &Vec3, follower: bool, v: &Vec3, tangen
 /// through the operators `Lambda^T`, `J_r`, `S`, `B`, `Lambda` of `psi = h Ω̄ / 2`; checked against
 /// the dual-number Jacobian in the tests.
 ///
-/// `GENERAL = false` is the plain section (diagonal stiffness, uniform damping, centre of mass
-/// on the reference line), whose instance has none of the coupled terms' code. It also
-/// returns the residual vectors (4.8) from the same intermediate quantities (one pass: no
-/// second evaluation of the rotation operators by [`point_residual`]); the general instance
-/// returns `None` there (its coupled terms are in [`point_residual`] only).
+/// This is the general section's (coupled stiffness, per-strain damping, an offset centre of
+/// mass, line loads other than a dead force); the plain section's is [`midpoint_plain`], which
+/// also returns the residual vectors.
 #[inline(always)]
-fn midpoint_tangent<const GENERAL: bool>(
+fn midpoint_tangent(
     d: &PointData,
     s: &CrossSection,
     h: f64,
     u: &[Vec3; 4],
     inertial: &mut Option<(Mat3, Mat3)>,
-) -> ([[Mat3; 3]; 3], Option<[Vec3; 4]>) {
+) -> [[Mat3; 3]; 3] {
     let [vb, dvb, ob, dob] = u;
     let hh = 0.5 * h;
     let psi = ob * hh;
@@ -336,7 +334,7 @@ fn midpoint_tangent<const GENERAL: bool>(
     }
     let (mut n, mut m) = s.stress_f64(&eg, &ek);
     let t = match &s.damping_matrix {
-        Some(dmat) if GENERAL => {
+        Some(dmat) => {
             let (dn, dm) = six_rates(dmat, &gamma1, &d.gamma_n, &kappa1, &d.kappa_n, h);
             n += dn;
             m += dm;
@@ -345,12 +343,12 @@ fn midpoint_tangent<const GENERAL: bool>(
         _ => s.stress_tangent(fac),
     };
     let (cn, cm) = (t.nn, t.mm);
-    let dn_p = tangent_times::<GENERAL>(&cn, &dg1_p);
-    let mut dn_w = tangent_times::<GENERAL>(&cn, &dg1_w);
-    let dm_k = tangent_times::<GENERAL>(&cm, &dk1_k);
-    let mut dm_w = tangent_times::<GENERAL>(&cm, &dk1_w);
+    let dn_p = tangent_times::<true>(&cn, &dg1_p);
+    let mut dn_w = tangent_times::<true>(&cn, &dg1_w);
+    let dm_k = tangent_times::<true>(&cm, &dk1_k);
+    let mut dm_w = tangent_times::<true>(&cm, &dk1_w);
     // coupled sections: dN/dK and dM/dGamma (dN/dΩ̄', dM/dv̄')
-    let cross = t.coupling.filter(|_| GENERAL).map(|(nm, mn)| {
+    let cross = t.coupling.map(|(nm, mn)| {
         dn_w += nm * dk1_w;
         dm_w += mn * dg1_w;
         (nm * dk1_k, mn * dg1_p)
@@ -377,16 +375,6 @@ fn midpoint_tangent<const GENERAL: bool>(
     // f3 = h B m
     let df3_k = mul3(&bm, &dm_k) * h;
     let df3_w = (mul3(&bm, &dm_w) + op_dpsi(&psi, op_b, (c, c_s), &m) * hh) * h;
-    // the plain section's residual (4.8): f0 = 2 rhoA (v̄ - v^n) - h n_ext, f1 = h R_n Lambda S n,
-    // f2 as above, f3 = h B m
-    let forces = (!GENERAL).then(|| {
-        [
-            (vb - d.v_n) * (2.0 * s.rho_a()) - d.n_ext * h,
-            hr * (lam * y),
-            jm * (ob - d.omega_n) * 2.0 + ob.cross(&jo) * h + (n.cross(&gh) + m.cross(&kh)) * ha,
-            bm * m * h,
-        ]
-    });
     let mut blocks = [[df1_p, df1_w, Mat3::zeros()], [df2_p, df2_w, df2_k], [Mat3::zeros(), df3_w, df3_k]];
     if let Some((dn_k, dm_p)) = cross {
         blocks[0][2] = hr * (lam_s * dn_k);
@@ -397,7 +385,7 @@ fn midpoint_tangent<const GENERAL: bool>(
         blocks[2][0] = bm * dm_p * h;
     }
     // offset centre of mass (4.8a), its tangent (7.20a)
-    *inertial = s.offset().filter(|_| GENERAL).map(|cv| {
+    *inertial = s.offset().map(|cv| {
         let rho = s.rho_a();
         let sc = skew(&cv);
         let z = (ob * 2.0 - d.omega_n).cross(&cv);
@@ -424,7 +412,7 @@ fn midpoint_tangent<const GENERAL: bool>(
         blocks[1][1] += df2x_w;
         (ddw_w * rho, df2_v)
     });
-    if GENERAL && d.line_loaded {
+    if d.line_loaded {
         // line loads (4.9a), their tangent (7.21a)
         let f0w = -(d.rot_n * op_dpsi(&psi, op_lam, (b, b_s), &d.nf_ext)) * (h * hh);
         blocks[1][1] -= op_dpsi(&psi, op_lam_t, (b, b_s), &(rt_n * d.m_ext)) * (h * hh);
@@ -433,7 +421,192 @@ fn midpoint_tangent<const GENERAL: bool>(
             None => (f0w, Mat3::zeros()),
         });
     }
-    (blocks, forces)
+    blocks
+}
+
+/// An integration point of the plain midpoint kernel: its data, section and local inputs.
+pub type PlainPoint<'a> = (&'a PointData, &'a CrossSection, &'a [Vec3; 4]);
+
+/// `f(point)` of every point in its lane.
+#[inline(always)]
+fn lanes_v<L: Lane>(pts: &[PlainPoint], f: impl Fn(&PlainPoint) -> Vec3) -> Vector3<L> {
+    Vector3::new(L::from_lanes(|i| f(&pts[i])[0]), L::from_lanes(|i| f(&pts[i])[1]), L::from_lanes(|i| f(&pts[i])[2]))
+}
+
+/// `f(point)` of every point in its lane.
+#[inline(always)]
+fn lanes_s<L: Lane>(pts: &[PlainPoint], f: impl Fn(&PlainPoint) -> f64) -> L {
+    L::from_lanes(|i| f(&pts[i]))
+}
+
+/// The diagonals of a plain section's stiffness `(n, m)`, its mass and the diagonal of its
+/// inertia (about the centre of mass, which is on the reference line).
+#[inline(always)]
+fn plain_constants(s: &CrossSection) -> (Vec3, Vec3, f64, Vec3) {
+    match (&s.stiffness, &s.inertia) {
+        (Stiffness::Diagonal { n, m }, Inertia::Diagonal { rho_a, j }) => (*n, *m, *rho_a, *j),
+        _ => {
+            let (n, m) = s.stiffness_diagonals();
+            let j = s.inertia_cm_matrix();
+            (n, m, s.rho_a(), Vector3::new(j[(0, 0)], j[(1, 1)], j[(2, 2)]))
+        }
+    }
+}
+
+/// The plain section's midpoint kernel (diagonal stiffness, uniform damping, centre of mass on
+/// the reference line; docs/theory.md (4.8) and its Jacobian (7.9)-(7.20)) of `L::N` points at
+/// once, one per lane of `L` (`f64`: one point; [`F2`]: two, whose `eta > 0` must agree): the
+/// residual vectors and the Jacobian's blocks of f1..f3 over (v̄', Ω̄, Ω̄') (`d f1 / d Ω̄'` and
+/// `d f3 / d v̄'` zero). The operations of [`midpoint_tangent`] without its coupled terms, the
+/// same in every lane, so each lane's values are those of the one-point evaluation.
+#[inline(always)]
+fn midpoint_plain<L: Lane>(pts: &[PlainPoint], h: f64) -> ([Vector3<L>; 4], [[Matrix3<L>; 3]; 3]) {
+    let k = L::splat;
+    let vb = lanes_v::<L>(pts, |p| p.2[0]);
+    let dvb = lanes_v::<L>(pts, |p| p.2[1]);
+    let ob = lanes_v::<L>(pts, |p| p.2[2]);
+    let dob = lanes_v::<L>(pts, |p| p.2[3]);
+    let rot_n = Matrix3::from_fn(|r, c| L::from_lanes(|i| pts[i].0.rot_n[(r, c)]));
+    let dr_n = lanes_v::<L>(pts, |p| p.0.dr_n);
+    let gamma_n = lanes_v::<L>(pts, |p| p.0.gamma_n);
+    let kappa_n = lanes_v::<L>(pts, |p| p.0.kappa_n);
+    let gamma0 = lanes_v::<L>(pts, |p| p.0.gamma0);
+    let kappa0 = lanes_v::<L>(pts, |p| p.0.kappa0);
+    let v_n = lanes_v::<L>(pts, |p| p.0.v_n);
+    let omega_n = lanes_v::<L>(pts, |p| p.0.omega_n);
+    let n_ext = lanes_v::<L>(pts, |p| p.0.n_ext);
+    let cn_d = lanes_v::<L>(pts, |p| plain_constants(p.1).0);
+    let cm_d = lanes_v::<L>(pts, |p| plain_constants(p.1).1);
+    let rho_a = lanes_s::<L>(pts, |p| plain_constants(p.1).2);
+    let j_d = lanes_v::<L>(pts, |p| plain_constants(p.1).3);
+    let damped = pts[0].0.eta > 0.0;
+    let eta_h = lanes_s::<L>(pts, |p| p.0.eta / h);
+    let fac = lanes_s::<L>(pts, |p| if p.0.eta > 0.0 { 0.5 + p.0.eta / h } else { 0.5 });
+    let hh = 0.5 * h;
+    let psi = ob * k(hh);
+    // coefficients and their slopes in s = psi.psi (per lane: the series or the closed form)
+    let s2 = psi.dot(&psi);
+    let coef: [_; 2] = std::array::from_fn(|i| {
+        if i < L::N {
+            rot_coefficients(Dual::<1>::variable(s2.lane(i), 0))
+        } else {
+            rot_coefficients(Dual::<1>::variable(0.0, 0))
+        }
+    });
+    let (a, a_s) = (L::from_lanes(|i| coef[i].0.re), L::from_lanes(|i| coef[i].0.eps[0]));
+    let (b, b_s) = (L::from_lanes(|i| coef[i].1.re), L::from_lanes(|i| coef[i].1.eps[0]));
+    let (c, c_s) = (L::from_lanes(|i| coef[i].2.re), L::from_lanes(|i| coef[i].2.eps[0]));
+    let w = skew_lanes(&psi);
+    let w2 = skew_times(&psi, &w);
+    let i3 = Matrix3::<L>::identity();
+    let lam_t = i3 - w * a + w2 * b;
+    let lam = i3 + w * a + w2 * b;
+    let jr = i3 - w * b + w2 * c;
+    let sm = i3 + w2 * b;
+    let bm = i3 + w2 * c;
+    let (op_lam_t, op_lam, op_jr, op_s, op_b) = ((-a, -a_s), (a, a_s), (-b, -b_s), (k(0.0), k(0.0)), (k(0.0), k(0.0)));
+    let rt_n = rot_n.transpose();
+    // da/dΩ̄ (row)
+    let ga = psi.transpose() * (k(2.0) * a_s * k(hh));
+    // rt_dvb = Lambda^T R_n^T v̄'
+    let q = rt_n * dvb;
+    let rt_dvb = lam_t * q;
+    let drt_p = mul3(&lam_t, &rt_n);
+    let drt_w = dpsi_lanes(&psi, op_lam_t, (b, b_s), &q) * k(hh);
+    // gh = Lambda^T g0 + h/2 rt_dvb
+    let g0 = rt_n * dr_n;
+    let gh = lam_t * g0 + rt_dvb * k(hh);
+    let dgh_p = drt_p * k(hh);
+    let dgh_w = dpsi_lanes(&psi, op_lam_t, (b, b_s), &g0) * k(hh) + drt_w * k(hh);
+    // kh = Lambda^T K^n + J_r psi'
+    let dpsi = dob * k(hh);
+    let kh = lam_t * kappa_n + jr * dpsi;
+    let dkh_k = jr * k(hh);
+    let dkh_w = (dpsi_lanes(&psi, op_lam_t, (b, b_s), &kappa_n) + dpsi_lanes(&psi, op_jr, (c, c_s), &dpsi)) * k(hh);
+    let gamma1 = gamma_n + (sm * rt_dvb + gh.cross(&ob) * a) * k(h);
+    let kappa1 = kappa_n + (bm * dob + kh.cross(&ob) * a) * k(h);
+    // Gamma^{n+1}, K^{n+1}
+    let dg1_p = (mul3(&sm, &drt_p) - skew_times(&ob, &dgh_p) * a) * k(h);
+    let dg1_w = (mul3(&sm, &drt_w) + dpsi_lanes(&psi, op_s, (b, b_s), &rt_dvb) * k(hh) + gh.cross(&ob) * ga
+        - skew_times(&ob, &dgh_w) * a
+        + skew_lanes(&(gh * a)))
+        * k(h);
+    let dk1_k = (bm - skew_times(&ob, &dkh_k) * a) * k(h);
+    let dk1_w = (dpsi_lanes(&psi, op_b, (c, c_s), &dob) * k(hh) + kh.cross(&ob) * ga - skew_times(&ob, &dkh_w) * a
+        + skew_lanes(&(kh * a)))
+        * k(h);
+    // stress resultants
+    let mut eg = (gamma1 + gamma_n) * k(0.5) - gamma0;
+    let mut ek = (kappa1 + kappa_n) * k(0.5) - kappa0;
+    if damped {
+        eg += (gamma1 - gamma_n) * eta_h;
+        ek += (kappa1 - kappa_n) * eta_h;
+    }
+    let (n, m) = (cn_d.component_mul(&eg), cm_d.component_mul(&ek));
+    // the diagonal section tangent as a row scaling
+    let (cn, cm) = (cn_d * fac, cm_d * fac);
+    let rows = |d: &Vector3<L>, x: &Matrix3<L>| Matrix3::from_fn(|i, j| d[i] * x[(i, j)]);
+    let dn_p = rows(&cn, &dg1_p);
+    let dn_w = rows(&cn, &dg1_w);
+    let dm_k = rows(&cm, &dk1_k);
+    let dm_w = rows(&cm, &dk1_w);
+    // f1 = h R_n Lambda S n
+    let y = sm * n;
+    let hr = rot_n * k(h);
+    let lam_s = mul3(&lam, &sm);
+    let df1_p = mul3(&hr, &mul3(&lam_s, &dn_p));
+    let df1_w = mul3(
+        &hr,
+        &(mul3(&lam_s, &dn_w)
+            + mul3(&lam, &dpsi_lanes(&psi, op_s, (b, b_s), &n)) * k(hh)
+            + dpsi_lanes(&psi, op_lam, (b, b_s), &y) * k(hh)),
+    );
+    // f2 = 2 J_c (Ω̄ - Ω^n) + h Ω̄ x J_c Ω̄ + h a (n x gh + m x kh)
+    let jm = Matrix3::from_diagonal(&j_d);
+    let jo = Vector3::new(ob.x * j_d.x, ob.y * j_d.y, ob.z * j_d.z);
+    let ha = k(h) * a;
+    let df2_p = (skew_times(&n, &dgh_p) - skew_times(&gh, &dn_p)) * ha;
+    let df2_k = (skew_times(&m, &dkh_k) - skew_times(&kh, &dm_k)) * ha;
+    let df2_w = (skew_times(&n, &dgh_w) - skew_times(&gh, &dn_w) + skew_times(&m, &dkh_w) - skew_times(&kh, &dm_w)) * ha
+        + (n.cross(&gh) + m.cross(&kh)) * ga * k(h)
+        + jm * k(2.0)
+        + (skew_times(&ob, &jm) - skew_lanes(&jo)) * k(h);
+    // f3 = h B m
+    let df3_k = mul3(&bm, &dm_k) * k(h);
+    let df3_w = (mul3(&bm, &dm_w) + dpsi_lanes(&psi, op_b, (c, c_s), &m) * k(hh)) * k(h);
+    // the residual (4.8): f0 = 2 rhoA (v̄ - v^n) - h n_ext, f1 = h R_n Lambda S n, f2 as above,
+    // f3 = h B m
+    let forces = [
+        (vb - v_n) * (k(2.0) * rho_a) - n_ext * k(h),
+        hr * (lam * y),
+        jm * (ob - omega_n) * k(2.0) + ob.cross(&jo) * k(h) + (n.cross(&gh) + m.cross(&kh)) * ha,
+        bm * m * k(h),
+    ];
+    let z = Matrix3::zeros();
+    (forces, [[df1_p, df1_w, z], [df2_p, df2_w, df2_k], [z, df3_w, df3_k]])
+}
+
+/// [`op_dpsi`] in lane scalars (the same operations in every lane).
+#[inline(always)]
+fn dpsi_lanes<L: Lane>(psi: &Vector3<L>, (alpha, alpha_s): (L, L), (beta, beta_s): (L, L), v: &Vector3<L>) -> Matrix3<L> {
+    let wv = psi.cross(v);
+    let w2v = psi.cross(&wv);
+    let p = wv * (L::splat(2.0) * alpha_s) + w2v * (L::splat(2.0) * beta_s) - v * (L::splat(2.0) * beta);
+    let q = psi * beta;
+    let d = beta * psi.dot(v);
+    let (av0, av1, av2) = (alpha * v[0], alpha * v[1], alpha * v[2]);
+    let e = |i: usize, j: usize| p[i] * psi[j] + q[i] * v[j];
+    Matrix3::new(
+        e(0, 0) + d,
+        e(0, 1) + av2,
+        e(0, 2) - av1,
+        e(1, 0) - av2,
+        e(1, 1) + d,
+        e(1, 2) + av0,
+        e(2, 0) + av1,
+        e(2, 1) - av0,
+        e(2, 2) + d,
+    )
 }
 
 /// `c m` for a block `c` of the section tangent: on the plain path (`GENERAL = false`) `c` is
@@ -626,11 +799,40 @@ pub fn point_residual_and_blocks(
     if kind != Scheme::Midpoint {
         return update_residual_and_tangent(d, s, kind, h, u, t);
     }
-    let (blocks, f) = midpoint_tangent::<false>(d, s, h, u, &mut None);
+    let (f, blocks) = midpoint_plain::<f64>(&[(d, s, u)], h);
     t.dv = kind.inertia_diagonal(s.rho_a(), h);
     t.blocks = blocks;
     t.inertial = None;
-    f.unwrap_or_else(|| point_residual::<f64>(d, s, kind, h, u))
+    f
+}
+
+/// Whether two points can be evaluated together by [`pair_residual_and_blocks`]: both plain
+/// ([`plain`]), the midpoint scheme, uniform damping on both or on neither.
+#[inline(always)]
+pub fn pairable(kind: Scheme, p: PlainPoint, q: PlainPoint) -> bool {
+    kind == Scheme::Midpoint && plain(p.0, p.1) && plain(q.0, q.1) && (p.0.eta > 0.0) == (q.0.eta > 0.0)
+}
+
+/// [`point_residual_and_blocks`] of two [`pairable`] points of the midpoint scheme in the two
+/// lanes of [`F2`] (the same values as two calls).
+#[inline]
+pub fn pair_residual_and_blocks(p: PlainPoint, q: PlainPoint, h: f64, t: [&mut PointTangent; 2]) -> [[Vec3; 4]; 2] {
+    let (f, blocks) = midpoint_plain::<F2>(&[p, q], h);
+    let pts = [p, q];
+    let mut out = [[Vec3::zeros(); 4]; 2];
+    for (i, t) in t.into_iter().enumerate() {
+        t.dv = Scheme::Midpoint.inertia_diagonal(pts[i].1.rho_a(), h);
+        for (bi, row) in blocks.iter().enumerate() {
+            for (bj, m) in row.iter().enumerate() {
+                t.blocks[bi][bj] = m.map(|x| x.lane(i));
+            }
+        }
+        t.inertial = None;
+        for (o, v) in out[i].iter_mut().zip(&f) {
+            *o = v.map(|x| x.lane(i));
+        }
+    }
+    out
 }
 
 /// [`point_residual_and_blocks`] of a coupled section, an offset centre of mass or
@@ -647,7 +849,7 @@ fn general_residual_and_tangent(
     let f = point_residual::<f64>(d, s, kind, h, u);
     let mut inertial = None;
     t.blocks = if kind == Scheme::Midpoint {
-        midpoint_tangent::<true>(d, s, h, u, &mut inertial).0
+        midpoint_tangent(d, s, h, u, &mut inertial)
     } else {
         update_tangent::<true>(d, s, kind, h, u, &mut inertial)
     };
@@ -912,6 +1114,55 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Two points evaluated together in the lanes of `F2` get exactly (bit for bit) the residual
+    /// and Jacobian blocks of their one-point evaluations, also when one lane takes the series
+    /// branch of the rotation coefficients and the other the closed form, with and without
+    /// damping, and with different sections in the two lanes.
+    #[test]
+    fn paired_points_equal_single_points_bit_for_bit() {
+        let h = 0.25;
+        for (s0, s1) in [(1u64, 2u64), (77, 12345), (999, 3), (5, 5)] {
+            for (r0, r1, eta) in [(1e-4, 2.5, 0.0), (2.5, 0.3, 0.01), (1.0, 1.0, 0.0), (0.3, 1e-4, 0.02)] {
+                let (mut d0, c0, mut u0) = sample_point(s0);
+                let (mut d1, mut c1, mut u1) = sample_point(s1);
+                if let Stiffness::Diagonal { n, .. } = &mut c1.stiffness {
+                    *n *= 1.7;
+                }
+                (d0.eta, d1.eta) = (eta, eta);
+                u0[2] = u0[2].normalize() * (r0 / h);
+                u1[2] = u1[2].normalize() * (r1 / h);
+                let (p, q) = ((&d0, &c0, &u0), (&d1, &c1, &u1));
+                assert!(pairable(Scheme::Midpoint, p, q));
+                let (mut t0, mut t1) = (PointTangent::default(), PointTangent::default());
+                let [f0, f1] = pair_residual_and_blocks(p, q, h, [&mut t0, &mut t1]);
+                for ((d, c, u), f, t) in [(p, f0, t0), (q, f1, t1)] {
+                    let mut single = PointTangent::default();
+                    let fs = point_residual_and_blocks(d, c, Scheme::Midpoint, h, u, &mut single);
+                    let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+                    for k in 0..4 {
+                        assert_eq!(bits(f[k].as_slice()), bits(fs[k].as_slice()), "seeds {s0} {s1} rotation {r0} {r1} f{k}");
+                    }
+                    assert_eq!(t.dv.to_bits(), single.dv.to_bits());
+                    for i in 0..3 {
+                        for j in 0..3 {
+                            assert_eq!(
+                                bits(t.blocks[i][j].as_slice()),
+                                bits(single.blocks[i][j].as_slice()),
+                                "seeds {s0} {s1} rotation {r0} {r1} block ({i}, {j})"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+        // points of different damping do not pair (their strains take different operations)
+        let (d0, c0, u0) = sample_point(1);
+        let (mut d1, c1, u1) = sample_point(2);
+        d1.eta = 0.0;
+        assert!(!pairable(Scheme::Midpoint, (&d0, &c0, &u0), (&d1, &c1, &u1)));
+        assert!(!pairable(Scheme::Static, (&d0, &c0, &u0), (&d0, &c0, &u0)));
     }
 
     /// Scheme B strain update is exactly compatible: Gamma^{n+1} = R(q^{n+1})^T r'^{n+1} and

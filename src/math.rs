@@ -288,23 +288,6 @@ pub fn skew<T: Real>(v: &Vector3<T>) -> Matrix3<T> {
     Matrix3::new(z, -v.z, v.y, v.z, z, -v.x, -v.y, v.x, z)
 }
 
-/// `[v]x m` as the cross products of `v` with the columns of `m`: the same values as
-/// `skew(v) * m` (each entry of the product is a sum of two products and an exact zero), at a
-/// third fewer operations (docs/theory.md (1.6b)).
-#[inline(always)]
-pub fn skew_times(v: &Vec3, m: &Mat3) -> Mat3 {
-    let (c0, c1, c2) =
-        (v.cross(&m.column(0).into_owned()), v.cross(&m.column(1).into_owned()), v.cross(&m.column(2).into_owned()));
-    Mat3::from_columns(&[c0, c1, c2])
-}
-
-/// `a b` of two 3x3 matrices, written out: entry (i, j) is `(a_i0 b_0j + a_i1 b_1j) + a_i2 b_2j`,
-/// the sums in the order of nalgebra's product (the same values), without its loops.
-#[inline(always)]
-pub fn mul3(a: &Mat3, b: &Mat3) -> Mat3 {
-    Mat3::from_fn(|i, j| a[(i, 0)] * b[(0, j)] + a[(i, 1)] * b[(1, j)] + a[(i, 2)] * b[(2, j)])
-}
-
 /// Rotation matrix `Lambda(theta)` of a rotation vector (Rodrigues).
 #[inline]
 pub fn exp_map_matrix<T: Real>(theta: &Vector3<T>) -> Matrix3<T> {
@@ -447,6 +430,125 @@ impl<T: Real> RotOps<T> {
 #[inline]
 pub fn lift<T: Real>(v: &Vec3) -> Vector3<T> {
     Vector3::new(T::c(v.x), T::c(v.y), T::c(v.z))
+}
+
+/// A lane scalar of the plain midpoint kernel: `f64` (one integration point) or [`F2`] (two
+/// points in the two lanes of an SSE2 register, every operation lane by lane, so that each lane
+/// gets the values of the `f64` evaluation).
+pub trait Lane:
+    nalgebra::Scalar + Copy + Zero + One + ClosedAddAssign + ClosedSubAssign + ClosedMulAssign + Neg<Output = Self>
+{
+    /// The number of lanes.
+    const N: usize;
+    /// `x` in every lane.
+    fn splat(x: f64) -> Self;
+    /// Lane i from `f(i)`.
+    fn from_lanes(f: impl FnMut(usize) -> f64) -> Self;
+    /// The value of lane i.
+    fn lane(self, i: usize) -> f64;
+}
+
+impl Lane for f64 {
+    const N: usize = 1;
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        x
+    }
+    #[inline(always)]
+    fn from_lanes(mut f: impl FnMut(usize) -> f64) -> Self {
+        f(0)
+    }
+    #[inline(always)]
+    fn lane(self, _: usize) -> f64 {
+        self
+    }
+}
+
+/// Two `f64` lanes (see [`Lane`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C, align(16))]
+pub struct F2(pub [f64; 2]);
+
+macro_rules! f2_op {
+    ($tr:ident, $f:ident, $atr:ident, $af:ident, $op:tt) => {
+        impl $tr for F2 {
+            type Output = F2;
+            #[inline(always)]
+            fn $f(self, o: F2) -> F2 {
+                F2([self.0[0] $op o.0[0], self.0[1] $op o.0[1]])
+            }
+        }
+        impl $atr for F2 {
+            #[inline(always)]
+            fn $af(&mut self, o: F2) {
+                *self = *self $op o;
+            }
+        }
+    };
+}
+f2_op!(Add, add, AddAssign, add_assign, +);
+f2_op!(Sub, sub, SubAssign, sub_assign, -);
+f2_op!(Mul, mul, MulAssign, mul_assign, *);
+
+impl Neg for F2 {
+    type Output = F2;
+    #[inline(always)]
+    fn neg(self) -> F2 {
+        F2([-self.0[0], -self.0[1]])
+    }
+}
+impl Zero for F2 {
+    #[inline(always)]
+    fn zero() -> Self {
+        F2([0.0; 2])
+    }
+    fn is_zero(&self) -> bool {
+        self.0 == [0.0; 2]
+    }
+}
+impl One for F2 {
+    #[inline(always)]
+    fn one() -> Self {
+        F2([1.0; 2])
+    }
+}
+impl Lane for F2 {
+    const N: usize = 2;
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        F2([x; 2])
+    }
+    #[inline(always)]
+    fn from_lanes(mut f: impl FnMut(usize) -> f64) -> Self {
+        F2([f(0), f(1)])
+    }
+    #[inline(always)]
+    fn lane(self, i: usize) -> f64 {
+        self.0[i]
+    }
+}
+
+/// `[v]x` of a lane vector.
+#[inline(always)]
+pub fn skew_lanes<T: Lane>(v: &Vector3<T>) -> Matrix3<T> {
+    let z = T::zero();
+    Matrix3::new(z, -v.z, v.y, v.z, z, -v.x, -v.y, v.x, z)
+}
+
+/// `[v]x m` as the cross products of `v` with the columns of `m`: the same values as
+/// `skew(v) * m` (each entry of that product is a sum of two products and an exact zero), at a
+/// third fewer operations (docs/theory.md (1.6b)).
+#[inline(always)]
+pub fn skew_times<T: Lane>(v: &Vector3<T>, m: &Matrix3<T>) -> Matrix3<T> {
+    let col = |j: usize| v.cross(&Vector3::new(m[(0, j)], m[(1, j)], m[(2, j)]));
+    Matrix3::from_columns(&[col(0), col(1), col(2)])
+}
+
+/// `a b` of two 3x3 matrices, written out: entry (i, j) is `(a_i0 b_0j + a_i1 b_1j) + a_i2 b_2j`,
+/// the sums in the order of nalgebra's product (the same values), without its loops.
+#[inline(always)]
+pub fn mul3<T: Lane>(a: &Matrix3<T>, b: &Matrix3<T>) -> Matrix3<T> {
+    Matrix3::from_fn(|i, j| a[(i, 0)] * b[(0, j)] + a[(i, 1)] * b[(1, j)] + a[(i, 2)] * b[(2, j)])
 }
 
 #[cfg(test)]
