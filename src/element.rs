@@ -499,12 +499,14 @@ fn midpoint_plain<L: Lane>(pts: &[PlainPoint], h: f64) -> ([Vector3<L>; 4], [[Ma
     let w = skew_lanes(&psi);
     let w2 = skew_times(&psi, &w);
     let i3 = Matrix3::<L>::identity();
-    let lam_t = i3 - w * a + w2 * b;
-    let lam = i3 + w * a + w2 * b;
-    let jr = i3 - w * b + w2 * c;
-    let sm = i3 + w2 * b;
-    let bm = i3 + w2 * c;
-    let (op_lam_t, op_lam, op_jr, op_s, op_b) = ((-a, -a_s), (a, a_s), (-b, -b_s), (k(0.0), k(0.0)), (k(0.0), k(0.0)));
+    // `w a` as the skew of `psi a` (the same entries), `w^2 b`, `w^2 c` once for all operators
+    let (wa, wb, w2b, w2c) = (skew_lanes(&(psi * a)), skew_lanes(&(psi * b)), w2 * b, w2 * c);
+    let lam_t = i3 - wa + w2b;
+    let lam = i3 + wa + w2b;
+    let jr = i3 - wb + w2c;
+    let sm = i3 + w2b;
+    let bm = i3 + w2c;
+    let (op_lam_t, op_lam, op_jr) = ((-a, -a_s), (a, a_s), (-b, -b_s));
     let rt_n = rot_n.transpose();
     // da/dΩ̄ (row)
     let ga = psi.transpose() * (k(2.0) * a_s * k(hh));
@@ -527,12 +529,12 @@ fn midpoint_plain<L: Lane>(pts: &[PlainPoint], h: f64) -> ([Vector3<L>; 4], [[Ma
     let kappa1 = kappa_n + (bm * dob + kh.cross(&ob) * a) * k(h);
     // Gamma^{n+1}, K^{n+1}
     let dg1_p = (mul3(&sm, &drt_p) - skew_times(&ob, &dgh_p) * a) * k(h);
-    let dg1_w = (mul3(&sm, &drt_w) + dpsi_lanes(&psi, op_s, (b, b_s), &rt_dvb) * k(hh) + gh.cross(&ob) * ga
+    let dg1_w = (mul3(&sm, &drt_w) + dpsi_sym_lanes(&psi, (b, b_s), &rt_dvb) * k(hh) + gh.cross(&ob) * ga
         - skew_times(&ob, &dgh_w) * a
         + skew_lanes(&(gh * a)))
         * k(h);
     let dk1_k = (bm - skew_times(&ob, &dkh_k) * a) * k(h);
-    let dk1_w = (dpsi_lanes(&psi, op_b, (c, c_s), &dob) * k(hh) + kh.cross(&ob) * ga - skew_times(&ob, &dkh_w) * a
+    let dk1_w = (dpsi_sym_lanes(&psi, (c, c_s), &dob) * k(hh) + kh.cross(&ob) * ga - skew_times(&ob, &dkh_w) * a
         + skew_lanes(&(kh * a)))
         * k(h);
     // stress resultants
@@ -558,32 +560,44 @@ fn midpoint_plain<L: Lane>(pts: &[PlainPoint], h: f64) -> ([Vector3<L>; 4], [[Ma
     let df1_w = mul3(
         &hr,
         &(mul3(&lam_s, &dn_w)
-            + mul3(&lam, &dpsi_lanes(&psi, op_s, (b, b_s), &n)) * k(hh)
+            + mul3(&lam, &dpsi_sym_lanes(&psi, (b, b_s), &n)) * k(hh)
             + dpsi_lanes(&psi, op_lam, (b, b_s), &y) * k(hh)),
     );
     // f2 = 2 J_c (Ω̄ - Ω^n) + h Ω̄ x J_c Ω̄ + h a (n x gh + m x kh)
-    let jm = Matrix3::from_diagonal(&j_d);
+    // J_c diagonal: its products as scalings (the same values, the other terms exact zeros)
+    let sw_jm = Matrix3::from_fn(|i, j| if i == j { L::zero() } else { skew_lanes(&ob)[(i, j)] * j_d[j] });
     let jo = Vector3::new(ob.x * j_d.x, ob.y * j_d.y, ob.z * j_d.z);
     let ha = k(h) * a;
     let df2_p = (skew_times(&n, &dgh_p) - skew_times(&gh, &dn_p)) * ha;
     let df2_k = (skew_times(&m, &dkh_k) - skew_times(&kh, &dm_k)) * ha;
     let df2_w = (skew_times(&n, &dgh_w) - skew_times(&gh, &dn_w) + skew_times(&m, &dkh_w) - skew_times(&kh, &dm_w)) * ha
         + (n.cross(&gh) + m.cross(&kh)) * ga * k(h)
-        + jm * k(2.0)
-        + (skew_times(&ob, &jm) - skew_lanes(&jo)) * k(h);
+        + Matrix3::from_diagonal(&(j_d * k(2.0)))
+        + (sw_jm - skew_lanes(&jo)) * k(h);
     // f3 = h B m
     let df3_k = mul3(&bm, &dm_k) * k(h);
-    let df3_w = (mul3(&bm, &dm_w) + dpsi_lanes(&psi, op_b, (c, c_s), &m) * k(hh)) * k(h);
+    let df3_w = (mul3(&bm, &dm_w) + dpsi_sym_lanes(&psi, (c, c_s), &m) * k(hh)) * k(h);
     // the residual (4.8): f0 = 2 rhoA (v̄ - v^n) - h n_ext, f1 = h R_n Lambda S n, f2 as above,
     // f3 = h B m
     let forces = [
         (vb - v_n) * (k(2.0) * rho_a) - n_ext * k(h),
         hr * (lam * y),
-        jm * (ob - omega_n) * k(2.0) + ob.cross(&jo) * k(h) + (n.cross(&gh) + m.cross(&kh)) * ha,
+        (ob - omega_n).component_mul(&j_d) * k(2.0) + ob.cross(&jo) * k(h) + (n.cross(&gh) + m.cross(&kh)) * ha,
         bm * m * k(h),
     ];
     let z = Matrix3::zeros();
     (forces, [[df1_p, df1_w, z], [df2_p, df2_w, df2_k], [z, df3_w, df3_k]])
+}
+
+/// [`dpsi_lanes`] of an operator without the `alpha` term (`S`, `B`: `alpha = 0`): the same
+/// values without its exact zeros.
+#[inline(always)]
+fn dpsi_sym_lanes<L: Lane>(psi: &Vector3<L>, (beta, beta_s): (L, L), v: &Vector3<L>) -> Matrix3<L> {
+    let w2v = psi.cross(&psi.cross(v));
+    let p = w2v * (L::splat(2.0) * beta_s) - v * (L::splat(2.0) * beta);
+    let q = psi * beta;
+    let d = beta * psi.dot(v);
+    Matrix3::from_fn(|i, j| if i == j { p[i] * psi[j] + q[i] * v[j] + d } else { p[i] * psi[j] + q[i] * v[j] })
 }
 
 /// [`op_dpsi`] in lane scalars (the same operations in every lane).
