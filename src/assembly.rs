@@ -382,69 +382,69 @@ impl Assembly {
         let h = step.h;
         self.res.iter_mut().for_each(|x| *x = 0.0);
         self.mag.iter_mut().for_each(|x| *x = 0.0);
-        if tangent {
-            Self::zero_tangent(&mut self.solver, &self.bmap);
-        }
         let hh = kind.step_length(h);
+        if !tangent {
+            self.residual_elements(model, kind, hh);
+            self.point_loads(step, false);
+            return self.residual_error(model, kind, h, step.tolerance);
+        }
+        Self::zero_tangent(&mut self.solver, &self.bmap);
         let (u, pdata, mag) = (&self.u, &self.pdata, &mut self.mag);
-        let matrix = tangent.then_some((&mut self.solver, &self.map[..], &self.bmap[..]));
+        let matrix = Some((&mut self.solver, &self.map[..], &self.bmap[..]));
         // the kernel writes every entry of its Jacobian: one buffer for all points
         let mut jac_buf = [[0.0f64; 12]; 12];
         Self::element_loop(model, (&mut self.re, &mut self.ke), &mut self.res, matrix, false, |_, e, re, ke, mut direct| {
-            let np = e.nodes.len();
             let ngp = e.weight.len();
             // element-frame nodal unknowns (through the kink offsets; the nodes' own without)
             let kinked = e.offsets.iter().any(Option::is_some);
             let ul = if kinked { element_unknowns(e, u) } else { [[Vec3::zeros(); 2]; 7] };
             let mut done = false;
             for gp in 0..ngp {
-                let sh = &e.shape[gp];
-                let dsh = &e.shape_dx[gp];
                 let u = if kinked { local_inputs(e, gp, &ul) } else { node_inputs(e, gp, u) };
                 let d = &pdata[e.first_point + gp];
                 let sec = &model.sections[d.section];
-                let wt = e.weight[gp];
-                let f = if tangent {
-                    point_residual_and_tangent_into(d, sec, kind, hh, &u, &mut jac_buf)
-                } else {
-                    point_residual::<f64>(d, sec, kind, hh, &u)
+                let f = point_residual_and_tangent_into(d, sec, kind, hh, &u, &mut jac_buf);
+                add_point_residual(e, gp, &f, re, mag);
+                let plain_point = plain(d, sec);
+                // the first point writes ke, the others add to it; the last one of an
+                // element without kinks adds ke plus its part straight into the blocks
+                let target = match direct.as_mut() {
+                    Some((slots, blocks)) if gp + 1 == ngp && plain_point => {
+                        done = true;
+                        TangentWrite::Blocks { first: gp == 0, slots, blocks }
+                    }
+                    _ if gp == 0 => TangentWrite::Set,
+                    _ => TangentWrite::Add,
                 };
-                for a in 0..np {
-                    let (na, da) = (sh[a] * wt, dsh[a] * wt);
-                    for i in 0..3 {
-                        let fr = na * f[0][i] + da * f[1][i];
-                        let ft = na * f[2][i] + da * f[3][i];
-                        re[6 * a + i] += fr;
-                        re[6 * a + 3 + i] += ft;
-                    }
-                    let nd = 6 * e.nodes[a];
-                    mag[nd] += (f[0] * na).norm() + (f[1] * da).norm();
-                    mag[nd + 3] += (f[2] * na).norm() + (f[3] * da).norm();
-                }
-                if tangent {
-                    let plain_point = plain(d, sec);
-                    // the first point writes ke, the others add to it; the last one of an
-                    // element without kinks adds ke plus its part straight into the blocks
-                    let target = match direct.as_mut() {
-                        Some((slots, blocks)) if gp + 1 == ngp && plain_point => {
-                            done = true;
-                            TangentWrite::Blocks { first: gp == 0, slots, blocks }
-                        }
-                        _ if gp == 0 => TangentWrite::Set,
-                        _ => TangentWrite::Add,
-                    };
-                    point_tangent(e, gp, &jac_buf, plain_point, ke, target);
-                    if !plain_point {
-                        // an offset centre of mass couples f0 to Ω̄ and f2 to v̄ (7.20a), a
-                        // follower line force f0 to Ω̄ (7.21a)
-                        inertial_blocks(e, gp, &jac_buf, ke);
-                    }
+                point_tangent(e, gp, &jac_buf, plain_point, ke, target);
+                if !plain_point {
+                    // an offset centre of mass couples f0 to Ω̄ and f2 to v̄ (7.20a), a
+                    // follower line force f0 to Ω̄ (7.21a)
+                    inertial_blocks(e, gp, &jac_buf, ke);
                 }
             }
             done
         });
-        self.point_loads(step, tangent);
+        self.point_loads(step, true);
         self.residual_error(model, kind, h, step.tolerance)
+    }
+
+    /// The element residuals (2.6) of every element at the unknowns [`Assembly::u`] into
+    /// [`Assembly::res`] and their magnitudes (6.4) into `mag` (both zeroed by the caller):
+    /// the residual-only assembly.
+    fn residual_elements(&mut self, model: &BeamModel, kind: Scheme, hh: f64) {
+        let (u, pdata, mag) = (&self.u, &self.pdata, &mut self.mag);
+        Self::element_loop(model, (&mut self.re, &mut self.ke), &mut self.res, None, false, |_, e, re, _, _| {
+            let kinked = e.offsets.iter().any(Option::is_some);
+            let ul = if kinked { element_unknowns(e, u) } else { [[Vec3::zeros(); 2]; 7] };
+            for gp in 0..e.weight.len() {
+                let u = if kinked { local_inputs(e, gp, &ul) } else { node_inputs(e, gp, u) };
+                let d = &pdata[e.first_point + gp];
+                let f = point_residual::<f64>(d, &model.sections[d.section], kind, hh, &u);
+                add_point_residual(e, gp, &f, re, mag);
+            }
+            false
+        });
     }
 
     /// Point loads (only on free nodes; loads on supports go straight into the support):
@@ -857,6 +857,26 @@ fn scatter_blocks(e: &Element, ke: &[f64], slots: &[usize], blocks: &mut [NodeBl
     }
 }
 
+/// Integration point `gp`'s part `w (N_a f0 + N_a' f1, N_a f2 + N_a' f3)` of the element
+/// residual (2.6), added to `re`, and the magnitudes of its terms added to the nodes' `mag`
+/// entries (docs/theory.md (6.4)).
+#[inline(always)]
+fn add_point_residual(e: &Element, gp: usize, f: &[Vec3; 4], re: &mut [f64], mag: &mut [f64]) {
+    let (sh, dsh, wt) = (&e.shape[gp], &e.shape_dx[gp], e.weight[gp]);
+    for a in 0..e.nodes.len() {
+        let (na, da) = (sh[a] * wt, dsh[a] * wt);
+        for i in 0..3 {
+            let fr = na * f[0][i] + da * f[1][i];
+            let ft = na * f[2][i] + da * f[3][i];
+            re[6 * a + i] += fr;
+            re[6 * a + 3 + i] += ft;
+        }
+        let nd = 6 * e.nodes[a];
+        mag[nd] += (f[0] * na).norm() + (f[1] * da).norm();
+        mag[nd + 3] += (f[2] * na).norm() + (f[3] * da).norm();
+    }
+}
+
 /// Element-frame nodal unknowns `(v̄, Ω̄)` of an element (Ω̄ through the kink offsets).
 #[inline]
 pub fn element_unknowns(e: &Element, u: &[f64]) -> [[Vec3; 2]; 7] {
@@ -885,7 +905,7 @@ pub fn local_inputs(e: &Element, gp: usize, ul: &[[Vec3; 2]; 7]) -> [Vec3; 4] {
 
 /// [`local_inputs`] of an element without kinks, from the nodes' unknowns `u` directly (the
 /// same sums in the same order).
-#[inline]
+#[inline(always)]
 fn node_inputs(e: &Element, gp: usize, u: &[f64]) -> [Vec3; 4] {
     let mut w = [Vec3::zeros(); 4];
     for ((&node, &s), &ds) in e.nodes.iter().zip(&e.shape[gp]).zip(&e.shape_dx[gp]) {
