@@ -65,7 +65,21 @@ pub type PointForces<T> = [Vector3<T>; 4];
 ///
 /// Written with vector operators only ([`RotOps`]: no 3x3 products of kernel scalars), so that
 /// its dual-number evaluation stays cheap.
+///
+/// The plain midpoint path (the default scene's) is inlined into the caller, the others are
+/// called ([`other_residual`]).
+#[inline(always)]
 pub fn point_residual<T: Real>(d: &PointData, s: &CrossSection, kind: Scheme, h: f64, u: &[Vector3<T>; 4]) -> PointForces<T> {
+    if kind == Scheme::Midpoint && plain(d, s) {
+        residual::<T, false>(d, s, Scheme::Midpoint, h, u)
+    } else {
+        other_residual(d, s, kind, h, u)
+    }
+}
+
+/// [`point_residual`] of every point but a plain one of the midpoint scheme (out of line).
+#[inline(never)]
+fn other_residual<T: Real>(d: &PointData, s: &CrossSection, kind: Scheme, h: f64, u: &[Vector3<T>; 4]) -> PointForces<T> {
     if plain(d, s) {
         residual::<T, false>(d, s, kind, h, u)
     } else {
