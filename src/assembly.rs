@@ -25,6 +25,9 @@ use crate::model::{BeamModel, Element, SupportKind};
 use crate::scheme::Scheme;
 use crate::state::{BeamState, NodeState, PointState};
 
+/// The most nodes an element has (order 6, [`crate::model::ModelError::BadOrder`]).
+const MAX_ELEMENT_NODES: usize = 7;
+
 /// What one step assembles besides the unknowns: its scheme and length, the nodes at t_n (the
 /// frames of the point loads), the point loads with their values at the step's ends, and the
 /// tolerance (the round-off floor of the residual measure is relative to it).
@@ -338,11 +341,7 @@ impl Assembly {
             if kinked {
                 to_node_frames(e, re, tangent.then_some(&mut *ke));
             }
-            for (&node, r) in e.nodes.iter().zip(re.chunks_exact(6)) {
-                for (x, &y) in res[6 * node..6 * node + 6].iter_mut().zip(r) {
-                    *x += y;
-                }
-            }
+            add_to_nodes(e, re, res);
             if let Some((solver, map, bmap)) = matrix.as_mut().filter(|_| !done) {
                 // into the node blocks (the storage exists since `new`); the values in CSC
                 // order otherwise (they hold the blocks' values then, `values_mut`)
@@ -397,7 +396,7 @@ impl Assembly {
             let ngp = e.weight.len();
             // element-frame nodal unknowns (through the kink offsets; the nodes' own without)
             let kinked = e.offsets.iter().any(Option::is_some);
-            let ul = if kinked { element_unknowns(e, u) } else { [[Vec3::zeros(); 2]; 7] };
+            let ul = if kinked { element_unknowns(e, u) } else { [[Vec3::zeros(); 2]; MAX_ELEMENT_NODES] };
             let mut done = false;
             for gp in 0..ngp {
                 let u = if kinked { local_inputs(e, gp, &ul) } else { node_inputs(e, gp, u) };
@@ -429,22 +428,29 @@ impl Assembly {
         self.residual_error(model, kind, h, step.tolerance)
     }
 
-    /// The element residuals (2.6) of every element at the unknowns [`Assembly::u`] into
-    /// [`Assembly::res`] and their magnitudes (6.4) into `mag` (both zeroed by the caller):
-    /// the residual-only assembly.
+    /// The element residuals (2.6) of every element at the unknowns [`Assembly::u`] added to
+    /// [`Assembly::res`] and their magnitudes (6.4) to `mag` (both zeroed by the caller): the
+    /// residual-only assembly. The element residual is summed in a local array (the same sums
+    /// in the same order as [`Assembly::element_loop`]'s element buffer).
     fn residual_elements(&mut self, model: &BeamModel, kind: Scheme, hh: f64) {
-        let (u, pdata, mag) = (&self.u, &self.pdata, &mut self.mag);
-        Self::element_loop(model, (&mut self.re, &mut self.ke), &mut self.res, None, false, |_, e, re, _, _| {
+        let (u, pdata, mag, res) = (&self.u, &self.pdata, &mut self.mag, &mut self.res);
+        for e in &model.elements {
+            let ne = 6 * e.nodes.len();
+            let mut re = [0.0f64; 6 * MAX_ELEMENT_NODES];
+            let re = &mut re[..ne];
             let kinked = e.offsets.iter().any(Option::is_some);
-            let ul = if kinked { element_unknowns(e, u) } else { [[Vec3::zeros(); 2]; 7] };
+            let ul = if kinked { element_unknowns(e, u) } else { [[Vec3::zeros(); 2]; MAX_ELEMENT_NODES] };
             for gp in 0..e.weight.len() {
                 let u = if kinked { local_inputs(e, gp, &ul) } else { node_inputs(e, gp, u) };
                 let d = &pdata[e.first_point + gp];
                 let f = point_residual::<f64>(d, &model.sections[d.section], kind, hh, &u);
                 add_point_residual(e, gp, &f, re, mag);
             }
-            false
-        });
+            if kinked {
+                to_node_frames(e, re, None);
+            }
+            add_to_nodes(e, re, res);
+        }
     }
 
     /// Point loads (only on free nodes; loads on supports go straight into the support):
@@ -877,10 +883,20 @@ fn add_point_residual(e: &Element, gp: usize, f: &[Vec3; 4], re: &mut [f64], mag
     }
 }
 
+/// The element residual `re` (6 entries per local node) added to the nodes' entries of `res`.
+#[inline(always)]
+fn add_to_nodes(e: &Element, re: &[f64], res: &mut [f64]) {
+    for (&node, r) in e.nodes.iter().zip(re.chunks_exact(6)) {
+        for (x, &y) in res[6 * node..6 * node + 6].iter_mut().zip(r) {
+            *x += y;
+        }
+    }
+}
+
 /// Element-frame nodal unknowns `(v̄, Ω̄)` of an element (Ω̄ through the kink offsets).
 #[inline]
-pub fn element_unknowns(e: &Element, u: &[f64]) -> [[Vec3; 2]; 7] {
-    let mut ul = [[Vec3::zeros(); 2]; 7];
+pub fn element_unknowns(e: &Element, u: &[f64]) -> [[Vec3; 2]; MAX_ELEMENT_NODES] {
+    let mut ul = [[Vec3::zeros(); 2]; MAX_ELEMENT_NODES];
     for (a, &node) in e.nodes.iter().enumerate() {
         let vb = Vec3::from_row_slice(&u[6 * node..6 * node + 3]);
         let ob = Vec3::from_row_slice(&u[6 * node + 3..6 * node + 6]);
@@ -891,7 +907,7 @@ pub fn element_unknowns(e: &Element, u: &[f64]) -> [[Vec3; 2]; 7] {
 
 /// The four local inputs `(v̄, v̄', Ω̄, Ω̄')` of integration point `gp`.
 #[inline]
-pub fn local_inputs(e: &Element, gp: usize, ul: &[[Vec3; 2]; 7]) -> [Vec3; 4] {
+pub fn local_inputs(e: &Element, gp: usize, ul: &[[Vec3; 2]; MAX_ELEMENT_NODES]) -> [Vec3; 4] {
     let mut u = [Vec3::zeros(); 4];
     for (a, [vb, ob]) in ul.iter().enumerate().take(e.nodes.len()) {
         let (s, ds) = (e.shape[gp][a], e.shape_dx[gp][a]);
