@@ -871,11 +871,11 @@ fn add_point_residual(e: &Element, gp: usize, f: &[Vec3; 4], re: &mut [f64], mag
     let (sh, dsh, wt) = (&e.shape[gp], &e.shape_dx[gp], e.weight[gp]);
     for a in 0..e.nodes.len() {
         let (na, da) = (sh[a] * wt, dsh[a] * wt);
+        let (fr, ft) = (f[0] * na + f[1] * da, f[2] * na + f[3] * da);
+        let r = &mut re[6 * a..6 * a + 6];
         for i in 0..3 {
-            let fr = na * f[0][i] + da * f[1][i];
-            let ft = na * f[2][i] + da * f[3][i];
-            re[6 * a + i] += fr;
-            re[6 * a + 3 + i] += ft;
+            r[i] += fr[i];
+            r[3 + i] += ft[i];
         }
         let nd = 6 * e.nodes[a];
         mag[nd] += (f[0] * na).norm() + (f[1] * da).norm();
