@@ -543,9 +543,10 @@ impl Assembly {
     pub fn commit(&self, model: &BeamModel, state: &mut BeamState, kind: Scheme, h: f64) {
         let hh = kind.step_length(h);
         for e in &model.elements {
-            let ul = element_unknowns(e, &self.u);
+            let kinked = e.offsets.iter().any(Option::is_some);
+            let ul = if kinked { element_unknowns(e, &self.u) } else { [[Vec3::zeros(); 2]; MAX_ELEMENT_NODES] };
             for gp in 0..e.weight.len() {
-                let u = local_inputs(e, gp, &ul);
+                let u = if kinked { local_inputs(e, gp, &ul) } else { node_inputs(e, gp, &self.u) };
                 let pi = e.first_point + gp;
                 let up = point_update(&state.points[pi].q, &self.pdata[pi], kind, hh, &u);
                 state.points[pi] = PointState { q: up.q, dr: up.dr, gamma: up.gamma, kappa: up.kappa };
