@@ -505,21 +505,24 @@ impl Assembly {
     /// Relative error over free dofs, scaled separately for forces and moments: docs/theory.md
     /// (6.3)-(6.4).
     fn residual_error(&mut self, model: &BeamModel, kind: Scheme, h: f64, tol: f64) -> f64 {
+        // `f64::max` of a running maximum (never NaN) and a magnitude (>= 0 or NaN, which max
+        // ignores) in one comparison
+        let larger = |m: f64, x: f64| if x > m { x } else { m };
         let (mut rt, mut rr, mut st, mut sr) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
-        for (i, d) in self.dof.iter().enumerate() {
+        for ((d, mag), res) in self.dof.iter().zip(self.mag.chunks_exact(6)).zip(self.res.chunks_exact(6)) {
             for k in 0..3 {
-                st = st.max(self.mag[6 * i + k]);
-                sr = sr.max(self.mag[6 * i + 3 + k]);
+                st = larger(st, mag[k]);
+                sr = larger(sr, mag[3 + k]);
             }
             if d.is_some() {
-                let x = Vec3::from_row_slice(&self.res[6 * i..6 * i + 3]).norm();
-                let y = Vec3::from_row_slice(&self.res[6 * i + 3..6 * i + 6]).norm();
+                let x = Vec3::new(res[0], res[1], res[2]).norm();
+                let y = Vec3::new(res[3], res[4], res[5]).norm();
                 if !x.is_finite() || !y.is_finite() {
                     self.unfloored_error = f64::NAN;
                     return f64::NAN;
                 }
-                rt = rt.max(x);
-                rr = rr.max(y);
+                rt = larger(rt, x);
+                rr = larger(rr, y);
             }
         }
         // A kind of residual with no real load (no axial or shear force in pure bending) has
