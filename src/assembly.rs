@@ -274,9 +274,11 @@ impl Assembly {
                 if self.line_active {
                     n_ext += nd;
                 }
+                let rot_n = rot(&p.q);
                 self.pdata.push(PointData {
-                    rot_n: rot(&p.q),
+                    rot_n,
                     dr_n: p.dr,
+                    g_n: rot_n.transpose() * p.dr,
                     gamma_n: p.gamma,
                     kappa_n: p.kappa,
                     gamma0: pref.gamma0,

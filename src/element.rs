@@ -26,6 +26,9 @@ pub struct PointData {
     pub rot_n: Mat3,
     /// r'_g^n (global).
     pub dr_n: Vec3,
+    /// `R^{n T} r'^n` (material), `rot_n.transpose() * dr_n`: the part of the mid-step strain
+    /// (4.4) that is constant over a step, computed once per step.
+    pub g_n: Vec3,
     /// Gamma_g^n, K_g^n (material).
     pub gamma_n: Vec3,
     pub kappa_n: Vec3,
@@ -167,7 +170,7 @@ fn residual<T: Real, const GENERAL: bool>(
             let kappa_n = lift::<T>(&d.kappa_n);
             // Gamma^{n+1/2} = Lambda_h^T R_n^T (r'^n + h/2 v̄')
             let rt_dvb = op.lam_t(&mat_vec(&rt_n, dvb));
-            let gh = op.lam_t(&lift::<T>(&(rt_n * d.dr_n))) + vscale(&rt_dvb, 0.5 * h);
+            let gh = op.lam_t(&lift::<T>(&d.g_n)) + vscale(&rt_dvb, 0.5 * h);
             let kh = op.lam_t(&kappa_n) + op.jr(&dpsi);
             let gamma1 = gamma_n + vscale(&(op.sym_lam(&rt_dvb) + gh.cross(ob) * op.a), h);
             let kappa1 = kappa_n + vscale(&(op.sym_jr(dob) + kh.cross(ob) * op.a), h);
@@ -803,6 +806,7 @@ mod tests {
         let d = PointData {
             rot_n,
             dr_n,
+            g_n: rot_n.transpose() * dr_n,
             gamma_n: rot_n.transpose() * dr_n,
             kappa_n: v(0.3),
             gamma0: Vec3::x(),

@@ -26,6 +26,7 @@ fn random_point(rng: &mut Rng, eta: f64) -> (PointData, [Vec3; 4]) {
     let d = PointData {
         rot_n,
         dr_n,
+        g_n: rot_n.transpose() * dr_n,
         gamma_n: rot_n.transpose() * dr_n,
         kappa_n: rng.vec(0.3),
         gamma0: Vec3::x(),
