@@ -5,8 +5,10 @@
 //! element into the sparse Newton matrix, the linear solver and the buffers), so that no Newton
 //! iteration allocates. Everything else comes in as arguments: the model, the state at t_n and
 //! the step's inputs ([`StepInputs`]). One element loop (`Assembly::element_loop`) serves the
-//! residual and tangent and the mass matrix: per element, the caller's point loop fills the
-//! element residual and matrix, which the loop turns to node frames at kinks and scatters.
+//! residual with the tangent and the mass matrix: per element, the caller's point loop fills
+//! the element residual and matrix, which the loop turns to node frames at kinks and scatters.
+//! The residual alone (most of Newton's iterations) has its own pass without the matrix
+//! machinery (`Assembly::residual_elements`): the same sums in the same order.
 //!
 //! Unknowns: per node `(v̄, Ω̄)`, v̄ global and Ω̄ in the node frame, 6 entries per node in
 //! [`Assembly::u`]; the residual [`Assembly::res`] has the same layout (all nodes, supported
