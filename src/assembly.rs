@@ -184,9 +184,6 @@ impl Assembly {
         })
     }
 
-    /// The data of every integration point for a step from `state` (interpolated nodal
-    /// history, strains at t_n, distributed loads) into [`Assembly::pdata`], and the round-off
-    /// level of the residual (`rho_t`, `rho_r` of docs/theory.md (6.4)).
     /// The line loads of a step at every integration point: the stations' values `v0`, `v1` at
     /// the step's ends (one list per load) interpolated to the points and combined with the
     /// weights `(w0, w1)` of the scheme (docs/theory.md (3.8a), (4.9a)).
@@ -238,6 +235,9 @@ impl Assembly {
         }
     }
 
+    /// The data of every integration point for a step from `state` (interpolated nodal
+    /// history, strains at t_n, distributed loads) into [`Assembly::pdata`], and the round-off
+    /// level of the residual (`rho_t`, `rho_r` of docs/theory.md (6.4)).
     pub fn prepare_points(&mut self, model: &BeamModel, state: &BeamState, gravity_fraction: f64) {
         self.pdata.clear();
         let g = model.gravity() * gravity_fraction;
