@@ -5,8 +5,10 @@
 //! element into the sparse Newton matrix, the linear solver and the buffers), so that no Newton
 //! iteration allocates. Everything else comes in as arguments: the model, the state at t_n and
 //! the step's inputs ([`StepInputs`]). One element loop (`Assembly::element_loop`) serves the
-//! residual and tangent and the mass matrix: per element, the caller's point loop fills the
-//! element residual and matrix, which the loop turns to node frames at kinks and scatters.
+//! residual with the tangent and the mass matrix: per element, the caller's point loop fills
+//! the element residual and matrix, which the loop turns to node frames at kinks and scatters.
+//! The residual alone (most of Newton's iterations) has its own pass without the matrix
+//! machinery (`Assembly::residual_elements`): the same sums in the same order.
 //!
 //! Unknowns: per node `(v̄, Ω̄)`, v̄ global and Ω̄ in the node frame, 6 entries per node in
 //! [`Assembly::u`]; the residual [`Assembly::res`] has the same layout (all nodes, supported
@@ -25,6 +27,9 @@ use crate::math::{quat_exp, rot, Vec3};
 use crate::model::{BeamModel, Element, SupportKind};
 use crate::scheme::Scheme;
 use crate::state::{BeamState, NodeState, PointState};
+
+/// The most nodes an element has (order 6, [`crate::model::ModelError::BadOrder`]).
+const MAX_ELEMENT_NODES: usize = 7;
 
 /// What one step assembles besides the unknowns: its scheme and length, the nodes at t_n (the
 /// frames of the point loads), the point loads with their values at the step's ends, and the
@@ -186,9 +191,6 @@ impl Assembly {
         })
     }
 
-    /// The data of every integration point for a step from `state` (interpolated nodal
-    /// history, strains at t_n, distributed loads) into [`Assembly::pdata`], and the round-off
-    /// level of the residual (`rho_t`, `rho_r` of docs/theory.md (6.4)).
     /// The line loads of a step at every integration point: the stations' values `v0`, `v1` at
     /// the step's ends (one list per load) interpolated to the points and combined with the
     /// weights `(w0, w1)` of the scheme (docs/theory.md (3.8a), (4.9a)).
@@ -240,6 +242,9 @@ impl Assembly {
         }
     }
 
+    /// The data of every integration point for a step from `state` (interpolated nodal
+    /// history, strains at t_n, distributed loads) into [`Assembly::pdata`], and the round-off
+    /// level of the residual (`rho_t`, `rho_r` of docs/theory.md (6.4)).
     pub fn prepare_points(&mut self, model: &BeamModel, state: &BeamState, gravity_fraction: f64) {
         self.pdata.clear();
         let g = model.gravity() * gravity_fraction;
@@ -278,9 +283,11 @@ impl Assembly {
                 if self.line_active {
                     n_ext += nd;
                 }
+                let rot_n = rot(&p.q);
                 self.pdata.push(PointData {
-                    rot_n: rot(&p.q),
+                    rot_n,
                     dr_n: p.dr,
+                    g_n: rot_n.transpose() * p.dr,
                     gamma_n: p.gamma,
                     kappa_n: p.kappa,
                     gamma0: pref.gamma0,
@@ -345,11 +352,7 @@ impl Assembly {
             if kinked {
                 to_node_frames(e, re, tangent.then_some(&mut *ke));
             }
-            for (&node, r) in e.nodes.iter().zip(re.chunks_exact(6)) {
-                for (x, &y) in res[6 * node..6 * node + 6].iter_mut().zip(r) {
-                    *x += y;
-                }
-            }
+            add_to_nodes(e, re, res);
             if let Some((solver, map, bmap)) = matrix.as_mut().filter(|_| !done) {
                 // into the node blocks (the storage exists since `new`); the values in CSC
                 // order otherwise (they hold the blocks' values then, `values_mut`)
@@ -389,99 +392,107 @@ impl Assembly {
         let h = step.h;
         self.res.iter_mut().for_each(|x| *x = 0.0);
         self.mag.iter_mut().for_each(|x| *x = 0.0);
-        if tangent {
-            Self::zero_tangent(&mut self.solver, &self.bmap);
-        }
         let hh = kind.step_length(h);
+        if !tangent {
+            self.residual_elements(model, kind, hh);
+            self.point_loads(step, false);
+            return self.residual_error(model, kind, h, step.tolerance);
+        }
+        Self::zero_tangent(&mut self.solver, &self.bmap);
         let (u, pdata, mag) = (&self.u, &self.pdata, &mut self.mag);
-        let matrix = tangent.then_some((&mut self.solver, &self.map[..], &self.bmap[..]));
+        let matrix = Some((&mut self.solver, &self.map[..], &self.bmap[..]));
         let tan = &mut self.tan;
         Self::element_loop(model, (&mut self.re, &mut self.ke), &mut self.res, matrix, false, |_, e, re, ke, mut direct| {
-            let np = e.nodes.len();
             let ngp = e.weight.len();
             // element-frame nodal unknowns (through the kink offsets; the nodes' own without)
             let kinked = e.offsets.iter().any(Option::is_some);
-            let ul = if kinked { element_unknowns(e, u) } else { [[Vec3::zeros(); 2]; 7] };
-            if tangent {
-                // the kernels of the element's points first, two at a time where they pair
-                // (the lanes of `F2`: the same values as one at a time)
-                for (gp, x) in tan[..ngp].iter_mut().enumerate() {
-                    x.0 = if kinked { local_inputs(e, gp, &ul) } else { node_inputs(e, gp, u) };
-                }
-                let point = |g: usize| {
-                    let d = &pdata[e.first_point + g];
-                    (d, &model.sections[d.section])
-                };
-                let mut gp = 0;
-                while gp < ngp {
-                    let (d0, s0) = point(gp);
-                    if gp + 1 < ngp {
-                        let (d1, s1) = point(gp + 1);
-                        let (x, y) = tan.split_at_mut(gp + 1);
-                        let (t0, t1) = (&mut x[gp], &mut y[0]);
-                        if pairable(kind, (d0, s0, &t0.0), (d1, s1, &t1.0)) {
-                            let [f0, f1] = pair_residual_and_blocks((d0, s0, &t0.0), (d1, s1, &t1.0), hh, [&mut t0.2, &mut t1.2]);
-                            (t0.1, t1.1) = (f0, f1);
-                            gp += 2;
-                            continue;
-                        }
+            let ul = if kinked { element_unknowns(e, u) } else { [[Vec3::zeros(); 2]; MAX_ELEMENT_NODES] };
+            // the kernels of the element's points first, two at a time where they pair
+            // (the lanes of `F2`: the same values as one at a time)
+            for (gp, x) in tan[..ngp].iter_mut().enumerate() {
+                x.0 = if kinked { local_inputs(e, gp, &ul) } else { node_inputs(e, gp, u) };
+            }
+            let point = |g: usize| {
+                let d = &pdata[e.first_point + g];
+                (d, &model.sections[d.section])
+            };
+            let mut gp = 0;
+            while gp < ngp {
+                let (d0, s0) = point(gp);
+                if gp + 1 < ngp {
+                    let (d1, s1) = point(gp + 1);
+                    let (x, y) = tan.split_at_mut(gp + 1);
+                    let (t0, t1) = (&mut x[gp], &mut y[0]);
+                    if pairable(kind, (d0, s0, &t0.0), (d1, s1, &t1.0)) {
+                        let [f0, f1] = pair_residual_and_blocks((d0, s0, &t0.0), (d1, s1, &t1.0), hh, [&mut t0.2, &mut t1.2]);
+                        (t0.1, t1.1) = (f0, f1);
+                        gp += 2;
+                        continue;
                     }
-                    let t0 = &mut tan[gp];
-                    t0.1 = point_residual_and_blocks(d0, s0, kind, hh, &t0.0, &mut t0.2);
-                    gp += 1;
                 }
+                let t0 = &mut tan[gp];
+                t0.1 = point_residual_and_blocks(d0, s0, kind, hh, &t0.0, &mut t0.2);
+                gp += 1;
             }
             for gp in 0..ngp {
-                let sh = &e.shape[gp];
-                let dsh = &e.shape_dx[gp];
-                let u = if kinked { local_inputs(e, gp, &ul) } else { node_inputs(e, gp, u) };
                 let d = &pdata[e.first_point + gp];
                 let sec = &model.sections[d.section];
-                let wt = e.weight[gp];
-                let f = if tangent { tan[gp].1 } else { point_residual::<f64>(d, sec, kind, hh, &u) };
-                for a in 0..np {
-                    let (na, da) = (sh[a] * wt, dsh[a] * wt);
-                    for i in 0..3 {
-                        let fr = na * f[0][i] + da * f[1][i];
-                        let ft = na * f[2][i] + da * f[3][i];
-                        re[6 * a + i] += fr;
-                        re[6 * a + 3 + i] += ft;
-                    }
-                    let nd = 6 * e.nodes[a];
-                    mag[nd] += (f[0] * na).norm() + (f[1] * da).norm();
-                    mag[nd + 3] += (f[2] * na).norm() + (f[3] * da).norm();
-                }
-                if tangent {
-                    // the first point sets the element matrix, the others add to it: in node
-                    // blocks when the element adds into the solver's blocks (`direct`), the
-                    // last point then adding its part and the sum straight into them; else
-                    // row-major for the element loop's scatter
-                    let (first, last) = (gp == 0, gp + 1 == ngp);
-                    let target = match direct.as_mut() {
-                        Some((slots, blocks)) => ElementTarget::Blocks { slots, blocks: last.then_some(&mut **blocks) },
-                        None => ElementTarget::RowMajor,
+                let f = tan[gp].1;
+                add_point_residual(e, gp, &f, re, mag);
+                // the first point sets the element matrix, the others add to it: in node
+                // blocks when the element adds into the solver's blocks (`direct`), the
+                // last point then adding its part and the sum straight into them; else
+                // row-major for the element loop's scatter
+                let (first, last) = (gp == 0, gp + 1 == ngp);
+                let target = match direct.as_mut() {
+                    Some((slots, blocks)) => ElementTarget::Blocks { slots, blocks: last.then_some(&mut **blocks) },
+                    None => ElementTarget::RowMajor,
+                };
+                if plain(d, sec) {
+                    point_tangent::<true>(e, gp, &tan[gp].2, first, ke, target);
+                } else {
+                    // an offset centre of mass couples f0 to Ω̄ and f2 to v̄ (7.20a), a
+                    // follower line force f0 to Ω̄ (7.21a): added before the blocks are
+                    let deferred = match target {
+                        ElementTarget::Blocks { slots, .. } => ElementTarget::Blocks { slots, blocks: None },
+                        ElementTarget::RowMajor => ElementTarget::RowMajor,
                     };
-                    if plain(d, sec) {
-                        point_tangent::<true>(e, gp, &tan[gp].2, first, ke, target);
-                    } else {
-                        // an offset centre of mass couples f0 to Ω̄ and f2 to v̄ (7.20a), a
-                        // follower line force f0 to Ω̄ (7.21a): added before the blocks are
-                        let deferred = match target {
-                            ElementTarget::Blocks { slots, .. } => ElementTarget::Blocks { slots, blocks: None },
-                            ElementTarget::RowMajor => ElementTarget::RowMajor,
-                        };
-                        point_tangent::<false>(e, gp, &tan[gp].2, first, ke, deferred);
-                        inertial_blocks(e, gp, &tan[gp].2, direct.is_some(), ke);
-                        if let (true, Some((slots, blocks))) = (last, direct.as_mut()) {
-                            add_blocks(np, ke, slots, blocks);
-                        }
+                    point_tangent::<false>(e, gp, &tan[gp].2, first, ke, deferred);
+                    inertial_blocks(e, gp, &tan[gp].2, direct.is_some(), ke);
+                    if let (true, Some((slots, blocks))) = (last, direct.as_mut()) {
+                        add_blocks(e.nodes.len(), ke, slots, blocks);
                     }
                 }
             }
-            tangent && direct.is_some()
+            direct.is_some()
         });
-        self.point_loads(step, tangent);
+        self.point_loads(step, true);
         self.residual_error(model, kind, h, step.tolerance)
+    }
+
+    /// The element residuals (2.6) of every element at the unknowns [`Assembly::u`] added to
+    /// [`Assembly::res`] and their magnitudes (6.4) to `mag` (both zeroed by the caller): the
+    /// residual-only assembly. The element residual is summed in a local array (the same sums
+    /// in the same order as [`Assembly::element_loop`]'s element buffer).
+    fn residual_elements(&mut self, model: &BeamModel, kind: Scheme, hh: f64) {
+        let (u, pdata, mag, res) = (&self.u, &self.pdata, &mut self.mag, &mut self.res);
+        for e in &model.elements {
+            let ne = 6 * e.nodes.len();
+            let mut re = [0.0f64; 6 * MAX_ELEMENT_NODES];
+            let re = &mut re[..ne];
+            let kinked = e.offsets.iter().any(Option::is_some);
+            let ul = if kinked { element_unknowns(e, u) } else { [[Vec3::zeros(); 2]; MAX_ELEMENT_NODES] };
+            for gp in 0..e.weight.len() {
+                let u = if kinked { local_inputs(e, gp, &ul) } else { node_inputs(e, gp, u) };
+                let d = &pdata[e.first_point + gp];
+                let f = point_residual::<f64>(d, &model.sections[d.section], kind, hh, &u);
+                add_point_residual(e, gp, &f, re, mag);
+            }
+            if kinked {
+                to_node_frames(e, re, None);
+            }
+            add_to_nodes(e, re, res);
+        }
     }
 
     /// Point loads (only on free nodes; loads on supports go straight into the support):
@@ -536,21 +547,24 @@ impl Assembly {
     /// Relative error over free dofs, scaled separately for forces and moments: docs/theory.md
     /// (6.3)-(6.4).
     fn residual_error(&mut self, model: &BeamModel, kind: Scheme, h: f64, tol: f64) -> f64 {
+        // `f64::max` of a running maximum (never NaN) and a magnitude (>= 0 or NaN, which max
+        // ignores) in one comparison
+        let larger = |m: f64, x: f64| if x > m { x } else { m };
         let (mut rt, mut rr, mut st, mut sr) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
-        for (i, d) in self.dof.iter().enumerate() {
+        for ((d, mag), res) in self.dof.iter().zip(self.mag.chunks_exact(6)).zip(self.res.chunks_exact(6)) {
             for k in 0..3 {
-                st = st.max(self.mag[6 * i + k]);
-                sr = sr.max(self.mag[6 * i + 3 + k]);
+                st = larger(st, mag[k]);
+                sr = larger(sr, mag[3 + k]);
             }
             if d.is_some() {
-                let x = Vec3::from_row_slice(&self.res[6 * i..6 * i + 3]).norm();
-                let y = Vec3::from_row_slice(&self.res[6 * i + 3..6 * i + 6]).norm();
+                let x = Vec3::new(res[0], res[1], res[2]).norm();
+                let y = Vec3::new(res[3], res[4], res[5]).norm();
                 if !x.is_finite() || !y.is_finite() {
                     self.unfloored_error = f64::NAN;
                     return f64::NAN;
                 }
-                rt = rt.max(x);
-                rr = rr.max(y);
+                rt = larger(rt, x);
+                rr = larger(rr, y);
             }
         }
         // A kind of residual with no real load (no axial or shear force in pure bending) has
@@ -574,9 +588,10 @@ impl Assembly {
     pub fn commit(&self, model: &BeamModel, state: &mut BeamState, kind: Scheme, h: f64) {
         let hh = kind.step_length(h);
         for e in &model.elements {
-            let ul = element_unknowns(e, &self.u);
+            let kinked = e.offsets.iter().any(Option::is_some);
+            let ul = if kinked { element_unknowns(e, &self.u) } else { [[Vec3::zeros(); 2]; MAX_ELEMENT_NODES] };
             for gp in 0..e.weight.len() {
-                let u = local_inputs(e, gp, &ul);
+                let u = if kinked { local_inputs(e, gp, &ul) } else { node_inputs(e, gp, &self.u) };
                 let pi = e.first_point + gp;
                 let up = point_update(&state.points[pi].q, &self.pdata[pi], kind, hh, &u);
                 state.points[pi] = PointState { q: up.q, dr: up.dr, gamma: up.gamma, kappa: up.kappa };
@@ -926,10 +941,40 @@ fn scatter_blocks(e: &Element, ke: &[f64], slots: &[usize], blocks: &mut [NodeBl
     }
 }
 
+/// Integration point `gp`'s part `w (N_a f0 + N_a' f1, N_a f2 + N_a' f3)` of the element
+/// residual (2.6), added to `re`, and the magnitudes of its terms added to the nodes' `mag`
+/// entries (docs/theory.md (6.4)).
+#[inline(always)]
+fn add_point_residual(e: &Element, gp: usize, f: &[Vec3; 4], re: &mut [f64], mag: &mut [f64]) {
+    let (sh, dsh, wt) = (&e.shape[gp], &e.shape_dx[gp], e.weight[gp]);
+    for a in 0..e.nodes.len() {
+        let (na, da) = (sh[a] * wt, dsh[a] * wt);
+        let (fr, ft) = (f[0] * na + f[1] * da, f[2] * na + f[3] * da);
+        let r = &mut re[6 * a..6 * a + 6];
+        for i in 0..3 {
+            r[i] += fr[i];
+            r[3 + i] += ft[i];
+        }
+        let nd = 6 * e.nodes[a];
+        mag[nd] += (f[0] * na).norm() + (f[1] * da).norm();
+        mag[nd + 3] += (f[2] * na).norm() + (f[3] * da).norm();
+    }
+}
+
+/// The element residual `re` (6 entries per local node) added to the nodes' entries of `res`.
+#[inline(always)]
+fn add_to_nodes(e: &Element, re: &[f64], res: &mut [f64]) {
+    for (&node, r) in e.nodes.iter().zip(re.chunks_exact(6)) {
+        for (x, &y) in res[6 * node..6 * node + 6].iter_mut().zip(r) {
+            *x += y;
+        }
+    }
+}
+
 /// Element-frame nodal unknowns `(v̄, Ω̄)` of an element (Ω̄ through the kink offsets).
 #[inline]
-pub fn element_unknowns(e: &Element, u: &[f64]) -> [[Vec3; 2]; 7] {
-    let mut ul = [[Vec3::zeros(); 2]; 7];
+pub fn element_unknowns(e: &Element, u: &[f64]) -> [[Vec3; 2]; MAX_ELEMENT_NODES] {
+    let mut ul = [[Vec3::zeros(); 2]; MAX_ELEMENT_NODES];
     for (a, &node) in e.nodes.iter().enumerate() {
         let vb = Vec3::from_row_slice(&u[6 * node..6 * node + 3]);
         let ob = Vec3::from_row_slice(&u[6 * node + 3..6 * node + 6]);
@@ -940,7 +985,7 @@ pub fn element_unknowns(e: &Element, u: &[f64]) -> [[Vec3; 2]; 7] {
 
 /// The four local inputs `(v̄, v̄', Ω̄, Ω̄')` of integration point `gp`.
 #[inline]
-pub fn local_inputs(e: &Element, gp: usize, ul: &[[Vec3; 2]; 7]) -> [Vec3; 4] {
+pub fn local_inputs(e: &Element, gp: usize, ul: &[[Vec3; 2]; MAX_ELEMENT_NODES]) -> [Vec3; 4] {
     let mut u = [Vec3::zeros(); 4];
     for (a, [vb, ob]) in ul.iter().enumerate().take(e.nodes.len()) {
         let (s, ds) = (e.shape[gp][a], e.shape_dx[gp][a]);
@@ -954,7 +999,7 @@ pub fn local_inputs(e: &Element, gp: usize, ul: &[[Vec3; 2]; 7]) -> [Vec3; 4] {
 
 /// [`local_inputs`] of an element without kinks, from the nodes' unknowns `u` directly (the
 /// same sums in the same order).
-#[inline]
+#[inline(always)]
 fn node_inputs(e: &Element, gp: usize, u: &[f64]) -> [Vec3; 4] {
     let mut w = [Vec3::zeros(); 4];
     for ((&node, &s), &ds) in e.nodes.iter().zip(&e.shape[gp]).zip(&e.shape_dx[gp]) {
