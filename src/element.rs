@@ -322,7 +322,7 @@ fn midpoint_tangent(
     let drt_p = mul3(&lam_t, &rt_n);
     let drt_w = op_dpsi(&psi, op_lam_t, (b, b_s), &q) * hh;
     // gh = Lambda^T g0 + h/2 rt_dvb
-    let g0 = rt_n * d.dr_n;
+    let g0 = d.g_n;
     let gh = lam_t * g0 + rt_dvb * hh;
     let dgh_p = drt_p * hh;
     let dgh_w = op_dpsi(&psi, op_lam_t, (b, b_s), &g0) * hh + drt_w * hh;
@@ -484,7 +484,7 @@ fn midpoint_plain<L: Lane>(pts: &[PlainPoint], h: f64) -> ([Vector3<L>; 4], [[Ma
     let ob = lanes_v::<L>(pts, |p| p.2[2]);
     let dob = lanes_v::<L>(pts, |p| p.2[3]);
     let rot_n = Matrix3::from_fn(|r, c| L::from_lanes(|i| pts[i].0.rot_n[(r, c)]));
-    let dr_n = lanes_v::<L>(pts, |p| p.0.dr_n);
+    let g0 = lanes_v::<L>(pts, |p| p.0.g_n);
     let gamma_n = lanes_v::<L>(pts, |p| p.0.gamma_n);
     let kappa_n = lanes_v::<L>(pts, |p| p.0.kappa_n);
     let gamma0 = lanes_v::<L>(pts, |p| p.0.gamma0);
@@ -533,7 +533,6 @@ fn midpoint_plain<L: Lane>(pts: &[PlainPoint], h: f64) -> ([Vector3<L>; 4], [[Ma
     let drt_p = mul3(&lam_t, &rt_n);
     let drt_w = dpsi_lanes(&psi, op_lam_t, (b, b_s), &q) * k(hh);
     // gh = Lambda^T g0 + h/2 rt_dvb
-    let g0 = rt_n * dr_n;
     let gh = lam_t * g0 + rt_dvb * k(hh);
     let dgh_p = drt_p * k(hh);
     let dgh_w = dpsi_lanes(&psi, op_lam_t, (b, b_s), &g0) * k(hh) + drt_w * k(hh);
