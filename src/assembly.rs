@@ -5,8 +5,10 @@
 //! element into the sparse Newton matrix, the linear solver and the buffers), so that no Newton
 //! iteration allocates. Everything else comes in as arguments: the model, the state at t_n and
 //! the step's inputs ([`StepInputs`]). One element loop (`Assembly::element_loop`) serves the
-//! residual and tangent and the mass matrix: per element, the caller's point loop fills the
-//! element residual and matrix, which the loop turns to node frames at kinks and scatters.
+//! residual with the tangent and the mass matrix: per element, the caller's point loop fills
+//! the element residual and matrix, which the loop turns to node frames at kinks and scatters.
+//! The residual alone (most of Newton's iterations) has its own pass without the matrix
+//! machinery (`Assembly::residual_elements`): the same sums in the same order.
 //!
 //! Unknowns: per node `(v̄, Ω̄)`, v̄ global and Ω̄ in the node frame, 6 entries per node in
 //! [`Assembly::u`]; the residual [`Assembly::res`] has the same layout (all nodes, supported
@@ -16,7 +18,8 @@
 //! the kinks (7.1); each function below cites the equations it implements.
 
 use crate::element::{
-    plain, point_internal, point_load_term, point_residual, point_residual_and_tangent_into, point_update, PointData,
+    pair_residual_and_blocks, pairable, plain, point_internal, point_load_term, point_residual, point_residual_and_blocks,
+    point_update, PointData, PointTangent,
 };
 use crate::linsolve::{LinearSolveError, LinearSolver, LinearSolverKind, NodeBlock, SparsityPattern};
 use crate::loads::{LineLoad, Loads, PointLoad, Wrench};
@@ -24,6 +27,9 @@ use crate::math::{quat_exp, rot, Vec3};
 use crate::model::{BeamModel, Element, SupportKind};
 use crate::scheme::Scheme;
 use crate::state::{BeamState, NodeState, PointState};
+
+/// The most nodes an element has (order 6, [`crate::model::ModelError::BadOrder`]).
+const MAX_ELEMENT_NODES: usize = 7;
 
 /// What one step assembles besides the unknowns: its scheme and length, the nodes at t_n (the
 /// frames of the point loads), the point loads with their values at the step's ends, and the
@@ -112,6 +118,10 @@ pub struct Assembly {
     /// Element-local residual and tangent.
     re: Vec<f64>,
     ke: Vec<f64>,
+    /// Per integration point of an element in a tangent assembly: its local inputs, residual
+    /// vectors and kernel Jacobian (the kernels run before the point loop, two points at a time
+    /// where they pair).
+    tan: Vec<([Vec3; 4], [Vec3; 4], PointTangent)>,
 }
 
 impl Assembly {
@@ -158,6 +168,7 @@ impl Assembly {
             }
         }
         let ne_max = 6 * (model.spec().discretisation.order + 1);
+        let ngp_max = model.elements.iter().map(|e| e.weight.len()).max().unwrap_or(0);
         Ok(Assembly {
             dof,
             ndof,
@@ -176,12 +187,10 @@ impl Assembly {
             unfloored_error: f64::INFINITY,
             re: vec![0.0; ne_max],
             ke: vec![0.0; ne_max * ne_max],
+            tan: vec![([Vec3::zeros(); 4], [Vec3::zeros(); 4], PointTangent::default()); ngp_max],
         })
     }
 
-    /// The data of every integration point for a step from `state` (interpolated nodal
-    /// history, strains at t_n, distributed loads) into [`Assembly::pdata`], and the round-off
-    /// level of the residual (`rho_t`, `rho_r` of docs/theory.md (6.4)).
     /// The line loads of a step at every integration point: the stations' values `v0`, `v1` at
     /// the step's ends (one list per load) interpolated to the points and combined with the
     /// weights `(w0, w1)` of the scheme (docs/theory.md (3.8a), (4.9a)).
@@ -233,6 +242,9 @@ impl Assembly {
         }
     }
 
+    /// The data of every integration point for a step from `state` (interpolated nodal
+    /// history, strains at t_n, distributed loads) into [`Assembly::pdata`], and the round-off
+    /// level of the residual (`rho_t`, `rho_r` of docs/theory.md (6.4)).
     pub fn prepare_points(&mut self, model: &BeamModel, state: &BeamState, gravity_fraction: f64) {
         self.pdata.clear();
         let g = model.gravity() * gravity_fraction;
@@ -271,9 +283,11 @@ impl Assembly {
                 if self.line_active {
                     n_ext += nd;
                 }
+                let rot_n = rot(&p.q);
                 self.pdata.push(PointData {
-                    rot_n: rot(&p.q),
+                    rot_n,
                     dr_n: p.dr,
+                    g_n: rot_n.transpose() * p.dr,
                     gamma_n: p.gamma,
                     kappa_n: p.kappa,
                     gamma0: pref.gamma0,
@@ -338,11 +352,7 @@ impl Assembly {
             if kinked {
                 to_node_frames(e, re, tangent.then_some(&mut *ke));
             }
-            for (&node, r) in e.nodes.iter().zip(re.chunks_exact(6)) {
-                for (x, &y) in res[6 * node..6 * node + 6].iter_mut().zip(r) {
-                    *x += y;
-                }
-            }
+            add_to_nodes(e, re, res);
             if let Some((solver, map, bmap)) = matrix.as_mut().filter(|_| !done) {
                 // into the node blocks (the storage exists since `new`); the values in CSC
                 // order otherwise (they hold the blocks' values then, `values_mut`)
@@ -382,69 +392,107 @@ impl Assembly {
         let h = step.h;
         self.res.iter_mut().for_each(|x| *x = 0.0);
         self.mag.iter_mut().for_each(|x| *x = 0.0);
-        if tangent {
-            Self::zero_tangent(&mut self.solver, &self.bmap);
-        }
         let hh = kind.step_length(h);
+        if !tangent {
+            self.residual_elements(model, kind, hh);
+            self.point_loads(step, false);
+            return self.residual_error(model, kind, h, step.tolerance);
+        }
+        Self::zero_tangent(&mut self.solver, &self.bmap);
         let (u, pdata, mag) = (&self.u, &self.pdata, &mut self.mag);
-        let matrix = tangent.then_some((&mut self.solver, &self.map[..], &self.bmap[..]));
-        // the kernel writes every entry of its Jacobian: one buffer for all points
-        let mut jac_buf = [[0.0f64; 12]; 12];
+        let matrix = Some((&mut self.solver, &self.map[..], &self.bmap[..]));
+        let tan = &mut self.tan;
         Self::element_loop(model, (&mut self.re, &mut self.ke), &mut self.res, matrix, false, |_, e, re, ke, mut direct| {
-            let np = e.nodes.len();
             let ngp = e.weight.len();
             // element-frame nodal unknowns (through the kink offsets; the nodes' own without)
             let kinked = e.offsets.iter().any(Option::is_some);
-            let ul = if kinked { element_unknowns(e, u) } else { [[Vec3::zeros(); 2]; 7] };
-            let mut done = false;
+            let ul = if kinked { element_unknowns(e, u) } else { [[Vec3::zeros(); 2]; MAX_ELEMENT_NODES] };
+            // the kernels of the element's points first, two at a time where they pair
+            // (the lanes of `F2`: the same values as one at a time)
+            for (gp, x) in tan[..ngp].iter_mut().enumerate() {
+                x.0 = if kinked { local_inputs(e, gp, &ul) } else { node_inputs(e, gp, u) };
+            }
+            let point = |g: usize| {
+                let d = &pdata[e.first_point + g];
+                (d, &model.sections[d.section])
+            };
+            let mut gp = 0;
+            while gp < ngp {
+                let (d0, s0) = point(gp);
+                if gp + 1 < ngp {
+                    let (d1, s1) = point(gp + 1);
+                    let (x, y) = tan.split_at_mut(gp + 1);
+                    let (t0, t1) = (&mut x[gp], &mut y[0]);
+                    if pairable(kind, (d0, s0, &t0.0), (d1, s1, &t1.0)) {
+                        let [f0, f1] = pair_residual_and_blocks((d0, s0, &t0.0), (d1, s1, &t1.0), hh, [&mut t0.2, &mut t1.2]);
+                        (t0.1, t1.1) = (f0, f1);
+                        gp += 2;
+                        continue;
+                    }
+                }
+                let t0 = &mut tan[gp];
+                t0.1 = point_residual_and_blocks(d0, s0, kind, hh, &t0.0, &mut t0.2);
+                gp += 1;
+            }
             for gp in 0..ngp {
-                let sh = &e.shape[gp];
-                let dsh = &e.shape_dx[gp];
-                let u = if kinked { local_inputs(e, gp, &ul) } else { node_inputs(e, gp, u) };
                 let d = &pdata[e.first_point + gp];
                 let sec = &model.sections[d.section];
-                let wt = e.weight[gp];
-                let f = if tangent {
-                    point_residual_and_tangent_into(d, sec, kind, hh, &u, &mut jac_buf)
-                } else {
-                    point_residual::<f64>(d, sec, kind, hh, &u)
+                let f = tan[gp].1;
+                add_point_residual(e, gp, &f, re, mag);
+                // the first point sets the element matrix, the others add to it: in node
+                // blocks when the element adds into the solver's blocks (`direct`), the
+                // last point then adding its part and the sum straight into them; else
+                // row-major for the element loop's scatter
+                let (first, last) = (gp == 0, gp + 1 == ngp);
+                let target = match direct.as_mut() {
+                    Some((slots, blocks)) => ElementTarget::Blocks { slots, blocks: last.then_some(&mut **blocks) },
+                    None => ElementTarget::RowMajor,
                 };
-                for a in 0..np {
-                    let (na, da) = (sh[a] * wt, dsh[a] * wt);
-                    for i in 0..3 {
-                        let fr = na * f[0][i] + da * f[1][i];
-                        let ft = na * f[2][i] + da * f[3][i];
-                        re[6 * a + i] += fr;
-                        re[6 * a + 3 + i] += ft;
-                    }
-                    let nd = 6 * e.nodes[a];
-                    mag[nd] += (f[0] * na).norm() + (f[1] * da).norm();
-                    mag[nd + 3] += (f[2] * na).norm() + (f[3] * da).norm();
-                }
-                if tangent {
-                    let plain_point = plain(d, sec);
-                    // the first point writes ke, the others add to it; the last one of an
-                    // element without kinks adds ke plus its part straight into the blocks
-                    let target = match direct.as_mut() {
-                        Some((slots, blocks)) if gp + 1 == ngp && plain_point => {
-                            done = true;
-                            TangentWrite::Blocks { first: gp == 0, slots, blocks }
-                        }
-                        _ if gp == 0 => TangentWrite::Set,
-                        _ => TangentWrite::Add,
+                if plain(d, sec) {
+                    point_tangent::<true>(e, gp, &tan[gp].2, first, ke, target);
+                } else {
+                    // an offset centre of mass couples f0 to Ω̄ and f2 to v̄ (7.20a), a
+                    // follower line force f0 to Ω̄ (7.21a): added before the blocks are
+                    let deferred = match target {
+                        ElementTarget::Blocks { slots, .. } => ElementTarget::Blocks { slots, blocks: None },
+                        ElementTarget::RowMajor => ElementTarget::RowMajor,
                     };
-                    point_tangent(e, gp, &jac_buf, plain_point, ke, target);
-                    if !plain_point {
-                        // an offset centre of mass couples f0 to Ω̄ and f2 to v̄ (7.20a), a
-                        // follower line force f0 to Ω̄ (7.21a)
-                        inertial_blocks(e, gp, &jac_buf, ke);
+                    point_tangent::<false>(e, gp, &tan[gp].2, first, ke, deferred);
+                    inertial_blocks(e, gp, &tan[gp].2, direct.is_some(), ke);
+                    if let (true, Some((slots, blocks))) = (last, direct.as_mut()) {
+                        add_blocks(e.nodes.len(), ke, slots, blocks);
                     }
                 }
             }
-            done
+            direct.is_some()
         });
-        self.point_loads(step, tangent);
+        self.point_loads(step, true);
         self.residual_error(model, kind, h, step.tolerance)
+    }
+
+    /// The element residuals (2.6) of every element at the unknowns [`Assembly::u`] added to
+    /// [`Assembly::res`] and their magnitudes (6.4) to `mag` (both zeroed by the caller): the
+    /// residual-only assembly. The element residual is summed in a local array (the same sums
+    /// in the same order as [`Assembly::element_loop`]'s element buffer).
+    fn residual_elements(&mut self, model: &BeamModel, kind: Scheme, hh: f64) {
+        let (u, pdata, mag, res) = (&self.u, &self.pdata, &mut self.mag, &mut self.res);
+        for e in &model.elements {
+            let ne = 6 * e.nodes.len();
+            let mut re = [0.0f64; 6 * MAX_ELEMENT_NODES];
+            let re = &mut re[..ne];
+            let kinked = e.offsets.iter().any(Option::is_some);
+            let ul = if kinked { element_unknowns(e, u) } else { [[Vec3::zeros(); 2]; MAX_ELEMENT_NODES] };
+            for gp in 0..e.weight.len() {
+                let u = if kinked { local_inputs(e, gp, &ul) } else { node_inputs(e, gp, u) };
+                let d = &pdata[e.first_point + gp];
+                let f = point_residual::<f64>(d, &model.sections[d.section], kind, hh, &u);
+                add_point_residual(e, gp, &f, re, mag);
+            }
+            if kinked {
+                to_node_frames(e, re, None);
+            }
+            add_to_nodes(e, re, res);
+        }
     }
 
     /// Point loads (only on free nodes; loads on supports go straight into the support):
@@ -499,21 +547,24 @@ impl Assembly {
     /// Relative error over free dofs, scaled separately for forces and moments: docs/theory.md
     /// (6.3)-(6.4).
     fn residual_error(&mut self, model: &BeamModel, kind: Scheme, h: f64, tol: f64) -> f64 {
+        // `f64::max` of a running maximum (never NaN) and a magnitude (>= 0 or NaN, which max
+        // ignores) in one comparison
+        let larger = |m: f64, x: f64| if x > m { x } else { m };
         let (mut rt, mut rr, mut st, mut sr) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
-        for (i, d) in self.dof.iter().enumerate() {
+        for ((d, mag), res) in self.dof.iter().zip(self.mag.chunks_exact(6)).zip(self.res.chunks_exact(6)) {
             for k in 0..3 {
-                st = st.max(self.mag[6 * i + k]);
-                sr = sr.max(self.mag[6 * i + 3 + k]);
+                st = larger(st, mag[k]);
+                sr = larger(sr, mag[3 + k]);
             }
             if d.is_some() {
-                let x = Vec3::from_row_slice(&self.res[6 * i..6 * i + 3]).norm();
-                let y = Vec3::from_row_slice(&self.res[6 * i + 3..6 * i + 6]).norm();
+                let x = Vec3::new(res[0], res[1], res[2]).norm();
+                let y = Vec3::new(res[3], res[4], res[5]).norm();
                 if !x.is_finite() || !y.is_finite() {
                     self.unfloored_error = f64::NAN;
                     return f64::NAN;
                 }
-                rt = rt.max(x);
-                rr = rr.max(y);
+                rt = larger(rt, x);
+                rr = larger(rr, y);
             }
         }
         // A kind of residual with no real load (no axial or shear force in pure bending) has
@@ -537,9 +588,10 @@ impl Assembly {
     pub fn commit(&self, model: &BeamModel, state: &mut BeamState, kind: Scheme, h: f64) {
         let hh = kind.step_length(h);
         for e in &model.elements {
-            let ul = element_unknowns(e, &self.u);
+            let kinked = e.offsets.iter().any(Option::is_some);
+            let ul = if kinked { element_unknowns(e, &self.u) } else { [[Vec3::zeros(); 2]; MAX_ELEMENT_NODES] };
             for gp in 0..e.weight.len() {
-                let u = local_inputs(e, gp, &ul);
+                let u = if kinked { local_inputs(e, gp, &ul) } else { node_inputs(e, gp, &self.u) };
                 let pi = e.first_point + gp;
                 let up = point_update(&state.points[pi].q, &self.pdata[pi], kind, hh, &u);
                 state.points[pi] = PointState { q: up.q, dr: up.dr, gamma: up.gamma, kappa: up.kappa };
@@ -695,100 +747,112 @@ impl Assembly {
     }
 }
 
-/// Where [`point_tangent`] puts a point's part of the element matrix: into `ke` (`Set` for the
-/// first point of an element, `Add` for the others), or, for the last point, `ke` (unless it
-/// is also the `first`) plus its part added into the node blocks `slots` of `blocks`.
-enum TangentWrite<'a> {
-    Set,
-    Add,
-    Blocks { first: bool, slots: &'a [usize], blocks: &'a mut [NodeBlock] },
+/// Where [`point_tangent`] puts a point's part of the element matrix `ke`: `RowMajor` (6 n
+/// square, for the element loop's scatter), or `Blocks`: `ke` holds the n x n node blocks of
+/// the element (pair (a, b) at `a n + b`, column-major like the solver's, entry (r, c) at
+/// `6 c + r`), only of the pairs with a solver block (`slots`, usize::MAX: not free); with
+/// `blocks`, the point's part plus `ke` is added into the solver's blocks instead (the last
+/// point: the same sums as adding it to `ke` and scattering).
+enum ElementTarget<'a> {
+    RowMajor,
+    Blocks { slots: &'a [usize], blocks: Option<&'a mut [NodeBlock]> },
 }
 
-/// Integration point `gp`'s part of the element matrix from the kernel Jacobian `jac`:
+/// Integration point `gp`'s part of the element matrix from the kernel Jacobian's blocks `t`:
 /// `K_ab = w G_a^T D G_b` (docs/theory.md (7.1)) with `G = [[N,0],[N',0],[0,N],[0,N']]` (3x3
-/// blocks), through `E_a = G_a^T D` (6 x 12), then `K_ab = E_a G_b`. The kernel Jacobian has
-/// zero blocks (7.2): f0 depends on v̄ only, as dv I, and f1..f3 not on v̄. So the
-/// translational rows of E_a are `[na dv I | N_a' D_1j]` and the rotational ones
-/// `[0 | N_a D_2j + N_a' D_3j]` (j = v̄', Ω̄, Ω̄'); only their nonzero parts are formed and
-/// multiplied (the same products as the full form, so the same values); at a `plain` point also
-/// without the zero blocks d f1 / d Ω̄' and d f3 / d v̄'. Written into `target`.
+/// blocks), through `E_a = G_a^T D` (6 x 12), then `K_ab = E_a G_b`. Of the kernel Jacobian only
+/// the nonzero blocks (7.2) enter ([`PointTangent`]): the translational rows of E_a are
+/// `[na dv I | N_a' D_1j]` and the rotational ones `[0 | N_a D_2j + N_a' D_3j]` (j = v̄', Ω̄, Ω̄'),
+/// at a `PLAIN` point also without `D_13` and `D_31`. Column c of K_ab (v̄ part, c < 3) is
+/// `N_b' X_c` (plus `N_b na dv` on the diagonal), column 3 + c (Ω̄ part) `N_b Y_c + N_b' Z_c`,
+/// with `X, Y, Z` the columns of E_a over v̄', Ω̄, Ω̄' (the same products and sums as the full
+/// form, so the same values). The first point (`first`) sets `ke`, the others add to it.
 #[inline(always)]
-fn point_tangent(e: &Element, gp: usize, jac: &[[f64; 12]; 12], plain: bool, ke: &mut [f64], target: TangentWrite) {
+fn point_tangent<const PLAIN: bool>(
+    e: &Element,
+    gp: usize,
+    t: &PointTangent,
+    first: bool,
+    ke: &mut [f64],
+    target: ElementTarget,
+) {
     let np = e.nodes.len();
     let ne = 6 * np;
     let (sh, dsh, wt) = (&e.shape[gp], &e.shape_dx[gp], e.weight[gp]);
-    let dv = jac[0][0];
-    let set = matches!(target, TangentWrite::Set);
-    let mut blocks_target = match target {
-        TangentWrite::Blocks { first, slots, blocks } => Some((first, slots, blocks)),
-        _ => None,
+    let [[b00, b01, b02], [b10, b11, b12], [b20, b21, b22]] = &t.blocks;
+    let (slots, mut blocks) = match target {
+        ElementTarget::Blocks { slots, blocks } => (Some(slots), blocks),
+        ElementTarget::RowMajor => (None, None),
     };
     for a in 0..np {
         let (na, da) = (sh[a] * wt, dsh[a] * wt);
-        let nadv = na * dv;
-        let mut ta = [[0.0f64; 9]; 3];
-        let mut ra = [[0.0f64; 9]; 3];
-        for i in 0..3 {
-            if plain {
-                // the plain kernel's d f1 / d Ω̄' and d f3 / d v̄' are zero (7.2): their terms
-                // are left out (exact zeros, the same values)
-                for c in 0..6 {
-                    ta[i][c] = da * jac[3 + i][3 + c];
-                }
-                for c in 0..3 {
-                    ra[i][c] = na * jac[6 + i][3 + c];
-                }
-                for c in 3..9 {
-                    ra[i][c] = na * jac[6 + i][3 + c] + da * jac[9 + i][3 + c];
-                }
-            } else {
-                for c in 0..9 {
-                    ta[i][c] = da * jac[3 + i][3 + c];
-                    ra[i][c] = na * jac[6 + i][3 + c] + da * jac[9 + i][3 + c];
-                }
+        let nadv = na * t.dv;
+        // columns of E_a: x over v̄', y over Ω̄, z over Ω̄' (rows: 3 translational, 3 rotational)
+        let mut x = [[0.0f64; 6]; 3];
+        let mut y = [[0.0f64; 6]; 3];
+        let mut z = [[0.0f64; 6]; 3];
+        for c in 0..3 {
+            for r in 0..3 {
+                x[c][r] = da * b00[(r, c)];
+                x[c][3 + r] = if PLAIN { na * b10[(r, c)] } else { na * b10[(r, c)] + da * b20[(r, c)] };
+                y[c][r] = da * b01[(r, c)];
+                y[c][3 + r] = na * b11[(r, c)] + da * b21[(r, c)];
+                z[c][r] = if PLAIN { 0.0 } else { da * b02[(r, c)] };
+                z[c][3 + r] = na * b12[(r, c)] + da * b22[(r, c)];
             }
         }
         for b in 0..np {
+            let slot = slots.map(|s| s[a * np + b]);
+            if slot == Some(usize::MAX) {
+                continue;
+            }
             let (nb, db) = (sh[b], dsh[b]);
-            // the 6 x 6 part of K_ab, row-major: columns v̄ (u blocks 0, 1) then Ω̄ (2, 3)
-            let mut kab = [[0.0f64; 6]; 6];
-            for i in 0..3 {
-                for c in 0..3 {
-                    kab[i][c] = if c == i { nb * nadv + db * ta[i][c] } else { db * ta[i][c] };
-                    kab[i][3 + c] = if plain { nb * ta[i][3 + c] } else { nb * ta[i][3 + c] + db * ta[i][6 + c] };
-                    kab[3 + i][c] = db * ra[i][c];
-                    kab[3 + i][3 + c] = nb * ra[i][3 + c] + db * ra[i][6 + c];
+            // K_ab column-major
+            let mut kab = [0.0f64; 36];
+            for c in 0..3 {
+                for r in 0..6 {
+                    kab[6 * c + r] = db * x[c][r];
+                }
+                kab[7 * c] += nb * nadv;
+                for r in 0..3 {
+                    kab[6 * (3 + c) + r] = if PLAIN { nb * y[c][r] } else { nb * y[c][r] + db * z[c][r] };
+                }
+                for r in 3..6 {
+                    kab[6 * (3 + c) + r] = nb * y[c][r] + db * z[c][r];
                 }
             }
-            match blocks_target.as_mut() {
-                Some((first, slots, blocks)) => {
-                    let slot = slots[a * np + b];
-                    if slot == usize::MAX {
-                        continue;
-                    }
-                    // column-major node block: entry (r, c) at 6 c + r
+            match (slot, blocks.as_deref_mut()) {
+                (Some(slot), Some(blocks)) => {
                     let blk = &mut blocks[slot];
-                    for (r, row) in kab.iter().enumerate() {
-                        if *first {
-                            for (c, &v) in row.iter().enumerate() {
-                                blk[6 * c + r] += v;
-                            }
-                        } else {
-                            let start = (6 * a + r) * ne + 6 * b;
-                            for ((c, &v), &k) in row.iter().enumerate().zip(&ke[start..start + 6]) {
-                                blk[6 * c + r] += k + v;
-                            }
+                    if first {
+                        for (bv, v) in blk.iter_mut().zip(&kab) {
+                            *bv += v;
+                        }
+                    } else {
+                        let k = &ke[36 * (a * np + b)..36 * (a * np + b) + 36];
+                        for ((bv, v), k) in blk.iter_mut().zip(&kab).zip(k) {
+                            *bv += k + v;
                         }
                     }
                 }
-                None => {
-                    for (r, row) in kab.iter().enumerate() {
-                        let k = &mut ke[(6 * a + r) * ne + 6 * b..(6 * a + r) * ne + 6 * b + 6];
-                        for (kc, &v) in k.iter_mut().zip(row) {
-                            if set {
-                                *kc = v;
+                (Some(_), None) => {
+                    let k = &mut ke[36 * (a * np + b)..36 * (a * np + b) + 36];
+                    if first {
+                        k.copy_from_slice(&kab);
+                    } else {
+                        for (kv, v) in k.iter_mut().zip(&kab) {
+                            *kv += v;
+                        }
+                    }
+                }
+                (None, _) => {
+                    for r in 0..6 {
+                        let row = &mut ke[(6 * a + r) * ne + 6 * b..(6 * a + r) * ne + 6 * b + 6];
+                        for (c, kv) in row.iter_mut().enumerate() {
+                            if first {
+                                *kv = kab[6 * c + r];
                             } else {
-                                *kc += v;
+                                *kv += kab[6 * c + r];
                             }
                         }
                     }
@@ -798,10 +862,24 @@ fn point_tangent(e: &Element, gp: usize, jac: &[[f64; 12]; 12], plain: bool, ke:
     }
 }
 
+/// The element's node blocks `ke` (the layout of [`ElementTarget::Blocks`]) added into the
+/// solver's blocks `slots` of `blocks`.
+fn add_blocks(np: usize, ke: &[f64], slots: &[usize], blocks: &mut [NodeBlock]) {
+    for (ab, &slot) in slots.iter().enumerate().take(np * np) {
+        if slot != usize::MAX {
+            for (bv, k) in blocks[slot].iter_mut().zip(&ke[36 * ab..36 * ab + 36]) {
+                *bv += k;
+            }
+        }
+    }
+}
+
 /// The kernel blocks `d f0 / d Ω̄` and `d f2 / d v̄` of integration point `gp` (an offset centre of
-/// mass) added to the element matrix: `K_ab += w I_a I_b [[0, D_0Ω], [D_2v, 0]]`.
+/// mass, a follower line force) added to the element matrix `ke` (node blocks if `in_blocks`, the
+/// layout of [`ElementTarget::Blocks`], else row-major): `K_ab += w I_a I_b [[0, D_0Ω], [D_2v, 0]]`.
 #[inline(never)]
-fn inertial_blocks(e: &Element, gp: usize, jac: &[[f64; 12]; 12], ke: &mut [f64]) {
+fn inertial_blocks(e: &Element, gp: usize, t: &PointTangent, in_blocks: bool, ke: &mut [f64]) {
+    let Some((f0w, f2v)) = &t.inertial else { return };
     let np = e.nodes.len();
     let ne = 6 * np;
     let (sh, wt) = (&e.shape[gp], e.weight[gp]);
@@ -810,8 +888,14 @@ fn inertial_blocks(e: &Element, gp: usize, jac: &[[f64; 12]; 12], ke: &mut [f64]
             let nab = sh[a] * wt * sh[b];
             for i in 0..3 {
                 for c in 0..3 {
-                    ke[(6 * a + i) * ne + 6 * b + 3 + c] += nab * jac[i][6 + c];
-                    ke[(6 * a + 3 + i) * ne + 6 * b + c] += nab * jac[6 + i][c];
+                    // (row, col) of K_ab: (i, 3 + c) and (3 + i, c)
+                    let (k0, k1) = if in_blocks {
+                        (36 * (a * np + b) + 6 * (3 + c) + i, 36 * (a * np + b) + 6 * c + 3 + i)
+                    } else {
+                        ((6 * a + i) * ne + 6 * b + 3 + c, (6 * a + 3 + i) * ne + 6 * b + c)
+                    };
+                    ke[k0] += nab * f0w[(i, c)];
+                    ke[k1] += nab * f2v[(i, c)];
                 }
             }
         }
@@ -857,10 +941,40 @@ fn scatter_blocks(e: &Element, ke: &[f64], slots: &[usize], blocks: &mut [NodeBl
     }
 }
 
+/// Integration point `gp`'s part `w (N_a f0 + N_a' f1, N_a f2 + N_a' f3)` of the element
+/// residual (2.6), added to `re`, and the magnitudes of its terms added to the nodes' `mag`
+/// entries (docs/theory.md (6.4)).
+#[inline(always)]
+fn add_point_residual(e: &Element, gp: usize, f: &[Vec3; 4], re: &mut [f64], mag: &mut [f64]) {
+    let (sh, dsh, wt) = (&e.shape[gp], &e.shape_dx[gp], e.weight[gp]);
+    for a in 0..e.nodes.len() {
+        let (na, da) = (sh[a] * wt, dsh[a] * wt);
+        let (fr, ft) = (f[0] * na + f[1] * da, f[2] * na + f[3] * da);
+        let r = &mut re[6 * a..6 * a + 6];
+        for i in 0..3 {
+            r[i] += fr[i];
+            r[3 + i] += ft[i];
+        }
+        let nd = 6 * e.nodes[a];
+        mag[nd] += (f[0] * na).norm() + (f[1] * da).norm();
+        mag[nd + 3] += (f[2] * na).norm() + (f[3] * da).norm();
+    }
+}
+
+/// The element residual `re` (6 entries per local node) added to the nodes' entries of `res`.
+#[inline(always)]
+fn add_to_nodes(e: &Element, re: &[f64], res: &mut [f64]) {
+    for (&node, r) in e.nodes.iter().zip(re.chunks_exact(6)) {
+        for (x, &y) in res[6 * node..6 * node + 6].iter_mut().zip(r) {
+            *x += y;
+        }
+    }
+}
+
 /// Element-frame nodal unknowns `(v̄, Ω̄)` of an element (Ω̄ through the kink offsets).
 #[inline]
-pub fn element_unknowns(e: &Element, u: &[f64]) -> [[Vec3; 2]; 7] {
-    let mut ul = [[Vec3::zeros(); 2]; 7];
+pub fn element_unknowns(e: &Element, u: &[f64]) -> [[Vec3; 2]; MAX_ELEMENT_NODES] {
+    let mut ul = [[Vec3::zeros(); 2]; MAX_ELEMENT_NODES];
     for (a, &node) in e.nodes.iter().enumerate() {
         let vb = Vec3::from_row_slice(&u[6 * node..6 * node + 3]);
         let ob = Vec3::from_row_slice(&u[6 * node + 3..6 * node + 6]);
@@ -871,7 +985,7 @@ pub fn element_unknowns(e: &Element, u: &[f64]) -> [[Vec3; 2]; 7] {
 
 /// The four local inputs `(v̄, v̄', Ω̄, Ω̄')` of integration point `gp`.
 #[inline]
-pub fn local_inputs(e: &Element, gp: usize, ul: &[[Vec3; 2]; 7]) -> [Vec3; 4] {
+pub fn local_inputs(e: &Element, gp: usize, ul: &[[Vec3; 2]; MAX_ELEMENT_NODES]) -> [Vec3; 4] {
     let mut u = [Vec3::zeros(); 4];
     for (a, [vb, ob]) in ul.iter().enumerate().take(e.nodes.len()) {
         let (s, ds) = (e.shape[gp][a], e.shape_dx[gp][a]);
@@ -885,7 +999,7 @@ pub fn local_inputs(e: &Element, gp: usize, ul: &[[Vec3; 2]; 7]) -> [Vec3; 4] {
 
 /// [`local_inputs`] of an element without kinks, from the nodes' unknowns `u` directly (the
 /// same sums in the same order).
-#[inline]
+#[inline(always)]
 fn node_inputs(e: &Element, gp: usize, u: &[f64]) -> [Vec3; 4] {
     let mut w = [Vec3::zeros(); 4];
     for ((&node, &s), &ds) in e.nodes.iter().zip(&e.shape[gp]).zip(&e.shape_dx[gp]) {
