@@ -16,7 +16,7 @@ use crate::math::{
     Dual, Lane, Mat3, Quat, Real, RotOps, Vec3, F2,
 };
 use crate::scheme::Scheme;
-use crate::section::{CrossSection, Inertia, Stiffness};
+use crate::section::CrossSection;
 use nalgebra::{Matrix3, Vector3};
 
 /// Everything an integration point needs from the converged state at t_n and the model.
@@ -457,17 +457,13 @@ fn lanes_s<L: Lane>(pts: &[PlainPoint], f: impl Fn(&PlainPoint) -> f64) -> L {
 }
 
 /// The diagonals of a plain section's stiffness `(n, m)`, its mass and the diagonal of its
-/// inertia (about the centre of mass, which is on the reference line).
+/// inertia (about the centre of mass, which is on the reference line). Only plain sections
+/// reach the plain kernel ([`plain`]); were another one to, its couplings would be lost, so it
+/// gets NaN instead and the step fails rather than give a wrong answer.
 #[inline(always)]
 fn plain_constants(s: &CrossSection) -> (Vec3, Vec3, f64, Vec3) {
-    match (&s.stiffness, &s.inertia) {
-        (Stiffness::Diagonal { n, m }, Inertia::Diagonal { rho_a, j }) => (*n, *m, *rho_a, *j),
-        _ => {
-            let (n, m) = s.stiffness_diagonals();
-            let j = s.inertia_cm_matrix();
-            (n, m, s.rho_a(), Vector3::new(j[(0, 0)], j[(1, 1)], j[(2, 2)]))
-        }
-    }
+    let nan = Vec3::repeat(f64::NAN);
+    s.plain_diagonals().unwrap_or((nan, nan, f64::NAN, nan))
 }
 
 /// The plain section's midpoint kernel (diagonal stiffness, uniform damping, centre of mass on
@@ -796,8 +792,8 @@ impl Default for PointTangent {
 }
 
 /// Residual vectors and their Jacobian `jac[i][j] = d f_i / d u_j` (12 x 12, f and u
-/// flattened as four 3-vectors). The Jacobian is derived by hand (`midpoint_tangent`,
-/// `update_tangent`); [`point_residual_and_tangent_dual`] is the dual-number oracle.
+/// flattened as four 3-vectors). The Jacobian is derived by hand (`midpoint_plain`,
+/// `midpoint_tangent`, `update_tangent`); [`point_residual_and_tangent_dual`] is the dual-number oracle.
 pub fn point_residual_and_tangent(
     d: &PointData,
     s: &CrossSection,
@@ -1150,7 +1146,8 @@ mod tests {
     /// Two points evaluated together in the lanes of `F2` get exactly (bit for bit) the residual
     /// and Jacobian blocks of their one-point evaluations, also when one lane takes the series
     /// branch of the rotation coefficients and the other the closed form, with and without
-    /// damping, and with different sections in the two lanes.
+    /// damping (of different time constants in the two lanes), and with different sections in
+    /// the two lanes.
     #[test]
     fn paired_points_equal_single_points_bit_for_bit() {
         let h = 0.25;
@@ -1161,7 +1158,7 @@ mod tests {
                 if let Stiffness::Diagonal { n, .. } = &mut c1.stiffness {
                     *n *= 1.7;
                 }
-                (d0.eta, d1.eta) = (eta, eta);
+                (d0.eta, d1.eta) = (eta, 1.9 * eta);
                 u0[2] = u0[2].normalize() * (r0 / h);
                 u1[2] = u1[2].normalize() * (r1 / h);
                 let (p, q) = ((&d0, &c0, &u0), (&d1, &c1, &u1));

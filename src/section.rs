@@ -493,9 +493,17 @@ impl CrossSection {
     /// couplings (the kernels' cheap path).
     #[inline(always)]
     pub fn is_plain(&self) -> bool {
-        matches!(self.stiffness, Stiffness::Diagonal { .. })
-            && self.damping_matrix.is_none()
-            && matches!(self.inertia, Inertia::Diagonal { .. })
+        self.plain_diagonals().is_some()
+    }
+
+    /// The plain section's diagonals: stiffness `(n, m)`, mass per length and the inertia about
+    /// the centre of mass (on the reference line); `None` for any other section.
+    #[inline(always)]
+    pub fn plain_diagonals(&self) -> Option<(Vec3, Vec3, f64, Vec3)> {
+        match (&self.stiffness, &self.inertia, &self.damping_matrix) {
+            (Stiffness::Diagonal { n, m }, Inertia::Diagonal { rho_a, j }, None) => Some((*n, *m, *rho_a, *j)),
+            _ => None,
+        }
     }
 
     /// The 6x6 stiffness matrix.

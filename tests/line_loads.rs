@@ -2,6 +2,7 @@
 //! follower, against gravity (a dead line force rhoA g is gravity), linear beam theory, their
 //! tangents (finite differences of the assembled step residual), and the snapshot.
 
+use quatbeam::linsolve::LinearSolverKind;
 use quatbeam::loads::Wrench;
 use quatbeam::math::{quat_log, Vec3};
 use quatbeam::model::{BeamModel, Discretisation, Geometry, ModelSpec, NodeRef, Section, Segment, SupportKind};
@@ -145,6 +146,45 @@ fn line_load_tangents_match_differences() {
         }
         println!("{scheme:?} static {static_step}: tangent error / |J|max = {:.2e}", err / jmax);
         assert!(err <= 1e-7 * jmax, "{scheme:?} static {static_step}: {:e}", err / jmax);
+    }
+}
+
+/// The tangent assembled into the node-block LU's blocks equals, bit for bit, the one assembled
+/// row-major and scattered into the sparse LU's CSC values, when an element mixes points with a
+/// line load (the general kernel, added after the plain points) and points without one (the plain
+/// kernel; last or first in the element): the block path's sums are the scatter's.
+#[test]
+fn mixed_line_loaded_elements_assemble_the_same_tangent_in_blocks_and_csc() {
+    let w = |f: [f64; 3], m: [f64; 3]| Wrench::new(Vec3::from(f), Vec3::from(m));
+    let tangent = |linear_solver: LinearSolverKind| {
+        let model = BeamModel::build(&cantilever([0.0, 0.0, -9.81], 2, 3)).unwrap();
+        let mut sim = Simulation::new(model, SolverSettings { linear_solver, ..Default::default() }).unwrap();
+        // a dead moment on the first 0.5 m only (element 0: points 1 and 2 loaded, 3 not) and a
+        // follower force from 1.25 m on (element 1: points 1 and 2 not loaded, 3 loaded)
+        let dead = sim.add_line_load(None, &[0.0, 0.2, 1.0], false).unwrap();
+        sim.set_line_load(dead, &[w([0.0; 3], [0.5, -2.0, 1.0]), w([0.0; 3], [0.0; 3]), w([0.0; 3], [0.0; 3])]);
+        let follower = sim.add_line_load(None, &[0.0, 0.5, 1.0], true).unwrap();
+        sim.set_line_load(follower, &[w([0.0; 3], [0.0; 3]), w([0.0; 3], [0.0; 3]), w([2.0, 5.0, -3.0], [0.3, -0.6, 0.9])]);
+        // at the start (a run before would reach other states through the two solvers' round-off),
+        // with unknowns of about 0.5 rad per step
+        let h = 0.01;
+        let mut u = sim.step_predictor(h);
+        for i in 1..sim.nodes().len() {
+            let k = i as f64;
+            for c in 0..3 {
+                u[6 * i + 3 + c] += [0.5, -0.3, 0.4][c] / h * (1.0 + 0.1 * k.sin());
+                u[6 * i + c] += 0.01 * (k * (c as f64 + 1.0)).cos();
+            }
+        }
+        sim.step_jacobian(h, &u, false)
+    };
+    let (r_blocks, j_blocks) = tangent(LinearSolverKind::BlockBanded);
+    let (r_csc, j_csc) = tangent(LinearSolverKind::SparseLu);
+    let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&r_blocks), bits(&r_csc), "residual");
+    assert!(j_blocks.iter().any(|&x| x != 0.0));
+    for (k, (a, b)) in j_blocks.iter().zip(j_csc.iter()).enumerate() {
+        assert_eq!(a.to_bits(), b.to_bits(), "tangent entry {k}: {a:e} in blocks, {b:e} in CSC");
     }
 }
 
