@@ -98,10 +98,13 @@ pub struct Assembly {
     bmap: Vec<Vec<usize>>,
     /// Unknowns (v̄, Ω̄ node frame) of every node.
     pub u: Vec<f64>,
-    /// Residual per node dof, and the magnitude of the terms summed into it.
+    /// Residual per node dof, and the magnitude of the terms summed into it. Within a Newton
+    /// iteration `res` may hold the increment of the free dofs (solved in place where the free
+    /// nodes are consecutive, `newton.rs`); after an assembly it is the residual.
     pub res: Vec<f64>,
     mag: Vec<f64>,
-    /// Right-hand side and solution over the free dofs.
+    /// Right-hand side and solution over the free dofs (where the free nodes are not
+    /// consecutive: otherwise Newton solves in `res`).
     pub rhs: Vec<f64>,
     /// Per point data of the current step ([`Assembly::prepare_points`]).
     pub pdata: Vec<PointData>,
@@ -115,7 +118,9 @@ pub struct Assembly {
     /// floor raises the scales, so this is >= the error `assemble` returns): when the floor
     /// alone brings the error under the tolerance, Newton asks the increment too.
     pub unfloored_error: f64,
-    /// Element-local residual and tangent.
+    /// Element-local residual and tangent: the tangent row-major (6 n square for n nodes), or in
+    /// column-major node blocks (36 entries per node pair) where the element adds into the
+    /// solver's node blocks (`direct` of [`Assembly::element_loop`]).
     re: Vec<f64>,
     ke: Vec<f64>,
     /// Per integration point of an element in a tangent assembly: its local inputs, residual
@@ -310,15 +315,16 @@ impl Assembly {
         self.roundoff = (8.0 * f64::EPSILON * ft, 8.0 * f64::EPSILON * fr);
     }
 
-    /// The element loop: for every element, `element(index, element, re, ke, direct)` adds its
-    /// integration points to the zeroed element residual `re` and, if `matrix`, fills the
-    /// element matrix `ke` (zeroed first only if `zero_ke`: else the closure writes every entry).
-    /// The loop turns rotational rows (and columns) to the node frames at kinks, adds `re` to
-    /// `res` and, if `matrix`, `ke` to the solver. For an element without kinks, when the
-    /// tangent is assembled in the node blocks, `direct` holds the element's block slots and the
-    /// blocks: the closure may add its last point's contribution straight into them (the sum
-    /// `ke + last point` added to a block, the same operations as filling `ke` and scattering
-    /// it) and returns `true` when it did, so that `ke` is not scattered.
+    /// The element loop of the tangent assembly and of the initial acceleration: for every
+    /// element, `element(index, element, re, ke, direct)` adds its integration points to the
+    /// zeroed element residual `re` and, if `matrix`, fills the element matrix `ke` (zeroed
+    /// first only if `zero_ke`: else the closure writes every entry it is scattered from). The
+    /// loop turns rotational rows (and columns) to the node frames at kinks, adds `re` to `res`
+    /// and, if `matrix`, scatters `ke` (row-major) into the solver. For an element without
+    /// kinks, when the tangent is assembled in the node blocks, `direct` holds the element's
+    /// block slots and the blocks: the closure then keeps `ke` in column-major node blocks, adds
+    /// it into the solver's blocks itself (node pairs without a slot are neither written nor
+    /// added) and returns `true`, so that the loop does not scatter `ke`.
     #[inline(always)]
     fn element_loop(
         model: &BeamModel,

@@ -535,9 +535,9 @@ pub fn skew_lanes<T: Lane>(v: &Vector3<T>) -> Matrix3<T> {
     Matrix3::new(z, -v.z, v.y, v.z, z, -v.x, -v.y, v.x, z)
 }
 
-/// `[v]x m` as the cross products of `v` with the columns of `m`: the same values as
-/// `skew(v) * m` (each entry of that product is a sum of two products and an exact zero), at a
-/// third fewer operations (docs/theory.md (1.6b)).
+/// `[v]x m` as the cross products of `v` with the columns of `m`: for finite entries the same
+/// values as `skew(v) * m` up to the sign of a zero (each entry of that product is a sum of two
+/// products and an exact zero), at a third fewer operations (docs/theory.md (1.6b)).
 #[inline(always)]
 pub fn skew_times<T: Lane>(v: &Vector3<T>, m: &Matrix3<T>) -> Matrix3<T> {
     let col = |j: usize| v.cross(&Vector3::new(m[(0, j)], m[(1, j)], m[(2, j)]));

@@ -5,7 +5,8 @@
 //! converged unknowns there, with their residual in [`Assembly::res`]; the caller commits them.
 //! Within an iteration `Assembly::res` may hold the increment: where the free nodes are
 //! consecutive, the increment is solved in place in their entries (no gather into
-//! [`Assembly::rhs`]); the next assembly overwrites it, and `solve` returns only after one.
+//! [`Assembly::rhs`]); the next assembly overwrites it, and a successful `solve` returns only after
+//! one (after an error `res` may hold an increment: the caller rolls the step back).
 //! Everything it needs comes in as arguments: the model, the step's inputs, the settings and
 //! the solver storage.
 //!
