@@ -25,8 +25,10 @@
 //!   checks convergence). Since commit 839a23c that check is a residual-only assembly in most
 //!   steps, so the column spreads a cheap assembly over the tangent ones and understates a
 //!   residual + tangent assembly; use `step_jacobian - dense copy` for that.
-//! * kernel: `point_residual::<f64>` vs `point_residual_and_tangent` (dual-number tangent) over all
-//!   integration points of the model at a mid-run state (t = 0.1 s), predictor inputs.
+//! * kernel: `point_residual::<f64>` vs `point_residual_and_blocks` (the residual and the blocks of
+//!   its hand-derived tangent, one point at a time, the assembly's kernel for an unpaired point;
+//!   the assembly evaluates pairs of plain points in SSE2 lanes) over all integration points of
+//!   the model at a mid-run state (t = 0.1 s), predictor inputs.
 //! * it / banded: per Newton iteration / banded LU (factor + solve), taken within each round.
 //! * split table: per Newton iteration, assembly (`step_jacobian - dense copy`), factorisation
 //!   of the Auto solver (factor + solve minus solve; Banded before commit 5354149, BlockBanded
@@ -45,7 +47,7 @@ fn median(v: Vec<f64>) -> f64 {
 
 use nalgebra::DMatrix;
 use quatbeam::assembly::{element_unknowns, local_inputs, Assembly};
-use quatbeam::element::{point_residual, point_residual_and_tangent, PointData};
+use quatbeam::element::{point_residual, point_residual_and_blocks, PointData, PointTangent};
 use quatbeam::linsolve::{LinearSolver, LinearSolverKind, SparsityPattern};
 use quatbeam::math::Vec3;
 use quatbeam::model::BeamModel;
@@ -282,9 +284,11 @@ fn round(p: &mut Prepared, out: &mut Rounds, keep: bool) {
             black_box(point_residual::<f64>(black_box(pd), &sections[pd.section], kind, H, black_box(u)));
         }
     });
+    let mut blocks = PointTangent::default();
     sample(&mut kd, KERNEL_SAMPLES, || {
         for (pd, u) in pts {
-            black_box(point_residual_and_tangent(black_box(pd), &sections[pd.section], kind, H, black_box(u)));
+            black_box(point_residual_and_blocks(black_box(pd), &sections[pd.section], kind, H, black_box(u), &mut blocks));
+            black_box(&blocks);
         }
     });
     if !keep {
@@ -394,7 +398,7 @@ fn main() {
         "\nkernel per integration point (all points at t = {:.2} s, predictor inputs), times in ns\n",
         (STATES / 2 * (STEPS / STATES)) as f64 * H
     );
-    println!("| case | points | point_residual::<f64> | point_residual_and_tangent | ratio | points x tangent [us] | of sj - copy | of asm/call (advance) |");
+    println!("| case | points | point_residual::<f64> | point_residual_and_blocks | ratio | points x tangent [us] | of sj - copy | of asm/call (advance) |");
     println!("|---|---|---|---|---|---|---|---|");
     for ((case, p), r) in cases.iter().zip(&prepared).zip(&rounds) {
         let (kp, kd) = (median(r.kernel_plain.clone()), median(r.kernel_dual.clone()));
