@@ -235,25 +235,8 @@ fn residual<T: Real, const GENERAL: bool>(
 /// `p psi^T + beta psi v^T + beta (psi.v) I - alpha [v]x` with
 /// `p = 2 alpha_s W v + 2 beta_s W^2 v - 2 beta v` (docs/theory.md (1.6a)).
 #[inline]
-pub(crate) fn op_dpsi(psi: &Vec3, (alpha, alpha_s): (f64, f64), (beta, beta_s): (f64, f64), v: &Vec3) -> Mat3 {
-    let wv = psi.cross(v);
-    let w2v = psi.cross(&wv);
-    let p = wv * (2.0 * alpha_s) + w2v * (2.0 * beta_s) - v * (2.0 * beta);
-    let q = psi * beta;
-    let d = beta * psi.dot(v);
-    let (av0, av1, av2) = (alpha * v[0], alpha * v[1], alpha * v[2]);
-    let e = |i: usize, j: usize| p[i] * psi[j] + q[i] * v[j];
-    Mat3::new(
-        e(0, 0) + d,
-        e(0, 1) + av2,
-        e(0, 2) - av1,
-        e(1, 0) - av2,
-        e(1, 1) + d,
-        e(1, 2) + av0,
-        e(2, 0) + av1,
-        e(2, 1) - av0,
-        e(2, 2) + d,
-    )
+pub(crate) fn op_dpsi(psi: &Vec3, alpha: (f64, f64), beta: (f64, f64), v: &Vec3) -> Mat3 {
+    dpsi_lanes::<f64>(psi, alpha, beta, v)
 }
 
 /// The frame-dependent term of a point load at a node turned by `theta` within the step
@@ -499,13 +482,8 @@ fn midpoint_plain<L: Lane>(pts: &[PlainPoint], h: f64) -> ([Vector3<L>; 4], [[Ma
     let psi = ob * k(hh);
     // coefficients and their slopes in s = psi.psi (per lane: the series or the closed form)
     let s2 = psi.dot(&psi);
-    let coef: [_; 2] = std::array::from_fn(|i| {
-        if i < L::N {
-            rot_coefficients(Dual::<1>::variable(s2.lane(i), 0))
-        } else {
-            rot_coefficients(Dual::<1>::variable(0.0, 0))
-        }
-    });
+    let c0 = rot_coefficients(Dual::<1>::variable(s2.lane(0), 0));
+    let coef = [c0, if L::N > 1 { rot_coefficients(Dual::<1>::variable(s2.lane(1), 0)) } else { c0 }];
     let (a, a_s) = (L::from_lanes(|i| coef[i].0.re), L::from_lanes(|i| coef[i].0.eps[0]));
     let (b, b_s) = (L::from_lanes(|i| coef[i].1.re), L::from_lanes(|i| coef[i].1.eps[0]));
     let (c, c_s) = (L::from_lanes(|i| coef[i].2.re), L::from_lanes(|i| coef[i].2.eps[0]));
@@ -612,7 +590,8 @@ fn dpsi_sym_lanes<L: Lane>(psi: &Vector3<L>, (beta, beta_s): (L, L), v: &Vector3
     Matrix3::from_fn(|i, j| if i == j { p[i] * psi[j] + q[i] * v[j] + d } else { p[i] * psi[j] + q[i] * v[j] })
 }
 
-/// [`op_dpsi`] in lane scalars (the same operations in every lane).
+/// The Jacobian (1.6a) of [`op_dpsi`] in lane scalars (the same operations in every lane; `op_dpsi` is
+/// its `f64` instance).
 #[inline(always)]
 fn dpsi_lanes<L: Lane>(psi: &Vector3<L>, (alpha, alpha_s): (L, L), (beta, beta_s): (L, L), v: &Vector3<L>) -> Matrix3<L> {
     let wv = psi.cross(v);
