@@ -61,7 +61,9 @@ impl Scheme {
     /// last step, `v - (h_last / 2) a`, in scheme B when `last_step` is `Some(h_last)` (its
     /// acceleration is that step's mean, (4.1), so this is the step's unknowns again: the
     /// step means are smooth in time where the end velocities of the recursion alternate,
-    /// docs/theory.md (6.1a)); otherwise from its current velocity and angular velocity.
+    /// docs/theory.md (6.1a)); otherwise from its current velocity and angular velocity. (The
+    /// simulation replaces a free node's start in scheme B by an extrapolation of the last
+    /// steps' means where that predicted better: `simulation/predictor.rs`, (6.1b).)
     #[inline]
     pub fn predictor(
         self,

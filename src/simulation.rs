@@ -4,7 +4,8 @@
 //! and drives them: sub-steps of an `advance` (landing exactly on its end), the rotation limit,
 //! halving of failed steps within the work cap, static load paths, the consistent initial
 //! acceleration, and the means of the support reactions over an advance (impulse / duration).
-//! One step is the scheme's predictor ([`crate::scheme`]), Newton ([`crate::newton`]) on the
+//! One step is the scheme's predictor ([`crate::scheme`]; in scheme B extrapolated from the last
+//! steps where that predicts better, `predictor.rs`), Newton ([`crate::newton`]) on the
 //! assembled residual and tangent ([`crate::assembly`]), and the commit of the converged state.
 //! The outputs read the state ([`crate::outputs`]); a [`Snapshot`] saves and restores it all.
 //!
@@ -48,6 +49,7 @@ use std::time::Instant;
 
 mod control;
 mod errors;
+mod predictor;
 mod settings;
 pub use control::{local_error, rotation_weights, ErrorControl, ERROR_TOLERANCE_RANGE, NEWTON_FRACTION};
 pub use errors::{AdvanceError, StateError, StepError};
@@ -92,6 +94,8 @@ pub struct Simulation {
     control: control::ControlMemory,
     /// The factorisation the next step may inherit as of the last committed step.
     kept: Kept,
+    /// The last steps' unknowns that Newton's start extrapolates (scheme B).
+    predictor: predictor::Predictor,
 }
 
 /// The tangent kept across steps (`TangentUpdate::AcrossSteps`) as of the last committed step:
@@ -178,6 +182,7 @@ impl Simulation {
             newton,
             control: control::ControlMemory::default(),
             kept,
+            predictor: predictor::Predictor::new(6 * nn),
         })
     }
 
@@ -270,6 +275,7 @@ impl Simulation {
             n.v = velocity + angular_velocity.cross(&(n.r - about));
             n.omega = rot(&n.q).transpose() * angular_velocity;
         }
+        self.predictor.clear();
     }
 
     // ---------------------------------------------------------------- driver
@@ -481,6 +487,7 @@ impl Simulation {
         self.loads.static_start = target.point;
         self.loads.static_line = target.line;
         self.loads.static_gravity = 1.0;
+        self.predictor.clear();
         self.state.time = t1;
         self.initialized = true;
         self.stepped = true;
@@ -663,6 +670,9 @@ impl Simulation {
         let (l_start, l_end) = (&*l_start, &*l_end);
         self.asm.prepare_points(&self.model, &self.state, gravity);
         write_predictor(&self.model, &self.state, &self.loads, kind, h, history, &mut self.asm.u);
+        if kind == Scheme::Midpoint {
+            self.predictor.start(t, h, &self.model.support, &mut self.asm.u);
+        }
         let step = StepInputs {
             scheme: kind,
             h,
@@ -725,6 +735,9 @@ impl Simulation {
         if let Some(what) = unusable(&self.state) {
             copy_state(&mut self.state, &self.before_commit);
             return Err(StepError::NonFiniteResult { time: t, step: h, what });
+        }
+        if kind == Scheme::Midpoint {
+            self.predictor.finish(t, h, &self.model.support, &self.asm.u);
         }
         Ok(())
     }
@@ -829,6 +842,7 @@ impl Simulation {
             last_step: self.last_step,
             last_iterations: self.last_iterations,
             tangent,
+            means: self.predictor.means.clone(),
         }
     }
 
@@ -871,12 +885,16 @@ impl Simulation {
         if let Some(t) = s.tangent.as_ref().filter(|_| across) {
             check("tangent entries", t.values.len(), self.kept.values.len())?;
         }
+        for st in &s.means.steps {
+            check("velocity history entries", st.u.len(), 6 * self.state.nodes.len())?;
+        }
         self.state = state.clone();
         self.loads.restore(loads);
         self.initialized = s.initialized;
         self.stepped = s.stepped;
         self.last_step = s.last_step;
         self.last_iterations = s.last_iterations;
+        self.predictor.restore(&s.means);
         // the controller restarts from the restored step (its estimates are not in the snapshot)
         self.control.h_next = s.last_step;
         self.control.ratio_prev = 1.0;
@@ -904,6 +922,9 @@ impl Simulation {
     pub fn step_predictor(&self, h: f64) -> Vec<f64> {
         let mut u = vec![0.0; 6 * self.state.nodes.len()];
         write_predictor(&self.model, &self.state, &self.loads, self.settings.scheme, h, self.mean_history(), &mut u);
+        if self.settings.scheme == Scheme::Midpoint {
+            self.predictor.peek(self.state.time, h, &self.model.support, &mut u);
+        }
         u
     }
 

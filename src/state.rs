@@ -71,6 +71,39 @@ pub struct Snapshot {
     /// The factorised tangent Newton keeps for the next step (`TangentUpdate::AcrossSteps`), if
     /// any: the next step depends on it, so a restore refactorises it (docs/theory.md (6.5e)).
     pub tangent: Option<KeptTangent>,
+    /// The last steps' unknowns that Newton's start extrapolates (scheme B; docs/theory.md (6.1b)).
+    pub means: StepMeans,
+}
+
+/// The unknowns of the last dynamic steps of scheme B (every node's mean velocity and angular
+/// velocity over the step) and how well each order of extrapolation predicted them: what
+/// Newton's next start reads (docs/theory.md (6.1b)).
+#[derive(Clone, Debug, PartialEq)]
+pub struct StepMeans {
+    /// At most [`MEAN_STEPS`] consecutive steps, oldest first.
+    pub steps: Vec<MeanStep>,
+    /// Per extrapolation order (0, 1, 2): the smoothed natural logarithm of its relative
+    /// prediction error over the steps taken (`+inf`: not measured yet).
+    pub scores: [f64; MEAN_STEPS],
+}
+
+/// Steps of [`StepMeans`] kept: order 2 extrapolates the last three.
+pub const MEAN_STEPS: usize = 3;
+
+/// One step of [`StepMeans`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct MeanStep {
+    /// Start time and length of the step.
+    pub t0: f64,
+    pub h: f64,
+    /// Its converged unknowns, 6 per node (v̄ global, Ω̄ in the node frame).
+    pub u: Vec<f64>,
+}
+
+impl Default for StepMeans {
+    fn default() -> Self {
+        StepMeans { steps: Vec::new(), scores: [f64::INFINITY; MEAN_STEPS] }
+    }
 }
 
 /// The tangent a Newton solve left factorised for the steps that follow, as the data that
@@ -89,9 +122,9 @@ pub struct KeptTangent {
 
 pub use crate::bytes::DecodeError;
 
-/// Format of both encodings below (bump on any change of their layout). Format 3 added the kept
-/// tangent ([`KeptTangent`]); format 2 did not carry it.
-pub const FORMAT: u32 = 3;
+/// Format of both encodings below (bump on any change of their layout). Format 4 added the step
+/// means ([`StepMeans`]), format 3 the kept tangent ([`KeptTangent`]).
+pub const FORMAT: u32 = 4;
 const BEAM: Kind = Kind { magic: b"QBBEAM\0\0", format: FORMAT, name: "beam state" };
 const SNAPSHOT: Kind = Kind { magic: b"QBSNAP\0\0", format: FORMAT, name: "snapshot" };
 
@@ -181,6 +214,7 @@ impl Snapshot {
             last_step,
             last_iterations,
             tangent,
+            means: StepMeans { steps, scores },
         } = self;
         w.bool(*initialized);
         w.bool(*stepped);
@@ -201,6 +235,14 @@ impl Snapshot {
             w.f64(*contraction);
             w.len(values.len());
             values.iter().for_each(|v| w.f64(*v));
+        }
+        scores.iter().for_each(|x| w.f64(*x));
+        w.len(steps.len());
+        for MeanStep { t0, h, u } in steps {
+            w.f64(*t0);
+            w.f64(*h);
+            w.len(u.len());
+            u.iter().for_each(|x| w.f64(*x));
         }
         state.write(w);
         w.len(point.len());
@@ -266,6 +308,22 @@ impl Snapshot {
         } else {
             None
         };
+        let mut scores = [0.0; MEAN_STEPS];
+        for x in &mut scores {
+            *x = r.f64()?;
+        }
+        let n = r.len(3 * 8)?;
+        let mut steps = Vec::with_capacity(n);
+        for _ in 0..n {
+            let (t0, h) = (r.f64()?, r.f64()?);
+            let m = r.len(8)?;
+            let mut u = Vec::with_capacity(m);
+            for _ in 0..m {
+                u.push(r.f64()?);
+            }
+            steps.push(MeanStep { t0, h, u });
+        }
+        let means = StepMeans { steps, scores };
         let state = BeamState::read(r)?;
         let n = r.len(8 + 1 + 13 * 8)?;
         let mut point = Vec::with_capacity(n);
@@ -338,6 +396,7 @@ impl Snapshot {
             last_step,
             last_iterations,
             tangent,
+            means,
         })
     }
 
@@ -371,6 +430,8 @@ pub enum InvalidState {
     LastStep(f64),
     /// The step length of the kept tangent is not positive or not finite.
     TangentStep(f64),
+    /// The length of a step whose unknowns Newton's start extrapolates is not positive.
+    MeanStep(f64),
 }
 
 impl std::fmt::Display for InvalidState {
@@ -385,6 +446,7 @@ impl std::fmt::Display for InvalidState {
             InvalidState::Shape { what, index } => write!(f, "its {what} do not fit this model (at entry {index})"),
             InvalidState::LastStep(h) => write!(f, "the last internal step {h} is not a step length"),
             InvalidState::TangentStep(h) => write!(f, "the step {h} of the kept Newton tangent is not a step length"),
+            InvalidState::MeanStep(h) => write!(f, "the step {h} of the velocity history is not a step length"),
         }
     }
 }
@@ -446,6 +508,19 @@ impl Snapshot {
         finite("the clock", 0, &[s.time])?;
         if !(self.last_step.is_finite() && self.last_step >= 0.0) {
             return Err(InvalidState::LastStep(self.last_step));
+        }
+        let m = &self.means;
+        shape("velocity history entries", m.steps.len() <= MEAN_STEPS, m.steps.len())?;
+        for (i, st) in m.steps.iter().enumerate() {
+            shape("velocity history entries", st.u.len() == 6 * s.nodes.len(), i)?;
+            finite("velocity history entry", i, &[st.t0, st.h])?;
+            finite("velocity history entry", i, &st.u)?;
+            if st.h <= 0.0 {
+                return Err(InvalidState::MeanStep(st.h));
+            }
+        }
+        if let Some(i) = m.scores.iter().position(|x| !(x.is_finite() || *x == f64::INFINITY)) {
+            return Err(InvalidState::NotFinite { what: "velocity history score", index: i });
         }
         for (i, n) in s.nodes.iter().enumerate() {
             unit("node", i, &n.q)?;
@@ -554,7 +629,13 @@ mod tests {
             contraction: 0.03,
             values: vec![1.5, -0.0, f64::MIN_POSITIVE, -2e300],
         });
-        Snapshot { state, loads, initialized: true, stepped: false, last_step: 1e-3, last_iterations: 17, tangent }
+        let mean = |t0: f64, k: f64| MeanStep {
+            t0,
+            h: 1e-3,
+            u: (0..30).map(|i| if i == 7 { -0.0 } else { k * i as f64 - 1.0 }).collect(),
+        };
+        let means = StepMeans { steps: vec![mean(0.1, 0.25), mean(0.101, -1e-300)], scores: [-3.5, f64::INFINITY, -0.0] };
+        Snapshot { state, loads, initialized: true, stepped: false, last_step: 1e-3, last_iterations: 17, tangent, means }
     }
 
     fn bits(s: &Snapshot) -> Vec<u64> {

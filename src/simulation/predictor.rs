@@ -1,0 +1,260 @@
+//! Newton's start in scheme B from the unknowns of the last steps (docs/theory.md (6.1b)).
+//!
+//! A scheme-B step's unknowns are the nodes' mean velocities and angular velocities over the
+//! step, smooth in time where the end velocities of the midpoint recursion alternate. The
+//! constant start (6.1a, order 0) takes the last step's means; orders 1 and 2 extrapolate the
+//! last two or three steps' means to the new step's centre (Lagrange in the step centres, so
+//! step changes are exact). Each order's relative error on the step just taken is measured,
+//! its logarithm smoothed over the steps ([`SCORE_WEIGHT`]), and a higher order is taken only
+//! where its smoothed error is below 1 / [`ORDER_MARGIN`] of that of the lower order chosen.
+//! Where the means are not smooth (S3's unresolved axial waves after its load step) no order
+//! predicts better than the constant start, which then stays, bit for bit.
+//!
+//! The history is the snapshot's [`StepMeans`]: a restored run starts alike. A state rolled back
+//! (a rejected or failed step, a restore) or a clock moved makes the newest kept step end
+//! elsewhere than the next step starts: the chain of steps is then not extrapolated from, and it
+//! is dropped at the next push.
+
+use crate::model::SupportKind;
+use crate::state::{MeanStep, StepMeans, MEAN_STEPS};
+
+/// A higher order is taken where its smoothed error is below 1 / `ORDER_MARGIN` of the lower
+/// order chosen (measured: a margin of 2 keeps S3 at the constant start's iterations, none
+/// gives away 1 to 5 % there; docs/benchmarks.md, "sixth round").
+const ORDER_MARGIN: f64 = 2.0;
+
+/// Weight of the newest step in the smoothed log error: `s = (1 - w) s + w ln e`.
+const SCORE_WEIGHT: f64 = 0.5;
+
+/// Prediction errors below this (relative) count as this: at round-off the orders tie, and a
+/// rotated problem, whose round-off differs, chooses alike (tests/objectivity.rs).
+const ERROR_FLOOR: f64 = 1e-13;
+
+/// Two steps are consecutive when one ends within this fraction of its length from where the
+/// next starts (the clock's last step of an error-controlled call lands on the call's end, an
+/// ulp from start + length).
+const CHAIN_SLACK: f64 = 1e-6;
+
+/// The history and the running step's candidates.
+#[derive(Clone, Debug)]
+pub(super) struct Predictor {
+    pub(super) means: StepMeans,
+    /// Allocations of dropped steps, reused (a step allocates nothing: tests/no_alloc.rs).
+    spare: Vec<Vec<f64>>,
+    /// The start of the running step by each order (the first `available`).
+    candidates: [Vec<f64>; MEAN_STEPS],
+    available: usize,
+}
+
+impl Predictor {
+    pub(super) fn new(unknowns: usize) -> Self {
+        Predictor {
+            means: StepMeans { steps: Vec::with_capacity(MEAN_STEPS), scores: [f64::INFINITY; MEAN_STEPS] },
+            spare: Vec::with_capacity(MEAN_STEPS),
+            candidates: std::array::from_fn(|_| vec![0.0; unknowns]),
+            available: 0,
+        }
+    }
+
+    /// Forgets the steps and the scores (the velocities were set anew).
+    pub(super) fn clear(&mut self) {
+        self.spare.extend(self.means.steps.drain(..).map(|s| s.u));
+        self.means.scores = [f64::INFINITY; MEAN_STEPS];
+        self.available = 0;
+    }
+
+    /// Takes a snapshot's history (checked by `Snapshot::check` where it came from bytes).
+    pub(super) fn restore(&mut self, means: &StepMeans) {
+        self.clear();
+        for st in &means.steps[means.steps.len().saturating_sub(MEAN_STEPS)..] {
+            let mut u = self.spare.pop().unwrap_or_default();
+            u.clone_from(&st.u);
+            self.means.steps.push(MeanStep { t0: st.t0, h: st.h, u });
+        }
+        self.means.scores = means.scores;
+    }
+
+    /// Steps of the history that end where a step from `t` starts (0, 1, 2 or 3).
+    fn chain(&self, t: f64) -> usize {
+        match self.means.steps.last() {
+            Some(last) if (last.t0 + last.h - t).abs() <= CHAIN_SLACK * last.h => self.means.steps.len(),
+            _ => 0,
+        }
+    }
+
+    /// The order the next start uses, of the `available` ones.
+    fn order(&self, available: usize) -> usize {
+        let s = &self.means.scores;
+        let mut best = 0;
+        for o in 1..available {
+            if s[o] < s[best] - ORDER_MARGIN.ln() {
+                best = o;
+            }
+        }
+        best
+    }
+
+    /// Overwrites the free nodes' entries of `u` with the order-`order` extrapolation to the
+    /// centre of the step `[t, t + h]` (`order` < the chain's length).
+    fn extrapolate(&self, order: usize, t: f64, h: f64, support: &[Option<SupportKind>], u: &mut [f64]) {
+        let steps = &self.means.steps[self.means.steps.len() - 1 - order..];
+        let centre = |s: &MeanStep| s.t0 + 0.5 * s.h;
+        let c = t + 0.5 * h;
+        let mut w = [0.0; MEAN_STEPS];
+        for (j, sj) in steps.iter().enumerate() {
+            w[j] = steps
+                .iter()
+                .enumerate()
+                .filter(|&(m, _)| m != j)
+                .map(|(_, sm)| (c - centre(sm)) / (centre(sj) - centre(sm)))
+                .product();
+        }
+        for (i, s) in support.iter().enumerate() {
+            if s.is_none() {
+                for (k, x) in u.iter_mut().enumerate().skip(6 * i).take(6) {
+                    *x = steps.iter().zip(&w).map(|(st, wj)| wj * st.u[k]).sum();
+                }
+            }
+        }
+    }
+
+    /// Newton's start for the step `[t, t + h]` into `u`, which holds the constant start (6.1a):
+    /// the order that predicted best, with what every available order predicts kept to score it
+    /// at [`Self::finish`].
+    pub(super) fn start(&mut self, t: f64, h: f64, support: &[Option<SupportKind>], u: &mut [f64]) {
+        self.available = self.chain(t).clamp(1, MEAN_STEPS);
+        let mut candidates = std::mem::take(&mut self.candidates);
+        for (o, cand) in candidates.iter_mut().enumerate().take(self.available) {
+            cand.copy_from_slice(u);
+            if o > 0 {
+                self.extrapolate(o, t, h, support, cand);
+            }
+        }
+        self.candidates = candidates;
+        let best = self.order(self.available);
+        if best > 0 {
+            u.copy_from_slice(&self.candidates[best]);
+        }
+    }
+
+    /// The start [`Self::start`] would write, without keeping the candidates (a test hook).
+    pub(super) fn peek(&self, t: f64, h: f64, support: &[Option<SupportKind>], u: &mut [f64]) {
+        let best = self.order(self.chain(t).clamp(1, MEAN_STEPS));
+        if best > 0 {
+            self.extrapolate(best, t, h, support, u);
+        }
+    }
+
+    /// After the step `[t, t + h]` converged to `u`: scores the orders on it and keeps it.
+    pub(super) fn finish(&mut self, t: f64, h: f64, support: &[Option<SupportKind>], u: &[f64]) {
+        for o in 0..self.available {
+            let e = relative_error(&self.candidates[o], u, support);
+            if e.is_finite() {
+                let l = e.ln();
+                let s = &mut self.means.scores[o];
+                *s = if s.is_finite() { (1.0 - SCORE_WEIGHT) * *s + SCORE_WEIGHT * l } else { l };
+            }
+        }
+        self.available = 0;
+        // steps the state was rolled back from, or a chain that does not end here, go
+        if self.chain(t) == 0 {
+            self.spare.extend(self.means.steps.drain(..).map(|s| s.u));
+        }
+        let mut v = if self.means.steps.len() == MEAN_STEPS {
+            self.means.steps.remove(0).u
+        } else {
+            self.spare.pop().unwrap_or_default()
+        };
+        v.clear();
+        v.extend_from_slice(u);
+        self.means.steps.push(MeanStep { t0: t, h, u: v });
+    }
+}
+
+/// The largest error of `p` against `u` over the free nodes, relative per kind (velocity,
+/// angular velocity) to the largest magnitude of `u` of that kind (Euclidean norms per node:
+/// the same for a rotated problem); the larger of the two, at least [`ERROR_FLOOR`].
+fn relative_error(p: &[f64], u: &[f64], support: &[Option<SupportKind>]) -> f64 {
+    let (mut err, mut size) = ([0.0f64; 2], [0.0f64; 2]);
+    let norm = |x: &[f64]| (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt();
+    for (i, s) in support.iter().enumerate() {
+        if s.is_none() {
+            for kind in 0..2 {
+                let k = 6 * i + 3 * kind;
+                let d = [p[k] - u[k], p[k + 1] - u[k + 1], p[k + 2] - u[k + 2]];
+                err[kind] = err[kind].max(norm(&d));
+                size[kind] = size[kind].max(norm(&u[k..k + 3]));
+            }
+        }
+    }
+    (0..2).map(|k| err[k] / size[k].max(f64::MIN_POSITIVE)).fold(ERROR_FLOOR, f64::max)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Lagrange extrapolation in the step centres is exact for means linear (order 1) and
+    /// quadratic (order 2) in time, steps of unequal length included.
+    #[test]
+    fn extrapolation_is_exact_for_polynomials_of_its_order() {
+        let support = [Some(SupportKind::Clamped), None];
+        let f = |c: f64| [1.0 + 2.0 * c - 3.0 * c * c, -0.5 * c * c, 4.0, c, 0.0, 7.0 * c * c - c];
+        let mut p = Predictor::new(12);
+        let steps = [(0.0, 0.1), (0.1, 0.05), (0.15, 0.2)];
+        for &(t0, h) in &steps {
+            let mut u = vec![9.0; 12];
+            u[6..].copy_from_slice(&f(t0 + 0.5 * h));
+            p.means.steps.push(MeanStep { t0, h, u });
+        }
+        let (t, h) = (0.35, 0.3);
+        let mut u = vec![0.0; 12];
+        p.extrapolate(2, t, h, &support, &mut u);
+        let want = f(t + 0.5 * h);
+        for k in 0..6 {
+            assert!((u[6 + k] - want[k]).abs() < 1e-12, "{k}: {} {}", u[6 + k], want[k]);
+            assert_eq!(u[k], 0.0, "a supported node is not extrapolated");
+        }
+        // order 1 through the last two centres
+        let (c1, c2) = (0.25, 0.125);
+        let lin = |k: usize| {
+            let (y1, y2) = (f(c1)[k], f(c2)[k]);
+            y1 + (y1 - y2) * (t + 0.5 * h - c1) / (c1 - c2)
+        };
+        p.extrapolate(1, t, h, &support, &mut u);
+        for k in 0..6 {
+            assert!((u[6 + k] - lin(k)).abs() < 1e-12);
+        }
+    }
+
+    /// The order taken follows the scores with the margin, within the chain that ends at the
+    /// step's start; a step that does not follow the chain replaces it.
+    #[test]
+    fn order_follows_scores_and_chain() {
+        let support = [None];
+        let mut p = Predictor::new(6);
+        p.means.scores = [-10.0, -10.5, -20.0];
+        assert_eq!(p.order(3), 2);
+        assert_eq!(p.order(2), 0, "order 1 is within the margin of order 0");
+        p.means.scores = [-10.0, -11.0, -11.5];
+        assert_eq!(p.order(3), 1, "order 2 is within the margin of order 1");
+        // the means grow linearly in time: orders 1 and 2 predict them to round-off, order 0 does not
+        p.means.scores = [f64::INFINITY; MEAN_STEPS];
+        for k in 1..=4 {
+            let t = 0.01 * k as f64;
+            let mut u = [(k - 1) as f64; 6];
+            p.start(t, 0.01, &support, &mut u);
+            if k == 4 {
+                assert!(u.iter().all(|x| (x - 4.0).abs() < 1e-13), "order 1 is taken once it has predicted better: {u:?}");
+            }
+            p.finish(t, 0.01, &support, &[k as f64; 6]);
+        }
+        assert_eq!(p.means.steps.len(), MEAN_STEPS);
+        assert_eq!(p.chain(0.05), 3);
+        assert_eq!(p.chain(0.045), 0, "a rolled-back state does not extrapolate");
+        assert!(p.means.scores[1] == ERROR_FLOOR.ln() && p.means.scores[0] > -2.0, "{:?}", p.means.scores);
+        p.finish(0.045, 0.005, &support, &[0.0; 6]);
+        assert_eq!(p.means.steps.len(), 1);
+        assert_eq!(p.means.steps[0].t0, 0.045);
+    }
+}
