@@ -30,6 +30,9 @@ const SCORE_WEIGHT: f64 = 0.5;
 /// rotated problem, whose round-off differs, chooses alike (tests/objectivity.rs).
 const ERROR_FLOOR: f64 = 1e-13;
 
+/// Steps whose lengths differ by at most this fraction count as equal ([`Predictor::weights`]).
+const EQUAL_STEPS: f64 = 1e-9;
+
 /// Two steps are consecutive when one ends within this fraction of its length from where the
 /// next starts (the clock's last step of an error-controlled call lands on the call's end, an
 /// ulp from start + length).
@@ -41,8 +44,9 @@ pub(super) struct Predictor {
     pub(super) means: StepMeans,
     /// Allocations of dropped steps, reused (a step allocates nothing: tests/no_alloc.rs).
     spare: Vec<Vec<f64>>,
-    /// The start of the running step by each order (the first `available`).
-    candidates: [Vec<f64>; MEAN_STEPS],
+    /// The constant start (6.1a) of the running step, to score order 0 on it.
+    constant: Vec<f64>,
+    /// The orders the running step could choose from (0: no step running).
     available: usize,
 }
 
@@ -51,7 +55,7 @@ impl Predictor {
         Predictor {
             means: StepMeans { steps: Vec::with_capacity(MEAN_STEPS), scores: [f64::INFINITY; MEAN_STEPS] },
             spare: Vec::with_capacity(MEAN_STEPS),
-            candidates: std::array::from_fn(|_| vec![0.0; unknowns]),
+            constant: vec![0.0; unknowns],
             available: 0,
         }
     }
@@ -94,50 +98,62 @@ impl Predictor {
         best
     }
 
+    /// The Lagrange weights of the last `order + 1` steps (newest first) at the centre `c` of a
+    /// step of length `h`: for steps of one length (to [`EQUAL_STEPS`]) exactly `(2, -1)` and
+    /// `(3, -3, 1)`, so that a run predicts alike whether its steps are a host's communication
+    /// steps or the sub-steps of longer ones (their lengths differ in the last bits).
+    fn weights(&self, order: usize, c: f64, h: f64) -> [f64; MEAN_STEPS] {
+        let n = self.means.steps.len();
+        if order == 0 {
+            return [1.0, 0.0, 0.0];
+        }
+        if self.means.steps[n - 1 - order..].iter().all(|s| (s.h - h).abs() <= EQUAL_STEPS * h) {
+            return if order == 1 { [2.0, -1.0, 0.0] } else { [3.0, -3.0, 1.0] };
+        }
+        let centre = |j: usize| {
+            let s = &self.means.steps[n - 1 - j];
+            s.t0 + 0.5 * s.h
+        };
+        let mut w = [0.0; MEAN_STEPS];
+        for (j, wj) in w.iter_mut().enumerate().take(order + 1) {
+            *wj = (0..=order).filter(|&m| m != j).map(|m| (c - centre(m)) / (centre(j) - centre(m))).product();
+        }
+        w
+    }
+
+    /// The history's unknowns, newest first (`MEAN_STEPS` slices; the missing ones empty).
+    fn newest_first(&self) -> [&[f64]; MEAN_STEPS] {
+        let n = self.means.steps.len();
+        std::array::from_fn(|j| if j < n { &self.means.steps[n - 1 - j].u[..] } else { &[][..] })
+    }
+
     /// Overwrites the free nodes' entries of `u` with the order-`order` extrapolation to the
     /// centre of the step `[t, t + h]` (`order` < the chain's length).
     fn extrapolate(&self, order: usize, t: f64, h: f64, support: &[Option<SupportKind>], u: &mut [f64]) {
-        let steps = &self.means.steps[self.means.steps.len() - 1 - order..];
-        let centre = |s: &MeanStep| s.t0 + 0.5 * s.h;
-        let c = t + 0.5 * h;
-        let mut w = [0.0; MEAN_STEPS];
-        for (j, sj) in steps.iter().enumerate() {
-            w[j] = steps
-                .iter()
-                .enumerate()
-                .filter(|&(m, _)| m != j)
-                .map(|(_, sm)| (c - centre(sm)) / (centre(sj) - centre(sm)))
-                .product();
-        }
+        let w = self.weights(order, t + 0.5 * h, h);
+        let st = self.newest_first();
         for (i, s) in support.iter().enumerate() {
             if s.is_none() {
                 for (k, x) in u.iter_mut().enumerate().skip(6 * i).take(6) {
-                    *x = steps.iter().zip(&w).map(|(st, wj)| wj * st.u[k]).sum();
+                    *x = extrapolated(order, &w, &st, k);
                 }
             }
         }
     }
 
     /// Newton's start for the step `[t, t + h]` into `u`, which holds the constant start (6.1a):
-    /// the order that predicted best, with what every available order predicts kept to score it
-    /// at [`Self::finish`].
+    /// the order that predicted best (the constant start kept to score order 0 at
+    /// [`Self::finish`]).
     pub(super) fn start(&mut self, t: f64, h: f64, support: &[Option<SupportKind>], u: &mut [f64]) {
         self.available = self.chain(t).clamp(1, MEAN_STEPS);
-        let mut candidates = std::mem::take(&mut self.candidates);
-        for (o, cand) in candidates.iter_mut().enumerate().take(self.available) {
-            cand.copy_from_slice(u);
-            if o > 0 {
-                self.extrapolate(o, t, h, support, cand);
-            }
-        }
-        self.candidates = candidates;
+        self.constant.copy_from_slice(u);
         let best = self.order(self.available);
         if best > 0 {
-            u.copy_from_slice(&self.candidates[best]);
+            self.extrapolate(best, t, h, support, u);
         }
     }
 
-    /// The start [`Self::start`] would write, without keeping the candidates (a test hook).
+    /// The start [`Self::start`] would write, without keeping anything (a test hook).
     pub(super) fn peek(&self, t: f64, h: f64, support: &[Option<SupportKind>], u: &mut [f64]) {
         let best = self.order(self.chain(t).clamp(1, MEAN_STEPS));
         if best > 0 {
@@ -145,17 +161,19 @@ impl Predictor {
         }
     }
 
-    /// After the step `[t, t + h]` converged to `u`: scores the orders on it and keeps it.
+    /// After the step `[t, t + h]` started by [`Self::start`] converged to `u`: scores the
+    /// orders it could choose from on it, and keeps it.
     pub(super) fn finish(&mut self, t: f64, h: f64, support: &[Option<SupportKind>], u: &[f64]) {
-        for o in 0..self.available {
-            let e = relative_error(&self.candidates[o], u, support);
-            if e.is_finite() {
-                let l = e.ln();
-                let s = &mut self.means.scores[o];
-                *s = if s.is_finite() { (1.0 - SCORE_WEIGHT) * *s + SCORE_WEIGHT * l } else { l };
+        let available = std::mem::take(&mut self.available);
+        if available > 0 {
+            let errors = self.errors(available, t, h, support, u);
+            for (s, e) in self.means.scores.iter_mut().zip(errors).take(available) {
+                if e.is_finite() {
+                    let l = e.ln();
+                    *s = if s.is_finite() { (1.0 - SCORE_WEIGHT) * *s + SCORE_WEIGHT * l } else { l };
+                }
             }
         }
-        self.available = 0;
         // steps the state was rolled back from, or a chain that does not end here, go
         if self.chain(t) == 0 {
             self.spare.extend(self.means.steps.drain(..).map(|s| s.u));
@@ -169,25 +187,57 @@ impl Predictor {
         v.extend_from_slice(u);
         self.means.steps.push(MeanStep { t0: t, h, u: v });
     }
-}
 
-/// The largest error of `p` against `u` over the free nodes, relative per kind (velocity,
-/// angular velocity) to the largest magnitude of `u` of that kind (Euclidean norms per node:
-/// the same for a rotated problem); the larger of the two, at least [`ERROR_FLOOR`].
-fn relative_error(p: &[f64], u: &[f64], support: &[Option<SupportKind>]) -> f64 {
-    let (mut err, mut size) = ([0.0f64; 2], [0.0f64; 2]);
-    let norm = |x: &[f64]| (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt();
-    for (i, s) in support.iter().enumerate() {
-        if s.is_none() {
-            for kind in 0..2 {
-                let k = 6 * i + 3 * kind;
-                let d = [p[k] - u[k], p[k + 1] - u[k + 1], p[k + 2] - u[k + 2]];
-                err[kind] = err[kind].max(norm(&d));
-                size[kind] = size[kind].max(norm(&u[k..k + 3]));
+    /// The relative error of each of the first `available` orders' starts against the converged
+    /// `u` (of the step `[t, t + h]`): over the free nodes, per kind (velocity, angular
+    /// velocity) the largest error over the largest magnitude of `u` (Euclidean norms per node:
+    /// the same for a rotated problem); the larger of the two kinds, at least [`ERROR_FLOOR`].
+    fn errors(&self, available: usize, t: f64, h: f64, support: &[Option<SupportKind>], u: &[f64]) -> [f64; MEAN_STEPS] {
+        let c = t + 0.5 * h;
+        let w1 = self.weights(1.min(available - 1), c, h);
+        let w2 = self.weights(2.min(available - 1), c, h);
+        // the history newest first, steps it does not have stood in for by the constant start
+        // (the orders that would need them are not available)
+        let st = self.newest_first();
+        let h = |j: usize| if st[j].is_empty() { &self.constant[..] } else { st[j] };
+        let (h0, h1, h2) = (h(0), h(1), h(2));
+        // squared: per order and kind the largest error, per kind the largest magnitude
+        let (mut err, mut size) = ([[0.0f64; 2]; MEAN_STEPS], [0.0f64; 2]);
+        let nodes = u.chunks_exact(3).zip(self.constant.chunks_exact(3)).zip(h0.chunks_exact(3).zip(h1.chunks_exact(3)).zip(h2.chunks_exact(3)));
+        for (n, ((x, c0), ((a, b), d))) in nodes.enumerate() {
+            if support[n / 2].is_some() {
+                continue;
+            }
+            let kind = n % 2;
+            let (mut e, mut m) = ([0.0f64; MEAN_STEPS], 0.0);
+            for k in 0..3 {
+                m += x[k] * x[k];
+                let d0 = c0[k] - x[k];
+                let d1 = w1[0] * a[k] + w1[1] * b[k] - x[k];
+                let d2 = w2[0] * a[k] + w2[1] * b[k] + w2[2] * d[k] - x[k];
+                e[0] += d0 * d0;
+                e[1] += d1 * d1;
+                e[2] += d2 * d2;
+            }
+            size[kind] = size[kind].max(m);
+            for o in 0..MEAN_STEPS {
+                err[o][kind] = err[o][kind].max(e[o]);
             }
         }
+        std::array::from_fn(|o| {
+            (0..2).map(|k| (err[o][k] / size[k].max(f64::MIN_POSITIVE)).sqrt()).fold(ERROR_FLOOR, f64::max)
+        })
     }
-    (0..2).map(|k| err[k] / size[k].max(f64::MIN_POSITIVE)).fold(ERROR_FLOOR, f64::max)
+}
+
+/// The order-`order` extrapolation of entry `k` from the steps `st` (newest first) with the
+/// weights `w`.
+#[inline(always)]
+fn extrapolated(order: usize, w: &[f64; MEAN_STEPS], st: &[&[f64]; MEAN_STEPS], k: usize) -> f64 {
+    match order {
+        1 => w[0] * st[0][k] + w[1] * st[1][k],
+        _ => w[0] * st[0][k] + w[1] * st[1][k] + w[2] * st[2][k],
+    }
 }
 
 #[cfg(test)]
