@@ -77,7 +77,10 @@ def test_slopes_make_the_input_coupling_second_order(beam_fmu):
     ramp = ([0.0, 0.2, 1.0], [0.0, 1.0, 1.0])
     exact = simulate(beam_fmu, 0.4, 1e-3, inputs={"tip.force.z": ramp}, outputs=["tip.position.z"])
     coarse = simulate(beam_fmu, 0.4, 0.04, inputs={"tip.force.z": ramp}, outputs=["tip.position.z"])
-    np.testing.assert_allclose(coarse["tip.position.z"], exact["tip.position.z"][::40], rtol=0, atol=1e-15)
+    # the same to the Newton error (2.8e-15 here, 1e-12 of the deflection): the runs' clocks, and so
+    # their loads, differ in the last bits, and an iterate at the edge of the tolerance can pass
+    # one iteration apart; held inputs are off by 6.7e-4
+    np.testing.assert_allclose(coarse["tip.position.z"], exact["tip.position.z"][::40], rtol=0, atol=1e-13)
 
 
 def test_names_are_checked_and_failures_say_why(beam_fmu):
