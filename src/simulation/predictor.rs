@@ -203,7 +203,10 @@ impl Predictor {
         let (h0, h1, h2) = (h(0), h(1), h(2));
         // squared: per order and kind the largest error, per kind the largest magnitude
         let (mut err, mut size) = ([[0.0f64; 2]; MEAN_STEPS], [0.0f64; 2]);
-        let nodes = u.chunks_exact(3).zip(self.constant.chunks_exact(3)).zip(h0.chunks_exact(3).zip(h1.chunks_exact(3)).zip(h2.chunks_exact(3)));
+        let nodes = u
+            .chunks_exact(3)
+            .zip(self.constant.chunks_exact(3))
+            .zip(h0.chunks_exact(3).zip(h1.chunks_exact(3)).zip(h2.chunks_exact(3)));
         for (n, ((x, c0), ((a, b), d))) in nodes.enumerate() {
             if support[n / 2].is_some() {
                 continue;
@@ -224,9 +227,7 @@ impl Predictor {
                 err[o][kind] = err[o][kind].max(e[o]);
             }
         }
-        std::array::from_fn(|o| {
-            (0..2).map(|k| (err[o][k] / size[k].max(f64::MIN_POSITIVE)).sqrt()).fold(ERROR_FLOOR, f64::max)
-        })
+        std::array::from_fn(|o| (0..2).map(|k| (err[o][k] / size[k].max(f64::MIN_POSITIVE)).sqrt()).fold(ERROR_FLOOR, f64::max))
     }
 }
 
