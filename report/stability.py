@@ -257,10 +257,13 @@ def reading(by_group, trend_rows):
             f"- The tumbling rod (100 turns at 50 rad/s) keeps energy to {fmt(max(m.get('energy', 0) for m in d))}, "
             f"linear momentum to {fmt(max(m.get('p', 0) for m in d))} and |q| to {fmt(max(m['q'] for m in d))}; its "
             f"angular momentum tilts by {fmt(d[0].get('L'))} (h = 0.01) and {fmt(d[-1].get('L'))} (h = 0.005). "
-            f"Newton needs {d[0].get('it_mean', 0):.0f} iterations per step on average, and step halvings: the "
-            f"large rotation per step couples into the very stiff axial response of the rod (a predictor that "
-            f"extrapolates the last acceleration, tried outside this suite, halves the halvings but does not remove "
-            f"them). No failure, but the cost is a finding for the core.")
+            f"Newton needs {d[0].get('it_mean', 0):.0f} iterations per step on average at h = 0.01, and "
+            f"{d[0].get('halvings') or 0:.0f} step halvings: the large rotation per step couples into the very stiff axial "
+            f"response of the rod. Newton's start extrapolated from the last steps (docs/theory.md (6.1b)) halved the "
+            f"halvings (1340 at 6412e3e) and cut the iterations (44, and 17 to 7 at h = 0.005); the tilt at h = 0.01 "
+            f"grew with it (3.8e-03 at 6412e3e): more of the run now goes in full steps of 0.01, and the tilt is "
+            f"theirs; at h = 0.005, without halvings, it is the same to three digits. No failure, but the cost is a "
+            f"finding for the core.")
     e = [(c, m) for c, _, m in by_group.get("e", [])]
     if e:
         lines.append(
