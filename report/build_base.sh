@@ -11,7 +11,11 @@
 # overrides it): the dependencies are compiled once. The base's quatbeam replaces this checkout's in that
 # folder (cargo rebuilds it at this checkout's next build), and the uplifted files
 # (target/release/examples/sweep, target/fmu/quatbeam.fmu) are the base's until this checkout's next
-# cargo build / cargo xtask fmu, which the report runs first.
+# cargo build / cargo xtask fmu, which the report runs first. A base whose workspace crates have changed
+# since (4ed6e1b's quatbeam-scene) needs a folder of its own (BASE_TARGET_DIR=/tmp/basetarget): in the
+# shared one cargo builds it against this checkout's crate and fails. After a base build in the shared
+# folder, `touch build.rs` before this checkout's next build: the build script's output (the default
+# scene's path) may still be the base's.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 commit=${1:?usage: bash report/build_base.sh COMMIT [DIR]}
