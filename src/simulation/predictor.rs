@@ -78,12 +78,25 @@ impl Predictor {
         self.means.scores = means.scores;
     }
 
-    /// Steps of the history that end where a step from `t` starts (0, 1, 2 or 3).
+    /// The steps of the history that end no later than `t` (the others were rolled back from).
+    fn live(&self, t: f64) -> usize {
+        self.means.steps.iter().take_while(|s| s.t0 + s.h - t <= CHAIN_SLACK * s.h).count()
+    }
+
+    /// The steps of the history that a step from `t` continues (0 to 3): the live ones if the
+    /// newest of them ends at `t`.
     fn chain(&self, t: f64) -> usize {
-        match self.means.steps.last() {
-            Some(last) if (last.t0 + last.h - t).abs() <= CHAIN_SLACK * last.h => self.means.steps.len(),
+        let n = self.live(t);
+        match n.checked_sub(1).map(|i| &self.means.steps[i]) {
+            Some(last) if (last.t0 + last.h - t).abs() <= CHAIN_SLACK * last.h => n,
             _ => 0,
         }
+    }
+
+    /// Drops the steps that end after `t`, keeping their allocations.
+    fn prune(&mut self, t: f64) {
+        let n = self.live(t);
+        self.spare.extend(self.means.steps.drain(n..).map(|s| s.u));
     }
 
     /// The order the next start uses, of the `available` ones.
@@ -98,16 +111,15 @@ impl Predictor {
         best
     }
 
-    /// The Lagrange weights of the last `order + 1` steps (newest first) at the centre `c` of a
+    /// The Lagrange weights of the last `order + 1` of the first `n` steps (newest first) at the centre `c` of a
     /// step of length `h`: for steps of one length (to [`EQUAL_STEPS`]) exactly `(2, -1)` and
     /// `(3, -3, 1)`, so that a run predicts alike whether its steps are a host's communication
     /// steps or the sub-steps of longer ones (their lengths differ in the last bits).
-    fn weights(&self, order: usize, c: f64, h: f64) -> [f64; MEAN_STEPS] {
-        let n = self.means.steps.len();
+    fn weights(&self, n: usize, order: usize, c: f64, h: f64) -> [f64; MEAN_STEPS] {
         if order == 0 {
             return [1.0, 0.0, 0.0];
         }
-        if self.means.steps[n - 1 - order..].iter().all(|s| (s.h - h).abs() <= EQUAL_STEPS * h) {
+        if self.means.steps[n - 1 - order..n].iter().all(|s| (s.h - h).abs() <= EQUAL_STEPS * h) {
             return if order == 1 { [2.0, -1.0, 0.0] } else { [3.0, -3.0, 1.0] };
         }
         let centre = |j: usize| {
@@ -121,17 +133,17 @@ impl Predictor {
         w
     }
 
-    /// The history's unknowns, newest first (`MEAN_STEPS` slices; the missing ones empty).
-    fn newest_first(&self) -> [&[f64]; MEAN_STEPS] {
-        let n = self.means.steps.len();
+    /// The unknowns of the first `n` steps, newest first (`MEAN_STEPS` slices; the missing ones
+    /// empty).
+    fn newest_first(&self, n: usize) -> [&[f64]; MEAN_STEPS] {
         std::array::from_fn(|j| if j < n { &self.means.steps[n - 1 - j].u[..] } else { &[][..] })
     }
 
     /// Overwrites the free nodes' entries of `u` with the order-`order` extrapolation to the
-    /// centre of the step `[t, t + h]` (`order` < the chain's length).
-    fn extrapolate(&self, order: usize, t: f64, h: f64, support: &[Option<SupportKind>], u: &mut [f64]) {
-        let w = self.weights(order, t + 0.5 * h, h);
-        let st = self.newest_first();
+    /// centre of the step `[t, t + h]` (`order` < the chain's length `n`).
+    fn extrapolate(&self, n: usize, order: usize, t: f64, h: f64, support: &[Option<SupportKind>], u: &mut [f64]) {
+        let w = self.weights(n, order, t + 0.5 * h, h);
+        let st = self.newest_first(n);
         for (i, s) in support.iter().enumerate() {
             if s.is_none() {
                 for (k, x) in u.iter_mut().enumerate().skip(6 * i).take(6) {
@@ -145,19 +157,22 @@ impl Predictor {
     /// the order that predicted best (the constant start kept to score order 0 at
     /// [`Self::finish`]).
     pub(super) fn start(&mut self, t: f64, h: f64, support: &[Option<SupportKind>], u: &mut [f64]) {
-        self.available = self.chain(t).clamp(1, MEAN_STEPS);
+        self.prune(t);
+        let n = self.chain(t);
+        self.available = n.clamp(1, MEAN_STEPS);
         self.constant.copy_from_slice(u);
         let best = self.order(self.available);
         if best > 0 {
-            self.extrapolate(best, t, h, support, u);
+            self.extrapolate(n, best, t, h, support, u);
         }
     }
 
     /// The start [`Self::start`] would write, without keeping anything (a test hook).
     pub(super) fn peek(&self, t: f64, h: f64, support: &[Option<SupportKind>], u: &mut [f64]) {
-        let best = self.order(self.chain(t).clamp(1, MEAN_STEPS));
+        let n = self.chain(t);
+        let best = self.order(n.clamp(1, MEAN_STEPS));
         if best > 0 {
-            self.extrapolate(best, t, h, support, u);
+            self.extrapolate(n, best, t, h, support, u);
         }
     }
 
@@ -174,7 +189,8 @@ impl Predictor {
                 }
             }
         }
-        // steps the state was rolled back from, or a chain that does not end here, go
+        // steps the state was rolled back from, and a chain that does not end here, go
+        self.prune(t);
         if self.chain(t) == 0 {
             self.spare.extend(self.means.steps.drain(..).map(|s| s.u));
         }
@@ -194,11 +210,12 @@ impl Predictor {
     /// the same for a rotated problem); the larger of the two kinds, at least [`ERROR_FLOOR`].
     fn errors(&self, available: usize, t: f64, h: f64, support: &[Option<SupportKind>], u: &[f64]) -> [f64; MEAN_STEPS] {
         let c = t + 0.5 * h;
-        let w1 = self.weights(1.min(available - 1), c, h);
-        let w2 = self.weights(2.min(available - 1), c, h);
+        let n = self.means.steps.len();
+        let w1 = self.weights(n, 1.min(available - 1), c, h);
+        let w2 = self.weights(n, 2.min(available - 1), c, h);
         // the history newest first, steps it does not have stood in for by the constant start
         // (the orders that would need them are not available)
-        let st = self.newest_first();
+        let st = self.newest_first(n);
         let h = |j: usize| if st[j].is_empty() { &self.constant[..] } else { st[j] };
         let (h0, h1, h2) = (h(0), h(1), h(2));
         // squared: per order and kind the largest error, per kind the largest magnitude
@@ -260,7 +277,7 @@ mod tests {
         }
         let (t, h) = (0.35, 0.3);
         let mut u = vec![0.0; 12];
-        p.extrapolate(2, t, h, &support, &mut u);
+        p.extrapolate(3, 2, t, h, &support, &mut u);
         let want = f(t + 0.5 * h);
         for k in 0..6 {
             assert!((u[6 + k] - want[k]).abs() < 1e-12, "{k}: {} {}", u[6 + k], want[k]);
@@ -272,7 +289,7 @@ mod tests {
             let (y1, y2) = (f(c1)[k], f(c2)[k]);
             y1 + (y1 - y2) * (t + 0.5 * h - c1) / (c1 - c2)
         };
-        p.extrapolate(1, t, h, &support, &mut u);
+        p.extrapolate(3, 1, t, h, &support, &mut u);
         for k in 0..6 {
             assert!((u[6 + k] - lin(k)).abs() < 1e-12);
         }
@@ -302,7 +319,18 @@ mod tests {
         }
         assert_eq!(p.means.steps.len(), MEAN_STEPS);
         assert_eq!(p.chain(0.05), 3);
-        assert_eq!(p.chain(0.045), 0, "a rolled-back state does not extrapolate");
+        assert_eq!(p.chain(0.045), 0, "a state between two steps' ends does not extrapolate");
+        // rolled back to the end of the step before the newest: that one was rejected, the two
+        // before it go on
+        assert_eq!(p.chain(0.04), 2);
+        let mut u = [3.0; 6];
+        let scores = p.means.scores;
+        p.peek(0.04, 0.01, &support, &mut u);
+        let mut v = [3.0; 6];
+        p.clone().start(0.04, 0.01, &support, &mut v);
+        assert_eq!(u, v, "the test hook predicts as the step does");
+        assert!(u.iter().all(|x| (x - 4.0).abs() < 1e-13), "order 1 from the two live steps: {u:?}");
+        assert_eq!(p.means.scores, scores);
         assert!(p.means.scores[1] == ERROR_FLOOR.ln() && p.means.scores[0] > -2.0, "{:?}", p.means.scores);
         p.finish(0.045, 0.005, &support, &[0.0; 6]);
         assert_eq!(p.means.steps.len(), 1);
