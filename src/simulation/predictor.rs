@@ -10,10 +10,10 @@
 //! Where the means are not smooth (S3's unresolved axial waves after its load step) no order
 //! predicts better than the constant start, which then stays, bit for bit.
 //!
-//! The history is the snapshot's [`StepMeans`]: a restored run starts alike. A state rolled back
-//! (a rejected or failed step, a restore) or a clock moved makes the newest kept step end
-//! elsewhere than the next step starts: the chain of steps is then not extrapolated from, and it
-//! is dropped at the next push.
+//! The history is the snapshot's [`StepMeans`]: a restored run starts alike. Kept steps that end
+//! after the next step's start (a rejected step, its state rolled back) are dropped; the rest is
+//! extrapolated from only if its newest step ends where the next one starts (a clock moved: the
+//! history starts again at the next step).
 
 use crate::model::SupportKind;
 use crate::state::{MeanStep, StepMeans, MEAN_STEPS};
