@@ -519,6 +519,10 @@ impl Snapshot {
                 return Err(InvalidState::MeanStep(st.h));
             }
         }
+        // consecutive steps (the solver keeps no other; Newton's start divides by their spacing)
+        for (i, w) in m.steps.windows(2).enumerate() {
+            shape("velocity history entries", (w[0].t0 + w[0].h - w[1].t0).abs() <= 1e-6 * w[0].h, i + 1)?;
+        }
         if let Some(i) = m.scores.iter().position(|x| !(x.is_finite() || *x == f64::INFINITY)) {
             return Err(InvalidState::NotFinite { what: "velocity history score", index: i });
         }

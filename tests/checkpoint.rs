@@ -10,7 +10,7 @@ use quatbeam::model::{BeamModel, NodeRef};
 use quatbeam::scenes;
 use quatbeam::shape::NodePlacement;
 use quatbeam::simulation::{Scheme, Simulation, SolverSettings, StateError, StepStats, TangentUpdate};
-use quatbeam::state::{BeamState, DecodeError, Snapshot, FORMAT};
+use quatbeam::state::{BeamState, DecodeError, InvalidState, Snapshot, FORMAT};
 
 fn s1(scheme: Scheme) -> (Simulation, usize) {
     s1_with(SolverSettings { scheme, ..Default::default() })
@@ -210,4 +210,30 @@ fn checkpoints_of_an_earlier_format_are_refused() {
     old[8..12].copy_from_slice(&2u32.to_le_bytes());
     assert_eq!(Snapshot::decode(&old), Err(DecodeError::Format { found: 2, supported: FORMAT }));
     println!("{}", Snapshot::decode(&old).unwrap_err());
+}
+
+/// The velocity history Newton's start extrapolates (docs/theory.md (6.1b)) is checked like the
+/// rest of a decoded snapshot: steps that are not consecutive or values that are not finite are
+/// refused; an in-memory snapshot with such a history restores without it (the start falls back
+/// to the last step's means) and its run goes on.
+#[test]
+fn a_snapshots_velocity_history_is_checked() {
+    let (mut sim, _) = s1(Scheme::Midpoint);
+    let (fresh, _) = s1(Scheme::Midpoint);
+    sim.advance(0.5, 0.1).unwrap();
+    let good = sim.snapshot();
+    assert_eq!(good.means.steps.len(), 3);
+    assert_eq!(good.check(&fresh.snapshot()), Ok(()));
+    let mut gap = good.clone();
+    gap.means.steps[1].t0 += 0.05;
+    let err = gap.check(&fresh.snapshot()).unwrap_err();
+    assert!(matches!(err, InvalidState::Shape { what: "velocity history entries", index: 1 }), "{err:?}");
+    println!("{err}");
+    let mut nan = good.clone();
+    nan.means.steps[2].u[7] = f64::NAN;
+    assert!(matches!(nan.check(&fresh.snapshot()), Err(InvalidState::NotFinite { what: "velocity history entry", index: 2 })));
+    let (mut restored, _) = s1(Scheme::Midpoint);
+    restored.restore(&gap).unwrap();
+    assert!(restored.snapshot().means.steps.is_empty());
+    restored.advance(0.5, 0.1).unwrap();
 }

@@ -67,15 +67,22 @@ impl Predictor {
         self.available = 0;
     }
 
-    /// Takes a snapshot's history (checked by `Snapshot::check` where it came from bytes).
+    /// Takes a snapshot's history (checked by `Snapshot::check` where it came from bytes; steps
+    /// that are not consecutive with positive lengths are not taken).
     pub(super) fn restore(&mut self, means: &StepMeans) {
         self.clear();
-        for st in &means.steps[means.steps.len().saturating_sub(MEAN_STEPS)..] {
+        let steps = &means.steps[means.steps.len().saturating_sub(MEAN_STEPS)..];
+        let consecutive = steps.iter().all(|s| s.h > 0.0)
+            && steps.windows(2).all(|w| (w[0].t0 + w[0].h - w[1].t0).abs() <= CHAIN_SLACK * w[0].h);
+        self.means.scores = means.scores;
+        if !consecutive {
+            return;
+        }
+        for st in steps {
             let mut u = self.spare.pop().unwrap_or_default();
             u.clone_from(&st.u);
             self.means.steps.push(MeanStep { t0: st.t0, h: st.h, u });
         }
-        self.means.scores = means.scores;
     }
 
     /// The steps of the history that end no later than `t` (the others were rolled back from).
