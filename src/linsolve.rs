@@ -645,10 +645,11 @@ fn lu6_column<const C: usize>(d: &mut Block, piv: &mut [u8; NB], min_piv: &mut f
     Some(())
 }
 
-/// `x <- L^{-1} P x` for one 6-vector, with the unit lower factor and row
-/// pivots of a factorised diagonal block.
+/// `x <- L^{-1} P x` for `K` columns side by side (`x[r][j]`: row `r` of column `j`), with the
+/// unit lower factor and row pivots of a factorised diagonal block: per entry the same
+/// operations in the same order for every `K` (two columns are one 2-lane update per row).
 #[inline(always)]
-fn lower_solve6(lu: &Block, piv: &[u8; NB], x: &mut [f64; NB]) {
+fn lower_solve_columns<const K: usize>(lu: &Block, piv: &[u8; NB], x: &mut [[f64; K]; NB]) {
     for (c, &p) in piv.iter().enumerate() {
         if p as usize != c {
             x.swap(c, p as usize);
@@ -658,36 +659,30 @@ fn lower_solve6(lu: &Block, piv: &[u8; NB], x: &mut [f64; NB]) {
         let xm = x[m];
         for r in 0..NB {
             if r > m {
-                x[r] -= lu[m * NB + r] * xm;
+                let l = lu[m * NB + r];
+                for j in 0..K {
+                    x[r][j] -= l * xm[j];
+                }
             }
         }
     }
 }
 
+/// `x <- L^{-1} P x` for one 6-vector ([`lower_solve_columns`] with one column).
+#[inline(always)]
+fn lower_solve6(lu: &Block, piv: &[u8; NB], x: &mut [f64; NB]) {
+    let mut c = x.map(|v| [v]);
+    lower_solve_columns(lu, piv, &mut c);
+    *x = c.map(|[v]| v);
+}
+
 /// `b <- L^{-1} P b` for the six columns of a block (`U_kj = L_k^{-1} P_k A_kj` of the block
-/// LU), two columns at a time: one step of the substitution is a 2-lane update of a row of the
-/// pair (six vector registers per pair); per entry the same operations in the same order as
-/// [`lower_solve6`] on each column.
+/// LU), two columns at a time ([`lower_solve_columns`] with two: six vector registers per pair).
 #[inline(always)]
 fn lower_solve6_block(lu: &Block, piv: &[u8; NB], b: &mut Block) {
     for c in (0..NB).step_by(2) {
         let mut x: [[f64; 2]; NB] = std::array::from_fn(|r| [b[c * NB + r], b[(c + 1) * NB + r]]);
-        for (k, &p) in piv.iter().enumerate() {
-            if p as usize != k {
-                x.swap(k, p as usize);
-            }
-        }
-        for m in 0..NB {
-            let xm = x[m];
-            for r in 0..NB {
-                if r > m {
-                    let l = lu[m * NB + r];
-                    for j in 0..2 {
-                        x[r][j] -= l * xm[j];
-                    }
-                }
-            }
-        }
+        lower_solve_columns(lu, piv, &mut x);
         for (r, x) in x.iter().enumerate() {
             b[c * NB + r] = x[0];
             b[(c + 1) * NB + r] = x[1];
