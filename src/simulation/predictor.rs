@@ -221,30 +221,25 @@ impl Predictor {
         let w1 = self.weights(n, 1.min(available - 1), c, h);
         let w2 = self.weights(n, 2.min(available - 1), c, h);
         // the history newest first, steps it does not have stood in for by the constant start
-        // (the orders that would need them are not available)
+        // (the orders that would need them are not available); the orders' starts as
+        // `extrapolate` writes them
         let st = self.newest_first(n);
-        let h = |j: usize| if st[j].is_empty() { &self.constant[..] } else { st[j] };
-        let (h0, h1, h2) = (h(0), h(1), h(2));
+        let hist: [&[f64]; MEAN_STEPS] = std::array::from_fn(|j| if st[j].is_empty() { &self.constant[..] } else { st[j] });
         // squared: per order and kind the largest error, per kind the largest magnitude
         let (mut err, mut size) = ([[0.0f64; 2]; MEAN_STEPS], [0.0f64; 2]);
-        let nodes = u
-            .chunks_exact(3)
-            .zip(self.constant.chunks_exact(3))
-            .zip(h0.chunks_exact(3).zip(h1.chunks_exact(3)).zip(h2.chunks_exact(3)));
-        for (n, ((x, c0), ((a, b), d))) in nodes.enumerate() {
+        for (n, (x, c0)) in u.chunks_exact(3).zip(self.constant.chunks_exact(3)).enumerate() {
             if support[n / 2].is_some() {
                 continue;
             }
             let kind = n % 2;
             let (mut e, mut m) = ([0.0f64; MEAN_STEPS], 0.0);
-            for k in 0..3 {
-                m += x[k] * x[k];
-                let d0 = c0[k] - x[k];
-                let d1 = w1[0] * a[k] + w1[1] * b[k] - x[k];
-                let d2 = w2[0] * a[k] + w2[1] * b[k] + w2[2] * d[k] - x[k];
-                e[0] += d0 * d0;
-                e[1] += d1 * d1;
-                e[2] += d2 * d2;
+            for i in 0..3 {
+                let k = 3 * n + i;
+                m += x[i] * x[i];
+                let d = [c0[i], extrapolated(1, &w1, &hist, k), extrapolated(2, &w2, &hist, k)].map(|p| p - x[i]);
+                for o in 0..MEAN_STEPS {
+                    e[o] += d[o] * d[o];
+                }
             }
             size[kind] = size[kind].max(m);
             for o in 0..MEAN_STEPS {
