@@ -78,6 +78,25 @@ pub fn newton_pattern(model: &BeamModel) -> Result<(SparsityPattern, Vec<Option<
 /// values in CSC order and into its node blocks (`Assembly::map`, `Assembly::bmap`).
 type TangentTarget<'a> = (&'a mut LinearSolver, &'a [Vec<usize>], &'a [Vec<usize>]);
 
+/// The largest translational and rotational residual over the free nodes of an assembly and
+/// the scales (6.3) it was measured on (without the round-off floor of (6.4)).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ResidualSize {
+    pub force: f64,
+    pub moment: f64,
+    pub force_scale: f64,
+    pub moment_scale: f64,
+}
+
+impl ResidualSize {
+    /// The relative residual (6.4), unfloored, on the scales of `other` (for comparing iterates
+    /// on fixed scales: the scales move with the iterate).
+    pub fn on_scales_of(&self, other: &ResidualSize) -> f64 {
+        let ratio = |r: f64, s: f64| if r == 0.0 { 0.0 } else { r / s };
+        ratio(self.force, other.force_scale).max(ratio(self.moment, other.moment_scale))
+    }
+}
+
 /// Solver storage of one model (no allocation per Newton iteration).
 #[derive(Clone)]
 pub struct Assembly {
@@ -118,6 +137,8 @@ pub struct Assembly {
     /// floor raises the scales, so this is >= the error `assemble` returns): when the floor
     /// alone brings the error under the tolerance, Newton asks the increment too.
     pub unfloored_error: f64,
+    /// The last assembly's residual and its scales (6.3), unfloored.
+    pub residual_size: ResidualSize,
     /// Element-local residual and tangent: the tangent row-major (6 n square for n nodes), or in
     /// column-major node blocks (36 entries per node pair) where the element adds into the
     /// solver's node blocks (`direct` of [`Assembly::element_loop`]).
@@ -190,6 +211,7 @@ impl Assembly {
             line_active: false,
             roundoff: (0.0, 0.0),
             unfloored_error: f64::INFINITY,
+            residual_size: ResidualSize::default(),
             re: vec![0.0; ne_max],
             ke: vec![0.0; ne_max * ne_max],
             tan: vec![([Vec3::zeros(); 4], [Vec3::zeros(); 4], PointTangent::default()); ngp_max],
@@ -579,6 +601,7 @@ impl Assembly {
         let (st, sr) = (st.max(sr / len), sr.max(st * len));
         let ratio = |r: f64, s: f64| if r == 0.0 { 0.0 } else { r / s };
         self.unfloored_error = ratio(rt, st).max(ratio(rr, sr));
+        self.residual_size = ResidualSize { force: rt, moment: rr, force_scale: st, moment_scale: sr };
         // Round-off floor: Gamma - Gamma0 with |Gamma| ~ 1 carries an absolute error of eps, so
         // N (and the residual, times h for the midpoint scheme) carries eps |C_N| |Gamma|:
         // residuals below it are converged whatever the tolerance (stiff rods, tiny motions).

@@ -14,7 +14,7 @@
 //! measure (6.3)-(6.4) that the assembly returns and on the relative increment, back-tracking
 //! (6.6), and the reuse of the tangent.
 
-use crate::assembly::{Assembly, StepInputs};
+use crate::assembly::{Assembly, ResidualSize, StepInputs};
 use crate::linsolve::LinearSolveError;
 use crate::math::Vec3;
 use crate::model::BeamModel;
@@ -53,6 +53,11 @@ pub const ACROSS_CONTRACTION: f64 = 0.3;
 /// tightened clause of (6.5b)) only below this fraction of the tolerance (docs/theory.md (6.5e)).
 pub const KEPT_ACROSS_TOLERANCE: f64 = 1e-5;
 
+/// A step that takes its first increment with the factorisation of the last step (`PerStep`,
+/// docs/theory.md (6.5f)) goes back to its start when that increment leaves a residual above
+/// this multiple of the start's (both on the start's scales (6.3)).
+pub const FROM_KEPT_GROWTH: f64 = 2.0;
+
 /// When Newton assembles and factorises a fresh tangent (docs/theory.md (6.2), (6.5b)).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum TangentUpdate {
@@ -61,8 +66,12 @@ pub enum TangentUpdate {
     /// Modified Newton: the tangent of the step's first iterate (the predictor) is kept for the
     /// step's iterations while the residual contracts by at least [`REFRESH_CONTRACTION`]
     /// per iteration, and refreshed at the iterate where it does not; an iterate reached with a
-    /// kept tangent is accepted only below a tightened tolerance (6.5b). Each step starts from a
-    /// fresh tangent, so a step depends only on the state it starts from. This is the default;
+    /// kept tangent is accepted only below a tightened tolerance (6.5b). A step starts from a
+    /// fresh tangent, except after a *rough* step (6.5f): one whose first increment had to be
+    /// refreshed and whose tangent refreshed there served the rest of the step. The next step
+    /// then takes its first increment with that factorisation and refreshes the tangent where
+    /// it lands, so that its later iterates, and the one accepted, come from its own tangent as
+    /// in any other step (the snapshot carries that factorisation). This is the default;
     /// [`AcrossSteps`](Self::AcrossSteps) factorises less, but its iteration counts are not
     /// objective (`tests/objectivity.rs`, see that variant).
     #[default]
@@ -144,12 +153,22 @@ pub struct NewtonMemory {
     /// The largest contraction e_k / e_(k-1) of a kept-tangent increment in the last solve
     /// (0 without one): whether the next step may inherit the factorisation (6.5e).
     pub contraction: f64,
+    /// The last solve was rough (6.5f): under `PerStep` the next step of the same scheme and
+    /// about the same length takes its first increment with the solver's factorisation.
+    pub first_from_kept: bool,
 }
 
 impl NewtonMemory {
     /// Scratch for `n` unknowns.
     pub fn new(n: usize) -> Self {
-        NewtonMemory { u_prev: vec![0.0; n], u_full: vec![0.0; n], u_start: vec![0.0; n], factorisations: 0, contraction: 0.0 }
+        NewtonMemory {
+            u_prev: vec![0.0; n],
+            u_full: vec![0.0; n],
+            u_start: vec![0.0; n],
+            factorisations: 0,
+            contraction: 0.0,
+            first_from_kept: false,
+        }
     }
 }
 
@@ -167,11 +186,16 @@ pub fn solve(
     memory: &mut NewtonMemory,
 ) -> Result<NewtonReport, NewtonError> {
     memory.factorisations = 0;
+    let from_kept = std::mem::take(&mut memory.first_from_kept);
     if settings.tangent == TangentUpdate::EveryIteration {
         return solve_with(model, step, settings, asm, memory);
     }
     memory.u_start.copy_from_slice(&asm.u);
-    match solve_with(model, step, settings, asm, memory) {
+    let from_kept = from_kept
+        && settings.tangent == TangentUpdate::PerStep
+        && !step.scheme.is_static()
+        && follows(asm.factored_for, (step.scheme, step.h));
+    match solve_with_start(model, step, settings, asm, memory, from_kept) {
         Err(NewtonError::NoConvergence { iterations: first, .. } | NewtonError::NonFinite { iterations: first }) => {
             asm.u.copy_from_slice(&memory.u_start);
             let exact = NewtonSettings { tangent: TangentUpdate::EveryIteration, ..*settings };
@@ -197,6 +221,21 @@ fn solve_with(
     asm: &mut Assembly,
     memory: &mut NewtonMemory,
 ) -> Result<NewtonReport, NewtonError> {
+    solve_with_start(model, step, settings, asm, memory, false)
+}
+
+/// [`solve_with`]; `from_kept`: the first increment is solved with the solver's factorisation
+/// (made for a step like this one, [`follows`]) and the tangent is refreshed at the iterate it
+/// reaches, unless that iterate's residual exceeds [`FROM_KEPT_GROWTH`] times the start's: then
+/// the step starts again from the start with a fresh tangent (6.5f).
+fn solve_with_start(
+    model: &BeamModel,
+    step: &StepInputs,
+    settings: &NewtonSettings,
+    asm: &mut Assembly,
+    memory: &mut NewtonMemory,
+    mut from_kept: bool,
+) -> Result<NewtonReport, NewtonError> {
     let tol = settings.tolerance;
     let mut iterations = 0;
     let mut err_prev = f64::INFINITY;
@@ -206,10 +245,16 @@ fn solve_with(
     let step_key = (step.scheme, step.h);
     let free = free_range(&asm.dof, asm.ndof);
     // Across steps: the factorisation in the solver serves this step (6.5e)?
-    let mut need_tangent =
-        !(settings.tangent == TangentUpdate::AcrossSteps && inherits(asm.factored_for, step_key, memory.contraction));
+    let inherited = settings.tangent == TangentUpdate::AcrossSteps && inherits(asm.factored_for, step_key, memory.contraction);
+    let mut need_tangent = !(from_kept || inherited);
     let mut contraction = 0.0f64;
-    let kappa = if need_tangent { KEPT_TANGENT_TOLERANCE } else { KEPT_ACROSS_TOLERANCE };
+    let kappa = if need_tangent || from_kept { KEPT_TANGENT_TOLERANCE } else { KEPT_ACROSS_TOLERANCE };
+    // (6.5f): whether the first increment had to be refreshed, the residual of the start on its
+    // own scales, and the solves of a first increment given up
+    let mut rough = false;
+    let mut start_size = ResidualSize::default();
+    let mut given_up = 0;
+    let mut kept_first = from_kept;
     // residual errors of the two previous iterates (quadratic convergence model)
     let mut err_prev2 = f64::INFINITY;
     // An iterate that only the round-off floor brings under the tolerance must also show it
@@ -278,7 +323,26 @@ fn solve_with(
                 break;
             }
         }
+        // the iterate the kept factorisation's first increment reached: the refresh (6.5f)
+        let landing = from_kept && iterations == 1;
+        need_tangent |= landing;
         let mut err = asm.assemble(model, step, need_tangent);
+        if iterations == 0 {
+            start_size = asm.residual_size;
+        } else if landing {
+            from_kept = false;
+            let grown = asm.residual_size.on_scales_of(&start_size) > FROM_KEPT_GROWTH * start_size.on_scales_of(&start_size);
+            if !err.is_finite() || grown {
+                // back to the start, which then takes a fresh tangent
+                asm.u.copy_from_slice(&memory.u_prev);
+                given_up += 1;
+                kept_first = false;
+                (iterations, err_prev, err_prev2, inc_err) = (0, f64::INFINITY, f64::INFINITY, f64::INFINITY);
+                (unfloored_prev, unfloored_prev2, exact_increment) = (f64::INFINITY, f64::INFINITY, false);
+                continue;
+            }
+            rough = kept_tangent_too_slow(err, err_prev, kappa * tol, settings.max_iterations - iterations);
+        }
         if need_tangent {
             // the assembled tangent replaces the factors once factorised below
             asm.factored_for = None;
@@ -312,10 +376,13 @@ fn solve_with(
         {
             // a kept tangent that contracts slowly: refresh it at this iterate (6.5c)
             need_tangent = true;
+            rough |= iterations == 1;
             continue;
         }
-        if iterations > 0 && need_tangent && err > 2.0 * err_prev {
-            // the residual grew under an exact tangent: back-track along the increment
+        if iterations > 0 && need_tangent && err > 2.0 * err_prev && !landing {
+            // the residual grew under an exact tangent: back-track along the increment (not
+            // where the kept factorisation's increment of (6.5f) landed: its growth was just
+            // checked on the start's scales)
             if let Some(e) = backtrack(model, step, asm, memory, err_prev) {
                 err = e;
             }
@@ -354,7 +421,9 @@ fn solve_with(
         iterations += 1;
     }
     memory.contraction = contraction;
-    Ok(NewtonReport { iterations, factorisations: memory.factorisations })
+    // rough, and the tangent refreshed at iterate 1 served the rest of the step (6.5f)
+    memory.first_from_kept = rough && memory.factorisations == if kept_first { 1 } else { 2 };
+    Ok(NewtonReport { iterations: iterations + given_up, factorisations: memory.factorisations })
 }
 
 /// Whether a step `(scheme, h)` starts from the factorisation kept from an earlier one, made
@@ -362,6 +431,13 @@ fn solve_with(
 /// step (docs/theory.md (6.5e)).
 fn inherits(factored: Option<(Scheme, f64)>, (scheme, h): (Scheme, f64), contraction: f64) -> bool {
     factored.is_some_and(|(s, hf)| s == scheme && (h / hf - 1.0).abs() <= ACROSS_STEP_RATIO) && contraction <= ACROSS_CONTRACTION
+}
+
+/// Whether the solver's factorisation, made for `factored`, serves the first increment of a
+/// step `(scheme, h)` after a rough step (6.5f): the same scheme, a length within
+/// [`ACROSS_STEP_RATIO`].
+fn follows(factored: Option<(Scheme, f64)>, (scheme, h): (Scheme, f64)) -> bool {
+    factored.is_some_and(|(s, hf)| s == scheme && (h / hf - 1.0).abs() <= ACROSS_STEP_RATIO)
 }
 
 /// Whether a kept tangent must be refreshed at an iterate with residual `err` after one with

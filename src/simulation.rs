@@ -98,9 +98,10 @@ pub struct Simulation {
     predictor: predictor::Predictor,
 }
 
-/// The tangent kept across steps (`TangentUpdate::AcrossSteps`) as of the last committed step:
-/// what a snapshot carries and what the solver is set back to when a step fails (a failed step
-/// may have factorised others). docs/theory.md (6.5e).
+/// The tangent kept across steps as of the last committed step (`TangentUpdate::AcrossSteps`,
+/// docs/theory.md (6.5e); under `PerStep` the factorisation a rough step ends with, which the
+/// next step's first increment is solved with, (6.5f)): what a snapshot carries and what the
+/// solver is set back to when a step fails (a failed step may have factorised others).
 #[derive(Clone, Debug)]
 struct Kept {
     /// Scheme and step length of the kept factorisation (`None`: the next step refactorises).
@@ -161,8 +162,8 @@ impl Simulation {
         let asm = Assembly::new(&model, settings.linear_solver).map_err(linerr)?;
         let impulses = Impulses { impulse: vec![Wrench::zero(); model.support.len()], time: 0.0, steps: 0 };
         let newton = NewtonMemory::new(6 * nn);
-        let across = settings.tangent == TangentUpdate::AcrossSteps;
-        let kept = Kept { key: None, contraction: 0.0, values: vec![0.0; if across { asm.solver.pattern().nnz() } else { 0 }] };
+        let keeps = settings.tangent != TangentUpdate::EveryIteration;
+        let kept = Kept { key: None, contraction: 0.0, values: vec![0.0; if keeps { asm.solver.pattern().nnz() } else { 0 }] };
         Ok(Simulation {
             before_commit: BeamState::reference(&model),
             iterations_left: usize::MAX,
@@ -290,6 +291,7 @@ impl Simulation {
         if self.settings.consistent_initial_acceleration {
             // the mass matrix replaces any kept tangent in the solver
             self.kept.key = None;
+            self.newton.first_from_kept = false;
             let before: Vec<(Vec3, Vec3)> = self.state.nodes.iter().map(|n| (n.a, n.alpha)).collect();
             match self.compute_initial_acceleration() {
                 // loads that overflow double precision give no acceleration a host can read:
@@ -599,12 +601,20 @@ impl Simulation {
     fn step_once(&mut self, kind: Scheme, h: f64, loads: &LoadValues, stats: &mut StepStats) -> Result<(), StepError> {
         let factorisations = stats.factorisations;
         let r = self.solve_step(kind, h, loads, stats);
-        if self.settings.tangent == TangentUpdate::AcrossSteps {
-            if r.is_ok() {
-                self.keep_tangent(stats.factorisations > factorisations);
-            } else {
-                self.reload_tangent();
+        match self.settings.tangent {
+            TangentUpdate::AcrossSteps if r.is_ok() => self.keep_tangent(stats.factorisations > factorisations),
+            // the factorisation of a rough step, for the next step's first increment (6.5f)
+            TangentUpdate::PerStep if r.is_ok() => {
+                if self.newton.first_from_kept {
+                    self.keep_tangent(stats.factorisations > factorisations);
+                    self.newton.first_from_kept = self.kept.key.is_some();
+                } else {
+                    self.kept.key = None;
+                }
             }
+            // a failed step leaves the kept factorisation as it was
+            TangentUpdate::AcrossSteps | TangentUpdate::PerStep => self.reload_tangent(),
+            TangentUpdate::EveryIteration => {}
         }
         r
     }
@@ -637,6 +647,8 @@ impl Simulation {
             }
         }
         self.newton.contraction = self.kept.contraction;
+        // under `PerStep` a kept factorisation is there for the next step's first increment
+        self.newton.first_from_kept = self.settings.tangent == TangentUpdate::PerStep && self.asm.factored_for.is_some();
     }
 
     fn solve_step(&mut self, kind: Scheme, h: f64, loads: &LoadValues, stats: &mut StepStats) -> Result<(), StepError> {
@@ -881,8 +893,8 @@ impl Simulation {
         if let Some(l) = loads.point.iter().find(|l| l.node >= self.state.nodes.len()) {
             return Err(StateError::LoadNode { node: l.node, nodes: self.state.nodes.len() });
         }
-        let across = self.settings.tangent == TangentUpdate::AcrossSteps;
-        if let Some(t) = s.tangent.as_ref().filter(|_| across) {
+        let keeps = self.settings.tangent != TangentUpdate::EveryIteration;
+        if let Some(t) = s.tangent.as_ref().filter(|_| keeps) {
             check("tangent entries", t.values.len(), self.kept.values.len())?;
         }
         for st in &s.means.steps {
@@ -903,7 +915,7 @@ impl Simulation {
         // does not keep tangents ignores it); without one the next step refactorises
         self.kept.key = None;
         self.kept.contraction = 0.0;
-        if let Some(t) = s.tangent.as_ref().filter(|_| across) {
+        if let Some(t) = s.tangent.as_ref().filter(|_| keeps) {
             self.kept.values.copy_from_slice(&t.values);
             self.kept.key = Some((t.scheme, t.h));
             self.kept.contraction = t.contraction;

@@ -68,8 +68,10 @@ pub struct Snapshot {
     /// Length of the last internal dynamic step.
     pub last_step: f64,
     pub last_iterations: usize,
-    /// The factorised tangent Newton keeps for the next step (`TangentUpdate::AcrossSteps`), if
-    /// any: the next step depends on it, so a restore refactorises it (docs/theory.md (6.5e)).
+    /// The factorised tangent Newton keeps for the next step (`TangentUpdate::AcrossSteps`,
+    /// docs/theory.md (6.5e); under `PerStep` the one a rough step ended with, for the next
+    /// step's first increment, (6.5f)), if any: the next step depends on it, so a restore
+    /// refactorises it.
     pub tangent: Option<KeptTangent>,
     /// The last steps' unknowns that Newton's start extrapolates (scheme B; docs/theory.md (6.1b)).
     pub means: StepMeans,

@@ -1,7 +1,8 @@
 //! Checkpoints through the library API: a snapshot encoded to bytes, decoded and restored into
 //! a fresh simulation of the same model continues bit for bit, also where Newton keeps its
 //! factorised tangent across steps (`TangentUpdate::AcrossSteps`: the snapshot carries it,
-//! docs/theory.md (6.5e)); bytes of another model, of an older format or damaged bytes are refused with a typed
+//! docs/theory.md (6.5e)) or for the first increment after a rough step (`PerStep`, (6.5f));
+//! bytes of another model, of an older format or damaged bytes are refused with a typed
 //! error.
 
 use quatbeam::linsolve::LinearSolverKind;
@@ -45,7 +46,9 @@ fn encoded_snapshot_continues_bit_for_bit() {
         let settings = SolverSettings { scheme, tangent, ..Default::default() };
         let (mut sim, _) = s1_with(settings);
         sim.advance(1.0, 0.25).unwrap();
-        assert_eq!(sim.snapshot().tangent.is_some(), tangent == TangentUpdate::AcrossSteps);
+        if tangent == TangentUpdate::AcrossSteps {
+            assert!(sim.snapshot().tangent.is_some());
+        }
         let saved = bytes(&sim.snapshot());
         let (mut other, _) = s1_with(settings);
         other.restore(&Snapshot::decode(&saved).unwrap()).unwrap();
@@ -187,17 +190,72 @@ fn a_failed_step_keeps_the_kept_factorisation() {
     }
 }
 
-/// The kept tangent is in the snapshot only where the run keeps tangents across steps: exact
-/// Newton and the per-step modified Newton make snapshots without it, as before.
+/// The kept tangent is in the snapshot only where the next step uses it: across steps always,
+/// under the per-step modified Newton after a rough step only (docs/theory.md (6.5f)), never
+/// under exact Newton. S3 (the default scene, a force step on a steel rod) is rough at every
+/// step; S1's smooth ramp at h = 0.01 never is.
 #[test]
 fn only_runs_that_keep_tangents_carry_one() {
     for (tangent, carried) in
         [(TangentUpdate::AcrossSteps, true), (TangentUpdate::PerStep, false), (TangentUpdate::EveryIteration, false)]
     {
         let (mut sim, _) = s1_with(SolverSettings { tangent, ..Default::default() });
-        sim.advance(0.5, 0.25).unwrap();
+        sim.advance(0.1, 0.01).unwrap();
         assert_eq!(sim.snapshot().tangent.is_some(), carried, "{tangent:?}");
     }
+    for (tangent, carried) in [(TangentUpdate::PerStep, true), (TangentUpdate::EveryIteration, false)] {
+        let (mut sim, _) = s3_with(SolverSettings { tangent, ..Default::default() });
+        sim.advance(0.02, 1e-3).unwrap();
+        assert_eq!(sim.snapshot().tangent.is_some(), carried, "S3 {tangent:?}");
+    }
+}
+
+fn s3_with(settings: SolverSettings) -> (Simulation, usize) {
+    let model = BeamModel::build(&scenes::s3(8, 2, NodePlacement::Equispaced)).unwrap();
+    let tip = model.last_node();
+    let mut sim = Simulation::new(model, settings).unwrap();
+    let id = sim.add_point_load(tip, false);
+    sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
+    (sim, id)
+}
+
+/// After a rough step the next one solves its first increment with the factorisation the rough
+/// step ended with and factorises only where that increment lands (docs/theory.md (6.5f)): one
+/// factorisation per step on S3 where a fresh start needs two. A snapshot carries that
+/// factorisation, so a restored run takes the same steps bit for bit.
+#[test]
+fn a_rough_step_hands_its_factorisation_to_the_next() {
+    let (mut sim, _) = s3_with(SolverSettings::default());
+    sim.advance(0.02, 1e-3).unwrap();
+    // a state after a rough step (most of S3's are)
+    for _ in 0..20 {
+        if sim.snapshot().tangent.is_some() {
+            break;
+        }
+        sim.advance(1e-3, 1e-3).unwrap();
+    }
+    assert!(sim.snapshot().tangent.is_some(), "no rough step in 40 steps of S3");
+    let saved = bytes(&sim.snapshot());
+    let without = bytes(&Snapshot { tangent: None, ..sim.snapshot() });
+    println!("snapshot {} bytes, {} without the kept factorisation", saved.len(), without.len());
+    let (mut other, _) = s3_with(SolverSettings::default());
+    other.restore(&Snapshot::decode(&saved).unwrap()).unwrap();
+    let (mut from_kept, mut total) = (0, 0);
+    for _ in 0..40 {
+        let s = sim.advance(1e-3, 1e-3).unwrap();
+        assert_eq!(s, other.advance(1e-3, 1e-3).unwrap());
+        assert_eq!(bytes(&sim.snapshot()), bytes(&other.snapshot()));
+        from_kept += usize::from(s.factorisations == 1);
+        total += s.factorisations;
+    }
+    println!("{from_kept} of 40 steps with one factorisation, {total} in all");
+    // measured: 20 of 40 steps (t = 0.02 to 0.06 s) with one factorisation, 61 in all; a fresh
+    // start at every step: 80 (two at nearly every step)
+    assert!(from_kept >= 15 && total <= 68, "{from_kept} steps with one factorisation, {total} in all");
+    // an exact-Newton run of the same snapshot is refused nothing: it ignores the kept factorisation
+    let (mut exact, _) = s3_with(SolverSettings { tangent: TangentUpdate::EveryIteration, ..Default::default() });
+    exact.restore(&Snapshot::decode(&saved).unwrap()).unwrap();
+    exact.advance(1e-3, 1e-3).unwrap();
 }
 
 /// A checkpoint of an earlier format (2: without the kept tangent) is refused by its format
