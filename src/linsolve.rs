@@ -962,36 +962,42 @@ impl BlockBandedLu {
     /// [`LinearSolver::factor`]) into `col_scale`; `false` if an entry is not finite.
     fn load_mat(&mut self, col_scale: &mut [f64]) -> bool {
         let (nb, bl, bu, w) = (self.nb, self.bl, self.bu, self.w);
-        // sums of |a_ij| per row of a block: NaN and infinities stick in a sum, so finite sums
-        // prove every entry finite (an overflow of finite entries is rechecked below)
-        let mut sum = [0.0f64; NB];
+        // sums of |a_ij| per row pair of a block (two lanes): NaN and infinities stick in a sum,
+        // so finite sums prove every entry finite (an overflow of finite entries is rechecked
+        // below)
+        let mut sum = [[0.0f64; 2]; NB / 2];
         for bj in 0..nb {
-            // per block position the largest |a_ij| of the block column, reduced to the column
-            // maxima at the end (a maximum is exact: the order does not matter)
-            let mut lane = [0.0f64; NB * NB];
+            // per column of the block column the largest |a_ij| of its even and of its odd rows
+            // (two lanes, one vector register per column), reduced to the column maxima at the
+            // end (a maximum is exact: the order does not matter)
+            let mut lane = [[0.0f64; 2]; NB];
             for bi in bj.saturating_sub(bu)..=(bj + bl).min(nb - 1) {
                 let k = bi * w + bj + bl - bi;
                 if self.pat[k] {
                     let (src, dst) = (&self.mat[k], &mut self.blocks[k]);
-                    for c in 0..NB {
-                        for r in 0..NB {
-                            let v = src[c * NB + r];
-                            let a = v.abs();
-                            let l = &mut lane[c * NB + r];
-                            *l = if a > *l { a } else { *l };
-                            sum[r] += a;
-                            dst[c * NB + r] = v;
+                    // one row pair of one column at a time (one vector register)
+                    for (c, lane) in lane.iter_mut().enumerate() {
+                        for (p, sum) in sum.iter_mut().enumerate() {
+                            let i = c * NB + 2 * p;
+                            let v = [src[i], src[i + 1]];
+                            dst[i..i + 2].copy_from_slice(&v);
+                            for j in 0..2 {
+                                let a = v[j].abs();
+                                lane[j] = if a > lane[j] { a } else { lane[j] };
+                                sum[j] += a;
+                            }
                         }
                     }
                 } else if self.nz[k] {
                     self.blocks[k] = [0.0; NB * NB];
                 }
             }
-            for (s, col) in col_scale[NB * bj..NB * bj + NB].iter_mut().zip(lane.chunks_exact(NB)) {
-                *s = col.iter().fold(0.0f64, |m, &a| if a > m { a } else { m });
+            for (s, l) in col_scale[NB * bj..NB * bj + NB].iter_mut().zip(&lane) {
+                *s = if l[1] > l[0] { l[1] } else { l[0] };
             }
         }
-        sum.iter().all(|s| s.is_finite()) || self.mat.iter().zip(&self.pat).all(|(b, &p)| !p || b.iter().all(|v| v.is_finite()))
+        sum.as_flattened().iter().all(|s| s.is_finite())
+            || self.mat.iter().zip(&self.pat).all(|(b, &p)| !p || b.iter().all(|v| v.is_finite()))
     }
 
     /// `factor` of the block matrix ([`LinearSolver::blocks_mut`]); `values` and `col_scale`
