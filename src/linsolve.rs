@@ -622,10 +622,13 @@ fn lu6_column<const C: usize>(d: &mut Block, piv: &mut [u8; NB], min_piv: &mut f
         }
     }
     let pivot = d[c * NB + c];
-    if !(pivot.is_finite() && pivot != 0.0) {
+    // finite and nonzero, as two comparisons of |pivot| (false for a NaN)
+    let a = pivot.abs();
+    if !(a > 0.0 && a < f64::INFINITY) {
         return None;
     }
-    *min_piv = min_piv.min(pivot.abs());
+    // neither is NaN: the plain comparison is `f64::min`
+    *min_piv = if a < *min_piv { a } else { *min_piv };
     let inv = 1.0 / pivot;
     for r in 0..NB {
         if r > c {
@@ -781,6 +784,16 @@ fn amax6(b: &Block) -> f64 {
         m[1]
     } else {
         m[0]
+    }
+}
+
+/// `f64::max` of two numbers that are not NaN, as one comparison (`f64::max` also handles NaN).
+#[inline(always)]
+fn max_nn(a: f64, b: f64) -> f64 {
+    if b > a {
+        b
+    } else {
+        a
     }
 }
 
@@ -962,10 +975,10 @@ impl BlockBandedLu {
     /// [`LinearSolver::factor`]) into `col_scale`; `false` if an entry is not finite.
     fn load_mat(&mut self, col_scale: &mut [f64]) -> bool {
         let (nb, bl, bu, w) = (self.nb, self.bl, self.bu, self.w);
-        // sums of |a_ij| per row pair of a block (two lanes): NaN and infinities stick in a sum,
-        // so finite sums prove every entry finite (an overflow of finite entries is rechecked
-        // below)
-        let mut sum = [[0.0f64; 2]; NB / 2];
+        // sums of |a_ij| of the even and of the odd rows (two lanes): NaN and infinities stick in
+        // a sum, so finite sums prove every entry finite (an overflow of finite entries is
+        // rechecked below)
+        let mut sum = [0.0f64; 2];
         for bj in 0..nb {
             // per column of the block column the largest |a_ij| of its even and of its odd rows
             // (two lanes, one vector register per column), reduced to the column maxima at the
@@ -977,7 +990,7 @@ impl BlockBandedLu {
                     let (src, dst) = (&self.mat[k], &mut self.blocks[k]);
                     // one row pair of one column at a time (one vector register)
                     for (c, lane) in lane.iter_mut().enumerate() {
-                        for (p, sum) in sum.iter_mut().enumerate() {
+                        for p in 0..NB / 2 {
                             let i = c * NB + 2 * p;
                             let v = [src[i], src[i + 1]];
                             dst[i..i + 2].copy_from_slice(&v);
@@ -996,8 +1009,7 @@ impl BlockBandedLu {
                 *s = if l[1] > l[0] { l[1] } else { l[0] };
             }
         }
-        sum.as_flattened().iter().all(|s| s.is_finite())
-            || self.mat.iter().zip(&self.pat).all(|(b, &p)| !p || b.iter().all(|v| v.is_finite()))
+        sum.iter().all(|s| s.is_finite()) || self.mat.iter().zip(&self.pat).all(|(b, &p)| !p || b.iter().all(|v| v.is_finite()))
     }
 
     /// `factor` of the block matrix ([`LinearSolver::blocks_mut`]); `values` and `col_scale`
@@ -1051,7 +1063,8 @@ impl BlockBandedLu {
         let (nb, bl, bu, w) = (self.nb, self.bl, self.bu, self.w);
         let nz = &self.nz[..];
         let blocks = &mut self.blocks[..];
-        let a_max = col_scale.iter().fold(0.0f64, |m, &v| m.max(v));
+        // the column maxima are never NaN: the plain comparison is `f64::max`
+        let a_max = col_scale.iter().fold(0.0f64, |m, &v| if v > m { v } else { m });
         if !(a_max > 0.0) {
             return false;
         }
@@ -1073,7 +1086,8 @@ impl BlockBandedLu {
                     return false;
                 }
             }
-            u_max = u_max.max(amax6(&blocks[dk]));
+            // amax6 is never NaN: `max_nn` is `f64::max`
+            u_max = max_nn(u_max, amax6(&blocks[dk]));
             let diag = blocks[dk];
             let piv = self.piv[k];
             let jend = (k + bu).min(nb - 1);
@@ -1085,7 +1099,7 @@ impl BlockBandedLu {
                 }
                 let b = &mut blocks[k * w + j + bl - k];
                 lower_solve6_block(&diag, &piv, b);
-                u_max = u_max.max(amax6(b));
+                u_max = max_nn(u_max, amax6(b));
             }
             if iend == k {
                 continue;
@@ -1099,7 +1113,7 @@ impl BlockBandedLu {
                 // L_ik = A_ik U_k^{-1}, column by column
                 let lik = &mut row[k + bl - i];
                 upper_solve6_right(&diag, lik);
-                l_max = l_max.max(amax6(lik));
+                l_max = max_nn(l_max, amax6(lik));
                 let lik = *lik;
                 for j in k + 1..=jend {
                     if nz[k * w + j + bl - k] {
