@@ -316,7 +316,18 @@ impl Loads {
 
     /// The station values of every line load at time t.
     pub fn line_at(&self, t: f64) -> Vec<Vec<Wrench>> {
-        self.line.iter().map(|l| l.at(t)).collect()
+        let mut out = Vec::new();
+        self.line_values_into(t, &mut out);
+        out
+    }
+
+    /// [`Self::line_at`] into `out`, its allocations reused.
+    pub fn line_values_into(&self, t: f64, out: &mut Vec<Vec<Wrench>>) {
+        out.resize_with(self.line.len(), Vec::new);
+        for (o, l) in out.iter_mut().zip(&self.line) {
+            o.clear();
+            o.extend((0..l.stations.len()).map(|k| l.station_at(k, t)));
+        }
     }
 
     /// Adds a zero point load on `node` at time t; returns its id.
@@ -406,7 +417,15 @@ impl Loads {
 
     /// The value of every point load at time t.
     pub fn at(&self, t: f64) -> Vec<Wrench> {
-        self.point.iter().map(|l| l.at(t)).collect()
+        let mut out = Vec::new();
+        self.point_values_into(t, &mut out);
+        out
+    }
+
+    /// [`Self::at`] into `out`, its allocation reused.
+    pub fn point_values_into(&self, t: f64, out: &mut Vec<Wrench>) {
+        out.clear();
+        out.extend(self.point.iter().map(|l| l.at(t)));
     }
 
     /// The drive of node i (zero for a node without one).

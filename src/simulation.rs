@@ -87,6 +87,12 @@ pub struct Simulation {
     /// The state before the commit of the running step (rolled back into if the committed
     /// state is not finite); kept to reuse its allocation.
     before_commit: BeamState,
+    /// The state before a static solve (restored if it fails) and the load buffers of its path:
+    /// kept to reuse their allocations (a static doStep allocates nothing).
+    before_static: BeamState,
+    static_loads: StaticBuffers,
+    /// The model's largest stiffness contrast ([`stiffness_contrast`]; the model is fixed).
+    contrast: f64,
     impulses: Impulses,
     asm: Assembly,
     newton: NewtonMemory,
@@ -166,6 +172,9 @@ impl Simulation {
         let kept = Kept { key: None, contraction: 0.0, values: vec![0.0; if keeps { asm.solver.pattern().nnz() } else { 0 }] };
         Ok(Simulation {
             before_commit: BeamState::reference(&model),
+            before_static: BeamState::reference(&model),
+            static_loads: StaticBuffers::default(),
+            contrast,
             iterations_left: usize::MAX,
             deadline: None,
             state: BeamState::reference(&model),
@@ -454,27 +463,35 @@ impl Simulation {
         if !(duration.is_finite() && duration >= 0.0) {
             return Err(fail(StepError::BadInput { what: "static time step".into(), value: duration }));
         }
-        let contrast = stiffness_contrast(&self.model);
+        let contrast = self.contrast;
         if contrast.is_nan() || contrast > STATIC_CONTRAST_LIMIT {
             return Err(fail(StepError::StiffnessContrast { contrast, limit: STATIC_CONTRAST_LIMIT, static_solve: true }));
         }
         let t1 = t0 + duration;
-        let target = StaticLoads { point: self.loads.at(t1), line: self.loads.line_at(t1), gravity: 1.0 };
+        // the path's ends: the loads of the last static solve (moved out of `loads` for the
+        // call) and those at t1 (into a kept buffer); no allocation once the buffers have the
+        // model's sizes
+        let mut buf = std::mem::take(&mut self.static_loads);
+        self.loads.point_values_into(t1, &mut buf.target.point);
+        self.loads.line_values_into(t1, &mut buf.target.line);
+        buf.target.gravity = 1.0;
         self.attempts_left = self.settings.max_steps_per_call;
         self.start_call_budget();
         let start = StaticLoads {
-            point: self.loads.static_start.clone(),
-            line: self.loads.static_line.clone(),
+            point: std::mem::take(&mut self.loads.static_start),
+            line: std::mem::take(&mut self.loads.static_line),
             gravity: self.loads.static_gravity,
         };
-        let saved = self.state.clone();
+        copy_state(&mut self.before_static, &self.state);
         let mut stats = StepStats::default();
         let n = load_steps.max(1);
         let mut lambda = 0.0;
         for k in 1..=n {
             let l1 = k as f64 / n as f64;
-            if let Err(e) = self.static_path(&start, &target, lambda, l1, 0, &mut stats) {
-                self.state = saved;
+            if let Err(e) = self.static_path(&start, &buf.target, &mut buf.mixed, lambda, l1, 0, &mut stats) {
+                copy_state(&mut self.state, &self.before_static);
+                (self.loads.static_start, self.loads.static_line) = (start.point, start.line);
+                self.static_loads = buf;
                 self.last_iterations = stats.iterations;
                 return Err(fail(e));
             }
@@ -486,8 +503,10 @@ impl Simulation {
             n.omega = Vec3::zeros();
             n.alpha = Vec3::zeros();
         }
-        self.loads.static_start = target.point;
-        self.loads.static_line = target.line;
+        // the target is the next solve's start; the old start's vectors the next target buffer
+        self.loads.static_start = std::mem::replace(&mut buf.target.point, start.point);
+        self.loads.static_line = std::mem::replace(&mut buf.target.line, start.line);
+        self.static_loads = buf;
         self.loads.static_gravity = 1.0;
         self.predictor.clear();
         self.state.time = t1;
@@ -500,30 +519,26 @@ impl Simulation {
     /// One increment of the static load path from load fraction `l0` to `l1` (docs/theory.md
     /// (5.1)): every load, gravity and line loads included, at `start + l1 (target - start)`;
     /// halved on failure.
+    #[allow(clippy::too_many_arguments)]
     fn static_path(
         &mut self,
         start: &StaticLoads,
         target: &StaticLoads,
+        mixed: &mut StaticLoads,
         l0: f64,
         l1: f64,
         depth: usize,
         stats: &mut StepStats,
     ) -> Result<(), StepError> {
-        let mix = |s: &Wrench, t: &Wrench| Wrench {
-            force: s.force + (t.force - s.force) * l1,
-            moment: s.moment + (t.moment - s.moment) * l1,
-        };
-        let loads: Vec<Wrench> = start.point.iter().zip(&target.point).map(|(s, t)| mix(s, t)).collect();
-        let line: Vec<Vec<Wrench>> =
-            start.line.iter().zip(&target.line).map(|(s, t)| s.iter().zip(t).map(|(s, t)| mix(s, t)).collect()).collect();
-        let gravity = start.gravity + (target.gravity - start.gravity) * l1;
+        mixed.mix_of(start, target, l1);
         if self.attempts_left == 0 {
             let attempts = stats.steps + stats.halvings;
             return Err(StepError::WorkLimit { time: self.state.time, step: l1 - l0, attempts });
         }
         self.attempts_left -= 1;
         // a failed step leaves the state as it was
-        match self.step_once(Scheme::Static, 1.0, &LoadValues::Fixed { point: &loads, line: &line, gravity }, stats) {
+        let loads = LoadValues::Fixed { point: &mixed.point, line: &mixed.line, gravity: mixed.gravity };
+        match self.step_once(Scheme::Static, 1.0, &loads, stats) {
             Ok(()) => {
                 stats.steps += 1;
                 Ok(())
@@ -537,8 +552,8 @@ impl Simulation {
                 }
                 stats.halvings += 1;
                 let lm = 0.5 * (l0 + l1);
-                self.static_path(start, target, l0, lm, depth + 1, stats)?;
-                self.static_path(start, target, lm, l1, depth + 1, stats)
+                self.static_path(start, target, mixed, l0, lm, depth + 1, stats)?;
+                self.static_path(start, target, mixed, lm, l1, depth + 1, stats)
             }
         }
     }
@@ -1034,9 +1049,35 @@ enum LoadValues<'a> {
     Fixed { point: &'a [Wrench], line: &'a [Vec<Wrench>], gravity: f64 },
 }
 
-/// Every load of a static load path at one of its ends.
+/// Every load of a static load path at one of its ends (or between them).
+#[derive(Clone, Debug, Default)]
 struct StaticLoads {
     point: Vec<Wrench>,
     line: Vec<Vec<Wrench>>,
     gravity: f64,
+}
+
+impl StaticLoads {
+    /// `start + l (target - start)` into `self`, its allocations reused.
+    fn mix_of(&mut self, start: &StaticLoads, target: &StaticLoads, l: f64) {
+        let mix = |s: &Wrench, t: &Wrench| Wrench {
+            force: s.force + (t.force - s.force) * l,
+            moment: s.moment + (t.moment - s.moment) * l,
+        };
+        self.point.clear();
+        self.point.extend(start.point.iter().zip(&target.point).map(|(s, t)| mix(s, t)));
+        self.line.resize_with(start.line.len(), Vec::new);
+        for ((out, s), t) in self.line.iter_mut().zip(&start.line).zip(&target.line) {
+            out.clear();
+            out.extend(s.iter().zip(t).map(|(s, t)| mix(s, t)));
+        }
+        self.gravity = start.gravity + (target.gravity - start.gravity) * l;
+    }
+}
+
+/// The buffers of [`Simulation::solve_static`]: the path's target and its current increment.
+#[derive(Clone, Debug, Default)]
+struct StaticBuffers {
+    target: StaticLoads,
+    mixed: StaticLoads,
 }

@@ -8,8 +8,9 @@
 //! also their slopes, fmi2SetRealInputDerivatives), fmi2DoStep / fmi3DoStep, get every output
 //! (Real, Integer, Boolean) — counted over steps after warm-up, for the built-in default scene
 //! as shipped and in the issue-13 set-up (8 el. P2, one internal step of 1 ms), and (FMI 2)
-//! for every dynamic scene of `scenes/` loaded from a resources folder (line loads, drives,
-//! sections along the span; the static scenes' equilibrium solves still allocate).
+//! for every scene of `scenes/` loaded from a resources folder (line loads, drives, sections
+//! along the span, and the static scenes, whose doStep is an equilibrium solve in load
+//! increments).
 
 #![allow(non_snake_case)]
 
@@ -202,7 +203,8 @@ fn default_scene(issue13: bool) -> Scene {
     Scene { name: name.into(), dir: None, guid: si.guid().to_owned(), iface_vars: vars, params, s3: true }
 }
 
-/// Every dynamic scene file of `scenes/`, each in its own resources folder with the files next to it.
+/// Every scene file of `scenes/`, each in its own resources folder with the files next to it
+/// (at least two of them static).
 fn scene_files(tag: &str) -> Vec<Scene> {
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes");
     let mut names: Vec<_> = std::fs::read_dir(&src)
@@ -212,7 +214,7 @@ fn scene_files(tag: &str) -> Vec<Scene> {
         .collect();
     names.sort();
     assert!(names.len() >= 5, "{names:?}");
-    let mut out = Vec::new();
+    let (mut out, mut statics) = (Vec::new(), 0);
     for path in names {
         let stem = path.file_stem().expect("name").to_string_lossy().into_owned();
         let dir = std::env::temp_dir().join(format!("quatbeam-no-alloc-{tag}-{}-{stem}", std::process::id()));
@@ -226,12 +228,7 @@ fn scene_files(tag: &str) -> Vec<Scene> {
         std::fs::copy(&path, dir.join("scene.xml")).expect("copy");
         let iface = Interface::from_scene_file(&dir.join("scene.xml")).unwrap_or_else(|e| panic!("{stem}: {e:?}"));
         let solver = &iface.scene.solver;
-        if solver.static_mode.is_some_and(|p| iface.scene.params[p].start == ParamValue::Boolean(true)) {
-            // a static doStep solves equilibrium in load increments (`Simulation::solve_static`),
-            // which still allocates (its load vectors and the state kept for a failed solve)
-            std::fs::remove_dir_all(&dir).expect("remove the temp folder");
-            continue;
-        }
+        statics += usize::from(solver.static_mode.is_some_and(|p| iface.scene.params[p].start == ParamValue::Boolean(true)));
         out.push(Scene {
             name: stem,
             dir: Some(dir),
@@ -241,7 +238,7 @@ fn scene_files(tag: &str) -> Vec<Scene> {
             s3: false,
         });
     }
-    assert!(out.len() >= 5, "{} dynamic scenes", out.len());
+    assert!(out.len() >= 7 && statics >= 2, "{} scenes, {statics} of them static", out.len());
     out
 }
 
