@@ -1668,7 +1668,98 @@ impl LinearSolver {
         self.blocks_mut()?;
         self.factor()
     }
+
+    /// An empty [`MatrixCopy`] with room for this solver's matrix in either layout (a copy
+    /// then allocates nothing).
+    pub fn new_matrix_copy(&self) -> MatrixCopy {
+        let blocks = match &self.backend {
+            Backend::BlockBanded(b) => NB * NB * b.pat.iter().filter(|&&p| p).count(),
+            _ => 0,
+        };
+        MatrixCopy { blocks: false, data: Vec::with_capacity(blocks.max(self.pattern.nnz())) }
+    }
+
+    /// Copies the matrix into `copy`, in the layout the solver holds it in: a block solver
+    /// whose matrix was assembled in node blocks copies its pattern blocks one after the other
+    /// (a contiguous copy each, no gather into CSC order); otherwise the CSC values.
+    pub fn copy_matrix(&self, copy: &mut MatrixCopy) {
+        copy.data.clear();
+        match &self.backend {
+            Backend::BlockBanded(b) if self.in_blocks => {
+                copy.blocks = true;
+                for (m, _) in b.mat.iter().zip(&b.pat).filter(|(_, &p)| p) {
+                    copy.data.extend_from_slice(m);
+                }
+            }
+            _ => {
+                copy.blocks = false;
+                copy.data.extend_from_slice(&self.values);
+            }
+        }
+    }
+
+    /// [`refactor_from`](Self::refactor_from) for a [`MatrixCopy`] of this solver's matrix:
+    /// the same factors, bit for bit, in either layout.
+    ///
+    /// # Errors
+    /// Those of [`factor`](Self::factor); [`LinearSolveError::DimensionMismatch`] if the copy
+    /// is not of this solver's pattern.
+    pub fn refactor_from_copy(&mut self, copy: &MatrixCopy) -> Result<(), LinearSolveError> {
+        if !copy.blocks {
+            return self.refactor_from(&copy.data);
+        }
+        self.zero_blocks()?;
+        let Backend::BlockBanded(b) = &mut self.backend else {
+            return Err(LinearSolveError::DimensionMismatch { expected: self.pattern.nnz(), found: copy.data.len() });
+        };
+        let blocks = b.pat.iter().filter(|&&p| p).count();
+        if copy.data.len() != NB * NB * blocks {
+            return Err(LinearSolveError::DimensionMismatch { expected: NB * NB * blocks, found: copy.data.len() });
+        }
+        let pattern_blocks = b.mat.iter_mut().zip(&b.pat).filter(|(_, &p)| p).map(|(m, _)| m);
+        for (m, src) in pattern_blocks.zip(copy.data.chunks_exact(NB * NB)) {
+            m.copy_from_slice(src);
+        }
+        self.factor()
+    }
+
+    /// The matrix of `copy` (of this solver's pattern) in CSC order, `nnz` entries.
+    pub fn copy_to_csc(&self, copy: &MatrixCopy) -> Vec<f64> {
+        match &self.backend {
+            Backend::BlockBanded(b) if copy.blocks => {
+                // the copy's index of each pattern block, then the gather of mat_to_csc
+                let mut at = vec![usize::MAX; b.pat.len()];
+                for (j, k) in b.pat.iter().enumerate().filter(|(_, &p)| p).map(|(k, _)| k).enumerate() {
+                    at[k] = j;
+                }
+                b.map.iter().map(|&pos| copy.data[at[pos / (NB * NB)] * NB * NB + pos % (NB * NB)]).collect()
+            }
+            _ => copy.data.clone(),
+        }
+    }
 }
+
+/// A copy of a [`LinearSolver`]'s matrix in the solver's own layout
+/// ([`LinearSolver::copy_matrix`]), to factorise it again later
+/// ([`LinearSolver::refactor_from_copy`]) or to write it out in CSC order
+/// ([`LinearSolver::copy_to_csc`]).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct MatrixCopy {
+    /// The pattern's node blocks one after the other (else the CSC values).
+    blocks: bool,
+    data: Vec<f64>,
+}
+
+impl MatrixCopy {
+    /// `values` (CSC order) as a copy (its allocation reused).
+    pub fn set_csc(&mut self, values: &[f64]) {
+        self.blocks = false;
+        self.data.clear();
+        self.data.extend_from_slice(values);
+    }
+}
+
+impl LinearSolver {}
 
 // ---------------------------------------------------------------------------
 // Tests

@@ -35,6 +35,7 @@
 //! ```
 
 use crate::assembly::{Assembly, StepInputs};
+use crate::linsolve::MatrixCopy;
 use crate::loads::{Drive, LineLoad, LineLoadError, Loads, PointLoad, Wrench};
 use crate::math::{rot, Quat, Vec3};
 use crate::model::{BeamModel, SupportKind};
@@ -114,8 +115,8 @@ struct Kept {
     key: Option<(Scheme, f64)>,
     /// Newton's contraction memory after that step ([`NewtonMemory::contraction`]).
     contraction: f64,
-    /// Its matrix in CSC order (`nnz` entries; empty unless the run keeps tangents).
-    values: Vec<f64>,
+    /// Its matrix, in the solver's layout (room allocated only where the run keeps tangents).
+    matrix: MatrixCopy,
 }
 
 /// Steps shorter than this fraction of the last internal step taken only advance the clock
@@ -169,7 +170,8 @@ impl Simulation {
         let impulses = Impulses { impulse: vec![Wrench::zero(); model.support.len()], time: 0.0, steps: 0 };
         let newton = NewtonMemory::new(6 * nn);
         let keeps = settings.tangent != TangentUpdate::EveryIteration;
-        let kept = Kept { key: None, contraction: 0.0, values: vec![0.0; if keeps { asm.solver.pattern().nnz() } else { 0 }] };
+        let matrix = if keeps { asm.solver.new_matrix_copy() } else { MatrixCopy::default() };
+        let kept = Kept { key: None, contraction: 0.0, matrix };
         Ok(Simulation {
             before_commit: BeamState::reference(&model),
             before_static: BeamState::reference(&model),
@@ -640,7 +642,7 @@ impl Simulation {
         match self.asm.factored_for {
             Some(key) if key.0 == self.settings.scheme => {
                 if refactored || self.kept.key != Some(key) {
-                    self.asm.solver.copy_values_into(&mut self.kept.values);
+                    self.asm.solver.copy_matrix(&mut self.kept.matrix);
                     self.kept.key = Some(key);
                 }
             }
@@ -654,7 +656,7 @@ impl Simulation {
     fn reload_tangent(&mut self) {
         self.asm.factored_for = None;
         if let Some(key) = self.kept.key {
-            if self.asm.solver.refactor_from(&self.kept.values).is_ok() {
+            if self.asm.solver.refactor_from_copy(&self.kept.matrix).is_ok() {
                 self.asm.factored_for = Some(key);
             } else {
                 // (a matrix that factorised once factorises again: only a forged one fails)
@@ -859,8 +861,12 @@ impl Simulation {
     /// (`TangentUpdate::AcrossSteps`; docs/theory.md (6.5e)).
     pub fn snapshot(&self) -> Snapshot {
         let kept = &self.kept;
-        let tangent =
-            kept.key.map(|(scheme, h)| KeptTangent { scheme, h, contraction: kept.contraction, values: kept.values.clone() });
+        let tangent = kept.key.map(|(scheme, h)| KeptTangent {
+            scheme,
+            h,
+            contraction: kept.contraction,
+            values: self.asm.solver.copy_to_csc(&kept.matrix),
+        });
         Snapshot {
             state: self.state.clone(),
             loads: self.loads.clone(),
@@ -910,7 +916,7 @@ impl Simulation {
         }
         let keeps = self.settings.tangent != TangentUpdate::EveryIteration;
         if let Some(t) = s.tangent.as_ref().filter(|_| keeps) {
-            check("tangent entries", t.values.len(), self.kept.values.len())?;
+            check("tangent entries", t.values.len(), self.asm.solver.pattern().nnz())?;
         }
         for st in &s.means.steps {
             check("velocity history entries", st.u.len(), 6 * self.state.nodes.len())?;
@@ -931,7 +937,7 @@ impl Simulation {
         self.kept.key = None;
         self.kept.contraction = 0.0;
         if let Some(t) = s.tangent.as_ref().filter(|_| keeps) {
-            self.kept.values.copy_from_slice(&t.values);
+            self.kept.matrix.set_csc(&t.values);
             self.kept.key = Some((t.scheme, t.h));
             self.kept.contraction = t.contraction;
         }

@@ -71,6 +71,19 @@ fn check_state(sim: &mut Simulation, h: f64, solvers: &mut [LinearSolver], dof: 
         assert!(rel_res <= 1e-12, "{what} {:?}: relative residual {rel_res:e}", s.kind());
         xs.push(x);
     }
+    // a copy of the matrix in the block solver's own layout (node blocks, as Newton assembles
+    // it) writes back the CSC values and factorises again to the same factors, bit for bit
+    let mut held = LinearSolver::new(pattern.clone(), LinearSolverKind::BlockBanded).expect("solver");
+    held.values_mut().copy_from_slice(&vals);
+    held.blocks_mut().expect("blocks").expect("a block solver");
+    let mut copy = held.new_matrix_copy();
+    held.copy_matrix(&mut copy);
+    assert_eq!(held.copy_to_csc(&copy), vals, "{what}: the block copy in CSC order");
+    let mut again = LinearSolver::new(pattern.clone(), LinearSolverKind::BlockBanded).expect("solver");
+    again.refactor_from_copy(&copy).expect("refactor from the copy");
+    let mut x = b.clone();
+    again.solve_in_place(&mut x).expect("solve");
+    assert_eq!(x, xs[0], "{what}: the refactorised copy solves as the original, bit for bit");
     let scale = x_ref.amax();
     let diff = |x: &[f64]| x.iter().zip(x_ref.iter()).fold(0.0f64, |m, (p, q)| m.max((p - q).abs())) / scale;
     let (d_block, d_band) = (diff(&xs[0]), diff(&xs[1]));
