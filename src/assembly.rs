@@ -23,7 +23,7 @@ use crate::element::{
 };
 use crate::linsolve::{LinearSolveError, LinearSolver, LinearSolverKind, NodeBlock, SparsityPattern};
 use crate::loads::{LineLoad, Loads, PointLoad, Wrench};
-use crate::math::{quat_exp, rot, Vec3};
+use crate::math::{quat_exp, rot, Lane, Vec3, F2};
 use crate::model::{BeamModel, Element, SupportKind};
 use crate::scheme::Scheme;
 use crate::state::{BeamState, NodeState, PointState};
@@ -117,11 +117,13 @@ pub struct Assembly {
     bmap: Vec<Vec<usize>>,
     /// Unknowns (v̄, Ω̄ node frame) of every node.
     pub u: Vec<f64>,
-    /// Residual per node dof, and the magnitude of the terms summed into it. Within a Newton
-    /// iteration `res` may hold the increment of the free dofs (solved in place where the free
-    /// nodes are consecutive, `newton.rs`); after an assembly it is the residual.
+    /// Residual per node dof. Within a Newton iteration `res` may hold the increment of the
+    /// free dofs (solved in place where the free nodes are consecutive, `newton.rs`); after an
+    /// assembly it is the residual.
     pub res: Vec<f64>,
-    mag: Vec<f64>,
+    /// Per node, the magnitudes (6.4) of the terms summed into its force and moment residual
+    /// (the lanes of one [`F2`]).
+    mag: Vec<F2>,
     /// Right-hand side and solution over the free dofs (where the free nodes are not
     /// consecutive: otherwise Newton solves in `res`).
     pub rhs: Vec<f64>,
@@ -204,7 +206,7 @@ impl Assembly {
             bmap,
             u: vec![0.0; 6 * nn],
             res: vec![0.0; 6 * nn],
-            mag: vec![0.0; 6 * nn],
+            mag: vec![F2([0.0; 2]); nn],
             rhs: vec![0.0; ndof],
             pdata: Vec::with_capacity(model.points.len()),
             line: vec![[Vec3::zeros(); 4]; model.points.len()],
@@ -419,7 +421,7 @@ impl Assembly {
         let kind = step.scheme;
         let h = step.h;
         self.res.iter_mut().for_each(|x| *x = 0.0);
-        self.mag.iter_mut().for_each(|x| *x = 0.0);
+        self.mag.iter_mut().for_each(|x| *x = F2([0.0; 2]));
         let hh = kind.step_length(h);
         if !tangent {
             self.residual_elements(model, kind, hh);
@@ -545,8 +547,8 @@ impl Assembly {
                 self.res[6 * node + i] -= fr[i];
                 self.res[6 * node + 3 + i] -= mr[i];
             }
-            self.mag[6 * node] += fr.norm();
-            self.mag[6 * node + 3] += mr.norm();
+            self.mag[node].0[0] += fr.norm();
+            self.mag[node].0[1] += mr.norm();
             if let Some(jac) = jac {
                 // d/dΩ̄ of -(the force rows) or -(the moment rows): into the node's diagonal block
                 let row0 = if load.follower { 0 } else { 3 };
@@ -579,11 +581,11 @@ impl Assembly {
         // ignores) in one comparison
         let larger = |m: f64, x: f64| if x > m { x } else { m };
         let (mut rt, mut rr, mut st, mut sr) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
-        for ((d, mag), res) in self.dof.iter().zip(self.mag.chunks_exact(6)).zip(self.res.chunks_exact(6)) {
-            for k in 0..3 {
-                st = larger(st, mag[k]);
-                sr = larger(sr, mag[3 + k]);
-            }
+        // a node's magnitudes: (forces, moments); its other entries of (6.4) are exact zeros,
+        // which leave the maxima (>= 0) as they are
+        for ((d, mag), res) in self.dof.iter().zip(&self.mag).zip(self.res.chunks_exact(6)) {
+            st = larger(st, mag.0[0]);
+            sr = larger(sr, mag.0[1]);
             if d.is_some() {
                 let x = Vec3::new(res[0], res[1], res[2]).norm();
                 let y = Vec3::new(res[3], res[4], res[5]).norm();
@@ -972,21 +974,34 @@ fn scatter_blocks(e: &Element, ke: &[f64], slots: &[usize], blocks: &mut [NodeBl
 
 /// Integration point `gp`'s part `w (N_a f0 + N_a' f1, N_a f2 + N_a' f3)` of the element
 /// residual (2.6), added to `re`, and the magnitudes of its terms added to the nodes' `mag`
-/// entries (docs/theory.md (6.4)).
+/// entries (docs/theory.md (6.4)): `(|w N_a f0| + |w N_a' f1|, |w N_a f2| + |w N_a' f3|)`.
+///
+/// Over the two lanes of [`F2`], each lane with the operations of the one-value form: the six
+/// residual entries of a node as three lanes pairs of `[f0, f2]` and `[f1, f3]` (times `w N_a`
+/// and `w N_a'`), the two magnitudes side by side from the lanes `(f0_i, f2_i)` and `(f1_i, f3_i)`
+/// (`|x| = sqrt((x_0^2 + x_1^2) + x_2^2)`, the sums of nalgebra's `norm`).
 #[inline(always)]
-fn add_point_residual(e: &Element, gp: usize, f: &[Vec3; 4], re: &mut [f64], mag: &mut [f64]) {
+fn add_point_residual(e: &Element, gp: usize, f: &[Vec3; 4], re: &mut [f64], mag: &mut [F2]) {
     let (sh, dsh, wt) = (&e.shape[gp], &e.shape_dx[gp], e.weight[gp]);
-    for a in 0..e.nodes.len() {
-        let (na, da) = (sh[a] * wt, dsh[a] * wt);
-        let (fr, ft) = (f[0] * na + f[1] * da, f[2] * na + f[3] * da);
-        let r = &mut re[6 * a..6 * a + 6];
-        for i in 0..3 {
-            r[i] += fr[i];
-            r[3 + i] += ft[i];
+    // [f0, f2] and [f1, f3] in entry pairs (the layout of a node's six residual entries)
+    let g = [F2([f[0][0], f[0][1]]), F2([f[0][2], f[2][0]]), F2([f[2][1], f[2][2]])];
+    let k = [F2([f[1][0], f[1][1]]), F2([f[1][2], f[3][0]]), F2([f[3][1], f[3][2]])];
+    // (f0_i, f2_i) and (f1_i, f3_i): the magnitudes' lanes
+    let p = [F2([f[0][0], f[2][0]]), F2([f[0][1], f[2][1]]), F2([f[0][2], f[2][2]])];
+    let q = [F2([f[1][0], f[3][0]]), F2([f[1][1], f[3][1]]), F2([f[1][2], f[3][2]])];
+    let norms = |x: [F2; 3]| {
+        let s = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
+        F2([s.0[0].sqrt(), s.0[1].sqrt()])
+    };
+    for (a, (&node, m)) in e.nodes.iter().zip(re.chunks_exact_mut(6)).enumerate() {
+        let (na, da) = (F2::splat(sh[a] * wt), F2::splat(dsh[a] * wt));
+        for (j, r) in m.chunks_exact_mut(2).enumerate() {
+            let x = g[j] * na + k[j] * da;
+            r[0] += x.0[0];
+            r[1] += x.0[1];
         }
-        let nd = 6 * e.nodes[a];
-        mag[nd] += (f[0] * na).norm() + (f[1] * da).norm();
-        mag[nd + 3] += (f[2] * na).norm() + (f[3] * da).norm();
+        let s = norms([p[0] * na, p[1] * na, p[2] * na]) + norms([q[0] * da, q[1] * da, q[2] * da]);
+        mag[node] += s;
     }
 }
 
