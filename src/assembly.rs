@@ -860,9 +860,15 @@ fn point_tangent<const PLAIN: bool>(
                             *bv += v;
                         }
                     } else {
+                        // the sum first into a local array (no aliasing with the block:
+                        // vector loads and adds), then into the block
                         let k = &ke[36 * (a * np + b)..36 * (a * np + b) + 36];
-                        for ((bv, v), k) in blk.iter_mut().zip(&kab).zip(k) {
-                            *bv += k + v;
+                        let mut sum = [0.0f64; 36];
+                        for ((x, v), k) in sum.iter_mut().zip(&kab).zip(k) {
+                            *x = k + v;
+                        }
+                        for (bv, x) in blk.iter_mut().zip(&sum) {
+                            *bv += x;
                         }
                     }
                 }
