@@ -307,11 +307,14 @@ impl Assembly {
                 ft = ft.max(cn * p.gamma.norm());
                 fr = fr.max(cm * p.kappa.norm() + cn * p.gamma.norm() * e.length);
                 let pi = e.first_point + gp;
-                let [nd, md, nf, mf] = if self.line_active { self.line[pi] } else { [Vec3::zeros(); 4] };
-                let mut n_ext = g * sec.rho_a();
-                if self.line_active {
-                    n_ext += nd;
-                }
+                // the line loads (none: zeros, and no comparisons)
+                let z = Vec3::zeros();
+                let (n_ext, md, nf, mf, line_loaded) = if self.line_active {
+                    let [nd, md, nf, mf] = self.line[pi];
+                    (g * sec.rho_a() + nd, md, nf, mf, md != z || nf != z || mf != z)
+                } else {
+                    (g * sec.rho_a(), z, z, z, false)
+                };
                 let rot_n = rot(&p.q);
                 self.pdata.push(PointData {
                     rot_n,
@@ -331,7 +334,7 @@ impl Assembly {
                     m_ext: md,
                     nf_ext: nf,
                     mf_ext: mf,
-                    line_loaded: md != Vec3::zeros() || nf != Vec3::zeros() || mf != Vec3::zeros(),
+                    line_loaded,
                     eta: sec.eta,
                 });
             }
