@@ -439,11 +439,14 @@ impl Assembly {
             let ngp = e.weight.len();
             // element-frame nodal unknowns (through the kink offsets; the nodes' own without)
             let kinked = e.offsets.iter().any(Option::is_some);
-            let ul = if kinked { element_unknowns(e, u) } else { [[Vec3::zeros(); 2]; MAX_ELEMENT_NODES] };
+            let ul = kinked.then(|| element_unknowns(e, u));
             // the kernels of the element's points first, two at a time where they pair
             // (the lanes of `F2`: the same values as one at a time)
             for (gp, x) in tan[..ngp].iter_mut().enumerate() {
-                x.0 = if kinked { local_inputs(e, gp, &ul) } else { node_inputs(e, gp, u) };
+                x.0 = match &ul {
+                    Some(ul) => local_inputs(e, gp, ul),
+                    None => node_inputs(e, gp, u),
+                };
             }
             let point = |g: usize| {
                 let d = &pdata[e.first_point + g];
@@ -514,9 +517,13 @@ impl Assembly {
             let mut re = [0.0f64; 6 * MAX_ELEMENT_NODES];
             let re = &mut re[..ne];
             let kinked = e.offsets.iter().any(Option::is_some);
-            let ul = if kinked { element_unknowns(e, u) } else { [[Vec3::zeros(); 2]; MAX_ELEMENT_NODES] };
+            // element-frame unknowns only where there are kinks (no array to fill otherwise)
+            let ul = kinked.then(|| element_unknowns(e, u));
             for gp in 0..e.weight.len() {
-                let u = if kinked { local_inputs(e, gp, &ul) } else { node_inputs(e, gp, u) };
+                let u = match &ul {
+                    Some(ul) => local_inputs(e, gp, ul),
+                    None => node_inputs(e, gp, u),
+                };
                 let d = &pdata[e.first_point + gp];
                 let f = point_residual::<f64>(d, &model.sections[d.section], kind, hh, &u);
                 add_point_residual(e, gp, &f, re, mag);
@@ -623,9 +630,12 @@ impl Assembly {
         let hh = kind.step_length(h);
         for e in &model.elements {
             let kinked = e.offsets.iter().any(Option::is_some);
-            let ul = if kinked { element_unknowns(e, &self.u) } else { [[Vec3::zeros(); 2]; MAX_ELEMENT_NODES] };
+            let ul = kinked.then(|| element_unknowns(e, &self.u));
             for gp in 0..e.weight.len() {
-                let u = if kinked { local_inputs(e, gp, &ul) } else { node_inputs(e, gp, &self.u) };
+                let u = match &ul {
+                    Some(ul) => local_inputs(e, gp, ul),
+                    None => node_inputs(e, gp, &self.u),
+                };
                 let pi = e.first_point + gp;
                 let up = point_update(&state.points[pi].q, &self.pdata[pi], kind, hh, &u);
                 state.points[pi] = PointState { q: up.q, dr: up.dr, gamma: up.gamma, kappa: up.kappa };
