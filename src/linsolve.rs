@@ -671,12 +671,31 @@ fn lower_solve_columns<const K: usize>(lu: &Block, piv: &[u8; NB], x: &mut [[f64
     }
 }
 
-/// `x <- L^{-1} P x` for one 6-vector ([`lower_solve_columns`] with one column).
+/// The row pivots of a diagonal block that swap no row.
+const NO_SWAP: [u8; NB] = [0, 1, 2, 3, 4, 5];
+
+/// `x <- L^{-1} P x` for one 6-vector: per entry the operations of [`lower_solve_columns`] in
+/// its order (the row swaps, then `x_r -= l_rm x_m` for `m` ascending), the pivots tested in one
+/// comparison (a block whose factorisation swapped no row is the common case).
 #[inline(always)]
 fn lower_solve6(lu: &Block, piv: &[u8; NB], x: &mut [f64; NB]) {
-    let mut c = x.map(|v| [v]);
-    lower_solve_columns(lu, piv, &mut c);
-    *x = c.map(|[v]| v);
+    if *piv != NO_SWAP {
+        for (c, &p) in piv.iter().enumerate() {
+            if p as usize != c {
+                x.swap(c, p as usize);
+            }
+        }
+    }
+    let mut y = *x;
+    for m in 0..NB {
+        let ym = y[m];
+        for r in 0..NB {
+            if r > m {
+                y[r] -= lu[m * NB + r] * ym;
+            }
+        }
+    }
+    *x = y;
 }
 
 /// `b <- L^{-1} P b` for the six columns of a block (`U_kj = L_k^{-1} P_k A_kj` of the block
@@ -722,7 +741,8 @@ fn upper_solve6_right(u: &Block, l: &mut Block) {
     }
 }
 
-/// `x <- U^{-1} x` for one 6-vector.
+/// `x <- U^{-1} x` for one 6-vector: `x_m /= u_mm`, then `x_r -= u_rm x_m` for the rows above,
+/// for `m` descending.
 #[inline(always)]
 fn upper_solve6(lu: &Block, x: &mut [f64; NB]) {
     for m in (0..NB).rev() {
@@ -736,14 +756,37 @@ fn upper_solve6(lu: &Block, x: &mut [f64; NB]) {
     }
 }
 
-/// `x -= a y` for a 6x6 block `a` and 6-vectors (the off-diagonal blocks of the substitutions).
+/// A 6-vector as three row pairs (one vector register each).
 #[inline(always)]
-fn gemv6_sub(x: &mut [f64; NB], a: &Block, y: &[f64; NB]) {
+fn pairs6(x: &[f64; NB]) -> [[f64; 2]; NB / 2] {
+    std::array::from_fn(|i| [x[2 * i], x[2 * i + 1]])
+}
+
+/// The 6-vector of three row pairs.
+#[inline(always)]
+fn unpairs6(q: &[[f64; 2]; NB / 2]) -> [f64; NB] {
+    std::array::from_fn(|r| q[r / 2][r % 2])
+}
+
+/// `x -= a y` for a 6x6 block `a` and 6-vectors, `x` as three row pairs (the off-diagonal blocks
+/// of the substitutions): `x_r -= a_rm y_m` for `m` ascending.
+#[inline(always)]
+fn gemv6_sub(x: &mut [[f64; 2]; NB / 2], a: &Block, y: &[f64; NB]) {
     for m in 0..NB {
-        for r in 0..NB {
-            x[r] -= a[m * NB + r] * y[m];
+        for (i, x) in x.iter_mut().enumerate() {
+            for (j, v) in x.iter_mut().enumerate() {
+                *v -= a[m * NB + 2 * i + j] * y[m];
+            }
         }
     }
+}
+
+/// [`gemv6_sub`] on a 6-vector in memory.
+#[inline(always)]
+fn gemv6_sub_mem(x: &mut [f64; NB], a: &Block, y: &[f64; NB]) {
+    let mut r = pairs6(x);
+    gemv6_sub(&mut r, a, y);
+    *x = unpairs6(&r);
 }
 
 /// `c -= a * b` for 6x6 column-major blocks.
@@ -825,11 +868,26 @@ struct BlockBandedLu {
     /// fill of the block elimination); the others stay exactly zero and are
     /// skipped
     nz: Vec<bool>,
+    /// the nonzero off-diagonal blocks of the substitutions (boxed: the enum of the back-ends
+    /// stays small)
+    subst: Box<Substitutions>,
     scalar: BandedLu,
     /// whether the last successful `factor` used `scalar`
     use_scalar: bool,
     /// number of `factor` calls that fell back to `scalar`
     fallbacks: u64,
+}
+
+/// The nonzero off-diagonal blocks (`nz`) of [`BlockBandedLu::solve`], per block row `k` as
+/// `(block, node of its block column)`: forward the blocks `L_ki`, `i` ascending, at
+/// `fwd[fwd_ptr[k]..fwd_ptr[k + 1]]`; backward the blocks `U_kj`, `j` ascending, at
+/// `bwd[bwd_ptr[k]..bwd_ptr[k + 1]]`.
+#[derive(Debug, Clone)]
+struct Substitutions {
+    fwd: Vec<(usize, usize)>,
+    fwd_ptr: Vec<usize>,
+    bwd: Vec<(usize, usize)>,
+    bwd_ptr: Vec<usize>,
 }
 
 impl BlockBandedLu {
@@ -866,6 +924,23 @@ impl BlockBandedLu {
                 }
             }
         }
+        let (mut fwd, mut fwd_ptr, mut bwd, mut bwd_ptr) = (Vec::new(), vec![0], Vec::new(), vec![0]);
+        for k in 0..nb {
+            for i in k.saturating_sub(bl)..k {
+                let slot = k * w + i + bl - k;
+                if nz[slot] {
+                    fwd.push((slot, i));
+                }
+            }
+            fwd_ptr.push(fwd.len());
+            for j in k + 1..=(k + bu).min(nb - 1) {
+                let slot = k * w + j + bl - k;
+                if nz[slot] {
+                    bwd.push((slot, j));
+                }
+            }
+            bwd_ptr.push(bwd.len());
+        }
         let mut this = Self {
             nb,
             bl,
@@ -877,6 +952,7 @@ impl BlockBandedLu {
             piv: Vec::new(),
             map,
             nz,
+            subst: Box::new(Substitutions { fwd, fwd_ptr, bwd, bwd_ptr }),
             scalar: BandedLu::new(pattern)?,
             use_scalar: false,
             fallbacks: 0,
@@ -910,6 +986,7 @@ impl BlockBandedLu {
             piv: Vec::new(),
             map: self.map.clone(),
             nz: self.nz.clone(),
+            subst: self.subst.clone(),
             scalar: self.scalar.clone_structure(),
             use_scalar: false,
             fallbacks: self.fallbacks,
@@ -1133,36 +1210,26 @@ impl BlockBandedLu {
             self.scalar.solve(b);
             return;
         }
-        let (nb, bl, bu, w) = (self.nb, self.bl, self.bu, self.w);
+        let (bl, w) = (self.bl, self.w);
         let blocks = &self.blocks[..];
-        let nz = &self.nz[..];
         let (xs, _) = b.as_chunks_mut::<NB>();
-        // forward: y_k = L_k^{-1} P_k (b_k - sum_{i<k} L_ki y_i)
-        for k in 0..nb {
+        // forward: y_k = L_k^{-1} P_k (b_k - sum_{i<k} L_ki y_i), i ascending
+        for (k, range) in self.subst.fwd_ptr.windows(2).enumerate() {
             let (done, rest) = xs.split_at_mut(k);
-            let mut r = rest[0];
-            // i = k - d from k - min(bl, k) up to k - 1 (ascending, as the sum is written)
-            for d in (1..=bl.min(k)).rev() {
-                let slot = k * w + bl - d;
-                if nz[slot] {
-                    gemv6_sub(&mut r, &blocks[slot], &done[k - d]);
-                }
+            let [xk, ..] = rest else { return };
+            for &(slot, i) in &self.subst.fwd[range[0]..range[1]] {
+                gemv6_sub_mem(xk, &blocks[slot], &done[i]);
             }
-            lower_solve6(&blocks[k * w + bl], &self.piv[k], &mut r);
-            rest[0] = r;
+            lower_solve6(&blocks[k * w + bl], &self.piv[k], xk);
         }
-        // backward: x_k = U_k^{-1} (y_k - sum_{j>k} U_kj x_j)
-        for k in (0..nb).rev() {
+        // backward: x_k = U_k^{-1} (y_k - sum_{j>k} U_kj x_j), j ascending
+        for (k, range) in self.subst.bwd_ptr.windows(2).enumerate().rev() {
             let (head, tail) = xs.split_at_mut(k + 1);
-            let mut r = head[k];
-            for j in k + 1..=(k + bu).min(nb - 1) {
-                let slot = k * w + j + bl - k;
-                if nz[slot] {
-                    gemv6_sub(&mut r, &blocks[slot], &tail[j - k - 1]);
-                }
+            let [.., xk] = head else { return };
+            for &(slot, j) in &self.subst.bwd[range[0]..range[1]] {
+                gemv6_sub_mem(xk, &blocks[slot], &tail[j - k - 1]);
             }
-            upper_solve6(&blocks[k * w + bl], &mut r);
-            head[k] = r;
+            upper_solve6(&blocks[k * w + bl], xk);
         }
     }
 }
