@@ -878,10 +878,10 @@ struct BlockBandedLu {
     fallbacks: u64,
 }
 
-/// The nonzero off-diagonal blocks (`nz`) of [`BlockBandedLu::solve`], per block row `k` as
-/// `(block, node of its block column)`: forward the blocks `L_ki`, `i` ascending, at
-/// `fwd[fwd_ptr[k]..fwd_ptr[k + 1]]`; backward the blocks `U_kj`, `j` ascending, at
-/// `bwd[bwd_ptr[k]..bwd_ptr[k + 1]]`.
+/// The nonzero off-diagonal blocks (`nz`) of [`BlockBandedLu::solve`]: forward per block
+/// column `k` the blocks `L_ik` as `(block, i)`, `i` ascending, at
+/// `fwd[fwd_ptr[k]..fwd_ptr[k + 1]]`; backward per block row `k` the blocks `U_kj` as
+/// `(block, j)`, `j` ascending, at `bwd[bwd_ptr[k]..bwd_ptr[k + 1]]`.
 #[derive(Debug, Clone)]
 struct Substitutions {
     fwd: Vec<(usize, usize)>,
@@ -926,8 +926,9 @@ impl BlockBandedLu {
         }
         let (mut fwd, mut fwd_ptr, mut bwd, mut bwd_ptr) = (Vec::new(), vec![0], Vec::new(), vec![0]);
         for k in 0..nb {
-            for i in k.saturating_sub(bl)..k {
-                let slot = k * w + i + bl - k;
+            // column k of the block L: L_ik below the diagonal
+            for i in k + 1..=(k + bl).min(nb - 1) {
+                let slot = i * w + k + bl - i;
                 if nz[slot] {
                     fwd.push((slot, i));
                 }
@@ -1213,14 +1214,15 @@ impl BlockBandedLu {
         let (bl, w) = (self.bl, self.w);
         let blocks = &self.blocks[..];
         let (xs, _) = b.as_chunks_mut::<NB>();
-        // forward: y_k = L_k^{-1} P_k (b_k - sum_{i<k} L_ki y_i), i ascending
+        // forward: y_k = L_k^{-1} P_k (b_k - sum_{i<k} L_ki y_i), column by column: once y_k is
+        // known, b_i -= L_ik y_k for the rows below (each b_i still sees its terms in the order
+        // of the sum, k ascending, and y_k is loaded once for all of them)
         for (k, range) in self.subst.fwd_ptr.windows(2).enumerate() {
-            let (done, rest) = xs.split_at_mut(k);
-            let [xk, ..] = rest else { return };
+            lower_solve6(&blocks[k * w + bl], &self.piv[k], &mut xs[k]);
+            let y = xs[k];
             for &(slot, i) in &self.subst.fwd[range[0]..range[1]] {
-                gemv6_sub_mem(xk, &blocks[slot], &done[i]);
+                gemv6_sub_mem(&mut xs[i], &blocks[slot], &y);
             }
-            lower_solve6(&blocks[k * w + bl], &self.piv[k], xk);
         }
         // backward: x_k = U_k^{-1} (y_k - sum_{j>k} U_kj x_j), j ascending
         for (k, range) in self.subst.bwd_ptr.windows(2).enumerate().rev() {
