@@ -1213,22 +1213,23 @@ impl BlockBandedLu {
         }
         let (bl, w) = (self.bl, self.w);
         let blocks = &self.blocks[..];
+        let Substitutions { fwd, fwd_ptr, bwd, bwd_ptr } = &*self.subst;
         let (xs, _) = b.as_chunks_mut::<NB>();
         // forward: y_k = L_k^{-1} P_k (b_k - sum_{i<k} L_ki y_i), column by column: once y_k is
         // known, b_i -= L_ik y_k for the rows below (each b_i still sees its terms in the order
         // of the sum, k ascending, and y_k is loaded once for all of them)
-        for (k, range) in self.subst.fwd_ptr.windows(2).enumerate() {
+        for (k, range) in fwd_ptr.windows(2).enumerate() {
             lower_solve6(&blocks[k * w + bl], &self.piv[k], &mut xs[k]);
             let y = xs[k];
-            for &(slot, i) in &self.subst.fwd[range[0]..range[1]] {
+            for &(slot, i) in &fwd[range[0]..range[1]] {
                 gemv6_sub_mem(&mut xs[i], &blocks[slot], &y);
             }
         }
         // backward: x_k = U_k^{-1} (y_k - sum_{j>k} U_kj x_j), j ascending
-        for (k, range) in self.subst.bwd_ptr.windows(2).enumerate().rev() {
+        for (k, range) in bwd_ptr.windows(2).enumerate().rev() {
             let (head, tail) = xs.split_at_mut(k + 1);
             let [.., xk] = head else { return };
-            for &(slot, j) in &self.subst.bwd[range[0]..range[1]] {
+            for &(slot, j) in &bwd[range[0]..range[1]] {
                 gemv6_sub_mem(xk, &blocks[slot], &tail[j - k - 1]);
             }
             upper_solve6(&blocks[k * w + bl], xk);
