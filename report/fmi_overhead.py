@@ -362,7 +362,7 @@ def main():
     rust_fmu = [x * 1e-6 for rec in rust for x in rec["fmu_tight"]["rounds_us"]]
     rust_lib = [x * 1e-6 for rec in rust for x in rec["lib_tight"]["rounds_us"]]
     rust_loop_eps = [x * 1e-6 for rec in rust for x in rec["micro_loop_negligible"]["rounds_us"]]
-    if its != rust[0]["iterations_per_step"] * steps:
+    if abs(its - rust[0]["iterations_per_step"] * steps) > 0.5:
         raise SystemExit(f"the FMU in fmpy took {its} Newton iterations, the harness {rust[0]['iterations_per_step'] * steps}")
     fm, ct, rf = median(r["fmpy"]), median(r["ctypes"]), median(rust_fmu)
     record = dict(
@@ -407,7 +407,8 @@ def main():
         record["baseline_hosts"]["fmu"] = os.path.relpath(os.path.abspath(args.baseline_fmu), ROOT)
     if shipped_runs:
         record["shipped"] = dict(rust=pool(shipped_runs))
-        if xr["shipped"]["its"] != shipped_runs[0]["iterations_per_step"] * steps:
+        # (iterations per step times steps is a float: 1735.0000000000002 for 1735)
+        if abs(xr["shipped"]["its"] - shipped_runs[0]["iterations_per_step"] * steps) > 0.5:
             raise SystemExit(f"the shipped FMU in fmpy took {xr['shipped']['its']} Newton iterations, "
                              f"the harness {shipped_runs[0]['iterations_per_step'] * steps}")
     if baseline_runs:
