@@ -1711,18 +1711,6 @@ impl LinearSolver {
 // ---------------------------------------------------------------------------
 
 impl LinearSolver {
-    /// The matrix values in the CSC order of the pattern into `out` (`nnz` entries), also when
-    /// they were assembled into node blocks; allocates nothing.
-    ///
-    /// # Panics
-    /// If `out.len()` is not the pattern's `nnz`.
-    pub fn copy_values_into(&self, out: &mut [f64]) {
-        match &self.backend {
-            Backend::BlockBanded(b) if self.in_blocks => b.mat_to_csc(out),
-            _ => out.copy_from_slice(&self.values),
-        }
-    }
-
     /// Sets the matrix to `values` (CSC order, `nnz` entries) and factorises it the way a
     /// matrix assembled by the caller is factorised (a block solver in its node blocks), so
     /// that the factors are those of every other factorisation of the same values, bit for bit.

@@ -429,8 +429,8 @@ fn solve_with_start(
 /// Whether a step `(scheme, h)` starts from the factorisation kept from an earlier one, made
 /// for `factored` and whose kept increments contracted by at most `contraction` in the last
 /// step (docs/theory.md (6.5e)).
-fn inherits(factored: Option<(Scheme, f64)>, (scheme, h): (Scheme, f64), contraction: f64) -> bool {
-    factored.is_some_and(|(s, hf)| s == scheme && (h / hf - 1.0).abs() <= ACROSS_STEP_RATIO) && contraction <= ACROSS_CONTRACTION
+fn inherits(factored: Option<(Scheme, f64)>, step: (Scheme, f64), contraction: f64) -> bool {
+    follows(factored, step) && contraction <= ACROSS_CONTRACTION
 }
 
 /// Whether the solver's factorisation, made for `factored`, serves the first increment of a

@@ -679,10 +679,8 @@ impl Simulation {
                 if !self.loads.line.is_empty() {
                     self.asm.set_line_loads_at(&self.loads.line, (t, t + h), kind.distributed_weights());
                 }
-                l_start.clear();
-                l_start.extend(self.loads.point.iter().map(|l| l.at(t)));
-                l_end.clear();
-                l_end.extend(self.loads.point.iter().map(|l| l.at(t + h)));
+                self.loads.point_values_into(t, l_start);
+                self.loads.point_values_into(t + h, l_end);
                 1.0
             }
             LoadValues::Fixed { point, line, gravity } => {

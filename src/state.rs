@@ -102,6 +102,18 @@ pub struct MeanStep {
     pub u: Vec<f64>,
 }
 
+/// Two steps of [`StepMeans`] are consecutive when one ends within this fraction of its length
+/// from where the next starts (the clock's last step of an error-controlled call lands on the
+/// call's end, an ulp from start + length).
+pub const CHAIN_SLACK: f64 = 1e-6;
+
+impl MeanStep {
+    /// Whether the step ends at `t` (to [`CHAIN_SLACK`] of its length).
+    pub fn ends_at(&self, t: f64) -> bool {
+        (self.t0 + self.h - t).abs() <= CHAIN_SLACK * self.h
+    }
+}
+
 impl Default for StepMeans {
     fn default() -> Self {
         StepMeans { steps: Vec::new(), scores: [f64::INFINITY; MEAN_STEPS] }
@@ -523,7 +535,7 @@ impl Snapshot {
         }
         // consecutive steps (the solver keeps no other; Newton's start divides by their spacing)
         for (i, w) in m.steps.windows(2).enumerate() {
-            shape("velocity history entries", (w[0].t0 + w[0].h - w[1].t0).abs() <= 1e-6 * w[0].h, i + 1)?;
+            shape("velocity history entries", w[0].ends_at(w[1].t0), i + 1)?;
         }
         if let Some(i) = m.scores.iter().position(|x| !(x.is_finite() || *x == f64::INFINITY)) {
             return Err(InvalidState::NotFinite { what: "velocity history score", index: i });

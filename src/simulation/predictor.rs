@@ -16,7 +16,7 @@
 //! history starts again at the next step).
 
 use crate::model::SupportKind;
-use crate::state::{MeanStep, StepMeans, MEAN_STEPS};
+use crate::state::{MeanStep, StepMeans, CHAIN_SLACK, MEAN_STEPS};
 
 /// A higher order is taken where its smoothed error is below 1 / `ORDER_MARGIN` of the lower
 /// order chosen (measured: a margin of 2 keeps S3 at the constant start's iterations, none
@@ -32,11 +32,6 @@ const ERROR_FLOOR: f64 = 1e-13;
 
 /// Steps whose lengths differ by at most this fraction count as equal ([`Predictor::weights`]).
 const EQUAL_STEPS: f64 = 1e-9;
-
-/// Two steps are consecutive when one ends within this fraction of its length from where the
-/// next starts (the clock's last step of an error-controlled call lands on the call's end, an
-/// ulp from start + length).
-const CHAIN_SLACK: f64 = 1e-6;
 
 /// The history and the running step's candidates.
 #[derive(Clone, Debug)]
@@ -72,8 +67,7 @@ impl Predictor {
     pub(super) fn restore(&mut self, means: &StepMeans) {
         self.clear();
         let steps = &means.steps[means.steps.len().saturating_sub(MEAN_STEPS)..];
-        let consecutive = steps.iter().all(|s| s.h > 0.0)
-            && steps.windows(2).all(|w| (w[0].t0 + w[0].h - w[1].t0).abs() <= CHAIN_SLACK * w[0].h);
+        let consecutive = steps.iter().all(|s| s.h > 0.0) && steps.windows(2).all(|w| w[0].ends_at(w[1].t0));
         self.means.scores = means.scores;
         if !consecutive {
             return;
@@ -95,7 +89,7 @@ impl Predictor {
     fn chain(&self, t: f64) -> usize {
         let n = self.live(t);
         match n.checked_sub(1).map(|i| &self.means.steps[i]) {
-            Some(last) if (last.t0 + last.h - t).abs() <= CHAIN_SLACK * last.h => n,
+            Some(last) if last.ends_at(t) => n,
             _ => 0,
         }
     }
