@@ -443,10 +443,7 @@ impl Assembly {
             // the kernels of the element's points first, two at a time where they pair
             // (the lanes of `F2`: the same values as one at a time)
             for (gp, x) in tan[..ngp].iter_mut().enumerate() {
-                x.0 = match &ul {
-                    Some(ul) => local_inputs(e, gp, ul),
-                    None => node_inputs(e, gp, u),
-                };
+                x.0 = point_inputs(e, gp, ul.as_ref(), u);
             }
             let point = |g: usize| {
                 let d = &pdata[e.first_point + g];
@@ -520,10 +517,7 @@ impl Assembly {
             // element-frame unknowns only where there are kinks (no array to fill otherwise)
             let ul = kinked.then(|| element_unknowns(e, u));
             for gp in 0..e.weight.len() {
-                let u = match &ul {
-                    Some(ul) => local_inputs(e, gp, ul),
-                    None => node_inputs(e, gp, u),
-                };
+                let u = point_inputs(e, gp, ul.as_ref(), u);
                 let d = &pdata[e.first_point + gp];
                 let f = point_residual::<f64>(d, &model.sections[d.section], kind, hh, &u);
                 add_point_residual(e, gp, &f, re, mag);
@@ -632,10 +626,7 @@ impl Assembly {
             let kinked = e.offsets.iter().any(Option::is_some);
             let ul = kinked.then(|| element_unknowns(e, &self.u));
             for gp in 0..e.weight.len() {
-                let u = match &ul {
-                    Some(ul) => local_inputs(e, gp, ul),
-                    None => node_inputs(e, gp, &self.u),
-                };
+                let u = point_inputs(e, gp, ul.as_ref(), &self.u);
                 let pi = e.first_point + gp;
                 let up = point_update(&state.points[pi].q, &self.pdata[pi], kind, hh, &u);
                 state.points[pi] = PointState { q: up.q, dr: up.dr, gamma: up.gamma, kappa: up.kappa };
@@ -1058,6 +1049,16 @@ pub fn local_inputs(e: &Element, gp: usize, ul: &[[Vec3; 2]; MAX_ELEMENT_NODES])
         u[3] += ob * ds;
     }
     u
+}
+
+/// The inputs of integration point `gp`: [`local_inputs`] of the element-frame unknowns `ul`
+/// of a kinked element, else [`node_inputs`] of the nodes' unknowns `u`.
+#[inline(always)]
+fn point_inputs(e: &Element, gp: usize, ul: Option<&[[Vec3; 2]; MAX_ELEMENT_NODES]>, u: &[f64]) -> [Vec3; 4] {
+    match ul {
+        Some(ul) => local_inputs(e, gp, ul),
+        None => node_inputs(e, gp, u),
+    }
 }
 
 /// [`local_inputs`] of an element without kinks, from the nodes' unknowns `u` directly (the
