@@ -605,16 +605,19 @@ impl Assembly {
         // only round-off terms: scale forces and moments together through the beam length.
         let len = model.total_length();
         let (st, sr) = (st.max(sr / len), sr.max(st * len));
-        let ratio = |r: f64, s: f64| if r == 0.0 { 0.0 } else { r / s };
-        self.unfloored_error = ratio(rt, st).max(ratio(rr, sr));
-        self.residual_size = ResidualSize { force: rt, moment: rr, force_scale: st, moment_scale: sr };
+        let size = ResidualSize { force: rt, moment: rr, force_scale: st, moment_scale: sr };
+        self.residual_size = size;
+        self.unfloored_error = size.on_scales_of(&size);
         // Round-off floor: Gamma - Gamma0 with |Gamma| ~ 1 carries an absolute error of eps, so
         // N (and the residual, times h for the midpoint scheme) carries eps |C_N| |Gamma|:
         // residuals below it are converged whatever the tolerance (stiff rods, tiny motions).
         let fh = kind.residual_scale(h);
-        let (st, sr) = (st.max(self.roundoff.0 * fh / tol), sr.max(self.roundoff.1 * fh / tol));
-
-        ratio(rt, st).max(ratio(rr, sr))
+        let floored = ResidualSize {
+            force_scale: st.max(self.roundoff.0 * fh / tol),
+            moment_scale: sr.max(self.roundoff.1 * fh / tol),
+            ..size
+        };
+        size.on_scales_of(&floored)
     }
 
     /// Commits the converged unknowns [`Assembly::u`] of a step of scheme `kind` and length h
