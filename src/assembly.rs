@@ -991,30 +991,32 @@ fn scatter_blocks(e: &Element, ke: &[f64], slots: &[usize], blocks: &mut [NodeBl
 ///
 /// Over the two lanes of [`F2`], each lane with the operations of the one-value form: the six
 /// residual entries of a node as three lanes pairs of `[f0, f2]` and `[f1, f3]` (times `w N_a`
-/// and `w N_a'`), the two magnitudes side by side from the lanes `(f0_i, f2_i)` and `(f1_i, f3_i)`
-/// (`|x| = sqrt((x_0^2 + x_1^2) + x_2^2)`, the sums of nalgebra's `norm`).
+/// and `w N_a'`); the magnitudes as `|w N_a| |f0|` etc., the four norms once per point, side by
+/// side from the lanes `(f0_i, f2_i)` and `(f1_i, f3_i)` (`|x| = sqrt((x_0^2 + x_1^2) + x_2^2)`,
+/// the sums of nalgebra's `norm`; the same magnitudes to round-off as the norms of the
+/// scaled vectors, which cost two norms per node).
 #[inline(always)]
 fn add_point_residual(e: &Element, gp: usize, f: &[Vec3; 4], re: &mut [f64], mag: &mut [F2]) {
     let (sh, dsh, wt) = (&e.shape[gp], &e.shape_dx[gp], e.weight[gp]);
     // [f0, f2] and [f1, f3] in entry pairs (the layout of a node's six residual entries)
     let g = [F2([f[0][0], f[0][1]]), F2([f[0][2], f[2][0]]), F2([f[2][1], f[2][2]])];
     let k = [F2([f[1][0], f[1][1]]), F2([f[1][2], f[3][0]]), F2([f[3][1], f[3][2]])];
-    // (f0_i, f2_i) and (f1_i, f3_i): the magnitudes' lanes
-    let p = [F2([f[0][0], f[2][0]]), F2([f[0][1], f[2][1]]), F2([f[0][2], f[2][2]])];
-    let q = [F2([f[1][0], f[3][0]]), F2([f[1][1], f[3][1]]), F2([f[1][2], f[3][2]])];
+    // (|f0|, |f2|) and (|f1|, |f3|): the magnitudes' lanes, once per point
     let norms = |x: [F2; 3]| {
         let s = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
         F2([s.0[0].sqrt(), s.0[1].sqrt()])
     };
+    let p = norms([F2([f[0][0], f[2][0]]), F2([f[0][1], f[2][1]]), F2([f[0][2], f[2][2]])]);
+    let q = norms([F2([f[1][0], f[3][0]]), F2([f[1][1], f[3][1]]), F2([f[1][2], f[3][2]])]);
     for (a, (&node, m)) in e.nodes.iter().zip(re.chunks_exact_mut(6)).enumerate() {
-        let (na, da) = (F2::splat(sh[a] * wt), F2::splat(dsh[a] * wt));
+        let (na, da) = (sh[a] * wt, dsh[a] * wt);
+        let (fa, ga) = (F2::splat(na), F2::splat(da));
         for (j, r) in m.chunks_exact_mut(2).enumerate() {
-            let x = g[j] * na + k[j] * da;
+            let x = g[j] * fa + k[j] * ga;
             r[0] += x.0[0];
             r[1] += x.0[1];
         }
-        let s = norms([p[0] * na, p[1] * na, p[2] * na]) + norms([q[0] * da, q[1] * da, q[2] * da]);
-        mag[node] += s;
+        mag[node] += p * F2::splat(na.abs()) + q * F2::splat(da.abs());
     }
 }
 
