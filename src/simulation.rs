@@ -1000,6 +1000,9 @@ fn copy_state(dst: &mut BeamState, src: &BeamState) {
 /// acceleration (linear or angular) or frame, a point strain or a reaction not finite, or a
 /// node quaternion off unit length.
 fn unusable(state: &BeamState) -> Option<&'static str> {
+    if usable(state) {
+        return None;
+    }
     let finite = |v: &Vec3| v.iter().all(|x| x.is_finite());
     for n in &state.nodes {
         if !(finite(&n.r) && finite(&n.v) && finite(&n.a)) {
@@ -1024,6 +1027,29 @@ fn unusable(state: &BeamState) -> Option<&'static str> {
         }
     }
     None
+}
+
+/// Whether [`unusable`] finds nothing, in one pass without a branch per value (the common
+/// case of every step; `unusable` then names what it is only for a state that fails): `0 x` is
+/// a zero for a finite `x` and NaN otherwise, so a sum of them is a zero exactly when every
+/// value is finite; the quaternions' norms are checked as `unusable` checks them.
+fn usable(state: &BeamState) -> bool {
+    let zero = |v: &Vec3| v * 0.0;
+    let (mut sum, mut sum_q) = (Vec3::zeros(), nalgebra::Vector4::zeros());
+    let mut unit = true;
+    for n in &state.nodes {
+        sum += zero(&n.r) + zero(&n.v) + zero(&n.a) + zero(&n.omega) + zero(&n.alpha);
+        // not NaN and within the slack, as `unusable` asks
+        unit &= (n.q.norm() - 1.0).abs() <= QUATERNION_NORM_SLACK;
+    }
+    for p in &state.points {
+        sum += zero(&p.gamma) + zero(&p.kappa) + zero(&p.dr);
+        sum_q += p.q.coords * 0.0;
+    }
+    for r in state.reactions.iter().flatten() {
+        sum += zero(&r.force) + zero(&r.moment);
+    }
+    unit && sum == Vec3::zeros() && sum_q == nalgebra::Vector4::zeros()
 }
 
 /// Newton's start for a step of scheme `kind` and length h from `state` into `u` (6 per node).
