@@ -244,10 +244,20 @@ pub(crate) fn op_dpsi(psi: &Vec3, alpha: (f64, f64), beta: (f64, f64), v: &Vec3)
 /// `Lambda(theta)^T R_n^T m` (the other part of the load does not depend on the unknowns), and,
 /// if `tangent`, its derivative in `theta`: `R_n D_Lambda(theta; f)` or `D_{Lambda^T}(theta;
 /// R_n^T m)` ((1.6), (7.21)). Vector operators and (1.6a): no 3x3 products.
+///
+/// Without the tangent the coefficients' slopes are not needed: a dual number without
+/// derivatives (`Dual<0>`) gives the values of the `Dual<1>` coefficients bit for bit (the same
+/// operations on the values) without the slopes' series.
 #[inline]
 pub fn point_load_term(rn: &Mat3, theta: &Vec3, follower: bool, v: &Vec3, tangent: bool) -> (Vec3, Option<Mat3>) {
-    let (ca, cb, _) = rot_coefficients(Dual::<1>::variable(theta.dot(theta), 0));
-    let (a, a_s, b, b_s) = (ca.re, ca.eps[0], cb.re, cb.eps[0]);
+    let s = theta.dot(theta);
+    let (a, a_s, b, b_s) = if tangent {
+        let (ca, cb, _) = rot_coefficients(Dual::<1>::variable(s, 0));
+        (ca.re, ca.eps[0], cb.re, cb.eps[0])
+    } else {
+        let (ca, cb, _) = rot_coefficients(Dual::<0>::constant(s));
+        (ca.re, 0.0, cb.re, 0.0)
+    };
     if follower {
         let w1 = theta.cross(v);
         let w2 = theta.cross(&w1);
