@@ -1745,8 +1745,13 @@ impl LinearSolver {
         match &self.backend {
             Backend::BlockBanded(b) if self.in_blocks => {
                 copy.blocks = true;
-                for (m, _) in b.mat.iter().zip(&b.pat).filter(|(_, &p)| p) {
-                    copy.data.extend_from_slice(m);
+                // the pattern blocks in runs of consecutive band blocks (in the band's interior
+                // whole block rows follow one another), one contiguous copy per run
+                let mut k = 0;
+                while k < b.pat.len() {
+                    let start = k + b.pat[k..].iter().take_while(|&&p| !p).count();
+                    k = start + b.pat[start..].iter().take_while(|&&p| p).count();
+                    copy.data.extend_from_slice(b.mat[start..k].as_flattened());
                 }
             }
             _ => {
