@@ -209,7 +209,14 @@ impl Predictor {
     /// `u` (of the step `[t, t + h]`): over the free nodes, per kind (velocity, angular
     /// velocity) the largest error over the largest magnitude of `u` (Euclidean norms per node:
     /// the same for a rotated problem); the larger of the two kinds, at least [`ERROR_FLOOR`].
-    fn errors(&self, available: usize, t: f64, h: f64, support: &[Option<SupportKind>], u: &[f64]) -> [f64; MEAN_STEPS] {
+    fn errors<'a>(
+        &'a self,
+        available: usize,
+        t: f64,
+        h: f64,
+        support: &[Option<SupportKind>],
+        u: &'a [f64],
+    ) -> [f64; MEAN_STEPS] {
         let c = t + 0.5 * h;
         let n = self.means.steps.len();
         let w1 = self.weights(n, 1.min(available - 1), c, h);
@@ -219,25 +226,31 @@ impl Predictor {
         // `extrapolate` writes them
         let st = self.newest_first(n);
         let hist: [&[f64]; MEAN_STEPS] = std::array::from_fn(|j| if st[j].is_empty() { &self.constant[..] } else { st[j] });
+        // per node its six entries of `u`, the constant start and the history as arrays (no
+        // index checks in the loop), in the order of the entries; the orders' starts are the
+        // sums of `extrapolated`
+        let six = |v: &'a [f64]| v[..u.len()].as_chunks::<6>().0;
+        let rows = six(u).iter().zip(six(&self.constant)).zip(six(hist[0])).zip(six(hist[1])).zip(six(hist[2]));
         // squared: per order and kind the largest error, per kind the largest magnitude
         let (mut err, mut size) = ([[0.0f64; 2]; MEAN_STEPS], [0.0f64; 2]);
-        for (n, (x, c0)) in u.chunks_exact(3).zip(self.constant.chunks_exact(3)).enumerate() {
-            if support[n / 2].is_some() {
+        for (s, ((((x, c0), p0), p1), p2)) in support.iter().zip(rows) {
+            if s.is_some() {
                 continue;
             }
-            let kind = n % 2;
-            let (mut e, mut m) = ([0.0f64; MEAN_STEPS], 0.0);
-            for i in 0..3 {
-                let k = 3 * n + i;
-                m += x[i] * x[i];
-                let d = [c0[i], extrapolated(1, &w1, &hist, k), extrapolated(2, &w2, &hist, k)].map(|p| p - x[i]);
-                for o in 0..MEAN_STEPS {
-                    e[o] += d[o] * d[o];
+            for kind in 0..2 {
+                let (mut e, mut m) = ([0.0f64; MEAN_STEPS], 0.0);
+                for i in 3 * kind..3 * kind + 3 {
+                    m += x[i] * x[i];
+                    let d =
+                        [c0[i], w1[0] * p0[i] + w1[1] * p1[i], w2[0] * p0[i] + w2[1] * p1[i] + w2[2] * p2[i]].map(|p| p - x[i]);
+                    for o in 0..MEAN_STEPS {
+                        e[o] += d[o] * d[o];
+                    }
                 }
-            }
-            size[kind] = size[kind].max(m);
-            for o in 0..MEAN_STEPS {
-                err[o][kind] = err[o][kind].max(e[o]);
+                size[kind] = size[kind].max(m);
+                for o in 0..MEAN_STEPS {
+                    err[o][kind] = err[o][kind].max(e[o]);
+                }
             }
         }
         std::array::from_fn(|o| (0..2).map(|k| (err[o][k] / size[k].max(f64::MIN_POSITIVE)).sqrt()).fold(ERROR_FLOOR, f64::max))
