@@ -584,23 +584,28 @@ impl Assembly {
         // `f64::max` of a running maximum (never NaN) and a magnitude (>= 0 or NaN, which max
         // ignores) in one comparison
         let larger = |m: f64, x: f64| if x > m { x } else { m };
-        let (mut rt, mut rr, mut st, mut sr) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+        let larger2 = |m: F2, x: F2| F2([larger(m.0[0], x.0[0]), larger(m.0[1], x.0[1])]);
+        // over the lanes of `F2` (force, moment), each lane with the operations of one value:
+        // the largest magnitude, the largest residual norm (`sqrt((x_0^2 + x_1^2) + x_2^2)`,
+        // nalgebra's `norm`) and the sum of the norms times 0, a zero while they are finite
+        let (mut r, mut s, mut finite) = (F2([0.0; 2]), F2([0.0; 2]), F2([0.0; 2]));
         // a node's magnitudes: (forces, moments); its other entries of (6.4) are exact zeros,
         // which leave the maxima (>= 0) as they are
-        for ((d, mag), res) in self.dof.iter().zip(&self.mag).zip(self.res.chunks_exact(6)) {
-            st = larger(st, mag.0[0]);
-            sr = larger(sr, mag.0[1]);
+        for ((d, mag), res) in self.dof.iter().zip(&self.mag).zip(self.res.as_chunks::<6>().0) {
+            s = larger2(s, *mag);
             if d.is_some() {
-                let x = Vec3::new(res[0], res[1], res[2]).norm();
-                let y = Vec3::new(res[3], res[4], res[5]).norm();
-                if !x.is_finite() || !y.is_finite() {
-                    self.unfloored_error = f64::NAN;
-                    return f64::NAN;
-                }
-                rt = larger(rt, x);
-                rr = larger(rr, y);
+                let lanes = |i: usize| F2([res[i], res[3 + i]]);
+                let sq = lanes(0) * lanes(0) + lanes(1) * lanes(1) + lanes(2) * lanes(2);
+                let norms = F2([sq.0[0].sqrt(), sq.0[1].sqrt()]);
+                finite += norms * F2::splat(0.0);
+                r = larger2(r, norms);
             }
         }
+        if finite != F2([0.0; 2]) {
+            self.unfloored_error = f64::NAN;
+            return f64::NAN;
+        }
+        let ([rt, rr], [st, sr]) = (r.0, s.0);
         // A kind of residual with no real load (no axial or shear force in pure bending) has
         // only round-off terms: scale forces and moments together through the beam length.
         let len = model.total_length();
