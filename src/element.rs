@@ -981,10 +981,11 @@ pub fn point_update(q_n: &Quat, d: &PointData, kind: Scheme, h: f64, u: &[Vec3; 
             let dpsi = dob * (0.5 * h);
             let (ca, cb, cc) = rot_coefficients(psi.dot(&psi));
             let w = skew(&psi);
-            let w2 = w * w;
+            // the 3x3 products written out (`mul3`: nalgebra's sums, without its loops)
+            let w2 = mul3(&w, &w);
             let lam = Mat3::identity() + w * ca + w2 * cb;
             let jr = Mat3::identity() - w * cb + w2 * cc;
-            let rh = d.rot_n * lam;
+            let rh = mul3(&d.rot_n, &lam);
             let gh = rh.transpose() * (d.dr_n + dvb * (0.5 * h));
             let kh = lam.transpose() * d.kappa_n + jr * dpsi;
             let gamma = d.gamma_n + ((Mat3::identity() + w2 * cb) * (rh.transpose() * dvb) + gh.cross(ob) * ca) * h;
