@@ -275,7 +275,7 @@ impl Assembly {
     /// history, strains at t_n, distributed loads) into [`Assembly::pdata`], and the round-off
     /// level of the residual (`rho_t`, `rho_r` of docs/theory.md (6.4)).
     pub fn prepare_points(&mut self, model: &BeamModel, state: &BeamState, gravity_fraction: f64) {
-        self.pdata.clear();
+        self.pdata.truncate(model.points.len());
         let g = model.gravity() * gravity_fraction;
         let (mut ft, mut fr) = (0.0f64, 0.0f64);
         for e in &model.elements {
@@ -316,7 +316,7 @@ impl Assembly {
                     (g * sec.rho_a(), z, z, z, false)
                 };
                 let rot_n = rot(&p.q);
-                self.pdata.push(PointData {
+                let data = PointData {
                     rot_n,
                     dr_n: p.dr,
                     g_n: rot_n.transpose() * p.dr,
@@ -336,7 +336,12 @@ impl Assembly {
                     mf_ext: mf,
                     line_loaded,
                     eta: sec.eta,
-                });
+                };
+                // over the last step's data in place (no length and capacity updates per point)
+                match self.pdata.get_mut(pi) {
+                    Some(d) => *d = data,
+                    None => self.pdata.push(data),
+                }
             }
         }
         self.roundoff = (8.0 * f64::EPSILON * ft, 8.0 * f64::EPSILON * fr);
