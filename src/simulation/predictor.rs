@@ -232,6 +232,9 @@ impl Predictor {
         let six = |v: &'a [f64]| v[..u.len()].as_chunks::<6>().0;
         let rows = six(u).iter().zip(six(&self.constant)).zip(six(hist[0])).zip(six(hist[1])).zip(six(hist[2]));
         // squared: per order and kind the largest error, per kind the largest magnitude
+        // (`f64::max` of a running maximum, never NaN, and a sum of squares, >= 0 or NaN,
+        // which max ignores, in one comparison)
+        let larger = |m: f64, x: f64| if x > m { x } else { m };
         let (mut err, mut size) = ([[0.0f64; 2]; MEAN_STEPS], [0.0f64; 2]);
         for (s, ((((x, c0), p0), p1), p2)) in support.iter().zip(rows) {
             if s.is_some() {
@@ -247,9 +250,9 @@ impl Predictor {
                         e[o] += d[o] * d[o];
                     }
                 }
-                size[kind] = size[kind].max(m);
+                size[kind] = larger(size[kind], m);
                 for o in 0..MEAN_STEPS {
-                    err[o][kind] = err[o][kind].max(e[o]);
+                    err[o][kind] = larger(err[o][kind], e[o]);
                 }
             }
         }
