@@ -18,7 +18,7 @@
 //! the kinks (7.1); each function below cites the equations it implements.
 
 use crate::element::{
-    pair_residual_and_blocks, pairable, plain, point_internal, point_load_term, point_residual, point_residual_and_blocks,
+    pair_residual_and_lane_blocks, pairable, plain, point_internal, point_load_term, point_residual, point_residual_and_blocks,
     point_update, PointData, PointTangent,
 };
 use crate::linsolve::{LinearSolveError, LinearSolver, LinearSolverKind, NodeBlock, SparsityPattern};
@@ -146,10 +146,12 @@ pub struct Assembly {
     /// solver's node blocks (`direct` of [`Assembly::element_loop`]).
     re: Vec<f64>,
     ke: Vec<f64>,
-    /// Per integration point of an element in a tangent assembly: its local inputs, residual
-    /// vectors and kernel Jacobian (the kernels run before the point loop, two points at a time
-    /// where they pair).
-    tan: Vec<([Vec3; 4], [Vec3; 4], PointTangent)>,
+    /// Per integration point of an element in a tangent assembly: its local inputs.
+    inputs: Vec<[Vec3; 4]>,
+    /// The kernel Jacobian of the point whose part of the element matrix a tangent assembly
+    /// adds: one that does not pair, or each point of a pair in turn
+    /// ([`crate::element::PairTangent::lane_into`]).
+    tan: PointTangent,
 }
 
 impl Assembly {
@@ -216,7 +218,8 @@ impl Assembly {
             residual_size: ResidualSize::default(),
             re: vec![0.0; ne_max],
             ke: vec![0.0; ne_max * ne_max],
-            tan: vec![([Vec3::zeros(); 4], [Vec3::zeros(); 4], PointTangent::default()); ngp_max],
+            inputs: vec![[Vec3::zeros(); 4]; ngp_max],
+            tan: PointTangent::default(),
         })
     }
 
@@ -439,68 +442,56 @@ impl Assembly {
         Self::zero_tangent(&mut self.solver, &self.bmap);
         let (u, pdata, mag) = (&self.u, &self.pdata, &mut self.mag);
         let matrix = Some((&mut self.solver, &self.map[..], &self.bmap[..]));
-        let tan = &mut self.tan;
+        let (inputs, tan) = (&mut self.inputs, &mut self.tan);
         Self::element_loop(model, (&mut self.re, &mut self.ke), &mut self.res, matrix, false, |_, e, re, ke, mut direct| {
             let ngp = e.weight.len();
             // element-frame nodal unknowns (through the kink offsets; the nodes' own without)
             let kinked = e.offsets.iter().any(Option::is_some);
             let ul = kinked.then(|| element_unknowns(e, u));
-            // the kernels of the element's points first, two at a time where they pair
-            // (the lanes of `F2`: the same values as one at a time)
-            for (gp, x) in tan[..ngp].iter_mut().enumerate() {
-                x.0 = point_inputs(e, gp, ul.as_ref(), u);
+            for (gp, x) in inputs[..ngp].iter_mut().enumerate() {
+                *x = point_inputs(e, gp, ul.as_ref(), u);
             }
             let point = |g: usize| {
                 let d = &pdata[e.first_point + g];
                 (d, &model.sections[d.section])
             };
+            // the points in order, two at a time where they pair (the lanes of `F2`: the same
+            // values as one at a time): their residual into `re`, their tangent into `ke`
             let mut gp = 0;
             while gp < ngp {
                 let (d0, s0) = point(gp);
+                let first = gp == 0;
                 if gp + 1 < ngp {
                     let (d1, s1) = point(gp + 1);
-                    let (x, y) = tan.split_at_mut(gp + 1);
-                    let (t0, t1) = (&mut x[gp], &mut y[0]);
-                    if pairable(kind, (d0, s0, &t0.0), (d1, s1, &t1.0)) {
-                        let [f0, f1] = pair_residual_and_blocks((d0, s0, &t0.0), (d1, s1, &t1.0), hh, [&mut t0.2, &mut t1.2]);
-                        (t0.1, t1.1) = (f0, f1);
+                    let (p, q) = ((d0, s0, &inputs[gp]), (d1, s1, &inputs[gp + 1]));
+                    if pairable(kind, p, q) {
+                        let ([f0, f1], pair) = pair_residual_and_lane_blocks(p, q, hh);
+                        add_point_residual(e, gp, &f0, re, mag);
+                        add_point_residual(e, gp + 1, &f1, re, mag);
+                        for g in 0..2 {
+                            pair.lane_into(g, tan);
+                            let last = gp + g + 1 == ngp;
+                            point_tangent::<true>(e, gp + g, tan, first && g == 0, ke, ElementTarget::of(&mut direct, last));
+                        }
                         gp += 2;
                         continue;
                     }
                 }
-                let t0 = &mut tan[gp];
-                t0.1 = point_residual_and_blocks(d0, s0, kind, hh, &t0.0, &mut t0.2);
-                gp += 1;
-            }
-            for gp in 0..ngp {
-                let d = &pdata[e.first_point + gp];
-                let sec = &model.sections[d.section];
-                let f = tan[gp].1;
+                let f = point_residual_and_blocks(d0, s0, kind, hh, &inputs[gp], tan);
                 add_point_residual(e, gp, &f, re, mag);
-                // the first point sets the element matrix, the others add to it: in node
-                // blocks when the element adds into the solver's blocks (`direct`), the
-                // last point then adding its part and the sum straight into them; else
-                // row-major for the element loop's scatter
-                let (first, last) = (gp == 0, gp + 1 == ngp);
-                let target = match direct.as_mut() {
-                    Some((slots, blocks)) => ElementTarget::Blocks { slots, blocks: last.then_some(&mut **blocks) },
-                    None => ElementTarget::RowMajor,
-                };
-                if plain(d, sec) {
-                    point_tangent::<true>(e, gp, &tan[gp].2, first, ke, target);
+                let last = gp + 1 == ngp;
+                if plain(d0, s0) {
+                    point_tangent::<true>(e, gp, tan, first, ke, ElementTarget::of(&mut direct, last));
                 } else {
                     // an offset centre of mass couples f0 to Ω̄ and f2 to v̄ (7.20a), a
                     // follower line force f0 to Ω̄ (7.21a): added before the blocks are
-                    let deferred = match target {
-                        ElementTarget::Blocks { slots, .. } => ElementTarget::Blocks { slots, blocks: None },
-                        ElementTarget::RowMajor => ElementTarget::RowMajor,
-                    };
-                    point_tangent::<false>(e, gp, &tan[gp].2, first, ke, deferred);
-                    inertial_blocks(e, gp, &tan[gp].2, direct.is_some(), ke);
+                    point_tangent::<false>(e, gp, tan, first, ke, ElementTarget::of(&mut direct, false));
+                    inertial_blocks(e, gp, tan, direct.is_some(), ke);
                     if let (true, Some((slots, blocks))) = (last, direct.as_mut()) {
                         add_blocks(e.nodes.len(), ke, slots, blocks);
                     }
                 }
+                gp += 1;
             }
             direct.is_some()
         });
@@ -804,6 +795,20 @@ impl Assembly {
 enum ElementTarget<'a> {
     RowMajor,
     Blocks { slots: &'a [usize], blocks: Option<&'a mut [NodeBlock]> },
+}
+
+impl<'a> ElementTarget<'a> {
+    /// The target of a point (or a pair of points) of the tangent assembly: the first sets the
+    /// element matrix, the others add to it; in node blocks when the element adds into the
+    /// solver's blocks (`direct`), the last (`last`) then adding its part and the sum straight
+    /// into them; else row-major for the element loop's scatter.
+    #[inline(always)]
+    fn of(direct: &'a mut Option<(&[usize], &mut [NodeBlock])>, last: bool) -> Self {
+        match direct.as_mut() {
+            Some((slots, blocks)) => ElementTarget::Blocks { slots, blocks: last.then_some(&mut **blocks) },
+            None => ElementTarget::RowMajor,
+        }
+    }
 }
 
 /// Integration point `gp`'s part of the element matrix from the kernel Jacobian's blocks `t`:

@@ -828,24 +828,59 @@ pub fn pairable(kind: Scheme, p: PlainPoint, q: PlainPoint) -> bool {
     kind == Scheme::Midpoint && plain(p.0, p.1) && plain(q.0, q.1) && (p.0.eta > 0.0) == (q.0.eta > 0.0)
 }
 
+/// The kernel Jacobian of two [`pairable`] points in the lanes of [`F2`] (lane i: point i): the
+/// [`PointTangent`] of each without splitting the lanes, so that the assembly builds the two
+/// points' element matrices lane by lane (a plain point: no inertial couplings, `blocks[0][2]`
+/// and `blocks[2][0]` zero).
+#[derive(Clone, Copy, Debug)]
+pub struct PairTangent {
+    pub dv: F2,
+    pub blocks: [[Matrix3<F2>; 3]; 3],
+}
+
 /// [`point_residual_and_blocks`] of two [`pairable`] points of the midpoint scheme in the two
-/// lanes of [`F2`] (the same values as two calls).
+/// lanes of [`F2`]: each point's residual vectors and their Jacobian in lanes ([`PairTangent`];
+/// the same values as two calls).
 #[inline]
-pub fn pair_residual_and_blocks(p: PlainPoint, q: PlainPoint, h: f64, t: [&mut PointTangent; 2]) -> [[Vec3; 4]; 2] {
+pub fn pair_residual_and_lane_blocks(p: PlainPoint, q: PlainPoint, h: f64) -> ([[Vec3; 4]; 2], PairTangent) {
     let (f, blocks) = midpoint_plain::<F2>(&[p, q], h);
-    let pts = [p, q];
+    let dv = F2([p, q].map(|x| Scheme::Midpoint.inertia_diagonal(x.1.rho_a(), h)));
     let mut out = [[Vec3::zeros(); 4]; 2];
+    for (i, o) in out.iter_mut().enumerate() {
+        for (o, v) in o.iter_mut().zip(&f) {
+            *o = v.map(|x| x.lane(i));
+        }
+    }
+    (out, PairTangent { dv, blocks })
+}
+
+impl PairTangent {
+    /// The Jacobian of the point in lane `g` into `t` (its blocks that a plain point takes:
+    /// `t.blocks[0][2]` and `t.blocks[2][0]` are left as they are, and so is `t.inertial`).
+    #[inline(always)]
+    pub fn lane_into(&self, g: usize, t: &mut PointTangent) {
+        t.dv = self.dv.0[g];
+        for (bi, bj) in [(0, 0), (0, 1), (1, 0), (1, 1), (1, 2), (2, 1), (2, 2)] {
+            let (m, o) = (&self.blocks[bi][bj], &mut t.blocks[bi][bj]);
+            for (o, x) in o.as_mut_slice().iter_mut().zip(m.as_slice()) {
+                *o = x.0[g];
+            }
+        }
+    }
+}
+
+/// [`pair_residual_and_lane_blocks`] with each point's Jacobian in its own [`PointTangent`]
+/// (the values of [`point_residual_and_blocks`]).
+pub fn pair_residual_and_blocks(p: PlainPoint, q: PlainPoint, h: f64, t: [&mut PointTangent; 2]) -> [[Vec3; 4]; 2] {
+    let (out, pair) = pair_residual_and_lane_blocks(p, q, h);
     for (i, t) in t.into_iter().enumerate() {
-        t.dv = Scheme::Midpoint.inertia_diagonal(pts[i].1.rho_a(), h);
-        for (bi, row) in blocks.iter().enumerate() {
+        t.dv = pair.dv.lane(i);
+        for (bi, row) in pair.blocks.iter().enumerate() {
             for (bj, m) in row.iter().enumerate() {
                 t.blocks[bi][bj] = m.map(|x| x.lane(i));
             }
         }
         t.inertial = None;
-        for (o, v) in out[i].iter_mut().zip(&f) {
-            *o = v.map(|x| x.lane(i));
-        }
     }
     out
 }
