@@ -844,12 +844,22 @@ fn point_tangent<const PLAIN: bool>(
         let mut x = [[0.0f64; 6]; 3];
         let mut y = [[0.0f64; 6]; 3];
         let mut z = [[0.0f64; 6]; 3];
+        // one array at a time, column by column (the entries of a block's column are
+        // contiguous: vector loads and products)
         for c in 0..3 {
             for r in 0..3 {
                 x[c][r] = da * b00[(r, c)];
                 x[c][3 + r] = if PLAIN { na * b10[(r, c)] } else { na * b10[(r, c)] + da * b20[(r, c)] };
+            }
+        }
+        for c in 0..3 {
+            for r in 0..3 {
                 y[c][r] = da * b01[(r, c)];
                 y[c][3 + r] = na * b11[(r, c)] + da * b21[(r, c)];
+            }
+        }
+        for c in 0..3 {
+            for r in 0..3 {
                 z[c][r] = if PLAIN { 0.0 } else { da * b02[(r, c)] };
                 z[c][3 + r] = na * b12[(r, c)] + da * b22[(r, c)];
             }
