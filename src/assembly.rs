@@ -148,10 +148,10 @@ pub struct Assembly {
     ke: Vec<f64>,
     /// Per integration point of an element in a tangent assembly: its local inputs.
     inputs: Vec<[Vec3; 4]>,
-    /// The kernel Jacobian of the point whose part of the element matrix a tangent assembly
-    /// adds: one that does not pair, or each point of a pair in turn
+    /// The kernel Jacobians of the points whose part of the element matrix a tangent assembly
+    /// adds: the first of a point that does not pair, both of a pair
     /// ([`crate::element::PairTangent::lane_into`]).
-    tan: PointTangent,
+    tan: [PointTangent; 2],
 }
 
 impl Assembly {
@@ -219,7 +219,7 @@ impl Assembly {
             re: vec![0.0; ne_max],
             ke: vec![0.0; ne_max * ne_max],
             inputs: vec![[Vec3::zeros(); 4]; ngp_max],
-            tan: PointTangent::default(),
+            tan: [PointTangent::default(); 2],
         })
     }
 
@@ -468,15 +468,15 @@ impl Assembly {
                         let ([f0, f1], pair) = pair_residual_and_lane_blocks(p, q, hh);
                         add_point_residual(e, gp, &f0, re, mag);
                         add_point_residual(e, gp + 1, &f1, re, mag);
-                        for g in 0..2 {
-                            pair.lane_into(g, tan);
-                            let last = gp + g + 1 == ngp;
-                            point_tangent::<true>(e, gp + g, tan, first && g == 0, ke, ElementTarget::of(&mut direct, last));
-                        }
+                        pair.lane_into(0, &mut tan[0]);
+                        pair.lane_into(1, &mut tan[1]);
+                        let (t0, t1) = tan.split_at(1);
+                        pair_tangent(e, gp, [&t0[0], &t1[0]], first, ke, ElementTarget::of(&mut direct, gp + 2 == ngp));
                         gp += 2;
                         continue;
                     }
                 }
+                let tan = &mut tan[0];
                 let f = point_residual_and_blocks(d0, s0, kind, hh, &inputs[gp], tan);
                 add_point_residual(e, gp, &f, re, mag);
                 let last = gp + 1 == ngp;
@@ -926,6 +926,96 @@ fn point_tangent<const PLAIN: bool>(
                         }
                     }
                 }
+            }
+        }
+    }
+}
+
+/// [`point_tangent`] of the two plain points `gp`, `gp + 1` of a pair (their Jacobians `t`).
+/// When the pair is the element's last, with blocks to add into ([`ElementTarget::Blocks`] with
+/// `blocks`), both points' `K_ab` are made in one pass over the node pairs (the products of
+/// `point_tangent`) and summed as two points in turn would, `(k + K_gp) + K_gp+1` (k the element
+/// matrix so far, none if `first`), straight into the blocks: the first point's part does not go
+/// through `ke`. Otherwise one point after the other.
+#[inline(always)]
+fn pair_tangent(e: &Element, gp: usize, t: [&PointTangent; 2], first: bool, ke: &mut [f64], target: ElementTarget) {
+    let np = e.nodes.len();
+    let (slots, blocks) = match target {
+        ElementTarget::Blocks { slots, blocks: Some(blocks) } => (slots, blocks),
+        ElementTarget::Blocks { slots, blocks: None } => {
+            // the sum stays in `ke`: one point after the other
+            for (g, t) in t.into_iter().enumerate() {
+                let target = ElementTarget::Blocks { slots, blocks: None };
+                point_tangent::<true>(e, gp + g, t, first && g == 0, ke, target);
+            }
+            return;
+        }
+        ElementTarget::RowMajor => {
+            for (g, t) in t.into_iter().enumerate() {
+                point_tangent::<true>(e, gp + g, t, first && g == 0, ke, ElementTarget::RowMajor);
+            }
+            return;
+        }
+    };
+    for a in 0..np {
+        let mut x = [[[0.0f64; 6]; 3]; 2];
+        let mut y = [[[0.0f64; 6]; 3]; 2];
+        let mut z = [[[0.0f64; 3]; 3]; 2];
+        let mut nadv = [0.0f64; 2];
+        for g in 0..2 {
+            let (na, da) = (e.shape[gp + g][a] * e.weight[gp + g], e.shape_dx[gp + g][a] * e.weight[gp + g]);
+            let [[b00, b01, _], [b10, b11, b12], [_, b21, b22]] = &t[g].blocks;
+            nadv[g] = na * t[g].dv;
+            for c in 0..3 {
+                for r in 0..3 {
+                    x[g][c][r] = da * b00[(r, c)];
+                    x[g][c][3 + r] = na * b10[(r, c)];
+                }
+            }
+            for c in 0..3 {
+                for r in 0..3 {
+                    y[g][c][r] = da * b01[(r, c)];
+                    y[g][c][3 + r] = na * b11[(r, c)] + da * b21[(r, c)];
+                }
+            }
+            for c in 0..3 {
+                for r in 0..3 {
+                    z[g][c][r] = na * b12[(r, c)] + da * b22[(r, c)];
+                }
+            }
+        }
+        for b in 0..np {
+            let slot = slots[a * np + b];
+            if slot == usize::MAX {
+                continue;
+            }
+            let mut sum = [0.0f64; 36];
+            if !first {
+                sum.copy_from_slice(&ke[36 * (a * np + b)..36 * (a * np + b) + 36]);
+            }
+            for g in 0..2 {
+                let (nb, db) = (e.shape[gp + g][b], e.shape_dx[gp + g][b]);
+                let mut kab = [0.0f64; 36];
+                for c in 0..3 {
+                    for r in 0..6 {
+                        kab[6 * c + r] = db * x[g][c][r];
+                    }
+                    kab[7 * c] += nb * nadv[g];
+                    for r in 0..3 {
+                        kab[6 * (3 + c) + r] = nb * y[g][c][r];
+                        kab[6 * (3 + c) + 3 + r] = nb * y[g][c][3 + r] + db * z[g][c][r];
+                    }
+                }
+                if first && g == 0 {
+                    sum = kab;
+                } else {
+                    for (s, k) in sum.iter_mut().zip(&kab) {
+                        *s += k;
+                    }
+                }
+            }
+            for (bv, s) in blocks[slot].iter_mut().zip(&sum) {
+                *bv += s;
             }
         }
     }
