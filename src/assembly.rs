@@ -501,28 +501,50 @@ impl Assembly {
 
     /// The element residuals (2.6) of every element at the unknowns [`Assembly::u`] added to
     /// [`Assembly::res`] and their magnitudes (6.4) to `mag` (both zeroed by the caller): the
-    /// residual-only assembly. The element residual is summed in a local array (the same sums
-    /// in the same order as [`Assembly::element_loop`]'s element buffer).
+    /// residual-only assembly, one [`Assembly::element_residual`] per element, compiled for
+    /// its number of nodes.
     fn residual_elements(&mut self, model: &BeamModel, kind: Scheme, hh: f64) {
-        let (u, pdata, mag, res) = (&self.u, &self.pdata, &mut self.mag, &mut self.res);
         for e in &model.elements {
-            let ne = 6 * e.nodes.len();
-            let mut re = [0.0f64; 6 * MAX_ELEMENT_NODES];
-            let re = &mut re[..ne];
-            let kinked = e.offsets.iter().any(Option::is_some);
-            // element-frame unknowns only where there are kinks (no array to fill otherwise)
-            let ul = kinked.then(|| element_unknowns(e, u));
-            for gp in 0..e.weight.len() {
-                let u = point_inputs(e, gp, ul.as_ref(), u);
-                let d = &pdata[e.first_point + gp];
-                let f = point_residual::<f64>(d, &model.sections[d.section], kind, hh, &u);
-                add_point_residual(e, gp, &f, re, mag);
+            match e.nodes.len() {
+                2 => self.element_residual::<2>(model, e, kind, hh),
+                3 => self.element_residual::<3>(model, e, kind, hh),
+                4 => self.element_residual::<4>(model, e, kind, hh),
+                5 => self.element_residual::<5>(model, e, kind, hh),
+                6 => self.element_residual::<6>(model, e, kind, hh),
+                7 => self.element_residual::<7>(model, e, kind, hh),
+                n => unreachable!("an element of {n} nodes (orders 1 to 6 have 2 to 7)"),
             }
-            if kinked {
-                to_node_frames(e, re, None);
-            }
-            add_to_nodes(e, re, res);
         }
+    }
+
+    /// The element residual (2.6) of element `e` of `N` nodes added to [`Assembly::res`] and its
+    /// magnitudes (6.4) to `mag`. The element residual is summed in a local array (the same sums
+    /// in the same order as [`Assembly::element_loop`]'s element buffer). With `N` fixed the
+    /// loops over the nodes unroll and their bounds are checked once per element (the nodes'
+    /// unknowns are fetched once per element, not once per point).
+    #[inline(always)]
+    fn element_residual<const N: usize>(&mut self, model: &BeamModel, e: &Element, kind: Scheme, hh: f64) {
+        let (u, pdata, mag, res) = (&self.u, &self.pdata, &mut self.mag, &mut self.res);
+        let nodes: &[usize; N] = fixed(&e.nodes);
+        let mut re = [[0.0f64; 6]; N];
+        let kinked = e.offsets.iter().any(Option::is_some);
+        // element-frame unknowns only where there are kinks (no array to fill otherwise)
+        let ul = kinked.then(|| element_unknowns(e, u));
+        let un = nodes.map(|node| &u.as_chunks::<6>().0[node]);
+        for gp in 0..e.weight.len() {
+            let (sh, dsh): (&[f64; N], &[f64; N]) = (fixed(&e.shape[gp]), fixed(&e.shape_dx[gp]));
+            let u = match &ul {
+                Some(ul) => local_inputs(e, gp, ul),
+                None => interpolate(un, sh, dsh),
+            };
+            let d = &pdata[e.first_point + gp];
+            let f = point_residual::<f64>(d, &model.sections[d.section], kind, hh, &u);
+            add_point_terms(nodes, (sh, dsh, e.weight[gp]), &f, re.as_flattened_mut(), mag);
+        }
+        if kinked {
+            to_node_frames(e, re.as_flattened_mut(), None);
+        }
+        add_to_nodes(e, re.as_flattened(), res);
     }
 
     /// Point loads (only on free nodes; loads on supports go straight into the support):
@@ -1112,7 +1134,14 @@ fn scatter_blocks(e: &Element, ke: &[f64], slots: &[usize], blocks: &mut [NodeBl
 /// scaled vectors, which cost two norms per node).
 #[inline(always)]
 fn add_point_residual(e: &Element, gp: usize, f: &[Vec3; 4], re: &mut [f64], mag: &mut [F2]) {
-    let (sh, dsh, wt) = (&e.shape[gp], &e.shape_dx[gp], e.weight[gp]);
+    add_point_terms(&e.nodes, (&e.shape[gp], &e.shape_dx[gp], e.weight[gp]), f, re, mag);
+}
+
+/// [`add_point_residual`] of a point of the element with nodes `nodes`, its shape functions,
+/// their derivatives and its weight `(N_a, N_a', w)` (slices of a length known where the
+/// caller's element size is fixed: the loop over the nodes then unrolls).
+#[inline(always)]
+fn add_point_terms(nodes: &[usize], (sh, dsh, wt): (&[f64], &[f64], f64), f: &[Vec3; 4], re: &mut [f64], mag: &mut [F2]) {
     // [f0, f2] and [f1, f3] in entry pairs (the layout of a node's six residual entries)
     let g = [F2([f[0][0], f[0][1]]), F2([f[0][2], f[2][0]]), F2([f[2][1], f[2][2]])];
     let k = [F2([f[1][0], f[1][1]]), F2([f[1][2], f[3][0]]), F2([f[3][1], f[3][2]])];
@@ -1123,7 +1152,7 @@ fn add_point_residual(e: &Element, gp: usize, f: &[Vec3; 4], re: &mut [f64], mag
     };
     let p = norms([F2([f[0][0], f[2][0]]), F2([f[0][1], f[2][1]]), F2([f[0][2], f[2][2]])]);
     let q = norms([F2([f[1][0], f[3][0]]), F2([f[1][1], f[3][1]]), F2([f[1][2], f[3][2]])]);
-    for (a, (&node, m)) in e.nodes.iter().zip(re.chunks_exact_mut(6)).enumerate() {
+    for (a, (&node, m)) in nodes.iter().zip(re.chunks_exact_mut(6)).enumerate() {
         let (na, da) = (sh[a] * wt, dsh[a] * wt);
         let (fa, ga) = (F2::splat(na), F2::splat(da));
         for (j, r) in m.chunks_exact_mut(2).enumerate() {
@@ -1185,9 +1214,15 @@ fn point_inputs(e: &Element, gp: usize, ul: Option<&[[Vec3; 2]; MAX_ELEMENT_NODE
 /// same sums in the same order).
 #[inline(always)]
 fn node_inputs(e: &Element, gp: usize, u: &[f64]) -> [Vec3; 4] {
+    interpolate(e.nodes.iter().map(|&node| &u.as_chunks::<6>().0[node]), &e.shape[gp], &e.shape_dx[gp])
+}
+
+/// The inputs `(v̄, v̄', Ω̄, Ω̄')` of a point from its element's nodal unknowns `x` (6 per node, in
+/// order along the element), shape functions `sh` and their derivatives `dsh`: [`node_inputs`].
+#[inline(always)]
+fn interpolate<'a>(x: impl IntoIterator<Item = &'a [f64; 6]>, sh: &[f64], dsh: &[f64]) -> [Vec3; 4] {
     let mut w = [Vec3::zeros(); 4];
-    for ((&node, &s), &ds) in e.nodes.iter().zip(&e.shape[gp]).zip(&e.shape_dx[gp]) {
-        let x = &u[6 * node..6 * node + 6];
+    for ((x, &s), &ds) in x.into_iter().zip(sh).zip(dsh) {
         let vb = Vec3::new(x[0], x[1], x[2]);
         let ob = Vec3::new(x[3], x[4], x[5]);
         w[0] += vb * s;
@@ -1196,6 +1231,12 @@ fn node_inputs(e: &Element, gp: usize, u: &[f64]) -> [Vec3; 4] {
         w[3] += ob * ds;
     }
     w
+}
+
+/// `x` as an array of `N` (the size of an element whose node count the caller matched).
+#[inline(always)]
+fn fixed<T, const N: usize>(x: &[T]) -> &[T; N] {
+    x.try_into().expect("one entry per element node")
 }
 
 /// Rotational residual rows (and tangent rows and columns) of kinked element nodes from the
