@@ -544,7 +544,7 @@ impl Assembly {
         if kinked {
             to_node_frames(e, re.as_flattened_mut(), None);
         }
-        add_to_nodes(e, re.as_flattened(), res);
+        add_to_node_entries(nodes, re.as_flattened(), res);
     }
 
     /// Point loads (only on free nodes; loads on supports go straight into the support):
@@ -1167,8 +1167,16 @@ fn add_point_terms(nodes: &[usize], (sh, dsh, wt): (&[f64], &[f64], f64), f: &[V
 /// The element residual `re` (6 entries per local node) added to the nodes' entries of `res`.
 #[inline(always)]
 fn add_to_nodes(e: &Element, re: &[f64], res: &mut [f64]) {
-    for (&node, r) in e.nodes.iter().zip(re.chunks_exact(6)) {
-        for (x, &y) in res[6 * node..6 * node + 6].iter_mut().zip(r) {
+    add_to_node_entries(&e.nodes, re, res);
+}
+
+/// [`add_to_nodes`] of the element with nodes `nodes` (of a length known where the caller's
+/// element size is fixed: the loop unrolls), one bounds check per node.
+#[inline(always)]
+fn add_to_node_entries(nodes: &[usize], re: &[f64], res: &mut [f64]) {
+    let res = res.as_chunks_mut::<6>().0;
+    for (&node, r) in nodes.iter().zip(re.as_chunks::<6>().0) {
+        for (x, &y) in res[node].iter_mut().zip(r) {
             *x += y;
         }
     }
