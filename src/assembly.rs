@@ -518,15 +518,18 @@ impl Assembly {
     }
 
     /// The element residual (2.6) of element `e` of `N` nodes added to [`Assembly::res`] and its
-    /// magnitudes (6.4) to `mag`. The element residual is summed in a local array (the same sums
-    /// in the same order as [`Assembly::element_loop`]'s element buffer). With `N` fixed the
-    /// loops over the nodes unroll and their bounds are checked once per element (the nodes'
-    /// unknowns are fetched once per element, not once per point).
+    /// magnitudes (6.4) to `mag`. The element residual is summed in the element buffer `re`
+    /// (the same sums in the same order as [`Assembly::element_loop`]): in memory, not in a
+    /// local array, whose 6 N sums the compiler keeps in registers across the points, where
+    /// they crowd the kernel's registers (more spills than the buffer's loads and stores).
+    /// With `N` fixed the loops over the nodes unroll and their bounds are checked once per
+    /// element (the nodes' unknowns are fetched once per element, not once per point).
     #[inline(always)]
     fn element_residual<const N: usize>(&mut self, model: &BeamModel, e: &Element, kind: Scheme, hh: f64) {
         let (u, pdata, mag, res) = (&self.u, &self.pdata, &mut self.mag, &mut self.res);
         let nodes: &[usize; N] = fixed(&e.nodes);
-        let mut re = [[0.0f64; 6]; N];
+        let re = &mut self.re[..6 * N];
+        re.fill(0.0);
         let kinked = e.offsets.iter().any(Option::is_some);
         // element-frame unknowns only where there are kinks (no array to fill otherwise)
         let ul = kinked.then(|| element_unknowns(e, u));
@@ -539,12 +542,12 @@ impl Assembly {
             };
             let d = &pdata[e.first_point + gp];
             let f = point_residual::<f64>(d, &model.sections[d.section], kind, hh, &u);
-            add_point_terms(nodes, (sh, dsh, e.weight[gp]), &f, re.as_flattened_mut(), mag);
+            add_point_terms(nodes, (sh, dsh, e.weight[gp]), &f, re, mag);
         }
         if kinked {
-            to_node_frames(e, re.as_flattened_mut(), None);
+            to_node_frames(e, re, None);
         }
-        add_to_node_entries(nodes, re.as_flattened(), res);
+        add_to_node_entries(nodes, re, res);
     }
 
     /// Point loads (only on free nodes; loads on supports go straight into the support):
