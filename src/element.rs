@@ -821,7 +821,7 @@ pub fn point_residual_and_blocks(
     f
 }
 
-/// Whether two points can be evaluated together by [`pair_residual_and_blocks`]: both plain
+/// Whether two points can be evaluated together by [`pair_residual_and_lane_blocks`]: both plain
 /// ([`plain`]), the midpoint scheme, uniform damping on both or on neither.
 #[inline(always)]
 pub fn pairable(kind: Scheme, p: PlainPoint, q: PlainPoint) -> bool {
@@ -867,22 +867,6 @@ impl PairTangent {
             }
         }
     }
-}
-
-/// [`pair_residual_and_lane_blocks`] with each point's Jacobian in its own [`PointTangent`]
-/// (the values of [`point_residual_and_blocks`]).
-pub fn pair_residual_and_blocks(p: PlainPoint, q: PlainPoint, h: f64, t: [&mut PointTangent; 2]) -> [[Vec3; 4]; 2] {
-    let (out, pair) = pair_residual_and_lane_blocks(p, q, h);
-    for (i, t) in t.into_iter().enumerate() {
-        t.dv = pair.dv.lane(i);
-        for (bi, row) in pair.blocks.iter().enumerate() {
-            for (bj, m) in row.iter().enumerate() {
-                t.blocks[bi][bj] = m.map(|x| x.lane(i));
-            }
-        }
-        t.inertial = None;
-    }
-    out
 }
 
 /// [`point_residual_and_blocks`] of a coupled section, an offset centre of mass or
@@ -1189,7 +1173,9 @@ mod tests {
                 let (p, q) = ((&d0, &c0, &u0), (&d1, &c1, &u1));
                 assert!(pairable(Scheme::Midpoint, p, q));
                 let (mut t0, mut t1) = (PointTangent::default(), PointTangent::default());
-                let [f0, f1] = pair_residual_and_blocks(p, q, h, [&mut t0, &mut t1]);
+                let ([f0, f1], pair) = pair_residual_and_lane_blocks(p, q, h);
+                pair.lane_into(0, &mut t0);
+                pair.lane_into(1, &mut t1);
                 for ((d, c, u), f, t) in [(p, f0, t0), (q, f1, t1)] {
                     let mut single = PointTangent::default();
                     let fs = point_residual_and_blocks(d, c, Scheme::Midpoint, h, u, &mut single);
