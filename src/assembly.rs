@@ -857,7 +857,6 @@ fn point_tangent<const PLAIN: bool>(
     let np = e.nodes.len();
     let ne = 6 * np;
     let (sh, dsh, wt) = (&e.shape[gp], &e.shape_dx[gp], e.weight[gp]);
-    let [[b00, b01, b02], [b10, b11, b12], [b20, b21, b22]] = &t.blocks;
     let (slots, mut blocks) = match target {
         ElementTarget::Blocks { slots, blocks } => (Some(slots), blocks),
         ElementTarget::RowMajor => (None, None),
@@ -865,50 +864,14 @@ fn point_tangent<const PLAIN: bool>(
     for a in 0..np {
         let (na, da) = (sh[a] * wt, dsh[a] * wt);
         let nadv = na * t.dv;
-        // columns of E_a: x over v̄', y over Ω̄, z over Ω̄' (rows: 3 translational, 3 rotational)
-        let mut x = [[0.0f64; 6]; 3];
-        let mut y = [[0.0f64; 6]; 3];
-        let mut z = [[0.0f64; 6]; 3];
-        // one array at a time, column by column (the entries of a block's column are
-        // contiguous: vector loads and products)
-        for c in 0..3 {
-            for r in 0..3 {
-                x[c][r] = da * b00[(r, c)];
-                x[c][3 + r] = if PLAIN { na * b10[(r, c)] } else { na * b10[(r, c)] + da * b20[(r, c)] };
-            }
-        }
-        for c in 0..3 {
-            for r in 0..3 {
-                y[c][r] = da * b01[(r, c)];
-                y[c][3 + r] = na * b11[(r, c)] + da * b21[(r, c)];
-            }
-        }
-        for c in 0..3 {
-            for r in 0..3 {
-                z[c][r] = if PLAIN { 0.0 } else { da * b02[(r, c)] };
-                z[c][3 + r] = na * b12[(r, c)] + da * b22[(r, c)];
-            }
-        }
+        let mut cols = [[[0.0f64; 6]; 3]; 3];
+        e_columns::<PLAIN>(t, na, da, &mut cols);
         for b in 0..np {
             let slot = slots.map(|s| s[a * np + b]);
             if slot == Some(usize::MAX) {
                 continue;
             }
-            let (nb, db) = (sh[b], dsh[b]);
-            // K_ab column-major
-            let mut kab = [0.0f64; 36];
-            for c in 0..3 {
-                for r in 0..6 {
-                    kab[6 * c + r] = db * x[c][r];
-                }
-                kab[7 * c] += nb * nadv;
-                for r in 0..3 {
-                    kab[6 * (3 + c) + r] = if PLAIN { nb * y[c][r] } else { nb * y[c][r] + db * z[c][r] };
-                }
-                for r in 3..6 {
-                    kab[6 * (3 + c) + r] = nb * y[c][r] + db * z[c][r];
-                }
-            }
+            let kab = k_block::<PLAIN>(&cols, sh[b], dsh[b], nadv);
             match (slot, blocks.as_deref_mut()) {
                 (Some(slot), Some(blocks)) => {
                     let blk = &mut blocks[slot];
@@ -956,10 +919,59 @@ fn point_tangent<const PLAIN: bool>(
     }
 }
 
+/// The columns of `E_a = G_a^T D` of a point ([`point_tangent`]) for node a with `na = w N_a`,
+/// `da = w N_a'` into `[x, y, z]` (every entry written): x over v̄', y over Ω̄, z over Ω̄' (rows:
+/// 3 translational, 3 rotational), one array at a time, column by column (the entries of a
+/// block's column are contiguous: vector loads and products). At a `PLAIN` point without
+/// `D_13` and `D_31`.
+#[inline(always)]
+fn e_columns<const PLAIN: bool>(t: &PointTangent, na: f64, da: f64, [x, y, z]: &mut [[[f64; 6]; 3]; 3]) {
+    let [[b00, b01, b02], [b10, b11, b12], [b20, b21, b22]] = &t.blocks;
+    for c in 0..3 {
+        for r in 0..3 {
+            x[c][r] = da * b00[(r, c)];
+            x[c][3 + r] = if PLAIN { na * b10[(r, c)] } else { na * b10[(r, c)] + da * b20[(r, c)] };
+        }
+    }
+    for c in 0..3 {
+        for r in 0..3 {
+            y[c][r] = da * b01[(r, c)];
+            y[c][3 + r] = na * b11[(r, c)] + da * b21[(r, c)];
+        }
+    }
+    for c in 0..3 {
+        for r in 0..3 {
+            z[c][r] = if PLAIN { 0.0 } else { da * b02[(r, c)] };
+            z[c][3 + r] = na * b12[(r, c)] + da * b22[(r, c)];
+        }
+    }
+}
+
+/// `K_ab` (column-major) of a point from the columns `[x, y, z]` of its `E_a`
+/// ([`e_columns`]), `nb = N_b`, `db = N_b'` and `nadv = w N_a dv`: column c (v̄ part, c < 3)
+/// `N_b' x_c` plus `N_b nadv` on the diagonal, column 3 + c (Ω̄ part) `N_b y_c + N_b' z_c`.
+#[inline(always)]
+fn k_block<const PLAIN: bool>([x, y, z]: &[[[f64; 6]; 3]; 3], nb: f64, db: f64, nadv: f64) -> [f64; 36] {
+    let mut kab = [0.0f64; 36];
+    for c in 0..3 {
+        for r in 0..6 {
+            kab[6 * c + r] = db * x[c][r];
+        }
+        kab[7 * c] += nb * nadv;
+        for r in 0..3 {
+            kab[6 * (3 + c) + r] = if PLAIN { nb * y[c][r] } else { nb * y[c][r] + db * z[c][r] };
+        }
+        for r in 3..6 {
+            kab[6 * (3 + c) + r] = nb * y[c][r] + db * z[c][r];
+        }
+    }
+    kab
+}
+
 /// [`point_tangent`] of the two plain points `gp`, `gp + 1` of a pair (their Jacobians `t`).
 /// When the pair is the element's last, with blocks to add into ([`ElementTarget::Blocks`] with
 /// `blocks`), both points' `K_ab` are made in one pass over the node pairs (the products of
-/// `point_tangent`) and summed as two points in turn would, `(k + K_gp) + K_gp+1` (k the element
+/// `point_tangent`: [`e_columns`], [`k_block`]) and summed as two points in turn would, `(k + K_gp) + K_gp+1` (k the element
 /// matrix so far, none if `first`), straight into the blocks: the first point's part does not go
 /// through `ke`. Otherwise one point after the other.
 #[inline(always)]
@@ -983,31 +995,11 @@ fn pair_tangent(e: &Element, gp: usize, t: [&PointTangent; 2], first: bool, ke: 
         }
     };
     for a in 0..np {
-        let mut x = [[[0.0f64; 6]; 3]; 2];
-        let mut y = [[[0.0f64; 6]; 3]; 2];
-        let mut z = [[[0.0f64; 3]; 3]; 2];
-        let mut nadv = [0.0f64; 2];
+        let (mut cols, mut nadv) = ([[[[0.0f64; 6]; 3]; 3]; 2], [0.0f64; 2]);
         for g in 0..2 {
             let (na, da) = (e.shape[gp + g][a] * e.weight[gp + g], e.shape_dx[gp + g][a] * e.weight[gp + g]);
-            let [[b00, b01, _], [b10, b11, b12], [_, b21, b22]] = &t[g].blocks;
+            e_columns::<true>(t[g], na, da, &mut cols[g]);
             nadv[g] = na * t[g].dv;
-            for c in 0..3 {
-                for r in 0..3 {
-                    x[g][c][r] = da * b00[(r, c)];
-                    x[g][c][3 + r] = na * b10[(r, c)];
-                }
-            }
-            for c in 0..3 {
-                for r in 0..3 {
-                    y[g][c][r] = da * b01[(r, c)];
-                    y[g][c][3 + r] = na * b11[(r, c)] + da * b21[(r, c)];
-                }
-            }
-            for c in 0..3 {
-                for r in 0..3 {
-                    z[g][c][r] = na * b12[(r, c)] + da * b22[(r, c)];
-                }
-            }
         }
         for b in 0..np {
             let slot = slots[a * np + b];
@@ -1019,18 +1011,7 @@ fn pair_tangent(e: &Element, gp: usize, t: [&PointTangent; 2], first: bool, ke: 
                 sum.copy_from_slice(&ke[36 * (a * np + b)..36 * (a * np + b) + 36]);
             }
             for g in 0..2 {
-                let (nb, db) = (e.shape[gp + g][b], e.shape_dx[gp + g][b]);
-                let mut kab = [0.0f64; 36];
-                for c in 0..3 {
-                    for r in 0..6 {
-                        kab[6 * c + r] = db * x[g][c][r];
-                    }
-                    kab[7 * c] += nb * nadv[g];
-                    for r in 0..3 {
-                        kab[6 * (3 + c) + r] = nb * y[g][c][r];
-                        kab[6 * (3 + c) + 3 + r] = nb * y[g][c][3 + r] + db * z[g][c][r];
-                    }
-                }
+                let kab = k_block::<true>(&cols[g], e.shape[gp + g][b], e.shape_dx[gp + g][b], nadv[g]);
                 if first && g == 0 {
                     sum = kab;
                 } else {
