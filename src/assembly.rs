@@ -23,7 +23,7 @@ use crate::element::{
 };
 use crate::linsolve::{LinearSolveError, LinearSolver, LinearSolverKind, NodeBlock, SparsityPattern};
 use crate::loads::{LineLoad, Loads, PointLoad, Wrench};
-use crate::math::{quat_exp, rot, Lane, Vec3, F2};
+use crate::math::{larger, quat_exp, rot, Lane, Vec3, F2};
 use crate::model::{BeamModel, Element, SupportKind};
 use crate::scheme::Scheme;
 use crate::state::{BeamState, NodeState, PointState};
@@ -602,9 +602,7 @@ impl Assembly {
     /// Relative error over free dofs, scaled separately for forces and moments: docs/theory.md
     /// (6.3)-(6.4).
     fn residual_error(&mut self, model: &BeamModel, kind: Scheme, h: f64, tol: f64) -> f64 {
-        // `f64::max` of a running maximum (never NaN) and a magnitude (>= 0 or NaN, which max
-        // ignores) in one comparison
-        let larger = |m: f64, x: f64| if x > m { x } else { m };
+        // the running maxima (never NaN) of magnitudes (>= 0 or NaN, which `larger` ignores)
         let larger2 = |m: F2, x: F2| F2([larger(m.0[0], x.0[0]), larger(m.0[1], x.0[1])]);
         // over the lanes of `F2` (force, moment), each lane with the operations of one value:
         // the largest magnitude, the largest residual norm (`sqrt((x_0^2 + x_1^2) + x_2^2)`,

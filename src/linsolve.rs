@@ -40,6 +40,7 @@
 //!
 //! Everything is single-threaded (`Par::Seq`) and there is no global state.
 
+use crate::math::larger;
 use std::fmt;
 
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
@@ -830,16 +831,6 @@ fn amax6(b: &Block) -> f64 {
     }
 }
 
-/// `f64::max` of two numbers that are not NaN, as one comparison (`f64::max` also handles NaN).
-#[inline(always)]
-fn max_nn(a: f64, b: f64) -> f64 {
-    if b > a {
-        b
-    } else {
-        a
-    }
-}
-
 /// Block LU on the 6x6 node blocks of a block-banded matrix: no pivoting
 /// between blocks (so no fill outside the block band), partial pivoting inside
 /// each diagonal block. Checked per call (pivots of the diagonal blocks,
@@ -1165,7 +1156,7 @@ impl BlockBandedLu {
                 }
             }
             // amax6 is never NaN: `max_nn` is `f64::max`
-            u_max = max_nn(u_max, amax6(&blocks[dk]));
+            u_max = larger(u_max, amax6(&blocks[dk]));
             let diag = blocks[dk];
             let piv = self.piv[k];
             let jend = (k + bu).min(nb - 1);
@@ -1177,7 +1168,7 @@ impl BlockBandedLu {
                 }
                 let b = &mut blocks[k * w + j + bl - k];
                 lower_solve6_block(&diag, &piv, b);
-                u_max = max_nn(u_max, amax6(b));
+                u_max = larger(u_max, amax6(b));
             }
             if iend == k {
                 continue;
@@ -1191,7 +1182,7 @@ impl BlockBandedLu {
                 // L_ik = A_ik U_k^{-1}, column by column
                 let lik = &mut row[k + bl - i];
                 upper_solve6_right(&diag, lik);
-                l_max = max_nn(l_max, amax6(lik));
+                l_max = larger(l_max, amax6(lik));
                 let lik = *lik;
                 for j in k + 1..=jend {
                     if nz[k * w + j + bl - k] {

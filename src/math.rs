@@ -426,6 +426,17 @@ impl<T: Real> RotOps<T> {
     }
 }
 
+/// `f64::max(m, x)` of a running maximum `m` that is never NaN, in one comparison: `x` where it
+/// is larger, else `m` (a NaN `x` leaves `m`, as `f64::max` ignores it).
+#[inline(always)]
+pub fn larger(m: f64, x: f64) -> f64 {
+    if x > m {
+        x
+    } else {
+        m
+    }
+}
+
 /// Converts a real 3-vector into one of the kernel scalar type.
 #[inline]
 pub fn lift<T: Real>(v: &Vec3) -> Vector3<T> {

@@ -15,6 +15,7 @@
 //! extrapolated from only if its newest step ends where the next one starts (a clock moved: the
 //! history starts again at the next step).
 
+use crate::math::larger;
 use crate::model::SupportKind;
 use crate::state::{MeanStep, StepMeans, CHAIN_SLACK, MEAN_STEPS};
 
@@ -232,9 +233,7 @@ impl Predictor {
         let six = |v: &'a [f64]| v[..u.len()].as_chunks::<6>().0;
         let rows = six(u).iter().zip(six(&self.constant)).zip(six(hist[0])).zip(six(hist[1])).zip(six(hist[2]));
         // squared: per order and kind the largest error, per kind the largest magnitude
-        // (`f64::max` of a running maximum, never NaN, and a sum of squares, >= 0 or NaN,
-        // which max ignores, in one comparison)
-        let larger = |m: f64, x: f64| if x > m { x } else { m };
+        // (running maxima, never NaN, of sums of squares, >= 0 or NaN, which `larger` ignores)
         let (mut err, mut size) = ([[0.0f64; 2]; MEAN_STEPS], [0.0f64; 2]);
         for (s, ((((x, c0), p0), p1), p2)) in support.iter().zip(rows) {
             if s.is_some() {
