@@ -40,7 +40,7 @@ const KEPT_ROUNDOFF_CONTRACTION: f64 = 0.25;
 
 /// An iterate reached through a kept tangent counts as converged only when its residual is
 /// below this fraction of the tolerance (docs/theory.md (6.5b)).
-pub const KEPT_TANGENT_TOLERANCE: f64 = 1e-3;
+pub const KEPT_TANGENT_TOLERANCE: f64 = 1e-2;
 
 /// A factorisation kept from an earlier step serves a step of the same scheme whose length is
 /// within this relative change of the one it was made for (docs/theory.md (6.5e)).

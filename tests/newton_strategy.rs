@@ -2,9 +2,12 @@
 //! the factorised tangent of a step's first iterate over its iterations, reaches the accuracy of
 //! exact Newton. The oracle is the energy conservation of scheme B, which holds to the Newton
 //! error: S2's energy after the loads (t >= 5 s) stays as constant as with exact Newton, while
-//! the step factorises fewer tangents. An iterate of a kept tangent accepted at the plain
-//! tolerance (the stop of the earlier `reuse_tangent`) drifts 700 times more (9.4e-8 against
-//! 1.3e-10 at h = 0.1); these tests would fail on it.
+//! the step factorises fewer tangents; and S3's steps lie as close to the root as exact Newton's.
+//! An iterate of a kept tangent accepted at the plain tolerance (kappa = 1 in (6.5b), the stop
+//! of the earlier `reuse_tangent`) fails the S3 test (7.7e-9 against exact Newton's 1.3e-9);
+//! on S2 it drifted 700 times more than exact Newton when that was 1.3e-10 at h = 0.1, and now
+//! that exact Newton's own drift there is 1.2e-8 it drifts as much (docs/theory.md, "How kappa
+//! is chosen").
 
 use quatbeam::math::Vec3;
 use quatbeam::model::BeamModel;
@@ -128,7 +131,7 @@ fn relative_difference(a: &[f64], b: &[f64]) -> f64 {
 /// tolerance 1e-13 (the reference: converged to round-off). The step's unknowns (the mean
 /// velocities, (6.1a)) of the modified Newton lie as close to the reference as exact
 /// Newton's: its stops (the tightened tolerance and the round-off clause of (6.5b)) accept no
-/// iterate with a Newton error above round-off.
+/// iterate farther from the root than exact Newton's (1.6e-10 against 1.3e-9 at kappa = 1e-2).
 #[test]
 fn s3_modified_newton_steps_are_as_converged_as_exact_newton_steps() {
     let h = 1e-3;
