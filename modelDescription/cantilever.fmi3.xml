@@ -8,7 +8,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="quatbeam.cantilever"
-  instantiationToken="{9dfb7288-0ae4-3c19-158d-098e3881fcfa}"
+  instantiationToken="{4f0b4174-c825-a6fb-8495-9d203723faeb}"
   description="Geometrically exact 3D beam (velocity-based quaternion formulation): a straight cantilever clamped at its root and loaded at its free tip. Default parameters: the S3 steel rod, d = 10 mm, L = 1 m."
   author="quatbeam developers"
   version="0.2.0"

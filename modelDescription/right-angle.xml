@@ -8,7 +8,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="quatbeam.right-angle"
-  guid="{7f66a265-11b5-409e-dcbd-29730bf455b4}"
+  guid="{8c2ab40c-bc68-7db8-10aa-fc3e817bb6ca}"
   description="S1, the right-angle cantilever (Simo and Vu-Quoc 1988): two legs of length 10 meeting rigidly at an elbow, clamped at the root, with a force input at the elbow; positions at the elbow and the free end, energies."
   author="quatbeam developers"
   version="0.2.0"
