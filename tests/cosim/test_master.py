@@ -45,10 +45,13 @@ def test_held_inputs_are_fmpys_and_cost_accuracy(s1, host_only):
     held = simulate(s1, 30.0, 0.1, inputs={"elbow.force.z": FORCE}, outputs=OUT, slopes=False, start_values=host_only)
     table = np.array(list(zip(*FORCE)), dtype=[("time", float), ("elbow.force.z", float)])
     fmpy = simulate_fmu(s1, stop_time=30.0, output_interval=0.1, input=table, output=OUT, start_values=host_only)
-    # equal to the Newton tolerance's echo: the two hosts interpolate the held input by their own
-    # formulas (equal to round-off), which S1's 300 steps of kept-tangent iterates carry to ~3e-12
+    # equal to the Newton error's echo: the two hosts interpolate the held input by their own
+    # formulas (equal to round-off); where one of them then takes one kept-tangent iteration more
+    # at a step, the two part by that step's Newton error (below 1.6e-10 of the unknowns at the
+    # kappa = 1e-2 of docs/theory.md (6.5b)), which S1's 300 steps carry to 1.2e-11 m on its
+    # 10 m legs (3.9e-12 at the kappa = 1e-3 before the ninth round of issue 13)
     for name in OUT:
-        np.testing.assert_allclose(held[name], fmpy[name], rtol=0, atol=1e-11)
+        np.testing.assert_allclose(held[name], fmpy[name], rtol=0, atol=1e-10)
     elbow, t_elbow, _, _ = _extrema(held)
     assert abs(elbow - 6.134) < 5e-4 and abs(t_elbow - 25.3) < 1e-9, elbow                # measured 6.13390
     # fmpy's input format is accepted as it is
