@@ -228,8 +228,7 @@ impl Predictor {
         let st = self.newest_first(n);
         let hist: [&[f64]; MEAN_STEPS] = std::array::from_fn(|j| if st[j].is_empty() { &self.constant[..] } else { st[j] });
         // per node its six entries of `u`, the constant start and the history as arrays (no
-        // index checks in the loop), in the order of the entries; the orders' starts are the
-        // sums of `extrapolated`
+        // index checks in the loop), in the order of the entries
         let six = |v: &'a [f64]| v[..u.len()].as_chunks::<6>().0;
         let rows = six(u).iter().zip(six(&self.constant)).zip(six(hist[0])).zip(six(hist[1])).zip(six(hist[2]));
         // squared: per order and kind the largest error, per kind the largest magnitude
@@ -243,8 +242,8 @@ impl Predictor {
                 let (mut e, mut m) = ([0.0f64; MEAN_STEPS], 0.0);
                 for i in 3 * kind..3 * kind + 3 {
                     m += x[i] * x[i];
-                    let d =
-                        [c0[i], w1[0] * p0[i] + w1[1] * p1[i], w2[0] * p0[i] + w2[1] * p1[i] + w2[2] * p2[i]].map(|p| p - x[i]);
+                    let node = [&p0[..], &p1[..], &p2[..]];
+                    let d = [c0[i], extrapolated(1, &w1, &node, i), extrapolated(2, &w2, &node, i)].map(|p| p - x[i]);
                     for o in 0..MEAN_STEPS {
                         e[o] += d[o] * d[o];
                     }
