@@ -58,6 +58,24 @@ pub const KEPT_ACROSS_TOLERANCE: f64 = 1e-5;
 /// this multiple of the start's (both on the start's scales (6.3)).
 pub const FROM_KEPT_GROWTH: f64 = 2.0;
 
+/// A step from a fresh tangent that converged with that one factorisation but took this many
+/// increments or more (its exact first one and at least two kept ones) is *slow*: the next step
+/// takes its first increment with that factorisation (`PerStep`, docs/theory.md (6.5f)). So does
+/// the step after one that started so and converged within this many increments.
+pub const SLOW_INCREMENTS: usize = 3;
+
+/// ... provided that step's first increment left a residual (6.4) above this: one that the last
+/// step's factorisation brings this close to the root is nearly linear, and a fresh tangent at
+/// its start converges in one or two increments (docs/theory.md (6.5f)).
+pub const KEPT_LANDING_RESIDUAL: f64 = 1e-4;
+
+/// A slow step, or a quick one from a kept factorisation, hands its factorisation on only if no
+/// node turned by more than this (rad) in it ([`NewtonMemory::turned_little_only`]): the
+/// tangent depends on the configuration mostly through the rotations, and one made for a step
+/// that turned more serves the next one's first increment worse than a fresh tangent
+/// (docs/theory.md (6.5f)).
+pub const SLOW_HAND_ON_ROTATION: f64 = 1e-2;
+
 /// When Newton assembles and factorises a fresh tangent (docs/theory.md (6.2), (6.5b)).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum TangentUpdate {
@@ -68,10 +86,12 @@ pub enum TangentUpdate {
     /// per iteration, and refreshed at the iterate where it does not; an iterate reached with a
     /// kept tangent is accepted only below a tightened tolerance (6.5b). A step starts from a
     /// fresh tangent, except after a *rough* step (6.5f): one whose first increment had to be
-    /// refreshed and whose tangent refreshed there served the rest of the step. The next step
-    /// then takes its first increment with that factorisation and refreshes the tangent where
-    /// it lands, so that its later iterates, and the one accepted, come from its own tangent as
-    /// in any other step (the snapshot carries that factorisation). This is the default;
+    /// refreshed and whose tangent refreshed there served the rest of the step; after a *slow*
+    /// one, which converged with its first tangent alone but in [`SLOW_INCREMENTS`] or more; and
+    /// after a step that started so and converged quickly but not from near the root. The
+    /// next step then takes its first increment with that factorisation and refreshes the
+    /// tangent where it lands, so that its later iterates, and the one accepted, come from its
+    /// own tangent as in any other step (the snapshot carries that factorisation). This is the default;
     /// [`AcrossSteps`](Self::AcrossSteps) factorises less, but its iteration counts are not
     /// objective (`tests/objectivity.rs`, see that variant).
     #[default]
@@ -153,9 +173,13 @@ pub struct NewtonMemory {
     /// The largest contraction e_k / e_(k-1) of a kept-tangent increment in the last solve
     /// (0 without one): whether the next step may inherit the factorisation (6.5e).
     pub contraction: f64,
-    /// The last solve was rough (6.5f): under `PerStep` the next step of the same scheme and
-    /// about the same length takes its first increment with the solver's factorisation.
+    /// The last solve hands its factorisation on (rough, slow or a quick kept start, (6.5f)):
+    /// under `PerStep` the next step of the same scheme and about the same length takes its
+    /// first increment with the solver's factorisation.
     pub first_from_kept: bool,
+    /// ... because it was slow or a quick kept start: only if the step turned by at most
+    /// [`SLOW_HAND_ON_ROTATION`] (the caller, which measures the rotation, checks it).
+    pub turned_little_only: bool,
 }
 
 impl NewtonMemory {
@@ -168,6 +192,7 @@ impl NewtonMemory {
             factorisations: 0,
             contraction: 0.0,
             first_from_kept: false,
+            turned_little_only: false,
         }
     }
 }
@@ -250,9 +275,11 @@ fn solve_with_start(
     let mut contraction = 0.0f64;
     let kappa = if need_tangent || from_kept { KEPT_TANGENT_TOLERANCE } else { KEPT_ACROSS_TOLERANCE };
     // (6.5f): whether the first increment had to be refreshed, the residual of the start on its
-    // own scales, and the solves of a first increment given up
+    // own scales, the residual measure (6.4) where a kept first increment landed, and the solves
+    // of a first increment given up
     let mut rough = false;
     let mut start_size = ResidualSize::default();
+    let mut landing_err = 0.0;
     let mut given_up = 0;
     let mut kept_first = from_kept;
     // residual errors of the two previous iterates (quadratic convergence model)
@@ -331,6 +358,7 @@ fn solve_with_start(
             start_size = asm.residual_size;
         } else if landing {
             from_kept = false;
+            landing_err = err;
             let grown = asm.residual_size.on_scales_of(&start_size) > FROM_KEPT_GROWTH * start_size.on_scales_of(&start_size);
             if !err.is_finite() || grown {
                 // back to the start, which then takes a fresh tangent
@@ -421,9 +449,62 @@ fn solve_with_start(
         iterations += 1;
     }
     memory.contraction = contraction;
-    // rough, and the tangent refreshed at iterate 1 served the rest of the step (6.5f)
-    memory.first_from_kept = rough && memory.factorisations == if kept_first { 1 } else { 2 };
+    let hand_on =
+        hands_on(kept_first, rough, Convergence { iterations, factorisations: memory.factorisations, contraction, landing_err });
+    memory.first_from_kept = hand_on != HandOn::No;
+    memory.turned_little_only = hand_on == HandOn::IfTurnedLittle;
     Ok(NewtonReport { iterations: iterations + given_up, factorisations: memory.factorisations })
+}
+
+/// How a converged solve went, for [`hands_on`].
+#[derive(Clone, Copy, Debug)]
+struct Convergence {
+    /// Increments (after a first increment given up: from the fresh start).
+    iterations: usize,
+    factorisations: usize,
+    /// The largest contraction of a kept-tangent increment.
+    contraction: f64,
+    /// The residual measure (6.4) where a first increment from the kept factorisation landed.
+    landing_err: f64,
+}
+
+/// Whether the next step takes its first increment with the factorisation a solve ended with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum HandOn {
+    No,
+    Yes,
+    /// If the step turned by at most [`SLOW_HAND_ON_ROTATION`].
+    IfTurnedLittle,
+}
+
+/// Whether the next step takes its first increment with the factorisation this solve ended with
+/// (`PerStep`, docs/theory.md (6.5f)). `kept_first`: this step did so itself (and refreshed the
+/// tangent where that increment landed); `rough`: its first increment had to be refreshed (for a
+/// kept first increment: would have been).
+/// - a step from a fresh tangent hands on when it was rough and the tangent refreshed at iterate 1
+///   served (two factorisations), or when it was slow: the one tangent served, but only after
+///   [`SLOW_INCREMENTS`] increments or more, its kept ones contracting by at most
+///   [`ACROSS_CONTRACTION`] (slower contraction: a strongly nonlinear step, whose factorisation
+///   says little about the next);
+/// - a step from a kept factorisation hands on when the tangent refreshed where it landed served,
+///   and it was rough or converged within [`SLOW_INCREMENTS`] increments, its first one leaving
+///   a residual above [`KEPT_LANDING_RESIDUAL`] (quick).
+///
+/// A slow or quick step hands on only if it turned little ([`SLOW_HAND_ON_ROTATION`]).
+fn hands_on(kept_first: bool, rough: bool, c: Convergence) -> HandOn {
+    let served = c.factorisations == if kept_first { 1 } else { 2 };
+    let slow = if kept_first {
+        c.factorisations == 1 && c.iterations <= SLOW_INCREMENTS && c.landing_err > KEPT_LANDING_RESIDUAL
+    } else {
+        c.factorisations == 1 && c.iterations >= SLOW_INCREMENTS && c.contraction <= ACROSS_CONTRACTION
+    };
+    if rough && served {
+        HandOn::Yes
+    } else if slow {
+        HandOn::IfTurnedLittle
+    } else {
+        HandOn::No
+    }
 }
 
 /// Whether a step `(scheme, h)` starts from the factorisation kept from an earlier one, made
@@ -516,6 +597,31 @@ mod tests {
         // a support between free nodes, no free node
         assert_eq!(free_range(&[Some(0), None, Some(6)], 12), None);
         assert_eq!(free_range(&[None, None], 0), None);
+    }
+
+    #[test]
+    fn which_steps_hand_their_factorisation_on() {
+        let c = |iterations, factorisations, contraction, landing_err| Convergence {
+            iterations,
+            factorisations,
+            contraction,
+            landing_err,
+        };
+        // from a fresh tangent: rough and served (two factorisations), or slow (one, three
+        // increments or more, kept increments contracting by at most 0.3)
+        use HandOn::{IfTurnedLittle, No, Yes};
+        assert_eq!(hands_on(false, true, c(6, 2, 0.1, 0.0)), Yes);
+        assert_eq!(hands_on(false, true, c(8, 3, 0.1, 0.0)), No);
+        assert_eq!(hands_on(false, false, c(3, 1, 0.3, 0.0)), IfTurnedLittle);
+        assert_eq!(hands_on(false, false, c(2, 1, 0.01, 0.0)), No);
+        assert_eq!(hands_on(false, false, c(12, 1, 0.45, 0.0)), No);
+        // from the kept factorisation: the one refresh where it landed, rough or quick from a
+        // landing far from the root
+        assert_eq!(hands_on(true, true, c(7, 1, 0.1, 0.3)), Yes);
+        assert_eq!(hands_on(true, false, c(3, 1, 0.0, 1e-2)), IfTurnedLittle);
+        assert_eq!(hands_on(true, false, c(2, 1, 0.0, 2e-6)), No);
+        assert_eq!(hands_on(true, false, c(4, 1, 0.1, 1e-2)), No);
+        assert_eq!(hands_on(true, true, c(5, 2, 0.1, 0.3)), No);
     }
 
     #[test]

@@ -40,7 +40,7 @@ use crate::loads::{Drive, LineLoad, LineLoadError, Loads, PointLoad, Wrench};
 use crate::math::{rot, Quat, Vec3};
 use crate::model::{BeamModel, SupportKind};
 pub use crate::newton::TangentUpdate;
-use crate::newton::{self, NewtonError, NewtonMemory};
+use crate::newton::{self, NewtonError, NewtonMemory, SLOW_HAND_ON_ROTATION};
 use crate::outputs;
 use crate::profile::Profile;
 pub use crate::scheme::Scheme;
@@ -754,6 +754,10 @@ impl Simulation {
                 .fold(0.0, f64::max);
             if rmax > self.settings.max_rotation_per_step * 1.5 {
                 return Err(StepError::RotationTooLarge { time: t, step: h, rotation: rmax });
+            }
+            // a slow step hands its factorisation on only if it turned little (6.5f)
+            if self.newton.turned_little_only && rmax > SLOW_HAND_ON_ROTATION {
+                self.newton.first_from_kept = false;
             }
         }
         // commit, and roll back a state a host could not use (docs/reliability.md, "Numerics")

@@ -14,6 +14,7 @@ use quatbeam::model::BeamModel;
 use quatbeam::scenes;
 use quatbeam::shape::NodePlacement;
 use quatbeam::simulation::{Simulation, SolverSettings, StepStats, TangentUpdate};
+use quatbeam::state::Snapshot;
 
 /// S2 as published (2 elements of order 3, 4 Gauss points) to `t_end` at step h: the largest
 /// relative energy change after the loads, and the summed statistics.
@@ -173,4 +174,82 @@ fn s3_modified_newton_steps_are_as_converged_as_exact_newton_steps() {
     // the same level: within a factor 2 of exact Newton's or below 1e-12 (round-off of the
     // unknowns of the steel rod, whose residual round-off is ~1e-11 relative)
     assert!(modified <= (2.0 * exact).max(1e-12), "modified {modified:e}, exact {exact:e}");
+}
+
+/// S3 on the report's 1e-3 cell (4 elements of order 3, h = 1.25e-4): from a fresh tangent at
+/// the start a step converges with that one factorisation, but in four or five increments (its
+/// kept increments contract by 1e-2 to 1e-3 towards kappa tol). Such a step is *slow* and hands
+/// its factorisation to the next, which solves its first increment with it and refreshes the
+/// tangent where that lands; from there the refreshed tangent's exact increment reaches the
+/// tolerance, and a step that converged so quickly hands on again (docs/theory.md (6.5f)). The
+/// run takes one factorisation per step and about half the iterations of the same steps started
+/// fresh (each from the run's state with the kept factorisation taken out), and lands on exact
+/// Newton's tip to the Newton error.
+#[test]
+fn slow_steps_hand_their_factorisation_on() {
+    let (h, steps) = (1.25e-4, 80);
+    let sim = |tangent| {
+        let model = BeamModel::build(&scenes::s3(4, 3, NodePlacement::Equispaced)).unwrap();
+        let tip = model.last_node();
+        let mut sim = Simulation::new(model, SolverSettings { tangent, ..Default::default() }).unwrap();
+        let id = sim.add_point_load(tip, false);
+        sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
+        (sim, tip)
+    };
+    let (mut chained, tip) = sim(TangentUpdate::PerStep);
+    let (mut fresh, _) = sim(TangentUpdate::PerStep);
+    let (mut exact, _) = sim(TangentUpdate::EveryIteration);
+    let (mut sc, mut sf, mut carried) = (StepStats::default(), StepStats::default(), 0);
+    for _ in 0..steps {
+        let s = chained.advance(h, h).unwrap();
+        sc.iterations += s.iterations;
+        sc.factorisations += s.factorisations;
+        fresh.restore(&Snapshot { tangent: None, ..fresh.snapshot() }).unwrap();
+        let s = fresh.advance(h, h).unwrap();
+        sf.iterations += s.iterations;
+        sf.factorisations += s.factorisations;
+        exact.advance(h, h).unwrap();
+        carried += usize::from(chained.snapshot().tangent.is_some());
+    }
+    let x = exact.node_position(tip);
+    let d = |p: Vec3| (p - x).norm() / x.norm();
+    let (dc, df) = (d(chained.node_position(tip)), d(fresh.node_position(tip)));
+    println!(
+        "S3 4 el. P3, {steps} steps of {h}: handed on {sc:?} (the factorisation carried after {carried} steps), \
+         fresh starts {sf:?}; tip from exact Newton's {dc:.2e} / {df:.2e} relative"
+    );
+    // measured: 177 iterations and 80 factorisations handed on (the factorisation carried after
+    // every step), 329 and 80 from fresh starts; tips 1.7e-13 and 1.7e-14 from exact Newton's
+    assert!(sc.factorisations <= steps && carried + 2 >= steps, "{sc:?}, carried after {carried} steps");
+    assert!(10 * sc.iterations <= 6 * sf.iterations, "{sc:?} against {sf:?}");
+    assert!(dc < 1e-10 && df < 1e-10, "{dc:e} {df:e}");
+}
+
+/// S1 (the right-angle cantilever, 4 elements of order 2 per leg, h = 0.05, its force ramp and
+/// release, 0 to 15 s): its steps too converge with their one tangent in three to five
+/// increments, but once it moves they turn by 0.02 to 0.05 rad, and the last step's
+/// factorisation would serve the next step's first increment worse than a fresh tangent (the
+/// residual it leaves: 9-16 % against 0.02-0.1 %): a slow step hands its factorisation on only
+/// where it turned by at most 0.01 rad (docs/theory.md (6.5f)), here only in the first steps.
+#[test]
+fn slow_steps_that_turn_keep_their_factorisation_to_themselves() {
+    let h = 0.05;
+    let model = BeamModel::build(&scenes::s1(4, 2, NodePlacement::Equispaced)).unwrap();
+    let elbow = model.node(quatbeam::model::NodeRef::SegmentEnd(0)).unwrap();
+    let mut sim = Simulation::new(model, SolverSettings::default()).unwrap();
+    let id = sim.add_point_load(elbow, false);
+    let (mut slow, mut carried) = (0, 0);
+    for k in 0..300 {
+        let t = k as f64 * h;
+        let (f0, f1) = (scenes::s1_force(t).0, scenes::s1_force(t + h).0);
+        sim.set_load(id, Vec3::new(0.0, 0.0, f0), Vec3::zeros());
+        sim.set_load_rate(id, Vec3::new(0.0, 0.0, (f1 - f0) / h), Vec3::zeros());
+        let s = sim.advance(h, h).unwrap();
+        slow += usize::from(s.factorisations == 1 && s.iterations >= 3);
+        carried += usize::from(sim.snapshot().tangent.is_some());
+    }
+    println!("S1 300 steps of {h}: {slow} slow, the factorisation carried after {carried}");
+    // measured: 289 slow steps, the factorisation carried after 13 (without the rotation
+    // condition after 190)
+    assert!(slow >= 200 && carried <= 30, "{slow} slow steps, the factorisation carried after {carried}");
 }
