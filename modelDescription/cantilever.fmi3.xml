@@ -8,7 +8,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="quatbeam.cantilever"
-  instantiationToken="{4f0b4174-c825-a6fb-8495-9d203723faeb}"
+  instantiationToken="{650783a9-8e22-ab6f-aee2-678fd69ec289}"
   description="Geometrically exact 3D beam (velocity-based quaternion formulation): a straight cantilever clamped at its root and loaded at its free tip. Default parameters: the S3 steel rod, d = 10 mm, L = 1 m."
   author="quatbeam developers"
   version="0.2.0"
