@@ -6,8 +6,8 @@
 //! An iterate of a kept tangent accepted at the plain tolerance (kappa = 1 in (6.5b), the stop
 //! of the earlier `reuse_tangent`) fails the S3 test (7.7e-9 against exact Newton's 1.3e-9);
 //! on S2 it drifted 700 times more than exact Newton when that was 1.3e-10 at h = 0.1, and now
-//! that exact Newton's own drift there is 1.2e-8 it drifts as much (docs/theory.md, "How kappa
-//! is chosen").
+//! that exact Newton's own drift there is 1.2e-8 it drifts as much, which the S2 test refuses
+//! by asking a tenth of exact Newton's drift at h = 0.1 (docs/theory.md, "How kappa is chosen").
 
 use quatbeam::math::Vec3;
 use quatbeam::model::BeamModel;
@@ -63,6 +63,13 @@ fn s2_energy_with_modified_newton_is_as_constant_as_with_exact_newton() {
             // the same level: within a factor 2 of exact Newton's drift, or below 1e-13 (round-off
             // of ~3000 steps' energies)
             assert!(modified <= (2.0 * exact).max(1e-13), "{tangent:?} drift {modified:e}, exact Newton {exact:e}");
+            // at h = 0.1 exact Newton's last iterate lies near tol (since the extrapolated start,
+            // 1.2e-8) and the bound above no longer refuses the plain stop (kappa = 1 in (6.5b):
+            // 1.1e-8); the kept-tangent stop keeps S2 ten times and more below it (6.2e-11 at
+            // kappa = 1e-2, 8.2e-10 at 1e-1; docs/theory.md "How kappa is chosen")
+            if h == 0.1 {
+                assert!(modified <= 0.1 * exact, "{tangent:?} drift {modified:e}, exact Newton {exact:e}");
+            }
         }
     }
 }
