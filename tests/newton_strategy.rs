@@ -74,16 +74,23 @@ fn s2_energy_with_modified_newton_is_as_constant_as_with_exact_newton() {
     }
 }
 
+/// S3 (the steel rod under its tip force step) with `elements` of `order`: the simulation and
+/// the tip node.
+fn s3(elements: usize, order: usize, settings: SolverSettings) -> (Simulation, usize) {
+    let model = BeamModel::build(&scenes::s3(elements, order, NodePlacement::Equispaced)).unwrap();
+    let tip = model.last_node();
+    let mut sim = Simulation::new(model, settings).unwrap();
+    let id = sim.add_point_load(tip, false);
+    sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
+    (sim, tip)
+}
+
 /// S3 (the default scene) along 60 steps: modified Newton lands on exact Newton's tip to the
 /// Newton error, and factorises fewer tangents.
 #[test]
 fn s3_modified_newton_follows_exact_newton() {
     let run = |tangent| {
-        let model = BeamModel::build(&scenes::s3(8, 2, NodePlacement::Equispaced)).unwrap();
-        let tip = model.last_node();
-        let mut sim = Simulation::new(model, SolverSettings { tangent, ..Default::default() }).unwrap();
-        let id = sim.add_point_load(tip, false);
-        sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
+        let (mut sim, tip) = s3(8, 2, SolverSettings { tangent, ..Default::default() });
         let s = sim.advance(0.06, 1e-3).unwrap();
         (sim.node_position(tip), s)
     };
@@ -101,12 +108,7 @@ fn s3_modified_newton_follows_exact_newton() {
 #[test]
 fn tight_iteration_limit_cuts_no_more_steps_than_exact_newton() {
     let run = |tangent| {
-        let model = BeamModel::build(&scenes::s3(8, 2, NodePlacement::Equispaced)).unwrap();
-        let tip = model.last_node();
-        let settings = SolverSettings { tangent, max_iterations: 4, ..Default::default() };
-        let mut sim = Simulation::new(model, settings).unwrap();
-        let id = sim.add_point_load(tip, false);
-        sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
+        let (mut sim, tip) = s3(8, 2, SolverSettings { tangent, max_iterations: 4, ..Default::default() });
         let s = sim.advance(0.03, 1e-3).unwrap();
         (sim.node_position(tip), s)
     };
@@ -143,14 +145,7 @@ fn relative_difference(a: &[f64], b: &[f64]) -> f64 {
 #[test]
 fn s3_modified_newton_steps_are_as_converged_as_exact_newton_steps() {
     let h = 1e-3;
-    let sim = |tangent, tolerance| {
-        let model = BeamModel::build(&scenes::s3(8, 2, NodePlacement::Equispaced)).unwrap();
-        let tip = model.last_node();
-        let mut sim = Simulation::new(model, SolverSettings { tangent, tolerance, ..Default::default() }).unwrap();
-        let id = sim.add_point_load(tip, false);
-        sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
-        sim
-    };
+    let sim = |tangent, tolerance| s3(8, 2, SolverSettings { tangent, tolerance, ..Default::default() }).0;
     let default_tol = SolverSettings::default().tolerance;
     let mut reference = sim(TangentUpdate::EveryIteration, 1e-13);
     let mut runs = [sim(TangentUpdate::EveryIteration, default_tol), sim(TangentUpdate::PerStep, default_tol)];
@@ -195,14 +190,7 @@ fn s3_modified_newton_steps_are_as_converged_as_exact_newton_steps() {
 #[test]
 fn slow_steps_hand_their_factorisation_on() {
     let (h, steps) = (1.25e-4, 80);
-    let sim = |tangent| {
-        let model = BeamModel::build(&scenes::s3(4, 3, NodePlacement::Equispaced)).unwrap();
-        let tip = model.last_node();
-        let mut sim = Simulation::new(model, SolverSettings { tangent, ..Default::default() }).unwrap();
-        let id = sim.add_point_load(tip, false);
-        sim.set_load(id, Vec3::from(scenes::S3_FORCE), Vec3::zeros());
-        (sim, tip)
-    };
+    let sim = |tangent| s3(4, 3, SolverSettings { tangent, ..Default::default() });
     let (mut chained, tip) = sim(TangentUpdate::PerStep);
     let (mut fresh, _) = sim(TangentUpdate::PerStep);
     let (mut exact, _) = sim(TangentUpdate::EveryIteration);
