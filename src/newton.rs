@@ -70,10 +70,9 @@ pub const SLOW_INCREMENTS: usize = 3;
 pub const KEPT_LANDING_RESIDUAL: f64 = 1e-4;
 
 /// A slow step, or a quick one from a kept factorisation, hands its factorisation on only if no
-/// node turned by more than this (rad) in it ([`NewtonMemory::turned_little_only`]): the
-/// tangent depends on the configuration mostly through the rotations, and one made for a step
-/// that turned more serves the next one's first increment worse than a fresh tangent
-/// (docs/theory.md (6.5f)).
+/// node turned by more than this (rad) in it ([`largest_rotation`]): the tangent depends on the
+/// configuration mostly through the rotations, and one made for a step that turned more serves
+/// the next one's first increment worse than a fresh tangent (docs/theory.md (6.5f)).
 pub const SLOW_HAND_ON_ROTATION: f64 = 1e-2;
 
 /// When Newton assembles and factorises a fresh tangent (docs/theory.md (6.2), (6.5b)).
@@ -177,9 +176,6 @@ pub struct NewtonMemory {
     /// under `PerStep` the next step of the same scheme and about the same length takes its
     /// first increment with the solver's factorisation.
     pub first_from_kept: bool,
-    /// ... because it was slow or a quick kept start: only if the step turned by at most
-    /// [`SLOW_HAND_ON_ROTATION`] (the caller, which measures the rotation, checks it).
-    pub turned_little_only: bool,
 }
 
 impl NewtonMemory {
@@ -192,7 +188,6 @@ impl NewtonMemory {
             factorisations: 0,
             contraction: 0.0,
             first_from_kept: false,
-            turned_little_only: false,
         }
     }
 }
@@ -449,10 +444,12 @@ fn solve_with_start(
         iterations += 1;
     }
     memory.contraction = contraction;
-    let hand_on =
-        hands_on(kept_first, rough, Convergence { iterations, factorisations: memory.factorisations, contraction, landing_err });
-    memory.first_from_kept = hand_on != HandOn::No;
-    memory.turned_little_only = hand_on == HandOn::IfTurnedLittle;
+    let c = Convergence { iterations, factorisations: memory.factorisations, contraction, landing_err };
+    memory.first_from_kept = match hands_on(kept_first, rough, c) {
+        HandOn::No => false,
+        HandOn::Yes => true,
+        HandOn::IfTurnedLittle => largest_rotation(&asm.u, step.h) <= SLOW_HAND_ON_ROTATION,
+    };
     Ok(NewtonReport { iterations: iterations + given_up, factorisations: memory.factorisations })
 }
 
@@ -505,6 +502,12 @@ fn hands_on(kept_first: bool, rough: bool, c: Convergence) -> HandOn {
     } else {
         HandOn::No
     }
+}
+
+/// The largest rotation |Ω̄_i| h by which the step of length `h` with the unknowns `u` (six per
+/// node, the mean angular velocity last) turns a node.
+pub fn largest_rotation(u: &[f64], h: f64) -> f64 {
+    u.chunks_exact(6).map(|n| Vec3::from_row_slice(&n[3..6]).norm() * h).fold(0.0, f64::max)
 }
 
 /// Whether a step `(scheme, h)` starts from the factorisation kept from an earlier one, made

@@ -40,7 +40,7 @@ use crate::loads::{Drive, LineLoad, LineLoadError, Loads, PointLoad, Wrench};
 use crate::math::{rot, Quat, Vec3};
 use crate::model::{BeamModel, SupportKind};
 pub use crate::newton::TangentUpdate;
-use crate::newton::{self, NewtonError, NewtonMemory, SLOW_HAND_ON_ROTATION};
+use crate::newton::{self, NewtonError, NewtonMemory};
 use crate::outputs;
 use crate::profile::Profile;
 pub use crate::scheme::Scheme;
@@ -749,15 +749,9 @@ impl Simulation {
         stats.factorisations += report.factorisations;
         // rotation limit
         if !kind.is_static() {
-            let rmax = (0..self.state.nodes.len())
-                .map(|i| Vec3::from_row_slice(&self.asm.u[6 * i + 3..6 * i + 6]).norm() * h)
-                .fold(0.0, f64::max);
+            let rmax = newton::largest_rotation(&self.asm.u, h);
             if rmax > self.settings.max_rotation_per_step * 1.5 {
                 return Err(StepError::RotationTooLarge { time: t, step: h, rotation: rmax });
-            }
-            // a slow step hands its factorisation on only if it turned little (6.5f)
-            if self.newton.turned_little_only && rmax > SLOW_HAND_ON_ROTATION {
-                self.newton.first_from_kept = false;
             }
         }
         // commit, and roll back a state a host could not use (docs/reliability.md, "Numerics")

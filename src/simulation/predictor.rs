@@ -238,11 +238,11 @@ impl Predictor {
             if s.is_some() {
                 continue;
             }
+            let node = [&p0[..], &p1[..], &p2[..]];
             for kind in 0..2 {
                 let (mut e, mut m) = ([0.0f64; MEAN_STEPS], 0.0);
                 for i in 3 * kind..3 * kind + 3 {
                     m += x[i] * x[i];
-                    let node = [&p0[..], &p1[..], &p2[..]];
                     let d = [c0[i], extrapolated(1, &w1, &node, i), extrapolated(2, &w2, &node, i)].map(|p| p - x[i]);
                     for o in 0..MEAN_STEPS {
                         e[o] += d[o] * d[o];
