@@ -75,6 +75,40 @@ pub const KEPT_LANDING_RESIDUAL: f64 = 1e-4;
 /// the next one's first increment worse than a fresh tangent (docs/theory.md (6.5f)).
 pub const SLOW_HAND_ON_ROTATION: f64 = 1e-2;
 
+/// Steps whose lengths differ by at most this fraction count as equal: a `PerStep` step inherits
+/// the factorisation of the last step only if it is as long (docs/theory.md (6.5g); the tangent
+/// carries the scheme's 1/h terms, and a host's communication steps differ in the last bits).
+pub const INHERIT_EQUAL_LENGTH: f64 = 1e-9;
+
+/// A `PerStep` step that may inherit the last step's factorisation keeps it only if its start's
+/// residual (6.4) is at most this: nearly linear, and well predicted (S1 at h = 0.0125 starts at
+/// 1e-3 to 9e-3, S2 at h = 0.01 mostly below 2e-2); a start farther from the root (S3's steps,
+/// 0.13 to 0.8) takes only its first increment with it and refreshes the tangent where that
+/// lands, as after a slow step (docs/theory.md (6.5g)).
+pub const INHERIT_START_RESIDUAL: f64 = 2e-2;
+
+/// ... and the last step's kept increments contracted by at most this (none: a step that
+/// converged on the increments of its own tangent): at a slower contraction an inherited
+/// step needs more residual-only iterations to reach [`KEPT_ACROSS_TOLERANCE`] than a
+/// refresh costs (docs/theory.md (6.5g)).
+pub const INHERIT_CONTRACTION: f64 = 0.1;
+
+/// How the next step of a `PerStep` run starts, decided at the end of a solve from how it
+/// converged ([`next_start`], docs/theory.md (6.5f), (6.5g)).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum NextStart {
+    /// From a fresh tangent at its start.
+    #[default]
+    Fresh,
+    /// Its first increment with the factorisation this solve ended with, the tangent refreshed
+    /// where that increment lands (6.5f).
+    FirstIncrement,
+    /// From the factorisation this solve ended with, kept while it contracts, if the step is
+    /// as long ([`INHERIT_EQUAL_LENGTH`]) and starts within [`INHERIT_START_RESIDUAL`] of the
+    /// root; otherwise as [`Self::FirstIncrement`] (6.5g).
+    Inherit,
+}
+
 /// When Newton assembles and factorises a fresh tangent (docs/theory.md (6.2), (6.5b)).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum TangentUpdate {
@@ -172,10 +206,11 @@ pub struct NewtonMemory {
     /// The largest contraction e_k / e_(k-1) of a kept-tangent increment in the last solve
     /// (0 without one): whether the next step may inherit the factorisation (6.5e).
     pub contraction: f64,
-    /// The last solve hands its factorisation on (rough, slow or a quick kept start, (6.5f)):
-    /// under `PerStep` the next step of the same scheme and about the same length takes its
-    /// first increment with the solver's factorisation.
-    pub first_from_kept: bool,
+    /// How the next step starts ([`next_start`]): under `PerStep` a step of the same scheme
+    /// takes its first increment with the solver's factorisation after a rough or slow step, or a
+    /// quick kept start (about the same length, (6.5f)), or inherits it after a step that turned
+    /// little and whose kept increments contracted well (the same length, (6.5g)).
+    pub next: NextStart,
 }
 
 impl NewtonMemory {
@@ -187,7 +222,7 @@ impl NewtonMemory {
             u_start: vec![0.0; n],
             factorisations: 0,
             contraction: 0.0,
-            first_from_kept: false,
+            next: NextStart::Fresh,
         }
     }
 }
@@ -206,16 +241,17 @@ pub fn solve(
     memory: &mut NewtonMemory,
 ) -> Result<NewtonReport, NewtonError> {
     memory.factorisations = 0;
-    let from_kept = std::mem::take(&mut memory.first_from_kept);
+    let next = std::mem::take(&mut memory.next);
     if settings.tangent == TangentUpdate::EveryIteration {
         return solve_with(model, step, settings, asm, memory);
     }
     memory.u_start.copy_from_slice(&asm.u);
-    let from_kept = from_kept
-        && settings.tangent == TangentUpdate::PerStep
-        && !step.scheme.is_static()
-        && follows(asm.factored_for, (step.scheme, step.h));
-    match solve_with_start(model, step, settings, asm, memory, from_kept) {
+    let per_step = settings.tangent == TangentUpdate::PerStep && !step.scheme.is_static();
+    let key = (step.scheme, step.h);
+    let kept = per_step && follows(asm.factored_for, key);
+    let inherit = kept && next == NextStart::Inherit && as_long(asm.factored_for, key);
+    let start = Start { from_kept: kept && next != NextStart::Fresh && !inherit, inherit };
+    match solve_with_start(model, step, settings, asm, memory, start) {
         Err(NewtonError::NoConvergence { iterations: first, .. } | NewtonError::NonFinite { iterations: first }) => {
             asm.u.copy_from_slice(&memory.u_start);
             let exact = NewtonSettings { tangent: TangentUpdate::EveryIteration, ..*settings };
@@ -241,21 +277,34 @@ fn solve_with(
     asm: &mut Assembly,
     memory: &mut NewtonMemory,
 ) -> Result<NewtonReport, NewtonError> {
-    solve_with_start(model, step, settings, asm, memory, false)
+    solve_with_start(model, step, settings, asm, memory, Start::default())
 }
 
-/// [`solve_with`]; `from_kept`: the first increment is solved with the solver's factorisation
-/// (made for a step like this one, [`follows`]) and the tangent is refreshed at the iterate it
-/// reaches, unless that iterate's residual exceeds [`FROM_KEPT_GROWTH`] times the start's: then
-/// the step starts again from the start with a fresh tangent (6.5f).
+/// How a step starts besides from a fresh tangent ([`solve_with_start`]).
+#[derive(Clone, Copy, Debug, Default)]
+struct Start {
+    /// The first increment is solved with the solver's factorisation (made for a step like this
+    /// one, [`follows`]) and the tangent is refreshed at the iterate it reaches, unless that
+    /// iterate's residual exceeds [`FROM_KEPT_GROWTH`] times the start's: then the step starts
+    /// again from the start with a fresh tangent (6.5f).
+    from_kept: bool,
+    /// The step inherits the solver's factorisation (made for a step of the same scheme and
+    /// length, [`as_long`]): its first iterate is a residual-only one, the factorisation is kept
+    /// while it contracts, and an iterate reached with it is accepted below
+    /// [`KEPT_ACROSS_TOLERANCE`] of the tolerance (6.5g), as under `AcrossSteps` (6.5e).
+    inherit: bool,
+}
+
+/// [`solve_with`] from the start `start`.
 fn solve_with_start(
     model: &BeamModel,
     step: &StepInputs,
     settings: &NewtonSettings,
     asm: &mut Assembly,
     memory: &mut NewtonMemory,
-    mut from_kept: bool,
+    start: Start,
 ) -> Result<NewtonReport, NewtonError> {
+    let mut from_kept = start.from_kept;
     let tol = settings.tolerance;
     let mut iterations = 0;
     let mut err_prev = f64::INFINITY;
@@ -265,10 +314,11 @@ fn solve_with_start(
     let step_key = (step.scheme, step.h);
     let free = free_range(&asm.dof, asm.ndof);
     // Across steps: the factorisation in the solver serves this step (6.5e)?
-    let inherited = settings.tangent == TangentUpdate::AcrossSteps && inherits(asm.factored_for, step_key, memory.contraction);
+    let inherited = start.inherit
+        || (settings.tangent == TangentUpdate::AcrossSteps && inherits(asm.factored_for, step_key, memory.contraction));
     let mut need_tangent = !(from_kept || inherited);
     let mut contraction = 0.0f64;
-    let kappa = if need_tangent || from_kept { KEPT_TANGENT_TOLERANCE } else { KEPT_ACROSS_TOLERANCE };
+    let kappa = std::cell::Cell::new(if need_tangent || from_kept { KEPT_TANGENT_TOLERANCE } else { KEPT_ACROSS_TOLERANCE });
     // (6.5f): whether the first increment had to be refreshed, the residual of the start on its
     // own scales, the residual measure (6.4) where a kept first increment landed, and the solves
     // of a first increment given up
@@ -305,7 +355,7 @@ fn solve_with_start(
                 // tolerance kappa tol that exact Newton's quadratic step overshoots, or have reached
                 // round-off, where a kept tangent that contracted well (by 4 at least) suddenly no
                 // longer halves the unfloored error (docs/theory.md (6.5b)).
-                let tight = kappa * tol;
+                let tight = kappa.get() * tol;
                 let at_roundoff = iterations >= 2
                     && unfloored > 0.5 * unfloored_prev
                     && unfloored_prev <= KEPT_ROUNDOFF_CONTRACTION * unfloored_prev2;
@@ -351,6 +401,13 @@ fn solve_with_start(
         let mut err = asm.assemble(model, step, need_tangent);
         if iterations == 0 {
             start_size = asm.residual_size;
+            if start.inherit && given_up == 0 && (err > INHERIT_START_RESIDUAL || err.is_nan()) {
+                // a start this far from the root takes only its first increment with the
+                // inherited factorisation and refreshes the tangent where it lands (6.5g)
+                from_kept = true;
+                kept_first = true;
+                kappa.set(KEPT_TANGENT_TOLERANCE);
+            }
         } else if landing {
             from_kept = false;
             landing_err = err;
@@ -364,7 +421,7 @@ fn solve_with_start(
                 (unfloored_prev, unfloored_prev2, exact_increment) = (f64::INFINITY, f64::INFINITY, false);
                 continue;
             }
-            rough = kept_tangent_too_slow(err, err_prev, kappa * tol, settings.max_iterations - iterations);
+            rough = kept_tangent_too_slow(err, err_prev, kappa.get() * tol, settings.max_iterations - iterations);
         }
         if need_tangent {
             // the assembled tangent replaces the factors once factorised below
@@ -395,7 +452,7 @@ fn solve_with_start(
         }
         if iterations > 0
             && !need_tangent
-            && kept_tangent_too_slow(err, err_prev, kappa * tol, settings.max_iterations - iterations)
+            && kept_tangent_too_slow(err, err_prev, kappa.get() * tol, settings.max_iterations - iterations)
         {
             // a kept tangent that contracts slowly: refresh it at this iterate (6.5c)
             need_tangent = true;
@@ -445,11 +502,8 @@ fn solve_with_start(
     }
     memory.contraction = contraction;
     let c = Convergence { iterations, factorisations: memory.factorisations, contraction, landing_err };
-    memory.first_from_kept = match hands_on(kept_first, rough, c) {
-        HandOn::No => false,
-        HandOn::Yes => true,
-        HandOn::IfTurnedLittle => largest_rotation(&asm.u, step.h) <= SLOW_HAND_ON_ROTATION,
-    };
+    let per_step = settings.tangent == TangentUpdate::PerStep;
+    memory.next = next_start(per_step, kept_first, rough, c, largest_rotation(&asm.u, step.h));
     Ok(NewtonReport { iterations: iterations + given_up, factorisations: memory.factorisations })
 }
 
@@ -504,6 +558,26 @@ fn hands_on(kept_first: bool, rough: bool, c: Convergence) -> HandOn {
     }
 }
 
+/// How the step after a solve that converged as `c` starts (docs/theory.md (6.5f), (6.5g)):
+/// after a rough step whose refreshed tangent served ([`hands_on`]) it takes its first increment
+/// with this solve's factorisation; otherwise, under `PerStep` (`per_step`), it inherits that
+/// factorisation if no node `turned` by more than [`SLOW_HAND_ON_ROTATION`] and the kept
+/// increments contracted by at most [`INHERIT_CONTRACTION`] (none: 0, a step that converged on
+/// the increments of its own tangent): a step that turns little changes the tangent little, and
+/// its factorisation serves the next one as it served this one (a next step that starts far from
+/// the root, or is not as long, takes only its first increment with it, as after a slow step).
+/// Else a slow or quick step that turned as little hands its factorisation on to the next
+/// step's first increment.
+fn next_start(per_step: bool, kept_first: bool, rough: bool, c: Convergence, turned: f64) -> NextStart {
+    let little = turned <= SLOW_HAND_ON_ROTATION;
+    match hands_on(kept_first, rough, c) {
+        HandOn::Yes => NextStart::FirstIncrement,
+        _ if per_step && little && c.contraction <= INHERIT_CONTRACTION => NextStart::Inherit,
+        HandOn::IfTurnedLittle if little => NextStart::FirstIncrement,
+        _ => NextStart::Fresh,
+    }
+}
+
 /// The largest rotation |Ω̄_i| h by which the step of length `h` with the unknowns `u` (six per
 /// node, the mean angular velocity last) turns a node.
 pub fn largest_rotation(u: &[f64], h: f64) -> f64 {
@@ -522,6 +596,12 @@ fn inherits(factored: Option<(Scheme, f64)>, step: (Scheme, f64), contraction: f
 /// [`ACROSS_STEP_RATIO`].
 fn follows(factored: Option<(Scheme, f64)>, (scheme, h): (Scheme, f64)) -> bool {
     factored.is_some_and(|(s, hf)| s == scheme && (h / hf - 1.0).abs() <= ACROSS_STEP_RATIO)
+}
+
+/// Whether the solver's factorisation, made for `factored`, is one a step `(scheme, h)` of
+/// `PerStep` inherits (6.5g): the same scheme and length (to [`INHERIT_EQUAL_LENGTH`]).
+fn as_long(factored: Option<(Scheme, f64)>, (scheme, h): (Scheme, f64)) -> bool {
+    factored.is_some_and(|(s, hf)| s == scheme && (h / hf - 1.0).abs() <= INHERIT_EQUAL_LENGTH)
 }
 
 /// Whether a kept tangent must be refreshed at an iterate with residual `err` after one with
@@ -625,6 +705,27 @@ mod tests {
         assert_eq!(hands_on(true, false, c(2, 1, 0.0, 2e-6)), No);
         assert_eq!(hands_on(true, false, c(4, 1, 0.1, 1e-2)), No);
         assert_eq!(hands_on(true, true, c(5, 2, 0.1, 0.3)), No);
+    }
+
+    #[test]
+    fn which_steps_the_next_one_inherits() {
+        let c =
+            |iterations, factorisations, contraction| Convergence { iterations, factorisations, contraction, landing_err: 0.0 };
+        use NextStart::{FirstIncrement, Fresh, Inherit};
+        // a step that converged on its own tangent's increments (contraction 0) and turned
+        // little: inherited under PerStep only
+        assert_eq!(next_start(true, false, false, c(1, 1, 0.0), 1e-3), Inherit);
+        assert_eq!(next_start(false, false, false, c(1, 1, 0.0), 1e-3), Fresh);
+        // a kept contraction above INHERIT_CONTRACTION, or a step that turned more: not inherited
+        assert_eq!(next_start(true, false, false, c(2, 1, 0.2), 1e-3), Fresh);
+        assert_eq!(next_start(true, false, false, c(1, 1, 0.0), 0.02), Fresh);
+        // inherited before a slow step's hand-on (which it becomes where the next step starts
+        // far from the root), not before a rough one's
+        assert_eq!(next_start(true, false, false, c(3, 1, 0.05), 1e-3), Inherit);
+        assert_eq!(next_start(true, false, false, c(3, 1, 0.2), 1e-3), FirstIncrement);
+        assert_eq!(next_start(true, false, false, c(3, 1, 0.05), 0.02), Fresh);
+        assert_eq!(next_start(true, false, true, c(6, 2, 0.05), 0.02), FirstIncrement);
+        assert_eq!(next_start(true, false, true, c(6, 2, 0.05), 1e-3), FirstIncrement);
     }
 
     #[test]

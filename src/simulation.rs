@@ -40,7 +40,7 @@ use crate::loads::{Drive, LineLoad, LineLoadError, Loads, PointLoad, Wrench};
 use crate::math::{rot, Quat, Vec3};
 use crate::model::{BeamModel, SupportKind};
 pub use crate::newton::TangentUpdate;
-use crate::newton::{self, NewtonError, NewtonMemory};
+use crate::newton::{self, NewtonError, NewtonMemory, NextStart};
 use crate::outputs;
 use crate::profile::Profile;
 pub use crate::scheme::Scheme;
@@ -106,8 +106,9 @@ pub struct Simulation {
 }
 
 /// The tangent kept across steps as of the last committed step (`TangentUpdate::AcrossSteps`,
-/// docs/theory.md (6.5e); under `PerStep` the factorisation a rough step ends with, which the
-/// next step's first increment is solved with, (6.5f)): what a snapshot carries and what the
+/// docs/theory.md (6.5e); under `PerStep` the factorisation a rough or slow step ends with, which
+/// the next step's first increment is solved with, (6.5f), or that the next step inherits,
+/// (6.5g)): what a snapshot carries and what the
 /// solver is set back to when a step fails (a failed step may have factorised others).
 #[derive(Clone, Debug)]
 struct Kept {
@@ -115,6 +116,8 @@ struct Kept {
     key: Option<(Scheme, f64)>,
     /// Newton's contraction memory after that step ([`NewtonMemory::contraction`]).
     contraction: f64,
+    /// How the step after it starts under `PerStep` ([`NewtonMemory::next`]).
+    next: NextStart,
     /// Its matrix, in the solver's layout (room allocated only where the run keeps tangents).
     matrix: MatrixCopy,
 }
@@ -171,7 +174,7 @@ impl Simulation {
         let newton = NewtonMemory::new(6 * nn);
         let keeps = settings.tangent != TangentUpdate::EveryIteration;
         let matrix = if keeps { asm.solver.new_matrix_copy() } else { MatrixCopy::default() };
-        let kept = Kept { key: None, contraction: 0.0, matrix };
+        let kept = Kept { key: None, contraction: 0.0, next: NextStart::Fresh, matrix };
         Ok(Simulation {
             before_commit: BeamState::reference(&model),
             before_static: BeamState::reference(&model),
@@ -302,7 +305,7 @@ impl Simulation {
         if self.settings.consistent_initial_acceleration {
             // the mass matrix replaces any kept tangent in the solver
             self.kept.key = None;
-            self.newton.first_from_kept = false;
+            self.newton.next = NextStart::Fresh;
             let before: Vec<(Vec3, Vec3)> = self.state.nodes.iter().map(|n| (n.a, n.alpha)).collect();
             match self.compute_initial_acceleration() {
                 // loads that overflow double precision give no acceleration a host can read:
@@ -620,11 +623,14 @@ impl Simulation {
         let r = self.solve_step(kind, h, loads, stats);
         match self.settings.tangent {
             TangentUpdate::AcrossSteps if r.is_ok() => self.keep_tangent(stats.factorisations > factorisations),
-            // the factorisation of a rough step, for the next step's first increment (6.5f)
+            // the factorisation the next step takes its first increment with (6.5f) or inherits
+            // (6.5g)
             TangentUpdate::PerStep if r.is_ok() => {
-                if self.newton.first_from_kept {
+                if self.newton.next != NextStart::Fresh {
                     self.keep_tangent(stats.factorisations > factorisations);
-                    self.newton.first_from_kept = self.kept.key.is_some();
+                    if self.kept.key.is_none() {
+                        self.newton.next = NextStart::Fresh;
+                    }
                 } else {
                     self.kept.key = None;
                 }
@@ -649,6 +655,7 @@ impl Simulation {
             _ => self.kept.key = None,
         }
         self.kept.contraction = self.newton.contraction;
+        self.kept.next = self.newton.next;
     }
 
     /// Sets the solver back to the kept factorisation (after a failed step, a restore or a
@@ -664,8 +671,10 @@ impl Simulation {
             }
         }
         self.newton.contraction = self.kept.contraction;
-        // under `PerStep` a kept factorisation is there for the next step's first increment
-        self.newton.first_from_kept = self.settings.tangent == TangentUpdate::PerStep && self.asm.factored_for.is_some();
+        // under `PerStep` a kept factorisation is there for the next step's first increment or
+        // for it to inherit
+        let per_step = self.settings.tangent == TangentUpdate::PerStep && self.asm.factored_for.is_some();
+        self.newton.next = if per_step { self.kept.next } else { NextStart::Fresh };
     }
 
     fn solve_step(&mut self, kind: Scheme, h: f64, loads: &LoadValues, stats: &mut StepStats) -> Result<(), StepError> {
@@ -861,6 +870,7 @@ impl Simulation {
             scheme,
             h,
             contraction: kept.contraction,
+            next: kept.next,
             values: self.asm.solver.copy_to_csc(&kept.matrix),
         });
         Snapshot {
@@ -932,10 +942,12 @@ impl Simulation {
         // does not keep tangents ignores it); without one the next step refactorises
         self.kept.key = None;
         self.kept.contraction = 0.0;
+        self.kept.next = NextStart::Fresh;
         if let Some(t) = s.tangent.as_ref().filter(|_| keeps) {
             self.kept.matrix.set_csc(&t.values);
             self.kept.key = Some((t.scheme, t.h));
             self.kept.contraction = t.contraction;
+            self.kept.next = t.next;
         }
         self.reload_tangent();
         Ok(())

@@ -15,6 +15,7 @@ use crate::bytes::{frame, unframe, Kind, Reader, Writer, R};
 use crate::loads::{Drive, LineLoad, LineStation, Loads, PointLoad, Wrench};
 use crate::math::{Quat, Vec3};
 use crate::model::BeamModel;
+use crate::newton::NextStart;
 use crate::scheme::Scheme;
 
 /// Kinematic state of a node.
@@ -69,8 +70,8 @@ pub struct Snapshot {
     pub last_step: f64,
     pub last_iterations: usize,
     /// The factorised tangent Newton keeps for the next step (`TangentUpdate::AcrossSteps`,
-    /// docs/theory.md (6.5e); under `PerStep` the one a rough step ended with, for the next
-    /// step's first increment, (6.5f)), if any: the next step depends on it, so a restore
+    /// docs/theory.md (6.5e); under `PerStep` the one a rough or slow step ended with, for the
+    /// next step's first increment, (6.5f), or for the next step to inherit, (6.5g)), if any: the next step depends on it, so a restore
     /// refactorises it.
     pub tangent: Option<KeptTangent>,
     /// The last steps' unknowns that Newton's start extrapolates (scheme B; docs/theory.md (6.1b)).
@@ -130,15 +131,18 @@ pub struct KeptTangent {
     pub h: f64,
     /// The largest contraction of a kept-tangent increment in the last step (docs/theory.md (6.5e)).
     pub contraction: f64,
+    /// How the next step starts under `PerStep` (docs/theory.md (6.5f), (6.5g)).
+    pub next: NextStart,
     /// The matrix in the column-compressed order of the solver's pattern.
     pub values: Vec<f64>,
 }
 
 pub use crate::bytes::DecodeError;
 
-/// Format of both encodings below (bump on any change of their layout). Format 4 added the step
-/// means ([`StepMeans`]), format 3 the kept tangent ([`KeptTangent`]).
-pub const FORMAT: u32 = 4;
+/// Format of both encodings below (bump on any change of their layout). Format 5 added how the
+/// next step starts ([`KeptTangent::next`]), format 4 the step means ([`StepMeans`]), format 3
+/// the kept tangent ([`KeptTangent`]).
+pub const FORMAT: u32 = 5;
 const BEAM: Kind = Kind { magic: b"QBBEAM\0\0", format: FORMAT, name: "beam state" };
 const SNAPSHOT: Kind = Kind { magic: b"QBSNAP\0\0", format: FORMAT, name: "snapshot" };
 
@@ -235,7 +239,7 @@ impl Snapshot {
         w.f64(*last_step);
         w.len(*last_iterations);
         w.bool(tangent.is_some());
-        if let Some(KeptTangent { scheme, h, contraction, values }) = tangent {
+        if let Some(KeptTangent { scheme, h, contraction, next, values }) = tangent {
             match scheme {
                 Scheme::Midpoint => w.u8(0),
                 Scheme::BetaGamma { beta, gamma } => {
@@ -247,6 +251,11 @@ impl Snapshot {
             }
             w.f64(*h);
             w.f64(*contraction);
+            w.u8(match next {
+                NextStart::Fresh => 0,
+                NextStart::FirstIncrement => 1,
+                NextStart::Inherit => 2,
+            });
             w.len(values.len());
             values.iter().for_each(|v| w.f64(*v));
         }
@@ -313,12 +322,19 @@ impl Snapshot {
                 _ => return Err(DecodeError::Invalid { what: "time scheme", offset: at }),
             };
             let (h, contraction) = (r.f64()?, r.f64()?);
+            let at = r.offset();
+            let next = match r.u8()? {
+                0 => NextStart::Fresh,
+                1 => NextStart::FirstIncrement,
+                2 => NextStart::Inherit,
+                _ => return Err(DecodeError::Invalid { what: "start of the next step", offset: at }),
+            };
             let n = r.len(8)?;
             let mut values = Vec::with_capacity(n);
             for _ in 0..n {
                 values.push(r.f64()?);
             }
-            Some(KeptTangent { scheme, h, contraction, values })
+            Some(KeptTangent { scheme, h, contraction, next, values })
         } else {
             None
         };
@@ -645,6 +661,7 @@ mod tests {
             scheme: Scheme::BetaGamma { beta: 0.6, gamma: 0.55 },
             h: 1e-3,
             contraction: 0.03,
+            next: NextStart::Inherit,
             values: vec![1.5, -0.0, f64::MIN_POSITIVE, -2e300],
         });
         let mean = |t0: f64, k: f64| MeanStep {

@@ -190,18 +190,23 @@ fn a_failed_step_keeps_the_kept_factorisation() {
     }
 }
 
-/// The kept tangent is in the snapshot only where the next step uses it: across steps always,
-/// under the per-step modified Newton after a rough step only (docs/theory.md (6.5f)), never
-/// under exact Newton. S3 (the default scene, a force step on a steel rod) is rough at every
-/// step; S1's smooth ramp at h = 0.01 never is.
+/// The kept tangent is in the snapshot only where the next step uses it: across steps always;
+/// under the per-step modified Newton after a step that turned little with kept increments that
+/// contracted well, which the next step inherits (docs/theory.md (6.5g)), and after a rough step
+/// (6.5f); never under exact Newton. S1's smooth ramp at h = 0.01 turns by less than 0.01 rad per
+/// step and inherits; at h = 0.1 its steps turn by more and start fresh. S3 (the default scene, a
+/// force step on a steel rod) is rough at every step.
 #[test]
 fn only_runs_that_keep_tangents_carry_one() {
-    for (tangent, carried) in
-        [(TangentUpdate::AcrossSteps, true), (TangentUpdate::PerStep, false), (TangentUpdate::EveryIteration, false)]
-    {
+    for (tangent, h, carried) in [
+        (TangentUpdate::AcrossSteps, 0.01, true),
+        (TangentUpdate::PerStep, 0.01, true),
+        (TangentUpdate::PerStep, 0.1, false),
+        (TangentUpdate::EveryIteration, 0.01, false),
+    ] {
         let (mut sim, _) = s1_with(SolverSettings { tangent, ..Default::default() });
-        sim.advance(0.1, 0.01).unwrap();
-        assert_eq!(sim.snapshot().tangent.is_some(), carried, "{tangent:?}");
+        sim.advance(10.0 * h, h).unwrap();
+        assert_eq!(sim.snapshot().tangent.is_some(), carried, "{tangent:?} h = {h}");
     }
     for (tangent, carried) in [(TangentUpdate::PerStep, true), (TangentUpdate::EveryIteration, false)] {
         let (mut sim, _) = s3_with(SolverSettings { tangent, ..Default::default() });

@@ -248,3 +248,61 @@ fn slow_steps_that_turn_keep_their_factorisation_to_themselves() {
     // condition after 190)
     assert!(slow >= 200 && carried <= 30, "{slow} slow steps, the factorisation carried after {carried}");
 }
+
+/// S1 (the right-angle cantilever) on the report's 1e-4 cell (4 elements of order 4 per leg,
+/// h = 0.0125) along its force ramp, 0 to 1.5 s: its steps turn by less than 0.01 rad, start
+/// within 1e-3 to 1e-2 of the root (measure (6.4)) and converge on the increments of their own
+/// tangent, so the next step inherits the factorisation and keeps it while it contracts by 0.1
+/// or better (docs/theory.md (6.5g)): a fraction of the factorisations of the same steps started
+/// fresh (each from the run's state with the kept factorisation taken out: one per step, the
+/// default before (6.5g)), and the tip where exact Newton puts it to the Newton error. S3 (the
+/// default scene), whose steps start 0.13 to 0.8 from the root, keeps the factorisations of its
+/// rough steps.
+#[test]
+fn smooth_steps_inherit_the_factorisation() {
+    let (h, steps) = (0.0125, 120);
+    let sim = |tangent| {
+        let model = BeamModel::build(&scenes::s1(4, 4, NodePlacement::Equispaced)).unwrap();
+        let elbow = model.node(quatbeam::model::NodeRef::SegmentEnd(0)).unwrap();
+        let tip = model.last_node();
+        let mut sim = Simulation::new(model, SolverSettings { tangent, ..Default::default() }).unwrap();
+        let id = sim.add_point_load(elbow, false);
+        (sim, id, tip)
+    };
+    let (mut inherited, id, tip) = sim(TangentUpdate::PerStep);
+    let (mut fresh, _, _) = sim(TangentUpdate::PerStep);
+    let (mut exact, _, _) = sim(TangentUpdate::EveryIteration);
+    let (mut si, mut sf) = (StepStats::default(), StepStats::default());
+    for k in 0..steps {
+        let t = k as f64 * h;
+        let (f0, f1) = (scenes::s1_force(t).0, scenes::s1_force(t + h).0);
+        for s in [&mut inherited, &mut fresh, &mut exact] {
+            s.set_load(id, Vec3::new(0.0, 0.0, f0), Vec3::zeros());
+            s.set_load_rate(id, Vec3::new(0.0, 0.0, (f1 - f0) / h), Vec3::zeros());
+        }
+        let s = inherited.advance(h, h).unwrap();
+        si.iterations += s.iterations;
+        si.factorisations += s.factorisations;
+        fresh.restore(&Snapshot { tangent: None, ..fresh.snapshot() }).unwrap();
+        let s = fresh.advance(h, h).unwrap();
+        sf.iterations += s.iterations;
+        sf.factorisations += s.factorisations;
+        exact.advance(h, h).unwrap();
+    }
+    let x = exact.node_position(tip);
+    let d = |p: Vec3| (p - x).norm() / x.norm();
+    let (di, df) = (d(inherited.node_position(tip)), d(fresh.node_position(tip)));
+    println!(
+        "S1 4 el. P4 per leg, {steps} steps of {h}: inherited {si:?}, fresh starts {sf:?}; tip from exact Newton's \
+         {di:.2e} / {df:.2e} relative"
+    );
+    // measured: 451 iterations and 43 factorisations inherited, 145 and 120 from fresh starts;
+    // tips 4.3e-12 and 1.5e-15 from exact Newton's
+    assert!(sf.factorisations >= steps, "{sf:?}");
+    assert!(2 * si.factorisations <= steps, "{si:?}: the steps did not inherit the factorisation");
+    assert!(di < 1e-10 && df < 1e-10, "{di:e} {df:e}");
+    // S3: every step rough, none inherited
+    let (mut sim, _) = s3(8, 2, SolverSettings::default());
+    let s = sim.advance(0.06, 1e-3).unwrap();
+    assert!(s.factorisations >= s.steps, "{s:?}");
+}

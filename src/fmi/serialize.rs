@@ -156,9 +156,10 @@ impl From<InvalidState> for DecodeError {
     }
 }
 
-/// Format 5: the snapshot carries the step means Newton's start extrapolates (format 4 did not);
-/// format 4 added the tangent Newton keeps across steps, format 2 wrote its own copy of the snapshot.
-const FMU_STATE: bytes::Kind = bytes::Kind { magic: b"QBFMUST\0", format: 5, name: "FMU state" };
+/// Format 6: the snapshot's kept tangent carries how the next step starts (format 5 did not);
+/// format 5 added the step means Newton's start extrapolates, format 4 the tangent Newton keeps
+/// across steps, format 2 wrote its own copy of the snapshot.
+const FMU_STATE: bytes::Kind = bytes::Kind { magic: b"QBFMUST\0", format: 6, name: "FMU state" };
 
 type R<T> = Result<T, DecodeError>;
 

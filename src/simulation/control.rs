@@ -67,7 +67,8 @@ const SHRINK_MIN: f64 = 0.2;
 /// advance fails at once ([`StepError::ToleranceNotMet`], or the last Newton failure) instead
 /// of crawling into the work cap (a step load exciting modes of 1e5 Hz: docs/accuracy.md).
 const MIN_STEP_FRACTION: f64 = 1e-4;
-/// With the factorisation kept across steps, a proposed growth of the step up to this factor is
+/// With the factorisation kept across steps (`AcrossSteps`, or a `PerStep` step that the next
+/// one inherits, (6.5g)), a proposed growth of the step up to this factor is
 /// not taken: the step stays, and so does the factorisation made for its length (docs/theory.md
 /// (6.12a); Hairer & Wanner's RADAU5 keeps its LU decomposition by the same rule, with 1.2: its
 /// QUOT1 = 1, QUOT2 = 1.2). Measured on `tests/error_control.rs` (cost at equal error): 1.2 leaves S1 at 1e-5
@@ -238,6 +239,17 @@ fn rejected_factor(r: f64) -> f64 {
 }
 
 impl Simulation {
+    /// Whether the next step starts from the factorisation the last one left: under
+    /// `AcrossSteps`, or under `PerStep` when it inherits it (docs/theory.md (6.5g)), provided it
+    /// is as long.
+    fn keeps_factorisation(&self) -> bool {
+        match self.settings.tangent {
+            TangentUpdate::AcrossSteps => true,
+            TangentUpdate::PerStep => self.newton.next == crate::newton::NextStart::Inherit,
+            TangentUpdate::EveryIteration => false,
+        }
+    }
+
     /// The relative local error estimate of the last accepted internal step (docs/accuracy.md);
     /// 0 without error control or before the first step.
     pub fn last_error_estimate(&self) -> f64 {
@@ -343,7 +355,7 @@ impl Simulation {
                     self.control.history.push(&saved, &self.state, h);
                     self.control.elapsed += h;
                     let mut next = h * accepted_factor(r, self.control.ratio_prev);
-                    if self.settings.tangent == TangentUpdate::AcrossSteps && (1.0..=KEPT_GROWTH_MAX).contains(&(next / h)) {
+                    if self.keeps_factorisation() && (1.0..=KEPT_GROWTH_MAX).contains(&(next / h)) {
                         // a growth this small is not worth the factorisation it costs (6.12a)
                         next = h;
                     }

@@ -35,11 +35,11 @@ pub struct SolverSettings {
     pub linear_solver: LinearSolverKind,
     /// When Newton assembles and factorises a fresh tangent: every iteration (exact Newton),
     /// once per step and again where the residual contracts slowly (modified Newton, the
-    /// default; after a rough step the next one's first increment uses the factorisation that
-    /// step ended with, (6.5f)), or kept across steps as well while it contracts (docs/theory.md
-    /// (6.5e)). The
-    /// converged result obeys the same test; an iterate reached with a kept tangent must pass a
-    /// tolerance 1000 times tighter (1e5 in a step that inherited its factorisation;
+    /// default; after a rough or slow step the next one's first increment uses the factorisation
+    /// that step ended with, (6.5f), and a step that turned little and starts near the root
+    /// inherits it, (6.5g)), or kept across steps as well while it contracts (docs/theory.md
+    /// (6.5e)). The converged result obeys the same test; an iterate reached with a kept tangent
+    /// must pass a tolerance 100 times tighter (1e5 in a step that inherited its factorisation;
     /// docs/theory.md (6.5b)), which keeps the accuracy of exact Newton (S2's energy).
     pub tangent: TangentUpdate,
     /// Start from the consistent initial acceleration `M a0 = F(0) - F_int(0)` (default). With
