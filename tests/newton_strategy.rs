@@ -178,6 +178,20 @@ fn s3_modified_newton_steps_are_as_converged_as_exact_newton_steps() {
     assert!(modified <= (2.0 * exact).max(1e-12), "modified {modified:e}, exact {exact:e}");
 }
 
+/// One step of h of three runs of one problem: `kept` as it goes, `fresh` from its own state with
+/// the kept factorisation taken out (a fresh tangent at the start), `exact` (exact Newton); the
+/// iterations and factorisations of the first two added to `stats`.
+fn step_kept_fresh_exact([kept, fresh, exact]: [&mut Simulation; 3], h: f64, [sk, sf]: [&mut StepStats; 2]) {
+    let s = kept.advance(h, h).unwrap();
+    sk.iterations += s.iterations;
+    sk.factorisations += s.factorisations;
+    fresh.restore(&Snapshot { tangent: None, ..fresh.snapshot() }).unwrap();
+    let s = fresh.advance(h, h).unwrap();
+    sf.iterations += s.iterations;
+    sf.factorisations += s.factorisations;
+    exact.advance(h, h).unwrap();
+}
+
 /// S3 on the report's 1e-3 cell (4 elements of order 3, h = 1.25e-4): from a fresh tangent at
 /// the start a step converges with that one factorisation, but in four or five increments (its
 /// kept increments contract by 1e-2 to 1e-3 towards kappa tol). Such a step is *slow* and hands
@@ -196,14 +210,7 @@ fn slow_steps_hand_their_factorisation_on() {
     let (mut exact, _) = sim(TangentUpdate::EveryIteration);
     let (mut sc, mut sf, mut carried) = (StepStats::default(), StepStats::default(), 0);
     for _ in 0..steps {
-        let s = chained.advance(h, h).unwrap();
-        sc.iterations += s.iterations;
-        sc.factorisations += s.factorisations;
-        fresh.restore(&Snapshot { tangent: None, ..fresh.snapshot() }).unwrap();
-        let s = fresh.advance(h, h).unwrap();
-        sf.iterations += s.iterations;
-        sf.factorisations += s.factorisations;
-        exact.advance(h, h).unwrap();
+        step_kept_fresh_exact([&mut chained, &mut fresh, &mut exact], h, [&mut sc, &mut sf]);
         carried += usize::from(chained.snapshot().tangent.is_some());
     }
     let x = exact.node_position(tip);
@@ -280,14 +287,7 @@ fn smooth_steps_inherit_the_factorisation() {
             s.set_load(id, Vec3::new(0.0, 0.0, f0), Vec3::zeros());
             s.set_load_rate(id, Vec3::new(0.0, 0.0, (f1 - f0) / h), Vec3::zeros());
         }
-        let s = inherited.advance(h, h).unwrap();
-        si.iterations += s.iterations;
-        si.factorisations += s.factorisations;
-        fresh.restore(&Snapshot { tangent: None, ..fresh.snapshot() }).unwrap();
-        let s = fresh.advance(h, h).unwrap();
-        sf.iterations += s.iterations;
-        sf.factorisations += s.factorisations;
-        exact.advance(h, h).unwrap();
+        step_kept_fresh_exact([&mut inherited, &mut fresh, &mut exact], h, [&mut si, &mut sf]);
     }
     let x = exact.node_position(tip);
     let d = |p: Vec3| (p - x).norm() / x.norm();
