@@ -124,9 +124,13 @@ pub enum TangentUpdate {
     /// after a step that started so and converged quickly but not from near the root. The
     /// next step then takes its first increment with that factorisation and refreshes the
     /// tangent where it lands, so that its later iterates, and the one accepted, come from its
-    /// own tangent as in any other step (the snapshot carries that factorisation). This is the default;
-    /// [`AcrossSteps`](Self::AcrossSteps) factorises less, but its iteration counts are not
-    /// objective (`tests/objectivity.rs`, see that variant).
+    /// own tangent as in any other step. After a step that turned by at most
+    /// [`SLOW_HAND_ON_ROTATION`] and whose kept increments contracted by at most
+    /// [`INHERIT_CONTRACTION`], the next step of the same length *inherits* the factorisation
+    /// if it starts within [`INHERIT_START_RESIDUAL`] of the root: it keeps it while it
+    /// contracts, as [`AcrossSteps`](Self::AcrossSteps) does (6.5g). The snapshot carries the
+    /// factorisation either way. This is the default; `AcrossSteps` inherits wherever the last
+    /// step contracted by 0.3, which pays on smooth runs and loses elsewhere (docs/benchmarks.md).
     #[default]
     PerStep,
     /// As `PerStep`, and the factorisation is also kept from step to step (6.5e): a step of the
