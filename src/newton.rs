@@ -571,11 +571,14 @@ fn hands_on(kept_first: bool, rough: bool, c: Convergence) -> HandOn {
 /// its factorisation serves the next one as it served this one (a next step that starts far from
 /// the root, or is not as long, takes only its first increment with it, as after a slow step).
 /// Else a slow or quick step that turned as little hands its factorisation on to the next
-/// step's first increment.
+/// step's first increment; a rough step whose refreshed tangent did not serve either (it
+/// refactorised again) leaves the next step to start fresh.
 fn next_start(per_step: bool, kept_first: bool, rough: bool, c: Convergence, turned: f64) -> NextStart {
     let little = turned <= SLOW_HAND_ON_ROTATION;
     match hands_on(kept_first, rough, c) {
         HandOn::Yes => NextStart::FirstIncrement,
+        // a rough step whose refreshed tangent did not serve either: refactorised again
+        HandOn::No if rough => NextStart::Fresh,
         _ if per_step && little && c.contraction <= INHERIT_CONTRACTION => NextStart::Inherit,
         HandOn::IfTurnedLittle if little => NextStart::FirstIncrement,
         _ => NextStart::Fresh,
@@ -730,6 +733,19 @@ mod tests {
         assert_eq!(next_start(true, false, false, c(3, 1, 0.05), 0.02), Fresh);
         assert_eq!(next_start(true, false, true, c(6, 2, 0.05), 0.02), FirstIncrement);
         assert_eq!(next_start(true, false, true, c(6, 2, 0.05), 1e-3), FirstIncrement);
+        // a rough step that refactorised again (its kept contraction says nothing): fresh
+        assert_eq!(next_start(true, false, true, c(6, 3, 0.0), 1e-3), Fresh);
+        assert_eq!(next_start(true, true, true, c(6, 2, 0.0), 1e-3), Fresh);
+    }
+
+    #[test]
+    fn a_step_inherits_only_a_factorisation_of_its_own_length() {
+        let (m, bg) = (Scheme::Midpoint, Scheme::BetaGamma { beta: 0.6, gamma: 0.55 });
+        let f = Some((m, 0.01));
+        assert!(as_long(f, (m, 0.01 * (1.0 + 1e-12))) && as_long(f, (m, 0.01)));
+        // a controller's step a few per cent longer takes only its first increment with it
+        assert!(!as_long(f, (m, 0.0101)) && follows(f, (m, 0.0101)));
+        assert!(!as_long(f, (bg, 0.01)) && !as_long(None, (m, 0.01)));
     }
 
     #[test]

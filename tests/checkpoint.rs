@@ -8,6 +8,7 @@
 use quatbeam::linsolve::LinearSolverKind;
 use quatbeam::math::Vec3;
 use quatbeam::model::{BeamModel, NodeRef};
+use quatbeam::newton::NextStart;
 use quatbeam::scenes;
 use quatbeam::shape::NodePlacement;
 use quatbeam::simulation::{Scheme, Simulation, SolverSettings, StateError, StepStats, TangentUpdate};
@@ -37,26 +38,33 @@ fn bytes(s: &Snapshot) -> Vec<u8> {
 
 #[test]
 fn encoded_snapshot_continues_bit_for_bit() {
-    for (scheme, tangent) in [
-        (Scheme::Midpoint, TangentUpdate::PerStep),
-        (Scheme::BetaGamma { beta: 0.6, gamma: 0.55 }, TangentUpdate::PerStep),
-        (Scheme::Midpoint, TangentUpdate::AcrossSteps),
-        (Scheme::BetaGamma { beta: 0.6, gamma: 0.55 }, TangentUpdate::AcrossSteps),
+    // h = 0.01: S1's steps turn little and the next one inherits the factorisation under
+    // PerStep too (docs/theory.md (6.5g)); at h = 0.25 they turn more and start fresh
+    for (scheme, tangent, h) in [
+        (Scheme::Midpoint, TangentUpdate::PerStep, 0.25),
+        (Scheme::BetaGamma { beta: 0.6, gamma: 0.55 }, TangentUpdate::PerStep, 0.25),
+        (Scheme::Midpoint, TangentUpdate::PerStep, 0.01),
+        (Scheme::Midpoint, TangentUpdate::AcrossSteps, 0.25),
+        (Scheme::BetaGamma { beta: 0.6, gamma: 0.55 }, TangentUpdate::AcrossSteps, 0.25),
     ] {
         let settings = SolverSettings { scheme, tangent, ..Default::default() };
         let (mut sim, _) = s1_with(settings);
-        sim.advance(1.0, 0.25).unwrap();
+        sim.advance(4.0 * h, h).unwrap();
         if tangent == TangentUpdate::AcrossSteps {
             assert!(sim.snapshot().tangent.is_some());
+        }
+        if h < 0.25 {
+            let next = sim.snapshot().tangent.map(|t| t.next);
+            assert_eq!(next, Some(NextStart::Inherit), "the next step of S1 at h = {h} does not inherit");
         }
         let saved = bytes(&sim.snapshot());
         let (mut other, _) = s1_with(settings);
         other.restore(&Snapshot::decode(&saved).unwrap()).unwrap();
         assert_eq!(bytes(&other.snapshot()), saved);
         for _ in 0..4 {
-            sim.advance(0.25, 0.25).unwrap();
-            other.advance(0.25, 0.25).unwrap();
-            assert_eq!(bytes(&other.snapshot()), bytes(&sim.snapshot()), "{scheme:?}");
+            let s = sim.advance(h, h).unwrap();
+            assert_eq!(other.advance(h, h).unwrap(), s, "{scheme:?} h = {h}");
+            assert_eq!(bytes(&other.snapshot()), bytes(&sim.snapshot()), "{scheme:?} h = {h}");
         }
         // the beam state alone round-trips too
         let mut state = Vec::new();
