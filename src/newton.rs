@@ -215,6 +215,9 @@ pub struct NewtonMemory {
     /// quick kept start (about the same length, (6.5f)), or inherits it after a step that turned
     /// little and whose kept increments contracted well (the same length, (6.5g)).
     pub next: NextStart,
+    /// The largest rotation by which the last converged solve turns a node
+    /// ([`largest_rotation`]): for [`next_start`] and the step's rotation limit.
+    pub turned: f64,
 }
 
 impl NewtonMemory {
@@ -227,6 +230,7 @@ impl NewtonMemory {
             factorisations: 0,
             contraction: 0.0,
             next: NextStart::Fresh,
+            turned: 0.0,
         }
     }
 }
@@ -252,8 +256,8 @@ pub fn solve(
     memory.u_start.copy_from_slice(&asm.u);
     let per_step = settings.tangent == TangentUpdate::PerStep && !step.scheme.is_static();
     let key = (step.scheme, step.h);
-    let kept = per_step && follows(asm.factored_for, key);
-    let inherit = kept && next == NextStart::Inherit && as_long(asm.factored_for, key);
+    let kept = per_step && made_for(asm.factored_for, key, ACROSS_STEP_RATIO);
+    let inherit = kept && next == NextStart::Inherit && made_for(asm.factored_for, key, INHERIT_EQUAL_LENGTH);
     let start = Start { from_kept: kept && next != NextStart::Fresh && !inherit, inherit };
     match solve_with_start(model, step, settings, asm, memory, start) {
         Err(NewtonError::NoConvergence { iterations: first, .. } | NewtonError::NonFinite { iterations: first }) => {
@@ -288,12 +292,12 @@ fn solve_with(
 #[derive(Clone, Copy, Debug, Default)]
 struct Start {
     /// The first increment is solved with the solver's factorisation (made for a step like this
-    /// one, [`follows`]) and the tangent is refreshed at the iterate it reaches, unless that
+    /// one: [`made_for`] within [`ACROSS_STEP_RATIO`]) and the tangent is refreshed at the iterate it reaches, unless that
     /// iterate's residual exceeds [`FROM_KEPT_GROWTH`] times the start's: then the step starts
     /// again from the start with a fresh tangent (6.5f).
     from_kept: bool,
     /// The step inherits the solver's factorisation (made for a step of the same scheme and
-    /// length, [`as_long`]): its first iterate is a residual-only one, the factorisation is kept
+    /// length, [`made_for`] within [`INHERIT_EQUAL_LENGTH`]): its first iterate is a residual-only one, the factorisation is kept
     /// while it contracts, and an iterate reached with it is accepted below
     /// [`KEPT_ACROSS_TOLERANCE`] of the tolerance (6.5g), as under `AcrossSteps` (6.5e).
     inherit: bool,
@@ -507,7 +511,8 @@ fn solve_with_start(
     memory.contraction = contraction;
     let c = Convergence { iterations, factorisations: memory.factorisations, contraction, landing_err };
     let per_step = settings.tangent == TangentUpdate::PerStep;
-    memory.next = next_start(per_step, kept_first, rough, c, largest_rotation(&asm.u, step.h));
+    memory.turned = largest_rotation(&asm.u, step.h);
+    memory.next = next_start(per_step, kept_first, rough, c, memory.turned);
     Ok(NewtonReport { iterations: iterations + given_up, factorisations: memory.factorisations })
 }
 
@@ -587,7 +592,7 @@ fn next_start(per_step: bool, kept_first: bool, rough: bool, c: Convergence, tur
 
 /// The largest rotation |Ω̄_i| h by which the step of length `h` with the unknowns `u` (six per
 /// node, the mean angular velocity last) turns a node.
-pub fn largest_rotation(u: &[f64], h: f64) -> f64 {
+fn largest_rotation(u: &[f64], h: f64) -> f64 {
     u.chunks_exact(6).map(|n| Vec3::from_row_slice(&n[3..6]).norm() * h).fold(0.0, f64::max)
 }
 
@@ -595,20 +600,15 @@ pub fn largest_rotation(u: &[f64], h: f64) -> f64 {
 /// for `factored` and whose kept increments contracted by at most `contraction` in the last
 /// step (docs/theory.md (6.5e)).
 fn inherits(factored: Option<(Scheme, f64)>, step: (Scheme, f64), contraction: f64) -> bool {
-    follows(factored, step) && contraction <= ACROSS_CONTRACTION
+    made_for(factored, step, ACROSS_STEP_RATIO) && contraction <= ACROSS_CONTRACTION
 }
 
-/// Whether the solver's factorisation, made for `factored`, serves the first increment of a
-/// step `(scheme, h)` after a rough step (6.5f): the same scheme, a length within
-/// [`ACROSS_STEP_RATIO`].
-fn follows(factored: Option<(Scheme, f64)>, (scheme, h): (Scheme, f64)) -> bool {
-    factored.is_some_and(|(s, hf)| s == scheme && (h / hf - 1.0).abs() <= ACROSS_STEP_RATIO)
-}
-
-/// Whether the solver's factorisation, made for `factored`, is one a step `(scheme, h)` of
-/// `PerStep` inherits (6.5g): the same scheme and length (to [`INHERIT_EQUAL_LENGTH`]).
-fn as_long(factored: Option<(Scheme, f64)>, (scheme, h): (Scheme, f64)) -> bool {
-    factored.is_some_and(|(s, hf)| s == scheme && (h / hf - 1.0).abs() <= INHERIT_EQUAL_LENGTH)
+/// Whether the solver's factorisation, made for `factored`, is one for a step `(scheme, h)`:
+/// the same scheme and a length within `ratio` of it. A step after a rough or slow one takes
+/// its first increment with it within [`ACROSS_STEP_RATIO`] (6.5f), as `AcrossSteps` inherits it
+/// (6.5e); a `PerStep` step inherits it within [`INHERIT_EQUAL_LENGTH`] (6.5g).
+fn made_for(factored: Option<(Scheme, f64)>, (scheme, h): (Scheme, f64), ratio: f64) -> bool {
+    factored.is_some_and(|(s, hf)| s == scheme && (h / hf - 1.0).abs() <= ratio)
 }
 
 /// Whether a kept tangent must be refreshed at an iterate with residual `err` after one with
@@ -742,9 +742,10 @@ mod tests {
     fn a_step_inherits_only_a_factorisation_of_its_own_length() {
         let (m, bg) = (Scheme::Midpoint, Scheme::BetaGamma { beta: 0.6, gamma: 0.55 });
         let f = Some((m, 0.01));
+        let as_long = |f, step| made_for(f, step, INHERIT_EQUAL_LENGTH);
         assert!(as_long(f, (m, 0.01 * (1.0 + 1e-12))) && as_long(f, (m, 0.01)));
         // a controller's step a few per cent longer takes only its first increment with it
-        assert!(!as_long(f, (m, 0.0101)) && follows(f, (m, 0.0101)));
+        assert!(!as_long(f, (m, 0.0101)) && made_for(f, (m, 0.0101), ACROSS_STEP_RATIO));
         assert!(!as_long(f, (bg, 0.01)) && !as_long(None, (m, 0.01)));
     }
 

@@ -758,7 +758,8 @@ impl Simulation {
         stats.factorisations += report.factorisations;
         // rotation limit
         if !kind.is_static() {
-            let rmax = newton::largest_rotation(&self.asm.u, h);
+            // measured by Newton on the converged unknowns (`newton::largest_rotation`)
+            let rmax = self.newton.turned;
             if rmax > self.settings.max_rotation_per_step * 1.5 {
                 return Err(StepError::RotationTooLarge { time: t, step: h, rotation: rmax });
             }

@@ -85,6 +85,24 @@ fn s3(elements: usize, order: usize, settings: SolverSettings) -> (Simulation, u
     (sim, tip)
 }
 
+/// S1 (the right-angle cantilever) with `elements` of `order` per leg: the simulation, its elbow
+/// load and the tip node; [`s1_force`] sets the load of a step.
+fn s1(elements: usize, order: usize, settings: SolverSettings) -> (Simulation, usize, usize) {
+    let model = BeamModel::build(&scenes::s1(elements, order, NodePlacement::Equispaced)).unwrap();
+    let elbow = model.node(quatbeam::model::NodeRef::SegmentEnd(0)).unwrap();
+    let tip = model.last_node();
+    let mut sim = Simulation::new(model, settings).unwrap();
+    let id = sim.add_point_load(elbow, false);
+    (sim, id, tip)
+}
+
+/// S1's elbow force ramp over the step [t, t + h] on the load `id` (value and rate).
+fn s1_force(sim: &mut Simulation, id: usize, t: f64, h: f64) {
+    let (f0, f1) = (scenes::s1_force(t).0, scenes::s1_force(t + h).0);
+    sim.set_load(id, Vec3::new(0.0, 0.0, f0), Vec3::zeros());
+    sim.set_load_rate(id, Vec3::new(0.0, 0.0, (f1 - f0) / h), Vec3::zeros());
+}
+
 /// S3 (the default scene) along 60 steps: modified Newton lands on exact Newton's tip to the
 /// Newton error, and factorises fewer tangents.
 #[test]
@@ -236,16 +254,10 @@ fn slow_steps_hand_their_factorisation_on() {
 #[test]
 fn slow_steps_that_turn_keep_their_factorisation_to_themselves() {
     let h = 0.05;
-    let model = BeamModel::build(&scenes::s1(4, 2, NodePlacement::Equispaced)).unwrap();
-    let elbow = model.node(quatbeam::model::NodeRef::SegmentEnd(0)).unwrap();
-    let mut sim = Simulation::new(model, SolverSettings::default()).unwrap();
-    let id = sim.add_point_load(elbow, false);
+    let (mut sim, id, _) = s1(4, 2, SolverSettings::default());
     let (mut slow, mut carried) = (0, 0);
     for k in 0..300 {
-        let t = k as f64 * h;
-        let (f0, f1) = (scenes::s1_force(t).0, scenes::s1_force(t + h).0);
-        sim.set_load(id, Vec3::new(0.0, 0.0, f0), Vec3::zeros());
-        sim.set_load_rate(id, Vec3::new(0.0, 0.0, (f1 - f0) / h), Vec3::zeros());
+        s1_force(&mut sim, id, k as f64 * h, h);
         let s = sim.advance(h, h).unwrap();
         slow += usize::from(s.factorisations == 1 && s.iterations >= 3);
         carried += usize::from(sim.snapshot().tangent.is_some());
@@ -268,24 +280,14 @@ fn slow_steps_that_turn_keep_their_factorisation_to_themselves() {
 #[test]
 fn smooth_steps_inherit_the_factorisation() {
     let (h, steps) = (0.0125, 120);
-    let sim = |tangent| {
-        let model = BeamModel::build(&scenes::s1(4, 4, NodePlacement::Equispaced)).unwrap();
-        let elbow = model.node(quatbeam::model::NodeRef::SegmentEnd(0)).unwrap();
-        let tip = model.last_node();
-        let mut sim = Simulation::new(model, SolverSettings { tangent, ..Default::default() }).unwrap();
-        let id = sim.add_point_load(elbow, false);
-        (sim, id, tip)
-    };
+    let sim = |tangent| s1(4, 4, SolverSettings { tangent, ..Default::default() });
     let (mut inherited, id, tip) = sim(TangentUpdate::PerStep);
     let (mut fresh, _, _) = sim(TangentUpdate::PerStep);
     let (mut exact, _, _) = sim(TangentUpdate::EveryIteration);
     let (mut si, mut sf) = (StepStats::default(), StepStats::default());
     for k in 0..steps {
-        let t = k as f64 * h;
-        let (f0, f1) = (scenes::s1_force(t).0, scenes::s1_force(t + h).0);
         for s in [&mut inherited, &mut fresh, &mut exact] {
-            s.set_load(id, Vec3::new(0.0, 0.0, f0), Vec3::zeros());
-            s.set_load_rate(id, Vec3::new(0.0, 0.0, (f1 - f0) / h), Vec3::zeros());
+            s1_force(s, id, k as f64 * h, h);
         }
         step_kept_fresh_exact([&mut inherited, &mut fresh, &mut exact], h, [&mut si, &mut sf]);
     }
