@@ -23,7 +23,7 @@ use crate::element::{
 };
 use crate::linsolve::{LinearSolveError, LinearSolver, LinearSolverKind, NodeBlock, SparsityPattern};
 use crate::loads::{LineLoad, Loads, PointLoad, Wrench};
-use crate::math::{larger, quat_exp, rot, Lane, Vec3, F2};
+use crate::math::{larger, quat_exp, rot, Lane, Quat, Vec3, F2};
 use crate::model::{BeamModel, Element, SupportKind};
 use crate::scheme::Scheme;
 use crate::state::{BeamState, NodeState, PointState};
@@ -107,6 +107,12 @@ pub struct Assembly {
     pub solver: LinearSolver,
     /// Scheme and length of the step whose tangent is factorised in `solver` (tangent reuse).
     pub factored_for: Option<(Scheme, f64)>,
+    /// The node frames at the start of that step, one per node: a later step solves with the
+    /// factorisation turned by how each node's frame turned since (docs/theory.md (6.5h)).
+    pub factored_frames: Vec<Quat>,
+    /// Per node, (c / l)^2 of its fastest translational wave over its node spacing
+    /// ([`BeamModel::node_wave_rates`]): whose frame a kept factorisation follows (6.5h).
+    pub wave_rates: Vec<f64>,
     /// Per element: value index in the solver of each local (row, col), row-major; usize::MAX
     /// where a row or column is not free.
     map: Vec<Vec<usize>>,
@@ -204,6 +210,8 @@ impl Assembly {
             ndof,
             solver,
             factored_for: None,
+            factored_frames: model.node_q0.clone(),
+            wave_rates: model.node_wave_rates(),
             map,
             bmap,
             u: vec![0.0; 6 * nn],

@@ -454,6 +454,26 @@ impl BeamModel {
     pub fn point_section(&self, point: usize) -> &CrossSection {
         &self.sections[self.points[point].section]
     }
+    /// Per node, the largest (c / l)^2 over the integration points of its elements: c the
+    /// fastest translational wave speed of the point's section
+    /// ([`CrossSection::translational_wave_speed_squared`]), l the element's node spacing L_e / P.
+    /// A step of length h with h^2 (c / l)^2 > 1 does not resolve that wave across a node
+    /// spacing: the stiffness, not the inertia, dominates the node's translational block of the
+    /// Newton matrix (docs/theory.md (6.5h)).
+    pub fn node_wave_rates(&self) -> Vec<f64> {
+        let mut rates = vec![0.0f64; self.node_count()];
+        let order = self.spec.discretisation.order as f64;
+        for e in &self.elements {
+            let l = e.length / order;
+            let c2 = (0..e.weight.len())
+                .map(|g| self.point_section(e.first_point + g).translational_wave_speed_squared())
+                .fold(0.0, f64::max);
+            for &n in &e.nodes {
+                rates[n] = rates[n].max(c2 / (l * l));
+            }
+        }
+        rates
+    }
     /// Total reference length.
     pub fn total_length(&self) -> f64 {
         self.spec.geometry.segments.iter().map(|s| s.length).sum()

@@ -16,9 +16,10 @@
 
 use crate::assembly::{Assembly, ResidualSize, StepInputs};
 use crate::linsolve::LinearSolveError;
-use crate::math::Vec3;
+use crate::math::{rot, Mat3, Vec3};
 use crate::model::BeamModel;
 use crate::scheme::Scheme;
+use crate::state::NodeState;
 use std::fmt;
 use std::time::Instant;
 
@@ -69,11 +70,13 @@ pub const SLOW_INCREMENTS: usize = 3;
 /// its start converges in one or two increments (docs/theory.md (6.5f)).
 pub const KEPT_LANDING_RESIDUAL: f64 = 1e-4;
 
-/// A slow step, or a quick one from a kept factorisation, hands its factorisation on only if no
-/// node turned by more than this (rad) in it ([`largest_rotation`]): the tangent depends on the
-/// configuration mostly through the rotations, and one made for a step that turned more serves
-/// the next one's first increment worse than a fresh tangent (docs/theory.md (6.5f)).
-pub const SLOW_HAND_ON_ROTATION: f64 = 1e-2;
+/// A kept factorisation follows the frame of a node (docs/theory.md (6.5h)) where the step's
+/// Courant number c h / l of the fastest translational wave over the node spacing exceeds this:
+/// there the stiffness, which turns with the node, dominates the node's translational block;
+/// below it the inertia does, whose coupling between neighbouring nodes (the consistent mass)
+/// does not turn (S2 at h = 0.01, Courant number 0.6: one residual-only iteration more in its
+/// inherited steps when its nodes' turns are followed; at 0.05 and 0.1, 3 and 6: fewer).
+pub const FOLLOW_COURANT: f64 = 1.0;
 
 /// Steps whose lengths differ by at most this fraction count as equal: a `PerStep` step inherits
 /// the factorisation of the last step only if it is as long (docs/theory.md (6.5g); the tangent
@@ -124,12 +127,12 @@ pub enum TangentUpdate {
     /// after a step that started so and converged quickly but not from near the root. The
     /// next step then takes its first increment with that factorisation and refreshes the
     /// tangent where it lands, so that its later iterates, and the one accepted, come from its
-    /// own tangent as in any other step. After a step that turned by at most
-    /// [`SLOW_HAND_ON_ROTATION`] and whose kept increments contracted by at most
-    /// [`INHERIT_CONTRACTION`], the next step of the same length *inherits* the factorisation
-    /// if it starts within [`INHERIT_START_RESIDUAL`] of the root: it keeps it while it
-    /// contracts, as [`AcrossSteps`](Self::AcrossSteps) does (6.5g). The snapshot carries the
-    /// factorisation either way. This is the default; `AcrossSteps` inherits wherever the last
+    /// own tangent as in any other step. After a step whose kept increments contracted by at
+    /// most [`INHERIT_CONTRACTION`], the next step of the same length *inherits* the
+    /// factorisation if it starts within [`INHERIT_START_RESIDUAL`] of the root: it keeps it
+    /// while it contracts, as [`AcrossSteps`](Self::AcrossSteps) does (6.5g). A factorisation
+    /// made for an earlier step is turned with the nodes' frames where the step does not resolve
+    /// the translational waves (6.5h). The snapshot carries the factorisation either way. This is the default; `AcrossSteps` inherits wherever the last
     /// step contracted by 0.3, which pays on smooth runs and loses elsewhere (docs/benchmarks.md).
     #[default]
     PerStep,
@@ -212,12 +215,18 @@ pub struct NewtonMemory {
     pub contraction: f64,
     /// How the next step starts ([`next_start`]): under `PerStep` a step of the same scheme
     /// takes its first increment with the solver's factorisation after a rough or slow step, or a
-    /// quick kept start (about the same length, (6.5f)), or inherits it after a step that turned
-    /// little and whose kept increments contracted well (the same length, (6.5g)).
+    /// quick kept start (about the same length, (6.5f)), or inherits it after a step whose kept
+    /// increments contracted well (the same length, (6.5g)).
     pub next: NextStart,
     /// The largest rotation by which the last converged solve turns a node
-    /// ([`largest_rotation`]): for [`next_start`] and the step's rotation limit.
+    /// ([`largest_rotation`]): for the step's rotation limit.
     pub turned: f64,
+    /// Per node, how its frame turned since the start of the step the solver's factorisation
+    /// was made for, R(q) R(q_f)^T ([`follow_frames`], docs/theory.md (6.5h)), and whether any
+    /// free node's did: the running solve's increments from that factorisation are then turned
+    /// with the nodes.
+    turn: Vec<Mat3>,
+    turning: bool,
 }
 
 impl NewtonMemory {
@@ -231,6 +240,8 @@ impl NewtonMemory {
             contraction: 0.0,
             next: NextStart::Fresh,
             turned: 0.0,
+            turn: vec![Mat3::identity(); n / 6],
+            turning: false,
         }
     }
 }
@@ -325,6 +336,8 @@ fn solve_with_start(
     let inherited = start.inherit
         || (settings.tangent == TangentUpdate::AcrossSteps && inherits(asm.factored_for, step_key, memory.contraction));
     let mut need_tangent = !(from_kept || inherited);
+    // a factorisation made for an earlier step serves this one turned with the nodes (6.5h)
+    memory.turning = !need_tangent && follow_frames(asm, step.nodes, step.h, &mut memory.turn);
     let mut contraction = 0.0f64;
     let kappa = std::cell::Cell::new(if need_tangent || from_kept { KEPT_TANGENT_TOLERANCE } else { KEPT_ACROSS_TOLERANCE });
     // (6.5f): whether the first increment had to be refreshed, the residual of the start on its
@@ -372,7 +385,13 @@ fn solve_with_start(
                 // (or, after two iterations, the unfloored error no longer halves: a residual made
                 // of round-off alone, e.g. an unloaded curved beam)
                 let at_roundoff = iterations >= 2 && exact && unfloored > 0.5 * unfloored_prev;
-                err <= tol && (unfloored <= tol || inc_err <= floor_tol || at_roundoff)
+                // A step that inherited its factorisation and refreshed the tangent on the way is
+                // held to its tightened tolerance to the end: the refresh comes where the kept
+                // contraction ran out, far from the root, and the exact increment's iterate
+                // lies near tol, not far below it (docs/theory.md (6.5h); S2 at h = 0.1 under
+                // `AcrossSteps`: energy drift 2.9e-9 without this, 2.5e-11 with it).
+                let held = kappa.get() < KEPT_TANGENT_TOLERANCE && iterations > 0 && !at_roundoff;
+                err <= tol && (unfloored <= tol || inc_err <= floor_tol || at_roundoff) && (!held || err <= kappa.get() * tol)
             };
             err == 0.0 || (residual_ok && (inc_tol.is_infinite() || inc_err <= inc_tol)) || stalled
         };
@@ -483,16 +502,25 @@ fn solve_with_start(
         if need_tangent {
             asm.solver.factor().map_err(NewtonError::LinearSolve)?;
             asm.factored_for = Some(step_key);
+            for (f, n) in asm.factored_frames.iter_mut().zip(step.nodes) {
+                *f = n.q;
+            }
+            memory.turning = false;
             memory.factorisations += 1;
         }
         need_tangent = !reuse;
+        // the increment from a factorisation made in frames the nodes have turned from: the
+        // forces pulled back by each node's turn, the velocities turned forward (6.5h)
+        if memory.turning {
+            turn_forces_back(&asm.dof, &memory.turn, &mut asm.res);
+        }
         // the increment: solved in place in the residual where the free nodes' entries are
         // the solver's unknowns in order (the residual is not read again before the next
         // assembly), else gathered into `rhs`
         let x = match free {
             Some((a, b)) => {
                 asm.solver.solve_in_place(&mut asm.res[a..b]).map_err(NewtonError::LinearSolve)?;
-                &asm.res[a..b]
+                &mut asm.res[a..b]
             }
             None => {
                 for (i, d) in asm.dof.iter().enumerate() {
@@ -501,9 +529,12 @@ fn solve_with_start(
                     }
                 }
                 asm.solver.solve_in_place(&mut asm.rhs).map_err(NewtonError::LinearSolve)?;
-                &asm.rhs[..]
+                &mut asm.rhs[..]
             }
         };
+        if memory.turning {
+            turn_velocities_forward(&asm.dof, &memory.turn, x);
+        }
         memory.u_prev.copy_from_slice(&asm.u);
         inc_err = apply_increment(&asm.dof, x, &mut asm.u);
         iterations += 1;
@@ -512,7 +543,7 @@ fn solve_with_start(
     let c = Convergence { iterations, factorisations: memory.factorisations, contraction, landing_err };
     let per_step = settings.tangent == TangentUpdate::PerStep;
     memory.turned = largest_rotation(&asm.u, step.h);
-    memory.next = next_start(per_step, kept_first, rough, c, memory.turned);
+    memory.next = next_start(per_step, kept_first, rough, c);
     Ok(NewtonReport { iterations: iterations + given_up, factorisations: memory.factorisations })
 }
 
@@ -532,9 +563,10 @@ struct Convergence {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum HandOn {
     No,
-    Yes,
-    /// If the step turned by at most [`SLOW_HAND_ON_ROTATION`].
-    IfTurnedLittle,
+    /// A rough step whose refreshed tangent served.
+    Rough,
+    /// A slow step, or a quick one from a kept factorisation.
+    Slow,
 }
 
 /// Whether the next step takes its first increment with the factorisation this solve ended with
@@ -549,8 +581,6 @@ enum HandOn {
 /// - a step from a kept factorisation hands on when the tangent refreshed where it landed served,
 ///   and it was rough or converged within [`SLOW_INCREMENTS`] increments, its first one leaving
 ///   a residual above [`KEPT_LANDING_RESIDUAL`] (quick).
-///
-/// A slow or quick step hands on only if it turned little ([`SLOW_HAND_ON_ROTATION`]).
 fn hands_on(kept_first: bool, rough: bool, c: Convergence) -> HandOn {
     let served = c.factorisations == if kept_first { 1 } else { 2 };
     let slow = if kept_first {
@@ -559,9 +589,9 @@ fn hands_on(kept_first: bool, rough: bool, c: Convergence) -> HandOn {
         c.factorisations == 1 && c.iterations >= SLOW_INCREMENTS && c.contraction <= ACROSS_CONTRACTION
     };
     if rough && served {
-        HandOn::Yes
+        HandOn::Rough
     } else if slow {
-        HandOn::IfTurnedLittle
+        HandOn::Slow
     } else {
         HandOn::No
     }
@@ -570,23 +600,21 @@ fn hands_on(kept_first: bool, rough: bool, c: Convergence) -> HandOn {
 /// How the step after a solve that converged as `c` starts (docs/theory.md (6.5f), (6.5g)):
 /// after a rough step whose refreshed tangent served ([`hands_on`]) it takes its first increment
 /// with this solve's factorisation; otherwise, under `PerStep` (`per_step`), it inherits that
-/// factorisation if no node `turned` by more than [`SLOW_HAND_ON_ROTATION`] and the kept
-/// increments contracted by at most [`INHERIT_CONTRACTION`] (none: 0, a step that converged on
-/// the increments of its own tangent): a step that turns little changes the tangent little, and
-/// its factorisation serves the next one as it served this one (a next step that starts far from
-/// the root, or is not as long, takes only its first increment with it, as after a slow step).
-/// Else a slow or quick step that turned as little hands its factorisation on to the next
-/// step's first increment; a rough step whose refreshed tangent did not serve either (it
-/// refactorised again) leaves the next step to start fresh.
-fn next_start(per_step: bool, kept_first: bool, rough: bool, c: Convergence, turned: f64) -> NextStart {
-    let little = turned <= SLOW_HAND_ON_ROTATION;
+/// factorisation if the kept increments contracted by at most [`INHERIT_CONTRACTION`] (none: 0,
+/// a step that converged on the increments of its own tangent): its factorisation, turned with
+/// the nodes (6.5h), serves the next step as it served this one (a next step that starts far
+/// from the root, or is not as long, takes only its first increment with it, as after a slow
+/// step). Else a slow or quick step hands its factorisation on to the next step's first
+/// increment; a rough step whose refreshed tangent did not serve either (it refactorised again)
+/// leaves the next step to start fresh.
+fn next_start(per_step: bool, kept_first: bool, rough: bool, c: Convergence) -> NextStart {
     match hands_on(kept_first, rough, c) {
-        HandOn::Yes => NextStart::FirstIncrement,
+        HandOn::Rough => NextStart::FirstIncrement,
         // a rough step whose refreshed tangent did not serve either: refactorised again
         HandOn::No if rough => NextStart::Fresh,
-        _ if per_step && little && c.contraction <= INHERIT_CONTRACTION => NextStart::Inherit,
-        HandOn::IfTurnedLittle if little => NextStart::FirstIncrement,
-        _ => NextStart::Fresh,
+        _ if per_step && c.contraction <= INHERIT_CONTRACTION => NextStart::Inherit,
+        HandOn::Slow => NextStart::FirstIncrement,
+        HandOn::No => NextStart::Fresh,
     }
 }
 
@@ -594,6 +622,48 @@ fn next_start(per_step: bool, kept_first: bool, rough: bool, c: Convergence, tur
 /// node, the mean angular velocity last) turns a node.
 fn largest_rotation(u: &[f64], h: f64) -> f64 {
     u.chunks_exact(6).map(|n| Vec3::from_row_slice(&n[3..6]).norm() * h).fold(0.0, f64::max)
+}
+
+/// How each free node's frame turned since the start of the step the solver's factorisation was
+/// made for: `turn[i] = R(q_i) R(q_f,i)^T` with `q_f` the frames in
+/// [`Assembly::factored_frames`], for the nodes where a step of length `h` does not resolve the
+/// fastest translational wave across a node spacing (`h^2` times [`Assembly::wave_rates`] above
+/// [`FOLLOW_COURANT`] squared); the identity for the others and where the frame is the same.
+/// Returns whether any free node turns (docs/theory.md (6.5h)).
+fn follow_frames(asm: &Assembly, nodes: &[NodeState], h: f64, turn: &mut [Mat3]) -> bool {
+    let mut turning = false;
+    let nodes = nodes.iter().zip(&asm.factored_frames).zip(&asm.wave_rates);
+    for ((d, ((n, f), rate)), t) in asm.dof.iter().zip(nodes).zip(turn.iter_mut()) {
+        *t = if d.is_some() && n.q != *f && h * h * rate > FOLLOW_COURANT * FOLLOW_COURANT {
+            turning = true;
+            rot(&(n.q * f.conjugate()))
+        } else {
+            Mat3::identity()
+        };
+    }
+    turning
+}
+
+/// `f_i <- Q_i^T f_i` for the force residual of every free node (`res`: six entries per node,
+/// the force first).
+fn turn_forces_back(dof: &[Option<usize>], turn: &[Mat3], res: &mut [f64]) {
+    for ((d, q), r) in dof.iter().zip(turn).zip(res.chunks_exact_mut(6)) {
+        if d.is_some() {
+            let f = q.tr_mul(&Vec3::new(r[0], r[1], r[2]));
+            r[..3].copy_from_slice(f.as_slice());
+        }
+    }
+}
+
+/// `v_i <- Q_i v_i` for the velocity increment of every free node (`x`: the solver's unknowns,
+/// node `i`'s from its first dof on, the velocity first).
+fn turn_velocities_forward(dof: &[Option<usize>], turn: &[Mat3], x: &mut [f64]) {
+    for (d, q) in dof.iter().zip(turn) {
+        if let Some(d) = *d {
+            let v = q * Vec3::new(x[d], x[d + 1], x[d + 2]);
+            x[d..d + 3].copy_from_slice(v.as_slice());
+        }
+    }
 }
 
 /// Whether a step `(scheme, h)` starts from the factorisation kept from an earlier one, made
@@ -699,16 +769,16 @@ mod tests {
         };
         // from a fresh tangent: rough and served (two factorisations), or slow (one, three
         // increments or more, kept increments contracting by at most 0.3)
-        use HandOn::{IfTurnedLittle, No, Yes};
-        assert_eq!(hands_on(false, true, c(6, 2, 0.1, 0.0)), Yes);
+        use HandOn::{No, Rough, Slow};
+        assert_eq!(hands_on(false, true, c(6, 2, 0.1, 0.0)), Rough);
         assert_eq!(hands_on(false, true, c(8, 3, 0.1, 0.0)), No);
-        assert_eq!(hands_on(false, false, c(3, 1, 0.3, 0.0)), IfTurnedLittle);
+        assert_eq!(hands_on(false, false, c(3, 1, 0.3, 0.0)), Slow);
         assert_eq!(hands_on(false, false, c(2, 1, 0.01, 0.0)), No);
         assert_eq!(hands_on(false, false, c(12, 1, 0.45, 0.0)), No);
         // from the kept factorisation: the one refresh where it landed, rough or quick from a
         // landing far from the root
-        assert_eq!(hands_on(true, true, c(7, 1, 0.1, 0.3)), Yes);
-        assert_eq!(hands_on(true, false, c(3, 1, 0.0, 1e-2)), IfTurnedLittle);
+        assert_eq!(hands_on(true, true, c(7, 1, 0.1, 0.3)), Rough);
+        assert_eq!(hands_on(true, false, c(3, 1, 0.0, 1e-2)), Slow);
         assert_eq!(hands_on(true, false, c(2, 1, 0.0, 2e-6)), No);
         assert_eq!(hands_on(true, false, c(4, 1, 0.1, 1e-2)), No);
         assert_eq!(hands_on(true, true, c(5, 2, 0.1, 0.3)), No);
@@ -719,23 +789,20 @@ mod tests {
         let c =
             |iterations, factorisations, contraction| Convergence { iterations, factorisations, contraction, landing_err: 0.0 };
         use NextStart::{FirstIncrement, Fresh, Inherit};
-        // a step that converged on its own tangent's increments (contraction 0) and turned
-        // little: inherited under PerStep only
-        assert_eq!(next_start(true, false, false, c(1, 1, 0.0), 1e-3), Inherit);
-        assert_eq!(next_start(false, false, false, c(1, 1, 0.0), 1e-3), Fresh);
-        // a kept contraction above INHERIT_CONTRACTION, or a step that turned more: not inherited
-        assert_eq!(next_start(true, false, false, c(2, 1, 0.2), 1e-3), Fresh);
-        assert_eq!(next_start(true, false, false, c(1, 1, 0.0), 0.02), Fresh);
+        // a step that converged on its own tangent's increments (contraction 0): inherited
+        // under PerStep only
+        assert_eq!(next_start(true, false, false, c(1, 1, 0.0)), Inherit);
+        assert_eq!(next_start(false, false, false, c(1, 1, 0.0)), Fresh);
+        // a kept contraction above INHERIT_CONTRACTION: not inherited
+        assert_eq!(next_start(true, false, false, c(2, 1, 0.2)), Fresh);
         // inherited before a slow step's hand-on (which it becomes where the next step starts
         // far from the root), not before a rough one's
-        assert_eq!(next_start(true, false, false, c(3, 1, 0.05), 1e-3), Inherit);
-        assert_eq!(next_start(true, false, false, c(3, 1, 0.2), 1e-3), FirstIncrement);
-        assert_eq!(next_start(true, false, false, c(3, 1, 0.05), 0.02), Fresh);
-        assert_eq!(next_start(true, false, true, c(6, 2, 0.05), 0.02), FirstIncrement);
-        assert_eq!(next_start(true, false, true, c(6, 2, 0.05), 1e-3), FirstIncrement);
+        assert_eq!(next_start(true, false, false, c(3, 1, 0.05)), Inherit);
+        assert_eq!(next_start(true, false, false, c(3, 1, 0.2)), FirstIncrement);
+        assert_eq!(next_start(true, false, true, c(6, 2, 0.05)), FirstIncrement);
         // a rough step that refactorised again (its kept contraction says nothing): fresh
-        assert_eq!(next_start(true, false, true, c(6, 3, 0.0), 1e-3), Fresh);
-        assert_eq!(next_start(true, true, true, c(6, 2, 0.0), 1e-3), Fresh);
+        assert_eq!(next_start(true, false, true, c(6, 3, 0.0)), Fresh);
+        assert_eq!(next_start(true, true, true, c(6, 2, 0.0)), Fresh);
     }
 
     #[test]

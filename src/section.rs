@@ -506,6 +506,24 @@ impl CrossSection {
         }
     }
 
+    /// The square of the fastest translational (axial or shear) wave speed, c^2 = k / rhoA with
+    /// k the largest diagonal entry of the force-strain block of C (m^2/s^2; infinite for a
+    /// massless section).
+    pub fn translational_wave_speed_squared(&self) -> f64 {
+        let k = match &self.stiffness {
+            Stiffness::Diagonal { n, .. } => n.max(),
+            Stiffness::Full(c) => c[(0, 0)].max(c[(1, 1)]).max(c[(2, 2)]),
+        };
+        let rho_a = match self.inertia {
+            Inertia::Diagonal { rho_a, .. } | Inertia::Full { rho_a, .. } => rho_a,
+        };
+        if rho_a > 0.0 {
+            k / rho_a
+        } else {
+            f64::INFINITY
+        }
+    }
+
     /// The 6x6 stiffness matrix.
     pub fn stiffness_matrix(&self) -> Mat6 {
         match &self.stiffness {

@@ -120,6 +120,8 @@ struct Kept {
     next: NextStart,
     /// Its matrix, in the solver's layout (room allocated only where the run keeps tangents).
     matrix: MatrixCopy,
+    /// The node frames it was made in ([`Assembly::factored_frames`], docs/theory.md (6.5h)).
+    frames: Vec<Quat>,
 }
 
 /// Steps shorter than this fraction of the last internal step taken only advance the clock
@@ -174,7 +176,8 @@ impl Simulation {
         let newton = NewtonMemory::new(6 * nn);
         let keeps = settings.tangent != TangentUpdate::EveryIteration;
         let matrix = if keeps { asm.solver.new_matrix_copy() } else { MatrixCopy::default() };
-        let kept = Kept { key: None, contraction: 0.0, next: NextStart::Fresh, matrix };
+        let frames = asm.factored_frames.clone();
+        let kept = Kept { key: None, contraction: 0.0, next: NextStart::Fresh, matrix, frames };
         Ok(Simulation {
             before_commit: BeamState::reference(&model),
             before_static: BeamState::reference(&model),
@@ -649,6 +652,7 @@ impl Simulation {
             Some(key) if key.0 == self.settings.scheme => {
                 if refactored || self.kept.key != Some(key) {
                     self.asm.solver.copy_matrix(&mut self.kept.matrix);
+                    self.kept.frames.copy_from_slice(&self.asm.factored_frames);
                     self.kept.key = Some(key);
                 }
             }
@@ -665,6 +669,7 @@ impl Simulation {
         if let Some(key) = self.kept.key {
             if self.asm.solver.refactor_from_copy(&self.kept.matrix).is_ok() {
                 self.asm.factored_for = Some(key);
+                self.asm.factored_frames.copy_from_slice(&self.kept.frames);
             } else {
                 // (a matrix that factorised once factorises again: only a forged one fails)
                 self.kept.key = None;
@@ -873,6 +878,7 @@ impl Simulation {
             contraction: kept.contraction,
             next: kept.next,
             values: self.asm.solver.copy_to_csc(&kept.matrix),
+            frames: kept.frames.clone(),
         });
         Snapshot {
             state: self.state.clone(),
@@ -924,6 +930,7 @@ impl Simulation {
         let keeps = self.settings.tangent != TangentUpdate::EveryIteration;
         if let Some(t) = s.tangent.as_ref().filter(|_| keeps) {
             check("tangent entries", t.values.len(), self.asm.solver.pattern().nnz())?;
+            check("tangent frames", t.frames.len(), self.state.nodes.len())?;
         }
         for st in &s.means.steps {
             check("velocity history entries", st.u.len(), 6 * self.state.nodes.len())?;
@@ -949,6 +956,7 @@ impl Simulation {
             self.kept.key = Some((t.scheme, t.h));
             self.kept.contraction = t.contraction;
             self.kept.next = t.next;
+            self.kept.frames.copy_from_slice(&t.frames);
         }
         self.reload_tangent();
         Ok(())

@@ -135,14 +135,17 @@ pub struct KeptTangent {
     pub next: NextStart,
     /// The matrix in the column-compressed order of the solver's pattern.
     pub values: Vec<f64>,
+    /// The node frames it was made in, one per node: the step's start (docs/theory.md (6.5h)).
+    pub frames: Vec<Quat>,
 }
 
 pub use crate::bytes::DecodeError;
 
-/// Format of both encodings below (bump on any change of their layout). Format 5 added how the
+/// Format of both encodings below (bump on any change of their layout). Format 6 added the
+/// frames of the kept tangent ([`KeptTangent::frames`]), format 5 how the
 /// next step starts ([`KeptTangent::next`]), format 4 the step means ([`StepMeans`]), format 3
 /// the kept tangent ([`KeptTangent`]).
-pub const FORMAT: u32 = 5;
+pub const FORMAT: u32 = 6;
 const BEAM: Kind = Kind { magic: b"QBBEAM\0\0", format: FORMAT, name: "beam state" };
 const SNAPSHOT: Kind = Kind { magic: b"QBSNAP\0\0", format: FORMAT, name: "snapshot" };
 
@@ -239,7 +242,7 @@ impl Snapshot {
         w.f64(*last_step);
         w.len(*last_iterations);
         w.bool(tangent.is_some());
-        if let Some(KeptTangent { scheme, h, contraction, next, values }) = tangent {
+        if let Some(KeptTangent { scheme, h, contraction, next, values, frames }) = tangent {
             match scheme {
                 Scheme::Midpoint => w.u8(0),
                 Scheme::BetaGamma { beta, gamma } => {
@@ -258,6 +261,8 @@ impl Snapshot {
             });
             w.len(values.len());
             values.iter().for_each(|v| w.f64(*v));
+            w.len(frames.len());
+            frames.iter().for_each(|q| w.quat(q));
         }
         scores.iter().for_each(|x| w.f64(*x));
         w.len(steps.len());
@@ -334,7 +339,12 @@ impl Snapshot {
             for _ in 0..n {
                 values.push(r.f64()?);
             }
-            Some(KeptTangent { scheme, h, contraction, next, values })
+            let n = r.len(4 * 8)?;
+            let mut frames = Vec::with_capacity(n);
+            for _ in 0..n {
+                frames.push(r.quat()?);
+            }
+            Some(KeptTangent { scheme, h, contraction, next, values, frames })
         } else {
             None
         };
@@ -612,6 +622,10 @@ impl Snapshot {
             finite("kept tangent", 0, &scheme)?;
             finite("kept tangent", 0, &[t.contraction])?;
             finite("kept tangent", 0, &t.values)?;
+            shape("kept tangent frames", t.frames.len() == s.nodes.len(), t.frames.len())?;
+            for (i, q) in t.frames.iter().enumerate() {
+                unit("kept tangent frame", i, q)?;
+            }
             if !(t.h.is_finite() && t.h > 0.0) {
                 return Err(InvalidState::TangentStep(t.h));
             }
@@ -663,6 +677,7 @@ mod tests {
             contraction: 0.03,
             next: NextStart::Inherit,
             values: vec![1.5, -0.0, f64::MIN_POSITIVE, -2e300],
+            frames: (0..5).map(|k| crate::math::quat_exp(&v(k as f64 + 0.5))).collect(),
         });
         let mean = |t0: f64, k: f64| MeanStep {
             t0,

@@ -199,17 +199,17 @@ fn a_failed_step_keeps_the_kept_factorisation() {
 }
 
 /// The kept tangent is in the snapshot only where the next step uses it: across steps always;
-/// under the per-step modified Newton after a step that turned little with kept increments that
-/// contracted well, which the next step inherits (docs/theory.md (6.5g)), and after a rough step
-/// (6.5f); never under exact Newton. S1's smooth ramp at h = 0.01 turns by less than 0.01 rad per
-/// step and inherits; at h = 0.1 its steps turn by more and start fresh. S3 (the default scene, a
-/// force step on a steel rod) is rough at every step.
+/// under the per-step modified Newton after a step whose kept increments contracted well, which
+/// the next step inherits (docs/theory.md (6.5g)), and after a rough or slow step (6.5f); never
+/// under exact Newton. S1's smooth ramp at h = 0.01 inherits; at h = 0.5 its steps' kept
+/// increments contract by more than 0.1 (neither rough nor slow) and the next step starts fresh.
+/// S3 (the default scene, a force step on a steel rod) is rough at every step.
 #[test]
 fn only_runs_that_keep_tangents_carry_one() {
     for (tangent, h, carried) in [
         (TangentUpdate::AcrossSteps, 0.01, true),
         (TangentUpdate::PerStep, 0.01, true),
-        (TangentUpdate::PerStep, 0.1, false),
+        (TangentUpdate::PerStep, 0.5, false),
         (TangentUpdate::EveryIteration, 0.01, false),
     ] {
         let (mut sim, _) = s1_with(SolverSettings { tangent, ..Default::default() });
@@ -307,4 +307,78 @@ fn a_snapshots_velocity_history_is_checked() {
     restored.restore(&gap).unwrap();
     assert!(restored.snapshot().means.steps.is_empty());
     restored.advance(0.5, 0.1).unwrap();
+}
+
+/// A factorisation kept from an earlier step follows the frames of the nodes it was made in
+/// (docs/theory.md (6.5h)). Oracle: objectivity. S2's free beam in flight (no load after
+/// t = 5, h = 0.1: Courant number 6, every node's frame followed), under `AcrossSteps` (chains
+/// of steps on one factorisation), carries a kept tangent in its snapshot; the same snapshot with
+/// a rigid rotation Q (2.3 rad) superposed on the state (positions, frames, velocities, the
+/// velocity history) while the tangent's matrix and frames stay as they were made must continue
+/// as the rotated copy of the original: the same Newton iterations and factorisations at every
+/// step, positions rotated to round-off (measured: 9 of the 12 steps on the kept factorisation
+/// alone, 10 to 21 iterations each). Without the turn (the matrix of the unrotated frames applied
+/// in the rotated ones) the counts part at the first step (8 iterations against 7). Over longer
+/// runs the counts of the two part where a chain of some 20 kept iterations meets its stopping
+/// test within round-off (step 17 here).
+#[test]
+fn a_kept_factorisation_follows_the_frames_of_its_nodes() {
+    use quatbeam::math::{quat_exp, rot};
+    let h = 0.1;
+    let mut spec = scenes::s2(2, 3, NodePlacement::Equispaced, false);
+    spec.discretisation.quadrature_points = Some(4);
+    let model = BeamModel::build(&spec).unwrap();
+    let settings =
+        SolverSettings { consistent_initial_acceleration: false, tangent: TangentUpdate::AcrossSteps, ..Default::default() };
+    let mut sim = Simulation::new(model.clone(), settings).unwrap();
+    let id = sim.add_point_load(0, false);
+    let mut k = 0;
+    // through the loads (to t = 5) and on until a step hands its factorisation on
+    loop {
+        let [force, moment, force_rate, moment_rate] = scenes::s2_load_over(k as f64 * h, h);
+        sim.set_load(id, force, moment);
+        sim.set_load_rate(id, force_rate, moment_rate);
+        sim.advance(h, h).unwrap();
+        k += 1;
+        if sim.time() > 5.5 && sim.snapshot().tangent.as_ref().is_some_and(|t| t.next != NextStart::Fresh) {
+            break;
+        }
+        assert!(k < 200, "no step of S2 in flight handed its factorisation on");
+    }
+    let snap = sim.snapshot();
+    let q = quat_exp(&Vec3::new(1.1, -1.7, 1.0));
+    let r = rot(&q);
+    let mut turned = snap.clone();
+    for n in &mut turned.state.nodes {
+        (n.r, n.q, n.v, n.a) = (r * n.r, q * n.q, r * n.v, r * n.a);
+    }
+    for p in &mut turned.state.points {
+        (p.q, p.dr) = (q * p.q, r * p.dr);
+    }
+    for st in &mut turned.means.steps {
+        for u in st.u.chunks_exact_mut(6) {
+            let v = r * Vec3::new(u[0], u[1], u[2]);
+            u[..3].copy_from_slice(v.as_slice());
+        }
+    }
+    for l in &mut turned.loads.point {
+        assert!(l.force == Vec3::zeros() && l.moment == Vec3::zeros() && l.force_rate == Vec3::zeros());
+    }
+    let t = turned.tangent.as_ref().unwrap();
+    assert_eq!(t.frames, snap.tangent.as_ref().unwrap().frames, "the tangent keeps the frames it was made in");
+    let mut other = Simulation::new(model, settings).unwrap();
+    other.add_point_load(0, false);
+    other.restore(&turned).unwrap();
+    let (mut kept_steps, scale) = (0, sim.model().total_length());
+    for step in 0..12 {
+        let (a, b) = (sim.advance(h, h).unwrap(), other.advance(h, h).unwrap());
+        assert_eq!((a.iterations, a.factorisations), (b.iterations, b.factorisations), "step {step}");
+        kept_steps += usize::from(a.factorisations == 0);
+        for i in 0..sim.model().node_count() {
+            let d = (r * sim.node_position(i) - other.node_position(i)).norm() / scale;
+            assert!(d < 1e-11, "step {step}, node {i}: {d:e}");
+        }
+    }
+    println!("S2 in flight, 12 steps after t = {:.1}: {kept_steps} from the kept factorisation alone", snap.state.time);
+    assert!(kept_steps >= 5, "{kept_steps}");
 }

@@ -120,6 +120,29 @@ fn s3_modified_newton_follows_exact_newton() {
     assert!(sb.factorisations < sa.factorisations);
 }
 
+/// S3 (the default scene, 8 elements of order 2, h = 1 ms, 100 steps): its steps do not resolve
+/// the rod's axial and shear waves (Courant number about 20 over a node spacing), its nodes turn
+/// by up to 0.02 rad per step, and each step takes its first increment with the factorisation
+/// of the step before, turned with the nodes' frames (docs/theory.md (6.5h)): the tangent
+/// refreshed where that increment lands then converges in few kept iterations, and the tip is
+/// exact Newton's to the Newton error. Measured: 538 iterations, 101 factorisations (785 and 136
+/// before (6.5h), when the factorisation of a step that turned by more than 0.01 rad was not
+/// handed on, nor turned where it was).
+#[test]
+fn s3_steps_start_from_the_last_factorisation_turned_with_the_nodes() {
+    let run = |tangent| {
+        let (mut sim, tip) = s3(8, 2, SolverSettings { tangent, ..Default::default() });
+        let s = sim.advance(0.1, 1e-3).unwrap();
+        (sim.node_position(tip), s)
+    };
+    let (a, sa) = run(TangentUpdate::EveryIteration);
+    let (b, sb) = run(TangentUpdate::PerStep);
+    let d = (a - b).norm() / a.norm();
+    println!("S3 100 steps: exact {sa:?}, modified {sb:?}; tip difference {d:.2e} relative");
+    assert!(d < 1e-10, "{d:e}");
+    assert!(sb.iterations <= 600 && sb.factorisations <= 110, "{sb:?}");
+}
+
 /// A tight iteration limit (4 per step, where S3 needs 3.4 on average with exact Newton): the
 /// modified default cuts no more steps than exact Newton (its refresh rule (6.5c) and the exact
 /// retry (6.5d)), and lands on the same tip to the Newton error.
@@ -243,29 +266,6 @@ fn slow_steps_hand_their_factorisation_on() {
     assert!(sc.factorisations <= steps && carried + 2 >= steps, "{sc:?}, carried after {carried} steps");
     assert!(10 * sc.iterations <= 6 * sf.iterations, "{sc:?} against {sf:?}");
     assert!(dc < 1e-10 && df < 1e-10, "{dc:e} {df:e}");
-}
-
-/// S1 (the right-angle cantilever, 4 elements of order 2 per leg, h = 0.05, its force ramp and
-/// release, 0 to 15 s): its steps too converge with their one tangent in three to five
-/// increments, but once it moves they turn by 0.02 to 0.05 rad, and the last step's
-/// factorisation would serve the next step's first increment worse than a fresh tangent (the
-/// residual it leaves: 9-16 % against 0.02-0.1 %): a slow step hands its factorisation on only
-/// where it turned by at most 0.01 rad (docs/theory.md (6.5f)), here only in the first steps.
-#[test]
-fn slow_steps_that_turn_keep_their_factorisation_to_themselves() {
-    let h = 0.05;
-    let (mut sim, id, _) = s1(4, 2, SolverSettings::default());
-    let (mut slow, mut carried) = (0, 0);
-    for k in 0..300 {
-        s1_force(&mut sim, id, k as f64 * h, h);
-        let s = sim.advance(h, h).unwrap();
-        slow += usize::from(s.factorisations == 1 && s.iterations >= 3);
-        carried += usize::from(sim.snapshot().tangent.is_some());
-    }
-    println!("S1 300 steps of {h}: {slow} slow, the factorisation carried after {carried}");
-    // measured: 289 slow steps, the factorisation carried after 13 (without the rotation
-    // condition after 190)
-    assert!(slow >= 200 && carried <= 30, "{slow} slow steps, the factorisation carried after {carried}");
 }
 
 /// S1 (the right-angle cantilever) on the report's 1e-4 cell (4 elements of order 4 per leg,

@@ -156,10 +156,11 @@ impl From<InvalidState> for DecodeError {
     }
 }
 
-/// Format 6: the snapshot's kept tangent carries how the next step starts (format 5 did not);
+/// Format 7: the snapshot's kept tangent carries the node frames it was made in (format 6 did
+/// not); format 6 added how the next step starts;
 /// format 5 added the step means Newton's start extrapolates, format 4 the tangent Newton keeps
 /// across steps, format 2 wrote its own copy of the snapshot.
-const FMU_STATE: bytes::Kind = bytes::Kind { magic: b"QBFMUST\0", format: 6, name: "FMU state" };
+const FMU_STATE: bytes::Kind = bytes::Kind { magic: b"QBFMUST\0", format: 7, name: "FMU state" };
 
 type R<T> = Result<T, DecodeError>;
 
