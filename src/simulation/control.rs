@@ -304,13 +304,12 @@ impl Simulation {
             if wmax * h > self.settings.max_rotation_per_step {
                 h = self.settings.max_rotation_per_step / wmax;
             }
-            // land on t_end: take the rest if it fits, half of it if it is less than two steps
-            let last = h >= remaining * (1.0 - 1e-9);
-            if last {
-                h = remaining;
-            } else if 2.0 * h > remaining {
-                h = 0.5 * remaining;
-            }
+            // land on t_end in equal steps: the fewest of at most h that cover the rest, so that
+            // a step shortened to land is as long as the others and the next one can inherit
+            // its factorisation (docs/theory.md (6.12a), (6.5g))
+            let n = (remaining / h * (1.0 - 1e-9)).ceil().max(1.0);
+            let last = n <= 1.0;
+            h = if last { remaining } else { remaining / n };
             if proposal < MIN_STEP_FRACTION * max_step || h <= 4.0 * f64::EPSILON * t.abs() {
                 let last = last_failure.take().unwrap_or(StepError::ToleranceNotMet { time: t, step: h, ratio: last_ratio });
                 break Err(StepError::StepTooSmall { time: t, step: h, last: Box::new(last) });
