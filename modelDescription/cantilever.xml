@@ -8,7 +8,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="quatbeam.cantilever"
-  guid="{650783a9-8e22-ab6f-aee2-678fd69ec289}"
+  guid="{65378160-7b9b-ae19-7817-cd5db44de5b6}"
   description="Geometrically exact 3D beam (velocity-based quaternion formulation): a straight cantilever clamped at its root and loaded at its free tip. Default parameters: the S3 steel rod, d = 10 mm, L = 1 m."
   author="quatbeam developers"
   version="0.2.0"

@@ -8,7 +8,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="quatbeam.right-angle"
-  guid="{8c2ab40c-bc68-7db8-10aa-fc3e817bb6ca}"
+  guid="{3a1dc0d9-077d-1e0d-89d9-bed6e933b734}"
   description="S1, the right-angle cantilever (Simo and Vu-Quoc 1988): two legs of length 10 meeting rigidly at an elbow, clamped at the root, with a force input at the elbow; positions at the elbow and the free end, energies."
   author="quatbeam developers"
   version="0.2.0"

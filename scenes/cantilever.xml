@@ -24,8 +24,8 @@
   </port>
   <outputs>energy.kinetic energy.strain solver.iterations</outputs>
   <accuracy horizon="1" point="tip" inputs="tip.force.y=30 tip.force.z=-80"
-            reference="cargo xtask tune at 17c6864: 8 el x order 4, h = 3.90625e-6, estimated error 9.8e-5; CPU of this machine at that commit">
-    <level error="0.01" elements="4" order="2" maxStep="1e-3" stepTolerance="0" measuredError="4.707e-3" work="1023818" cpu="0.0280"/>
-    <level error="1e-3" elements="4" order="3" maxStep="1.25e-4" stepTolerance="0" measuredError="7.252e-4" work="6636432" cpu="0.2160"/>
+            reference="cargo xtask tune at f2915c4: 8 el x order 4, h = 3.90625e-6, estimated error 9.8e-5; CPU of this machine at that commit">
+    <level error="0.01" elements="4" order="2" maxStep="1e-3" stepTolerance="0" measuredError="4.707e-3" work="756835" cpu="0.0280"/>
+    <level error="1e-3" elements="4" order="3" maxStep="1.25e-4" stepTolerance="0" measuredError="7.252e-4" work="6336396" cpu="0.2440"/>
   </accuracy>
 </scene>

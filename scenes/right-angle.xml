@@ -33,8 +33,8 @@
   </port>
   <outputs>energy.kinetic energy.strain energy.total solver.iterations solver.steps solver.quaternionNormError</outputs>
   <accuracy horizon="30" point="tip" inputs=""
-            reference="cargo xtask tune at efa121d: 4+4 el x order 4, h = 0.003125, estimated error 2.6e-5; CPU of this machine at that commit">
-    <level error="0.01" elements="1 1" order="4" maxStep="0.1" stepTolerance="0" measuredError="4.997e-3" work="371830" cpu="0.0080"/>
-    <level error="1e-3" elements="4 4" order="2" maxStep="0.05" stepTolerance="0" measuredError="6.317e-4" work="673142" cpu="0.0240"/>
+            reference="cargo xtask tune at f2915c4: 4+4 el x order 4, h = 0.003125, estimated error 2.6e-5; CPU of this machine at that commit">
+    <level error="0.01" elements="1 1" order="4" maxStep="0.1" stepTolerance="0" measuredError="4.997e-3" work="311361" cpu="0.0120"/>
+    <level error="1e-3" elements="4 4" order="2" maxStep="0.05" stepTolerance="0" measuredError="6.317e-4" work="635796" cpu="0.0240"/>
   </accuracy>
 </scene>
