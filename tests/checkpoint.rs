@@ -38,8 +38,9 @@ fn bytes(s: &Snapshot) -> Vec<u8> {
 
 #[test]
 fn encoded_snapshot_continues_bit_for_bit() {
-    // h = 0.01: S1's steps turn little and the next one inherits the factorisation under
-    // PerStep too (docs/theory.md (6.5g)); at h = 0.25 they turn more and start fresh
+    // h = 0.01: S1's steps' kept increments contract well and the next one inherits the
+    // factorisation under PerStep too (docs/theory.md (6.5g)); at h = 0.25 a step hands it to
+    // the next one's first increment (6.5f) or the next one starts fresh
     for (scheme, tangent, h) in [
         (Scheme::Midpoint, TangentUpdate::PerStep, 0.25),
         (Scheme::BetaGamma { beta: 0.6, gamma: 0.55 }, TangentUpdate::PerStep, 0.25),

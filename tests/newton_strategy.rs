@@ -269,7 +269,7 @@ fn slow_steps_hand_their_factorisation_on() {
 }
 
 /// S1 (the right-angle cantilever) on the report's 1e-4 cell (4 elements of order 4 per leg,
-/// h = 0.0125) along its force ramp, 0 to 1.5 s: its steps turn by less than 0.01 rad, start
+/// h = 0.0125) along its force ramp, 0 to 1.5 s: its steps start
 /// within 1e-3 to 1e-2 of the root (measure (6.4)) and converge on the increments of their own
 /// tangent, so the next step inherits the factorisation and keeps it while it contracts by 0.1
 /// or better (docs/theory.md (6.5g)): a fraction of the factorisations of the same steps started

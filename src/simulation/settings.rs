@@ -36,9 +36,10 @@ pub struct SolverSettings {
     /// When Newton assembles and factorises a fresh tangent: every iteration (exact Newton),
     /// once per step and again where the residual contracts slowly (modified Newton, the
     /// default; after a rough or slow step the next one's first increment uses the factorisation
-    /// that step ended with, (6.5f), and a step that turned little and starts near the root
-    /// inherits it, (6.5g)), or kept across steps as well while it contracts (docs/theory.md
-    /// (6.5e)). The converged result obeys the same test; an iterate reached with a kept tangent
+    /// that step ended with, (6.5f), and a step after one whose kept increments contracted well
+    /// inherits it if it starts near the root, (6.5g); a factorisation from an earlier step is
+    /// turned with the nodes' frames, (6.5h)), or kept across steps as well while it contracts
+    /// (docs/theory.md (6.5e)). The converged result obeys the same test; an iterate reached with a kept tangent
     /// must pass a tolerance 100 times tighter (1e5 in a step that inherited its factorisation;
     /// docs/theory.md (6.5b)), which keeps the accuracy of exact Newton (S2's energy).
     pub tangent: TangentUpdate,
