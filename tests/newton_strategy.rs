@@ -121,7 +121,7 @@ fn s3_modified_newton_follows_exact_newton() {
 }
 
 /// S3 (the default scene, 8 elements of order 2, h = 1 ms, 100 steps): its steps do not resolve
-/// the rod's axial and shear waves (Courant number about 20 over a node spacing), its nodes turn
+/// the rod's axial and shear waves (Courant number 83 over a node spacing), its nodes turn
 /// by up to 0.02 rad per step, and each step takes its first increment with the factorisation
 /// of the step before, turned with the nodes' frames (docs/theory.md (6.5h)): the tangent
 /// refreshed where that increment lands then converges in few kept iterations, and the tip is
