@@ -718,11 +718,14 @@ fn main() {
     );
 
     if let Some(path) = json {
+        // (a median of 0, e.g. the doStep - advance difference of a layer that costs nothing
+        // measurable, has no relative spread: null, JSON has no infinity)
         let stat = |v: &[f64]| {
+            let s = spread(v);
             format!(
-                "{{\"median_us\": {:.4}, \"spread\": {:.4}, \"rounds_us\": [{}]}}",
+                "{{\"median_us\": {:.4}, \"spread\": {}, \"rounds_us\": [{}]}}",
                 m(v),
-                spread(v),
+                if s.is_finite() { format!("{s:.4}") } else { "null".to_string() },
                 v.iter().map(|x| format!("{:.4}", x * us)).collect::<Vec<_>>().join(", ")
             )
         };

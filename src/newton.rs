@@ -87,8 +87,11 @@ pub const INHERIT_EQUAL_LENGTH: f64 = 1e-9;
 /// residual (6.4) is at most this: nearly linear, and well predicted (S1 at h = 0.0125 starts at
 /// 1e-3 to 9e-3, S2 at h = 0.01 mostly below 2e-2); a start farther from the root (S3's steps,
 /// 0.13 to 0.8) takes only its first increment with it and refreshes the tangent where that
-/// lands, as after a slow step (docs/theory.md (6.5g)).
-pub const INHERIT_START_RESIDUAL: f64 = 2e-2;
+/// lands, as after a slow step (docs/theory.md (6.5g)). 2e-2 in the eleventh round; 5e-2 since
+/// the factorisation follows the nodes' frames (6.5h), for the error-controlled runs, whose steps
+/// are longer than the fixed steps of equal error and start farther from the root (S6 at
+/// tolerance 1e-5: 1.52 times the best fixed step's work at 2e-2, 1.26 at 5e-2).
+pub const INHERIT_START_RESIDUAL: f64 = 5e-2;
 
 /// ... and the last step's kept increments contracted by at most this (none: a step that
 /// converged on the increments of its own tangent): at a slower contraction an inherited
@@ -132,8 +135,9 @@ pub enum TangentUpdate {
     /// factorisation if it starts within [`INHERIT_START_RESIDUAL`] of the root: it keeps it
     /// while it contracts, as [`AcrossSteps`](Self::AcrossSteps) does (6.5g). A factorisation
     /// made for an earlier step is turned with the nodes' frames where the step does not resolve
-    /// the translational waves (6.5h). The snapshot carries the factorisation either way. This is the default; `AcrossSteps` inherits wherever the last
-    /// step contracted by 0.3, which pays on smooth runs and loses elsewhere (docs/benchmarks.md).
+    /// the translational waves (6.5h). The snapshot carries the factorisation either way. This
+    /// is the default; `AcrossSteps` inherits wherever the last step contracted by 0.3, which
+    /// pays on smooth runs and loses elsewhere (docs/benchmarks.md).
     #[default]
     PerStep,
     /// As `PerStep`, and the factorisation is also kept from step to step (6.5e): a step of the

@@ -319,15 +319,28 @@ fn a_snapshots_velocity_history_is_checked() {
 /// as the rotated copy of the original: the same Newton iterations and factorisations at every
 /// step, positions rotated to round-off (measured: 9 of the 12 steps on the kept factorisation
 /// alone, 10 to 21 iterations each). Without the turn (the matrix of the unrotated frames applied
-/// in the rotated ones) the counts part at the first step (8 iterations against 7). Over longer
+/// in the rotated ones) the counts part at the first step (8 iterations against 7). The same with
+/// the middle node clamped, whose free dofs Newton gathers instead of solving in place. Over longer
 /// runs the counts of the two part where a chain of some 20 kept iterations meets its stopping
 /// test within round-off (step 17 here).
 #[test]
 fn a_kept_factorisation_follows_the_frames_of_its_nodes() {
+    // free (the free nodes consecutive: the increment solved in place) and with its middle node
+    // clamped (the free dofs gathered around it)
+    for clamp in [None, Some(3)] {
+        kept_factorisation_follows_the_frames(clamp);
+    }
+}
+
+fn kept_factorisation_follows_the_frames(clamp: Option<usize>) {
     use quatbeam::math::{quat_exp, rot};
+    use quatbeam::model::SupportKind;
     let h = 0.1;
     let mut spec = scenes::s2(2, 3, NodePlacement::Equispaced, false);
     spec.discretisation.quadrature_points = Some(4);
+    if let Some(c) = clamp {
+        spec.supports = vec![(NodeRef::Index(c), SupportKind::Clamped)];
+    }
     let model = BeamModel::build(&spec).unwrap();
     let settings =
         SolverSettings { consistent_initial_acceleration: false, tangent: TangentUpdate::AcrossSteps, ..Default::default() };
@@ -373,13 +386,16 @@ fn a_kept_factorisation_follows_the_frames_of_its_nodes() {
     let (mut kept_steps, scale) = (0, sim.model().total_length());
     for step in 0..12 {
         let (a, b) = (sim.advance(h, h).unwrap(), other.advance(h, h).unwrap());
-        assert_eq!((a.iterations, a.factorisations), (b.iterations, b.factorisations), "step {step}");
+        assert_eq!((a.iterations, a.factorisations), (b.iterations, b.factorisations), "clamped {clamp:?}, step {step}");
         kept_steps += usize::from(a.factorisations == 0);
         for i in 0..sim.model().node_count() {
             let d = (r * sim.node_position(i) - other.node_position(i)).norm() / scale;
-            assert!(d < 1e-11, "step {step}, node {i}: {d:e}");
+            assert!(d < 1e-11, "clamped {clamp:?}, step {step}, node {i}: {d:e}");
         }
     }
-    println!("S2 in flight, 12 steps after t = {:.1}: {kept_steps} from the kept factorisation alone", snap.state.time);
+    println!(
+        "S2 in flight (clamped {clamp:?}), 12 steps after t = {:.1}: {kept_steps} from the kept factorisation alone",
+        snap.state.time
+    );
     assert!(kept_steps >= 5, "{kept_steps}");
 }

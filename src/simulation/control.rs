@@ -269,7 +269,8 @@ impl Simulation {
         self.control.rejected
     }
 
-    /// Error-controlled steps from now to `t_end`, each at most `max_step`, the last landing
+    /// Error-controlled steps from now to `t_end`, each at most `max_step` (within 1e-9 of it:
+    /// the steps of the rest are equal), the last landing
     /// exactly on `t_end` (docs/theory.md (6.11), (6.12)). On error the state is that of the
     /// last accepted step.
     pub(super) fn advance_controlled(
@@ -304,9 +305,9 @@ impl Simulation {
             if wmax * h > self.settings.max_rotation_per_step {
                 h = self.settings.max_rotation_per_step / wmax;
             }
-            // land on t_end in equal steps: the fewest of at most h that cover the rest, so that
-            // a step shortened to land is as long as the others and the next one can inherit
-            // its factorisation (docs/theory.md (6.12a), (6.5g))
+            // land on t_end in equal steps: the fewest of at most h (within 1e-9 of it) that
+            // cover the rest, so that a step shortened to land is as long as the others and the
+            // next one can inherit its factorisation (docs/theory.md (6.12a), (6.5g))
             let n = (remaining / h * (1.0 - 1e-9)).ceil().max(1.0);
             let last = n <= 1.0;
             h = if last { remaining } else { remaining / n };
@@ -358,8 +359,10 @@ impl Simulation {
                         // a growth this small is not worth the factorisation it costs (6.12a)
                         next = h;
                     }
-                    // a step shortened (to land, by the rotation limit) keeps the proposal it was cut from
-                    self.control.h_next = if h < proposal { next.max(proposal) } else { next };
+                    // a step shortened (to land, by the rotation limit) keeps the proposal it was
+                    // cut from where the controller would grow it; a shrink it asks for is taken
+                    // from the step made
+                    self.control.h_next = if h < proposal && next >= h { next.max(proposal) } else { next };
                     last_failure = None;
                     self.control.ratio_prev = r;
                 }
