@@ -103,31 +103,14 @@ fn s1_force(sim: &mut Simulation, id: usize, t: f64, h: f64) {
     sim.set_load_rate(id, Vec3::new(0.0, 0.0, (f1 - f0) / h), Vec3::zeros());
 }
 
-/// S3 (the default scene) along 60 steps: modified Newton lands on exact Newton's tip to the
-/// Newton error, and factorises fewer tangents.
-#[test]
-fn s3_modified_newton_follows_exact_newton() {
-    let run = |tangent| {
-        let (mut sim, tip) = s3(8, 2, SolverSettings { tangent, ..Default::default() });
-        let s = sim.advance(0.06, 1e-3).unwrap();
-        (sim.node_position(tip), s)
-    };
-    let (a, sa) = run(TangentUpdate::EveryIteration);
-    let (b, sb) = run(TangentUpdate::PerStep);
-    let d = (a - b).norm() / a.norm();
-    println!("S3 60 steps: exact {sa:?}, modified {sb:?}; tip difference {d:.2e} relative");
-    assert!(d < 1e-10, "{d:e}");
-    assert!(sb.factorisations < sa.factorisations);
-}
-
 /// S3 (the default scene, 8 elements of order 2, h = 1 ms, 100 steps): its steps do not resolve
 /// the rod's axial and shear waves (Courant number 83 over a node spacing), its nodes turn
 /// by up to 0.02 rad per step, and each step takes its first increment with the factorisation
 /// of the step before, turned with the nodes' frames (docs/theory.md (6.5h)): the tangent
 /// refreshed where that increment lands then converges in few kept iterations, and the tip is
-/// exact Newton's to the Newton error. Measured: 538 iterations, 101 factorisations (785 and 136
-/// before (6.5h), when the factorisation of a step that turned by more than 0.01 rad was not
-/// handed on, nor turned where it was).
+/// exact Newton's to the Newton error, with fewer factorisations. Measured: 538 iterations, 101
+/// factorisations (785 and 136 before (6.5h), when the factorisation of a step that turned by
+/// more than 0.01 rad was not handed on, nor turned where it was; exact Newton 340 and 340).
 #[test]
 fn s3_steps_start_from_the_last_factorisation_turned_with_the_nodes() {
     let run = |tangent| {
