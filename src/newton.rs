@@ -52,7 +52,11 @@ pub const ACROSS_CONTRACTION: f64 = 0.3;
 
 /// An iterate of a step that started from an inherited factorisation counts as converged (the
 /// tightened clause of (6.5b)) only below this fraction of the tolerance (docs/theory.md (6.5e)).
-pub const KEPT_ACROSS_TOLERANCE: f64 = 1e-5;
+/// 1e-5 until the twelfth round of issue 13: at the default tolerance 1e-8 that stop lies at the
+/// residual's round-off (1e-13), where a problem and its rotated copy took 7 and 8 iterations
+/// for one inherited step (`tests/objectivity.rs`); at 1e-4 S2's energy drifts as before
+/// (2.5e-11 / 1.0e-11 under `AcrossSteps` at h = 0.1 / 0.01, 6.2e-11 / 2.6e-11 under `PerStep`).
+pub const KEPT_ACROSS_TOLERANCE: f64 = 1e-4;
 
 /// A step that takes its first increment with the factorisation of the last step (`PerStep`,
 /// docs/theory.md (6.5f)) goes back to its start when that increment leaves a residual above
@@ -478,7 +482,10 @@ fn solve_with_start(
         if settings.deadline.is_some_and(|d| Instant::now() >= d) {
             return Err(NewtonError::TimeLimit { iterations });
         }
-        if iterations > 0 && !need_tangent && !exact_increment {
+        // (not below the stop of an ordinary kept step, which only an inherited step's tightened
+        // tolerance iterates past: there the residual nears round-off and its ratios say nothing
+        // of the factorisation, and differ between a problem and its rotated copy)
+        if iterations > 0 && !need_tangent && !exact_increment && err_prev > KEPT_TANGENT_TOLERANCE * tol {
             contraction = contraction.max(err / err_prev);
         }
         if iterations > 0

@@ -40,7 +40,7 @@ pub struct SolverSettings {
     /// inherits it if it starts near the root, (6.5g); a factorisation from an earlier step is
     /// turned with the nodes' frames, (6.5h)), or kept across steps as well while it contracts
     /// (docs/theory.md (6.5e)). The converged result obeys the same test; an iterate reached with a kept tangent
-    /// must pass a tolerance 100 times tighter (1e5 in a step that inherited its factorisation;
+    /// must pass a tolerance 100 times tighter (1e4 times in a step that inherited its factorisation;
     /// docs/theory.md (6.5b)), which keeps the accuracy of exact Newton (S2's energy).
     pub tangent: TangentUpdate,
     /// Start from the consistent initial acceleration `M a0 = F(0) - F_int(0)` (default). With
