@@ -482,10 +482,7 @@ fn solve_with_start(
         if settings.deadline.is_some_and(|d| Instant::now() >= d) {
             return Err(NewtonError::TimeLimit { iterations });
         }
-        // (not below the stop of an ordinary kept step, which only an inherited step's tightened
-        // tolerance iterates past: there the residual nears round-off and its ratios say nothing
-        // of the factorisation, and differ between a problem and its rotated copy)
-        if iterations > 0 && !need_tangent && !exact_increment && err_prev > KEPT_TANGENT_TOLERANCE * tol {
+        if iterations > 0 && !need_tangent && !exact_increment {
             contraction = contraction.max(err / err_prev);
         }
         if iterations > 0
