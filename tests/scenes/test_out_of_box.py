@@ -112,7 +112,7 @@ def secant_hub(t, h):
 def test_a_schedule_equals_the_host_inputs_it_replaces(scene, off, inputs, h, stop):
     """The schedule evaluated by the core at every internal step equals a host that switches it
     off and gives the same history as inputs with secant slopes (breakpoints on the step grid):
-    every output to 1e-12 of its quantity's magnitude."""
+    every output to 1e-11 of its quantity's magnitude (rates and reactions 1e-9)."""
     u = scene_fmu(scene)
     steps = grid(stop, h)
     a = Slave(u, "scheduled").start()
@@ -127,10 +127,14 @@ def test_a_schedule_equals_the_host_inputs_it_replaces(scene, off, inputs, h, st
         same = [j for j, q in enumerate(quantity) if q == quantity[k]]
         scale = max(1.0, np.max(np.abs(hosted[:, same])))
         err = np.max(np.abs(scheduled[:, k] - hosted[:, k])) / scale
-        # positions, orientations, energies to 1e-12; rates and reactions to 1e-9: the
+        # positions, orientations, energies to 1e-11; rates and reactions to 1e-9: the
         # histories differ by round-off (different formulas), amplified by the axial stiffness
-        # (measured: positions 8.5e-15, S6 hub force 3.7e-10)
-        tol = 1e-12 if quantity[k].split(".")[-1] in ("position", "orientation", "energy") else 1e-9
+        # (measured: positions 8.5e-15, S6 hub force 3.7e-10), and where that round-off makes one
+        # of the two take one Newton iteration more in a step they part by the step's Newton
+        # error: S6's steps of 0.02 s inherit the factorisation since docs/theory.md (6.5h), and
+        # an inherited step stops at 1e-4 of the tolerance 1e-8 (measured: positions 5.1e-13,
+        # orientations 9.0e-13, energies 4.5e-12; 1e-12 was the bound before)
+        tol = 1e-11 if quantity[k].split(".")[-1] in ("position", "orientation", "energy") else 1e-9
         assert err <= tol, f"{scene} {n}: {err:.3e}"
     assert np.max(np.abs(scheduled[-1])) > 0.0
 
