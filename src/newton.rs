@@ -230,11 +230,9 @@ pub struct NewtonMemory {
     /// ([`largest_rotation`]): for the step's rotation limit.
     pub turned: f64,
     /// Per node, how its frame turned since the start of the step the solver's factorisation
-    /// was made for, R(q) R(q_f)^T ([`follow_frames`], docs/theory.md (6.5h)), and whether any
-    /// free node's did: the running solve's increments from that factorisation are then turned
-    /// with the nodes.
+    /// was made for, R(q) R(q_f)^T ([`follow_frames`], docs/theory.md (6.5h)): the running
+    /// solve's increments from that factorisation are turned with the nodes.
     turn: Vec<Mat3>,
-    turning: bool,
 }
 
 impl NewtonMemory {
@@ -249,7 +247,6 @@ impl NewtonMemory {
             next: NextStart::Fresh,
             turned: 0.0,
             turn: vec![Mat3::identity(); n / 6],
-            turning: false,
         }
     }
 }
@@ -345,7 +342,7 @@ fn solve_with_start(
         || (settings.tangent == TangentUpdate::AcrossSteps && inherits(asm.factored_for, step_key, memory.contraction));
     let mut need_tangent = !(from_kept || inherited);
     // a factorisation made for an earlier step serves this one turned with the nodes (6.5h)
-    memory.turning = !need_tangent && follow_frames(asm, step.nodes, step.h, &mut memory.turn);
+    let mut turning = !need_tangent && follow_frames(asm, step.nodes, step.h, &mut memory.turn);
     let mut contraction = 0.0f64;
     let kappa = std::cell::Cell::new(if need_tangent || from_kept { KEPT_TANGENT_TOLERANCE } else { KEPT_ACROSS_TOLERANCE });
     // (6.5f): whether the first increment had to be refreshed, the residual of the start on its
@@ -513,13 +510,13 @@ fn solve_with_start(
             for (f, n) in asm.factored_frames.iter_mut().zip(step.nodes) {
                 *f = n.q;
             }
-            memory.turning = false;
+            turning = false;
             memory.factorisations += 1;
         }
         need_tangent = !reuse;
         // the increment from a factorisation made in frames the nodes have turned from: the
         // forces pulled back by each node's turn, the velocities turned forward (6.5h)
-        if memory.turning {
+        if turning {
             turn_forces_back(&asm.dof, &memory.turn, &mut asm.res);
         }
         // the increment: solved in place in the residual where the free nodes' entries are
@@ -540,7 +537,7 @@ fn solve_with_start(
                 &mut asm.rhs[..]
             }
         };
-        if memory.turning {
+        if turning {
             turn_velocities_forward(&asm.dof, &memory.turn, x);
         }
         memory.u_prev.copy_from_slice(&asm.u);
