@@ -310,7 +310,7 @@ impl Simulation {
             // next one can inherit its factorisation (docs/theory.md (6.12a), (6.5g))
             let n = (remaining / h * (1.0 - 1e-9)).ceil().max(1.0);
             let last = n <= 1.0;
-            h = if last { remaining } else { remaining / n };
+            h = remaining / n;
             if proposal < MIN_STEP_FRACTION * max_step || h <= 4.0 * f64::EPSILON * t.abs() {
                 let last = last_failure.take().unwrap_or(StepError::ToleranceNotMet { time: t, step: h, ratio: last_ratio });
                 break Err(StepError::StepTooSmall { time: t, step: h, last: Box::new(last) });
